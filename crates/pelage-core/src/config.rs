@@ -1,0 +1,291 @@
+//! Every tunable in one serde tree with defaults: the CLI flags, TOML presets and (later) the viewer
+//! all read and write this. Unknown keys and out-of-range values are errors that name the key.
+
+use std::path::{Path, PathBuf};
+
+use serde::{Deserialize, Serialize};
+
+use crate::camera::CameraConfig;
+use crate::fur_texture::FurTextureParams;
+use crate::mesh::TorusParams;
+use crate::shells::{ControlPoint, MAX_LAYERS};
+
+#[derive(Debug, Clone, PartialEq, Default, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct Config {
+    pub fur: FurConfig,
+    pub shading: ShadingConfig,
+    pub camera: CameraConfig,
+    pub output: OutputConfig,
+    /// The embedded default mesh, used when no mesh file is given.
+    pub torus: TorusParams,
+}
+
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct FurConfig {
+    /// Number of shells N.
+    pub layers: u32,
+    /// Fur length L0 as a fraction of the mesh's bounding radius (so one value suits any mesh scale).
+    pub length: f32,
+    /// How many times the geometry tile repeats over the UV square.
+    pub tiling: f32,
+    /// Stretch the tile along U or V so strands stay round where the UV map is anisotropic.
+    pub isotropic_tiling: bool,
+    /// Strand scattering and shape inside one tile.
+    pub texture: FurTextureParams,
+    /// Colour texture (PNG or JPEG); absent = the procedural two-tone coat.
+    pub color_texture: Option<PathBuf>,
+    /// Curl radius Kα, relative to the fur length (SPEC "Curls").
+    pub curl_radius: f32,
+    /// Curl frequency ω, radians over the strand length.
+    pub curl_frequency: f32,
+    /// Middle control point of the strand Bézier (SPEC "Strand dynamics").
+    pub control_point: ControlPoint,
+}
+
+impl Default for FurConfig {
+    fn default() -> Self {
+        FurConfig {
+            layers: 16,
+            length: 0.12,
+            tiling: 6.0,
+            isotropic_tiling: true,
+            texture: FurTextureParams::default(),
+            color_texture: None,
+            curl_radius: 0.0,
+            curl_frequency: 0.0,
+            control_point: ControlPoint::Midpoint,
+        }
+    }
+}
+
+/// Kajiya-Kay shading with the shadow factor γ (SPEC "Rendering").
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct ShadingConfig {
+    /// Direction towards the light, world space (normalized on use).
+    pub light_direction: [f32; 3],
+    /// Specular strength K_s.
+    pub specular_strength: f32,
+    /// Phong exponent p of the specular term.
+    pub specular_exponent: f32,
+    /// K_shadow ≥ 1: γ = (K_shadow − 1 + h)/K_shadow darkens the inner layers.
+    pub shadow: f32,
+    /// Skin brightness: the base mesh is the colour texture times this.
+    pub skin_brightness: f32,
+    /// Background colour, sRGB in [0, 1].
+    pub background: [f32; 3],
+}
+
+impl Default for ShadingConfig {
+    fn default() -> Self {
+        ShadingConfig {
+            light_direction: [0.4, 0.8, 0.45],
+            specular_strength: 0.25,
+            specular_exponent: 30.0,
+            shadow: 2.0,
+            skin_brightness: 0.35,
+            background: [0.10, 0.11, 0.13],
+        }
+    }
+}
+
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct OutputConfig {
+    pub width: u32,
+    pub height: u32,
+    /// Samples per pixel: 1 or 4 (4 falls back to 1 where the adapter cannot).
+    pub msaa: u32,
+}
+
+impl Default for OutputConfig {
+    fn default() -> Self {
+        OutputConfig {
+            width: 800,
+            height: 600,
+            msaa: 4,
+        }
+    }
+}
+
+#[derive(Debug, thiserror::Error)]
+pub enum ConfigError {
+    #[error("{path}: cannot read the preset: {source}")]
+    Io {
+        path: String,
+        source: std::io::Error,
+    },
+    #[error("{path}: line {line}: {message}")]
+    Syntax {
+        path: String,
+        line: usize,
+        message: String,
+    },
+    #[error("{key} = {value} is out of range (allowed: {allowed})")]
+    OutOfRange {
+        key: &'static str,
+        value: String,
+        allowed: String,
+    },
+}
+
+fn check<T: PartialOrd + std::fmt::Display>(
+    key: &'static str,
+    value: T,
+    lo: T,
+    hi: T,
+) -> Result<(), ConfigError> {
+    if value >= lo && value <= hi {
+        return Ok(());
+    }
+    Err(ConfigError::OutOfRange {
+        key,
+        value: value.to_string(),
+        allowed: format!("{lo} to {hi}"),
+    })
+}
+
+impl Config {
+    /// Parses TOML over the defaults: keys it leaves out keep their default.
+    pub fn from_toml(text: &str, origin: &str) -> Result<Config, ConfigError> {
+        let config: Config = toml::from_str(text).map_err(|e| ConfigError::Syntax {
+            path: origin.to_string(),
+            line: e.span().map_or(1, |s| {
+                text[..s.start.min(text.len())].matches('\n').count() + 1
+            }),
+            message: e.message().trim().to_string(),
+        })?;
+        config.validate()?;
+        Ok(config)
+    }
+
+    pub fn load(path: &Path) -> Result<Config, ConfigError> {
+        let text = std::fs::read_to_string(path).map_err(|source| ConfigError::Io {
+            path: path.display().to_string(),
+            source,
+        })?;
+        Config::from_toml(&text, &path.display().to_string())
+    }
+
+    pub fn to_toml(&self) -> String {
+        toml::to_string_pretty(self).expect("the configuration always serializes")
+    }
+
+    /// Checks every numeric value against its allowed range.
+    pub fn validate(&self) -> Result<(), ConfigError> {
+        let (f, t, s, o, c) = (
+            &self.fur,
+            &self.fur.texture,
+            &self.shading,
+            &self.output,
+            &self.camera,
+        );
+        check("fur.layers", f.layers, 1, MAX_LAYERS)?;
+        check("fur.length", f.length, 0.0, 2.0)?;
+        check("fur.tiling", f.tiling, 0.01, 1000.0)?;
+        check("fur.curl_radius", f.curl_radius, 0.0, 1.0)?;
+        check("fur.curl_frequency", f.curl_frequency, 0.0, 100.0)?;
+        check("fur.texture.size", t.size, 8, 2048)?;
+        check("fur.texture.density", t.density, 0, 1_000_000)?;
+        check("fur.texture.min_spacing", t.min_spacing, 0.0, 64.0)?;
+        check("fur.texture.length_min", t.length_min, 0.0, 1.0)?;
+        check("fur.texture.root_radius", t.root_radius, 0.1, 64.0)?;
+        check("fur.texture.taper", t.taper, 0.0, 1.0)?;
+        for (key, value) in ["shading.light_direction", "shading.background"]
+            .iter()
+            .zip([s.light_direction, s.background])
+        {
+            if value.iter().any(|v| !v.is_finite()) {
+                return Err(ConfigError::OutOfRange {
+                    key,
+                    value: format!("{value:?}"),
+                    allowed: "finite numbers".into(),
+                });
+            }
+        }
+        if s.light_direction.iter().all(|&v| v == 0.0) {
+            return Err(ConfigError::OutOfRange {
+                key: "shading.light_direction",
+                value: "[0, 0, 0]".into(),
+                allowed: "any non-zero vector".into(),
+            });
+        }
+        for v in s.background {
+            check("shading.background", v, 0.0, 1.0)?;
+        }
+        check("shading.specular_strength", s.specular_strength, 0.0, 10.0)?;
+        check(
+            "shading.specular_exponent",
+            s.specular_exponent,
+            1.0,
+            1000.0,
+        )?;
+        check("shading.shadow", s.shadow, 1.0, 100.0)?;
+        check("shading.skin_brightness", s.skin_brightness, 0.0, 1.0)?;
+        check("output.width", o.width, 1, 8192)?;
+        check("output.height", o.height, 1, 8192)?;
+        if o.msaa != 1 && o.msaa != 4 {
+            return Err(ConfigError::OutOfRange {
+                key: "output.msaa",
+                value: o.msaa.to_string(),
+                allowed: "1 or 4".into(),
+            });
+        }
+        check("camera.yaw", c.yaw, -3600.0, 3600.0)?;
+        check("camera.pitch", c.pitch, -89.9, 89.9)?;
+        check("camera.fov", c.fov, 1.0, 170.0)?;
+        if let Some(d) = c.distance {
+            check("camera.distance", d, 1e-4, 1e6)?;
+        }
+        Ok(())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn defaults_are_valid_and_round_trip() {
+        let config = Config::default();
+        config.validate().unwrap();
+        assert_eq!(
+            Config::from_toml(&config.to_toml(), "round-trip").unwrap(),
+            config
+        );
+    }
+
+    #[test]
+    fn a_preset_overrides_only_what_it_names() {
+        let config =
+            Config::from_toml("[fur]\nlayers = 32\n[fur.texture]\nseed = 9\n", "p.toml").unwrap();
+        assert_eq!(config.fur.layers, 32);
+        assert_eq!(config.fur.texture.seed, 9);
+        assert_eq!(config.fur.length, FurConfig::default().length);
+    }
+
+    #[test]
+    fn errors_name_the_key() {
+        let unknown = Config::from_toml("[fur]\nlayres = 3\n", "p.toml")
+            .unwrap_err()
+            .to_string();
+        assert!(
+            unknown.starts_with("p.toml: line 2:") && unknown.contains("layres"),
+            "{unknown}"
+        );
+        let range = Config::from_toml("[fur]\nlayers = 0\n", "p.toml")
+            .unwrap_err()
+            .to_string();
+        assert_eq!(range, "fur.layers = 0 is out of range (allowed: 1 to 256)");
+        let msaa = Config::from_toml("[output]\nmsaa = 2\n", "p.toml")
+            .unwrap_err()
+            .to_string();
+        assert!(msaa.contains("output.msaa"), "{msaa}");
+        let nan = Config::from_toml("[fur]\nlength = nan\n", "p.toml")
+            .unwrap_err()
+            .to_string();
+        assert!(nan.contains("fur.length"), "{nan}");
+    }
+}

@@ -1,0 +1,259 @@
+//! The fur geometry texture (SPEC "Fur geometry texture"): N layers of strand cross-sections,
+//! after Lengyel 2000 / Papaioannou 2002. Layer n holds the strands still present at h = (1+n)/N.
+
+use rayon::prelude::*;
+
+use crate::rng::Rng;
+use crate::shells::layer_height;
+
+/// How the strands of one tile are scattered and shaped. Lengths are fractions of the fur length L0;
+/// radii and spacing are in texels of the tile.
+#[derive(Debug, Clone, PartialEq, serde::Serialize, serde::Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct FurTextureParams {
+    /// Tile edge in texels (the paper: 256).
+    pub size: u32,
+    /// Strands scattered per tile.
+    pub density: u32,
+    /// Smallest distance between two roots, in texels.
+    pub min_spacing: f32,
+    /// Shortest strand as a fraction of the fur length (l_min); lengths are uniform in [l_min, 1].
+    pub length_min: f32,
+    /// Strand radius at the root, in texels.
+    pub root_radius: f32,
+    /// How much thinner the tip is than the root: 0 = cylinder, 1 = comes to a point.
+    pub taper: f32,
+    pub seed: u64,
+}
+
+impl Default for FurTextureParams {
+    fn default() -> Self {
+        FurTextureParams {
+            size: 256,
+            density: 3000,
+            min_spacing: 2.0,
+            length_min: 0.6,
+            root_radius: 1.6,
+            taper: 0.8,
+            seed: 1,
+        }
+    }
+}
+
+/// One strand of the tile: root position in texels, length as a fraction of L0, root radius.
+#[derive(Debug, Clone, Copy)]
+struct StrandSeed {
+    x: f32,
+    y: f32,
+    length: f32,
+    radius: f32,
+}
+
+/// Alpha (coverage) of every layer, layer-major: `texels[n * size * size + y * size + x]`.
+#[derive(Debug, Clone, PartialEq)]
+pub struct FurGeometryTexture {
+    pub size: u32,
+    pub layers: u32,
+    pub texels: Vec<u8>,
+}
+
+impl FurGeometryTexture {
+    pub fn layer(&self, n: u32) -> &[u8] {
+        let area = (self.size * self.size) as usize;
+        &self.texels[n as usize * area..(n as usize + 1) * area]
+    }
+
+    /// Fraction of layer n's area covered by strands.
+    pub fn coverage(&self, n: u32) -> f32 {
+        self.layer(n).iter().map(|&a| a as f32 / 255.0).sum::<f32>()
+            / (self.size * self.size) as f32
+    }
+}
+
+/// Shortest offset from `a` to `b` on a torus of circumference `size`: what makes the tile seamless.
+fn wrapped_delta(a: f32, b: f32, size: f32) -> f32 {
+    let d = b - a;
+    d - size * (d / size).round()
+}
+
+/// Dart throwing with a minimum spacing, on a grid of cells so each dart checks its neighbours only.
+fn scatter(params: &FurTextureParams) -> Vec<StrandSeed> {
+    let size = params.size as f32;
+    let spacing = params.min_spacing.max(0.0);
+    let cells = ((size / spacing.max(1.0)).floor() as usize).clamp(1, 1024);
+    let cell = size / cells as f32;
+    let reach = (spacing / cell).ceil() as isize;
+    let mut grid: Vec<Vec<usize>> = vec![Vec::new(); cells * cells];
+    let mut rng = Rng::new(params.seed);
+    let mut strands = Vec::with_capacity(params.density as usize);
+    let mut attempts = 0u64;
+    while strands.len() < params.density as usize && attempts < params.density as u64 * 30 {
+        attempts += 1;
+        let (x, y) = (rng.range(0.0, size), rng.range(0.0, size));
+        let (cx, cy) = (
+            ((x / cell) as isize).min(cells as isize - 1),
+            ((y / cell) as isize).min(cells as isize - 1),
+        );
+        let crowded = (-reach..=reach).any(|dy| {
+            (-reach..=reach).any(|dx| {
+                let c = (cy + dy).rem_euclid(cells as isize) as usize * cells
+                    + (cx + dx).rem_euclid(cells as isize) as usize;
+                grid[c].iter().any(|&s| {
+                    let o: &StrandSeed = &strands[s];
+                    wrapped_delta(x, o.x, size).hypot(wrapped_delta(y, o.y, size)) < spacing
+                })
+            })
+        });
+        if crowded {
+            continue;
+        }
+        let length = rng.range(params.length_min.clamp(0.0, 1.0), 1.0);
+        let radius = params.root_radius * rng.range(0.85, 1.15);
+        grid[cy as usize * cells + cx as usize].push(strands.len());
+        strands.push(StrandSeed {
+            x,
+            y,
+            length,
+            radius,
+        });
+    }
+    strands
+}
+
+/// Draws every strand still present at height h as an anti-aliased disc, wrapping at the border.
+fn draw_layer(strands: &[StrandSeed], params: &FurTextureParams, h: f32, out: &mut [u8]) {
+    let size = params.size as i32;
+    for s in strands.iter().filter(|s| h <= s.length) {
+        let radius = s.radius * (1.0 - params.taper * h / s.length);
+        if radius <= 0.0 {
+            continue;
+        }
+        let reach = (radius + 1.0).ceil() as i32;
+        let (cx, cy) = (s.x.floor() as i32, s.y.floor() as i32);
+        for py in cy - reach..=cy + reach {
+            for px in cx - reach..=cx + reach {
+                let dist = (px as f32 + 0.5 - s.x).hypot(py as f32 + 0.5 - s.y);
+                let coverage = (radius + 0.5 - dist).clamp(0.0, 1.0);
+                let texel = &mut out[(py.rem_euclid(size) * size + px.rem_euclid(size)) as usize];
+                *texel = (*texel).max((coverage * 255.0).round() as u8);
+            }
+        }
+    }
+}
+
+/// Generates all `layers` layers in parallel; the same parameters always give the same bytes.
+pub fn generate_fur_texture(params: &FurTextureParams, layers: u32) -> FurGeometryTexture {
+    let strands = scatter(params);
+    let area = (params.size * params.size) as usize;
+    let mut texels = vec![0u8; area * layers as usize];
+    texels
+        .par_chunks_mut(area.max(1))
+        .enumerate()
+        .for_each(|(n, layer)| draw_layer(&strands, params, layer_height(n as u32, layers), layer));
+    FurGeometryTexture {
+        size: params.size,
+        layers,
+        texels,
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn small() -> FurTextureParams {
+        FurTextureParams {
+            size: 64,
+            density: 300,
+            ..Default::default()
+        }
+    }
+
+    #[test]
+    fn coverage_falls_with_height() {
+        let tex = generate_fur_texture(&small(), 8);
+        let coverage: Vec<f32> = (0..8).map(|n| tex.coverage(n)).collect();
+        assert!(coverage[0] > 0.2, "{coverage:?}");
+        assert!(coverage.windows(2).all(|w| w[1] <= w[0]), "{coverage:?}");
+        assert!(coverage[7] < coverage[0] * 0.5, "{coverage:?}");
+    }
+
+    #[test]
+    fn taper_thins_the_tips() {
+        let cylinder = generate_fur_texture(
+            &FurTextureParams {
+                taper: 0.0,
+                length_min: 1.0,
+                ..small()
+            },
+            4,
+        );
+        let pointed = generate_fur_texture(
+            &FurTextureParams {
+                taper: 0.9,
+                length_min: 1.0,
+                ..small()
+            },
+            4,
+        );
+        assert!((cylinder.coverage(3) - cylinder.coverage(0)).abs() < 1e-6);
+        assert!(pointed.coverage(3) < 0.4 * pointed.coverage(0));
+    }
+
+    #[test]
+    fn tile_is_seamless() {
+        // Across the wrap, neighbouring columns must be as alike as neighbouring interior columns.
+        let tex = generate_fur_texture(
+            &FurTextureParams {
+                size: 128,
+                density: 1500,
+                ..Default::default()
+            },
+            4,
+        );
+        let n = 128usize;
+        let column_diff = |a: usize, b: usize| -> f32 {
+            (0..n)
+                .map(|y| (tex.texels[y * n + a] as f32 - tex.texels[y * n + b] as f32).abs())
+                .sum()
+        };
+        let interior: f32 = (1..n).map(|x| column_diff(x - 1, x)).sum::<f32>() / (n - 1) as f32;
+        let across = column_diff(n - 1, 0);
+        assert!(
+            across < 1.6 * interior,
+            "across {across}, interior {interior}"
+        );
+        let row_diff: f32 = (0..n)
+            .map(|x| (tex.texels[x] as f32 - tex.texels[(n - 1) * n + x] as f32).abs())
+            .sum();
+        assert!(
+            row_diff < 1.6 * interior,
+            "rows {row_diff}, interior {interior}"
+        );
+    }
+
+    #[test]
+    fn seed_decides_the_bytes() {
+        let a = generate_fur_texture(&small(), 4);
+        assert_eq!(a, generate_fur_texture(&small(), 4));
+        assert_ne!(
+            a.texels,
+            generate_fur_texture(&FurTextureParams { seed: 2, ..small() }, 4).texels
+        );
+    }
+
+    #[test]
+    fn spacing_is_respected() {
+        let params = FurTextureParams {
+            min_spacing: 3.0,
+            ..small()
+        };
+        let strands = scatter(&params);
+        for (i, a) in strands.iter().enumerate() {
+            for b in &strands[i + 1..] {
+                let d = wrapped_delta(a.x, b.x, 64.0).hypot(wrapped_delta(a.y, b.y, 64.0));
+                assert!(d >= 3.0, "{d}");
+            }
+        }
+    }
+}

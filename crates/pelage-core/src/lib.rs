@@ -1,0 +1,17 @@
+//! The CPU side of Pelage: everything that needs no GPU (meshes, fur textures, layer offsets, camera,
+//! configuration). The `pelage` crate adds the wgpu passes on top.
+
+pub mod camera;
+pub mod color_texture;
+pub mod config;
+pub mod fur_texture;
+pub mod mesh;
+pub mod output;
+pub mod rng;
+pub mod shells;
+
+pub use camera::{Camera, CameraConfig};
+pub use color_texture::ColorTexture;
+pub use config::Config;
+pub use fur_texture::{generate_fur_texture, FurGeometryTexture, FurTextureParams};
+pub use mesh::{Bounds, Mesh, MeshError};

@@ -1,0 +1,232 @@
+//! Triangle meshes: loading (OBJ, PLY, procedural torus), validation and the per-vertex frame
+//! (normal n, tangent u, bitangent v) that the shells are displaced along (SPEC "Inputs").
+
+mod frame;
+mod obj;
+mod ply;
+mod torus;
+
+use std::path::Path;
+
+use glam::{Vec2, Vec3};
+
+pub use frame::{angle_weighted_normals, tangent_frames, uv_stretch};
+pub use obj::parse_obj;
+pub use ply::parse_ply;
+pub use torus::{torus, TorusParams};
+
+/// Why a mesh could not be loaded. Every message names the problem and, where there is one, the fix.
+#[derive(Debug, thiserror::Error)]
+pub enum MeshError {
+    #[error("{path}: cannot read the file: {source}")]
+    Io {
+        path: String,
+        source: std::io::Error,
+    },
+    #[error("{path}: unknown mesh format (expected .obj, .obj.gz or .ply)")]
+    UnknownFormat { path: String },
+    #[error("line {line}: {message}")]
+    Parse { line: usize, message: String },
+    #[error("the mesh has no triangles")]
+    Empty,
+    #[error("vertex {index} has a non-finite coordinate (NaN or infinity)")]
+    NonFinite { index: usize },
+    #[error("the mesh has no UV coordinates; Pelage needs a UV parameterization (export the mesh with UVs, e.g. from Blender: UV > Smart UV Project)")]
+    NoUvs,
+    #[error("{0}")]
+    Invalid(String),
+}
+
+impl MeshError {
+    /// Prefixes the file name, so that a parse error says where it happened.
+    pub fn in_file(self, path: &Path) -> MeshError {
+        match self {
+            MeshError::Io { .. } | MeshError::UnknownFormat { .. } => self,
+            other => MeshError::Invalid(format!("{}: {other}", path.display())),
+        }
+    }
+}
+
+/// Geometry as parsed from a file, before it is split at UV seams and given a tangent frame.
+/// Corners index `positions` and, when present, `uvs` / `normals` separately (face-varying).
+#[derive(Debug, Default, Clone)]
+pub struct RawMesh {
+    pub positions: Vec<Vec3>,
+    pub uvs: Vec<Vec2>,
+    pub normals: Vec<Vec3>,
+    /// Per triangle corner: index into `positions`.
+    pub position_indices: Vec<u32>,
+    /// Per triangle corner: index into `uvs` (empty when the mesh has none).
+    pub uv_indices: Vec<u32>,
+    /// Per triangle corner: index into `normals` (empty when the mesh has none).
+    pub normal_indices: Vec<u32>,
+}
+
+/// A render-ready mesh: one vertex per distinct (position, UV) pair, so that UV seams are split,
+/// while `source_position` remembers which copies share a position (their fur must move together).
+#[derive(Debug, Clone)]
+pub struct Mesh {
+    pub positions: Vec<Vec3>,
+    pub normals: Vec<Vec3>,
+    pub uvs: Vec<Vec2>,
+    /// Unit tangent u (direction of increasing U), orthogonal to the normal.
+    pub tangents: Vec<Vec3>,
+    /// Unit bitangent v, orthogonal to n and u, oriented like increasing V.
+    pub bitangents: Vec<Vec3>,
+    /// Index of the original position each vertex was split from.
+    pub source_position: Vec<u32>,
+    pub indices: Vec<u32>,
+}
+
+/// Axis-aligned bounds and bounding sphere, for camera framing and for fur length in mesh units.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Bounds {
+    pub min: Vec3,
+    pub max: Vec3,
+}
+
+impl Bounds {
+    pub fn center(&self) -> Vec3 {
+        (self.min + self.max) * 0.5
+    }
+    pub fn radius(&self) -> f32 {
+        (self.max - self.min).length() * 0.5
+    }
+}
+
+impl Mesh {
+    /// Loads `.obj`, `.obj.gz` or `.ply`; errors name the file.
+    pub fn load(path: &Path) -> Result<Mesh, MeshError> {
+        let name = path.display().to_string();
+        let lower = name.to_ascii_lowercase();
+        let io = |source| MeshError::Io {
+            path: name.clone(),
+            source,
+        };
+        let raw = if lower.ends_with(".obj.gz") {
+            let file = std::fs::File::open(path).map_err(io)?;
+            let mut text = String::new();
+            std::io::Read::read_to_string(&mut flate2::read::GzDecoder::new(file), &mut text)
+                .map_err(io)?;
+            parse_obj(&text)
+        } else if lower.ends_with(".obj") {
+            let bytes = std::fs::read(path).map_err(io)?;
+            parse_obj(&String::from_utf8_lossy(&bytes))
+        } else if lower.ends_with(".ply") {
+            parse_ply(&std::fs::read(path).map_err(io)?)
+        } else {
+            return Err(MeshError::UnknownFormat { path: name });
+        };
+        raw.and_then(Mesh::from_raw).map_err(|e| e.in_file(path))
+    }
+
+    /// Validates the raw geometry, splits seams and builds normals and tangent frames.
+    pub fn from_raw(raw: RawMesh) -> Result<Mesh, MeshError> {
+        validate(&raw)?;
+        if raw.uv_indices.is_empty() {
+            return Err(MeshError::NoUvs);
+        }
+        let normals_per_position = position_normals(&raw);
+        let mut key_to_vertex = std::collections::HashMap::new();
+        let mut mesh = Mesh {
+            positions: Vec::new(),
+            normals: Vec::new(),
+            uvs: Vec::new(),
+            tangents: Vec::new(),
+            bitangents: Vec::new(),
+            source_position: Vec::new(),
+            indices: Vec::with_capacity(raw.position_indices.len()),
+        };
+        for (&p, &t) in raw.position_indices.iter().zip(&raw.uv_indices) {
+            let vertex = *key_to_vertex.entry((p, t)).or_insert_with(|| {
+                mesh.positions.push(raw.positions[p as usize]);
+                mesh.normals.push(normals_per_position[p as usize]);
+                mesh.uvs.push(raw.uvs[t as usize]);
+                mesh.source_position.push(p);
+                mesh.positions.len() as u32 - 1
+            });
+            mesh.indices.push(vertex);
+        }
+        let (tangents, bitangents) =
+            tangent_frames(&mesh.positions, &mesh.normals, &mesh.uvs, &mesh.indices);
+        mesh.tangents = tangents;
+        mesh.bitangents = bitangents;
+        Ok(mesh)
+    }
+
+    pub fn triangle_count(&self) -> usize {
+        self.indices.len() / 3
+    }
+
+    pub fn bounds(&self) -> Bounds {
+        let init = Bounds {
+            min: Vec3::splat(f32::MAX),
+            max: Vec3::splat(f32::MIN),
+        };
+        self.positions.iter().fold(init, |b, &p| Bounds {
+            min: b.min.min(p),
+            max: b.max.max(p),
+        })
+    }
+}
+
+/// The triangles of an index list, as corner triples.
+pub fn triangles(indices: &[u32]) -> impl Iterator<Item = [u32; 3]> + '_ {
+    indices.chunks_exact(3).map(|t| [t[0], t[1], t[2]])
+}
+
+/// Refuses what would otherwise become a silently wrong picture or a panic downstream.
+fn validate(raw: &RawMesh) -> Result<(), MeshError> {
+    if raw.position_indices.is_empty() {
+        return Err(MeshError::Empty);
+    }
+    if let Some(index) = raw.positions.iter().position(|p| !p.is_finite()) {
+        return Err(MeshError::NonFinite { index });
+    }
+    if raw.uvs.iter().any(|t| !t.is_finite()) || raw.normals.iter().any(|n| !n.is_finite()) {
+        return Err(MeshError::Invalid(
+            "a UV or normal has a non-finite value".into(),
+        ));
+    }
+    let check = |indices: &[u32], len: usize, what: &str| match indices
+        .iter()
+        .find(|&&i| i as usize >= len)
+    {
+        Some(i) => Err(MeshError::Invalid(format!(
+            "{what} index {} is out of range ({len} {what}s)",
+            i + 1
+        ))),
+        None => Ok(()),
+    };
+    check(&raw.position_indices, raw.positions.len(), "vertex")?;
+    check(&raw.uv_indices, raw.uvs.len(), "UV")?;
+    check(&raw.normal_indices, raw.normals.len(), "normal")?;
+    for (len, what) in [
+        (raw.uv_indices.len(), "UV"),
+        (raw.normal_indices.len(), "normal"),
+    ] {
+        if len != 0 && len != raw.position_indices.len() {
+            return Err(MeshError::Invalid(format!(
+                "some faces have {what}s and others do not"
+            )));
+        }
+    }
+    Ok(())
+}
+
+/// One normal per original position, shared by all its seam copies so that shells stay watertight:
+/// the file's normals averaged when it has them, angle-weighted face normals otherwise.
+fn position_normals(raw: &RawMesh) -> Vec<Vec3> {
+    let computed = angle_weighted_normals(&raw.positions, &raw.position_indices);
+    if raw.normal_indices.is_empty() {
+        return computed;
+    }
+    let mut sum = vec![Vec3::ZERO; raw.positions.len()];
+    for (&p, &n) in raw.position_indices.iter().zip(&raw.normal_indices) {
+        sum[p as usize] += raw.normals[n as usize];
+    }
+    sum.iter()
+        .zip(computed)
+        .map(|(s, c)| s.try_normalize().unwrap_or(c))
+        .collect()
+}

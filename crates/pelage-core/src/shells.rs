@@ -1,0 +1,185 @@
+//! Layer heights and the layer offset v_offset(h) = β(h) + φ(h) (SPEC "Layers", "Strand dynamics",
+//! "Curls"). This is the CPU reference of what `common.wgsl` computes per vertex.
+
+use glam::Vec3;
+
+/// The most layers a render may use (the geometry texture is a 2D array of this many layers at most).
+pub const MAX_LAYERS: u32 = 256;
+
+/// Normalized height of layer n of N: h = (1+n)/N, so h ∈ (0, 1] and never 0.
+pub fn layer_height(n: u32, layer_count: u32) -> f32 {
+    (1 + n) as f32 / layer_count as f32
+}
+
+/// Which middle control point the strand's quadratic Bézier uses.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, serde::Serialize, serde::Deserialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum ControlPoint {
+    /// SPEC's choice: p_root + ½L0·n, so the layers are evenly spaced at rest.
+    #[default]
+    Midpoint,
+    /// The paper taken literally: p0, which bunches the layers towards the tip.
+    Literal,
+}
+
+/// The surface frame and strand state at one vertex.
+#[derive(Debug, Clone, Copy)]
+pub struct StrandFrame {
+    pub normal: Vec3,
+    pub tangent: Vec3,
+    pub bitangent: Vec3,
+    /// p − p0: how far the simulated tip has left its rest position.
+    pub tip_delta: Vec3,
+}
+
+/// Curl parameters in absolute units: Kα already scaled by L0, and the wetness ρ at the vertex.
+#[derive(Debug, Clone, Copy)]
+pub struct Curl {
+    pub radius: f32,
+    pub frequency: f32,
+    pub wetness: f32,
+}
+
+/// β(h): the Bézier strand's point at h, relative to the root.
+pub fn beta(h: f32, fur_length: f32, f: &StrandFrame, control: ControlPoint) -> Vec3 {
+    let along = match control {
+        ControlPoint::Midpoint => h,
+        ControlPoint::Literal => 2.0 * h - h * h,
+    };
+    f.normal * (along * fur_length) + f.tip_delta * (h * h)
+}
+
+/// dβ/dh.
+pub fn beta_derivative(h: f32, fur_length: f32, f: &StrandFrame, control: ControlPoint) -> Vec3 {
+    let along = match control {
+        ControlPoint::Midpoint => 1.0,
+        ControlPoint::Literal => 2.0 - 2.0 * h,
+    };
+    f.normal * (along * fur_length) + f.tip_delta * (2.0 * h)
+}
+
+/// φ(h) = α(h)(cos(ωh)u + sin(ωh)v), α(h) = (1 − ρ)Kα·h.
+pub fn curl_offset(h: f32, f: &StrandFrame, c: &Curl) -> Vec3 {
+    let alpha = (1.0 - c.wetness) * c.radius * h;
+    let angle = c.frequency * h;
+    (f.tangent * angle.cos() + f.bitangent * angle.sin()) * alpha
+}
+
+/// dφ/dh.
+pub fn curl_derivative(h: f32, f: &StrandFrame, c: &Curl) -> Vec3 {
+    let k = (1.0 - c.wetness) * c.radius;
+    let (s, co) = (c.frequency * h).sin_cos();
+    let w = c.frequency * h;
+    (f.tangent * (co - w * s) + f.bitangent * (s + w * co)) * k
+}
+
+/// v_offset(h) = β(h) + φ(h).
+pub fn vertex_offset(
+    h: f32,
+    fur_length: f32,
+    f: &StrandFrame,
+    c: &Curl,
+    control: ControlPoint,
+) -> Vec3 {
+    beta(h, fur_length, f, control) + curl_offset(h, f, c)
+}
+
+/// The shading tangent T: the normalized derivative of the whole offset, falling back to the
+/// normal where the derivative vanishes (the literal control point at h = 1 with the strand at rest).
+pub fn strand_tangent(
+    h: f32,
+    fur_length: f32,
+    f: &StrandFrame,
+    c: &Curl,
+    control: ControlPoint,
+) -> Vec3 {
+    (beta_derivative(h, fur_length, f, control) + curl_derivative(h, f, c))
+        .try_normalize()
+        .unwrap_or(f.normal)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    const FRAME: StrandFrame = StrandFrame {
+        normal: Vec3::Y,
+        tangent: Vec3::X,
+        bitangent: Vec3::Z,
+        tip_delta: Vec3::ZERO,
+    };
+    const STRAIGHT: Curl = Curl {
+        radius: 0.0,
+        frequency: 0.0,
+        wetness: 0.0,
+    };
+
+    #[test]
+    fn heights_are_one_over_n_to_one() {
+        assert_eq!(layer_height(0, 16), 1.0 / 16.0);
+        assert_eq!(layer_height(15, 16), 1.0);
+        assert_eq!(layer_height(0, 1), 1.0);
+    }
+
+    #[test]
+    fn beta_at_rest() {
+        for n in 0..8 {
+            let h = layer_height(n, 8);
+            assert_eq!(
+                beta(h, 0.5, &FRAME, ControlPoint::Midpoint),
+                Vec3::Y * (h * 0.5)
+            );
+            let literal = beta(h, 0.5, &FRAME, ControlPoint::Literal);
+            assert!((literal - Vec3::Y * ((2.0 * h - h * h) * 0.5)).length() < 1e-6);
+        }
+        assert_eq!(
+            strand_tangent(1.0, 0.5, &FRAME, &STRAIGHT, ControlPoint::Literal),
+            Vec3::Y
+        );
+    }
+
+    #[test]
+    fn derivatives_match_finite_differences() {
+        let frame = StrandFrame {
+            tip_delta: Vec3::new(0.1, -0.05, 0.2),
+            ..FRAME
+        };
+        let curl = Curl {
+            radius: 0.05,
+            frequency: 7.2,
+            wetness: 0.3,
+        };
+        for control in [ControlPoint::Midpoint, ControlPoint::Literal] {
+            for h in [0.1f32, 0.5, 0.9] {
+                let e = 1e-3;
+                let numeric = (vertex_offset(h + e, 0.5, &frame, &curl, control)
+                    - vertex_offset(h - e, 0.5, &frame, &curl, control))
+                    / (2.0 * e);
+                let analytic =
+                    beta_derivative(h, 0.5, &frame, control) + curl_derivative(h, &frame, &curl);
+                assert!(
+                    (numeric - analytic).length() < 1e-3,
+                    "{control:?} h={h}: {numeric} vs {analytic}"
+                );
+            }
+        }
+    }
+
+    #[test]
+    fn curl_follows_its_formula_and_vanishes_when_wet() {
+        let curl = Curl {
+            radius: 0.04,
+            frequency: 2.3,
+            wetness: 0.25,
+        };
+        let h = 0.7;
+        let expected =
+            0.75 * 0.04 * h * ((2.3f32 * h).cos() * Vec3::X + (2.3f32 * h).sin() * Vec3::Z);
+        assert!((curl_offset(h, &FRAME, &curl) - expected).length() < 1e-7);
+        let soaked = Curl {
+            wetness: 1.0,
+            ..curl
+        };
+        assert_eq!(curl_offset(h, &FRAME, &soaked), Vec3::ZERO);
+    }
+}
