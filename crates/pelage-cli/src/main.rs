@@ -1,1 +1,54 @@
-fn main() {}
+//! `pelage`: render furry meshes from the command line. Every failure is one line on stderr and
+//! exit code 2; nothing panics on bad input.
+
+mod render;
+
+use std::process::ExitCode;
+
+use clap::{Parser, Subcommand};
+
+#[derive(Parser)]
+#[command(
+    name = "pelage",
+    version,
+    about = "Real-time shell fur that curls, gets wet, clumps and dries (Silva et al., CGI 2010).",
+    long_about = "Real-time shell fur that curls, gets wet, clumps and dries, drawn as texture layers \
+                  (shells) on wgpu, after Silva, Bando, Chen and Nishita, \"Curling and Clumping Fur \
+                  Represented by Texture Layers\" (CGI 2010).\n\n\
+                  Run `pelage render` with no arguments to render the furry default torus to pelage.png.\n\
+                  The GPU adapter is picked from WGPU_BACKEND (vulkan, gl, ...) and WGPU_ADAPTER_NAME; \
+                  with neither set, any adapter is used, CPU ones (lavapipe, llvmpipe) included."
+)]
+struct Cli {
+    #[command(subcommand)]
+    command: Command,
+}
+
+#[derive(Subcommand)]
+enum Command {
+    /// Render one frame of a furry mesh to a PNG file.
+    Render(render::RenderArgs),
+    /// Print the GPU adapter, backend, driver and limits Pelage would use.
+    Info,
+}
+
+fn run(cli: Cli) -> Result<(), String> {
+    match cli.command {
+        Command::Render(args) => render::run(args),
+        Command::Info => {
+            let ctx = pelage::GpuContext::headless().map_err(|e| e.to_string())?;
+            print!("{}", ctx.describe());
+            Ok(())
+        }
+    }
+}
+
+fn main() -> ExitCode {
+    match run(Cli::parse()) {
+        Ok(()) => ExitCode::SUCCESS,
+        Err(message) => {
+            eprintln!("error: {message}");
+            ExitCode::from(2)
+        }
+    }
+}

@@ -1,6 +1,7 @@
 //! The CPU side of Pelage: everything that needs no GPU (meshes, fur textures, layer offsets, camera,
 //! configuration). The `pelage` crate adds the wgpu passes on top.
 
+pub mod assets;
 pub mod camera;
 pub mod color_texture;
 pub mod config;
@@ -10,6 +11,7 @@ pub mod output;
 pub mod rng;
 pub mod shells;
 
+pub use assets::FurAssets;
 pub use camera::{Camera, CameraConfig};
 pub use color_texture::ColorTexture;
 pub use config::Config;

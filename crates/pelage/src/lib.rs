@@ -1,1 +1,36 @@
-pub fn x() {}
+//! Pelage: real-time fur that curls, gets wet, clumps and dries, drawn as texture layers (shells) on
+//! wgpu, after Silva, Bando, Chen and Nishita, *Curling and Clumping Fur Represented by Texture
+//! Layers* (CGI 2010).
+//!
+//! The library never assumes a window: give [`FurRenderer`] a device, a queue and a target format,
+//! and it records its passes into your encoder. [`render_image`] does the whole job offscreen.
+//!
+//! ```no_run
+//! use pelage::{core::mesh::{torus, TorusParams}, Config, FurAssets, GpuContext};
+//!
+//! let ctx = GpuContext::headless()?;
+//! let config = Config::default();
+//! let assets = FurAssets::prepare(torus(&TorusParams::default())?, &config)?;
+//! let image = pelage::render_image(&ctx, &assets, &config);
+//! assert_eq!(image.rgba.len(), (image.width * image.height * 4) as usize);
+//! # Ok::<(), Box<dyn std::error::Error>>(())
+//! ```
+
+pub mod context;
+pub mod offscreen;
+pub mod passes;
+pub mod renderer;
+pub mod resources;
+pub mod uniforms;
+
+pub use pelage_core as core;
+pub use pelage_core::{Camera, Config, FurAssets, Mesh};
+
+pub use context::{GpuContext, GpuError};
+pub use offscreen::{render_image, OffscreenTarget, RenderTimings, RenderedImage};
+pub use passes::TargetDesc;
+pub use renderer::{FrameTarget, FurRenderer};
+
+/// The offscreen colour format: 8-bit sRGB, so shading happens in linear light and is encoded once.
+pub const OUTPUT_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Rgba8UnormSrgb;
+pub const DEPTH_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Depth32Float;

@@ -1,0 +1,68 @@
+//! Everything the renderer uploads, prepared on the CPU from a mesh and the configuration.
+
+use glam::Vec2;
+
+use crate::color_texture::{ColorTexture, TextureError};
+use crate::config::Config;
+use crate::fur_texture::{generate_fur_texture, FurGeometryTexture};
+use crate::mesh::{uv_stretch, Mesh};
+
+/// Size of the procedural colour texture.
+const PROCEDURAL_COLOR_SIZE: u32 = 256;
+
+pub struct FurAssets {
+    pub mesh: Mesh,
+    pub geometry_texture: FurGeometryTexture,
+    pub color_texture: ColorTexture,
+    /// World length of one UV unit along U and V (see `uv_stretch`).
+    pub uv_stretch: Vec2,
+}
+
+impl FurAssets {
+    pub fn prepare(mesh: Mesh, config: &Config) -> Result<FurAssets, TextureError> {
+        let color_texture = match &config.fur.color_texture {
+            Some(path) => ColorTexture::load(path)?,
+            None => ColorTexture::procedural(PROCEDURAL_COLOR_SIZE, config.fur.texture.seed),
+        };
+        let geometry_texture = generate_fur_texture(&config.fur.texture, config.fur.layers);
+        let uv_stretch = uv_stretch(&mesh.positions, &mesh.uvs, &mesh.indices);
+        Ok(FurAssets { mesh, geometry_texture, color_texture, uv_stretch })
+    }
+
+    /// L0 in mesh units: the configured length is a fraction of the bounding radius.
+    pub fn fur_length(&self, config: &Config) -> f32 {
+        config.fur.length * self.mesh.bounds().radius()
+    }
+
+    /// Repeats of the geometry tile along U and V. With isotropic tiling the tile is stretched so
+    /// its texels are square on the surface, keeping the geometric mean at `fur.tiling`.
+    pub fn tiling(&self, config: &Config) -> Vec2 {
+        let t = config.fur.tiling;
+        let s = self.uv_stretch;
+        if !config.fur.isotropic_tiling || s.x <= 0.0 || s.y <= 0.0 {
+            return Vec2::splat(t);
+        }
+        s * (t / (s.x * s.y).sqrt())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::mesh::{torus, TorusParams};
+
+    #[test]
+    fn isotropic_tiling_follows_the_torus_aspect() {
+        let mut config = Config::default();
+        config.fur.texture.size = 16;
+        let assets = FurAssets::prepare(torus(&TorusParams::default()).unwrap(), &config).unwrap();
+        let tiling = assets.tiling(&config);
+        // U runs around the ring, V around the tube (2π·0.35). Area-weighted, the ring's radius
+        // R + r·cos φ averages to R(1 + r²/2R²).
+        let ratio = tiling.x / tiling.y;
+        assert!((ratio - (1.0 + 0.35f32.powi(2) / 2.0) / 0.35).abs() < 0.02, "{tiling}");
+        assert!((tiling.x * tiling.y).sqrt() - config.fur.tiling < 1e-4);
+        config.fur.isotropic_tiling = false;
+        assert_eq!(assets.tiling(&config), Vec2::splat(config.fur.tiling));
+    }
+}

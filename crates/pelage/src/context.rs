@@ -1,0 +1,88 @@
+//! The headless GPU context shared by the CLI, the tests and the benchmark. The adapter comes from
+//! the environment (`WGPU_BACKEND`, `WGPU_ADAPTER_NAME`), falling back to any adapter, CPU ones too.
+
+use std::fmt::Write as _;
+
+#[derive(Debug, thiserror::Error)]
+pub enum GpuError {
+    #[error("no GPU adapter found{backends}. Install a Vulkan driver (Debian/Ubuntu: `apt-get install mesa-vulkan-drivers`, which runs on the CPU) or try WGPU_BACKEND=gl")]
+    NoAdapter { backends: String },
+    #[error("WGPU_ADAPTER_NAME={wanted} matches no adapter; available: {available}")]
+    NoMatchingAdapter { wanted: String, available: String },
+    #[error("the adapter refused to open a device: {0}")]
+    Device(String),
+}
+
+/// An instance, adapter, device and queue, with nothing tied to a window.
+pub struct GpuContext {
+    pub instance: wgpu::Instance,
+    pub adapter: wgpu::Adapter,
+    pub device: wgpu::Device,
+    pub queue: wgpu::Queue,
+}
+
+/// Real GPUs before virtual and CPU ones; Vulkan before GL among equals.
+fn preference(info: &wgpu::AdapterInfo) -> (u8, u8) {
+    let kind = match info.device_type {
+        wgpu::DeviceType::DiscreteGpu => 0,
+        wgpu::DeviceType::IntegratedGpu => 1,
+        wgpu::DeviceType::VirtualGpu => 2,
+        wgpu::DeviceType::Cpu => 3,
+        wgpu::DeviceType::Other => 4,
+    };
+    (kind, u8::from(info.backend != wgpu::Backend::Vulkan))
+}
+
+impl GpuContext {
+    /// Opens the best adapter the environment allows.
+    pub fn headless() -> Result<GpuContext, GpuError> {
+        let instance = wgpu::Instance::new(wgpu::InstanceDescriptor::new_without_display_handle_from_env());
+        let backends = wgpu::Backends::from_env().unwrap_or(wgpu::Backends::all());
+        let mut adapters = pollster::block_on(instance.enumerate_adapters(backends));
+        if let Ok(wanted) = std::env::var("WGPU_ADAPTER_NAME") {
+            let available = adapters.iter().map(|a| a.get_info().name).collect::<Vec<_>>().join(", ");
+            adapters.retain(|a| a.get_info().name.to_lowercase().contains(&wanted.to_lowercase()));
+            if adapters.is_empty() {
+                return Err(GpuError::NoMatchingAdapter { wanted, available });
+            }
+        }
+        adapters.sort_by_key(|a| preference(&a.get_info()));
+        let adapter = adapters.into_iter().next().ok_or_else(|| GpuError::NoAdapter {
+            backends: std::env::var("WGPU_BACKEND").map(|b| format!(" for WGPU_BACKEND={b}")).unwrap_or_default(),
+        })?;
+        let (device, queue) = pollster::block_on(adapter.request_device(&wgpu::DeviceDescriptor {
+            label: Some("pelage"),
+            required_features: wgpu::Features::empty(),
+            required_limits: adapter.limits(),
+            ..Default::default()
+        }))
+        .map_err(|e| GpuError::Device(e.to_string()))?;
+        Ok(GpuContext { instance, adapter, device, queue })
+    }
+
+    /// One line naming the adapter, for logs and benchmark reports.
+    pub fn adapter_summary(&self) -> String {
+        let info = self.adapter.get_info();
+        format!("{} ({:?}, {:?}, driver {} {})", info.name, info.backend, info.device_type, info.driver, info.driver_info)
+    }
+
+    /// What `pelage info` prints: the adapter, its driver and the limits that bound a render.
+    pub fn describe(&self) -> String {
+        let info = self.adapter.get_info();
+        let limits = self.adapter.limits();
+        let mut out = String::new();
+        let _ = writeln!(out, "adapter:  {}", info.name);
+        let _ = writeln!(out, "backend:  {:?}", info.backend);
+        let _ = writeln!(out, "type:     {:?}", info.device_type);
+        let _ = writeln!(out, "driver:   {} {}", info.driver, info.driver_info);
+        let _ = writeln!(out, "limits:   2D textures up to {} px, {} array layers, buffers up to {} MiB, {} vertex buffers",
+            limits.max_texture_dimension_2d, limits.max_texture_array_layers, limits.max_buffer_size >> 20, limits.max_vertex_buffers);
+        let _ = writeln!(out, "msaa 4x:  {}", if supports_msaa4(&self.adapter, crate::OUTPUT_FORMAT) { "yes" } else { "no" });
+        out
+    }
+}
+
+/// Whether `format` (and the depth format) can be rendered with 4 samples.
+pub fn supports_msaa4(adapter: &wgpu::Adapter, format: wgpu::TextureFormat) -> bool {
+    [format, crate::DEPTH_FORMAT].iter().all(|&f| adapter.get_texture_format_features(f).flags.sample_count_supported(4))
+}

@@ -1,0 +1,24 @@
+// The base mesh (the skin), drawn once, opaque, with depth writes (SPEC "Rendering", step 1).
+
+struct SkinVarying {
+    @builtin(position) clip: vec4<f32>,
+    @location(0) normal: vec3<f32>,
+    @location(1) uv: vec2<f32>,
+}
+
+@vertex
+fn vs_base(v: MeshVertex) -> SkinVarying {
+    var out: SkinVarying;
+    out.clip = view.view_proj * vec4<f32>(v.position, 1.0);
+    out.normal = v.normal;
+    out.uv = v.uv;
+    return out;
+}
+
+@fragment
+fn fs_base(in: SkinVarying) -> @location(0) vec4<f32> {
+    let k_color = textureSampleLevel(color_texture, repeat_sampler, in.uv, 0.0).rgb;
+    // The skin is the coat colour darkened; a soft Lambert term keeps the shape readable.
+    let lambert = max(dot(normalize(in.normal), view.light_direction), 0.0);
+    return vec4<f32>(k_color * fur.skin_brightness * (SKIN_AMBIENT + (1.0 - SKIN_AMBIENT) * lambert), 1.0);
+}

@@ -1,0 +1,160 @@
+// Shared by every pass: the uniforms, the bindings, the layer offset v_offset(h) = β(h) + φ(h),
+// the clump offset (Eq. 5, Algorithm 2) and Kajiya-Kay shading. Constants in UPPER_CASE come from
+// the Rust preamble (uniforms.rs), the single source for values both sides use.
+
+struct ViewUniforms {
+    view_proj: mat4x4<f32>,
+    eye_position: vec3<f32>,
+    _pad0: f32,
+    // Unit vector towards the light.
+    light_direction: vec3<f32>,
+    _pad1: f32,
+}
+
+struct FurUniforms {
+    tiling: vec2<f32>,
+    fur_length: f32,
+    layer_count: u32,
+    curl_radius: f32,
+    curl_frequency: f32,
+    wetness: f32,
+    control_point: u32,
+    specular_strength: f32,
+    specular_exponent: f32,
+    shadow: f32,
+    skin_brightness: f32,
+    clump_shape: f32,
+    clump_strength: f32,
+    _pad0: f32,
+    _pad1: f32,
+}
+
+struct MeshVertex {
+    @location(0) position: vec3<f32>,
+    @location(1) normal: vec3<f32>,
+    @location(2) tangent: vec3<f32>,
+    @location(3) bitangent: vec3<f32>,
+    @location(4) uv: vec2<f32>,
+}
+
+// Per-vertex strand state from the dynamics: p − p0, the tip's displacement from rest.
+struct StrandVertex {
+    @location(5) tip_delta: vec3<f32>,
+}
+
+@group(0) @binding(0) var<uniform> view: ViewUniforms;
+@group(0) @binding(1) var<uniform> fur: FurUniforms;
+@group(0) @binding(2) var color_texture: texture_2d<f32>;
+@group(0) @binding(3) var geometry_texture: texture_2d_array<f32>;
+@group(0) @binding(4) var repeat_sampler: sampler;
+// RGBA = clump centre (u, v), clump radius, wetness ρ. Read texel-exact: clump data must not blend.
+@group(0) @binding(5) var wetness_mask: texture_2d<f32>;
+
+fn mask_at(uv: vec2<f32>) -> vec4<f32> {
+    let size = vec2<i32>(textureDimensions(wetness_mask));
+    let texel = clamp(vec2<i32>(floor(uv * vec2<f32>(size))), vec2<i32>(0), size - 1);
+    return textureLoad(wetness_mask, texel, 0);
+}
+
+// ρ at a vertex: the mask's wetness, or the global wetness where that is higher.
+fn vertex_wetness(uv: vec2<f32>) -> f32 {
+    return clamp(max(fur.wetness, mask_at(uv).a), 0.0, 1.0);
+}
+
+struct StrandFrame {
+    normal: vec3<f32>,
+    tangent: vec3<f32>,
+    bitangent: vec3<f32>,
+    tip_delta: vec3<f32>,
+}
+
+// β(h) = h·L0·n + h²(p − p0) (midpoint control), or (2h − h²)·L0·n + h²(p − p0) (literal).
+fn beta(h: f32, f: StrandFrame) -> vec3<f32> {
+    var along = h;
+    if fur.control_point == CONTROL_POINT_LITERAL {
+        along = 2.0 * h - h * h;
+    }
+    return f.normal * (along * fur.fur_length) + f.tip_delta * (h * h);
+}
+
+fn beta_derivative(h: f32, f: StrandFrame) -> vec3<f32> {
+    var along = 1.0;
+    if fur.control_point == CONTROL_POINT_LITERAL {
+        along = 2.0 - 2.0 * h;
+    }
+    return f.normal * (along * fur.fur_length) + f.tip_delta * (2.0 * h);
+}
+
+// φ(h) = α(h)(cos(ωh)u + sin(ωh)v), α(h) = (1 − ρ)Kα·h; Kα is already scaled by L0.
+fn curl_offset(h: f32, f: StrandFrame, rho: f32) -> vec3<f32> {
+    let alpha = (1.0 - rho) * fur.curl_radius * h;
+    let angle = fur.curl_frequency * h;
+    return (f.tangent * cos(angle) + f.bitangent * sin(angle)) * alpha;
+}
+
+fn curl_derivative(h: f32, f: StrandFrame, rho: f32) -> vec3<f32> {
+    let k = (1.0 - rho) * fur.curl_radius;
+    let w = fur.curl_frequency * h;
+    return (f.tangent * (cos(w) - w * sin(w)) + f.bitangent * (sin(w) + w * cos(w))) * k;
+}
+
+fn vertex_offset(h: f32, f: StrandFrame, rho: f32) -> vec3<f32> {
+    return beta(h, f) + curl_offset(h, f, rho);
+}
+
+// T: the derivative of the whole offset along h, normalized (the normal where it vanishes).
+fn strand_tangent(h: f32, f: StrandFrame, rho: f32) -> vec3<f32> {
+    let d = beta_derivative(h, f) + curl_derivative(h, f, rho);
+    if dot(d, d) < 1e-20 {
+        return f.normal;
+    }
+    return normalize(d);
+}
+
+// Eq. 5 with SPEC's reading: f(h) = (1 − w)·h + w·(1 + ln h / ln N), rising from 0 to 1.
+fn clump_profile(h: f32) -> f32 {
+    let n = f32(fur.layer_count);
+    var bent = 1.0;
+    if fur.layer_count > 1u {
+        bent = 1.0 + log(h) / log(n);
+    }
+    return (1.0 - fur.clump_shape) * h + fur.clump_shape * bent;
+}
+
+struct Clump {
+    offset: vec2<f32>,
+    keep: bool,
+}
+
+// Algorithm 2, steps 1–3: the texture-coordinate offset d toward the clump centre and whether the
+// fragment survives. Dry fur (ρ = 0) keeps its own coordinates.
+fn clump_offset(c_pixel: vec2<f32>, h: f32) -> Clump {
+    let mask = mask_at(c_pixel);
+    let rho = mask.a;
+    if rho == 0.0 {
+        return Clump(vec2<f32>(0.0), true);
+    }
+    let c_mask = mask.rg;
+    let r_mask = mask.b;
+    if distance(c_pixel, c_mask) > r_mask {
+        return Clump(vec2<f32>(0.0), false);
+    }
+    let d = fur.clump_strength * clump_profile(h) * rho * (c_pixel - c_mask);
+    if mask_at(c_pixel + d).a == 0.0 {
+        return Clump(d, false);
+    }
+    return Clump(d, true);
+}
+
+// Kajiya-Kay with the shadow factor γ (SPEC "Rendering"). E is the view ray, eye → fragment: with
+// it, SPEC's '+' form peaks on the reflection cone around T.
+fn kajiya_kay(t: vec3<f32>, k_color: vec3<f32>, e: vec3<f32>, h: f32) -> vec3<f32> {
+    let l = view.light_direction;
+    let sin_tl = length(cross(t, l));
+    let sin_te = length(cross(t, e));
+    let diffuse = k_color * sin_tl;
+    let cosine = max(dot(t, l) * dot(t, e) + sin_tl * sin_te, 0.0);
+    let specular = fur.specular_strength * pow(cosine, fur.specular_exponent);
+    let gamma = (fur.shadow - 1.0 + h) / fur.shadow;
+    return gamma * (diffuse + vec3<f32>(specular));
+}

@@ -1,0 +1,43 @@
+// All N layers in one instanced draw, innermost first (instance n = layer n), depth test on,
+// depth writes off, alpha blended (SPEC "Rendering", steps 2–3; clumping per Algorithm 2).
+
+struct ShellVarying {
+    @builtin(position) clip: vec4<f32>,
+    @location(0) world: vec3<f32>,
+    @location(1) uv: vec2<f32>,
+    @location(2) tangent: vec3<f32>,
+    @location(3) height: f32,
+    @location(4) @interpolate(flat) layer: u32,
+}
+
+@vertex
+fn vs_shell(v: MeshVertex, s: StrandVertex, @builtin(instance_index) layer: u32) -> ShellVarying {
+    let h = f32(layer + 1u) / f32(fur.layer_count);
+    let frame = StrandFrame(v.normal, v.tangent, v.bitangent, s.tip_delta);
+    let rho = vertex_wetness(v.uv);
+    let world = v.position + vertex_offset(h, frame, rho);
+    var out: ShellVarying;
+    out.clip = view.view_proj * vec4<f32>(world, 1.0);
+    out.world = world;
+    out.uv = v.uv;
+    out.tangent = strand_tangent(h, frame, rho);
+    out.height = h;
+    out.layer = layer;
+    return out;
+}
+
+@fragment
+fn fs_shell(in: ShellVarying) -> @location(0) vec4<f32> {
+    let h = in.height;
+    let clump = clump_offset(in.uv, h);
+    // Step 3: d moves both lookups; in the geometry texture it is carried through the tiling.
+    let uv_color = in.uv + clump.offset;
+    let uv_geo = (in.uv + clump.offset) * fur.tiling;
+    let alpha = textureSampleLevel(geometry_texture, repeat_sampler, uv_geo, in.layer, 0.0).r;
+    let k_color = textureSampleLevel(color_texture, repeat_sampler, uv_color, 0.0).rgb;
+    if !clump.keep || alpha < ALPHA_DISCARD {
+        discard;
+    }
+    let e = normalize(in.world - view.eye_position);
+    return vec4<f32>(kajiya_kay(normalize(in.tangent), k_color, e, h), alpha);
+}

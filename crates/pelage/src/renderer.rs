@@ -1,0 +1,109 @@
+//! `FurRenderer`: what another wgpu program embeds. It takes a device, a queue and the target's
+//! format, and records the base and shell passes into the caller's encoder and views.
+
+use glam::Vec3;
+use pelage_core::{Camera, Config, FurAssets};
+
+use crate::passes::{BasePass, ShellPass, TargetDesc};
+use crate::resources::FurResources;
+use crate::uniforms::{control_point_code, FurUniforms, ViewUniforms};
+
+pub struct FurRenderer {
+    resources: FurResources,
+    base: BasePass,
+    shells: ShellPass,
+    target: TargetDesc,
+}
+
+/// Where one frame is drawn: the colour view (multisampled when the target is), its resolve
+/// target when multisampled, and a depth view of `DEPTH_FORMAT` with the same sample count.
+pub struct FrameTarget<'a> {
+    pub color: &'a wgpu::TextureView,
+    pub resolve: Option<&'a wgpu::TextureView>,
+    pub depth: &'a wgpu::TextureView,
+}
+
+fn srgb_to_linear(c: f32) -> f64 {
+    let c = c as f64;
+    if c <= 0.04045 {
+        c / 12.92
+    } else {
+        ((c + 0.055) / 1.055).powf(2.4)
+    }
+}
+
+/// The fur uniforms for `config` on these assets. N is the geometry texture's layer count.
+pub fn fur_uniforms(assets: &FurAssets, config: &Config) -> FurUniforms {
+    let fur_length = assets.fur_length(config);
+    let s = &config.shading;
+    FurUniforms {
+        tiling: assets.tiling(config).to_array(),
+        fur_length,
+        layer_count: assets.geometry_texture.layers,
+        curl_radius: config.fur.curl_radius * fur_length,
+        curl_frequency: config.fur.curl_frequency,
+        wetness: 0.0,
+        control_point: control_point_code(config.fur.control_point),
+        specular_strength: s.specular_strength,
+        specular_exponent: s.specular_exponent,
+        shadow: s.shadow,
+        skin_brightness: s.skin_brightness,
+        clump_shape: 1.0,
+        clump_strength: 1.0,
+        ..Default::default()
+    }
+}
+
+pub fn view_uniforms(camera: &Camera, config: &Config) -> ViewUniforms {
+    let light = Vec3::from_array(config.shading.light_direction).normalize_or(Vec3::Y);
+    ViewUniforms {
+        view_proj: camera.view_projection().to_cols_array_2d(),
+        eye_position: camera.eye.to_array(),
+        light_direction: light.to_array(),
+        ..Default::default()
+    }
+}
+
+impl FurRenderer {
+    /// Uploads the assets and builds the pipelines for `target`.
+    pub fn new(device: &wgpu::Device, queue: &wgpu::Queue, assets: &FurAssets, target: TargetDesc) -> FurRenderer {
+        let resources = FurResources::new(device, queue, assets);
+        let base = BasePass::new(device, &resources, target);
+        let shells = ShellPass::new(device, &resources, target);
+        FurRenderer { resources, base, shells, target }
+    }
+
+    pub fn target(&self) -> TargetDesc {
+        self.target
+    }
+
+    /// Writes the uniforms for this frame's configuration and camera.
+    pub fn update(&self, queue: &wgpu::Queue, assets: &FurAssets, config: &Config, camera: &Camera) {
+        queue.write_buffer(&self.resources.fur_buffer, 0, bytemuck::bytes_of(&fur_uniforms(assets, config)));
+        queue.write_buffer(&self.resources.view_buffer, 0, bytemuck::bytes_of(&view_uniforms(camera, config)));
+    }
+
+    /// Records one frame: clear, skin, then every shell.
+    pub fn encode(&self, encoder: &mut wgpu::CommandEncoder, frame: &FrameTarget, config: &Config) {
+        let [r, g, b] = config.shading.background.map(srgb_to_linear);
+        let mut pass = encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
+            label: Some("pelage fur"),
+            color_attachments: &[Some(wgpu::RenderPassColorAttachment {
+                view: frame.color,
+                depth_slice: None,
+                resolve_target: frame.resolve,
+                ops: wgpu::Operations { load: wgpu::LoadOp::Clear(wgpu::Color { r, g, b, a: 1.0 }), store: wgpu::StoreOp::Store },
+            })],
+            depth_stencil_attachment: Some(wgpu::RenderPassDepthStencilAttachment {
+                view: frame.depth,
+                depth_ops: Some(wgpu::Operations { load: wgpu::LoadOp::Clear(1.0), store: wgpu::StoreOp::Discard }),
+                stencil_ops: None,
+            }),
+            timestamp_writes: None,
+            occlusion_query_set: None,
+            multiview_mask: None,
+        });
+        self.base.draw(&mut pass, &self.resources);
+        self.shells.draw(&mut pass, &self.resources);
+    }
+}

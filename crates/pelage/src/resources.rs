@@ -1,0 +1,164 @@
+//! GPU copies of the fur assets: mesh buffers, textures, uniforms and the bind group all passes share.
+
+use pelage_core::{FurAssets, Mesh};
+use wgpu::util::DeviceExt;
+
+use crate::uniforms::*;
+
+/// The wetness mask's edge in texels (the paper: 256×256).
+pub const WETNESS_MASK_SIZE: u32 = 256;
+
+pub struct FurResources {
+    pub vertex_buffer: wgpu::Buffer,
+    pub strand_buffer: wgpu::Buffer,
+    pub index_buffer: wgpu::Buffer,
+    pub index_count: u32,
+    pub view_buffer: wgpu::Buffer,
+    pub fur_buffer: wgpu::Buffer,
+    pub wetness_mask: wgpu::Texture,
+    pub bind_group_layout: wgpu::BindGroupLayout,
+    pub bind_group: wgpu::BindGroup,
+    pub layer_count: u32,
+}
+
+fn mesh_vertices(mesh: &Mesh) -> Vec<MeshVertex> {
+    (0..mesh.positions.len())
+        .map(|i| MeshVertex {
+            position: mesh.positions[i].to_array(),
+            normal: mesh.normals[i].to_array(),
+            tangent: mesh.tangents[i].to_array(),
+            bitangent: mesh.bitangents[i].to_array(),
+            uv: mesh.uvs[i].to_array(),
+        })
+        .collect()
+}
+
+fn texture_entry(binding: u32, visibility: wgpu::ShaderStages, view_dimension: wgpu::TextureViewDimension, filterable: bool) -> wgpu::BindGroupLayoutEntry {
+    wgpu::BindGroupLayoutEntry {
+        binding,
+        visibility,
+        ty: wgpu::BindingType::Texture {
+            sample_type: wgpu::TextureSampleType::Float { filterable },
+            view_dimension,
+            multisampled: false,
+        },
+        count: None,
+    }
+}
+
+fn uniform_entry(binding: u32) -> wgpu::BindGroupLayoutEntry {
+    wgpu::BindGroupLayoutEntry {
+        binding,
+        visibility: wgpu::ShaderStages::VERTEX_FRAGMENT,
+        ty: wgpu::BindingType::Buffer { ty: wgpu::BufferBindingType::Uniform, has_dynamic_offset: false, min_binding_size: None },
+        count: None,
+    }
+}
+
+pub fn bind_group_layout(device: &wgpu::Device) -> wgpu::BindGroupLayout {
+    use wgpu::{ShaderStages as S, TextureViewDimension as D};
+    device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
+        label: Some("pelage fur"),
+        entries: &[
+            uniform_entry(BINDING_VIEW),
+            uniform_entry(BINDING_FUR),
+            texture_entry(BINDING_COLOR_TEXTURE, S::FRAGMENT, D::D2, true),
+            texture_entry(BINDING_GEOMETRY_TEXTURE, S::FRAGMENT, D::D2Array, true),
+            wgpu::BindGroupLayoutEntry {
+                binding: BINDING_SAMPLER,
+                visibility: S::FRAGMENT,
+                ty: wgpu::BindingType::Sampler(wgpu::SamplerBindingType::Filtering),
+                count: None,
+            },
+            texture_entry(BINDING_WETNESS_MASK, S::VERTEX_FRAGMENT, D::D2, false),
+        ],
+    })
+}
+
+fn upload_texture(device: &wgpu::Device, queue: &wgpu::Queue, label: &str, size: wgpu::Extent3d, format: wgpu::TextureFormat, data: &[u8]) -> wgpu::Texture {
+    device.create_texture_with_data(
+        queue,
+        &wgpu::TextureDescriptor {
+            label: Some(label),
+            size,
+            mip_level_count: 1,
+            sample_count: 1,
+            dimension: wgpu::TextureDimension::D2,
+            format,
+            usage: wgpu::TextureUsages::TEXTURE_BINDING | wgpu::TextureUsages::COPY_DST,
+            view_formats: &[],
+        },
+        wgpu::util::TextureDataOrder::LayerMajor,
+        data,
+    )
+}
+
+impl FurResources {
+    pub fn new(device: &wgpu::Device, queue: &wgpu::Queue, assets: &FurAssets) -> FurResources {
+        let mesh = &assets.mesh;
+        let buffer = |label, contents: &[u8], usage| device.create_buffer_init(&wgpu::util::BufferInitDescriptor { label: Some(label), contents, usage });
+        use wgpu::BufferUsages as U;
+        let vertex_buffer = buffer("pelage mesh", bytemuck::cast_slice(&mesh_vertices(mesh)), U::VERTEX);
+        let strands = vec![StrandVertex::default(); mesh.positions.len()];
+        let strand_buffer = buffer("pelage strands", bytemuck::cast_slice(&strands), U::VERTEX | U::COPY_DST);
+        let index_buffer = buffer("pelage indices", bytemuck::cast_slice(&mesh.indices), U::INDEX);
+        let view_buffer = buffer("pelage view", bytemuck::bytes_of(&ViewUniforms::default()), U::UNIFORM | U::COPY_DST);
+        let fur_buffer = buffer("pelage fur", bytemuck::bytes_of(&FurUniforms::default()), U::UNIFORM | U::COPY_DST);
+
+        let geo = &assets.geometry_texture;
+        let geometry = upload_texture(device, queue, "pelage fur geometry",
+            wgpu::Extent3d { width: geo.size, height: geo.size, depth_or_array_layers: geo.layers },
+            wgpu::TextureFormat::R8Unorm, &geo.texels);
+        let color = &assets.color_texture;
+        let color_texture = upload_texture(device, queue, "pelage fur colour",
+            wgpu::Extent3d { width: color.width, height: color.height, depth_or_array_layers: 1 },
+            wgpu::TextureFormat::Rgba8UnormSrgb, &color.rgba);
+        let dry = vec![0u8; (WETNESS_MASK_SIZE * WETNESS_MASK_SIZE * 16) as usize];
+        let wetness_mask = upload_texture(device, queue, "pelage wetness mask",
+            wgpu::Extent3d { width: WETNESS_MASK_SIZE, height: WETNESS_MASK_SIZE, depth_or_array_layers: 1 },
+            wgpu::TextureFormat::Rgba32Float, &dry);
+        let sampler = device.create_sampler(&wgpu::SamplerDescriptor {
+            label: Some("pelage repeat"),
+            address_mode_u: wgpu::AddressMode::Repeat,
+            address_mode_v: wgpu::AddressMode::Repeat,
+            mag_filter: wgpu::FilterMode::Linear,
+            min_filter: wgpu::FilterMode::Linear,
+            ..Default::default()
+        });
+
+        let layout = bind_group_layout(device);
+        let view_of = |t: &wgpu::Texture, dimension| t.create_view(&wgpu::TextureViewDescriptor { dimension: Some(dimension), ..Default::default() });
+        let bind_group = device.create_bind_group(&wgpu::BindGroupDescriptor {
+            label: Some("pelage fur"),
+            layout: &layout,
+            entries: &[
+                wgpu::BindGroupEntry { binding: BINDING_VIEW, resource: view_buffer.as_entire_binding() },
+                wgpu::BindGroupEntry { binding: BINDING_FUR, resource: fur_buffer.as_entire_binding() },
+                wgpu::BindGroupEntry { binding: BINDING_COLOR_TEXTURE, resource: wgpu::BindingResource::TextureView(&view_of(&color_texture, wgpu::TextureViewDimension::D2)) },
+                wgpu::BindGroupEntry { binding: BINDING_GEOMETRY_TEXTURE, resource: wgpu::BindingResource::TextureView(&view_of(&geometry, wgpu::TextureViewDimension::D2Array)) },
+                wgpu::BindGroupEntry { binding: BINDING_SAMPLER, resource: wgpu::BindingResource::Sampler(&sampler) },
+                wgpu::BindGroupEntry { binding: BINDING_WETNESS_MASK, resource: wgpu::BindingResource::TextureView(&view_of(&wetness_mask, wgpu::TextureViewDimension::D2)) },
+            ],
+        });
+        FurResources {
+            vertex_buffer,
+            strand_buffer,
+            index_buffer,
+            index_count: mesh.indices.len() as u32,
+            view_buffer,
+            fur_buffer,
+            wetness_mask,
+            bind_group_layout: layout,
+            bind_group,
+            layer_count: geo.layers,
+        }
+    }
+
+    /// Binds the group and the mesh buffers that every pass draws with.
+    pub fn bind<'a>(&'a self, pass: &mut wgpu::RenderPass<'a>) {
+        pass.set_bind_group(0, &self.bind_group, &[]);
+        pass.set_vertex_buffer(0, self.vertex_buffer.slice(..));
+        pass.set_vertex_buffer(1, self.strand_buffer.slice(..));
+        pass.set_index_buffer(self.index_buffer.slice(..), wgpu::IndexFormat::Uint32);
+    }
+}

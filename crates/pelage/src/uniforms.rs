@@ -1,0 +1,135 @@
+//! Uniform structs shared with WGSL (`passes/common.wgsl`), vertex layouts, and the constants both
+//! sides use. A CPU test parses every shader with naga and checks these layouts against it.
+
+use bytemuck::{Pod, Zeroable};
+use pelage_core::shells::ControlPoint;
+
+/// Fragments of a layer whose geometry alpha is below this are discarded (Algorithm 2, step 4).
+pub const ALPHA_DISCARD: f32 = 0.02;
+/// Share of the skin colour that does not depend on the light.
+pub const SKIN_AMBIENT: f32 = 0.35;
+
+/// `FurUniforms::control_point` values.
+pub const CONTROL_POINT_MIDPOINT: u32 = 0;
+pub const CONTROL_POINT_LITERAL: u32 = 1;
+
+/// Bind group 0 slots, as declared in `common.wgsl`.
+pub const BINDING_VIEW: u32 = 0;
+pub const BINDING_FUR: u32 = 1;
+pub const BINDING_COLOR_TEXTURE: u32 = 2;
+pub const BINDING_GEOMETRY_TEXTURE: u32 = 3;
+pub const BINDING_SAMPLER: u32 = 4;
+pub const BINDING_WETNESS_MASK: u32 = 5;
+
+/// WGSL declarations of the constants above, prepended to every shader.
+pub fn wgsl_constants() -> String {
+    format!(
+        "const ALPHA_DISCARD: f32 = {ALPHA_DISCARD:?};\n\
+         const SKIN_AMBIENT: f32 = {SKIN_AMBIENT:?};\n\
+         const CONTROL_POINT_MIDPOINT: u32 = {CONTROL_POINT_MIDPOINT}u;\n\
+         const CONTROL_POINT_LITERAL: u32 = {CONTROL_POINT_LITERAL}u;\n"
+    )
+}
+
+pub fn control_point_code(control: ControlPoint) -> u32 {
+    match control {
+        ControlPoint::Midpoint => CONTROL_POINT_MIDPOINT,
+        ControlPoint::Literal => CONTROL_POINT_LITERAL,
+    }
+}
+
+/// Declares a `#[repr(C)]` Pod struct and `FIELDS`, its (name, byte offset) list for the layout test.
+macro_rules! gpu_struct {
+    ($(#[$meta:meta])* $name:ident { $($(#[$field_meta:meta])* $field:ident: $ty:ty,)* }) => {
+        $(#[$meta])*
+        #[repr(C)]
+        #[derive(Clone, Copy, Debug, Default, PartialEq, Pod, Zeroable)]
+        pub struct $name { $($(#[$field_meta])* pub $field: $ty,)* }
+        impl $name {
+            pub const FIELDS: &'static [(&'static str, usize)] =
+                &[$((stringify!($field), std::mem::offset_of!($name, $field)),)*];
+        }
+    };
+}
+
+gpu_struct! {
+    /// Camera and light, once per frame.
+    ViewUniforms {
+        view_proj: [[f32; 4]; 4],
+        eye_position: [f32; 3],
+        _pad0: f32,
+        /// Unit vector towards the light.
+        light_direction: [f32; 3],
+        _pad1: f32,
+    }
+}
+
+gpu_struct! {
+    /// Fur geometry, curls, clumps and shading parameters.
+    FurUniforms {
+        tiling: [f32; 2],
+        /// L0 in mesh units.
+        fur_length: f32,
+        layer_count: u32,
+        /// Kα in mesh units (already multiplied by L0).
+        curl_radius: f32,
+        curl_frequency: f32,
+        wetness: f32,
+        control_point: u32,
+        specular_strength: f32,
+        specular_exponent: f32,
+        shadow: f32,
+        skin_brightness: f32,
+        clump_shape: f32,
+        clump_strength: f32,
+        _pad0: f32,
+        _pad1: f32,
+    }
+}
+
+gpu_struct! {
+    /// One base-mesh vertex (vertex buffer 0).
+    MeshVertex {
+        position: [f32; 3],
+        normal: [f32; 3],
+        tangent: [f32; 3],
+        bitangent: [f32; 3],
+        uv: [f32; 2],
+    }
+}
+
+gpu_struct! {
+    /// Per-vertex strand state (vertex buffer 1), rewritten once per frame by the dynamics.
+    StrandVertex {
+        /// p − p0 in mesh units.
+        tip_delta: [f32; 3],
+    }
+}
+
+pub const MESH_VERTEX_ATTRIBUTES: [wgpu::VertexAttribute; 5] =
+    wgpu::vertex_attr_array![0 => Float32x3, 1 => Float32x3, 2 => Float32x3, 3 => Float32x3, 4 => Float32x2];
+pub const STRAND_VERTEX_ATTRIBUTES: [wgpu::VertexAttribute; 1] = wgpu::vertex_attr_array![5 => Float32x3];
+
+pub fn mesh_vertex_layout() -> wgpu::VertexBufferLayout<'static> {
+    wgpu::VertexBufferLayout {
+        array_stride: std::mem::size_of::<MeshVertex>() as u64,
+        step_mode: wgpu::VertexStepMode::Vertex,
+        attributes: &MESH_VERTEX_ATTRIBUTES,
+    }
+}
+
+pub fn strand_vertex_layout() -> wgpu::VertexBufferLayout<'static> {
+    wgpu::VertexBufferLayout {
+        array_stride: std::mem::size_of::<StrandVertex>() as u64,
+        step_mode: wgpu::VertexStepMode::Vertex,
+        attributes: &STRAND_VERTEX_ATTRIBUTES,
+    }
+}
+
+/// The passes' shader sources: the constants, `common.wgsl`, then the pass itself.
+pub const PASS_SHADERS: [(&str, &str); 2] =
+    [("base", include_str!("passes/base.wgsl")), ("shells", include_str!("passes/shells.wgsl"))];
+
+pub fn shader_source(pass_wgsl: &str) -> String {
+    format!("{}\n{}\n{}", wgsl_constants(), include_str!("passes/common.wgsl"), pass_wgsl)
+}
