@@ -32,13 +32,13 @@ pub struct RenderArgs {
     /// Fur length L0 as a fraction of the mesh's bounding radius [default: 0.12].
     #[arg(long)]
     pub length: Option<f32>,
-    /// Repeats of the fur tile over the UV square [default: 6].
+    /// Repeats of the fur tile over the UV square [default: 5].
     #[arg(long)]
     pub tiling: Option<f32>,
-    /// Strands per fur tile [default: 3000].
+    /// Strands per fur tile [default: 1400].
     #[arg(long)]
     pub density: Option<u32>,
-    /// Strand radius at the root, in texels of the 256-texel tile [default: 1.6].
+    /// Strand radius at the root, in texels of the 256-texel tile [default: 2.4].
     #[arg(long)]
     pub root_radius: Option<f32>,
     /// Tip thinning, 0 (cylinders) to 1 (pointed) [default: 0.8].
@@ -98,8 +98,14 @@ pub struct RenderArgs {
 }
 
 fn parse_vec3(text: &str) -> Result<[f32; 3], String> {
-    let parts: Vec<f32> = text.split(',').map(|p| p.trim().parse::<f32>()).collect::<Result<_, _>>().map_err(|_| format!("`{text}` is not X,Y,Z"))?;
-    parts.try_into().map_err(|_| format!("`{text}` needs exactly three numbers X,Y,Z"))
+    let parts: Vec<f32> = text
+        .split(',')
+        .map(|p| p.trim().parse::<f32>())
+        .collect::<Result<_, _>>()
+        .map_err(|_| format!("`{text}` is not X,Y,Z"))?;
+    parts
+        .try_into()
+        .map_err(|_| format!("`{text}` needs exactly three numbers X,Y,Z"))
 }
 
 fn parse_control_point(text: &str) -> Result<ControlPoint, String> {
@@ -164,12 +170,21 @@ pub fn load_mesh(path: Option<&Path>, config: &Config) -> Result<Mesh, String> {
 }
 
 fn check_output(path: &Path) -> Result<(), String> {
-    let is_png = path.extension().is_some_and(|e| e.eq_ignore_ascii_case("png"));
+    let is_png = path
+        .extension()
+        .is_some_and(|e| e.eq_ignore_ascii_case("png"));
     if !is_png {
-        return Err(format!("{}: the output must be a .png file", path.display()));
+        return Err(format!(
+            "{}: the output must be a .png file",
+            path.display()
+        ));
     }
     match path.parent().filter(|p| !p.as_os_str().is_empty()) {
-        Some(folder) if !folder.is_dir() => Err(format!("{}: the folder {} does not exist", path.display(), folder.display())),
+        Some(folder) if !folder.is_dir() => Err(format!(
+            "{}: the folder {} does not exist",
+            path.display(),
+            folder.display()
+        )),
         _ => Ok(()),
     }
 }
@@ -192,7 +207,13 @@ pub fn run(args: RenderArgs) -> Result<(), String> {
     write_png(&args.output, image.width, image.height, &image.rgba)?;
     println!(
         "wrote {} ({}×{}, {} layers, {} triangles, {}× MSAA) on {}",
-        args.output.display(), image.width, image.height, config.fur.layers, triangles, image.sample_count, ctx.adapter_summary()
+        args.output.display(),
+        image.width,
+        image.height,
+        config.fur.layers,
+        triangles,
+        image.sample_count,
+        ctx.adapter_summary()
     );
     if args.timings {
         let t = image.timings;

@@ -26,7 +26,12 @@ impl FurAssets {
         };
         let geometry_texture = generate_fur_texture(&config.fur.texture, config.fur.layers);
         let uv_stretch = uv_stretch(&mesh.positions, &mesh.uvs, &mesh.indices);
-        Ok(FurAssets { mesh, geometry_texture, color_texture, uv_stretch })
+        Ok(FurAssets {
+            mesh,
+            geometry_texture,
+            color_texture,
+            uv_stretch,
+        })
     }
 
     /// L0 in mesh units: the configured length is a fraction of the bounding radius.
@@ -60,7 +65,10 @@ mod tests {
         // U runs around the ring, V around the tube (2π·0.35). Area-weighted, the ring's radius
         // R + r·cos φ averages to R(1 + r²/2R²).
         let ratio = tiling.x / tiling.y;
-        assert!((ratio - (1.0 + 0.35f32.powi(2) / 2.0) / 0.35).abs() < 0.02, "{tiling}");
+        assert!(
+            (ratio - (1.0 + 0.35f32.powi(2) / 2.0) / 0.35).abs() < 0.02,
+            "{tiling}"
+        );
         assert!((tiling.x * tiling.y).sqrt() - config.fur.tiling < 1e-4);
         config.fur.isotropic_tiling = false;
         assert_eq!(assets.tiling(&config), Vec2::splat(config.fur.tiling));

@@ -40,24 +40,37 @@ pub struct Camera {
 }
 
 impl Camera {
-    /// Frames a sphere around `bounds` grown by the fur length, so the fur tips stay in view.
-    pub fn framing(bounds: &Bounds, fur_length: f32, config: &CameraConfig, aspect: f32) -> Camera {
-        let radius = (bounds.radius() + fur_length).max(1e-6);
-        let fov_y = config.fov.to_radians();
-        let fov_x = 2.0 * ((fov_y * 0.5).tan() * aspect).atan();
-        let fit = radius / (fov_y.min(fov_x) * 0.5).sin() * 1.05;
-        let distance = config.distance.unwrap_or(fit);
+    /// Frames the mesh with its fur: the distance is the smallest at which every vertex, grown by
+    /// the fur length, fits the field of view. The camera looks at the centre of the bounds.
+    pub fn framing(points: &[Vec3], fur_length: f32, config: &CameraConfig, aspect: f32) -> Camera {
+        let bounds = Bounds::of(points);
+        let pad = fur_length.max(0.0);
+        let target = bounds.center();
+        let radius = (bounds.radius() + pad).max(1e-6);
         let (yaw, pitch) = (config.yaw.to_radians(), config.pitch.to_radians());
-        let direction = Vec3::new(
+        let back = Vec3::new(
             pitch.cos() * yaw.sin(),
             pitch.sin(),
             pitch.cos() * yaw.cos(),
         );
-        let target = bounds.center();
+        let right = Vec3::Y.cross(back).try_normalize().unwrap_or(Vec3::X);
+        let up = back.cross(right);
+        let tan_y = (config.fov.to_radians() * 0.5).tan();
+        let tan_x = tan_y * aspect;
+        let fit = points
+            .iter()
+            .map(|&p| {
+                let p = p - target;
+                let (x, y) = (p.dot(right).abs() + pad, p.dot(up).abs() + pad);
+                (x / tan_x).max(y / tan_y) + p.dot(back) + pad
+            })
+            .fold(0.0f32, f32::max)
+            * 1.08;
+        let distance = config.distance.unwrap_or(fit.max(radius * 1.01));
         Camera {
-            eye: target + direction * distance,
+            eye: target + back * distance,
             target,
-            fov_y,
+            fov_y: config.fov.to_radians(),
             aspect,
             near: (distance - radius * 1.5).max(distance * 0.01),
             far: distance + radius * 1.5,
@@ -108,29 +121,34 @@ mod tests {
 
     #[test]
     fn framed_mesh_lands_inside_the_frustum() {
-        let bounds = Bounds {
-            min: Vec3::splat(-1.0),
-            max: Vec3::splat(1.0),
-        };
-        let camera = Camera::framing(&bounds, 0.2, &CameraConfig::default(), 4.0 / 3.0);
+        let corners: Vec<Vec3> = (0..8)
+            .map(|i| {
+                Vec3::new(
+                    (i & 1) as f32 * 2.0 - 1.0,
+                    (i >> 1 & 1) as f32 * 2.0 - 1.0,
+                    (i >> 2 & 1) as f32 * 2.0 - 1.0,
+                )
+            })
+            .collect();
+        let bounds = Bounds::of(&corners);
+        let camera = Camera::framing(&corners, 0.2, &CameraConfig::default(), 4.0 / 3.0);
         let vp = camera.view_projection();
         let centre = vp.project_point3(bounds.center());
         assert!(
             centre.x.abs() < 1e-4 && centre.y.abs() < 1e-4 && (0.0..1.0).contains(&centre.z),
             "{centre}"
         );
-        for corner in 0..8 {
-            let p = Vec3::new(
-                if corner & 1 == 0 { -1.0 } else { 1.0 },
-                if corner & 2 == 0 { -1.0 } else { 1.0 },
-                if corner & 4 == 0 { -1.0 } else { 1.0 },
-            );
+        let mut widest = 0.0f32;
+        for &p in &corners {
             let c = vp.project_point3(p);
             assert!(
                 c.x.abs() <= 1.0 && c.y.abs() <= 1.0 && (0.0..=1.0).contains(&c.z),
                 "{p} -> {c}"
             );
+            widest = widest.max(c.x.abs()).max(c.y.abs());
         }
+        // Tight: the widest corner reaches most of the way to the frame's edge.
+        assert!(widest > 0.75, "{widest}");
         // Nearer points get smaller depth; +y is up on screen.
         let top = vp.project_point3(Vec3::Y);
         assert!(top.y > centre.y);

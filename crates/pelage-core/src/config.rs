@@ -49,7 +49,7 @@ impl Default for FurConfig {
         FurConfig {
             layers: 16,
             length: 0.12,
-            tiling: 6.0,
+            tiling: 5.0,
             isotropic_tiling: true,
             texture: FurTextureParams::default(),
             color_texture: None,

@@ -21,10 +21,21 @@ pub struct OffscreenTarget {
     padded_row: u32,
 }
 
-fn texture(device: &wgpu::Device, width: u32, height: u32, samples: u32, format: wgpu::TextureFormat, usage: wgpu::TextureUsages) -> wgpu::Texture {
+fn texture(
+    device: &wgpu::Device,
+    width: u32,
+    height: u32,
+    samples: u32,
+    format: wgpu::TextureFormat,
+    usage: wgpu::TextureUsages,
+) -> wgpu::Texture {
     device.create_texture(&wgpu::TextureDescriptor {
         label: Some("pelage offscreen"),
-        size: wgpu::Extent3d { width, height, depth_or_array_layers: 1 },
+        size: wgpu::Extent3d {
+            width,
+            height,
+            depth_or_array_layers: 1,
+        },
         mip_level_count: 1,
         sample_count: samples,
         dimension: wgpu::TextureDimension::D2,
@@ -35,31 +46,88 @@ fn texture(device: &wgpu::Device, width: u32, height: u32, samples: u32, format:
 }
 
 impl OffscreenTarget {
-    pub fn new(device: &wgpu::Device, width: u32, height: u32, sample_count: u32) -> OffscreenTarget {
+    pub fn new(
+        device: &wgpu::Device,
+        width: u32,
+        height: u32,
+        sample_count: u32,
+    ) -> OffscreenTarget {
         use wgpu::TextureUsages as U;
-        let color = texture(device, width, height, sample_count, OUTPUT_FORMAT, U::RENDER_ATTACHMENT | U::COPY_SRC);
-        let resolve = (sample_count > 1).then(|| texture(device, width, height, 1, OUTPUT_FORMAT, U::RENDER_ATTACHMENT | U::COPY_SRC));
-        let depth = texture(device, width, height, sample_count, DEPTH_FORMAT, U::RENDER_ATTACHMENT);
-        let padded_row = (width * 4).div_ceil(wgpu::COPY_BYTES_PER_ROW_ALIGNMENT) * wgpu::COPY_BYTES_PER_ROW_ALIGNMENT;
+        let color = texture(
+            device,
+            width,
+            height,
+            sample_count,
+            OUTPUT_FORMAT,
+            U::RENDER_ATTACHMENT | U::COPY_SRC,
+        );
+        let resolve = (sample_count > 1).then(|| {
+            texture(
+                device,
+                width,
+                height,
+                1,
+                OUTPUT_FORMAT,
+                U::RENDER_ATTACHMENT | U::COPY_SRC,
+            )
+        });
+        let depth = texture(
+            device,
+            width,
+            height,
+            sample_count,
+            DEPTH_FORMAT,
+            U::RENDER_ATTACHMENT,
+        );
+        let padded_row = (width * 4).div_ceil(wgpu::COPY_BYTES_PER_ROW_ALIGNMENT)
+            * wgpu::COPY_BYTES_PER_ROW_ALIGNMENT;
         let readback = device.create_buffer(&wgpu::BufferDescriptor {
             label: Some("pelage read-back"),
             size: padded_row as u64 * height as u64,
             usage: wgpu::BufferUsages::COPY_DST | wgpu::BufferUsages::MAP_READ,
             mapped_at_creation: false,
         });
-        OffscreenTarget { width, height, sample_count, color, resolve, depth, readback, padded_row }
+        OffscreenTarget {
+            width,
+            height,
+            sample_count,
+            color,
+            resolve,
+            depth,
+            readback,
+            padded_row,
+        }
     }
 
     pub fn target_desc(&self) -> TargetDesc {
-        TargetDesc { format: OUTPUT_FORMAT, sample_count: self.sample_count }
+        TargetDesc {
+            format: OUTPUT_FORMAT,
+            sample_count: self.sample_count,
+        }
     }
 
     /// Records a frame of `renderer` into this target.
-    pub fn draw(&self, device_encoder: &mut wgpu::CommandEncoder, renderer: &FurRenderer, config: &Config) {
+    pub fn draw(
+        &self,
+        device_encoder: &mut wgpu::CommandEncoder,
+        renderer: &FurRenderer,
+        config: &Config,
+    ) {
         let color = self.color.create_view(&Default::default());
-        let resolve = self.resolve.as_ref().map(|t| t.create_view(&Default::default()));
+        let resolve = self
+            .resolve
+            .as_ref()
+            .map(|t| t.create_view(&Default::default()));
         let depth = self.depth.create_view(&Default::default());
-        renderer.encode(device_encoder, &FrameTarget { color: &color, resolve: resolve.as_ref(), depth: &depth }, config);
+        renderer.encode(
+            device_encoder,
+            &FrameTarget {
+                color: &color,
+                resolve: resolve.as_ref(),
+                depth: &depth,
+            },
+            config,
+        );
     }
 
     /// Copies the (resolved) colour into the read-back buffer.
@@ -69,9 +137,17 @@ impl OffscreenTarget {
             source.as_image_copy(),
             wgpu::TexelCopyBufferInfo {
                 buffer: &self.readback,
-                layout: wgpu::TexelCopyBufferLayout { offset: 0, bytes_per_row: Some(self.padded_row), rows_per_image: None },
+                layout: wgpu::TexelCopyBufferLayout {
+                    offset: 0,
+                    bytes_per_row: Some(self.padded_row),
+                    rows_per_image: None,
+                },
             },
-            wgpu::Extent3d { width: self.width, height: self.height, depth_or_array_layers: 1 },
+            wgpu::Extent3d {
+                width: self.width,
+                height: self.height,
+                depth_or_array_layers: 1,
+            },
         );
     }
 
@@ -79,10 +155,14 @@ impl OffscreenTarget {
     pub fn read_rgba(&self, device: &wgpu::Device) -> Vec<u8> {
         let slice = self.readback.slice(..);
         slice.map_async(wgpu::MapMode::Read, |_| {});
-        device.poll(wgpu::PollType::wait_indefinitely()).expect("the device was lost while reading back");
+        device
+            .poll(wgpu::PollType::wait_indefinitely())
+            .expect("the device was lost while reading back");
         let mut out = Vec::with_capacity((self.width * self.height * 4) as usize);
         {
-            let mapped = slice.get_mapped_range().expect("the read-back buffer is mapped");
+            let mapped = slice
+                .get_mapped_range()
+                .expect("the read-back buffer is mapped");
             for row in mapped.chunks(self.padded_row as usize) {
                 out.extend_from_slice(&row[..(self.width * 4) as usize]);
             }
@@ -115,19 +195,32 @@ pub struct RenderTimings {
 pub fn render_image(ctx: &GpuContext, assets: &FurAssets, config: &Config) -> RenderedImage {
     let start = Instant::now();
     let (width, height) = (config.output.width, config.output.height);
-    let samples = if config.output.msaa == 4 && supports_msaa4(&ctx.adapter, OUTPUT_FORMAT) { 4 } else { 1 };
+    let samples = if config.output.msaa == 4 && supports_msaa4(&ctx.adapter, OUTPUT_FORMAT) {
+        4
+    } else {
+        1
+    };
     let target = OffscreenTarget::new(&ctx.device, width, height, samples);
     let renderer = FurRenderer::new(&ctx.device, &ctx.queue, assets, target.target_desc());
-    let camera = Camera::framing(&assets.mesh.bounds(), assets.fur_length(config), &config.camera, width as f32 / height as f32);
+    let camera = Camera::framing(
+        &assets.mesh.positions,
+        assets.fur_length(config),
+        &config.camera,
+        width as f32 / height as f32,
+    );
     renderer.update(&ctx.queue, assets, config, &camera);
-    ctx.device.poll(wgpu::PollType::wait_indefinitely()).expect("device lost during setup");
+    ctx.device
+        .poll(wgpu::PollType::wait_indefinitely())
+        .expect("device lost during setup");
     let setup = start.elapsed();
 
     let start = Instant::now();
     let mut encoder = ctx.device.create_command_encoder(&Default::default());
     target.draw(&mut encoder, &renderer, config);
     ctx.queue.submit([encoder.finish()]);
-    ctx.device.poll(wgpu::PollType::wait_indefinitely()).expect("device lost while rendering");
+    ctx.device
+        .poll(wgpu::PollType::wait_indefinitely())
+        .expect("device lost while rendering");
     let frame = start.elapsed();
 
     let start = Instant::now();
@@ -136,5 +229,15 @@ pub fn render_image(ctx: &GpuContext, assets: &FurAssets, config: &Config) -> Re
     ctx.queue.submit([encoder.finish()]);
     let rgba = target.read_rgba(&ctx.device);
     let readback = start.elapsed();
-    RenderedImage { width, height, rgba, sample_count: samples, timings: RenderTimings { setup, frame, readback } }
+    RenderedImage {
+        width,
+        height,
+        rgba,
+        sample_count: samples,
+        timings: RenderTimings {
+            setup,
+            frame,
+            readback,
+        },
+    }
 }

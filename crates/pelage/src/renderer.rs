@@ -66,11 +66,21 @@ pub fn view_uniforms(camera: &Camera, config: &Config) -> ViewUniforms {
 
 impl FurRenderer {
     /// Uploads the assets and builds the pipelines for `target`.
-    pub fn new(device: &wgpu::Device, queue: &wgpu::Queue, assets: &FurAssets, target: TargetDesc) -> FurRenderer {
+    pub fn new(
+        device: &wgpu::Device,
+        queue: &wgpu::Queue,
+        assets: &FurAssets,
+        target: TargetDesc,
+    ) -> FurRenderer {
         let resources = FurResources::new(device, queue, assets);
         let base = BasePass::new(device, &resources, target);
         let shells = ShellPass::new(device, &resources, target);
-        FurRenderer { resources, base, shells, target }
+        FurRenderer {
+            resources,
+            base,
+            shells,
+            target,
+        }
     }
 
     pub fn target(&self) -> TargetDesc {
@@ -78,9 +88,23 @@ impl FurRenderer {
     }
 
     /// Writes the uniforms for this frame's configuration and camera.
-    pub fn update(&self, queue: &wgpu::Queue, assets: &FurAssets, config: &Config, camera: &Camera) {
-        queue.write_buffer(&self.resources.fur_buffer, 0, bytemuck::bytes_of(&fur_uniforms(assets, config)));
-        queue.write_buffer(&self.resources.view_buffer, 0, bytemuck::bytes_of(&view_uniforms(camera, config)));
+    pub fn update(
+        &self,
+        queue: &wgpu::Queue,
+        assets: &FurAssets,
+        config: &Config,
+        camera: &Camera,
+    ) {
+        queue.write_buffer(
+            &self.resources.fur_buffer,
+            0,
+            bytemuck::bytes_of(&fur_uniforms(assets, config)),
+        );
+        queue.write_buffer(
+            &self.resources.view_buffer,
+            0,
+            bytemuck::bytes_of(&view_uniforms(camera, config)),
+        );
     }
 
     /// Records one frame: clear, skin, then every shell.
@@ -92,11 +116,17 @@ impl FurRenderer {
                 view: frame.color,
                 depth_slice: None,
                 resolve_target: frame.resolve,
-                ops: wgpu::Operations { load: wgpu::LoadOp::Clear(wgpu::Color { r, g, b, a: 1.0 }), store: wgpu::StoreOp::Store },
+                ops: wgpu::Operations {
+                    load: wgpu::LoadOp::Clear(wgpu::Color { r, g, b, a: 1.0 }),
+                    store: wgpu::StoreOp::Store,
+                },
             })],
             depth_stencil_attachment: Some(wgpu::RenderPassDepthStencilAttachment {
                 view: frame.depth,
-                depth_ops: Some(wgpu::Operations { load: wgpu::LoadOp::Clear(1.0), store: wgpu::StoreOp::Discard }),
+                depth_ops: Some(wgpu::Operations {
+                    load: wgpu::LoadOp::Clear(1.0),
+                    store: wgpu::StoreOp::Discard,
+                }),
                 stencil_ops: None,
             }),
             timestamp_writes: None,

@@ -33,7 +33,12 @@ fn mesh_vertices(mesh: &Mesh) -> Vec<MeshVertex> {
         .collect()
 }
 
-fn texture_entry(binding: u32, visibility: wgpu::ShaderStages, view_dimension: wgpu::TextureViewDimension, filterable: bool) -> wgpu::BindGroupLayoutEntry {
+fn texture_entry(
+    binding: u32,
+    visibility: wgpu::ShaderStages,
+    view_dimension: wgpu::TextureViewDimension,
+    filterable: bool,
+) -> wgpu::BindGroupLayoutEntry {
     wgpu::BindGroupLayoutEntry {
         binding,
         visibility,
@@ -50,7 +55,11 @@ fn uniform_entry(binding: u32) -> wgpu::BindGroupLayoutEntry {
     wgpu::BindGroupLayoutEntry {
         binding,
         visibility: wgpu::ShaderStages::VERTEX_FRAGMENT,
-        ty: wgpu::BindingType::Buffer { ty: wgpu::BufferBindingType::Uniform, has_dynamic_offset: false, min_binding_size: None },
+        ty: wgpu::BindingType::Buffer {
+            ty: wgpu::BufferBindingType::Uniform,
+            has_dynamic_offset: false,
+            min_binding_size: None,
+        },
         count: None,
     }
 }
@@ -75,7 +84,14 @@ pub fn bind_group_layout(device: &wgpu::Device) -> wgpu::BindGroupLayout {
     })
 }
 
-fn upload_texture(device: &wgpu::Device, queue: &wgpu::Queue, label: &str, size: wgpu::Extent3d, format: wgpu::TextureFormat, data: &[u8]) -> wgpu::Texture {
+fn upload_texture(
+    device: &wgpu::Device,
+    queue: &wgpu::Queue,
+    label: &str,
+    size: wgpu::Extent3d,
+    format: wgpu::TextureFormat,
+    data: &[u8],
+) -> wgpu::Texture {
     device.create_texture_with_data(
         queue,
         &wgpu::TextureDescriptor {
@@ -96,27 +112,80 @@ fn upload_texture(device: &wgpu::Device, queue: &wgpu::Queue, label: &str, size:
 impl FurResources {
     pub fn new(device: &wgpu::Device, queue: &wgpu::Queue, assets: &FurAssets) -> FurResources {
         let mesh = &assets.mesh;
-        let buffer = |label, contents: &[u8], usage| device.create_buffer_init(&wgpu::util::BufferInitDescriptor { label: Some(label), contents, usage });
+        let buffer = |label, contents: &[u8], usage| {
+            device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
+                label: Some(label),
+                contents,
+                usage,
+            })
+        };
         use wgpu::BufferUsages as U;
-        let vertex_buffer = buffer("pelage mesh", bytemuck::cast_slice(&mesh_vertices(mesh)), U::VERTEX);
+        let vertex_buffer = buffer(
+            "pelage mesh",
+            bytemuck::cast_slice(&mesh_vertices(mesh)),
+            U::VERTEX,
+        );
         let strands = vec![StrandVertex::default(); mesh.positions.len()];
-        let strand_buffer = buffer("pelage strands", bytemuck::cast_slice(&strands), U::VERTEX | U::COPY_DST);
-        let index_buffer = buffer("pelage indices", bytemuck::cast_slice(&mesh.indices), U::INDEX);
-        let view_buffer = buffer("pelage view", bytemuck::bytes_of(&ViewUniforms::default()), U::UNIFORM | U::COPY_DST);
-        let fur_buffer = buffer("pelage fur", bytemuck::bytes_of(&FurUniforms::default()), U::UNIFORM | U::COPY_DST);
+        let strand_buffer = buffer(
+            "pelage strands",
+            bytemuck::cast_slice(&strands),
+            U::VERTEX | U::COPY_DST,
+        );
+        let index_buffer = buffer(
+            "pelage indices",
+            bytemuck::cast_slice(&mesh.indices),
+            U::INDEX,
+        );
+        let view_buffer = buffer(
+            "pelage view",
+            bytemuck::bytes_of(&ViewUniforms::default()),
+            U::UNIFORM | U::COPY_DST,
+        );
+        let fur_buffer = buffer(
+            "pelage fur",
+            bytemuck::bytes_of(&FurUniforms::default()),
+            U::UNIFORM | U::COPY_DST,
+        );
 
         let geo = &assets.geometry_texture;
-        let geometry = upload_texture(device, queue, "pelage fur geometry",
-            wgpu::Extent3d { width: geo.size, height: geo.size, depth_or_array_layers: geo.layers },
-            wgpu::TextureFormat::R8Unorm, &geo.texels);
+        let geometry = upload_texture(
+            device,
+            queue,
+            "pelage fur geometry",
+            wgpu::Extent3d {
+                width: geo.size,
+                height: geo.size,
+                depth_or_array_layers: geo.layers,
+            },
+            wgpu::TextureFormat::R8Unorm,
+            &geo.texels,
+        );
         let color = &assets.color_texture;
-        let color_texture = upload_texture(device, queue, "pelage fur colour",
-            wgpu::Extent3d { width: color.width, height: color.height, depth_or_array_layers: 1 },
-            wgpu::TextureFormat::Rgba8UnormSrgb, &color.rgba);
+        let color_texture = upload_texture(
+            device,
+            queue,
+            "pelage fur colour",
+            wgpu::Extent3d {
+                width: color.width,
+                height: color.height,
+                depth_or_array_layers: 1,
+            },
+            wgpu::TextureFormat::Rgba8UnormSrgb,
+            &color.rgba,
+        );
         let dry = vec![0u8; (WETNESS_MASK_SIZE * WETNESS_MASK_SIZE * 16) as usize];
-        let wetness_mask = upload_texture(device, queue, "pelage wetness mask",
-            wgpu::Extent3d { width: WETNESS_MASK_SIZE, height: WETNESS_MASK_SIZE, depth_or_array_layers: 1 },
-            wgpu::TextureFormat::Rgba32Float, &dry);
+        let wetness_mask = upload_texture(
+            device,
+            queue,
+            "pelage wetness mask",
+            wgpu::Extent3d {
+                width: WETNESS_MASK_SIZE,
+                height: WETNESS_MASK_SIZE,
+                depth_or_array_layers: 1,
+            },
+            wgpu::TextureFormat::Rgba32Float,
+            &dry,
+        );
         let sampler = device.create_sampler(&wgpu::SamplerDescriptor {
             label: Some("pelage repeat"),
             address_mode_u: wgpu::AddressMode::Repeat,
@@ -127,17 +196,49 @@ impl FurResources {
         });
 
         let layout = bind_group_layout(device);
-        let view_of = |t: &wgpu::Texture, dimension| t.create_view(&wgpu::TextureViewDescriptor { dimension: Some(dimension), ..Default::default() });
+        let view_of = |t: &wgpu::Texture, dimension| {
+            t.create_view(&wgpu::TextureViewDescriptor {
+                dimension: Some(dimension),
+                ..Default::default()
+            })
+        };
         let bind_group = device.create_bind_group(&wgpu::BindGroupDescriptor {
             label: Some("pelage fur"),
             layout: &layout,
             entries: &[
-                wgpu::BindGroupEntry { binding: BINDING_VIEW, resource: view_buffer.as_entire_binding() },
-                wgpu::BindGroupEntry { binding: BINDING_FUR, resource: fur_buffer.as_entire_binding() },
-                wgpu::BindGroupEntry { binding: BINDING_COLOR_TEXTURE, resource: wgpu::BindingResource::TextureView(&view_of(&color_texture, wgpu::TextureViewDimension::D2)) },
-                wgpu::BindGroupEntry { binding: BINDING_GEOMETRY_TEXTURE, resource: wgpu::BindingResource::TextureView(&view_of(&geometry, wgpu::TextureViewDimension::D2Array)) },
-                wgpu::BindGroupEntry { binding: BINDING_SAMPLER, resource: wgpu::BindingResource::Sampler(&sampler) },
-                wgpu::BindGroupEntry { binding: BINDING_WETNESS_MASK, resource: wgpu::BindingResource::TextureView(&view_of(&wetness_mask, wgpu::TextureViewDimension::D2)) },
+                wgpu::BindGroupEntry {
+                    binding: BINDING_VIEW,
+                    resource: view_buffer.as_entire_binding(),
+                },
+                wgpu::BindGroupEntry {
+                    binding: BINDING_FUR,
+                    resource: fur_buffer.as_entire_binding(),
+                },
+                wgpu::BindGroupEntry {
+                    binding: BINDING_COLOR_TEXTURE,
+                    resource: wgpu::BindingResource::TextureView(&view_of(
+                        &color_texture,
+                        wgpu::TextureViewDimension::D2,
+                    )),
+                },
+                wgpu::BindGroupEntry {
+                    binding: BINDING_GEOMETRY_TEXTURE,
+                    resource: wgpu::BindingResource::TextureView(&view_of(
+                        &geometry,
+                        wgpu::TextureViewDimension::D2Array,
+                    )),
+                },
+                wgpu::BindGroupEntry {
+                    binding: BINDING_SAMPLER,
+                    resource: wgpu::BindingResource::Sampler(&sampler),
+                },
+                wgpu::BindGroupEntry {
+                    binding: BINDING_WETNESS_MASK,
+                    resource: wgpu::BindingResource::TextureView(&view_of(
+                        &wetness_mask,
+                        wgpu::TextureViewDimension::D2,
+                    )),
+                },
             ],
         });
         FurResources {

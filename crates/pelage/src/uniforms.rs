@@ -13,7 +13,7 @@ pub const SKIN_AMBIENT: f32 = 0.35;
 pub const CONTROL_POINT_MIDPOINT: u32 = 0;
 pub const CONTROL_POINT_LITERAL: u32 = 1;
 
-/// Bind group 0 slots, as declared in `common.wgsl`.
+/// Bind group 0 slots; `common.wgsl` declares its bindings with these names.
 pub const BINDING_VIEW: u32 = 0;
 pub const BINDING_FUR: u32 = 1;
 pub const BINDING_COLOR_TEXTURE: u32 = 2;
@@ -27,7 +27,13 @@ pub fn wgsl_constants() -> String {
         "const ALPHA_DISCARD: f32 = {ALPHA_DISCARD:?};\n\
          const SKIN_AMBIENT: f32 = {SKIN_AMBIENT:?};\n\
          const CONTROL_POINT_MIDPOINT: u32 = {CONTROL_POINT_MIDPOINT}u;\n\
-         const CONTROL_POINT_LITERAL: u32 = {CONTROL_POINT_LITERAL}u;\n"
+         const CONTROL_POINT_LITERAL: u32 = {CONTROL_POINT_LITERAL}u;\n\
+         const BINDING_VIEW: u32 = {BINDING_VIEW}u;\n\
+         const BINDING_FUR: u32 = {BINDING_FUR}u;\n\
+         const BINDING_COLOR_TEXTURE: u32 = {BINDING_COLOR_TEXTURE}u;\n\
+         const BINDING_GEOMETRY_TEXTURE: u32 = {BINDING_GEOMETRY_TEXTURE}u;\n\
+         const BINDING_SAMPLER: u32 = {BINDING_SAMPLER}u;\n\
+         const BINDING_WETNESS_MASK: u32 = {BINDING_WETNESS_MASK}u;\n"
     )
 }
 
@@ -106,9 +112,9 @@ gpu_struct! {
     }
 }
 
-pub const MESH_VERTEX_ATTRIBUTES: [wgpu::VertexAttribute; 5] =
-    wgpu::vertex_attr_array![0 => Float32x3, 1 => Float32x3, 2 => Float32x3, 3 => Float32x3, 4 => Float32x2];
-pub const STRAND_VERTEX_ATTRIBUTES: [wgpu::VertexAttribute; 1] = wgpu::vertex_attr_array![5 => Float32x3];
+pub const MESH_VERTEX_ATTRIBUTES: [wgpu::VertexAttribute; 5] = wgpu::vertex_attr_array![0 => Float32x3, 1 => Float32x3, 2 => Float32x3, 3 => Float32x3, 4 => Float32x2];
+pub const STRAND_VERTEX_ATTRIBUTES: [wgpu::VertexAttribute; 1] =
+    wgpu::vertex_attr_array![5 => Float32x3];
 
 pub fn mesh_vertex_layout() -> wgpu::VertexBufferLayout<'static> {
     wgpu::VertexBufferLayout {
@@ -127,9 +133,16 @@ pub fn strand_vertex_layout() -> wgpu::VertexBufferLayout<'static> {
 }
 
 /// The passes' shader sources: the constants, `common.wgsl`, then the pass itself.
-pub const PASS_SHADERS: [(&str, &str); 2] =
-    [("base", include_str!("passes/base.wgsl")), ("shells", include_str!("passes/shells.wgsl"))];
+pub const PASS_SHADERS: [(&str, &str); 2] = [
+    ("base", include_str!("passes/base.wgsl")),
+    ("shells", include_str!("passes/shells.wgsl")),
+];
 
 pub fn shader_source(pass_wgsl: &str) -> String {
-    format!("{}\n{}\n{}", wgsl_constants(), include_str!("passes/common.wgsl"), pass_wgsl)
+    format!(
+        "{}\n{}\n{}",
+        wgsl_constants(),
+        include_str!("passes/common.wgsl"),
+        pass_wgsl
+    )
 }

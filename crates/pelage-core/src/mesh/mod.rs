@@ -86,6 +86,16 @@ pub struct Bounds {
 }
 
 impl Bounds {
+    pub fn of(points: &[Vec3]) -> Bounds {
+        let init = Bounds {
+            min: Vec3::splat(f32::MAX),
+            max: Vec3::splat(f32::MIN),
+        };
+        points.iter().fold(init, |b, &p| Bounds {
+            min: b.min.min(p),
+            max: b.max.max(p),
+        })
+    }
     pub fn center(&self) -> Vec3 {
         (self.min + self.max) * 0.5
     }

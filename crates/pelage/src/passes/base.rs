@@ -9,14 +9,19 @@ pub struct BasePass {
 
 impl BasePass {
     pub fn new(device: &wgpu::Device, resources: &FurResources, target: TargetDesc) -> BasePass {
-        let pipeline = create_pipeline(device, &resources.bind_group_layout, target, PipelineDesc {
-            label: "pelage base",
-            wgsl: include_str!("base.wgsl"),
-            entry: ("vs_base", "fs_base"),
-            cull_mode: Some(wgpu::Face::Back),
-            depth_write: true,
-            blend: None,
-        });
+        let pipeline = create_pipeline(
+            device,
+            &resources.bind_group_layout,
+            target,
+            PipelineDesc {
+                label: "pelage base",
+                wgsl: include_str!("base.wgsl"),
+                entry: ("vs_base", "fs_base"),
+                cull_mode: Some(wgpu::Face::Back),
+                depth_write: true,
+                blend: None,
+            },
+        );
         BasePass { pipeline }
     }
 

@@ -42,13 +42,13 @@ struct StrandVertex {
     @location(5) tip_delta: vec3<f32>,
 }
 
-@group(0) @binding(0) var<uniform> view: ViewUniforms;
-@group(0) @binding(1) var<uniform> fur: FurUniforms;
-@group(0) @binding(2) var color_texture: texture_2d<f32>;
-@group(0) @binding(3) var geometry_texture: texture_2d_array<f32>;
-@group(0) @binding(4) var repeat_sampler: sampler;
+@group(0) @binding(BINDING_VIEW) var<uniform> view: ViewUniforms;
+@group(0) @binding(BINDING_FUR) var<uniform> fur: FurUniforms;
+@group(0) @binding(BINDING_COLOR_TEXTURE) var color_texture: texture_2d<f32>;
+@group(0) @binding(BINDING_GEOMETRY_TEXTURE) var geometry_texture: texture_2d_array<f32>;
+@group(0) @binding(BINDING_SAMPLER) var repeat_sampler: sampler;
 // RGBA = clump centre (u, v), clump radius, wetness ρ. Read texel-exact: clump data must not blend.
-@group(0) @binding(5) var wetness_mask: texture_2d<f32>;
+@group(0) @binding(BINDING_WETNESS_MASK) var wetness_mask: texture_2d<f32>;
 
 fn mask_at(uv: vec2<f32>) -> vec4<f32> {
     let size = vec2<i32>(textureDimensions(wetness_mask));
@@ -146,8 +146,9 @@ fn clump_offset(c_pixel: vec2<f32>, h: f32) -> Clump {
     return Clump(d, true);
 }
 
-// Kajiya-Kay with the shadow factor γ (SPEC "Rendering"). E is the view ray, eye → fragment: with
-// it, SPEC's '+' form peaks on the reflection cone around T.
+// Kajiya-Kay with the shadow factor γ (SPEC "Rendering", the paper's Eq. 6). L and E are both unit
+// vectors from the fragment, towards the light and towards the camera: read so, the '+' form is
+// cos(θ_L − θ_E), the highlight real-time fur shaders use, and it moves with the light.
 fn kajiya_kay(t: vec3<f32>, k_color: vec3<f32>, e: vec3<f32>, h: f32) -> vec3<f32> {
     let l = view.light_direction;
     let sin_tl = length(cross(t, l));

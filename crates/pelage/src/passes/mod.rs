@@ -25,7 +25,12 @@ struct PipelineDesc<'a> {
     blend: Option<wgpu::BlendState>,
 }
 
-fn create_pipeline(device: &wgpu::Device, layout: &wgpu::BindGroupLayout, target: TargetDesc, desc: PipelineDesc) -> wgpu::RenderPipeline {
+fn create_pipeline(
+    device: &wgpu::Device,
+    layout: &wgpu::BindGroupLayout,
+    target: TargetDesc,
+    desc: PipelineDesc,
+) -> wgpu::RenderPipeline {
     let module = device.create_shader_module(wgpu::ShaderModuleDescriptor {
         label: Some(desc.label),
         source: wgpu::ShaderSource::Wgsl(shader_source(desc.wgsl).into()),
@@ -44,7 +49,10 @@ fn create_pipeline(device: &wgpu::Device, layout: &wgpu::BindGroupLayout, target
             compilation_options: Default::default(),
             buffers: &[Some(mesh_vertex_layout()), Some(strand_vertex_layout())],
         },
-        primitive: wgpu::PrimitiveState { cull_mode: desc.cull_mode, ..Default::default() },
+        primitive: wgpu::PrimitiveState {
+            cull_mode: desc.cull_mode,
+            ..Default::default()
+        },
         depth_stencil: Some(wgpu::DepthStencilState {
             format: crate::DEPTH_FORMAT,
             depth_write_enabled: Some(desc.depth_write),
@@ -52,12 +60,19 @@ fn create_pipeline(device: &wgpu::Device, layout: &wgpu::BindGroupLayout, target
             stencil: Default::default(),
             bias: Default::default(),
         }),
-        multisample: wgpu::MultisampleState { count: target.sample_count, ..Default::default() },
+        multisample: wgpu::MultisampleState {
+            count: target.sample_count,
+            ..Default::default()
+        },
         fragment: Some(wgpu::FragmentState {
             module: &module,
             entry_point: Some(desc.entry.1),
             compilation_options: Default::default(),
-            targets: &[Some(wgpu::ColorTargetState { format: target.format, blend: desc.blend, write_mask: wgpu::ColorWrites::ALL })],
+            targets: &[Some(wgpu::ColorTargetState {
+                format: target.format,
+                blend: desc.blend,
+                write_mask: wgpu::ColorWrites::ALL,
+            })],
         }),
         multiview_mask: None,
         cache: None,

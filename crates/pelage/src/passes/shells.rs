@@ -11,14 +11,19 @@ pub struct ShellPass {
 
 impl ShellPass {
     pub fn new(device: &wgpu::Device, resources: &FurResources, target: TargetDesc) -> ShellPass {
-        let pipeline = create_pipeline(device, &resources.bind_group_layout, target, PipelineDesc {
-            label: "pelage shells",
-            wgsl: include_str!("shells.wgsl"),
-            entry: ("vs_shell", "fs_shell"),
-            cull_mode: None,
-            depth_write: false,
-            blend: Some(wgpu::BlendState::ALPHA_BLENDING),
-        });
+        let pipeline = create_pipeline(
+            device,
+            &resources.bind_group_layout,
+            target,
+            PipelineDesc {
+                label: "pelage shells",
+                wgsl: include_str!("shells.wgsl"),
+                entry: ("vs_shell", "fs_shell"),
+                cull_mode: None,
+                depth_write: false,
+                blend: Some(wgpu::BlendState::ALPHA_BLENDING),
+            },
+        );
         ShellPass { pipeline }
     }
 

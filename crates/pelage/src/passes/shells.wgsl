@@ -38,6 +38,6 @@ fn fs_shell(in: ShellVarying) -> @location(0) vec4<f32> {
     if !clump.keep || alpha < ALPHA_DISCARD {
         discard;
     }
-    let e = normalize(in.world - view.eye_position);
+    let e = normalize(view.eye_position - in.world);
     return vec4<f32>(kajiya_kay(normalize(in.tangent), k_color, e, h), alpha);
 }

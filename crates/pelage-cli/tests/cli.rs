@@ -1,0 +1,190 @@
+//! End to end: the real `pelage` binary, on the shared headless adapter.
+
+use std::path::{Path, PathBuf};
+use std::process::{Command, Output};
+
+fn pelage(args: &[&str], dir: &Path) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_pelage"))
+        .args(args)
+        .current_dir(dir)
+        .output()
+        .expect("the binary runs")
+}
+
+/// A fresh scratch folder per test.
+fn scratch(name: &str) -> PathBuf {
+    let dir = std::env::temp_dir().join(format!("pelage-cli-{name}-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dir);
+    std::fs::create_dir_all(&dir).unwrap();
+    dir
+}
+
+#[test]
+fn default_render_writes_the_requested_png() {
+    let dir = scratch("default");
+    let out = pelage(&["render"], &dir);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let stdout = String::from_utf8_lossy(&out.stdout);
+    assert!(stdout.contains("wrote pelage.png"), "{stdout}");
+    let image = image::open(dir.join("pelage.png")).unwrap();
+    assert_eq!((image.width(), image.height()), (800, 600));
+
+    let out = pelage(
+        &[
+            "render",
+            "-o",
+            "small.png",
+            "--width",
+            "64",
+            "--height",
+            "48",
+            "--layers",
+            "4",
+            "--timings",
+        ],
+        &dir,
+    );
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    assert!(String::from_utf8_lossy(&out.stdout).contains("timings: "));
+    let image = image::open(dir.join("small.png")).unwrap();
+    assert_eq!((image.width(), image.height()), (64, 48));
+    // Only the two outputs: no temporary files left behind.
+    assert_eq!(std::fs::read_dir(&dir).unwrap().count(), 2);
+}
+
+#[test]
+fn a_real_mesh_with_uvs_renders() {
+    let mesh =
+        Path::new(env!("CARGO_MANIFEST_DIR")).join("../../../shared/models/spot_triangulated.obj");
+    if !mesh.exists() {
+        panic!(
+            "{} is missing: the shared test meshes must sit beside the repository",
+            mesh.display()
+        );
+    }
+    let dir = scratch("mesh");
+    let out = pelage(
+        &[
+            "render",
+            mesh.to_str().unwrap(),
+            "-o",
+            "spot.png",
+            "--width",
+            "96",
+            "--height",
+            "96",
+            "--layers",
+            "4",
+        ],
+        &dir,
+    );
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    assert!(String::from_utf8_lossy(&out.stdout).contains("5856 triangles"));
+}
+
+#[test]
+fn bad_input_exits_2_with_one_line() {
+    let dir = scratch("bad");
+    let files: &[(&str, &[u8])] = &[
+        ("truncated.obj", b"v 0 0 0\nv 1 0 0\nv 0 1 0\nvt 0 0\nf 1/1 2/1 3/"),
+        ("garbage.ply", b"\x89\x00\x13binary garbage that is no ply"),
+        ("range.obj", b"v 0 0 0\nv 1 0 0\nv 0 1 0\nvt 0 0\nf 1/1 2/1 7/1\n"),
+        ("nan.obj", b"v 0 0 nan\nv 1 0 0\nv 0 1 0\nvt 0 0\nf 1/1 2/1 3/1\n"),
+        ("inf.ply", b"ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty float z\nproperty float u\nproperty float v\nelement face 1\nproperty list uchar int vertex_indices\nend_header\n0 0 inf 0 0\n1 0 0 1 0\n0 1 0 0 1\n3 0 1 2\n"),
+        ("empty.obj", b"# nothing here\n"),
+        ("nouv.obj", b"v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n"),
+        ("mesh.stl", b"solid x\n"),
+        ("typo.toml", b"[fur]\nlayres = 8\n"),
+    ];
+    for (name, bytes) in files {
+        std::fs::write(dir.join(name), bytes).unwrap();
+    }
+    let cases: &[(&[&str], &str)] = &[
+        (&["render", "missing.obj"], "missing.obj"),
+        (&["render", "mesh.stl"], "unknown mesh format"),
+        (&["render", "truncated.obj"], "truncated.obj: line 5"),
+        (&["render", "garbage.ply"], "garbage.ply"),
+        (&["render", "range.obj"], "index 7 is out of range"),
+        (&["render", "nan.obj"], "non-finite"),
+        (&["render", "inf.ply"], "non-finite"),
+        (&["render", "empty.obj"], "no triangles"),
+        (&["render", "nouv.obj"], "no UV coordinates"),
+        (
+            &["render", "--layers", "0"],
+            "fur.layers = 0 is out of range",
+        ),
+        (
+            &["render", "--layers", "257"],
+            "fur.layers = 257 is out of range",
+        ),
+        (&["render", "--preset", "typo.toml"], "layres"),
+        (&["render", "--preset", "nothere.toml"], "nothere.toml"),
+        (&["render", "-o", "picture.jpg"], "must be a .png"),
+        (&["render", "-o", "no/such/folder/x.png"], "does not exist"),
+        (
+            &[
+                "render",
+                "--color-texture",
+                "typo.toml",
+                "--width",
+                "8",
+                "--height",
+                "8",
+            ],
+            "typo.toml: cannot use as a colour texture",
+        ),
+        (&["render", "--width", "abc"], "abc"),
+    ];
+    for (args, expected) in cases {
+        let out = pelage(args, &dir);
+        let stderr = String::from_utf8_lossy(&out.stderr);
+        assert_eq!(
+            out.status.code(),
+            Some(2),
+            "{args:?} should exit 2; stderr: {stderr}"
+        );
+        assert!(
+            stderr.contains(expected),
+            "{args:?}: {stderr:?} should mention {expected:?}"
+        );
+        assert!(!stderr.contains("panicked"), "{args:?} panicked: {stderr}");
+        if !args.contains(&"abc") {
+            assert_eq!(
+                stderr.trim_end().lines().count(),
+                1,
+                "{args:?}: one line expected, got {stderr:?}"
+            );
+        }
+    }
+    assert!(
+        !dir.join("pelage.png").exists(),
+        "a failed run must not write an output"
+    );
+}
+
+#[test]
+fn help_explains_units_and_defaults() {
+    let out = pelage(&["render", "--help"], Path::new("."));
+    let help = String::from_utf8_lossy(&out.stdout);
+    for needle in [
+        "--layers",
+        "[default: 16]",
+        "fraction of the mesh's bounding radius",
+        "--preset",
+        "degrees",
+    ] {
+        assert!(help.contains(needle), "render --help lacks {needle:?}");
+    }
+}

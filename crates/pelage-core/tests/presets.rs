@@ -1,0 +1,27 @@
+//! Every preset shipped in `presets/` parses and validates, and means something (differs from the defaults).
+
+#[test]
+fn shipped_presets_are_valid() {
+    let folder = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../../presets");
+    let mut count = 0;
+    for entry in std::fs::read_dir(&folder).unwrap() {
+        let path = entry.unwrap().path();
+        if path.extension().is_some_and(|e| e == "toml") {
+            let config = pelage_core::Config::load(&path).unwrap_or_else(|e| panic!("{e}"));
+            if !path.ends_with("paper-torus.toml") {
+                assert_ne!(
+                    config,
+                    pelage_core::Config::default(),
+                    "{} changes nothing",
+                    path.display()
+                );
+            }
+            count += 1;
+        }
+    }
+    assert!(
+        count >= 3,
+        "only {count} presets found in {}",
+        folder.display()
+    );
+}

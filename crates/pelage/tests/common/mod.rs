@@ -1,0 +1,148 @@
+//! Shared by the image tests: one headless GPU context, scenes loaded from `tests/scenes/*.toml`,
+//! and golden-image comparison that writes `-actual` and `-difference` images when it fails.
+
+#![allow(dead_code)]
+
+use std::path::{Path, PathBuf};
+use std::sync::OnceLock;
+
+use pelage::core::mesh::torus;
+use pelage::{Config, FurAssets, GpuContext, RenderedImage};
+
+/// The context for all tests in this binary; the adapter comes from WGPU_BACKEND / WGPU_ADAPTER_NAME.
+/// Without an adapter the tests fail (they must not pass by doing nothing), unless
+/// PELAGE_SKIP_GPU_TESTS=1 says to skip them.
+pub fn gpu() -> Option<&'static GpuContext> {
+    static CONTEXT: OnceLock<Option<GpuContext>> = OnceLock::new();
+    CONTEXT
+        .get_or_init(|| match GpuContext::headless() {
+            Ok(ctx) => Some(ctx),
+            Err(e) if std::env::var("PELAGE_SKIP_GPU_TESTS").is_ok_and(|v| v == "1") => {
+                eprintln!("skipping GPU tests: {e}");
+                None
+            }
+            Err(e) => panic!("{e} (set PELAGE_SKIP_GPU_TESTS=1 to skip GPU tests)"),
+        })
+        .as_ref()
+}
+
+pub fn scene_path(name: &str, extension: &str) -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("tests/scenes")
+        .join(format!("{name}.{extension}"))
+}
+
+pub fn scene_config(name: &str) -> Config {
+    Config::load(&scene_path(name, "toml")).unwrap_or_else(|e| panic!("{e}"))
+}
+
+/// Renders the torus as `config` says.
+pub fn render(ctx: &GpuContext, config: &Config) -> RenderedImage {
+    let assets = FurAssets::prepare(torus(&config.torus).unwrap(), config).unwrap();
+    pelage::render_image(ctx, &assets, config)
+}
+
+/// Fraction of pixels that differ from the background by more than a few levels.
+pub fn coverage(image: &RenderedImage, config: &Config) -> f64 {
+    let bg = config
+        .shading
+        .background
+        .map(|c| (c * 255.0).round() as i32);
+    let covered = image
+        .rgba
+        .chunks(4)
+        .filter(|p| (0..3).any(|c| (p[c] as i32 - bg[c]).abs() > 6))
+        .count();
+    covered as f64 / (image.width * image.height) as f64
+}
+
+/// Mean absolute difference per channel, in levels of 255.
+pub fn mean_difference(a: &RenderedImage, b: &RenderedImage) -> f64 {
+    let sum: u64 = a
+        .rgba
+        .iter()
+        .zip(&b.rgba)
+        .map(|(&x, &y)| (x as i32 - y as i32).unsigned_abs() as u64)
+        .sum();
+    sum as f64 / a.rgba.len() as f64
+}
+
+/// Centroid (x, y) in pixels of the brightest `share` of the pixels: where the highlight is.
+pub fn highlight_centroid(image: &RenderedImage, share: f64) -> (f64, f64) {
+    let luminance: Vec<f64> = image
+        .rgba
+        .chunks(4)
+        .map(|p| 0.2126 * p[0] as f64 + 0.7152 * p[1] as f64 + 0.0722 * p[2] as f64)
+        .collect();
+    let mut sorted = luminance.clone();
+    sorted.sort_by(f64::total_cmp);
+    let threshold = sorted[((1.0 - share) * (sorted.len() - 1) as f64) as usize];
+    let (mut sx, mut sy, mut n) = (0.0, 0.0, 0.0);
+    for (i, &l) in luminance.iter().enumerate() {
+        if l >= threshold {
+            sx += (i as u32 % image.width) as f64;
+            sy += (i as u32 / image.width) as f64;
+            n += 1.0;
+        }
+    }
+    (sx / n, sy / n)
+}
+
+/// Tolerance: at most 0.5% of pixels may differ by more than 6/255 in some channel, and the mean
+/// difference must stay under 1/255. Golden images were made on lavapipe (Mesa 22.3.6, LLVM 15).
+const LEVEL_TOLERANCE: i32 = 6;
+const PIXEL_FRACTION: f64 = 0.005;
+const MEAN_TOLERANCE: f64 = 1.0;
+
+/// Compares against `tests/scenes/NAME.png`. PELAGE_BLESS=1 writes the golden instead.
+pub fn assert_matches_golden(name: &str, image: &RenderedImage) {
+    let golden_path = scene_path(name, "png");
+    let write = |path: &Path, rgba: &[u8]| {
+        pelage::core::output::write_png(path, image.width, image.height, rgba).unwrap()
+    };
+    if std::env::var("PELAGE_BLESS").is_ok_and(|v| v == "1") {
+        write(&golden_path, &image.rgba);
+        return;
+    }
+    let golden = image::open(&golden_path)
+        .unwrap_or_else(|e| {
+            panic!(
+                "{}: {e}; run with PELAGE_BLESS=1 to create it",
+                golden_path.display()
+            )
+        })
+        .to_rgba8();
+    assert_eq!(
+        (golden.width(), golden.height()),
+        (image.width, image.height),
+        "{name}: golden size"
+    );
+    let golden = golden.into_raw();
+    let mut difference = Vec::with_capacity(golden.len());
+    let mut bad = 0usize;
+    for (a, b) in image.rgba.chunks(4).zip(golden.chunks(4)) {
+        let d = (0..3)
+            .map(|c| (a[c] as i32 - b[c] as i32).abs())
+            .max()
+            .unwrap();
+        bad += usize::from(d > LEVEL_TOLERANCE);
+        let shown = (d * 8).min(255) as u8;
+        difference.extend_from_slice(&[shown, shown, shown, 255]);
+    }
+    let fraction = bad as f64 / (image.width * image.height) as f64;
+    let mean = image
+        .rgba
+        .iter()
+        .zip(&golden)
+        .map(|(&x, &y)| (x as i32 - y as i32).abs() as f64)
+        .sum::<f64>()
+        / golden.len() as f64;
+    if fraction > PIXEL_FRACTION || mean > MEAN_TOLERANCE {
+        write(&scene_path(&format!("{name}-actual"), "png"), &image.rgba);
+        write(
+            &scene_path(&format!("{name}-difference"), "png"),
+            &difference,
+        );
+        panic!("{name}: {:.3}% of pixels differ by more than {LEVEL_TOLERANCE}/255 (mean {mean:.2}/255); see {name}-actual.png and {name}-difference.png in tests/scenes", fraction * 100.0);
+    }
+}

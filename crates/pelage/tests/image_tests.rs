@@ -1,0 +1,72 @@
+//! Small renders on the shared headless context (lavapipe in CI), compared to golden images, each
+//! also checked for a property the picture must have.
+
+mod common;
+
+use common::*;
+
+#[test]
+fn fur_reaches_beyond_the_skin() {
+    let Some(ctx) = gpu() else { return };
+    let config = scene_config("torus_default");
+    let furry = render(ctx, &config);
+    assert_matches_golden("torus_default", &furry);
+    let mut bare = config.clone();
+    bare.fur.length = 0.0;
+    let skin = render(ctx, &bare);
+    let (with, without) = (coverage(&furry, &config), coverage(&skin, &bare));
+    assert!(
+        without > 0.1,
+        "the skin alone must cover part of the frame ({without})"
+    );
+    assert!(
+        with > without * 1.05,
+        "fur must reach past the skin: coverage {with} vs {without}"
+    );
+}
+
+#[test]
+fn longer_fur_and_more_layers_change_the_picture() {
+    let Some(ctx) = gpu() else { return };
+    let base = scene_config("torus_default");
+    let long = scene_config("torus_long_dense");
+    assert!(long.fur.length > base.fur.length && long.fur.layers > base.fur.layers);
+    let long_image = render(ctx, &long);
+    assert_matches_golden("torus_long_dense", &long_image);
+    let base_image = render(ctx, &base);
+    assert!(
+        coverage(&long_image, &long) > coverage(&base_image, &base) * 1.03,
+        "longer fur must cover more"
+    );
+    let mut more_layers = base.clone();
+    more_layers.fur.layers = base.fur.layers * 2;
+    let layered = render(ctx, &more_layers);
+    assert!(
+        mean_difference(&layered, &base_image) > 0.5,
+        "doubling the layers must change the picture"
+    );
+}
+
+#[test]
+fn light_direction_moves_the_highlight() {
+    let Some(ctx) = gpu() else { return };
+    let left = scene_config("torus_light_left");
+    let left_image = render(ctx, &left);
+    assert_matches_golden("torus_light_left", &left_image);
+    let mut right = left.clone();
+    right.shading.light_direction[0] = -left.shading.light_direction[0];
+    let right_image = render(ctx, &right);
+    let (lx, _) = highlight_centroid(&left_image, 0.02);
+    let (rx, _) = highlight_centroid(&right_image, 0.02);
+    assert!(
+        rx - lx > 0.1 * left_image.width as f64,
+        "highlight centroid: light left {lx:.1}, light right {rx:.1}"
+    );
+}
+
+#[test]
+fn same_inputs_give_the_same_image() {
+    let Some(ctx) = gpu() else { return };
+    let config = scene_config("torus_default");
+    assert_eq!(render(ctx, &config).rgba, render(ctx, &config).rgba);
+}

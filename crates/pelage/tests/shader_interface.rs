@@ -1,0 +1,111 @@
+//! CPU-only: every shader parses and validates with naga, and every uniform struct's size and field
+//! offsets in Rust match naga's layout of the WGSL declaration.
+
+use pelage::uniforms::*;
+
+fn module(name: &str, wgsl: &str) -> naga::Module {
+    let source = shader_source(wgsl);
+    let module = naga::front::wgsl::parse_str(&source)
+        .unwrap_or_else(|e| panic!("{name}.wgsl: {}", e.emit_to_string(&source)));
+    naga::valid::Validator::new(
+        naga::valid::ValidationFlags::all(),
+        naga::valid::Capabilities::empty(),
+    )
+    .validate(&module)
+    .unwrap_or_else(|e| panic!("{name}.wgsl does not validate: {e:?}"));
+    module
+}
+
+/// (size, [(member name, offset)]) of the WGSL struct `name`.
+fn wgsl_layout(module: &naga::Module, name: &str) -> (u32, Vec<(String, u32)>) {
+    let mut layouter = naga::proc::Layouter::default();
+    layouter.update(module.to_ctx()).expect("layout");
+    let (handle, ty) = module
+        .types
+        .iter()
+        .find(|(_, t)| t.name.as_deref() == Some(name))
+        .unwrap_or_else(|| panic!("no struct {name}"));
+    let naga::TypeInner::Struct { members, .. } = &ty.inner else {
+        panic!("{name} is not a struct")
+    };
+    let fields = members
+        .iter()
+        .map(|m| (m.name.clone().unwrap_or_default(), m.offset))
+        .collect();
+    (layouter[handle].size, fields)
+}
+
+fn assert_same_layout(
+    module: &naga::Module,
+    name: &str,
+    rust_size: usize,
+    rust_fields: &[(&str, usize)],
+) {
+    let (size, fields) = wgsl_layout(module, name);
+    let rust: Vec<(String, u32)> = rust_fields
+        .iter()
+        .map(|&(n, o)| (n.to_string(), o as u32))
+        .collect();
+    assert_eq!(
+        fields, rust,
+        "{name}: WGSL fields (left) vs Rust fields (right)"
+    );
+    assert_eq!(size as usize, rust_size, "{name}: WGSL size vs Rust size");
+}
+
+#[test]
+fn every_pass_validates_and_uniforms_match_rust() {
+    for (name, wgsl) in PASS_SHADERS {
+        let module = module(name, wgsl);
+        assert_same_layout(
+            &module,
+            "ViewUniforms",
+            std::mem::size_of::<ViewUniforms>(),
+            ViewUniforms::FIELDS,
+        );
+        assert_same_layout(
+            &module,
+            "FurUniforms",
+            std::mem::size_of::<FurUniforms>(),
+            FurUniforms::FIELDS,
+        );
+    }
+}
+
+#[test]
+fn bindings_are_the_rust_constants() {
+    let module = module("shells", PASS_SHADERS[1].1);
+    let expected = [
+        ("view", BINDING_VIEW),
+        ("fur", BINDING_FUR),
+        ("color_texture", BINDING_COLOR_TEXTURE),
+        ("geometry_texture", BINDING_GEOMETRY_TEXTURE),
+        ("repeat_sampler", BINDING_SAMPLER),
+        ("wetness_mask", BINDING_WETNESS_MASK),
+    ];
+    for (name, binding) in expected {
+        let global = module
+            .global_variables
+            .iter()
+            .find(|(_, g)| g.name.as_deref() == Some(name))
+            .unwrap_or_else(|| panic!("no global {name}"))
+            .1;
+        let b = global
+            .binding
+            .as_ref()
+            .unwrap_or_else(|| panic!("{name} has no binding"));
+        assert_eq!((b.group, b.binding), (0, binding), "{name}");
+    }
+}
+
+#[test]
+fn vertex_attributes_match_the_structs() {
+    // The attribute list's offsets must be the Rust struct's, field by field.
+    let offsets: Vec<u64> = MESH_VERTEX_ATTRIBUTES.iter().map(|a| a.offset).collect();
+    let fields: Vec<u64> = MeshVertex::FIELDS.iter().map(|&(_, o)| o as u64).collect();
+    assert_eq!(offsets, fields);
+    assert_eq!(
+        STRAND_VERTEX_ATTRIBUTES[0].offset,
+        StrandVertex::FIELDS[0].1 as u64
+    );
+}
