@@ -203,7 +203,7 @@ pub fn run(args: RenderArgs) -> Result<(), String> {
     let assets = FurAssets::prepare(mesh, &config).map_err(|e| e.to_string())?;
     let prepared = start.elapsed() - loaded;
     let ctx = GpuContext::headless().map_err(|e| e.to_string())?;
-    let image = pelage::render_image(&ctx, &assets, &config);
+    let image = pelage::render_image(&ctx, &assets, &config)?;
     write_png(&args.output, image.width, image.height, &image.rgba)?;
     println!(
         "wrote {} ({}×{}, {} layers, {} triangles, {}× MSAA) on {}",

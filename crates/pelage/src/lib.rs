@@ -11,7 +11,7 @@
 //! let ctx = GpuContext::headless()?;
 //! let config = Config::default();
 //! let assets = FurAssets::prepare(torus(&TorusParams::default())?, &config)?;
-//! let image = pelage::render_image(&ctx, &assets, &config);
+//! let image = pelage::render_image(&ctx, &assets, &config)?;
 //! assert_eq!(image.rgba.len(), (image.width * image.height * 4) as usize);
 //! # Ok::<(), Box<dyn std::error::Error>>(())
 //! ```

@@ -152,23 +152,23 @@ impl OffscreenTarget {
     }
 
     /// Maps the read-back buffer and returns tightly packed RGBA8 (sRGB), top row first.
-    pub fn read_rgba(&self, device: &wgpu::Device) -> Vec<u8> {
+    pub fn read_rgba(&self, device: &wgpu::Device) -> Result<Vec<u8>, String> {
         let slice = self.readback.slice(..);
         slice.map_async(wgpu::MapMode::Read, |_| {});
         device
             .poll(wgpu::PollType::wait_indefinitely())
-            .expect("the device was lost while reading back");
+            .map_err(|e| format!("the device was lost while reading back: {e}"))?;
         let mut out = Vec::with_capacity((self.width * self.height * 4) as usize);
         {
             let mapped = slice
                 .get_mapped_range()
-                .expect("the read-back buffer is mapped");
+                .map_err(|e| format!("cannot map the read-back buffer: {e}"))?;
             for row in mapped.chunks(self.padded_row as usize) {
                 out.extend_from_slice(&row[..(self.width * 4) as usize]);
             }
         }
         self.readback.unmap();
-        out
+        Ok(out)
     }
 }
 
@@ -191,8 +191,42 @@ pub struct RenderTimings {
     pub readback: Duration,
 }
 
+/// Refuses a frame the adapter cannot hold, instead of failing inside the driver.
+pub fn check_limits(
+    adapter: &wgpu::Adapter,
+    assets: &FurAssets,
+    config: &Config,
+) -> Result<(), String> {
+    let limits = adapter.limits();
+    let edge = limits.max_texture_dimension_2d;
+    let (w, h) = (config.output.width, config.output.height);
+    if w > edge || h > edge {
+        return Err(format!("{w}×{h} exceeds this adapter's largest texture ({edge}×{edge}); lower output.width/height"));
+    }
+    let layers = assets.geometry_texture.layers;
+    if layers > limits.max_texture_array_layers {
+        return Err(format!(
+            "{layers} layers exceed this adapter's {} texture array layers; lower fur.layers",
+            limits.max_texture_array_layers
+        ));
+    }
+    let color = &assets.color_texture;
+    if color.width > edge || color.height > edge || assets.geometry_texture.size > edge {
+        return Err(format!(
+            "a {}×{} colour texture exceeds this adapter's largest texture ({edge}×{edge})",
+            color.width, color.height
+        ));
+    }
+    Ok(())
+}
+
 /// Renders one frame of `assets` as `config` says, with the camera framed on the mesh.
-pub fn render_image(ctx: &GpuContext, assets: &FurAssets, config: &Config) -> RenderedImage {
+pub fn render_image(
+    ctx: &GpuContext,
+    assets: &FurAssets,
+    config: &Config,
+) -> Result<RenderedImage, String> {
+    check_limits(&ctx.adapter, assets, config)?;
     let start = Instant::now();
     let (width, height) = (config.output.width, config.output.height);
     let samples = if config.output.msaa == 4 && supports_msaa4(&ctx.adapter, OUTPUT_FORMAT) {
@@ -211,7 +245,7 @@ pub fn render_image(ctx: &GpuContext, assets: &FurAssets, config: &Config) -> Re
     renderer.update(&ctx.queue, assets, config, &camera);
     ctx.device
         .poll(wgpu::PollType::wait_indefinitely())
-        .expect("device lost during setup");
+        .map_err(|e| format!("device lost during setup: {e}"))?;
     let setup = start.elapsed();
 
     let start = Instant::now();
@@ -220,16 +254,16 @@ pub fn render_image(ctx: &GpuContext, assets: &FurAssets, config: &Config) -> Re
     ctx.queue.submit([encoder.finish()]);
     ctx.device
         .poll(wgpu::PollType::wait_indefinitely())
-        .expect("device lost while rendering");
+        .map_err(|e| format!("device lost while rendering: {e}"))?;
     let frame = start.elapsed();
 
     let start = Instant::now();
     let mut encoder = ctx.device.create_command_encoder(&Default::default());
     target.copy_out(&mut encoder);
     ctx.queue.submit([encoder.finish()]);
-    let rgba = target.read_rgba(&ctx.device);
+    let rgba = target.read_rgba(&ctx.device)?;
     let readback = start.elapsed();
-    RenderedImage {
+    Ok(RenderedImage {
         width,
         height,
         rgba,
@@ -239,5 +273,5 @@ pub fn render_image(ctx: &GpuContext, assets: &FurAssets, config: &Config) -> Re
             frame,
             readback,
         },
-    }
+    })
 }

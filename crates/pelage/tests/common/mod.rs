@@ -39,7 +39,7 @@ pub fn scene_config(name: &str) -> Config {
 /// Renders the torus as `config` says.
 pub fn render(ctx: &GpuContext, config: &Config) -> RenderedImage {
     let assets = FurAssets::prepare(torus(&config.torus).unwrap(), config).unwrap();
-    pelage::render_image(ctx, &assets, config)
+    pelage::render_image(ctx, &assets, config).unwrap()
 }
 
 /// Fraction of pixels that differ from the background by more than a few levels.
