@@ -5,10 +5,12 @@ pub mod assets;
 pub mod camera;
 pub mod color_texture;
 pub mod config;
+pub mod dynamics;
 pub mod fur_texture;
 pub mod mesh;
 pub mod output;
 pub mod rng;
+pub mod scenario;
 pub mod shells;
 
 pub use assets::FurAssets;

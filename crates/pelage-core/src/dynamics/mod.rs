@@ -1,0 +1,424 @@
+//! Strand dynamics (SPEC "Strand dynamics (β)"): one mass-spring strand per triangle, its tip p pulled
+//! toward the rest tip p0 = p_root + L0·n, pushed by gravity, wind and the inertial forces of the
+//! object's own motion, and constrained after every step to ‖p − p_root‖ ≤ L0 and (p − p_root)·n ≥ 0.
+//!
+//! State lives in the model frame as q = (p − p0)/L0 (fur lengths) and its velocity, in flat arrays.
+//! Each substep integrates the linear spring-damper implicitly (backward Euler, closed form per
+//! strand): unconditionally stable, and it never adds energy.
+
+mod carry;
+mod wind;
+
+pub use carry::VertexCarry;
+pub use wind::Gusts;
+
+use glam::Vec3;
+use rayon::prelude::*;
+use serde::{Deserialize, Serialize};
+
+use crate::mesh::{triangles, Mesh};
+use crate::scenario::Motion;
+
+/// Accelerations are in fur lengths per second², so one setting bends fur alike on any mesh scale.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct DynamicsConfig {
+    /// Simulate at all; off = fur at rest (β = h·L0·n).
+    pub enabled: bool,
+    /// Spring constant k (force per fur length of tip displacement).
+    pub stiffness: f32,
+    /// Strand mass m.
+    pub mass: f32,
+    /// Damping coefficient c (force per fur length per second).
+    pub damping: f32,
+    /// Largest fixed time step, seconds; longer steps are split into equal substeps.
+    pub substep: f32,
+    /// Gravity, world space, fur lengths/s².
+    pub gravity: [f32; 3],
+    /// Steady wind.
+    pub wind: WindConfig,
+    /// Seconds simulated before a still frame or the first animation frame, so fur starts at rest.
+    pub settle: f32,
+}
+
+impl Default for DynamicsConfig {
+    fn default() -> Self {
+        DynamicsConfig {
+            enabled: true,
+            stiffness: 60.0,
+            mass: 1.0,
+            damping: 6.0,
+            substep: 1.0 / 120.0,
+            gravity: [0.0, -9.81, 0.0],
+            wind: WindConfig::default(),
+            settle: 2.0,
+        }
+    }
+}
+
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct WindConfig {
+    /// World-space direction (normalized on use).
+    pub direction: [f32; 3],
+    /// Force per strand, in mass × fur lengths/s².
+    pub strength: f32,
+    /// Gust amplitude relative to the strength: 0 = steady, 1 = gusts as strong as the wind.
+    pub gusts: f32,
+    /// How fast gusts change, Hz.
+    pub gust_frequency: f32,
+    /// Size of a gust, in mesh bounding radii.
+    pub gust_scale: f32,
+    pub seed: u64,
+}
+
+impl Default for WindConfig {
+    fn default() -> Self {
+        WindConfig {
+            direction: [1.0, 0.0, 0.0],
+            strength: 0.0,
+            gusts: 0.5,
+            gust_frequency: 0.7,
+            gust_scale: 0.8,
+            seed: 7,
+        }
+    }
+}
+
+/// What pushes the strands during one step, already in the model frame and in fur lengths.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Forcing {
+    /// Uniform acceleration: gravity, steady wind / m, minus the frame's linear acceleration.
+    pub uniform: Vec3,
+    /// Wind force direction × strength / m that gusts modulate.
+    pub gust_wind: Vec3,
+    /// Gust amplitude (0 = none).
+    pub gusts: f32,
+    pub angular_velocity: Vec3,
+    pub angular_acceleration: Vec3,
+    /// Seconds, for the gusts' phase.
+    pub time: f32,
+}
+
+impl Forcing {
+    pub const NONE: Forcing = Forcing {
+        uniform: Vec3::ZERO,
+        gust_wind: Vec3::ZERO,
+        gusts: 0.0,
+        angular_velocity: Vec3::ZERO,
+        angular_acceleration: Vec3::ZERO,
+        time: 0.0,
+    };
+
+    /// Gravity, wind (world, force) and the motion's inertial terms, brought into the model frame.
+    pub fn new(
+        config: &DynamicsConfig,
+        extra_wind: Vec3,
+        extra_gusts: f32,
+        motion: &Motion,
+        fur_length: f32,
+        time: f32,
+    ) -> Forcing {
+        let to_model = motion.rotation.transpose();
+        let wind = Vec3::from_array(config.wind.direction).normalize_or_zero()
+            * config.wind.strength
+            + extra_wind;
+        let wind_model = to_model * wind / config.mass;
+        let frame = motion.linear_acceleration / fur_length.max(1e-12);
+        Forcing {
+            uniform: to_model * Vec3::from_array(config.gravity) + wind_model - frame,
+            gust_wind: wind_model,
+            gusts: config.wind.gusts.max(extra_gusts),
+            angular_velocity: motion.angular_velocity,
+            angular_acceleration: motion.angular_acceleration,
+            time,
+        }
+    }
+}
+
+/// Strands per block. State is stored as blocks of this many lanes per component (AoSoA), so the
+/// step's inner loop is branch-free over fixed-size arrays and the compiler vectorizes it.
+const LANES: usize = 16;
+
+type Lanes = [f32; LANES];
+type Lanes3 = [Lanes; 3];
+
+/// The moving part of a block: q = (p − p0)/L0 and dq/dt.
+#[derive(Clone, Copy)]
+struct StateBlock {
+    q: Lanes3,
+    v: Lanes3,
+}
+
+/// The fixed part of a block: face normal n, rest tip x relative to the rotation centre (fur lengths),
+/// and the gust coefficients.
+#[derive(Clone, Copy)]
+struct RestBlock {
+    n: Lanes3,
+    x: Lanes3,
+    gust: [Lanes; 2 * wind::WAVES],
+}
+
+/// All strands of a mesh, one per triangle.
+pub struct StrandSystem {
+    state: Vec<StateBlock>,
+    rest: Vec<RestBlock>,
+    count: usize,
+    gusts: Gusts,
+    time: f32,
+}
+
+fn get(lanes: &Lanes3, i: usize) -> Vec3 {
+    Vec3::new(lanes[0][i], lanes[1][i], lanes[2][i])
+}
+
+fn put(lanes: &mut Lanes3, i: usize, v: Vec3) {
+    (lanes[0][i], lanes[1][i], lanes[2][i]) = (v.x, v.y, v.z);
+}
+
+impl StrandSystem {
+    /// Strands at rest on every triangle; `centre` is where the object rotates about.
+    pub fn new(mesh: &Mesh, fur_length: f32, centre: Vec3, wind: &WindConfig) -> StrandSystem {
+        let l0 = fur_length.max(1e-12);
+        let (mut normals, mut rest_tips) = (Vec::new(), Vec::new());
+        for tri in triangles(&mesh.indices) {
+            let p = tri.map(|i| mesh.positions[i as usize]);
+            let n = (p[1] - p[0])
+                .cross(p[2] - p[0])
+                .try_normalize()
+                .unwrap_or(Vec3::Y);
+            let root = (p[0] + p[1] + p[2]) / 3.0;
+            normals.push(n);
+            rest_tips.push((root - centre) / l0 + n);
+        }
+        let count = normals.len();
+        let radius = mesh.bounds().radius().max(1e-12) / l0;
+        let gusts = Gusts::new(wind, radius);
+        let blocks = count.div_ceil(LANES);
+        let zero = [[0.0; LANES]; 3];
+        let mut rest = vec![
+            RestBlock {
+                n: zero,
+                x: zero,
+                gust: [[0.0; LANES]; 2 * wind::WAVES]
+            };
+            blocks
+        ];
+        for (i, (&n, &x)) in normals.iter().zip(&rest_tips).enumerate() {
+            let block = &mut rest[i / LANES];
+            put(&mut block.n, i % LANES, n);
+            put(&mut block.x, i % LANES, x);
+            for (k, c) in gusts.coefficients_at(x).into_iter().enumerate() {
+                block.gust[k][i % LANES] = c;
+            }
+        }
+        // Padding lanes get a valid normal so the constraints stay finite there.
+        for i in count..blocks * LANES {
+            put(&mut rest[i / LANES].n, i % LANES, Vec3::Y);
+        }
+        StrandSystem {
+            state: vec![StateBlock { q: zero, v: zero }; blocks],
+            rest,
+            count,
+            gusts,
+            time: 0.0,
+        }
+    }
+
+    pub fn len(&self) -> usize {
+        self.count
+    }
+
+    pub fn is_empty(&self) -> bool {
+        self.count == 0
+    }
+
+    /// q = (p − p0)/L0 of one strand.
+    pub fn offset(&self, strand: usize) -> Vec3 {
+        get(&self.state[strand / LANES].q, strand % LANES)
+    }
+
+    pub fn velocity(&self, strand: usize) -> Vec3 {
+        get(&self.state[strand / LANES].v, strand % LANES)
+    }
+
+    pub fn normal(&self, strand: usize) -> Vec3 {
+        get(&self.rest[strand / LANES].n, strand % LANES)
+    }
+
+    /// Rest tip relative to the rotation centre, in fur lengths.
+    pub fn rest_tip(&self, strand: usize) -> Vec3 {
+        get(&self.rest[strand / LANES].x, strand % LANES)
+    }
+
+    pub fn offsets(&self) -> Vec<Vec3> {
+        (0..self.count).map(|i| self.offset(i)).collect()
+    }
+
+    pub fn time(&self) -> f32 {
+        self.time
+    }
+
+    /// Sets one strand's state (tests and interactive tools); the constraints apply at the next step.
+    pub fn set_state(&mut self, strand: usize, offset: Vec3, velocity: Vec3) {
+        let block = &mut self.state[strand / LANES];
+        put(&mut block.q, strand % LANES, offset);
+        put(&mut block.v, strand % LANES, velocity);
+    }
+
+    /// Advances by `dt` seconds in equal substeps no longer than `config.substep`; a very long dt is
+    /// capped at 240 substeps (backward Euler stays stable at any substep length).
+    pub fn step(&mut self, config: &DynamicsConfig, dt: f32, forcing: &Forcing) {
+        if !(dt > 0.0) || !dt.is_finite() {
+            return;
+        }
+        let count = (dt / config.substep.max(1e-5)).ceil().clamp(1.0, 240.0) as usize;
+        let h = dt / count as f32;
+        for _ in 0..count {
+            self.time += h;
+            self.substep(
+                config,
+                h,
+                &Forcing {
+                    time: self.time,
+                    ..*forcing
+                },
+            );
+        }
+    }
+
+    /// One backward-Euler substep of every strand, then the constraints (blocks in parallel).
+    pub fn substep(&mut self, config: &DynamicsConfig, h: f32, f: &Forcing) {
+        let kernel = Kernel::new(config, h, f, &self.gusts);
+        self.state
+            .par_iter_mut()
+            .with_min_len(64)
+            .zip(self.rest.par_iter())
+            .for_each(|(s, r)| kernel.run(s, r));
+    }
+
+    /// ½m‖v‖² + ½k‖q‖² summed over strands (fur-length units): what damping may only take away.
+    pub fn energy(&self, config: &DynamicsConfig) -> f64 {
+        (0..self.count)
+            .map(|i| {
+                0.5 * (config.mass * self.velocity(i).length_squared()
+                    + config.stiffness * self.offset(i).length_squared())
+                    as f64
+            })
+            .sum()
+    }
+}
+
+/// Everything one substep needs, folded into per-substep constants: the acceleration of a strand is
+/// a0 + gust·g + M·x + C·v, with M = −([α]× + [ω]×²) (Euler and centrifugal) and C = −2[ω]× (Coriolis).
+struct Kernel {
+    h: f32,
+    k_over_m: f32,
+    denominator: f32,
+    uniform: Vec3,
+    gust_wind: Vec3,
+    gust_phase: [f32; 2 * wind::WAVES],
+    m: glam::Mat3,
+    c: glam::Mat3,
+}
+
+fn skew(w: Vec3) -> glam::Mat3 {
+    glam::Mat3::from_cols(
+        Vec3::new(0.0, w.z, -w.y),
+        Vec3::new(-w.z, 0.0, w.x),
+        Vec3::new(w.y, -w.x, 0.0),
+    )
+}
+
+impl Kernel {
+    fn new(config: &DynamicsConfig, h: f32, f: &Forcing, gusts: &Gusts) -> Kernel {
+        let (k, m, c) = (
+            config.stiffness.max(0.0),
+            config.mass.max(1e-6),
+            config.damping.max(0.0),
+        );
+        let (w, a) = (skew(f.angular_velocity), skew(f.angular_acceleration));
+        Kernel {
+            h,
+            k_over_m: k / m,
+            denominator: 1.0 / (1.0 + h * c / m + h * h * k / m),
+            uniform: f.uniform,
+            gust_wind: f.gust_wind * f.gusts,
+            gust_phase: gusts.phase(f.time),
+            m: -(a + w * w),
+            c: w * -2.0,
+        }
+    }
+
+    /// Lane-wise over one block; no branches, so it vectorizes.
+    fn run(&self, s: &mut StateBlock, r: &RestBlock) {
+        let (m, c) = (self.m.to_cols_array(), self.c.to_cols_array());
+        for i in 0..LANES {
+            let mut gust = 0.0;
+            for w in 0..wind::WAVES {
+                gust += r.gust[2 * w][i] * self.gust_phase[2 * w]
+                    + r.gust[2 * w + 1][i] * self.gust_phase[2 * w + 1];
+            }
+            let gust = gust * (1.0 / wind::WAVES as f32);
+            let (x, v, q, n) = (
+                [r.x[0][i], r.x[1][i], r.x[2][i]],
+                [s.v[0][i], s.v[1][i], s.v[2][i]],
+                [s.q[0][i], s.q[1][i], s.q[2][i]],
+                [r.n[0][i], r.n[1][i], r.n[2][i]],
+            );
+            let uniform = self.uniform.to_array();
+            let gust_wind = self.gust_wind.to_array();
+            let mut d = [0.0; 3];
+            let mut vel = [0.0; 3];
+            for a in 0..3 {
+                let acc = uniform[a]
+                    + gust_wind[a] * gust
+                    + m[a] * x[0]
+                    + m[3 + a] * x[1]
+                    + m[6 + a] * x[2]
+                    + c[a] * v[0]
+                    + c[3 + a] * v[1]
+                    + c[6 + a] * v[2];
+                vel[a] = (v[a] + self.h * (acc - q[a] * self.k_over_m)) * self.denominator;
+                d[a] = n[a] + q[a] + self.h * vel[a];
+            }
+            constrain(&mut d, &mut vel, n);
+            for a in 0..3 {
+                s.q[a][i] = d[a] - n[a];
+                s.v[a][i] = vel[a];
+            }
+        }
+    }
+}
+
+/// SPEC's two constraints on d = p − p_root = n + q (in fur lengths): the tip stays in the upper
+/// hemisphere, and the strand never stretches. Projection onto this convex set never moves the tip
+/// away from p0, and only outward velocity is removed, so neither adds energy. Branch-free.
+#[inline(always)]
+fn constrain(d: &mut [f32; 3], v: &mut [f32; 3], n: [f32; 3]) {
+    let dot = |a: &[f32; 3], b: &[f32; 3]| a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
+    let below = dot(d, &n).min(0.0);
+    let sinking = if below < 0.0 {
+        dot(v, &n).min(0.0)
+    } else {
+        0.0
+    };
+    for a in 0..3 {
+        d[a] -= n[a] * below;
+        v[a] -= n[a] * sinking;
+    }
+    let length = dot(d, d).sqrt();
+    let scale = if length > 1.0 { 1.0 / length } else { 1.0 };
+    let mut radial = 0.0;
+    for a in 0..3 {
+        d[a] *= scale;
+        radial += v[a] * d[a];
+    }
+    let stretching = if length > 1.0 { radial.max(0.0) } else { 0.0 };
+    for a in 0..3 {
+        v[a] -= d[a] * stretching;
+    }
+}
+
+#[cfg(test)]
+mod tests;

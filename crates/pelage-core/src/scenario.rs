@@ -1,0 +1,322 @@
+//! A scenario: what happens to the object over time (turntable spins, shakes) and to the air around
+//! it (wind). Events are data, so presets can script a shot; later issues add rain and drying.
+
+use glam::{Mat3, Mat4, Vec3};
+use serde::{Deserialize, Serialize};
+
+/// One timed event. `start` and `end` are seconds; every event eases in and out over `ramp`
+/// seconds so the motion has no infinite accelerations (the fur would snap, not swing).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(tag = "kind", rename_all = "kebab-case", deny_unknown_fields)]
+pub enum Event {
+    /// Turntable: rotation about the vertical axis through the mesh centre, degrees per second.
+    Spin {
+        start: f32,
+        end: f32,
+        speed: f32,
+        #[serde(default = "default_ramp")]
+        ramp: f32,
+    },
+    /// Side-to-side shake: sinusoidal translation, amplitude in mesh bounding radii, frequency in Hz.
+    Shake {
+        start: f32,
+        end: f32,
+        amplitude: [f32; 3],
+        frequency: f32,
+        #[serde(default = "default_ramp")]
+        ramp: f32,
+    },
+    /// Extra wind on top of `dynamics.wind`: direction (world), strength (force per strand) and gustiness.
+    Wind {
+        start: f32,
+        end: f32,
+        direction: [f32; 3],
+        strength: f32,
+        #[serde(default)]
+        gusts: f32,
+        #[serde(default = "default_ramp")]
+        ramp: f32,
+    },
+}
+
+fn default_ramp() -> f32 {
+    0.3
+}
+
+#[derive(Debug, Clone, PartialEq, Default, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct Scenario {
+    pub events: Vec<Event>,
+}
+
+/// The object's rigid placement at one instant: rotation about y through `centre`, then translation.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Pose {
+    pub angle: f32,
+    pub translation: Vec3,
+}
+
+impl Pose {
+    pub fn rotation(&self) -> Mat3 {
+        Mat3::from_rotation_y(self.angle)
+    }
+
+    /// Model → world.
+    pub fn matrix(&self, centre: Vec3) -> Mat4 {
+        Mat4::from_translation(centre + self.translation)
+            * Mat4::from_rotation_y(self.angle)
+            * Mat4::from_translation(-centre)
+    }
+}
+
+/// 0 → 1 → 0 over [start, end] with smooth ramps of `ramp` seconds.
+fn envelope(t: f32, start: f32, end: f32, ramp: f32) -> f32 {
+    if t <= start || t >= end {
+        return 0.0;
+    }
+    let ramp = ramp.max(1e-4).min((end - start) * 0.5);
+    let smooth = |x: f32| {
+        let x = x.clamp(0.0, 1.0);
+        x * x * (3.0 - 2.0 * x)
+    };
+    smooth((t - start) / ramp).min(smooth((end - t) / ramp))
+}
+
+/// ∫ envelope from `start` to t, by the trapezoid rule on a fixed grid (deterministic, smooth enough).
+fn envelope_integral(t: f32, start: f32, end: f32, ramp: f32) -> f32 {
+    let upper = t.min(end);
+    if upper <= start {
+        return 0.0;
+    }
+    let steps = 256;
+    let h = (upper - start) / steps as f32;
+    let sum: f32 = (0..=steps)
+        .map(|i| {
+            envelope(start + i as f32 * h, start, end, ramp)
+                * if i == 0 || i == steps { 0.5 } else { 1.0 }
+        })
+        .sum();
+    sum * h
+}
+
+impl Scenario {
+    /// Where the object is at time t; `radius` scales shake amplitudes.
+    pub fn pose(&self, t: f32, radius: f32) -> Pose {
+        let mut pose = Pose {
+            angle: 0.0,
+            translation: Vec3::ZERO,
+        };
+        for event in &self.events {
+            match *event {
+                Event::Spin {
+                    start,
+                    end,
+                    speed,
+                    ramp,
+                } => pose.angle += speed.to_radians() * envelope_integral(t, start, end, ramp),
+                Event::Shake {
+                    start,
+                    end,
+                    amplitude,
+                    frequency,
+                    ramp,
+                } => {
+                    let phase = std::f32::consts::TAU * frequency * (t - start);
+                    pose.translation += Vec3::from_array(amplitude)
+                        * radius
+                        * phase.sin()
+                        * envelope(t, start, end, ramp);
+                }
+                Event::Wind { .. } => {}
+            }
+        }
+        pose
+    }
+
+    /// The wind events' force and gustiness at time t (world space), eased in and out.
+    pub fn wind(&self, t: f32) -> (Vec3, f32) {
+        let (mut force, mut gusts) = (Vec3::ZERO, 0.0f32);
+        for event in &self.events {
+            if let Event::Wind {
+                start,
+                end,
+                direction,
+                strength,
+                gusts: g,
+                ramp,
+            } = *event
+            {
+                let e = envelope(t, start, end, ramp);
+                force += Vec3::from_array(direction).normalize_or_zero() * strength * e;
+                gusts = gusts.max(g * e);
+            }
+        }
+        (force, gusts)
+    }
+
+    /// The last instant any event is active (0 for a static scenario).
+    pub fn end(&self) -> f32 {
+        self.events
+            .iter()
+            .map(|e| match *e {
+                Event::Spin { end, .. } | Event::Shake { end, .. } | Event::Wind { end, .. } => end,
+            })
+            .fold(0.0, f32::max)
+    }
+
+    pub fn validate(&self) -> Result<(), String> {
+        for (i, event) in self.events.iter().enumerate() {
+            let (start, end, ramp, numbers): (f32, f32, f32, Vec<f32>) = match event {
+                Event::Spin {
+                    start,
+                    end,
+                    speed,
+                    ramp,
+                } => (*start, *end, *ramp, vec![*speed]),
+                Event::Shake {
+                    start,
+                    end,
+                    amplitude,
+                    frequency,
+                    ramp,
+                } => (
+                    *start,
+                    *end,
+                    *ramp,
+                    [&amplitude[..], &[*frequency]].concat(),
+                ),
+                Event::Wind {
+                    start,
+                    end,
+                    direction,
+                    strength,
+                    gusts,
+                    ramp,
+                } => (
+                    *start,
+                    *end,
+                    *ramp,
+                    [&direction[..], &[*strength, *gusts]].concat(),
+                ),
+            };
+            let finite = [start, end, ramp]
+                .iter()
+                .chain(&numbers)
+                .all(|v| v.is_finite());
+            if !finite || start < 0.0 || end <= start || ramp < 0.0 {
+                return Err(format!(
+                    "scenario.events[{i}]: needs finite values with 0 ≤ start < end and ramp ≥ 0"
+                ));
+            }
+        }
+        Ok(())
+    }
+}
+
+/// The rigid motion's derivatives at t, in the model frame: what the strands feel as inertial forces.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Motion {
+    /// Model → world rotation.
+    pub rotation: Mat3,
+    /// Angular velocity and acceleration, model frame (rad/s, rad/s²).
+    pub angular_velocity: Vec3,
+    pub angular_acceleration: Vec3,
+    /// Linear acceleration of the centre, model frame (mesh units/s²).
+    pub linear_acceleration: Vec3,
+}
+
+impl Motion {
+    /// Differentiates the scenario's pose numerically (central differences, fixed h): generic over
+    /// any kind of motion an event can describe.
+    pub fn at(scenario: &Scenario, t: f32, radius: f32) -> Motion {
+        let h = 1e-3;
+        let (before, now, after) = (
+            scenario.pose(t - h, radius),
+            scenario.pose(t, radius),
+            scenario.pose(t + h, radius),
+        );
+        let rotation = now.rotation();
+        let accel_world =
+            (after.translation - 2.0 * now.translation + before.translation) / (h * h);
+        // Rotation about y only: the y axis is the same in both frames.
+        let omega = (after.angle - before.angle) / (2.0 * h);
+        let alpha = (after.angle - 2.0 * now.angle + before.angle) / (h * h);
+        Motion {
+            rotation,
+            angular_velocity: Vec3::Y * omega,
+            angular_acceleration: Vec3::Y * alpha,
+            linear_acceleration: rotation.transpose() * accel_world,
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn spin() -> Scenario {
+        Scenario {
+            events: vec![Event::Spin {
+                start: 0.0,
+                end: 2.0,
+                speed: 90.0,
+                ramp: 0.2,
+            }],
+        }
+    }
+
+    #[test]
+    fn spin_turns_at_its_speed_and_stops() {
+        let s = spin();
+        let mid = Motion::at(&s, 1.0, 1.0);
+        assert!(
+            (mid.angular_velocity.y - 90f32.to_radians()).abs() < 1e-2,
+            "{mid:?}"
+        );
+        // Total angle: full speed for 2 s minus the two half-ramps.
+        let total = s.pose(3.0, 1.0).angle.to_degrees();
+        assert!((total - 90.0 * 1.8).abs() < 0.5, "{total}");
+        assert_eq!(Motion::at(&s, 2.5, 1.0).angular_velocity, Vec3::ZERO);
+        assert!(Motion::at(&s, 0.1, 1.0).angular_acceleration.y > 0.0);
+    }
+
+    #[test]
+    fn shake_accelerates_and_static_is_still() {
+        let s = Scenario {
+            events: vec![Event::Shake {
+                start: 0.0,
+                end: 4.0,
+                amplitude: [0.1, 0.0, 0.0],
+                frequency: 2.0,
+                ramp: 0.1,
+            }],
+        };
+        let peak = Motion::at(&s, 1.125, 1.0); // sin at its maximum: acceleration −(2πf)²·A
+        let expected = -(std::f32::consts::TAU * 2.0).powi(2) * 0.1;
+        assert!(
+            (peak.linear_acceleration.x - expected).abs() < 0.05 * expected.abs(),
+            "{peak:?}"
+        );
+        let still = Motion::at(&Scenario::default(), 1.0, 1.0);
+        assert_eq!(
+            (still.angular_velocity, still.linear_acceleration),
+            (Vec3::ZERO, Vec3::ZERO)
+        );
+    }
+
+    #[test]
+    fn events_parse_from_toml_and_are_checked() {
+        let s: Scenario = toml::from_str("[[events]]\nkind = \"wind\"\nstart = 1.0\nend = 3.0\ndirection = [1, 0, 0]\nstrength = 5.0\n").unwrap();
+        assert!(s.validate().is_ok());
+        assert_eq!(s.wind(2.0).0, Vec3::new(5.0, 0.0, 0.0));
+        assert_eq!(s.end(), 3.0);
+        let bad: Scenario =
+            toml::from_str("[[events]]\nkind = \"spin\"\nstart = 2.0\nend = 1.0\nspeed = 10.0\n")
+                .unwrap();
+        assert!(bad.validate().unwrap_err().contains("events[0]"));
+        assert!(toml::from_str::<Scenario>(
+            "[[events]]\nkind = \"spin\"\nstart = 0.0\nend = 1.0\nsped = 1.0\n"
+        )
+        .is_err());
+    }
+}
