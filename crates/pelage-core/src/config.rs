@@ -6,8 +6,10 @@ use std::path::{Path, PathBuf};
 use serde::{Deserialize, Serialize};
 
 use crate::camera::CameraConfig;
+use crate::dynamics::DynamicsConfig;
 use crate::fur_texture::FurTextureParams;
 use crate::mesh::TorusParams;
+use crate::scenario::Scenario;
 use crate::shells::{ControlPoint, MAX_LAYERS};
 
 #[derive(Debug, Clone, PartialEq, Default, Serialize, Deserialize)]
@@ -19,6 +21,17 @@ pub struct Config {
     pub output: OutputConfig,
     /// The embedded default mesh, used when no mesh file is given.
     pub torus: TorusParams,
+    pub dynamics: DynamicsConfig,
+    pub wetness: WetnessConfig,
+    /// What happens over time in `pelage animate`.
+    pub scenario: Scenario,
+}
+
+#[derive(Debug, Clone, PartialEq, Default, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct WetnessConfig {
+    /// Wetness ρ everywhere, 0 (dry) to 1 (soaked): wet fur loses its curl (α = (1 − ρ)Kα·h).
+    pub global: f32,
 }
 
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -123,6 +136,8 @@ pub enum ConfigError {
         line: usize,
         message: String,
     },
+    #[error("{0}")]
+    Invalid(String),
     #[error("{key} = {value} is out of range (allowed: {allowed})")]
     OutOfRange {
         key: &'static str,
@@ -224,6 +239,35 @@ impl Config {
         )?;
         check("shading.shadow", s.shadow, 1.0, 100.0)?;
         check("shading.skin_brightness", s.skin_brightness, 0.0, 1.0)?;
+        let d = &self.dynamics;
+        check("dynamics.stiffness", d.stiffness, 0.0, 1e6)?;
+        check("dynamics.mass", d.mass, 1e-4, 1e4)?;
+        check("dynamics.damping", d.damping, 0.0, 1e5)?;
+        check("dynamics.substep", d.substep, 1e-4, 0.1)?;
+        check("dynamics.settle", d.settle, 0.0, 60.0)?;
+        check("dynamics.wind.strength", d.wind.strength, -1e5, 1e5)?;
+        check("dynamics.wind.gusts", d.wind.gusts, 0.0, 10.0)?;
+        check(
+            "dynamics.wind.gust_frequency",
+            d.wind.gust_frequency,
+            0.0,
+            100.0,
+        )?;
+        check("dynamics.wind.gust_scale", d.wind.gust_scale, 1e-3, 1e3)?;
+        for (key, value) in [
+            ("dynamics.gravity", d.gravity),
+            ("dynamics.wind.direction", d.wind.direction),
+        ] {
+            if value.iter().any(|v| !v.is_finite() || v.abs() > 1e5) {
+                return Err(ConfigError::OutOfRange {
+                    key,
+                    value: format!("{value:?}"),
+                    allowed: "finite numbers up to 1e5".into(),
+                });
+            }
+        }
+        check("wetness.global", self.wetness.global, 0.0, 1.0)?;
+        self.scenario.validate().map_err(ConfigError::Invalid)?;
         check("output.width", o.width, 1, 8192)?;
         check("output.height", o.height, 1, 8192)?;
         if o.msaa != 1 && o.msaa != 4 {

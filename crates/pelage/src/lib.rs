@@ -28,11 +28,14 @@ pub mod renderer;
 pub mod resources;
 pub mod uniforms;
 
+pub use glam;
 pub use pelage_core as core;
 pub use pelage_core::{Camera, Config, FurAssets, Mesh};
 
 pub use context::{GpuContext, GpuError};
-pub use offscreen::{render_image, OffscreenTarget, RenderTimings, RenderedImage};
+pub use offscreen::{
+    render_image, OffscreenRenderer, OffscreenTarget, RenderTimings, RenderedImage,
+};
 pub use passes::TargetDesc;
 pub use renderer::{FrameTarget, FurRenderer};
 

@@ -2,6 +2,8 @@
 
 use std::time::{Duration, Instant};
 
+use glam::Mat4;
+use pelage_core::dynamics::FurSimulation;
 use pelage_core::{Camera, Config, FurAssets};
 
 use crate::context::{supports_msaa4, GpuContext};
@@ -185,6 +187,8 @@ pub struct RenderedImage {
 pub struct RenderTimings {
     /// Uploading assets and building pipelines.
     pub setup: Duration,
+    /// Settling or stepping the strand dynamics.
+    pub simulate: Duration,
     /// Submitting one frame and waiting for the GPU to finish it.
     pub frame: Duration,
     /// Copying the picture back to memory.
@@ -220,58 +224,106 @@ pub fn check_limits(
     Ok(())
 }
 
-/// Renders one frame of `assets` as `config` says, with the camera framed on the mesh.
+/// A fur renderer bound to an offscreen target and a framed camera: made once, reused for every
+/// frame of an animation.
+pub struct OffscreenRenderer {
+    pub target: OffscreenTarget,
+    pub renderer: FurRenderer,
+    pub camera: Camera,
+}
+
+impl OffscreenRenderer {
+    pub fn new(
+        ctx: &GpuContext,
+        assets: &FurAssets,
+        config: &Config,
+    ) -> Result<OffscreenRenderer, String> {
+        check_limits(&ctx.adapter, assets, config)?;
+        let (width, height) = (config.output.width, config.output.height);
+        let msaa = config.output.msaa == 4 && supports_msaa4(&ctx.adapter, OUTPUT_FORMAT);
+        let target = OffscreenTarget::new(&ctx.device, width, height, if msaa { 4 } else { 1 });
+        let renderer = FurRenderer::new(&ctx.device, &ctx.queue, assets, target.target_desc());
+        let aspect = width as f32 / height as f32;
+        let camera = Camera::framing(
+            &assets.mesh.positions,
+            assets.fur_length(config),
+            &config.camera,
+            aspect,
+        );
+        Ok(OffscreenRenderer {
+            target,
+            renderer,
+            camera,
+        })
+    }
+
+    /// Draws one frame with the object at `model` and the fur tips at `tips`, and reads it back.
+    pub fn render(
+        &self,
+        ctx: &GpuContext,
+        assets: &FurAssets,
+        config: &Config,
+        model: Mat4,
+        tips: &[[f32; 3]],
+    ) -> Result<(Vec<u8>, RenderTimings), String> {
+        let start = Instant::now();
+        self.renderer
+            .update(&ctx.queue, assets, config, &self.camera, model);
+        self.renderer.set_strands(&ctx.queue, tips);
+        let mut encoder = ctx.device.create_command_encoder(&Default::default());
+        self.target.draw(&mut encoder, &self.renderer, config);
+        ctx.queue.submit([encoder.finish()]);
+        ctx.device
+            .poll(wgpu::PollType::wait_indefinitely())
+            .map_err(|e| format!("device lost while rendering: {e}"))?;
+        let frame = start.elapsed();
+
+        let start = Instant::now();
+        let mut encoder = ctx.device.create_command_encoder(&Default::default());
+        self.target.copy_out(&mut encoder);
+        ctx.queue.submit([encoder.finish()]);
+        let rgba = self.target.read_rgba(&ctx.device)?;
+        Ok((
+            rgba,
+            RenderTimings {
+                frame,
+                readback: start.elapsed(),
+                ..Default::default()
+            },
+        ))
+    }
+}
+
+/// Renders one still frame of `assets` as `config` says: the fur settled under gravity and wind,
+/// the camera framed on the mesh.
 pub fn render_image(
     ctx: &GpuContext,
     assets: &FurAssets,
     config: &Config,
 ) -> Result<RenderedImage, String> {
-    check_limits(&ctx.adapter, assets, config)?;
     let start = Instant::now();
-    let (width, height) = (config.output.width, config.output.height);
-    let samples = if config.output.msaa == 4 && supports_msaa4(&ctx.adapter, OUTPUT_FORMAT) {
-        4
-    } else {
-        1
-    };
-    let target = OffscreenTarget::new(&ctx.device, width, height, samples);
-    let renderer = FurRenderer::new(&ctx.device, &ctx.queue, assets, target.target_desc());
-    let camera = Camera::framing(
-        &assets.mesh.positions,
-        assets.fur_length(config),
-        &config.camera,
-        width as f32 / height as f32,
-    );
-    renderer.update(&ctx.queue, assets, config, &camera);
-    ctx.device
-        .poll(wgpu::PollType::wait_indefinitely())
-        .map_err(|e| format!("device lost during setup: {e}"))?;
+    let offscreen = OffscreenRenderer::new(ctx, assets, config)?;
     let setup = start.elapsed();
-
     let start = Instant::now();
-    let mut encoder = ctx.device.create_command_encoder(&Default::default());
-    target.draw(&mut encoder, &renderer, config);
-    ctx.queue.submit([encoder.finish()]);
-    ctx.device
-        .poll(wgpu::PollType::wait_indefinitely())
-        .map_err(|e| format!("device lost while rendering: {e}"))?;
-    let frame = start.elapsed();
-
-    let start = Instant::now();
-    let mut encoder = ctx.device.create_command_encoder(&Default::default());
-    target.copy_out(&mut encoder);
-    ctx.queue.submit([encoder.finish()]);
-    let rgba = target.read_rgba(&ctx.device)?;
-    let readback = start.elapsed();
+    let mut simulation = FurSimulation::new(assets, config);
+    simulation.settle(config);
+    let simulate = start.elapsed();
+    let (rgba, timings) = offscreen.render(
+        ctx,
+        assets,
+        config,
+        simulation.model_matrix(config),
+        simulation.tips(),
+    )?;
     Ok(RenderedImage {
-        width,
-        height,
+        width: offscreen.target.width,
+        height: offscreen.target.height,
         rgba,
-        sample_count: samples,
+        sample_count: offscreen.target.sample_count,
         timings: RenderTimings {
             setup,
-            frame,
-            readback,
+            simulate,
+            ..timings
         },
     })
 }

@@ -1,7 +1,7 @@
 //! `FurRenderer`: what another wgpu program embeds. It takes a device, a queue and the target's
 //! format, and records the base and shell passes into the caller's encoder and views.
 
-use glam::Vec3;
+use glam::{Mat4, Vec3};
 use pelage_core::{Camera, Config, FurAssets};
 
 use crate::passes::{BasePass, ShellPass, TargetDesc};
@@ -42,7 +42,7 @@ pub fn fur_uniforms(assets: &FurAssets, config: &Config) -> FurUniforms {
         layer_count: assets.geometry_texture.layers,
         curl_radius: config.fur.curl_radius * fur_length,
         curl_frequency: config.fur.curl_frequency,
-        wetness: 0.0,
+        wetness: config.wetness.global,
         control_point: control_point_code(config.fur.control_point),
         specular_strength: s.specular_strength,
         specular_exponent: s.specular_exponent,
@@ -54,10 +54,11 @@ pub fn fur_uniforms(assets: &FurAssets, config: &Config) -> FurUniforms {
     }
 }
 
-pub fn view_uniforms(camera: &Camera, config: &Config) -> ViewUniforms {
+pub fn view_uniforms(camera: &Camera, model: Mat4, config: &Config) -> ViewUniforms {
     let light = Vec3::from_array(config.shading.light_direction).normalize_or(Vec3::Y);
     ViewUniforms {
         view_proj: camera.view_projection().to_cols_array_2d(),
+        model: model.to_cols_array_2d(),
         eye_position: camera.eye.to_array(),
         light_direction: light.to_array(),
         ..Default::default()
@@ -88,12 +89,14 @@ impl FurRenderer {
     }
 
     /// Writes the uniforms for this frame's configuration and camera.
+    /// `model` places the mesh in the world (identity for a still object).
     pub fn update(
         &self,
         queue: &wgpu::Queue,
         assets: &FurAssets,
         config: &Config,
         camera: &Camera,
+        model: Mat4,
     ) {
         queue.write_buffer(
             &self.resources.fur_buffer,
@@ -103,8 +106,18 @@ impl FurRenderer {
         queue.write_buffer(
             &self.resources.view_buffer,
             0,
-            bytemuck::bytes_of(&view_uniforms(camera, config)),
+            bytemuck::bytes_of(&view_uniforms(camera, model, config)),
         );
+    }
+
+    /// Uploads this frame's per-vertex tip offsets p − p0 (mesh units) in one buffer write.
+    pub fn set_strands(&self, queue: &wgpu::Queue, tips: &[[f32; 3]]) {
+        assert_eq!(
+            tips.len(),
+            self.resources.vertex_count,
+            "one tip offset per mesh vertex"
+        );
+        queue.write_buffer(&self.resources.strand_buffer, 0, bytemuck::cast_slice(tips));
     }
 
     /// Records one frame: clear, skin, then every shell.

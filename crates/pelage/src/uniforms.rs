@@ -62,6 +62,8 @@ gpu_struct! {
     /// Camera and light, once per frame.
     ViewUniforms {
         view_proj: [[f32; 4]; 4],
+        /// Model → world (rigid).
+        model: [[f32; 4]; 4],
         eye_position: [f32; 3],
         _pad0: f32,
         /// Unit vector towards the light.

@@ -7,9 +7,11 @@
 //! strand): unconditionally stable, and it never adds energy.
 
 mod carry;
+mod simulation;
 mod wind;
 
 pub use carry::VertexCarry;
+pub use simulation::FurSimulation;
 pub use wind::Gusts;
 
 use glam::Vec3;
@@ -368,7 +370,7 @@ impl Kernel {
             );
             let uniform = self.uniform.to_array();
             let gust_wind = self.gust_wind.to_array();
-            let mut d = [0.0; 3];
+            let mut q_next = [0.0; 3];
             let mut vel = [0.0; 3];
             for a in 0..3 {
                 let acc = uniform[a]
@@ -380,11 +382,15 @@ impl Kernel {
                     + c[3 + a] * v[1]
                     + c[6 + a] * v[2];
                 vel[a] = (v[a] + self.h * (acc - q[a] * self.k_over_m)) * self.denominator;
-                d[a] = n[a] + q[a] + self.h * vel[a];
+                q_next[a] = q[a] + self.h * vel[a];
             }
+            // Constrain d = n + q, but add back only the correction: q keeps its precision (it is
+            // small next to n) whenever no constraint is active.
+            let before = [n[0] + q_next[0], n[1] + q_next[1], n[2] + q_next[2]];
+            let mut d = before;
             constrain(&mut d, &mut vel, n);
             for a in 0..3 {
-                s.q[a][i] = d[a] - n[a];
+                s.q[a][i] = q_next[a] + (d[a] - before[a]);
                 s.v[a][i] = vel[a];
             }
         }

@@ -9,8 +9,8 @@ struct SkinVarying {
 @vertex
 fn vs_base(v: MeshVertex) -> SkinVarying {
     var out: SkinVarying;
-    out.clip = view.view_proj * vec4<f32>(v.position, 1.0);
-    out.normal = v.normal;
+    out.clip = view.view_proj * (view.model * vec4<f32>(v.position, 1.0));
+    out.normal = (view.model * vec4<f32>(v.normal, 0.0)).xyz;
     out.uv = v.uv;
     return out;
 }

@@ -4,6 +4,8 @@
 
 struct ViewUniforms {
     view_proj: mat4x4<f32>,
+    // Model → world, rigid: it moves normals and tangents too.
+    model: mat4x4<f32>,
     eye_position: vec3<f32>,
     _pad0: f32,
     // Unit vector towards the light.

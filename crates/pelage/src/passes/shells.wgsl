@@ -15,12 +15,12 @@ fn vs_shell(v: MeshVertex, s: StrandVertex, @builtin(instance_index) layer: u32)
     let h = f32(layer + 1u) / f32(fur.layer_count);
     let frame = StrandFrame(v.normal, v.tangent, v.bitangent, s.tip_delta);
     let rho = vertex_wetness(v.uv);
-    let world = v.position + vertex_offset(h, frame, rho);
+    let world = (view.model * vec4<f32>(v.position + vertex_offset(h, frame, rho), 1.0)).xyz;
     var out: ShellVarying;
     out.clip = view.view_proj * vec4<f32>(world, 1.0);
     out.world = world;
     out.uv = v.uv;
-    out.tangent = strand_tangent(h, frame, rho);
+    out.tangent = (view.model * vec4<f32>(strand_tangent(h, frame, rho), 0.0)).xyz;
     out.height = h;
     out.layer = layer;
     return out;

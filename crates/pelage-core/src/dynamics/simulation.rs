@@ -1,0 +1,173 @@
+//! Drives the strands through a scenario at fixed time steps and hands the renderer what it needs
+//! each frame: the model transform and the per-vertex tip offsets p − p0.
+
+use glam::{Mat4, Vec3};
+
+use super::{Forcing, StrandSystem, VertexCarry};
+use crate::assets::FurAssets;
+use crate::config::Config;
+use crate::scenario::Motion;
+
+pub struct FurSimulation {
+    strands: StrandSystem,
+    carry: VertexCarry,
+    /// Per render vertex, mesh units: what the shell pass reads as `tip_delta`.
+    tips: Vec<[f32; 3]>,
+    centre: Vec3,
+    radius: f32,
+    fur_length: f32,
+    time: f32,
+}
+
+impl FurSimulation {
+    pub fn new(assets: &FurAssets, config: &Config) -> FurSimulation {
+        let bounds = assets.mesh.bounds();
+        let fur_length = assets.fur_length(config);
+        FurSimulation {
+            strands: StrandSystem::new(
+                &assets.mesh,
+                fur_length,
+                bounds.center(),
+                &config.dynamics.wind,
+            ),
+            carry: VertexCarry::new(&assets.mesh),
+            tips: vec![[0.0; 3]; assets.mesh.positions.len()],
+            centre: bounds.center(),
+            radius: bounds.radius(),
+            fur_length,
+            time: 0.0,
+        }
+    }
+
+    /// Seconds of scenario time simulated so far.
+    pub fn time(&self) -> f32 {
+        self.time
+    }
+
+    pub fn strands(&self) -> &StrandSystem {
+        &self.strands
+    }
+
+    fn forcing(&self, config: &Config, t: f32) -> Forcing {
+        let (wind, gusts) = config.scenario.wind(t);
+        let motion = Motion::at(&config.scenario, t, self.radius);
+        Forcing::new(&config.dynamics, wind, gusts, &motion, self.fur_length, t)
+    }
+
+    /// Brings the fur to rest under the conditions at t = 0 (`dynamics.settle` seconds, clock held).
+    pub fn settle(&mut self, config: &Config) {
+        if config.dynamics.enabled {
+            let forcing = Forcing {
+                time: 0.0,
+                ..self.forcing(config, 0.0)
+            };
+            let h = config.dynamics.substep;
+            for _ in 0..(config.dynamics.settle / h).ceil() as usize {
+                self.strands.substep(&config.dynamics, h, &forcing);
+            }
+        }
+        self.update_tips();
+    }
+
+    /// Advances the scenario by `dt` in fixed substeps, each with the motion and wind of its instant.
+    pub fn advance(&mut self, config: &Config, dt: f32) {
+        if !(dt > 0.0) {
+            return;
+        }
+        let count = (dt / config.dynamics.substep).ceil().max(1.0) as usize;
+        let h = dt / count as f32;
+        for i in 0..count {
+            let t = self.time + (i as f32 + 1.0) * h;
+            if config.dynamics.enabled {
+                let forcing = self.forcing(config, t);
+                self.strands.substep(&config.dynamics, h, &forcing);
+            }
+        }
+        self.time += dt;
+        self.update_tips();
+    }
+
+    fn update_tips(&mut self) {
+        let strands = &self.strands;
+        self.carry
+            .carry(|f| strands.offset(f), self.fur_length, &mut self.tips);
+    }
+
+    pub fn tips(&self) -> &[[f32; 3]] {
+        &self.tips
+    }
+
+    /// Model → world at the current time.
+    pub fn model_matrix(&self, config: &Config) -> Mat4 {
+        config
+            .scenario
+            .pose(self.time, self.radius)
+            .matrix(self.centre)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::mesh::{torus, TorusParams};
+    use crate::scenario::{Event, Scenario};
+
+    fn assets(config: &Config) -> FurAssets {
+        let mesh = torus(&TorusParams {
+            major_segments: 12,
+            minor_segments: 8,
+            ..Default::default()
+        })
+        .unwrap();
+        FurAssets::prepare(mesh, config).unwrap()
+    }
+
+    #[test]
+    fn gravity_settles_and_a_static_scenario_stays_put() {
+        let mut config = Config::default();
+        config.fur.texture.size = 16;
+        let assets = assets(&config);
+        let mut sim = FurSimulation::new(&assets, &config);
+        sim.settle(&config);
+        let settled = sim.tips().to_vec();
+        assert!(
+            settled.iter().any(|t| t[1] < -1e-3),
+            "gravity must pull some tips down"
+        );
+        sim.advance(&config, 0.5);
+        let drift = sim
+            .tips()
+            .iter()
+            .zip(&settled)
+            .map(|(a, b)| (Vec3::from_array(*a) - Vec3::from_array(*b)).length())
+            .fold(0.0, f32::max);
+        assert!(
+            drift < 1e-3 * assets.fur_length(&config),
+            "a settled static scene drifted by {drift}"
+        );
+    }
+
+    #[test]
+    fn a_spin_moves_the_model_and_the_fur() {
+        let mut config = Config::default();
+        config.fur.texture.size = 16;
+        config.scenario = Scenario {
+            events: vec![Event::Spin {
+                start: 0.0,
+                end: 2.0,
+                speed: 180.0,
+                ramp: 0.5,
+            }],
+        };
+        let assets = assets(&config);
+        let mut sim = FurSimulation::new(&assets, &config);
+        sim.settle(&config);
+        let before = sim.tips().to_vec();
+        assert_eq!(sim.model_matrix(&config), Mat4::IDENTITY);
+        for _ in 0..20 {
+            sim.advance(&config, 1.0 / 30.0);
+        }
+        assert_ne!(sim.model_matrix(&config), Mat4::IDENTITY);
+        assert_ne!(sim.tips(), &before[..]);
+    }
+}
