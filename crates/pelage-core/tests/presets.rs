@@ -8,7 +8,7 @@ fn shipped_presets_are_valid() {
         let path = entry.unwrap().path();
         if path.extension().is_some_and(|e| e == "toml") {
             let config = pelage_core::Config::load(&path).unwrap_or_else(|e| panic!("{e}"));
-            if !path.ends_with("paper-torus.toml") {
+            if !path.ends_with("paper-torus.toml") && !path.ends_with("fig7-straight.toml") {
                 assert_ne!(
                     config,
                     pelage_core::Config::default(),
@@ -24,4 +24,22 @@ fn shipped_presets_are_valid() {
         "only {count} presets found in {}",
         folder.display()
     );
+}
+
+#[test]
+fn figure_7_presets_carry_the_papers_curls() {
+    let folder = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../../presets");
+    for (name, radius, frequency) in [
+        ("straight", 0.0, 0.0),
+        ("wavy", 0.05, 1.0),
+        ("large-curls", 0.039, 2.3),
+        ("small-curls", 0.009, 7.2),
+    ] {
+        let config = pelage_core::Config::load(&folder.join(format!("fig7-{name}.toml"))).unwrap();
+        assert_eq!(
+            (config.fur.curl_radius, config.fur.curl_frequency),
+            (radius, frequency),
+            "{name}"
+        );
+    }
 }

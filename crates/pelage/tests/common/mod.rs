@@ -36,6 +36,37 @@ pub fn scene_config(name: &str) -> Config {
     Config::load(&scene_path(name, "toml")).unwrap_or_else(|e| panic!("{e}"))
 }
 
+/// A shipped preset from `presets/`, shrunk to test size (256×192, 12 layers).
+pub fn preset_config(name: &str) -> Config {
+    let path = Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("../../presets")
+        .join(format!("{name}.toml"));
+    let mut config = Config::load(&path).unwrap_or_else(|e| panic!("{e}"));
+    (config.output.width, config.output.height, config.fur.layers) = (256, 192, 12);
+    config.camera.distance = Some(4.6);
+    config
+}
+
+/// Fraction of each image half (left, right) covered by the furry object.
+pub fn half_coverage(image: &RenderedImage, config: &Config) -> (f64, f64) {
+    let bg = config
+        .shading
+        .background
+        .map(|c| (c * 255.0).round() as i32);
+    let (mut left, mut right) = (0usize, 0usize);
+    for (i, p) in image.rgba.chunks(4).enumerate() {
+        if (0..3).any(|c| (p[c] as i32 - bg[c]).abs() > 6) {
+            if (i as u32 % image.width) < image.width / 2 {
+                left += 1;
+            } else {
+                right += 1;
+            }
+        }
+    }
+    let half = (image.width * image.height / 2) as f64;
+    (left as f64 / half, right as f64 / half)
+}
+
 /// Renders the torus as `config` says.
 pub fn render(ctx: &GpuContext, config: &Config) -> RenderedImage {
     let assets = FurAssets::prepare(torus(&config.torus).unwrap(), config).unwrap();
