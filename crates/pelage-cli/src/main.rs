@@ -1,7 +1,10 @@
 //! `pelage`: render furry meshes from the command line. Every failure is one line on stderr and
 //! exit code 2; nothing panics on bad input.
 
+mod animate;
+mod progress;
 mod render;
+mod scene;
 
 use std::process::ExitCode;
 
@@ -28,6 +31,8 @@ struct Cli {
 enum Command {
     /// Render one frame of a furry mesh to a PNG file.
     Render(render::RenderArgs),
+    /// Render a scenario (object motion, wind, gravity) to numbered PNGs, optionally a video.
+    Animate(animate::AnimateArgs),
     /// Print the GPU adapter, backend, driver and limits Pelage would use.
     Info,
 }
@@ -35,6 +40,7 @@ enum Command {
 fn run(cli: Cli) -> Result<(), String> {
     match cli.command {
         Command::Render(args) => render::run(args),
+        Command::Animate(args) => animate::run(args),
         Command::Info => {
             let ctx = pelage::GpuContext::headless().map_err(|e| e.to_string())?;
             print!("{}", ctx.describe());

@@ -1,95 +1,22 @@
-//! `pelage render`: one frame to a PNG, with every main parameter as a flag over an optional preset.
+//! `pelage render`: one still frame to a PNG.
 
 use std::path::{Path, PathBuf};
 use std::time::Instant;
 
 use clap::Args;
-use pelage::core::mesh::torus;
 use pelage::core::output::write_png;
-use pelage::core::shells::ControlPoint;
-use pelage::{Config, FurAssets, GpuContext, Mesh};
+use pelage::{FurAssets, GpuContext};
 
-/// Flags override the preset, which overrides the defaults.
+use crate::scene::SceneArgs;
+
 #[derive(Args)]
 pub struct RenderArgs {
-    /// Mesh to render: .obj, .obj.gz or .ply, with UVs. Default: the procedural torus (9,360 triangles).
-    pub mesh: Option<PathBuf>,
+    #[command(flatten)]
+    pub scene: SceneArgs,
     /// Output PNG file, written atomically.
     #[arg(short, long, default_value = "pelage.png")]
     pub output: PathBuf,
-    /// TOML preset (see presets/); keys it leaves out keep their defaults.
-    #[arg(long, value_name = "FILE")]
-    pub preset: Option<PathBuf>,
-    /// Image width in pixels [default: 800].
-    #[arg(long)]
-    pub width: Option<u32>,
-    /// Image height in pixels [default: 600].
-    #[arg(long)]
-    pub height: Option<u32>,
-    /// Number of shells N, 1 to 256 [default: 16].
-    #[arg(long)]
-    pub layers: Option<u32>,
-    /// Fur length L0 as a fraction of the mesh's bounding radius [default: 0.12].
-    #[arg(long)]
-    pub length: Option<f32>,
-    /// Repeats of the fur tile over the UV square [default: 5].
-    #[arg(long)]
-    pub tiling: Option<f32>,
-    /// Strands per fur tile [default: 1400].
-    #[arg(long)]
-    pub density: Option<u32>,
-    /// Strand radius at the root, in texels of the 256-texel tile [default: 2.4].
-    #[arg(long)]
-    pub root_radius: Option<f32>,
-    /// Tip thinning, 0 (cylinders) to 1 (pointed) [default: 0.8].
-    #[arg(long)]
-    pub taper: Option<f32>,
-    /// Shortest strand as a fraction of the fur length, 0 to 1 [default: 0.6].
-    #[arg(long)]
-    pub length_min: Option<f32>,
-    /// Seed of the fur texture and procedural colours [default: 1].
-    #[arg(long)]
-    pub seed: Option<u64>,
-    /// Curl radius Kα relative to the fur length (Figure 7: 0.05 wavy, 0.009 small curls) [default: 0].
-    #[arg(long)]
-    pub curl_radius: Option<f32>,
-    /// Curl frequency ω in radians over the strand (Figure 7: 1.0 wavy, 7.2 small curls) [default: 0].
-    #[arg(long)]
-    pub curl_frequency: Option<f32>,
-    /// Strand Bézier control point: midpoint (even layers) or literal (the paper's p0) [default: midpoint].
-    #[arg(long, value_parser = parse_control_point)]
-    pub control_point: Option<ControlPoint>,
-    /// Fur colour texture, PNG or JPEG [default: a procedural two-tone coat].
-    #[arg(long, value_name = "FILE")]
-    pub color_texture: Option<PathBuf>,
-    /// Direction towards the light, world space, as X,Y,Z [default: 0.4,0.8,0.45].
-    #[arg(long, value_name = "X,Y,Z", value_parser = parse_vec3, allow_hyphen_values = true)]
-    pub light: Option<[f32; 3]>,
-    /// Specular strength K_s [default: 0.25].
-    #[arg(long)]
-    pub specular: Option<f32>,
-    /// Specular (Phong) exponent p [default: 30].
-    #[arg(long)]
-    pub shininess: Option<f32>,
-    /// Shadow constant K_shadow ≥ 1; inner layers are darkened by γ = (K_shadow − 1 + h)/K_shadow [default: 2].
-    #[arg(long)]
-    pub shadow: Option<f32>,
-    /// Camera yaw about the vertical axis, degrees [default: 20].
-    #[arg(long, allow_hyphen_values = true)]
-    pub yaw: Option<f32>,
-    /// Camera pitch above the horizon, degrees [default: 35].
-    #[arg(long, allow_hyphen_values = true)]
-    pub pitch: Option<f32>,
-    /// Camera distance from the mesh centre, mesh units [default: frame the furry mesh].
-    #[arg(long)]
-    pub distance: Option<f32>,
-    /// Vertical field of view, degrees [default: 35].
-    #[arg(long)]
-    pub fov: Option<f32>,
-    /// Samples per pixel, 1 or 4; 4 falls back to 1 where unsupported [default: 4].
-    #[arg(long)]
-    pub msaa: Option<u32>,
-    /// Print where the time went (texture generation, setup, GPU frame, read-back).
+    /// Print where the time went (mesh, fur texture, GPU setup, dynamics, frame, read-back).
     #[arg(long)]
     pub timings: bool,
     /// Print the effective configuration as TOML (a starting point for a preset) and exit.
@@ -97,79 +24,7 @@ pub struct RenderArgs {
     pub print_config: bool,
 }
 
-fn parse_vec3(text: &str) -> Result<[f32; 3], String> {
-    let parts: Vec<f32> = text
-        .split(',')
-        .map(|p| p.trim().parse::<f32>())
-        .collect::<Result<_, _>>()
-        .map_err(|_| format!("`{text}` is not X,Y,Z"))?;
-    parts
-        .try_into()
-        .map_err(|_| format!("`{text}` needs exactly three numbers X,Y,Z"))
-}
-
-fn parse_control_point(text: &str) -> Result<ControlPoint, String> {
-    match text {
-        "midpoint" => Ok(ControlPoint::Midpoint),
-        "literal" => Ok(ControlPoint::Literal),
-        _ => Err(format!("`{text}` is not midpoint or literal")),
-    }
-}
-
-fn set<T>(slot: &mut T, value: Option<T>) {
-    if let Some(v) = value {
-        *slot = v;
-    }
-}
-
-impl RenderArgs {
-    /// Defaults, then the preset, then the flags; validated once at the end.
-    pub fn config(&self) -> Result<Config, String> {
-        let mut c = match &self.preset {
-            Some(path) => Config::load(path).map_err(|e| e.to_string())?,
-            None => Config::default(),
-        };
-        set(&mut c.output.width, self.width);
-        set(&mut c.output.height, self.height);
-        set(&mut c.output.msaa, self.msaa);
-        set(&mut c.fur.layers, self.layers);
-        set(&mut c.fur.length, self.length);
-        set(&mut c.fur.tiling, self.tiling);
-        set(&mut c.fur.texture.density, self.density);
-        set(&mut c.fur.texture.root_radius, self.root_radius);
-        set(&mut c.fur.texture.taper, self.taper);
-        set(&mut c.fur.texture.length_min, self.length_min);
-        set(&mut c.fur.texture.seed, self.seed);
-        set(&mut c.fur.curl_radius, self.curl_radius);
-        set(&mut c.fur.curl_frequency, self.curl_frequency);
-        set(&mut c.fur.control_point, self.control_point);
-        if self.color_texture.is_some() {
-            c.fur.color_texture = self.color_texture.clone();
-        }
-        set(&mut c.shading.light_direction, self.light);
-        set(&mut c.shading.specular_strength, self.specular);
-        set(&mut c.shading.specular_exponent, self.shininess);
-        set(&mut c.shading.shadow, self.shadow);
-        set(&mut c.camera.yaw, self.yaw);
-        set(&mut c.camera.pitch, self.pitch);
-        set(&mut c.camera.fov, self.fov);
-        if self.distance.is_some() {
-            c.camera.distance = self.distance;
-        }
-        c.validate().map_err(|e| e.to_string())?;
-        Ok(c)
-    }
-}
-
-/// Loads the mesh named on the command line, or builds the default torus.
-pub fn load_mesh(path: Option<&Path>, config: &Config) -> Result<Mesh, String> {
-    match path {
-        Some(path) => Mesh::load(path).map_err(|e| e.to_string()),
-        None => torus(&config.torus).map_err(|e| format!("torus: {e}")),
-    }
-}
-
-fn check_output(path: &Path) -> Result<(), String> {
+pub fn check_output(path: &Path) -> Result<(), String> {
     let is_png = path
         .extension()
         .is_some_and(|e| e.eq_ignore_ascii_case("png"));
@@ -190,14 +45,14 @@ fn check_output(path: &Path) -> Result<(), String> {
 }
 
 pub fn run(args: RenderArgs) -> Result<(), String> {
-    let config = args.config()?;
+    let config = args.scene.config()?;
     if args.print_config {
         print!("{}", config.to_toml());
         return Ok(());
     }
     check_output(&args.output)?;
     let start = Instant::now();
-    let mesh = load_mesh(args.mesh.as_deref(), &config)?;
+    let mesh = crate::scene::load_mesh(args.scene.mesh.as_deref(), &config)?;
     let loaded = start.elapsed();
     let triangles = mesh.triangle_count();
     let assets = FurAssets::prepare(mesh, &config).map_err(|e| e.to_string())?;

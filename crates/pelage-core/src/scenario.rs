@@ -100,6 +100,35 @@ fn envelope_integral(t: f32, start: f32, end: f32, ramp: f32) -> f32 {
 }
 
 impl Scenario {
+    /// A 4-second showcase: spin up and stop, a shake, then a gusty wind.
+    pub fn demo() -> Scenario {
+        Scenario {
+            events: vec![
+                Event::Spin {
+                    start: 0.0,
+                    end: 1.6,
+                    speed: 180.0,
+                    ramp: 0.4,
+                },
+                Event::Shake {
+                    start: 1.8,
+                    end: 2.6,
+                    amplitude: [0.05, 0.0, 0.0],
+                    frequency: 3.0,
+                    ramp: 0.15,
+                },
+                Event::Wind {
+                    start: 2.6,
+                    end: 4.0,
+                    direction: [1.0, 0.0, 0.4],
+                    strength: 35.0,
+                    gusts: 0.6,
+                    ramp: 0.3,
+                },
+            ],
+        }
+    }
+
     /// Where the object is at time t; `radius` scales shake amplitudes.
     pub fn pose(&self, t: f32, radius: f32) -> Pose {
         let mut pose = Pose {

@@ -1,0 +1,209 @@
+//! `pelage animate`: a scenario (object motion, wind, gravity) rendered to numbered PNGs at fixed
+//! time steps, optionally piped to ffmpeg as a video. The same inputs give identical frames.
+
+use std::io::Write;
+use std::path::{Path, PathBuf};
+use std::process::{Child, Command, Stdio};
+use std::time::{Duration, Instant};
+
+use clap::Args;
+use pelage::core::dynamics::FurSimulation;
+use pelage::core::output::write_png;
+use pelage::core::scenario::{Event, Scenario};
+use pelage::{Config, FurAssets, GpuContext, OffscreenRenderer};
+
+use crate::progress::Progress;
+use crate::scene::SceneArgs;
+
+#[derive(Args)]
+pub struct AnimateArgs {
+    #[command(flatten)]
+    pub scene: SceneArgs,
+    /// Number of frames to render.
+    #[arg(long, default_value_t = 120)]
+    pub frames: u32,
+    /// Frames per second of scenario time (the simulation steps at dynamics.substep regardless).
+    #[arg(long, default_value_t = 30.0)]
+    pub fps: f32,
+    /// Folder for frame_00000.png, frame_00001.png, …; created if missing.
+    #[arg(long, default_value = "frames")]
+    pub output_dir: PathBuf,
+    /// Also encode the frames as a video (e.g. out.mp4) with ffmpeg, which must be on PATH.
+    #[arg(long, value_name = "FILE")]
+    pub video: Option<PathBuf>,
+    /// Turntable spin over the whole animation, degrees per second, added to the scenario.
+    #[arg(long, allow_hyphen_values = true)]
+    pub spin: Option<f32>,
+    /// No scripted motion or wind: ignore the preset's scenario and the built-in demo.
+    #[arg(long = "static")]
+    pub still: bool,
+}
+
+/// The preset's scenario, or the built-in demo when it has none; `--spin` and `--static` adjust it.
+fn scenario(args: &AnimateArgs, config: &mut Config) {
+    let duration = args.frames as f32 / args.fps;
+    if args.still {
+        config.scenario = Scenario::default();
+        return;
+    }
+    if let Some(speed) = args.spin {
+        config.scenario.events.push(Event::Spin {
+            start: 0.0,
+            end: duration + 1.0,
+            speed,
+            ramp: 0.5,
+        });
+    } else if config.scenario.events.is_empty() {
+        eprintln!("note: the preset has no [[scenario.events]]; playing the built-in demo (spin, shake, wind). --static for none.");
+        config.scenario = Scenario::demo();
+    }
+}
+
+fn find_on_path(program: &str) -> Option<PathBuf> {
+    std::env::split_paths(&std::env::var_os("PATH")?)
+        .map(|dir| dir.join(program))
+        .find(|p| p.is_file())
+}
+
+/// Starts ffmpeg reading raw RGBA frames on stdin and writing `temporary`.
+fn start_ffmpeg(
+    ffmpeg: &Path,
+    config: &Config,
+    fps: f32,
+    temporary: &Path,
+) -> Result<Child, String> {
+    Command::new(ffmpeg)
+        .args([
+            "-hide_banner",
+            "-loglevel",
+            "error",
+            "-y",
+            "-f",
+            "rawvideo",
+            "-pixel_format",
+            "rgba",
+        ])
+        .args([
+            "-video_size",
+            &format!("{}x{}", config.output.width, config.output.height),
+            "-framerate",
+            &fps.to_string(),
+        ])
+        .args([
+            "-i",
+            "-",
+            "-pix_fmt",
+            "yuv420p",
+            "-vf",
+            "pad=ceil(iw/2)*2:ceil(ih/2)*2",
+        ])
+        .arg(temporary)
+        .stdin(Stdio::piped())
+        .spawn()
+        .map_err(|e| format!("cannot start {}: {e}", ffmpeg.display()))
+}
+
+fn check(args: &AnimateArgs) -> Result<Option<PathBuf>, String> {
+    if args.frames == 0 || args.frames > 100_000 {
+        return Err(format!(
+            "--frames {} is out of range (allowed: 1 to 100000)",
+            args.frames
+        ));
+    }
+    if !(1.0..=1000.0).contains(&args.fps) {
+        return Err(format!(
+            "--fps {} is out of range (allowed: 1 to 1000)",
+            args.fps
+        ));
+    }
+    if args.output_dir.exists() && !args.output_dir.is_dir() {
+        return Err(format!(
+            "{}: exists and is not a folder",
+            args.output_dir.display()
+        ));
+    }
+    match &args.video {
+        None => Ok(None),
+        Some(video) => find_on_path("ffmpeg").map(Some).ok_or_else(|| {
+            format!("--video {}: ffmpeg is not on PATH (Debian/Ubuntu: apt-get install ffmpeg); without --video the PNG frames need no ffmpeg", video.display())
+        }),
+    }
+}
+
+pub fn run(args: AnimateArgs) -> Result<(), String> {
+    let mut config = args.scene.config()?;
+    let ffmpeg = check(&args)?;
+    scenario(&args, &mut config);
+    config.validate().map_err(|e| e.to_string())?;
+    let mesh = crate::scene::load_mesh(args.scene.mesh.as_deref(), &config)?;
+    let assets = FurAssets::prepare(mesh, &config).map_err(|e| e.to_string())?;
+    let ctx = GpuContext::headless().map_err(|e| e.to_string())?;
+    let offscreen = OffscreenRenderer::new(&ctx, &assets, &config)?;
+    std::fs::create_dir_all(&args.output_dir)
+        .map_err(|e| format!("{}: cannot create: {e}", args.output_dir.display()))?;
+    let temporary_video = args.video.as_ref().map(|v| {
+        v.with_file_name(format!(
+            ".{}.partial.{}",
+            v.file_name().unwrap_or_default().to_string_lossy(),
+            v.extension().and_then(|e| e.to_str()).unwrap_or("mp4")
+        ))
+    });
+    let mut encoder = match (&ffmpeg, &temporary_video) {
+        (Some(ffmpeg), Some(temporary)) => {
+            Some(start_ffmpeg(ffmpeg, &config, args.fps, temporary)?)
+        }
+        _ => None,
+    };
+
+    let mut simulation = FurSimulation::new(&assets, &config);
+    simulation.settle(&config);
+    let mut progress = Progress::new("frames", args.frames as usize);
+    let (mut simulate, mut draw) = (Duration::ZERO, Duration::ZERO);
+    let start = Instant::now();
+    for frame in 0..args.frames {
+        if frame > 0 {
+            let t = Instant::now();
+            simulation.advance(&config, 1.0 / args.fps);
+            simulate += t.elapsed();
+        }
+        let (rgba, timings) = offscreen.render(
+            &ctx,
+            &assets,
+            &config,
+            simulation.model_matrix(&config),
+            simulation.tips(),
+        )?;
+        draw += timings.frame;
+        let path = args.output_dir.join(format!("frame_{frame:05}.png"));
+        write_png(&path, config.output.width, config.output.height, &rgba)?;
+        if let Some(child) = encoder.as_mut() {
+            let stdin = child.stdin.as_mut().ok_or("ffmpeg has no input pipe")?;
+            stdin
+                .write_all(&rgba)
+                .map_err(|e| format!("ffmpeg stopped reading frames: {e}"))?;
+        }
+        progress.update(frame as usize + 1);
+    }
+    if let (Some(mut child), Some(temporary), Some(video)) = (encoder, temporary_video, &args.video)
+    {
+        drop(child.stdin.take());
+        let status = child.wait().map_err(|e| format!("ffmpeg: {e}"))?;
+        if !status.success() {
+            let _ = std::fs::remove_file(&temporary);
+            return Err(format!(
+                "ffmpeg failed ({status}) encoding {}",
+                video.display()
+            ));
+        }
+        std::fs::rename(&temporary, video)
+            .map_err(|e| format!("{}: cannot write: {e}", video.display()))?;
+        println!("wrote {}", video.display());
+    }
+    let n = args.frames as f64;
+    println!(
+        "wrote {} frames ({}×{}) to {} in {:.1} s: {:.1} frames/s; dynamics {:.2} ms/frame, GPU {:.1} ms/frame",
+        args.frames, config.output.width, config.output.height, args.output_dir.display(), start.elapsed().as_secs_f64(),
+        n / start.elapsed().as_secs_f64(), simulate.as_secs_f64() * 1e3 / (n - 1.0).max(1.0), draw.as_secs_f64() * 1e3 / n
+    );
+    Ok(())
+}

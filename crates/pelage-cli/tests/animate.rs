@@ -1,0 +1,161 @@
+//! `pelage animate` end to end: frames written, deterministic, moving when the scenario moves,
+//! settled when it does not.
+
+use std::path::{Path, PathBuf};
+use std::process::{Command, Output};
+
+fn pelage(args: &[&str], dir: &Path) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_pelage"))
+        .args(args)
+        .current_dir(dir)
+        .output()
+        .expect("the binary runs")
+}
+
+fn scratch(name: &str) -> PathBuf {
+    let dir = std::env::temp_dir().join(format!("pelage-animate-{name}-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dir);
+    std::fs::create_dir_all(&dir).unwrap();
+    dir
+}
+
+const SMALL: [&str; 8] = [
+    "--width", "64", "--height", "48", "--layers", "4", "--msaa", "1",
+];
+
+fn animate(dir: &Path, out: &str, extra: &[&str]) -> Vec<Vec<u8>> {
+    let mut args = vec![
+        "animate",
+        "--frames",
+        "6",
+        "--fps",
+        "10",
+        "--output-dir",
+        out,
+    ];
+    args.extend_from_slice(&SMALL);
+    args.extend_from_slice(extra);
+    let result = pelage(&args, dir);
+    assert!(
+        result.status.success(),
+        "{}",
+        String::from_utf8_lossy(&result.stderr)
+    );
+    let mut names: Vec<_> = std::fs::read_dir(dir.join(out))
+        .unwrap()
+        .map(|e| e.unwrap().file_name().into_string().unwrap())
+        .collect();
+    names.sort();
+    assert_eq!(
+        names,
+        (0..6)
+            .map(|i| format!("frame_{i:05}.png"))
+            .collect::<Vec<_>>()
+    );
+    names
+        .iter()
+        .map(|n| {
+            image::open(dir.join(out).join(n))
+                .unwrap()
+                .to_rgba8()
+                .into_raw()
+        })
+        .collect()
+}
+
+fn mean_difference(a: &[u8], b: &[u8]) -> f64 {
+    a.iter()
+        .zip(b)
+        .map(|(&x, &y)| (x as i32 - y as i32).abs() as f64)
+        .sum::<f64>()
+        / a.len() as f64
+}
+
+#[test]
+fn a_moving_scenario_is_deterministic_and_moves() {
+    let dir = scratch("moving");
+    let first = animate(&dir, "a", &["--spin", "120", "--wind", "30,0,0"]);
+    let again = animate(&dir, "b", &["--spin", "120", "--wind", "30,0,0"]);
+    assert_eq!(first, again, "the same inputs must give identical frames");
+    for pair in first.windows(2) {
+        assert!(
+            mean_difference(&pair[0], &pair[1]) > 0.5,
+            "consecutive frames of a spinning object must differ"
+        );
+    }
+}
+
+#[test]
+fn a_static_scenario_settles() {
+    let dir = scratch("static");
+    let frames = animate(&dir, "still", &["--static"]);
+    for pair in frames.windows(2) {
+        assert!(
+            mean_difference(&pair[0], &pair[1]) < 0.05,
+            "a settled static scene must hold still"
+        );
+    }
+}
+
+#[test]
+fn the_demo_plays_when_the_preset_has_no_scenario() {
+    let dir = scratch("demo");
+    let result = pelage(
+        &[
+            "animate",
+            "--frames",
+            "2",
+            "--output-dir",
+            "d",
+            "--width",
+            "32",
+            "--height",
+            "24",
+            "--layers",
+            "2",
+        ],
+        &dir,
+    );
+    assert!(result.status.success());
+    assert!(String::from_utf8_lossy(&result.stderr).contains("built-in demo"));
+    assert!(String::from_utf8_lossy(&result.stdout).contains("wrote 2 frames"));
+}
+
+#[test]
+fn animate_refuses_bad_input_with_one_line() {
+    let dir = scratch("bad");
+    std::fs::write(dir.join("afile"), b"x").unwrap();
+    let no_ffmpeg = Command::new(env!("CARGO_BIN_EXE_pelage"))
+        .args(["animate", "--frames", "2", "--video", "out.mp4"])
+        .current_dir(&dir)
+        .env("PATH", "/nonexistent")
+        .output()
+        .unwrap();
+    let cases: Vec<(Output, &str)> = vec![
+        (no_ffmpeg, "ffmpeg is not on PATH"),
+        (
+            pelage(&["animate", "--frames", "0"], &dir),
+            "--frames 0 is out of range",
+        ),
+        (
+            pelage(&["animate", "--fps", "0"], &dir),
+            "--fps 0 is out of range",
+        ),
+        (
+            pelage(&["animate", "--output-dir", "afile"], &dir),
+            "not a folder",
+        ),
+    ];
+    for (out, expected) in cases {
+        let stderr = String::from_utf8_lossy(&out.stderr);
+        assert_eq!(out.status.code(), Some(2), "{stderr}");
+        assert!(
+            stderr.contains(expected) && stderr.trim_end().lines().count() == 1,
+            "{stderr:?} should be one line mentioning {expected:?}"
+        );
+    }
+    assert!(
+        !dir.join("frames").exists(),
+        "nothing is written before the input is checked"
+    );
+}
