@@ -155,7 +155,7 @@ pub fn run(args: AnimateArgs) -> Result<(), String> {
         _ => None,
     };
 
-    let mut simulation = FurSimulation::new(&assets, &config);
+    let mut simulation = FurSimulation::new(&assets, &config)?;
     simulation.settle(&config);
     let mut progress = Progress::new("frames", args.frames as usize);
     let (mut simulate, mut draw) = (Duration::ZERO, Duration::ZERO);
@@ -163,16 +163,10 @@ pub fn run(args: AnimateArgs) -> Result<(), String> {
     for frame in 0..args.frames {
         if frame > 0 {
             let t = Instant::now();
-            simulation.advance(&config, 1.0 / args.fps);
+            simulation.advance(&assets, &config, 1.0 / args.fps);
             simulate += t.elapsed();
         }
-        let (rgba, timings) = offscreen.render(
-            &ctx,
-            &assets,
-            &config,
-            simulation.model_matrix(&config),
-            simulation.tips(),
-        )?;
+        let (rgba, timings) = offscreen.render(&ctx, &assets, &config, &mut simulation)?;
         draw += timings.frame;
         let path = args.output_dir.join(format!("frame_{frame:05}.png"));
         write_png(&path, config.output.width, config.output.height, &rgba)?;

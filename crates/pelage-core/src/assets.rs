@@ -6,6 +6,7 @@ use crate::color_texture::{ColorTexture, TextureError};
 use crate::config::Config;
 use crate::fur_texture::{generate_fur_texture, FurGeometryTexture};
 use crate::mesh::{uv_stretch, Mesh};
+use crate::wetness::rasterize_charts;
 
 /// Size of the procedural colour texture.
 const PROCEDURAL_COLOR_SIZE: u32 = 256;
@@ -16,6 +17,9 @@ pub struct FurAssets {
     pub color_texture: ColorTexture,
     /// World length of one UV unit along U and V (see `uv_stretch`).
     pub uv_stretch: Vec2,
+    /// Edge of the wetness mask, and which of its texels lie on a UV chart.
+    pub mask_size: u32,
+    pub charts: Vec<bool>,
 }
 
 impl FurAssets {
@@ -26,11 +30,15 @@ impl FurAssets {
         };
         let geometry_texture = generate_fur_texture(&config.fur.texture, config.fur.layers);
         let uv_stretch = uv_stretch(&mesh.positions, &mesh.uvs, &mesh.indices);
+        let mask_size = config.wetness.mask_size;
+        let charts = rasterize_charts(&mesh.uvs, &mesh.indices, mask_size);
         Ok(FurAssets {
             mesh,
             geometry_texture,
             color_texture,
             uv_stretch,
+            mask_size,
+            charts,
         })
     }
 

@@ -11,6 +11,7 @@ use crate::fur_texture::FurTextureParams;
 use crate::mesh::TorusParams;
 use crate::scenario::Scenario;
 use crate::shells::{ControlPoint, MAX_LAYERS};
+use crate::wetness::WetnessConfig;
 
 #[derive(Debug, Clone, PartialEq, Default, Serialize, Deserialize)]
 #[serde(deny_unknown_fields, default)]
@@ -25,13 +26,6 @@ pub struct Config {
     pub wetness: WetnessConfig,
     /// What happens over time in `pelage animate`.
     pub scenario: Scenario,
-}
-
-#[derive(Debug, Clone, PartialEq, Default, Serialize, Deserialize)]
-#[serde(deny_unknown_fields, default)]
-pub struct WetnessConfig {
-    /// Wetness ρ everywhere, 0 (dry) to 1 (soaked): wet fur loses its curl (α = (1 − ρ)Kα·h).
-    pub global: f32,
 }
 
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -266,7 +260,32 @@ impl Config {
                 });
             }
         }
-        check("wetness.global", self.wetness.global, 0.0, 1.0)?;
+        let w = &self.wetness;
+        check("wetness.global", w.global, 0.0, 1.0)?;
+        check("wetness.mask_size", w.mask_size, 16, 4096)?;
+        check("wetness.evaporation", w.evaporation, 0.0, 100.0)?;
+        check("wetness.clump_shape", w.clump_shape, 0.0, 1.0)?;
+        check("wetness.clump_strength", w.clump_strength, 0.0, 10.0)?;
+        check("wetness.clump_radius", w.clump_radius, 1e-3, 0.5)?;
+        check("wetness.rain.rate", w.rain.rate, 0.0, 1e6)?;
+        for (key, [lo, hi], max) in [
+            ("wetness.rain.radius", w.rain.radius, 1.0),
+            ("wetness.rain.wetness", w.rain.wetness, 1.0),
+        ] {
+            check(key, lo, 0.0, max)?;
+            check(key, hi, lo, max)?;
+        }
+        for (i, d) in w.droplets.iter().enumerate() {
+            let ok = d.uv.iter().all(|v| v.is_finite())
+                && d.radius > 0.0
+                && d.radius <= 1.0
+                && (-1.0..=1.0).contains(&d.wetness);
+            if !ok {
+                return Err(ConfigError::Invalid(format!(
+                    "wetness.droplets[{i}]: needs finite uv, 0 < radius ≤ 1 and −1 ≤ wetness ≤ 1"
+                )));
+            }
+        }
         self.scenario.validate().map_err(ConfigError::Invalid)?;
         check("output.width", o.width, 1, 8192)?;
         check("output.height", o.height, 1, 8192)?;

@@ -12,6 +12,7 @@ pub mod output;
 pub mod rng;
 pub mod scenario;
 pub mod shells;
+pub mod wetness;
 
 pub use assets::FurAssets;
 pub use camera::{Camera, CameraConfig};

@@ -37,6 +37,68 @@ pub enum Event {
         #[serde(default = "default_ramp")]
         ramp: f32,
     },
+    /// Rain over the whole surface; `rate` droplets per second (absent: `wetness.rain.rate`).
+    Rain {
+        start: f32,
+        end: f32,
+        #[serde(default)]
+        rate: Option<f32>,
+    },
+    /// One splash where the ray from `origin` through `toward` (world space) hits the mesh;
+    /// radius in mesh bounding radii, wetness is ρ_drop.
+    Splash {
+        at: f32,
+        origin: [f32; 3],
+        toward: [f32; 3],
+        radius: f32,
+        wetness: f32,
+    },
+    /// Soak the whole surface at once (clumps of `wetness.clump_radius`).
+    Soak { at: f32, wetness: f32 },
+    /// Extra drying (a hair dryer, the sun): ρ lost per second on top of `wetness.evaporation`.
+    Dry { start: f32, end: f32, rate: f32 },
+}
+
+impl Event {
+    /// When the event acts: [start, end], or an instant.
+    pub fn span(&self) -> (f32, f32) {
+        match *self {
+            Event::Spin { start, end, .. }
+            | Event::Shake { start, end, .. }
+            | Event::Wind { start, end, .. } => (start, end),
+            Event::Rain { start, end, .. } | Event::Dry { start, end, .. } => (start, end),
+            Event::Splash { at, .. } | Event::Soak { at, .. } => (at, at),
+        }
+    }
+
+    fn numbers(&self) -> Vec<f32> {
+        match self {
+            Event::Spin { speed, ramp, .. } => vec![*speed, *ramp],
+            Event::Shake {
+                amplitude,
+                frequency,
+                ramp,
+                ..
+            } => [&amplitude[..], &[*frequency, *ramp]].concat(),
+            Event::Wind {
+                direction,
+                strength,
+                gusts,
+                ramp,
+                ..
+            } => [&direction[..], &[*strength, *gusts, *ramp]].concat(),
+            Event::Rain { rate, .. } => vec![rate.unwrap_or(0.0)],
+            Event::Splash {
+                origin,
+                toward,
+                radius,
+                wetness,
+                ..
+            } => [&origin[..], &toward[..], &[*radius, *wetness]].concat(),
+            Event::Soak { wetness, .. } => vec![*wetness],
+            Event::Dry { rate, .. } => vec![*rate],
+        }
+    }
 }
 
 fn default_ramp() -> f32 {
@@ -156,7 +218,7 @@ impl Scenario {
                         * phase.sin()
                         * envelope(t, start, end, ramp);
                 }
-                Event::Wind { .. } => {}
+                _ => {}
             }
         }
         pose
@@ -185,57 +247,31 @@ impl Scenario {
 
     /// The last instant any event is active (0 for a static scenario).
     pub fn end(&self) -> f32 {
-        self.events
-            .iter()
-            .map(|e| match *e {
-                Event::Spin { end, .. } | Event::Shake { end, .. } | Event::Wind { end, .. } => end,
-            })
-            .fold(0.0, f32::max)
+        self.events.iter().map(|e| e.span().1).fold(0.0, f32::max)
     }
 
     pub fn validate(&self) -> Result<(), String> {
         for (i, event) in self.events.iter().enumerate() {
-            let (start, end, ramp, numbers): (f32, f32, f32, Vec<f32>) = match event {
-                Event::Spin {
-                    start,
-                    end,
-                    speed,
-                    ramp,
-                } => (*start, *end, *ramp, vec![*speed]),
-                Event::Shake {
-                    start,
-                    end,
-                    amplitude,
-                    frequency,
-                    ramp,
-                } => (
-                    *start,
-                    *end,
-                    *ramp,
-                    [&amplitude[..], &[*frequency]].concat(),
-                ),
-                Event::Wind {
-                    start,
-                    end,
-                    direction,
-                    strength,
-                    gusts,
-                    ramp,
-                } => (
-                    *start,
-                    *end,
-                    *ramp,
-                    [&direction[..], &[*strength, *gusts]].concat(),
-                ),
-            };
-            let finite = [start, end, ramp]
+            let (start, end) = event.span();
+            let instant =
+                start == end && matches!(event, Event::Splash { .. } | Event::Soak { .. });
+            let finite = [start, end]
                 .iter()
-                .chain(&numbers)
+                .chain(&event.numbers())
                 .all(|v| v.is_finite());
-            if !finite || start < 0.0 || end <= start || ramp < 0.0 {
-                return Err(format!(
-                    "scenario.events[{i}]: needs finite values with 0 ≤ start < end and ramp ≥ 0"
-                ));
+            if !finite
+                || start < 0.0
+                || !(end > start || instant)
+                || event.numbers().iter().any(|v| v.abs() > 1e6)
+            {
+                return Err(format!("scenario.events[{i}]: needs finite values, 0 ≤ start < end (at ≥ 0 for an instant)"));
+            }
+            if let Event::Spin { ramp, .. } | Event::Shake { ramp, .. } | Event::Wind { ramp, .. } =
+                event
+            {
+                if *ramp < 0.0 {
+                    return Err(format!("scenario.events[{i}]: ramp must be ≥ 0"));
+                }
             }
         }
         Ok(())

@@ -46,7 +46,8 @@ fn figure_7_presets_carry_the_papers_curls() {
 
 #[test]
 fn the_scenario_preset_is_the_built_in_demo() {
-    let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../../presets/scenario-demo.toml");
+    let path =
+        std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../../presets/scenario-demo.toml");
     let config = pelage_core::Config::load(&path).unwrap();
     assert_eq!(config.scenario, pelage_core::scenario::Scenario::demo());
 }

@@ -2,7 +2,6 @@
 
 use std::time::{Duration, Instant};
 
-use glam::Mat4;
 use pelage_core::dynamics::FurSimulation;
 use pelage_core::{Camera, Config, FurAssets};
 
@@ -257,19 +256,21 @@ impl OffscreenRenderer {
         })
     }
 
-    /// Draws one frame with the object at `model` and the fur tips at `tips`, and reads it back.
+    /// Draws the simulation's current state (object pose, strand tips, wetness) and reads it back.
     pub fn render(
         &self,
         ctx: &GpuContext,
         assets: &FurAssets,
         config: &Config,
-        model: Mat4,
-        tips: &[[f32; 3]],
+        simulation: &mut FurSimulation,
     ) -> Result<(Vec<u8>, RenderTimings), String> {
         let start = Instant::now();
+        let model = simulation.model_matrix(config);
         self.renderer
             .update(&ctx.queue, assets, config, &self.camera, model);
-        self.renderer.set_strands(&ctx.queue, tips);
+        self.renderer.set_strands(&ctx.queue, simulation.tips());
+        self.renderer
+            .upload_wetness(&ctx.queue, simulation.weather_mut().mask_mut());
         let mut encoder = ctx.device.create_command_encoder(&Default::default());
         self.target.draw(&mut encoder, &self.renderer, config);
         ctx.queue.submit([encoder.finish()]);
@@ -294,27 +295,31 @@ impl OffscreenRenderer {
     }
 }
 
-/// Renders one still frame of `assets` as `config` says: the fur settled under gravity and wind,
-/// the camera framed on the mesh.
+/// Renders one still frame of `assets` as `config` says: the configured wetness applied, the fur
+/// settled under gravity and wind, the camera framed on the mesh.
 pub fn render_image(
     ctx: &GpuContext,
     assets: &FurAssets,
     config: &Config,
 ) -> Result<RenderedImage, String> {
+    let mut simulation = FurSimulation::new(assets, config)?;
+    render_still(ctx, assets, config, &mut simulation)
+}
+
+/// Like `render_image`, for a simulation the caller prepared (rain, an imported mask, …).
+pub fn render_still(
+    ctx: &GpuContext,
+    assets: &FurAssets,
+    config: &Config,
+    simulation: &mut FurSimulation,
+) -> Result<RenderedImage, String> {
     let start = Instant::now();
     let offscreen = OffscreenRenderer::new(ctx, assets, config)?;
     let setup = start.elapsed();
     let start = Instant::now();
-    let mut simulation = FurSimulation::new(assets, config);
     simulation.settle(config);
     let simulate = start.elapsed();
-    let (rgba, timings) = offscreen.render(
-        ctx,
-        assets,
-        config,
-        simulation.model_matrix(config),
-        simulation.tips(),
-    )?;
+    let (rgba, timings) = offscreen.render(ctx, assets, config, simulation)?;
     Ok(RenderedImage {
         width: offscreen.target.width,
         height: offscreen.target.height,

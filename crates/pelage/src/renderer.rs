@@ -2,6 +2,7 @@
 //! format, and records the base and shell passes into the caller's encoder and views.
 
 use glam::{Mat4, Vec3};
+use pelage_core::wetness::WetnessMask;
 use pelage_core::{Camera, Config, FurAssets};
 
 use crate::passes::{BasePass, ShellPass, TargetDesc};
@@ -48,8 +49,9 @@ pub fn fur_uniforms(assets: &FurAssets, config: &Config) -> FurUniforms {
         specular_exponent: s.specular_exponent,
         shadow: s.shadow,
         skin_brightness: s.skin_brightness,
-        clump_shape: 1.0,
-        clump_strength: 1.0,
+        clump_shape: config.wetness.clump_shape,
+        clump_strength: config.wetness.clump_strength,
+        wet_look: u32::from(config.wetness.wet_look),
         ..Default::default()
     }
 }
@@ -107,6 +109,43 @@ impl FurRenderer {
             &self.resources.view_buffer,
             0,
             bytemuck::bytes_of(&view_uniforms(camera, model, config)),
+        );
+    }
+
+    /// Re-uploads the part of the wetness mask that changed since the last upload (if any).
+    pub fn upload_wetness(&self, queue: &wgpu::Queue, mask: &mut WetnessMask) {
+        let Some(rect) = mask.take_dirty() else {
+            return;
+        };
+        let size = mask.size();
+        assert_eq!(
+            size,
+            self.resources.wetness_mask.width(),
+            "the mask has the size the renderer was made with"
+        );
+        let texel = std::mem::size_of::<[f32; 4]>() as u32;
+        queue.write_texture(
+            wgpu::TexelCopyTextureInfo {
+                texture: &self.resources.wetness_mask,
+                mip_level: 0,
+                origin: wgpu::Origin3d {
+                    x: rect.x0,
+                    y: rect.y0,
+                    z: 0,
+                },
+                aspect: wgpu::TextureAspect::All,
+            },
+            bytemuck::cast_slice(mask.texels()),
+            wgpu::TexelCopyBufferLayout {
+                offset: ((rect.y0 * size + rect.x0) * texel) as u64,
+                bytes_per_row: Some(size * texel),
+                rows_per_image: None,
+            },
+            wgpu::Extent3d {
+                width: rect.x1 - rect.x0,
+                height: rect.y1 - rect.y0,
+                depth_or_array_layers: 1,
+            },
         );
     }
 

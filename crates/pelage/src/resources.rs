@@ -5,9 +5,6 @@ use wgpu::util::DeviceExt;
 
 use crate::uniforms::*;
 
-/// The wetness mask's edge in texels (the paper: 256×256).
-pub const WETNESS_MASK_SIZE: u32 = 256;
-
 pub struct FurResources {
     pub vertex_buffer: wgpu::Buffer,
     pub strand_buffer: wgpu::Buffer,
@@ -174,14 +171,14 @@ impl FurResources {
             wgpu::TextureFormat::Rgba8UnormSrgb,
             &color.rgba,
         );
-        let dry = vec![0u8; (WETNESS_MASK_SIZE * WETNESS_MASK_SIZE * 16) as usize];
+        let dry = vec![0u8; (assets.mask_size * assets.mask_size * 16) as usize];
         let wetness_mask = upload_texture(
             device,
             queue,
             "pelage wetness mask",
             wgpu::Extent3d {
-                width: WETNESS_MASK_SIZE,
-                height: WETNESS_MASK_SIZE,
+                width: assets.mask_size,
+                height: assets.mask_size,
                 depth_or_array_layers: 1,
             },
             wgpu::TextureFormat::Rgba32Float,

@@ -8,6 +8,9 @@ use pelage_core::shells::ControlPoint;
 pub const ALPHA_DISCARD: f32 = 0.02;
 /// Share of the skin colour that does not depend on the light.
 pub const SKIN_AMBIENT: f32 = 0.35;
+/// The optional wet look: colour × (1 − WET_DARKENING·ρ), specular × (1 + WET_SHINE·ρ).
+pub const WET_DARKENING: f32 = 0.45;
+pub const WET_SHINE: f32 = 2.0;
 
 /// `FurUniforms::control_point` values.
 pub const CONTROL_POINT_MIDPOINT: u32 = 0;
@@ -26,6 +29,8 @@ pub fn wgsl_constants() -> String {
     format!(
         "const ALPHA_DISCARD: f32 = {ALPHA_DISCARD:?};\n\
          const SKIN_AMBIENT: f32 = {SKIN_AMBIENT:?};\n\
+         const WET_DARKENING: f32 = {WET_DARKENING:?};\n\
+         const WET_SHINE: f32 = {WET_SHINE:?};\n\
          const CONTROL_POINT_MIDPOINT: u32 = {CONTROL_POINT_MIDPOINT}u;\n\
          const CONTROL_POINT_LITERAL: u32 = {CONTROL_POINT_LITERAL}u;\n\
          const BINDING_VIEW: u32 = {BINDING_VIEW}u;\n\
@@ -90,8 +95,9 @@ gpu_struct! {
         skin_brightness: f32,
         clump_shape: f32,
         clump_strength: f32,
+        /// 1 = wet fur darker and shinier.
+        wet_look: u32,
         _pad0: f32,
-        _pad1: f32,
     }
 }
 

@@ -7,6 +7,7 @@ use super::{Forcing, StrandSystem, VertexCarry};
 use crate::assets::FurAssets;
 use crate::config::Config;
 use crate::scenario::Motion;
+use crate::wetness::Weather;
 
 pub struct FurSimulation {
     strands: StrandSystem,
@@ -17,13 +18,16 @@ pub struct FurSimulation {
     radius: f32,
     fur_length: f32,
     time: f32,
+    weather: Weather,
 }
 
 impl FurSimulation {
-    pub fn new(assets: &FurAssets, config: &Config) -> FurSimulation {
+    /// Fails only on a wetness image that cannot be read.
+    pub fn new(assets: &FurAssets, config: &Config) -> Result<FurSimulation, String> {
         let bounds = assets.mesh.bounds();
         let fur_length = assets.fur_length(config);
-        FurSimulation {
+        Ok(FurSimulation {
+            weather: Weather::new(assets, config)?,
             strands: StrandSystem::new(
                 &assets.mesh,
                 fur_length,
@@ -36,7 +40,16 @@ impl FurSimulation {
             radius: bounds.radius(),
             fur_length,
             time: 0.0,
-        }
+        })
+    }
+
+    /// The wetness mask and what changes it.
+    pub fn weather(&self) -> &Weather {
+        &self.weather
+    }
+
+    pub fn weather_mut(&mut self) -> &mut Weather {
+        &mut self.weather
     }
 
     /// Seconds of scenario time simulated so far.
@@ -69,8 +82,9 @@ impl FurSimulation {
         self.update_tips();
     }
 
-    /// Advances the scenario by `dt` in fixed substeps, each with the motion and wind of its instant.
-    pub fn advance(&mut self, config: &Config, dt: f32) {
+    /// Advances the scenario by `dt` in fixed substeps, each with the motion and wind of its instant,
+    /// and the water events and drying over the same interval.
+    pub fn advance(&mut self, assets: &FurAssets, config: &Config, dt: f32) {
         if !(dt > 0.0) {
             return;
         }
@@ -83,6 +97,9 @@ impl FurSimulation {
                 self.strands.substep(&config.dynamics, h, &forcing);
             }
         }
+        let to_model = self.model_matrix(config).inverse();
+        self.weather
+            .advance(assets, config, self.time, dt, to_model);
         self.time += dt;
         self.update_tips();
     }
@@ -127,14 +144,14 @@ mod tests {
         let mut config = Config::default();
         config.fur.texture.size = 16;
         let assets = assets(&config);
-        let mut sim = FurSimulation::new(&assets, &config);
+        let mut sim = FurSimulation::new(&assets, &config).unwrap();
         sim.settle(&config);
         let settled = sim.tips().to_vec();
         assert!(
             settled.iter().any(|t| t[1] < -1e-3),
             "gravity must pull some tips down"
         );
-        sim.advance(&config, 0.5);
+        sim.advance(&assets, &config, 0.5);
         let drift = sim
             .tips()
             .iter()
@@ -160,12 +177,12 @@ mod tests {
             }],
         };
         let assets = assets(&config);
-        let mut sim = FurSimulation::new(&assets, &config);
+        let mut sim = FurSimulation::new(&assets, &config).unwrap();
         sim.settle(&config);
         let before = sim.tips().to_vec();
         assert_eq!(sim.model_matrix(&config), Mat4::IDENTITY);
         for _ in 0..20 {
-            sim.advance(&config, 1.0 / 30.0);
+            sim.advance(&assets, &config, 1.0 / 30.0);
         }
         assert_ne!(sim.model_matrix(&config), Mat4::IDENTITY);
         assert_ne!(sim.tips(), &before[..]);

@@ -4,6 +4,7 @@
 mod frame;
 mod obj;
 mod ply;
+pub mod raycast;
 mod torus;
 
 use std::path::Path;

@@ -86,9 +86,11 @@ pub fn parse_obj(text: &str) -> Result<RawMesh, MeshError> {
             "v" => mesh
                 .positions
                 .push(Vec3::from_array(floats::<3>(&rest, line, "v")?)),
-            "vt" => mesh
-                .uvs
-                .push(Vec2::from_array(floats::<2>(&rest, line, "vt")?)),
+            "vt" => {
+                // Files put v = 0 at the image's bottom; textures here have row 0 at the top.
+                let [u, v] = floats::<2>(&rest, line, "vt")?;
+                mesh.uvs.push(Vec2::new(u, 1.0 - v));
+            }
             "vn" => mesh
                 .normals
                 .push(Vec3::from_array(floats::<3>(&rest, line, "vn")?)),
@@ -157,6 +159,11 @@ f -4/-1 -1/-3 -3/-2
         let raw = parse_obj(QUAD_WITH_SEAM).unwrap();
         assert_eq!(raw.position_indices, vec![0, 1, 2, 0, 2, 3, 1, 4, 2]);
         assert_eq!(raw.uv_indices, vec![0, 1, 2, 0, 2, 3, 6, 4, 5]);
+        assert_eq!(
+            raw.uvs[2],
+            Vec2::new(1.0, 0.0),
+            "v is flipped to texture rows (row 0 on top)"
+        );
     }
 
     #[test]

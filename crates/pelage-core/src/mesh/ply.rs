@@ -197,7 +197,9 @@ fn read_vertices(
             ));
         }
         if let [Some(s), Some(t)] = uv {
-            mesh.uvs.push(Vec2::new(values[s] as f32, values[t] as f32));
+            // v = 0 at the image's bottom in files, at the top in textures here.
+            mesh.uvs
+                .push(Vec2::new(values[s] as f32, 1.0 - values[t] as f32));
         }
     }
     Ok(())
@@ -325,7 +327,11 @@ mod tests {
         let mesh = parse_ply(ASCII.as_bytes()).unwrap();
         assert_eq!(mesh.positions.len(), 4);
         assert_eq!(mesh.position_indices, vec![0, 1, 2, 0, 2, 3]);
-        assert_eq!(mesh.uvs[2], Vec2::new(1.0, 1.0));
+        assert_eq!(
+            mesh.uvs[2],
+            Vec2::new(1.0, 0.0),
+            "v is flipped to texture rows"
+        );
         assert_eq!(mesh.uv_indices, mesh.position_indices);
     }
 

@@ -27,8 +27,8 @@ struct FurUniforms {
     skin_brightness: f32,
     clump_shape: f32,
     clump_strength: f32,
+    wet_look: u32,
     _pad0: f32,
-    _pad1: f32,
 }
 
 struct MeshVertex {
@@ -126,6 +126,8 @@ fn clump_profile(h: f32) -> f32 {
 struct Clump {
     offset: vec2<f32>,
     keep: bool,
+    // ρ_mask at this fragment.
+    wetness: f32,
 }
 
 // Algorithm 2, steps 1–3: the texture-coordinate offset d toward the clump centre and whether the
@@ -134,30 +136,39 @@ fn clump_offset(c_pixel: vec2<f32>, h: f32) -> Clump {
     let mask = mask_at(c_pixel);
     let rho = mask.a;
     if rho == 0.0 {
-        return Clump(vec2<f32>(0.0), true);
+        return Clump(vec2<f32>(0.0), true, 0.0);
     }
     let c_mask = mask.rg;
     let r_mask = mask.b;
     if distance(c_pixel, c_mask) > r_mask {
-        return Clump(vec2<f32>(0.0), false);
+        return Clump(vec2<f32>(0.0), false, rho);
     }
     let d = fur.clump_strength * clump_profile(h) * rho * (c_pixel - c_mask);
     if mask_at(c_pixel + d).a == 0.0 {
-        return Clump(d, false);
+        return Clump(d, false, rho);
     }
-    return Clump(d, true);
+    return Clump(d, true, rho);
 }
 
 // Kajiya-Kay with the shadow factor γ (SPEC "Rendering", the paper's Eq. 6). L and E are both unit
 // vectors from the fragment, towards the light and towards the camera: read so, the '+' form is
 // cos(θ_L − θ_E), the highlight real-time fur shaders use, and it moves with the light.
-fn kajiya_kay(t: vec3<f32>, k_color: vec3<f32>, e: vec3<f32>, h: f32) -> vec3<f32> {
+fn kajiya_kay(t: vec3<f32>, k_color: vec3<f32>, e: vec3<f32>, h: f32, shine: f32) -> vec3<f32> {
     let l = view.light_direction;
     let sin_tl = length(cross(t, l));
     let sin_te = length(cross(t, e));
     let diffuse = k_color * sin_tl;
     let cosine = max(dot(t, l) * dot(t, e) + sin_tl * sin_te, 0.0);
-    let specular = fur.specular_strength * pow(cosine, fur.specular_exponent);
+    let specular = fur.specular_strength * shine * pow(cosine, fur.specular_exponent);
     let gamma = (fur.shadow - 1.0 + h) / fur.shadow;
     return gamma * (diffuse + vec3<f32>(specular));
+}
+
+// The optional wet look (not in the paper): wet fur darker and shinier. Returns the colour scale
+// and the specular scale for wetness ρ.
+fn wet_look(rho: f32) -> vec2<f32> {
+    if fur.wet_look == 0u {
+        return vec2<f32>(1.0, 1.0);
+    }
+    return vec2<f32>(1.0 - WET_DARKENING * rho, 1.0 + WET_SHINE * rho);
 }

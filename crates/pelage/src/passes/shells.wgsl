@@ -38,6 +38,7 @@ fn fs_shell(in: ShellVarying) -> @location(0) vec4<f32> {
     if !clump.keep || alpha < ALPHA_DISCARD {
         discard;
     }
+    let wet = wet_look(max(fur.wetness, clump.wetness));
     let e = normalize(view.eye_position - in.world);
-    return vec4<f32>(kajiya_kay(normalize(in.tangent), k_color, e, h), alpha);
+    return vec4<f32>(kajiya_kay(normalize(in.tangent), k_color * wet.x, e, h, wet.y), alpha);
 }

@@ -1,0 +1,283 @@
+//! The wetness mask (SPEC "Wetness mask and droplets"): per texel the clump it belongs to, centre c
+//! (UV), radius r (UV units) and wetness ρ. Droplets are blended in by Algorithm 1; wet texels dry
+//! by evaporation. Texels outside every UV chart never get wet.
+
+use glam::Vec2;
+
+/// One droplet in UV space.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Droplet {
+    pub center: Vec2,
+    pub radius: f32,
+    /// ρ_drop; negative dries.
+    pub wetness: f32,
+}
+
+/// A texel rectangle [x0, x1) × [y0, y1).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct Rect {
+    pub x0: u32,
+    pub y0: u32,
+    pub x1: u32,
+    pub y1: u32,
+}
+
+impl Rect {
+    fn union(self, other: Rect) -> Rect {
+        Rect {
+            x0: self.x0.min(other.x0),
+            y0: self.y0.min(other.y0),
+            x1: self.x1.max(other.x1),
+            y1: self.y1.max(other.y1),
+        }
+    }
+}
+
+#[derive(Debug, Clone, PartialEq)]
+pub struct WetnessMask {
+    size: u32,
+    /// RGBA = (c_u, c_v, r, ρ) per texel, row 0 at v = 0.
+    texels: Vec<[f32; 4]>,
+    /// Texels that lie on some UV chart.
+    charts: Vec<bool>,
+    /// Changed since the last `take_dirty`.
+    dirty: Option<Rect>,
+    /// Bounds of the texels that may be wet (evaporation visits only these).
+    wet: Option<Rect>,
+}
+
+impl WetnessMask {
+    /// A dry mask; `charts` (size × size, from `rasterize_charts`) marks where wetness may go.
+    pub fn new(size: u32, charts: Vec<bool>) -> WetnessMask {
+        assert_eq!(
+            charts.len(),
+            (size * size) as usize,
+            "one chart flag per texel"
+        );
+        WetnessMask {
+            size,
+            texels: vec![[0.0; 4]; (size * size) as usize],
+            charts,
+            dirty: None,
+            wet: None,
+        }
+    }
+
+    pub fn size(&self) -> u32 {
+        self.size
+    }
+
+    pub fn texels(&self) -> &[[f32; 4]] {
+        &self.texels
+    }
+
+    pub fn charts(&self) -> &[bool] {
+        &self.charts
+    }
+
+    pub fn texel(&self, x: u32, y: u32) -> [f32; 4] {
+        self.texels[(y * self.size + x) as usize]
+    }
+
+    /// The texel holding uv (clamped to the border, as the shaders read it).
+    pub fn at(&self, uv: Vec2) -> [f32; 4] {
+        let max = self.size as f32 - 1.0;
+        let (x, y) = (
+            (uv.x * self.size as f32).floor().clamp(0.0, max),
+            (uv.y * self.size as f32).floor().clamp(0.0, max),
+        );
+        self.texel(x as u32, y as u32)
+    }
+
+    fn mark(&mut self, rect: Rect) {
+        self.dirty = Some(self.dirty.map_or(rect, |d| d.union(rect)));
+    }
+
+    /// The rectangle changed since the last call (what the GPU copy must re-upload), and forgets it.
+    pub fn take_dirty(&mut self) -> Option<Rect> {
+        self.dirty.take()
+    }
+
+    /// Algorithm 1, as SPEC reads it: every chart texel within r_drop of c_drop either starts a clump
+    /// (dry texel) or merges into its clump with weight a = ρ_drop/ρ_total. **[choice]** A negative
+    /// droplet only lowers ρ: extrapolating centre and radius with a negative weight has no meaning.
+    pub fn blend_droplet(&mut self, drop: Droplet) {
+        if !(drop.radius > 0.0)
+            || !drop.center.is_finite()
+            || !drop.wetness.is_finite()
+            || drop.wetness == 0.0
+        {
+            return;
+        }
+        let n = self.size as f32;
+        let lo = ((drop.center - Vec2::splat(drop.radius)) * n)
+            .floor()
+            .max(Vec2::ZERO);
+        let hi = ((drop.center + Vec2::splat(drop.radius)) * n)
+            .ceil()
+            .min(Vec2::splat(n));
+        if lo.x >= hi.x || lo.y >= hi.y {
+            return;
+        }
+        let rect = Rect {
+            x0: lo.x as u32,
+            y0: lo.y as u32,
+            x1: hi.x as u32,
+            y1: hi.y as u32,
+        };
+        let rho_drop = drop.wetness.min(1.0);
+        for y in rect.y0..rect.y1 {
+            for x in rect.x0..rect.x1 {
+                let i = (y * self.size + x) as usize;
+                let p = Vec2::new((x as f32 + 0.5) / n, (y as f32 + 0.5) / n);
+                if !self.charts[i] || p.distance(drop.center) > drop.radius {
+                    continue;
+                }
+                let [cu, cv, r, rho] = self.texels[i];
+                self.texels[i] = if rho != 0.0 {
+                    let total = (rho + rho_drop).clamp(0.0, 1.0);
+                    if total == 0.0 {
+                        [0.0; 4]
+                    } else if rho_drop > 0.0 {
+                        let a = rho_drop / total;
+                        let c = Vec2::new(cu, cv) * (1.0 - a) + drop.center * a;
+                        [c.x, c.y, r * (1.0 - a) + drop.radius * a, total]
+                    } else {
+                        [cu, cv, r, total]
+                    }
+                } else if rho_drop > 0.0 {
+                    [drop.center.x, drop.center.y, drop.radius, rho_drop]
+                } else {
+                    continue;
+                };
+            }
+        }
+        self.mark(rect);
+        if rho_drop > 0.0 {
+            self.wet = Some(self.wet.map_or(rect, |w| w.union(rect)));
+        }
+    }
+
+    /// Evaporation: ρ falls by `rate · dt`; a texel that reaches 0 is dry again (all channels 0).
+    pub fn evaporate(&mut self, rate: f32, dt: f32) {
+        let Some(wet) = self.wet else { return };
+        let loss = rate * dt;
+        if !(loss > 0.0) {
+            return;
+        }
+        let mut still_wet = false;
+        for y in wet.y0..wet.y1 {
+            for x in wet.x0..wet.x1 {
+                let texel = &mut self.texels[(y * self.size + x) as usize];
+                if texel[3] > 0.0 {
+                    texel[3] -= loss;
+                    if texel[3] <= 0.0 {
+                        *texel = [0.0; 4];
+                    } else {
+                        still_wet = true;
+                    }
+                }
+            }
+        }
+        self.mark(wet);
+        if !still_wet {
+            self.wet = None;
+        }
+    }
+
+    /// Dries every texel at once.
+    pub fn dry_all(&mut self) {
+        self.texels.iter_mut().for_each(|t| *t = [0.0; 4]);
+        self.mark(Rect {
+            x0: 0,
+            y0: 0,
+            x1: self.size,
+            y1: self.size,
+        });
+        self.wet = None;
+    }
+
+    /// Fraction of chart texels that are wet.
+    pub fn wet_fraction(&self) -> f32 {
+        let charts = self.charts.iter().filter(|&&c| c).count().max(1);
+        self.texels.iter().filter(|t| t[3] > 0.0).count() as f32 / charts as f32
+    }
+
+    /// Replaces the texels (an imported mask); chart texels only.
+    pub fn load_texels(&mut self, texels: Vec<[f32; 4]>) -> Result<(), String> {
+        if texels.len() != self.texels.len() {
+            return Err(format!(
+                "the mask has {} texels, expected {}",
+                texels.len(),
+                self.texels.len()
+            ));
+        }
+        self.texels = texels
+            .into_iter()
+            .zip(&self.charts)
+            .map(|(t, &c)| if c && t[3] > 0.0 { t } else { [0.0; 4] })
+            .collect();
+        let all = Rect {
+            x0: 0,
+            y0: 0,
+            x1: self.size,
+            y1: self.size,
+        };
+        self.mark(all);
+        self.wet = Some(all);
+        Ok(())
+    }
+}
+
+/// Rasterizes the UV triangles into a size × size chart mask (texel centres inside a triangle),
+/// grown by one texel so fragments at a chart's edge still find their own texel wettable.
+pub fn rasterize_charts(uvs: &[Vec2], indices: &[u32], size: u32) -> Vec<bool> {
+    let n = size as f32;
+    let mut inside = vec![false; (size * size) as usize];
+    for tri in indices.chunks_exact(3) {
+        let t = [
+            uvs[tri[0] as usize] * n,
+            uvs[tri[1] as usize] * n,
+            uvs[tri[2] as usize] * n,
+        ];
+        let area = (t[1] - t[0]).perp_dot(t[2] - t[0]);
+        if area == 0.0 || !area.is_finite() {
+            continue;
+        }
+        let lo = t[0].min(t[1]).min(t[2]).floor().max(Vec2::ZERO);
+        let hi = t[0].max(t[1]).max(t[2]).ceil().min(Vec2::splat(n));
+        for y in lo.y as u32..hi.y as u32 {
+            for x in lo.x as u32..hi.x as u32 {
+                let p = Vec2::new(x as f32 + 0.5, y as f32 + 0.5);
+                let w = [
+                    (t[1] - p).perp_dot(t[2] - p),
+                    (t[2] - p).perp_dot(t[0] - p),
+                    (t[0] - p).perp_dot(t[1] - p),
+                ];
+                if w.iter().all(|&w| w * area.signum() >= 0.0) {
+                    inside[(y * size + x) as usize] = true;
+                }
+            }
+        }
+    }
+    let mut grown = inside.clone();
+    for y in 0..size as i32 {
+        for x in 0..size as i32 {
+            if inside[(y * size as i32 + x) as usize] {
+                continue;
+            }
+            let near = (-1..=1).any(|dy| {
+                (-1..=1).any(|dx| {
+                    let (nx, ny) = (x + dx, y + dy);
+                    nx >= 0
+                        && ny >= 0
+                        && nx < size as i32
+                        && ny < size as i32
+                        && inside[(ny * size as i32 + nx) as usize]
+                })
+            });
+            grown[(y * size as i32 + x) as usize] = near;
+        }
+    }
+    grown
+}

@@ -1,0 +1,95 @@
+//! Wet fur (SPEC "Wetness mask and droplets", "Clumping"): the mask, where droplets come from,
+//! drying, and the CPU reference of the clump offset the fragment shader applies.
+
+mod clump;
+mod droplets;
+mod image_io;
+mod mask;
+#[cfg(test)]
+mod tests;
+mod weather;
+
+use std::path::PathBuf;
+
+use serde::{Deserialize, Serialize};
+
+pub use clump::{clump_offset, clump_profile, Clump};
+pub use droplets::{paint_image, soak, DropRanges, Rain, SurfaceSampler};
+pub use image_io::{load_grey, load_mask_png, mask_visualization, write_mask_png};
+pub use mask::{rasterize_charts, Droplet, Rect, WetnessMask};
+pub use weather::Weather;
+
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct WetnessConfig {
+    /// Wetness ρ everywhere, 0 (dry) to 1 (soaked), on top of the mask: wet fur loses its curl
+    /// (α = (1 − ρ)Kα·h). Clumps need the mask: this alone only straightens.
+    pub global: f32,
+    /// Edge of the wetness mask in texels (the paper: 256).
+    pub mask_size: u32,
+    /// Drying: ρ lost per second (0.05 = dry 20 s after a soaking).
+    pub evaporation: f32,
+    /// Clump shape w of Eq. 5: 0 = strands lean straight toward the clump centre, 1 = they bend in
+    /// along their length (the paper's Figure 9).
+    pub clump_shape: f32,
+    /// Scales the clump offset d.
+    pub clump_strength: f32,
+    /// Clump radius for painted images and soaking, in UV units.
+    pub clump_radius: f32,
+    /// Wet fur looks darker and shinier (off by default, as in the paper).
+    pub wet_look: bool,
+    pub rain: RainConfig,
+    /// A greyscale image (PNG/JPEG) painted into the mask at the start: white = wet.
+    pub image: Option<PathBuf>,
+    /// Droplets placed at the start.
+    pub droplets: Vec<DropletConfig>,
+}
+
+impl Default for WetnessConfig {
+    fn default() -> Self {
+        WetnessConfig {
+            global: 0.0,
+            mask_size: 256,
+            evaporation: 0.05,
+            clump_shape: 1.0,
+            clump_strength: 1.0,
+            clump_radius: 0.02,
+            wet_look: false,
+            rain: RainConfig::default(),
+            image: None,
+            droplets: Vec::new(),
+        }
+    }
+}
+
+/// Raindrops: how many per second over the whole surface, and how big and wet each is.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct RainConfig {
+    pub rate: f32,
+    /// Drop radius range, in mesh bounding radii.
+    pub radius: [f32; 2],
+    /// ρ_drop range.
+    pub wetness: [f32; 2],
+    pub seed: u64,
+}
+
+impl Default for RainConfig {
+    fn default() -> Self {
+        RainConfig {
+            rate: 300.0,
+            radius: [0.02, 0.05],
+            wetness: [0.3, 0.8],
+            seed: 11,
+        }
+    }
+}
+
+/// One explicit droplet: centre and radius in UV units.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct DropletConfig {
+    pub uv: [f32; 2],
+    pub radius: f32,
+    pub wetness: f32,
+}

@@ -1,0 +1,154 @@
+//! The water side of a scenario: the mask at the start (image, explicit droplets), then rain,
+//! splashes, soaking and drying over time, at the simulation's fixed steps.
+
+use glam::{Vec2, Vec3};
+
+use super::{
+    load_grey, paint_image, soak, DropRanges, Droplet, Rain, SurfaceSampler, WetnessConfig,
+    WetnessMask,
+};
+use crate::assets::FurAssets;
+use crate::config::Config;
+use crate::mesh::raycast::Raycaster;
+use crate::scenario::Event;
+
+pub struct Weather {
+    mask: WetnessMask,
+    sampler: SurfaceSampler,
+    rain: Rain,
+    /// Built on the first splash: most scenarios never cast a ray.
+    raycaster: Option<Raycaster>,
+    radius: f32,
+}
+
+fn drop_ranges(config: &WetnessConfig, radius: f32) -> DropRanges {
+    DropRanges {
+        radius: config.rain.radius.map(|r| r * radius),
+        wetness: config.rain.wetness,
+    }
+}
+
+impl Weather {
+    /// The mask at t = 0: dry, then the configured image and droplets. Errors name the image file.
+    pub fn new(assets: &FurAssets, config: &Config) -> Result<Weather, String> {
+        let w = &config.wetness;
+        let mut mask = WetnessMask::new(assets.mask_size, assets.charts.clone());
+        if let Some(path) = &w.image {
+            let (grey, width, height) = load_grey(path)?;
+            paint_image(
+                &mut mask,
+                &grey,
+                width,
+                height,
+                w.clump_radius,
+                1.0,
+                w.rain.seed,
+            );
+        }
+        for d in &w.droplets {
+            mask.blend_droplet(Droplet {
+                center: Vec2::from_array(d.uv),
+                radius: d.radius,
+                wetness: d.wetness,
+            });
+        }
+        let bounds = assets.mesh.bounds();
+        Ok(Weather {
+            mask,
+            sampler: SurfaceSampler::new(&assets.mesh),
+            rain: Rain::new(w.rain.seed),
+            raycaster: None,
+            radius: bounds.radius(),
+        })
+    }
+
+    pub fn mask(&self) -> &WetnessMask {
+        &self.mask
+    }
+
+    pub fn mask_mut(&mut self) -> &mut WetnessMask {
+        &mut self.mask
+    }
+
+    /// Rain for `seconds` with the configured rate and drop sizes (`pelage render --rain-seconds`).
+    pub fn rain_for(&mut self, config: &WetnessConfig, seconds: f32) {
+        let ranges = drop_ranges(config, self.radius);
+        self.rain.fall(
+            &mut self.mask,
+            &self.sampler,
+            config.rain.rate,
+            seconds,
+            ranges,
+        );
+    }
+
+    /// A droplet where the ray (model space) hits the mesh; returns the hit UV.
+    pub fn splash(
+        &mut self,
+        mesh: &crate::mesh::Mesh,
+        origin: Vec3,
+        direction: Vec3,
+        radius: f32,
+        wetness: f32,
+    ) -> Option<Vec2> {
+        let caster = self.raycaster.get_or_insert_with(|| Raycaster::new(mesh));
+        let hit = caster.cast(origin, direction)?;
+        let uv_radius = self.sampler.uv_radius(hit.triangle, radius * self.radius);
+        self.mask.blend_droplet(Droplet {
+            center: hit.uv,
+            radius: uv_radius,
+            wetness,
+        });
+        Some(hit.uv)
+    }
+
+    /// The scenario's water events over (t, t + dt], then evaporation. `to_model` maps world points
+    /// at time t into the model frame (the object may have moved).
+    pub fn advance(
+        &mut self,
+        assets: &FurAssets,
+        config: &Config,
+        t: f32,
+        dt: f32,
+        to_model: glam::Mat4,
+    ) {
+        let w = &config.wetness;
+        let mut drying = w.evaporation;
+        for event in &config.scenario.events {
+            match *event {
+                Event::Rain { start, end, rate } => {
+                    let overlap = (t + dt).min(end) - t.max(start);
+                    if overlap > 0.0 {
+                        let ranges = drop_ranges(w, self.radius);
+                        self.rain.fall(
+                            &mut self.mask,
+                            &self.sampler,
+                            rate.unwrap_or(w.rain.rate),
+                            overlap,
+                            ranges,
+                        );
+                    }
+                }
+                Event::Splash {
+                    at,
+                    origin,
+                    toward,
+                    radius,
+                    wetness,
+                } if at >= t && at < t + dt => {
+                    let (o, p) = (
+                        to_model.transform_point3(Vec3::from_array(origin)),
+                        to_model.transform_point3(Vec3::from_array(toward)),
+                    );
+                    self.splash(&assets.mesh, o, p - o, radius, wetness);
+                }
+                Event::Soak { at, wetness } if at >= t && at < t + dt => {
+                    soak(&mut self.mask, w.clump_radius, wetness, w.rain.seed)
+                }
+                Event::Dry { start, end, rate } if t + dt > start && t < end => drying += rate,
+                _ => {}
+            }
+        }
+        self.mask.evaporate(drying, dt);
+    }
+}
