@@ -47,12 +47,7 @@ fn scenario(args: &AnimateArgs, config: &mut Config) {
         return;
     }
     if let Some(speed) = args.spin {
-        config.scenario.events.push(Event::Spin {
-            start: 0.0,
-            end: duration + 1.0,
-            speed,
-            ramp: 0.5,
-        });
+        config.scenario.events.push(Event::Spin { start: 0.0, end: duration + 1.0, speed, ramp: 0.5 });
     } else if config.scenario.events.is_empty() {
         eprintln!("note: the preset has no [[scenario.events]]; playing the built-in demo (spin, shake, wind). --static for none.");
         config.scenario = Scenario::demo();
@@ -60,43 +55,20 @@ fn scenario(args: &AnimateArgs, config: &mut Config) {
 }
 
 fn find_on_path(program: &str) -> Option<PathBuf> {
-    std::env::split_paths(&std::env::var_os("PATH")?)
-        .map(|dir| dir.join(program))
-        .find(|p| p.is_file())
+    std::env::split_paths(&std::env::var_os("PATH")?).map(|dir| dir.join(program)).find(|p| p.is_file())
 }
 
 /// Starts ffmpeg reading raw RGBA frames on stdin and writing `temporary`.
-fn start_ffmpeg(
-    ffmpeg: &Path,
-    config: &Config,
-    fps: f32,
-    temporary: &Path,
-) -> Result<Child, String> {
+fn start_ffmpeg(ffmpeg: &Path, config: &Config, fps: f32, temporary: &Path) -> Result<Child, String> {
     Command::new(ffmpeg)
-        .args([
-            "-hide_banner",
-            "-loglevel",
-            "error",
-            "-y",
-            "-f",
-            "rawvideo",
-            "-pixel_format",
-            "rgba",
-        ])
+        .args(["-hide_banner", "-loglevel", "error", "-y", "-f", "rawvideo", "-pixel_format", "rgba"])
         .args([
             "-video_size",
             &format!("{}x{}", config.output.width, config.output.height),
             "-framerate",
             &fps.to_string(),
         ])
-        .args([
-            "-i",
-            "-",
-            "-pix_fmt",
-            "yuv420p",
-            "-vf",
-            "pad=ceil(iw/2)*2:ceil(ih/2)*2",
-        ])
+        .args(["-i", "-", "-pix_fmt", "yuv420p", "-vf", "pad=ceil(iw/2)*2:ceil(ih/2)*2"])
         .arg(temporary)
         .stdin(Stdio::piped())
         .spawn()
@@ -105,22 +77,13 @@ fn start_ffmpeg(
 
 fn check(args: &AnimateArgs) -> Result<Option<PathBuf>, String> {
     if args.frames == 0 || args.frames > 100_000 {
-        return Err(format!(
-            "--frames {} is out of range (allowed: 1 to 100000)",
-            args.frames
-        ));
+        return Err(format!("--frames {} is out of range (allowed: 1 to 100000)", args.frames));
     }
     if !(1.0..=1000.0).contains(&args.fps) {
-        return Err(format!(
-            "--fps {} is out of range (allowed: 1 to 1000)",
-            args.fps
-        ));
+        return Err(format!("--fps {} is out of range (allowed: 1 to 1000)", args.fps));
     }
     if args.output_dir.exists() && !args.output_dir.is_dir() {
-        return Err(format!(
-            "{}: exists and is not a folder",
-            args.output_dir.display()
-        ));
+        return Err(format!("{}: exists and is not a folder", args.output_dir.display()));
     }
     match &args.video {
         None => Ok(None),
@@ -149,9 +112,7 @@ pub fn run(args: AnimateArgs) -> Result<(), String> {
         ))
     });
     let mut encoder = match (&ffmpeg, &temporary_video) {
-        (Some(ffmpeg), Some(temporary)) => {
-            Some(start_ffmpeg(ffmpeg, &config, args.fps, temporary)?)
-        }
+        (Some(ffmpeg), Some(temporary)) => Some(start_ffmpeg(ffmpeg, &config, args.fps, temporary)?),
         _ => None,
     };
 
@@ -172,25 +133,18 @@ pub fn run(args: AnimateArgs) -> Result<(), String> {
         write_png(&path, config.output.width, config.output.height, &rgba)?;
         if let Some(child) = encoder.as_mut() {
             let stdin = child.stdin.as_mut().ok_or("ffmpeg has no input pipe")?;
-            stdin
-                .write_all(&rgba)
-                .map_err(|e| format!("ffmpeg stopped reading frames: {e}"))?;
+            stdin.write_all(&rgba).map_err(|e| format!("ffmpeg stopped reading frames: {e}"))?;
         }
         progress.update(frame as usize + 1);
     }
-    if let (Some(mut child), Some(temporary), Some(video)) = (encoder, temporary_video, &args.video)
-    {
+    if let (Some(mut child), Some(temporary), Some(video)) = (encoder, temporary_video, &args.video) {
         drop(child.stdin.take());
         let status = child.wait().map_err(|e| format!("ffmpeg: {e}"))?;
         if !status.success() {
             let _ = std::fs::remove_file(&temporary);
-            return Err(format!(
-                "ffmpeg failed ({status}) encoding {}",
-                video.display()
-            ));
+            return Err(format!("ffmpeg failed ({status}) encoding {}", video.display()));
         }
-        std::fs::rename(&temporary, video)
-            .map_err(|e| format!("{}: cannot write: {e}", video.display()))?;
+        std::fs::rename(&temporary, video).map_err(|e| format!("{}: cannot write: {e}", video.display()))?;
         println!("wrote {}", video.display());
     }
     let n = args.frames as f64;

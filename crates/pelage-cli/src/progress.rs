@@ -40,10 +40,8 @@ impl Progress {
                 }
             })
             .collect();
-        let line = format!(
-            "[{bar}] {done}/{} {}  {rate:.1} {}/s  ETA {eta:.0} s",
-            self.total, self.what, self.what
-        );
+        let line =
+            format!("[{bar}] {done}/{} {}  {rate:.1} {}/s  ETA {eta:.0} s", self.total, self.what, self.what);
         let tenth = done * 10 / self.total.max(1);
         let mut err = std::io::stderr();
         if self.terminal {

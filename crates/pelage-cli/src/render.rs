@@ -4,8 +4,10 @@ use std::path::{Path, PathBuf};
 use std::time::Instant;
 
 use clap::Args;
+use pelage::core::dynamics::FurSimulation;
 use pelage::core::output::write_png;
-use pelage::{FurAssets, GpuContext};
+use pelage::core::wetness::{load_mask_png, mask_visualization, write_mask_png};
+use pelage::{Config, FurAssets, GpuContext};
 
 use crate::scene::SceneArgs;
 
@@ -16,6 +18,15 @@ pub struct RenderArgs {
     /// Output PNG file, written atomically.
     #[arg(short, long, default_value = "pelage.png")]
     pub output: PathBuf,
+    /// Start from a wetness mask saved by --mask-out (16-bit RGBA PNG).
+    #[arg(long, value_name = "FILE")]
+    pub mask_in: Option<PathBuf>,
+    /// Save the wetness mask as 16-bit RGBA PNG (clump centre u, v, radius, wetness).
+    #[arg(long, value_name = "FILE")]
+    pub mask_out: Option<PathBuf>,
+    /// Save a picture of the wetness mask: dry black, wet blue, outside the UV charts grey.
+    #[arg(long, value_name = "FILE")]
+    pub mask_view: Option<PathBuf>,
     /// Print where the time went (mesh, fur texture, GPU setup, dynamics, frame, read-back).
     #[arg(long)]
     pub timings: bool,
@@ -25,23 +36,25 @@ pub struct RenderArgs {
 }
 
 pub fn check_output(path: &Path) -> Result<(), String> {
-    let is_png = path
-        .extension()
-        .is_some_and(|e| e.eq_ignore_ascii_case("png"));
+    let is_png = path.extension().is_some_and(|e| e.eq_ignore_ascii_case("png"));
     if !is_png {
-        return Err(format!(
-            "{}: the output must be a .png file",
-            path.display()
-        ));
+        return Err(format!("{}: the output must be a .png file", path.display()));
     }
     match path.parent().filter(|p| !p.as_os_str().is_empty()) {
-        Some(folder) if !folder.is_dir() => Err(format!(
-            "{}: the folder {} does not exist",
-            path.display(),
-            folder.display()
-        )),
+        Some(folder) if !folder.is_dir() => {
+            Err(format!("{}: the folder {} does not exist", path.display(), folder.display()))
+        }
         _ => Ok(()),
     }
+}
+
+/// The simulation with this frame's water; an imported mask replaces the configured start.
+fn wet_simulation(args: &RenderArgs, assets: &FurAssets, config: &Config) -> Result<FurSimulation, String> {
+    let mut simulation = FurSimulation::new(assets, config)?;
+    if let Some(path) = &args.mask_in {
+        load_mask_png(simulation.weather_mut().mask_mut(), path)?;
+    }
+    Ok(simulation)
 }
 
 pub fn run(args: RenderArgs) -> Result<(), String> {
@@ -50,7 +63,9 @@ pub fn run(args: RenderArgs) -> Result<(), String> {
         print!("{}", config.to_toml());
         return Ok(());
     }
-    check_output(&args.output)?;
+    for path in [Some(&args.output), args.mask_out.as_ref(), args.mask_view.as_ref()].into_iter().flatten() {
+        check_output(path)?;
+    }
     let start = Instant::now();
     let mesh = crate::scene::load_mesh(args.scene.mesh.as_deref(), &config)?;
     let loaded = start.elapsed();
@@ -58,8 +73,16 @@ pub fn run(args: RenderArgs) -> Result<(), String> {
     let assets = FurAssets::prepare(mesh, &config).map_err(|e| e.to_string())?;
     let prepared = start.elapsed() - loaded;
     let ctx = GpuContext::headless().map_err(|e| e.to_string())?;
-    let image = pelage::render_image(&ctx, &assets, &config)?;
+    let mut simulation = wet_simulation(&args, &assets, &config)?;
+    let image = pelage::render_still(&ctx, &assets, &config, &mut simulation)?;
     write_png(&args.output, image.width, image.height, &image.rgba)?;
+    let mask = simulation.weather().mask();
+    if let Some(path) = &args.mask_out {
+        write_mask_png(mask, path)?;
+    }
+    if let Some(path) = &args.mask_view {
+        write_png(path, mask.size(), mask.size(), &mask_visualization(mask))?;
+    }
     println!(
         "wrote {} ({}×{}, {} layers, {} triangles, {}× MSAA) on {}",
         args.output.display(),

@@ -103,6 +103,31 @@ pub struct SceneArgs {
     /// Wetness ρ everywhere, 0 (dry) to 1 (soaked); wet fur loses its curl [default: 0].
     #[arg(long)]
     pub wetness: Option<f32>,
+    /// Rain for this many seconds before the start (rate and drop sizes from [wetness.rain]).
+    #[arg(long, value_name = "SECONDS")]
+    pub rain_seconds: Option<f32>,
+    /// Soak the whole surface to this wetness ρ (0 to 1) before the start, in clumps.
+    #[arg(long, value_name = "RHO")]
+    pub soak: Option<f32>,
+    /// Greyscale image (PNG/JPEG) painted into the wetness mask over the UV square: white = wet.
+    #[arg(long, value_name = "FILE")]
+    pub wetness_image: Option<PathBuf>,
+    /// Clump shape w: 0 = strands lean straight to the clump centre, 1 = they bend in [default: 1].
+    #[arg(long)]
+    pub clump_shape: Option<f32>,
+    /// Scales the clump offset d [default: 1].
+    #[arg(long)]
+    pub clump_strength: Option<f32>,
+    /// Drying: wetness ρ lost per second [default: 0.05].
+    #[arg(long)]
+    pub evaporation: Option<f32>,
+    /// Also discard clump lookups that land in a neighbouring clump, so soaked fur parts into
+    /// separate clumps (a deviation from the paper's Algorithm 2; off by default).
+    #[arg(long)]
+    pub separate_clumps: bool,
+    /// Wet fur darker and shinier (not in the paper).
+    #[arg(long)]
+    pub wet_look: bool,
     /// Samples per pixel, 1 or 4; 4 falls back to 1 where unsupported [default: 4].
     #[arg(long)]
     pub msaa: Option<u32>,
@@ -114,9 +139,7 @@ fn parse_vec3(text: &str) -> Result<[f32; 3], String> {
         .map(|p| p.trim().parse::<f32>())
         .collect::<Result<_, _>>()
         .map_err(|_| format!("`{text}` is not X,Y,Z"))?;
-    parts
-        .try_into()
-        .map_err(|_| format!("`{text}` needs exactly three numbers X,Y,Z"))
+    parts.try_into().map_err(|_| format!("`{text}` needs exactly three numbers X,Y,Z"))
 }
 
 fn parse_control_point(text: &str) -> Result<ControlPoint, String> {
@@ -182,6 +205,16 @@ impl SceneArgs {
             c.dynamics.enabled = false;
         }
         set(&mut c.wetness.global, self.wetness);
+        if self.wetness_image.is_some() {
+            c.wetness.image = self.wetness_image.clone();
+        }
+        set(&mut c.wetness.initial_rain, self.rain_seconds);
+        set(&mut c.wetness.initial_soak, self.soak);
+        set(&mut c.wetness.clump_shape, self.clump_shape);
+        set(&mut c.wetness.clump_strength, self.clump_strength);
+        set(&mut c.wetness.evaporation, self.evaporation);
+        c.wetness.separate_clumps |= self.separate_clumps;
+        c.wetness.wet_look |= self.wet_look;
         c.validate().map_err(|e| e.to_string())?;
         Ok(c)
     }

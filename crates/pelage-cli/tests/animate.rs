@@ -5,11 +5,7 @@ use std::path::{Path, PathBuf};
 use std::process::{Command, Output};
 
 fn pelage(args: &[&str], dir: &Path) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_pelage"))
-        .args(args)
-        .current_dir(dir)
-        .output()
-        .expect("the binary runs")
+    Command::new(env!("CARGO_BIN_EXE_pelage")).args(args).current_dir(dir).output().expect("the binary runs")
 }
 
 fn scratch(name: &str) -> PathBuf {
@@ -19,56 +15,25 @@ fn scratch(name: &str) -> PathBuf {
     dir
 }
 
-const SMALL: [&str; 8] = [
-    "--width", "64", "--height", "48", "--layers", "4", "--msaa", "1",
-];
+const SMALL: [&str; 8] = ["--width", "64", "--height", "48", "--layers", "4", "--msaa", "1"];
 
 fn animate(dir: &Path, out: &str, extra: &[&str]) -> Vec<Vec<u8>> {
-    let mut args = vec![
-        "animate",
-        "--frames",
-        "6",
-        "--fps",
-        "10",
-        "--output-dir",
-        out,
-    ];
+    let mut args = vec!["animate", "--frames", "6", "--fps", "10", "--output-dir", out];
     args.extend_from_slice(&SMALL);
     args.extend_from_slice(extra);
     let result = pelage(&args, dir);
-    assert!(
-        result.status.success(),
-        "{}",
-        String::from_utf8_lossy(&result.stderr)
-    );
+    assert!(result.status.success(), "{}", String::from_utf8_lossy(&result.stderr));
     let mut names: Vec<_> = std::fs::read_dir(dir.join(out))
         .unwrap()
         .map(|e| e.unwrap().file_name().into_string().unwrap())
         .collect();
     names.sort();
-    assert_eq!(
-        names,
-        (0..6)
-            .map(|i| format!("frame_{i:05}.png"))
-            .collect::<Vec<_>>()
-    );
-    names
-        .iter()
-        .map(|n| {
-            image::open(dir.join(out).join(n))
-                .unwrap()
-                .to_rgba8()
-                .into_raw()
-        })
-        .collect()
+    assert_eq!(names, (0..6).map(|i| format!("frame_{i:05}.png")).collect::<Vec<_>>());
+    names.iter().map(|n| image::open(dir.join(out).join(n)).unwrap().to_rgba8().into_raw()).collect()
 }
 
 fn mean_difference(a: &[u8], b: &[u8]) -> f64 {
-    a.iter()
-        .zip(b)
-        .map(|(&x, &y)| (x as i32 - y as i32).abs() as f64)
-        .sum::<f64>()
-        / a.len() as f64
+    a.iter().zip(b).map(|(&x, &y)| (x as i32 - y as i32).abs() as f64).sum::<f64>() / a.len() as f64
 }
 
 #[test]
@@ -90,10 +55,7 @@ fn a_static_scenario_settles() {
     let dir = scratch("static");
     let frames = animate(&dir, "still", &["--static"]);
     for pair in frames.windows(2) {
-        assert!(
-            mean_difference(&pair[0], &pair[1]) < 0.05,
-            "a settled static scene must hold still"
-        );
+        assert!(mean_difference(&pair[0], &pair[1]) < 0.05, "a settled static scene must hold still");
     }
 }
 
@@ -133,18 +95,9 @@ fn animate_refuses_bad_input_with_one_line() {
         .unwrap();
     let cases: Vec<(Output, &str)> = vec![
         (no_ffmpeg, "ffmpeg is not on PATH"),
-        (
-            pelage(&["animate", "--frames", "0"], &dir),
-            "--frames 0 is out of range",
-        ),
-        (
-            pelage(&["animate", "--fps", "0"], &dir),
-            "--fps 0 is out of range",
-        ),
-        (
-            pelage(&["animate", "--output-dir", "afile"], &dir),
-            "not a folder",
-        ),
+        (pelage(&["animate", "--frames", "0"], &dir), "--frames 0 is out of range"),
+        (pelage(&["animate", "--fps", "0"], &dir), "--fps 0 is out of range"),
+        (pelage(&["animate", "--output-dir", "afile"], &dir), "not a folder"),
     ];
     for (out, expected) in cases {
         let stderr = String::from_utf8_lossy(&out.stderr);
@@ -154,8 +107,5 @@ fn animate_refuses_bad_input_with_one_line() {
             "{stderr:?} should be one line mentioning {expected:?}"
         );
     }
-    assert!(
-        !dir.join("frames").exists(),
-        "nothing is written before the input is checked"
-    );
+    assert!(!dir.join("frames").exists(), "nothing is written before the input is checked");
 }

@@ -4,11 +4,7 @@ use std::path::{Path, PathBuf};
 use std::process::{Command, Output};
 
 fn pelage(args: &[&str], dir: &Path) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_pelage"))
-        .args(args)
-        .current_dir(dir)
-        .output()
-        .expect("the binary runs")
+    Command::new(env!("CARGO_BIN_EXE_pelage")).args(args).current_dir(dir).output().expect("the binary runs")
 }
 
 /// A fresh scratch folder per test.
@@ -23,36 +19,17 @@ fn scratch(name: &str) -> PathBuf {
 fn default_render_writes_the_requested_png() {
     let dir = scratch("default");
     let out = pelage(&["render"], &dir);
-    assert!(
-        out.status.success(),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
     let stdout = String::from_utf8_lossy(&out.stdout);
     assert!(stdout.contains("wrote pelage.png"), "{stdout}");
     let image = image::open(dir.join("pelage.png")).unwrap();
     assert_eq!((image.width(), image.height()), (800, 600));
 
     let out = pelage(
-        &[
-            "render",
-            "-o",
-            "small.png",
-            "--width",
-            "64",
-            "--height",
-            "48",
-            "--layers",
-            "4",
-            "--timings",
-        ],
+        &["render", "-o", "small.png", "--width", "64", "--height", "48", "--layers", "4", "--timings"],
         &dir,
     );
-    assert!(
-        out.status.success(),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
     assert!(String::from_utf8_lossy(&out.stdout).contains("timings: "));
     let image = image::open(dir.join("small.png")).unwrap();
     assert_eq!((image.width(), image.height()), (64, 48));
@@ -62,13 +39,9 @@ fn default_render_writes_the_requested_png() {
 
 #[test]
 fn a_real_mesh_with_uvs_renders() {
-    let mesh =
-        Path::new(env!("CARGO_MANIFEST_DIR")).join("../../../shared/models/spot_triangulated.obj");
+    let mesh = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../../shared/models/spot_triangulated.obj");
     if !mesh.exists() {
-        panic!(
-            "{} is missing: the shared test meshes must sit beside the repository",
-            mesh.display()
-        );
+        panic!("{} is missing: the shared test meshes must sit beside the repository", mesh.display());
     }
     let dir = scratch("mesh");
     let out = pelage(
@@ -86,11 +59,7 @@ fn a_real_mesh_with_uvs_renders() {
         ],
         &dir,
     );
-    assert!(
-        out.status.success(),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
     assert!(String::from_utf8_lossy(&out.stdout).contains("5856 triangles"));
 }
 
@@ -121,33 +90,16 @@ fn bad_input_exits_2_with_one_line() {
         (&["render", "nan.obj"], "non-finite"),
         (&["render", "inf.ply"], "non-finite"),
         (&["render", "empty.obj"], "no triangles"),
-        (
-            &["render", "garbage.obj"],
-            "garbage.obj: the mesh has no triangles",
-        ),
+        (&["render", "garbage.obj"], "garbage.obj: the mesh has no triangles"),
         (&["render", "nouv.obj"], "no UV coordinates"),
-        (
-            &["render", "--layers", "0"],
-            "fur.layers = 0 is out of range",
-        ),
-        (
-            &["render", "--layers", "257"],
-            "fur.layers = 257 is out of range",
-        ),
+        (&["render", "--layers", "0"], "fur.layers = 0 is out of range"),
+        (&["render", "--layers", "257"], "fur.layers = 257 is out of range"),
         (&["render", "--preset", "typo.toml"], "layres"),
         (&["render", "--preset", "nothere.toml"], "nothere.toml"),
         (&["render", "-o", "picture.jpg"], "must be a .png"),
         (&["render", "-o", "no/such/folder/x.png"], "does not exist"),
         (
-            &[
-                "render",
-                "--color-texture",
-                "typo.toml",
-                "--width",
-                "8",
-                "--height",
-                "8",
-            ],
+            &["render", "--color-texture", "typo.toml", "--width", "8", "--height", "8"],
             "typo.toml: cannot use as a colour texture",
         ),
         (&["render", "--width", "abc"], "abc"),
@@ -155,41 +107,23 @@ fn bad_input_exits_2_with_one_line() {
     for (args, expected) in cases {
         let out = pelage(args, &dir);
         let stderr = String::from_utf8_lossy(&out.stderr);
-        assert_eq!(
-            out.status.code(),
-            Some(2),
-            "{args:?} should exit 2; stderr: {stderr}"
-        );
-        assert!(
-            stderr.contains(expected),
-            "{args:?}: {stderr:?} should mention {expected:?}"
-        );
+        assert_eq!(out.status.code(), Some(2), "{args:?} should exit 2; stderr: {stderr}");
+        assert!(stderr.contains(expected), "{args:?}: {stderr:?} should mention {expected:?}");
         assert!(!stderr.contains("panicked"), "{args:?} panicked: {stderr}");
         if !args.contains(&"abc") {
-            assert_eq!(
-                stderr.trim_end().lines().count(),
-                1,
-                "{args:?}: one line expected, got {stderr:?}"
-            );
+            assert_eq!(stderr.trim_end().lines().count(), 1, "{args:?}: one line expected, got {stderr:?}");
         }
     }
-    assert!(
-        !dir.join("pelage.png").exists(),
-        "a failed run must not write an output"
-    );
+    assert!(!dir.join("pelage.png").exists(), "a failed run must not write an output");
 }
 
 #[test]
 fn help_explains_units_and_defaults() {
     let out = pelage(&["render", "--help"], Path::new("."));
     let help = String::from_utf8_lossy(&out.stdout);
-    for needle in [
-        "--layers",
-        "[default: 16]",
-        "fraction of the mesh's bounding radius",
-        "--preset",
-        "degrees",
-    ] {
+    for needle in
+        ["--layers", "[default: 16]", "fraction of the mesh's bounding radius", "--preset", "degrees"]
+    {
         assert!(help.contains(needle), "render --help lacks {needle:?}");
     }
 }

@@ -32,14 +32,7 @@ impl FurAssets {
         let uv_stretch = uv_stretch(&mesh.positions, &mesh.uvs, &mesh.indices);
         let mask_size = config.wetness.mask_size;
         let charts = rasterize_charts(&mesh.uvs, &mesh.indices, mask_size);
-        Ok(FurAssets {
-            mesh,
-            geometry_texture,
-            color_texture,
-            uv_stretch,
-            mask_size,
-            charts,
-        })
+        Ok(FurAssets { mesh, geometry_texture, color_texture, uv_stretch, mask_size, charts })
     }
 
     /// L0 in mesh units: the configured length is a fraction of the bounding radius.
@@ -73,10 +66,7 @@ mod tests {
         // U runs around the ring, V around the tube (2π·0.35). Area-weighted, the ring's radius
         // R + r·cos φ averages to R(1 + r²/2R²).
         let ratio = tiling.x / tiling.y;
-        assert!(
-            (ratio - (1.0 + 0.35f32.powi(2) / 2.0) / 0.35).abs() < 0.02,
-            "{tiling}"
-        );
+        assert!((ratio - (1.0 + 0.35f32.powi(2) / 2.0) / 0.35).abs() < 0.02, "{tiling}");
         assert!((tiling.x * tiling.y).sqrt() - config.fur.tiling < 1e-4);
         config.fur.isotropic_tiling = false;
         assert_eq!(assets.tiling(&config), Vec2::splat(config.fur.tiling));

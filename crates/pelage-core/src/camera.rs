@@ -20,12 +20,7 @@ pub struct CameraConfig {
 
 impl Default for CameraConfig {
     fn default() -> Self {
-        CameraConfig {
-            yaw: 20.0,
-            pitch: 35.0,
-            distance: None,
-            fov: 35.0,
-        }
+        CameraConfig { yaw: 20.0, pitch: 35.0, distance: None, fov: 35.0 }
     }
 }
 
@@ -48,11 +43,7 @@ impl Camera {
         let target = bounds.center();
         let radius = (bounds.radius() + pad).max(1e-6);
         let (yaw, pitch) = (config.yaw.to_radians(), config.pitch.to_radians());
-        let back = Vec3::new(
-            pitch.cos() * yaw.sin(),
-            pitch.sin(),
-            pitch.cos() * yaw.cos(),
-        );
+        let back = Vec3::new(pitch.cos() * yaw.sin(), pitch.sin(), pitch.cos() * yaw.cos());
         let right = Vec3::Y.cross(back).try_normalize().unwrap_or(Vec3::X);
         let up = back.cross(right);
         let tan_y = (config.fov.to_radians() * 0.5).tan();
@@ -79,23 +70,14 @@ impl Camera {
 
     pub fn view(&self) -> Mat4 {
         let forward = (self.target - self.eye).normalize();
-        let up = if forward.cross(Vec3::Y).length_squared() < 1e-8 {
-            Vec3::Z
-        } else {
-            Vec3::Y
-        };
+        let up = if forward.cross(Vec3::Y).length_squared() < 1e-8 { Vec3::Z } else { Vec3::Y };
         let side = forward.cross(up).normalize();
         let up = side.cross(forward);
         Mat4::from_cols(
             Vec4::new(side.x, up.x, -forward.x, 0.0),
             Vec4::new(side.y, up.y, -forward.y, 0.0),
             Vec4::new(side.z, up.z, -forward.z, 0.0),
-            Vec4::new(
-                -side.dot(self.eye),
-                -up.dot(self.eye),
-                forward.dot(self.eye),
-                1.0,
-            ),
+            Vec4::new(-side.dot(self.eye), -up.dot(self.eye), forward.dot(self.eye), 1.0),
         )
     }
 
@@ -134,17 +116,11 @@ mod tests {
         let camera = Camera::framing(&corners, 0.2, &CameraConfig::default(), 4.0 / 3.0);
         let vp = camera.view_projection();
         let centre = vp.project_point3(bounds.center());
-        assert!(
-            centre.x.abs() < 1e-4 && centre.y.abs() < 1e-4 && (0.0..1.0).contains(&centre.z),
-            "{centre}"
-        );
+        assert!(centre.x.abs() < 1e-4 && centre.y.abs() < 1e-4 && (0.0..1.0).contains(&centre.z), "{centre}");
         let mut widest = 0.0f32;
         for &p in &corners {
             let c = vp.project_point3(p);
-            assert!(
-                c.x.abs() <= 1.0 && c.y.abs() <= 1.0 && (0.0..=1.0).contains(&c.z),
-                "{p} -> {c}"
-            );
+            assert!(c.x.abs() <= 1.0 && c.y.abs() <= 1.0 && (0.0..=1.0).contains(&c.z), "{p} -> {c}");
             widest = widest.max(c.x.abs()).max(c.y.abs());
         }
         // Tight: the widest corner reaches most of the way to the frame's edge.

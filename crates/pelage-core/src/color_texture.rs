@@ -21,10 +21,7 @@ pub struct TextureError {
 
 impl ColorTexture {
     pub fn load(path: &Path) -> Result<ColorTexture, TextureError> {
-        let error = |reason: String| TextureError {
-            path: path.display().to_string(),
-            reason,
-        };
+        let error = |reason: String| TextureError { path: path.display().to_string(), reason };
         let image = image::ImageReader::open(path)
             .map_err(|e| error(e.to_string()))?
             .with_guessed_format()
@@ -32,11 +29,7 @@ impl ColorTexture {
             .decode()
             .map_err(|e| error(e.to_string()))?
             .to_rgba8();
-        Ok(ColorTexture {
-            width: image.width(),
-            height: image.height(),
-            rgba: image.into_raw(),
-        })
+        Ok(ColorTexture { width: image.width(), height: image.height(), rgba: image.into_raw() })
     }
 
     /// A soft two-tone coat: warm tan and dark brown mixed by tileable value noise, so patches
@@ -48,8 +41,7 @@ impl ColorTexture {
         for y in 0..size {
             for x in 0..size {
                 let (u, v) = (x as f32 / size as f32, y as f32 / size as f32);
-                let n =
-                    0.6 * periodic_noise(u, v, 4, seed) + 0.4 * periodic_noise(u, v, 9, seed + 1);
+                let n = 0.6 * periodic_noise(u, v, 4, seed) + 0.4 * periodic_noise(u, v, 9, seed + 1);
                 let t = smoothstep(0.42, 0.62, n);
                 for c in 0..3 {
                     rgba.push(((light[c] + (dark[c] - light[c]) * t) * 255.0).round() as u8);
@@ -57,11 +49,7 @@ impl ColorTexture {
                 rgba.push(255);
             }
         }
-        ColorTexture {
-            width: size,
-            height: size,
-            rgba,
-        }
+        ColorTexture { width: size, height: size, rgba }
     }
 }
 
@@ -74,10 +62,7 @@ fn smoothstep(a: f32, b: f32, x: f32) -> f32 {
 fn periodic_noise(u: f32, v: f32, period: i32, seed: u64) -> f32 {
     let (x, y) = (u * period as f32, v * period as f32);
     let (x0, y0) = (x.floor() as i32, y.floor() as i32);
-    let (fx, fy) = (
-        smoothstep(0.0, 1.0, x - x0 as f32),
-        smoothstep(0.0, 1.0, y - y0 as f32),
-    );
+    let (fx, fy) = (smoothstep(0.0, 1.0, x - x0 as f32), smoothstep(0.0, 1.0, y - y0 as f32));
     let at = |i: i32, j: i32| hash2(i.rem_euclid(period), j.rem_euclid(period), seed);
     let top = at(x0, y0) + (at(x0 + 1, y0) - at(x0, y0)) * fx;
     let bottom = at(x0, y0 + 1) + (at(x0 + 1, y0 + 1) - at(x0, y0 + 1)) * fx;
@@ -94,27 +79,17 @@ mod tests {
         let red: Vec<u8> = tex.rgba.chunks(4).map(|p| p[0]).collect();
         let (lo, hi) = (*red.iter().min().unwrap(), *red.iter().max().unwrap());
         assert!(hi - lo > 60, "two tones expected, red spans {lo}..{hi}");
-        let edge: i32 = (0..64)
-            .map(|y| (red[y * 64] as i32 - red[y * 64 + 63] as i32).abs())
-            .max()
-            .unwrap();
-        assert!(
-            edge < 40,
-            "left and right edges must nearly meet, max step {edge}"
-        );
+        let edge: i32 = (0..64).map(|y| (red[y * 64] as i32 - red[y * 64 + 63] as i32).abs()).max().unwrap();
+        assert!(edge < 40, "left and right edges must nearly meet, max step {edge}");
         assert_eq!(tex, ColorTexture::procedural(64, 7));
     }
 
     #[test]
     fn a_file_that_is_not_an_image_names_itself() {
-        let path =
-            std::env::temp_dir().join(format!("pelage-not-an-image-{}.png", std::process::id()));
+        let path = std::env::temp_dir().join(format!("pelage-not-an-image-{}.png", std::process::id()));
         std::fs::write(&path, b"not a png").unwrap();
         let message = ColorTexture::load(&path).unwrap_err().to_string();
         std::fs::remove_file(&path).unwrap();
-        assert!(
-            message.contains("pelage-not-an-image") && message.contains("PNG or JPEG"),
-            "{message}"
-        );
+        assert!(message.contains("pelage-not-an-image") && message.contains("PNG or JPEG"), "{message}");
     }
 }

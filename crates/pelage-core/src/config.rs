@@ -109,35 +109,20 @@ pub struct OutputConfig {
 
 impl Default for OutputConfig {
     fn default() -> Self {
-        OutputConfig {
-            width: 800,
-            height: 600,
-            msaa: 4,
-        }
+        OutputConfig { width: 800, height: 600, msaa: 4 }
     }
 }
 
 #[derive(Debug, thiserror::Error)]
 pub enum ConfigError {
     #[error("{path}: cannot read the preset: {source}")]
-    Io {
-        path: String,
-        source: std::io::Error,
-    },
+    Io { path: String, source: std::io::Error },
     #[error("{path}: line {line}: {message}")]
-    Syntax {
-        path: String,
-        line: usize,
-        message: String,
-    },
+    Syntax { path: String, line: usize, message: String },
     #[error("{0}")]
     Invalid(String),
     #[error("{key} = {value} is out of range (allowed: {allowed})")]
-    OutOfRange {
-        key: &'static str,
-        value: String,
-        allowed: String,
-    },
+    OutOfRange { key: &'static str, value: String, allowed: String },
 }
 
 fn check<T: PartialOrd + std::fmt::Display>(
@@ -149,11 +134,7 @@ fn check<T: PartialOrd + std::fmt::Display>(
     if value >= lo && value <= hi {
         return Ok(());
     }
-    Err(ConfigError::OutOfRange {
-        key,
-        value: value.to_string(),
-        allowed: format!("{lo} to {hi}"),
-    })
+    Err(ConfigError::OutOfRange { key, value: value.to_string(), allowed: format!("{lo} to {hi}") })
 }
 
 impl Config {
@@ -161,21 +142,26 @@ impl Config {
     pub fn from_toml(text: &str, origin: &str) -> Result<Config, ConfigError> {
         let config: Config = toml::from_str(text).map_err(|e| ConfigError::Syntax {
             path: origin.to_string(),
-            line: e.span().map_or(1, |s| {
-                text[..s.start.min(text.len())].matches('\n').count() + 1
-            }),
+            line: e.span().map_or(1, |s| text[..s.start.min(text.len())].matches('\n').count() + 1),
             message: e.message().trim().to_string(),
         })?;
         config.validate()?;
         Ok(config)
     }
 
+    /// Loads a preset; relative file paths in it (textures, wetness images) are taken relative to
+    /// the preset's own folder, so a preset and its images travel together.
     pub fn load(path: &Path) -> Result<Config, ConfigError> {
-        let text = std::fs::read_to_string(path).map_err(|source| ConfigError::Io {
-            path: path.display().to_string(),
-            source,
-        })?;
-        Config::from_toml(&text, &path.display().to_string())
+        let text = std::fs::read_to_string(path)
+            .map_err(|source| ConfigError::Io { path: path.display().to_string(), source })?;
+        let mut config = Config::from_toml(&text, &path.display().to_string())?;
+        let folder = path.parent().unwrap_or(Path::new(""));
+        for file in [&mut config.fur.color_texture, &mut config.wetness.image].into_iter().flatten() {
+            if file.is_relative() {
+                *file = folder.join(&*file);
+            }
+        }
+        Ok(config)
     }
 
     pub fn to_toml(&self) -> String {
@@ -184,13 +170,7 @@ impl Config {
 
     /// Checks every numeric value against its allowed range.
     pub fn validate(&self) -> Result<(), ConfigError> {
-        let (f, t, s, o, c) = (
-            &self.fur,
-            &self.fur.texture,
-            &self.shading,
-            &self.output,
-            &self.camera,
-        );
+        let (f, t, s, o, c) = (&self.fur, &self.fur.texture, &self.shading, &self.output, &self.camera);
         check("fur.layers", f.layers, 1, MAX_LAYERS)?;
         check("fur.length", f.length, 0.0, 2.0)?;
         check("fur.tiling", f.tiling, 0.01, 1000.0)?;
@@ -202,9 +182,8 @@ impl Config {
         check("fur.texture.length_min", t.length_min, 0.0, 1.0)?;
         check("fur.texture.root_radius", t.root_radius, 0.1, 64.0)?;
         check("fur.texture.taper", t.taper, 0.0, 1.0)?;
-        for (key, value) in ["shading.light_direction", "shading.background"]
-            .iter()
-            .zip([s.light_direction, s.background])
+        for (key, value) in
+            ["shading.light_direction", "shading.background"].iter().zip([s.light_direction, s.background])
         {
             if value.iter().any(|v| !v.is_finite()) {
                 return Err(ConfigError::OutOfRange {
@@ -225,12 +204,7 @@ impl Config {
             check("shading.background", v, 0.0, 1.0)?;
         }
         check("shading.specular_strength", s.specular_strength, 0.0, 10.0)?;
-        check(
-            "shading.specular_exponent",
-            s.specular_exponent,
-            1.0,
-            1000.0,
-        )?;
+        check("shading.specular_exponent", s.specular_exponent, 1.0, 1000.0)?;
         check("shading.shadow", s.shadow, 1.0, 100.0)?;
         check("shading.skin_brightness", s.skin_brightness, 0.0, 1.0)?;
         let d = &self.dynamics;
@@ -241,17 +215,9 @@ impl Config {
         check("dynamics.settle", d.settle, 0.0, 60.0)?;
         check("dynamics.wind.strength", d.wind.strength, -1e5, 1e5)?;
         check("dynamics.wind.gusts", d.wind.gusts, 0.0, 10.0)?;
-        check(
-            "dynamics.wind.gust_frequency",
-            d.wind.gust_frequency,
-            0.0,
-            100.0,
-        )?;
+        check("dynamics.wind.gust_frequency", d.wind.gust_frequency, 0.0, 100.0)?;
         check("dynamics.wind.gust_scale", d.wind.gust_scale, 1e-3, 1e3)?;
-        for (key, value) in [
-            ("dynamics.gravity", d.gravity),
-            ("dynamics.wind.direction", d.wind.direction),
-        ] {
+        for (key, value) in [("dynamics.gravity", d.gravity), ("dynamics.wind.direction", d.wind.direction)] {
             if value.iter().any(|v| !v.is_finite() || v.abs() > 1e5) {
                 return Err(ConfigError::OutOfRange {
                     key,
@@ -267,11 +233,12 @@ impl Config {
         check("wetness.clump_shape", w.clump_shape, 0.0, 1.0)?;
         check("wetness.clump_strength", w.clump_strength, 0.0, 10.0)?;
         check("wetness.clump_radius", w.clump_radius, 1e-3, 0.5)?;
+        check("wetness.initial_rain", w.initial_rain, 0.0, 3600.0)?;
+        check("wetness.initial_soak", w.initial_soak, 0.0, 1.0)?;
         check("wetness.rain.rate", w.rain.rate, 0.0, 1e6)?;
-        for (key, [lo, hi], max) in [
-            ("wetness.rain.radius", w.rain.radius, 1.0),
-            ("wetness.rain.wetness", w.rain.wetness, 1.0),
-        ] {
+        for (key, [lo, hi], max) in
+            [("wetness.rain.radius", w.rain.radius, 1.0), ("wetness.rain.wetness", w.rain.wetness, 1.0)]
+        {
             check(key, lo, 0.0, max)?;
             check(key, hi, lo, max)?;
         }
@@ -314,16 +281,12 @@ mod tests {
     fn defaults_are_valid_and_round_trip() {
         let config = Config::default();
         config.validate().unwrap();
-        assert_eq!(
-            Config::from_toml(&config.to_toml(), "round-trip").unwrap(),
-            config
-        );
+        assert_eq!(Config::from_toml(&config.to_toml(), "round-trip").unwrap(), config);
     }
 
     #[test]
     fn a_preset_overrides_only_what_it_names() {
-        let config =
-            Config::from_toml("[fur]\nlayers = 32\n[fur.texture]\nseed = 9\n", "p.toml").unwrap();
+        let config = Config::from_toml("[fur]\nlayers = 32\n[fur.texture]\nseed = 9\n", "p.toml").unwrap();
         assert_eq!(config.fur.layers, 32);
         assert_eq!(config.fur.texture.seed, 9);
         assert_eq!(config.fur.length, FurConfig::default().length);
@@ -331,24 +294,13 @@ mod tests {
 
     #[test]
     fn errors_name_the_key() {
-        let unknown = Config::from_toml("[fur]\nlayres = 3\n", "p.toml")
-            .unwrap_err()
-            .to_string();
-        assert!(
-            unknown.starts_with("p.toml: line 2:") && unknown.contains("layres"),
-            "{unknown}"
-        );
-        let range = Config::from_toml("[fur]\nlayers = 0\n", "p.toml")
-            .unwrap_err()
-            .to_string();
+        let unknown = Config::from_toml("[fur]\nlayres = 3\n", "p.toml").unwrap_err().to_string();
+        assert!(unknown.starts_with("p.toml: line 2:") && unknown.contains("layres"), "{unknown}");
+        let range = Config::from_toml("[fur]\nlayers = 0\n", "p.toml").unwrap_err().to_string();
         assert_eq!(range, "fur.layers = 0 is out of range (allowed: 1 to 256)");
-        let msaa = Config::from_toml("[output]\nmsaa = 2\n", "p.toml")
-            .unwrap_err()
-            .to_string();
+        let msaa = Config::from_toml("[output]\nmsaa = 2\n", "p.toml").unwrap_err().to_string();
         assert!(msaa.contains("output.msaa"), "{msaa}");
-        let nan = Config::from_toml("[fur]\nlength = nan\n", "p.toml")
-            .unwrap_err()
-            .to_string();
+        let nan = Config::from_toml("[fur]\nlength = nan\n", "p.toml").unwrap_err().to_string();
         assert!(nan.contains("fur.length"), "{nan}");
     }
 }

@@ -65,8 +65,7 @@ impl FurGeometryTexture {
 
     /// Fraction of layer n's area covered by strands.
     pub fn coverage(&self, n: u32) -> f32 {
-        self.layer(n).iter().map(|&a| a as f32 / 255.0).sum::<f32>()
-            / (self.size * self.size) as f32
+        self.layer(n).iter().map(|&a| a as f32 / 255.0).sum::<f32>() / (self.size * self.size) as f32
     }
 }
 
@@ -90,10 +89,8 @@ fn scatter(params: &FurTextureParams) -> Vec<StrandSeed> {
     while strands.len() < params.density as usize && attempts < params.density as u64 * 30 {
         attempts += 1;
         let (x, y) = (rng.range(0.0, size), rng.range(0.0, size));
-        let (cx, cy) = (
-            ((x / cell) as isize).min(cells as isize - 1),
-            ((y / cell) as isize).min(cells as isize - 1),
-        );
+        let (cx, cy) =
+            (((x / cell) as isize).min(cells as isize - 1), ((y / cell) as isize).min(cells as isize - 1));
         let crowded = (-reach..=reach).any(|dy| {
             (-reach..=reach).any(|dx| {
                 let c = (cy + dy).rem_euclid(cells as isize) as usize * cells
@@ -110,12 +107,7 @@ fn scatter(params: &FurTextureParams) -> Vec<StrandSeed> {
         let length = rng.range(params.length_min.clamp(0.0, 1.0), 1.0);
         let radius = params.root_radius * rng.range(0.85, 1.15);
         grid[cy as usize * cells + cx as usize].push(strands.len());
-        strands.push(StrandSeed {
-            x,
-            y,
-            length,
-            radius,
-        });
+        strands.push(StrandSeed { x, y, length, radius });
     }
     strands
 }
@@ -150,11 +142,7 @@ pub fn generate_fur_texture(params: &FurTextureParams, layers: u32) -> FurGeomet
         .par_chunks_mut(area.max(1))
         .enumerate()
         .for_each(|(n, layer)| draw_layer(&strands, params, layer_height(n as u32, layers), layer));
-    FurGeometryTexture {
-        size: params.size,
-        layers,
-        texels,
-    }
+    FurGeometryTexture { size: params.size, layers, texels }
 }
 
 #[cfg(test)]
@@ -162,11 +150,7 @@ mod tests {
     use super::*;
 
     fn small() -> FurTextureParams {
-        FurTextureParams {
-            size: 64,
-            density: 300,
-            ..Default::default()
-        }
+        FurTextureParams { size: 64, density: 300, ..Default::default() }
     }
 
     #[test]
@@ -180,22 +164,8 @@ mod tests {
 
     #[test]
     fn taper_thins_the_tips() {
-        let cylinder = generate_fur_texture(
-            &FurTextureParams {
-                taper: 0.0,
-                length_min: 1.0,
-                ..small()
-            },
-            4,
-        );
-        let pointed = generate_fur_texture(
-            &FurTextureParams {
-                taper: 0.9,
-                length_min: 1.0,
-                ..small()
-            },
-            4,
-        );
+        let cylinder = generate_fur_texture(&FurTextureParams { taper: 0.0, length_min: 1.0, ..small() }, 4);
+        let pointed = generate_fur_texture(&FurTextureParams { taper: 0.9, length_min: 1.0, ..small() }, 4);
         assert!((cylinder.coverage(3) - cylinder.coverage(0)).abs() < 1e-6);
         assert!(pointed.coverage(3) < 0.4 * pointed.coverage(0));
     }
@@ -203,51 +173,30 @@ mod tests {
     #[test]
     fn tile_is_seamless() {
         // Across the wrap, neighbouring columns must be as alike as neighbouring interior columns.
-        let tex = generate_fur_texture(
-            &FurTextureParams {
-                size: 128,
-                density: 1500,
-                ..Default::default()
-            },
-            4,
-        );
+        let tex =
+            generate_fur_texture(&FurTextureParams { size: 128, density: 1500, ..Default::default() }, 4);
         let n = 128usize;
         let column_diff = |a: usize, b: usize| -> f32 {
-            (0..n)
-                .map(|y| (tex.texels[y * n + a] as f32 - tex.texels[y * n + b] as f32).abs())
-                .sum()
+            (0..n).map(|y| (tex.texels[y * n + a] as f32 - tex.texels[y * n + b] as f32).abs()).sum()
         };
         let interior: f32 = (1..n).map(|x| column_diff(x - 1, x)).sum::<f32>() / (n - 1) as f32;
         let across = column_diff(n - 1, 0);
-        assert!(
-            across < 1.6 * interior,
-            "across {across}, interior {interior}"
-        );
-        let row_diff: f32 = (0..n)
-            .map(|x| (tex.texels[x] as f32 - tex.texels[(n - 1) * n + x] as f32).abs())
-            .sum();
-        assert!(
-            row_diff < 1.6 * interior,
-            "rows {row_diff}, interior {interior}"
-        );
+        assert!(across < 1.6 * interior, "across {across}, interior {interior}");
+        let row_diff: f32 =
+            (0..n).map(|x| (tex.texels[x] as f32 - tex.texels[(n - 1) * n + x] as f32).abs()).sum();
+        assert!(row_diff < 1.6 * interior, "rows {row_diff}, interior {interior}");
     }
 
     #[test]
     fn seed_decides_the_bytes() {
         let a = generate_fur_texture(&small(), 4);
         assert_eq!(a, generate_fur_texture(&small(), 4));
-        assert_ne!(
-            a.texels,
-            generate_fur_texture(&FurTextureParams { seed: 2, ..small() }, 4).texels
-        );
+        assert_ne!(a.texels, generate_fur_texture(&FurTextureParams { seed: 2, ..small() }, 4).texels);
     }
 
     #[test]
     fn spacing_is_respected() {
-        let params = FurTextureParams {
-            min_spacing: 3.0,
-            ..small()
-        };
+        let params = FurTextureParams { min_spacing: 3.0, ..small() };
         let strands = scatter(&params);
         for (i, a) in strands.iter().enumerate() {
             for b in &strands[i + 1..] {

@@ -29,8 +29,7 @@ impl Rng {
 
 /// A hash of integer lattice coordinates to [0, 1), for noise that needs no state.
 pub fn hash2(x: i32, y: i32, seed: u64) -> f32 {
-    let mut r = Rng::new(
-        seed ^ ((x as u32 as u64) << 32 | y as u32 as u64).wrapping_mul(0x2545_F491_4F6C_DD1D),
-    );
+    let mut r =
+        Rng::new(seed ^ ((x as u32 as u64) << 32 | y as u32 as u64).wrapping_mul(0x2545_F491_4F6C_DD1D));
     r.next_f32()
 }

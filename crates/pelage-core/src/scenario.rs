@@ -46,13 +46,7 @@ pub enum Event {
     },
     /// One splash where the ray from `origin` through `toward` (world space) hits the mesh;
     /// radius in mesh bounding radii, wetness is ρ_drop.
-    Splash {
-        at: f32,
-        origin: [f32; 3],
-        toward: [f32; 3],
-        radius: f32,
-        wetness: f32,
-    },
+    Splash { at: f32, origin: [f32; 3], toward: [f32; 3], radius: f32, wetness: f32 },
     /// Soak the whole surface at once (clumps of `wetness.clump_radius`).
     Soak { at: f32, wetness: f32 },
     /// Extra drying (a hair dryer, the sun): ρ lost per second on top of `wetness.evaporation`.
@@ -74,27 +68,16 @@ impl Event {
     fn numbers(&self) -> Vec<f32> {
         match self {
             Event::Spin { speed, ramp, .. } => vec![*speed, *ramp],
-            Event::Shake {
-                amplitude,
-                frequency,
-                ramp,
-                ..
-            } => [&amplitude[..], &[*frequency, *ramp]].concat(),
-            Event::Wind {
-                direction,
-                strength,
-                gusts,
-                ramp,
-                ..
-            } => [&direction[..], &[*strength, *gusts, *ramp]].concat(),
+            Event::Shake { amplitude, frequency, ramp, .. } => {
+                [&amplitude[..], &[*frequency, *ramp]].concat()
+            }
+            Event::Wind { direction, strength, gusts, ramp, .. } => {
+                [&direction[..], &[*strength, *gusts, *ramp]].concat()
+            }
             Event::Rain { rate, .. } => vec![rate.unwrap_or(0.0)],
-            Event::Splash {
-                origin,
-                toward,
-                radius,
-                wetness,
-                ..
-            } => [&origin[..], &toward[..], &[*radius, *wetness]].concat(),
+            Event::Splash { origin, toward, radius, wetness, .. } => {
+                [&origin[..], &toward[..], &[*radius, *wetness]].concat()
+            }
             Event::Soak { wetness, .. } => vec![*wetness],
             Event::Dry { rate, .. } => vec![*rate],
         }
@@ -154,8 +137,7 @@ fn envelope_integral(t: f32, start: f32, end: f32, ramp: f32) -> f32 {
     let h = (upper - start) / steps as f32;
     let sum: f32 = (0..=steps)
         .map(|i| {
-            envelope(start + i as f32 * h, start, end, ramp)
-                * if i == 0 || i == steps { 0.5 } else { 1.0 }
+            envelope(start + i as f32 * h, start, end, ramp) * if i == 0 || i == steps { 0.5 } else { 1.0 }
         })
         .sum();
     sum * h
@@ -166,12 +148,7 @@ impl Scenario {
     pub fn demo() -> Scenario {
         Scenario {
             events: vec![
-                Event::Spin {
-                    start: 0.0,
-                    end: 1.6,
-                    speed: 180.0,
-                    ramp: 0.4,
-                },
+                Event::Spin { start: 0.0, end: 1.6, speed: 180.0, ramp: 0.4 },
                 Event::Shake {
                     start: 1.8,
                     end: 2.6,
@@ -193,30 +170,16 @@ impl Scenario {
 
     /// Where the object is at time t; `radius` scales shake amplitudes.
     pub fn pose(&self, t: f32, radius: f32) -> Pose {
-        let mut pose = Pose {
-            angle: 0.0,
-            translation: Vec3::ZERO,
-        };
+        let mut pose = Pose { angle: 0.0, translation: Vec3::ZERO };
         for event in &self.events {
             match *event {
-                Event::Spin {
-                    start,
-                    end,
-                    speed,
-                    ramp,
-                } => pose.angle += speed.to_radians() * envelope_integral(t, start, end, ramp),
-                Event::Shake {
-                    start,
-                    end,
-                    amplitude,
-                    frequency,
-                    ramp,
-                } => {
+                Event::Spin { start, end, speed, ramp } => {
+                    pose.angle += speed.to_radians() * envelope_integral(t, start, end, ramp)
+                }
+                Event::Shake { start, end, amplitude, frequency, ramp } => {
                     let phase = std::f32::consts::TAU * frequency * (t - start);
-                    pose.translation += Vec3::from_array(amplitude)
-                        * radius
-                        * phase.sin()
-                        * envelope(t, start, end, ramp);
+                    pose.translation +=
+                        Vec3::from_array(amplitude) * radius * phase.sin() * envelope(t, start, end, ramp);
                 }
                 _ => {}
             }
@@ -228,15 +191,7 @@ impl Scenario {
     pub fn wind(&self, t: f32) -> (Vec3, f32) {
         let (mut force, mut gusts) = (Vec3::ZERO, 0.0f32);
         for event in &self.events {
-            if let Event::Wind {
-                start,
-                end,
-                direction,
-                strength,
-                gusts: g,
-                ramp,
-            } = *event
-            {
+            if let Event::Wind { start, end, direction, strength, gusts: g, ramp } = *event {
                 let e = envelope(t, start, end, ramp);
                 force += Vec3::from_array(direction).normalize_or_zero() * strength * e;
                 gusts = gusts.max(g * e);
@@ -253,22 +208,18 @@ impl Scenario {
     pub fn validate(&self) -> Result<(), String> {
         for (i, event) in self.events.iter().enumerate() {
             let (start, end) = event.span();
-            let instant =
-                start == end && matches!(event, Event::Splash { .. } | Event::Soak { .. });
-            let finite = [start, end]
-                .iter()
-                .chain(&event.numbers())
-                .all(|v| v.is_finite());
+            let instant = start == end && matches!(event, Event::Splash { .. } | Event::Soak { .. });
+            let finite = [start, end].iter().chain(&event.numbers()).all(|v| v.is_finite());
             if !finite
                 || start < 0.0
                 || !(end > start || instant)
                 || event.numbers().iter().any(|v| v.abs() > 1e6)
             {
-                return Err(format!("scenario.events[{i}]: needs finite values, 0 ≤ start < end (at ≥ 0 for an instant)"));
+                return Err(format!(
+                    "scenario.events[{i}]: needs finite values, 0 ≤ start < end (at ≥ 0 for an instant)"
+                ));
             }
-            if let Event::Spin { ramp, .. } | Event::Shake { ramp, .. } | Event::Wind { ramp, .. } =
-                event
-            {
+            if let Event::Spin { ramp, .. } | Event::Shake { ramp, .. } | Event::Wind { ramp, .. } = event {
                 if *ramp < 0.0 {
                     return Err(format!("scenario.events[{i}]: ramp must be ≥ 0"));
                 }
@@ -295,14 +246,10 @@ impl Motion {
     /// any kind of motion an event can describe.
     pub fn at(scenario: &Scenario, t: f32, radius: f32) -> Motion {
         let h = 1e-3;
-        let (before, now, after) = (
-            scenario.pose(t - h, radius),
-            scenario.pose(t, radius),
-            scenario.pose(t + h, radius),
-        );
+        let (before, now, after) =
+            (scenario.pose(t - h, radius), scenario.pose(t, radius), scenario.pose(t + h, radius));
         let rotation = now.rotation();
-        let accel_world =
-            (after.translation - 2.0 * now.translation + before.translation) / (h * h);
+        let accel_world = (after.translation - 2.0 * now.translation + before.translation) / (h * h);
         // Rotation about y only: the y axis is the same in both frames.
         let omega = (after.angle - before.angle) / (2.0 * h);
         let alpha = (after.angle - 2.0 * now.angle + before.angle) / (h * h);
@@ -320,24 +267,14 @@ mod tests {
     use super::*;
 
     fn spin() -> Scenario {
-        Scenario {
-            events: vec![Event::Spin {
-                start: 0.0,
-                end: 2.0,
-                speed: 90.0,
-                ramp: 0.2,
-            }],
-        }
+        Scenario { events: vec![Event::Spin { start: 0.0, end: 2.0, speed: 90.0, ramp: 0.2 }] }
     }
 
     #[test]
     fn spin_turns_at_its_speed_and_stops() {
         let s = spin();
         let mid = Motion::at(&s, 1.0, 1.0);
-        assert!(
-            (mid.angular_velocity.y - 90f32.to_radians()).abs() < 1e-2,
-            "{mid:?}"
-        );
+        assert!((mid.angular_velocity.y - 90f32.to_radians()).abs() < 1e-2, "{mid:?}");
         // Total angle: full speed for 2 s minus the two half-ramps.
         let total = s.pose(3.0, 1.0).angle.to_degrees();
         assert!((total - 90.0 * 1.8).abs() < 0.5, "{total}");
@@ -358,26 +295,22 @@ mod tests {
         };
         let peak = Motion::at(&s, 1.125, 1.0); // sin at its maximum: acceleration −(2πf)²·A
         let expected = -(std::f32::consts::TAU * 2.0).powi(2) * 0.1;
-        assert!(
-            (peak.linear_acceleration.x - expected).abs() < 0.05 * expected.abs(),
-            "{peak:?}"
-        );
+        assert!((peak.linear_acceleration.x - expected).abs() < 0.05 * expected.abs(), "{peak:?}");
         let still = Motion::at(&Scenario::default(), 1.0, 1.0);
-        assert_eq!(
-            (still.angular_velocity, still.linear_acceleration),
-            (Vec3::ZERO, Vec3::ZERO)
-        );
+        assert_eq!((still.angular_velocity, still.linear_acceleration), (Vec3::ZERO, Vec3::ZERO));
     }
 
     #[test]
     fn events_parse_from_toml_and_are_checked() {
-        let s: Scenario = toml::from_str("[[events]]\nkind = \"wind\"\nstart = 1.0\nend = 3.0\ndirection = [1, 0, 0]\nstrength = 5.0\n").unwrap();
+        let s: Scenario = toml::from_str(
+            "[[events]]\nkind = \"wind\"\nstart = 1.0\nend = 3.0\ndirection = [1, 0, 0]\nstrength = 5.0\n",
+        )
+        .unwrap();
         assert!(s.validate().is_ok());
         assert_eq!(s.wind(2.0).0, Vec3::new(5.0, 0.0, 0.0));
         assert_eq!(s.end(), 3.0);
         let bad: Scenario =
-            toml::from_str("[[events]]\nkind = \"spin\"\nstart = 2.0\nend = 1.0\nspeed = 10.0\n")
-                .unwrap();
+            toml::from_str("[[events]]\nkind = \"spin\"\nstart = 2.0\nend = 1.0\nspeed = 10.0\n").unwrap();
         assert!(bad.validate().unwrap_err().contains("events[0]"));
         assert!(toml::from_str::<Scenario>(
             "[[events]]\nkind = \"spin\"\nstart = 0.0\nend = 1.0\nsped = 1.0\n"

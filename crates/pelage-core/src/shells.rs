@@ -74,25 +74,13 @@ pub fn curl_derivative(h: f32, f: &StrandFrame, c: &Curl) -> Vec3 {
 }
 
 /// v_offset(h) = β(h) + φ(h).
-pub fn vertex_offset(
-    h: f32,
-    fur_length: f32,
-    f: &StrandFrame,
-    c: &Curl,
-    control: ControlPoint,
-) -> Vec3 {
+pub fn vertex_offset(h: f32, fur_length: f32, f: &StrandFrame, c: &Curl, control: ControlPoint) -> Vec3 {
     beta(h, fur_length, f, control) + curl_offset(h, f, c)
 }
 
 /// The shading tangent T: the normalized derivative of the whole offset, falling back to the
 /// normal where the derivative vanishes (the literal control point at h = 1 with the strand at rest).
-pub fn strand_tangent(
-    h: f32,
-    fur_length: f32,
-    f: &StrandFrame,
-    c: &Curl,
-    control: ControlPoint,
-) -> Vec3 {
+pub fn strand_tangent(h: f32, fur_length: f32, f: &StrandFrame, c: &Curl, control: ControlPoint) -> Vec3 {
     (beta_derivative(h, fur_length, f, control) + curl_derivative(h, f, c))
         .try_normalize()
         .unwrap_or(f.normal)
@@ -102,17 +90,9 @@ pub fn strand_tangent(
 mod tests {
     use super::*;
 
-    const FRAME: StrandFrame = StrandFrame {
-        normal: Vec3::Y,
-        tangent: Vec3::X,
-        bitangent: Vec3::Z,
-        tip_delta: Vec3::ZERO,
-    };
-    const STRAIGHT: Curl = Curl {
-        radius: 0.0,
-        frequency: 0.0,
-        wetness: 0.0,
-    };
+    const FRAME: StrandFrame =
+        StrandFrame { normal: Vec3::Y, tangent: Vec3::X, bitangent: Vec3::Z, tip_delta: Vec3::ZERO };
+    const STRAIGHT: Curl = Curl { radius: 0.0, frequency: 0.0, wetness: 0.0 };
 
     #[test]
     fn heights_are_one_over_n_to_one() {
@@ -125,61 +105,36 @@ mod tests {
     fn beta_at_rest() {
         for n in 0..8 {
             let h = layer_height(n, 8);
-            assert_eq!(
-                beta(h, 0.5, &FRAME, ControlPoint::Midpoint),
-                Vec3::Y * (h * 0.5)
-            );
+            assert_eq!(beta(h, 0.5, &FRAME, ControlPoint::Midpoint), Vec3::Y * (h * 0.5));
             let literal = beta(h, 0.5, &FRAME, ControlPoint::Literal);
             assert!((literal - Vec3::Y * ((2.0 * h - h * h) * 0.5)).length() < 1e-6);
         }
-        assert_eq!(
-            strand_tangent(1.0, 0.5, &FRAME, &STRAIGHT, ControlPoint::Literal),
-            Vec3::Y
-        );
+        assert_eq!(strand_tangent(1.0, 0.5, &FRAME, &STRAIGHT, ControlPoint::Literal), Vec3::Y);
     }
 
     #[test]
     fn derivatives_match_finite_differences() {
-        let frame = StrandFrame {
-            tip_delta: Vec3::new(0.1, -0.05, 0.2),
-            ..FRAME
-        };
-        let curl = Curl {
-            radius: 0.05,
-            frequency: 7.2,
-            wetness: 0.3,
-        };
+        let frame = StrandFrame { tip_delta: Vec3::new(0.1, -0.05, 0.2), ..FRAME };
+        let curl = Curl { radius: 0.05, frequency: 7.2, wetness: 0.3 };
         for control in [ControlPoint::Midpoint, ControlPoint::Literal] {
             for h in [0.1f32, 0.5, 0.9] {
                 let e = 1e-3;
                 let numeric = (vertex_offset(h + e, 0.5, &frame, &curl, control)
                     - vertex_offset(h - e, 0.5, &frame, &curl, control))
                     / (2.0 * e);
-                let analytic =
-                    beta_derivative(h, 0.5, &frame, control) + curl_derivative(h, &frame, &curl);
-                assert!(
-                    (numeric - analytic).length() < 1e-3,
-                    "{control:?} h={h}: {numeric} vs {analytic}"
-                );
+                let analytic = beta_derivative(h, 0.5, &frame, control) + curl_derivative(h, &frame, &curl);
+                assert!((numeric - analytic).length() < 1e-3, "{control:?} h={h}: {numeric} vs {analytic}");
             }
         }
     }
 
     #[test]
     fn curl_follows_its_formula_and_vanishes_when_wet() {
-        let curl = Curl {
-            radius: 0.04,
-            frequency: 2.3,
-            wetness: 0.25,
-        };
+        let curl = Curl { radius: 0.04, frequency: 2.3, wetness: 0.25 };
         let h = 0.7;
-        let expected =
-            0.75 * 0.04 * h * ((2.3f32 * h).cos() * Vec3::X + (2.3f32 * h).sin() * Vec3::Z);
+        let expected = 0.75 * 0.04 * h * ((2.3f32 * h).cos() * Vec3::X + (2.3f32 * h).sin() * Vec3::Z);
         assert!((curl_offset(h, &FRAME, &curl) - expected).length() < 1e-7);
-        let soaked = Curl {
-            wetness: 1.0,
-            ..curl
-        };
+        let soaked = Curl { wetness: 1.0, ..curl };
         assert_eq!(curl_offset(h, &FRAME, &soaked), Vec3::ZERO);
     }
 }

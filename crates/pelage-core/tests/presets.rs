@@ -9,21 +9,12 @@ fn shipped_presets_are_valid() {
         if path.extension().is_some_and(|e| e == "toml") {
             let config = pelage_core::Config::load(&path).unwrap_or_else(|e| panic!("{e}"));
             if !path.ends_with("paper-torus.toml") && !path.ends_with("fig7-straight.toml") {
-                assert_ne!(
-                    config,
-                    pelage_core::Config::default(),
-                    "{} changes nothing",
-                    path.display()
-                );
+                assert_ne!(config, pelage_core::Config::default(), "{} changes nothing", path.display());
             }
             count += 1;
         }
     }
-    assert!(
-        count >= 3,
-        "only {count} presets found in {}",
-        folder.display()
-    );
+    assert!(count >= 3, "only {count} presets found in {}", folder.display());
 }
 
 #[test]
@@ -36,18 +27,13 @@ fn figure_7_presets_carry_the_papers_curls() {
         ("small-curls", 0.009, 7.2),
     ] {
         let config = pelage_core::Config::load(&folder.join(format!("fig7-{name}.toml"))).unwrap();
-        assert_eq!(
-            (config.fur.curl_radius, config.fur.curl_frequency),
-            (radius, frequency),
-            "{name}"
-        );
+        assert_eq!((config.fur.curl_radius, config.fur.curl_frequency), (radius, frequency), "{name}");
     }
 }
 
 #[test]
 fn the_scenario_preset_is_the_built_in_demo() {
-    let path =
-        std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../../presets/scenario-demo.toml");
+    let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../../presets/scenario-demo.toml");
     let config = pelage_core::Config::load(&path).unwrap();
     assert_eq!(config.scenario, pelage_core::scenario::Scenario::demo());
 }

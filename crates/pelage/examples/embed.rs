@@ -6,8 +6,7 @@ use pelage::{Camera, Config, FrameTarget, FurAssets, FurRenderer, TargetDesc};
 
 fn main() -> Result<(), Box<dyn std::error::Error>> {
     // Your application's device and queue (here: any adapter, no window).
-    let instance =
-        wgpu::Instance::new(wgpu::InstanceDescriptor::new_without_display_handle_from_env());
+    let instance = wgpu::Instance::new(wgpu::InstanceDescriptor::new_without_display_handle_from_env());
     let adapter = pollster::block_on(instance.request_adapter(&Default::default()))?;
     let (device, queue) = pollster::block_on(adapter.request_device(&Default::default()))?;
 
@@ -17,11 +16,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     let texture = |format, usage| {
         device.create_texture(&wgpu::TextureDescriptor {
             label: None,
-            size: wgpu::Extent3d {
-                width,
-                height,
-                depth_or_array_layers: 1,
-            },
+            size: wgpu::Extent3d { width, height, depth_or_array_layers: 1 },
             mip_level_count: 1,
             sample_count: 1,
             dimension: wgpu::TextureDimension::D2,
@@ -30,24 +25,13 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
             view_formats: &[],
         })
     };
-    let color = texture(
-        format,
-        wgpu::TextureUsages::RENDER_ATTACHMENT | wgpu::TextureUsages::COPY_SRC,
-    );
+    let color = texture(format, wgpu::TextureUsages::RENDER_ATTACHMENT | wgpu::TextureUsages::COPY_SRC);
     let depth = texture(pelage::DEPTH_FORMAT, wgpu::TextureUsages::RENDER_ATTACHMENT);
 
     // Fur: CPU-side assets from a mesh and a configuration, then the GPU renderer.
     let config = Config::default();
     let assets = FurAssets::prepare(torus(&TorusParams::default())?, &config)?;
-    let renderer = FurRenderer::new(
-        &device,
-        &queue,
-        &assets,
-        TargetDesc {
-            format,
-            sample_count: 1,
-        },
-    );
+    let renderer = FurRenderer::new(&device, &queue, &assets, TargetDesc { format, sample_count: 1 });
     let camera = Camera::framing(
         &assets.mesh.positions,
         assets.fur_length(&config),
@@ -56,25 +40,13 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     );
 
     // Each frame: update the uniforms, record into your encoder, submit.
-    renderer.update(
-        &queue,
-        &assets,
-        &config,
-        &camera,
-        pelage::glam::Mat4::IDENTITY,
-    );
+    renderer.update(&queue, &assets, &config, &camera, pelage::glam::Mat4::IDENTITY);
     let mut encoder = device.create_command_encoder(&Default::default());
-    let (color_view, depth_view) = (
-        color.create_view(&Default::default()),
-        depth.create_view(&Default::default()),
-    );
+    let (color_view, depth_view) =
+        (color.create_view(&Default::default()), depth.create_view(&Default::default()));
     renderer.encode(
         &mut encoder,
-        &FrameTarget {
-            color: &color_view,
-            resolve: None,
-            depth: &depth_view,
-        },
+        &FrameTarget { color: &color_view, resolve: None, depth: &depth_view },
         &config,
     );
     queue.submit([encoder.finish()]);

@@ -36,35 +36,22 @@ fn preference(info: &wgpu::AdapterInfo) -> (u8, u8) {
 impl GpuContext {
     /// Opens the best adapter the environment allows.
     pub fn headless() -> Result<GpuContext, GpuError> {
-        let instance =
-            wgpu::Instance::new(wgpu::InstanceDescriptor::new_without_display_handle_from_env());
+        let instance = wgpu::Instance::new(wgpu::InstanceDescriptor::new_without_display_handle_from_env());
         let backends = wgpu::Backends::from_env().unwrap_or(wgpu::Backends::all());
         let mut adapters = pollster::block_on(instance.enumerate_adapters(backends));
         if let Ok(wanted) = std::env::var("WGPU_ADAPTER_NAME") {
-            let available = adapters
-                .iter()
-                .map(|a| a.get_info().name)
-                .collect::<Vec<_>>()
-                .join(", ");
-            adapters.retain(|a| {
-                a.get_info()
-                    .name
-                    .to_lowercase()
-                    .contains(&wanted.to_lowercase())
-            });
+            let available = adapters.iter().map(|a| a.get_info().name).collect::<Vec<_>>().join(", ");
+            adapters.retain(|a| a.get_info().name.to_lowercase().contains(&wanted.to_lowercase()));
             if adapters.is_empty() {
                 return Err(GpuError::NoMatchingAdapter { wanted, available });
             }
         }
         adapters.sort_by_key(|a| preference(&a.get_info()));
-        let adapter = adapters
-            .into_iter()
-            .next()
-            .ok_or_else(|| GpuError::NoAdapter {
-                backends: std::env::var("WGPU_BACKEND")
-                    .map(|b| format!(" for WGPU_BACKEND={b}"))
-                    .unwrap_or_default(),
-            })?;
+        let adapter = adapters.into_iter().next().ok_or_else(|| GpuError::NoAdapter {
+            backends: std::env::var("WGPU_BACKEND")
+                .map(|b| format!(" for WGPU_BACKEND={b}"))
+                .unwrap_or_default(),
+        })?;
         let (device, queue) = pollster::block_on(adapter.request_device(&wgpu::DeviceDescriptor {
             label: Some("pelage"),
             required_features: wgpu::Features::empty(),
@@ -72,12 +59,7 @@ impl GpuContext {
             ..Default::default()
         }))
         .map_err(|e| GpuError::Device(e.to_string()))?;
-        Ok(GpuContext {
-            instance,
-            adapter,
-            device,
-            queue,
-        })
+        Ok(GpuContext { instance, adapter, device, queue })
     }
 
     /// One line naming the adapter, for logs and benchmark reports.
@@ -98,16 +80,18 @@ impl GpuContext {
         let _ = writeln!(out, "backend:  {:?}", info.backend);
         let _ = writeln!(out, "type:     {:?}", info.device_type);
         let _ = writeln!(out, "driver:   {} {}", info.driver, info.driver_info);
-        let _ = writeln!(out, "limits:   2D textures up to {} px, {} array layers, buffers up to {} MiB, {} vertex buffers",
-            limits.max_texture_dimension_2d, limits.max_texture_array_layers, limits.max_buffer_size >> 20, limits.max_vertex_buffers);
+        let _ = writeln!(
+            out,
+            "limits:   2D textures up to {} px, {} array layers, buffers up to {} MiB, {} vertex buffers",
+            limits.max_texture_dimension_2d,
+            limits.max_texture_array_layers,
+            limits.max_buffer_size >> 20,
+            limits.max_vertex_buffers
+        );
         let _ = writeln!(
             out,
             "msaa 4x:  {}",
-            if supports_msaa4(&self.adapter, crate::OUTPUT_FORMAT) {
-                "yes"
-            } else {
-                "no"
-            }
+            if supports_msaa4(&self.adapter, crate::OUTPUT_FORMAT) { "yes" } else { "no" }
         );
         out
     }
@@ -115,10 +99,7 @@ impl GpuContext {
 
 /// Whether `format` (and the depth format) can be rendered with 4 samples.
 pub fn supports_msaa4(adapter: &wgpu::Adapter, format: wgpu::TextureFormat) -> bool {
-    [format, crate::DEPTH_FORMAT].iter().all(|&f| {
-        adapter
-            .get_texture_format_features(f)
-            .flags
-            .sample_count_supported(4)
-    })
+    [format, crate::DEPTH_FORMAT]
+        .iter()
+        .all(|&f| adapter.get_texture_format_features(f).flags.sample_count_supported(4))
 }

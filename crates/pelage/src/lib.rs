@@ -34,7 +34,7 @@ pub use pelage_core::{Camera, Config, FurAssets, Mesh};
 
 pub use context::{GpuContext, GpuError};
 pub use offscreen::{
-    render_image, OffscreenRenderer, OffscreenTarget, RenderTimings, RenderedImage,
+    render_image, render_still, OffscreenRenderer, OffscreenTarget, RenderTimings, RenderedImage,
 };
 pub use passes::TargetDesc;
 pub use renderer::{FrameTarget, FurRenderer};

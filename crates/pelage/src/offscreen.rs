@@ -32,11 +32,7 @@ fn texture(
 ) -> wgpu::Texture {
     device.create_texture(&wgpu::TextureDescriptor {
         label: Some("pelage offscreen"),
-        size: wgpu::Extent3d {
-            width,
-            height,
-            depth_or_array_layers: 1,
-        },
+        size: wgpu::Extent3d { width, height, depth_or_array_layers: 1 },
         mip_level_count: 1,
         sample_count: samples,
         dimension: wgpu::TextureDimension::D2,
@@ -47,86 +43,36 @@ fn texture(
 }
 
 impl OffscreenTarget {
-    pub fn new(
-        device: &wgpu::Device,
-        width: u32,
-        height: u32,
-        sample_count: u32,
-    ) -> OffscreenTarget {
+    pub fn new(device: &wgpu::Device, width: u32, height: u32, sample_count: u32) -> OffscreenTarget {
         use wgpu::TextureUsages as U;
-        let color = texture(
-            device,
-            width,
-            height,
-            sample_count,
-            OUTPUT_FORMAT,
-            U::RENDER_ATTACHMENT | U::COPY_SRC,
-        );
-        let resolve = (sample_count > 1).then(|| {
-            texture(
-                device,
-                width,
-                height,
-                1,
-                OUTPUT_FORMAT,
-                U::RENDER_ATTACHMENT | U::COPY_SRC,
-            )
-        });
-        let depth = texture(
-            device,
-            width,
-            height,
-            sample_count,
-            DEPTH_FORMAT,
-            U::RENDER_ATTACHMENT,
-        );
-        let padded_row = (width * 4).div_ceil(wgpu::COPY_BYTES_PER_ROW_ALIGNMENT)
-            * wgpu::COPY_BYTES_PER_ROW_ALIGNMENT;
+        let color =
+            texture(device, width, height, sample_count, OUTPUT_FORMAT, U::RENDER_ATTACHMENT | U::COPY_SRC);
+        let resolve = (sample_count > 1)
+            .then(|| texture(device, width, height, 1, OUTPUT_FORMAT, U::RENDER_ATTACHMENT | U::COPY_SRC));
+        let depth = texture(device, width, height, sample_count, DEPTH_FORMAT, U::RENDER_ATTACHMENT);
+        let padded_row =
+            (width * 4).div_ceil(wgpu::COPY_BYTES_PER_ROW_ALIGNMENT) * wgpu::COPY_BYTES_PER_ROW_ALIGNMENT;
         let readback = device.create_buffer(&wgpu::BufferDescriptor {
             label: Some("pelage read-back"),
             size: padded_row as u64 * height as u64,
             usage: wgpu::BufferUsages::COPY_DST | wgpu::BufferUsages::MAP_READ,
             mapped_at_creation: false,
         });
-        OffscreenTarget {
-            width,
-            height,
-            sample_count,
-            color,
-            resolve,
-            depth,
-            readback,
-            padded_row,
-        }
+        OffscreenTarget { width, height, sample_count, color, resolve, depth, readback, padded_row }
     }
 
     pub fn target_desc(&self) -> TargetDesc {
-        TargetDesc {
-            format: OUTPUT_FORMAT,
-            sample_count: self.sample_count,
-        }
+        TargetDesc { format: OUTPUT_FORMAT, sample_count: self.sample_count }
     }
 
     /// Records a frame of `renderer` into this target.
-    pub fn draw(
-        &self,
-        device_encoder: &mut wgpu::CommandEncoder,
-        renderer: &FurRenderer,
-        config: &Config,
-    ) {
+    pub fn draw(&self, device_encoder: &mut wgpu::CommandEncoder, renderer: &FurRenderer, config: &Config) {
         let color = self.color.create_view(&Default::default());
-        let resolve = self
-            .resolve
-            .as_ref()
-            .map(|t| t.create_view(&Default::default()));
+        let resolve = self.resolve.as_ref().map(|t| t.create_view(&Default::default()));
         let depth = self.depth.create_view(&Default::default());
         renderer.encode(
             device_encoder,
-            &FrameTarget {
-                color: &color,
-                resolve: resolve.as_ref(),
-                depth: &depth,
-            },
+            &FrameTarget { color: &color, resolve: resolve.as_ref(), depth: &depth },
             config,
         );
     }
@@ -144,11 +90,7 @@ impl OffscreenTarget {
                     rows_per_image: None,
                 },
             },
-            wgpu::Extent3d {
-                width: self.width,
-                height: self.height,
-                depth_or_array_layers: 1,
-            },
+            wgpu::Extent3d { width: self.width, height: self.height, depth_or_array_layers: 1 },
         );
     }
 
@@ -161,9 +103,8 @@ impl OffscreenTarget {
             .map_err(|e| format!("the device was lost while reading back: {e}"))?;
         let mut out = Vec::with_capacity((self.width * self.height * 4) as usize);
         {
-            let mapped = slice
-                .get_mapped_range()
-                .map_err(|e| format!("cannot map the read-back buffer: {e}"))?;
+            let mapped =
+                slice.get_mapped_range().map_err(|e| format!("cannot map the read-back buffer: {e}"))?;
             for row in mapped.chunks(self.padded_row as usize) {
                 out.extend_from_slice(&row[..(self.width * 4) as usize]);
             }
@@ -195,16 +136,14 @@ pub struct RenderTimings {
 }
 
 /// Refuses a frame the adapter cannot hold, instead of failing inside the driver.
-pub fn check_limits(
-    adapter: &wgpu::Adapter,
-    assets: &FurAssets,
-    config: &Config,
-) -> Result<(), String> {
+pub fn check_limits(adapter: &wgpu::Adapter, assets: &FurAssets, config: &Config) -> Result<(), String> {
     let limits = adapter.limits();
     let edge = limits.max_texture_dimension_2d;
     let (w, h) = (config.output.width, config.output.height);
     if w > edge || h > edge {
-        return Err(format!("{w}×{h} exceeds this adapter's largest texture ({edge}×{edge}); lower output.width/height"));
+        return Err(format!(
+            "{w}×{h} exceeds this adapter's largest texture ({edge}×{edge}); lower output.width/height"
+        ));
     }
     let layers = assets.geometry_texture.layers;
     if layers > limits.max_texture_array_layers {
@@ -232,28 +171,16 @@ pub struct OffscreenRenderer {
 }
 
 impl OffscreenRenderer {
-    pub fn new(
-        ctx: &GpuContext,
-        assets: &FurAssets,
-        config: &Config,
-    ) -> Result<OffscreenRenderer, String> {
+    pub fn new(ctx: &GpuContext, assets: &FurAssets, config: &Config) -> Result<OffscreenRenderer, String> {
         check_limits(&ctx.adapter, assets, config)?;
         let (width, height) = (config.output.width, config.output.height);
         let msaa = config.output.msaa == 4 && supports_msaa4(&ctx.adapter, OUTPUT_FORMAT);
         let target = OffscreenTarget::new(&ctx.device, width, height, if msaa { 4 } else { 1 });
         let renderer = FurRenderer::new(&ctx.device, &ctx.queue, assets, target.target_desc());
         let aspect = width as f32 / height as f32;
-        let camera = Camera::framing(
-            &assets.mesh.positions,
-            assets.fur_length(config),
-            &config.camera,
-            aspect,
-        );
-        Ok(OffscreenRenderer {
-            target,
-            renderer,
-            camera,
-        })
+        let camera =
+            Camera::framing(&assets.mesh.positions, assets.fur_length(config), &config.camera, aspect);
+        Ok(OffscreenRenderer { target, renderer, camera })
     }
 
     /// Draws the simulation's current state (object pose, strand tips, wetness) and reads it back.
@@ -266,11 +193,9 @@ impl OffscreenRenderer {
     ) -> Result<(Vec<u8>, RenderTimings), String> {
         let start = Instant::now();
         let model = simulation.model_matrix(config);
-        self.renderer
-            .update(&ctx.queue, assets, config, &self.camera, model);
+        self.renderer.update(&ctx.queue, assets, config, &self.camera, model);
         self.renderer.set_strands(&ctx.queue, simulation.tips());
-        self.renderer
-            .upload_wetness(&ctx.queue, simulation.weather_mut().mask_mut());
+        self.renderer.upload_wetness(&ctx.queue, simulation.weather_mut().mask_mut());
         let mut encoder = ctx.device.create_command_encoder(&Default::default());
         self.target.draw(&mut encoder, &self.renderer, config);
         ctx.queue.submit([encoder.finish()]);
@@ -284,24 +209,13 @@ impl OffscreenRenderer {
         self.target.copy_out(&mut encoder);
         ctx.queue.submit([encoder.finish()]);
         let rgba = self.target.read_rgba(&ctx.device)?;
-        Ok((
-            rgba,
-            RenderTimings {
-                frame,
-                readback: start.elapsed(),
-                ..Default::default()
-            },
-        ))
+        Ok((rgba, RenderTimings { frame, readback: start.elapsed(), ..Default::default() }))
     }
 }
 
 /// Renders one still frame of `assets` as `config` says: the configured wetness applied, the fur
 /// settled under gravity and wind, the camera framed on the mesh.
-pub fn render_image(
-    ctx: &GpuContext,
-    assets: &FurAssets,
-    config: &Config,
-) -> Result<RenderedImage, String> {
+pub fn render_image(ctx: &GpuContext, assets: &FurAssets, config: &Config) -> Result<RenderedImage, String> {
     let mut simulation = FurSimulation::new(assets, config)?;
     render_still(ctx, assets, config, &mut simulation)
 }
@@ -325,10 +239,6 @@ pub fn render_still(
         height: offscreen.target.height,
         rgba,
         sample_count: offscreen.target.sample_count,
-        timings: RenderTimings {
-            setup,
-            simulate,
-            ..timings
-        },
+        timings: RenderTimings { setup, simulate, ..timings },
     })
 }

@@ -52,6 +52,7 @@ pub fn fur_uniforms(assets: &FurAssets, config: &Config) -> FurUniforms {
         clump_shape: config.wetness.clump_shape,
         clump_strength: config.wetness.clump_strength,
         wet_look: u32::from(config.wetness.wet_look),
+        separate_clumps: u32::from(config.wetness.separate_clumps),
         ..Default::default()
     }
 }
@@ -78,12 +79,7 @@ impl FurRenderer {
         let resources = FurResources::new(device, queue, assets);
         let base = BasePass::new(device, &resources, target);
         let shells = ShellPass::new(device, &resources, target);
-        FurRenderer {
-            resources,
-            base,
-            shells,
-            target,
-        }
+        FurRenderer { resources, base, shells, target }
     }
 
     pub fn target(&self) -> TargetDesc {
@@ -100,11 +96,7 @@ impl FurRenderer {
         camera: &Camera,
         model: Mat4,
     ) {
-        queue.write_buffer(
-            &self.resources.fur_buffer,
-            0,
-            bytemuck::bytes_of(&fur_uniforms(assets, config)),
-        );
+        queue.write_buffer(&self.resources.fur_buffer, 0, bytemuck::bytes_of(&fur_uniforms(assets, config)));
         queue.write_buffer(
             &self.resources.view_buffer,
             0,
@@ -128,11 +120,7 @@ impl FurRenderer {
             wgpu::TexelCopyTextureInfo {
                 texture: &self.resources.wetness_mask,
                 mip_level: 0,
-                origin: wgpu::Origin3d {
-                    x: rect.x0,
-                    y: rect.y0,
-                    z: 0,
-                },
+                origin: wgpu::Origin3d { x: rect.x0, y: rect.y0, z: 0 },
                 aspect: wgpu::TextureAspect::All,
             },
             bytemuck::cast_slice(mask.texels()),
@@ -141,21 +129,13 @@ impl FurRenderer {
                 bytes_per_row: Some(size * texel),
                 rows_per_image: None,
             },
-            wgpu::Extent3d {
-                width: rect.x1 - rect.x0,
-                height: rect.y1 - rect.y0,
-                depth_or_array_layers: 1,
-            },
+            wgpu::Extent3d { width: rect.x1 - rect.x0, height: rect.y1 - rect.y0, depth_or_array_layers: 1 },
         );
     }
 
     /// Uploads this frame's per-vertex tip offsets p − p0 (mesh units) in one buffer write.
     pub fn set_strands(&self, queue: &wgpu::Queue, tips: &[[f32; 3]]) {
-        assert_eq!(
-            tips.len(),
-            self.resources.vertex_count,
-            "one tip offset per mesh vertex"
-        );
+        assert_eq!(tips.len(), self.resources.vertex_count, "one tip offset per mesh vertex");
         queue.write_buffer(&self.resources.strand_buffer, 0, bytemuck::cast_slice(tips));
     }
 

@@ -118,43 +118,21 @@ impl FurResources {
             })
         };
         use wgpu::BufferUsages as U;
-        let vertex_buffer = buffer(
-            "pelage mesh",
-            bytemuck::cast_slice(&mesh_vertices(mesh)),
-            U::VERTEX,
-        );
+        let vertex_buffer = buffer("pelage mesh", bytemuck::cast_slice(&mesh_vertices(mesh)), U::VERTEX);
         let strands = vec![StrandVertex::default(); mesh.positions.len()];
-        let strand_buffer = buffer(
-            "pelage strands",
-            bytemuck::cast_slice(&strands),
-            U::VERTEX | U::COPY_DST,
-        );
-        let index_buffer = buffer(
-            "pelage indices",
-            bytemuck::cast_slice(&mesh.indices),
-            U::INDEX,
-        );
-        let view_buffer = buffer(
-            "pelage view",
-            bytemuck::bytes_of(&ViewUniforms::default()),
-            U::UNIFORM | U::COPY_DST,
-        );
-        let fur_buffer = buffer(
-            "pelage fur",
-            bytemuck::bytes_of(&FurUniforms::default()),
-            U::UNIFORM | U::COPY_DST,
-        );
+        let strand_buffer = buffer("pelage strands", bytemuck::cast_slice(&strands), U::VERTEX | U::COPY_DST);
+        let index_buffer = buffer("pelage indices", bytemuck::cast_slice(&mesh.indices), U::INDEX);
+        let view_buffer =
+            buffer("pelage view", bytemuck::bytes_of(&ViewUniforms::default()), U::UNIFORM | U::COPY_DST);
+        let fur_buffer =
+            buffer("pelage fur", bytemuck::bytes_of(&FurUniforms::default()), U::UNIFORM | U::COPY_DST);
 
         let geo = &assets.geometry_texture;
         let geometry = upload_texture(
             device,
             queue,
             "pelage fur geometry",
-            wgpu::Extent3d {
-                width: geo.size,
-                height: geo.size,
-                depth_or_array_layers: geo.layers,
-            },
+            wgpu::Extent3d { width: geo.size, height: geo.size, depth_or_array_layers: geo.layers },
             wgpu::TextureFormat::R8Unorm,
             &geo.texels,
         );
@@ -163,11 +141,7 @@ impl FurResources {
             device,
             queue,
             "pelage fur colour",
-            wgpu::Extent3d {
-                width: color.width,
-                height: color.height,
-                depth_or_array_layers: 1,
-            },
+            wgpu::Extent3d { width: color.width, height: color.height, depth_or_array_layers: 1 },
             wgpu::TextureFormat::Rgba8UnormSrgb,
             &color.rgba,
         );
@@ -176,11 +150,7 @@ impl FurResources {
             device,
             queue,
             "pelage wetness mask",
-            wgpu::Extent3d {
-                width: assets.mask_size,
-                height: assets.mask_size,
-                depth_or_array_layers: 1,
-            },
+            wgpu::Extent3d { width: assets.mask_size, height: assets.mask_size, depth_or_array_layers: 1 },
             wgpu::TextureFormat::Rgba32Float,
             &dry,
         );
@@ -195,23 +165,14 @@ impl FurResources {
 
         let layout = bind_group_layout(device);
         let view_of = |t: &wgpu::Texture, dimension| {
-            t.create_view(&wgpu::TextureViewDescriptor {
-                dimension: Some(dimension),
-                ..Default::default()
-            })
+            t.create_view(&wgpu::TextureViewDescriptor { dimension: Some(dimension), ..Default::default() })
         };
         let bind_group = device.create_bind_group(&wgpu::BindGroupDescriptor {
             label: Some("pelage fur"),
             layout: &layout,
             entries: &[
-                wgpu::BindGroupEntry {
-                    binding: BINDING_VIEW,
-                    resource: view_buffer.as_entire_binding(),
-                },
-                wgpu::BindGroupEntry {
-                    binding: BINDING_FUR,
-                    resource: fur_buffer.as_entire_binding(),
-                },
+                wgpu::BindGroupEntry { binding: BINDING_VIEW, resource: view_buffer.as_entire_binding() },
+                wgpu::BindGroupEntry { binding: BINDING_FUR, resource: fur_buffer.as_entire_binding() },
                 wgpu::BindGroupEntry {
                     binding: BINDING_COLOR_TEXTURE,
                     resource: wgpu::BindingResource::TextureView(&view_of(

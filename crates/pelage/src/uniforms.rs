@@ -8,6 +8,7 @@ use pelage_core::shells::ControlPoint;
 pub const ALPHA_DISCARD: f32 = 0.02;
 /// Share of the skin colour that does not depend on the light.
 pub const SKIN_AMBIENT: f32 = 0.35;
+pub use pelage_core::wetness::CLUMP_IDENTITY;
 /// The optional wet look: colour × (1 − WET_DARKENING·ρ), specular × (1 + WET_SHINE·ρ).
 pub const WET_DARKENING: f32 = 0.45;
 pub const WET_SHINE: f32 = 2.0;
@@ -30,6 +31,7 @@ pub fn wgsl_constants() -> String {
         "const ALPHA_DISCARD: f32 = {ALPHA_DISCARD:?};\n\
          const SKIN_AMBIENT: f32 = {SKIN_AMBIENT:?};\n\
          const WET_DARKENING: f32 = {WET_DARKENING:?};\n\
+         const CLUMP_IDENTITY: f32 = {CLUMP_IDENTITY:?};\n\
          const WET_SHINE: f32 = {WET_SHINE:?};\n\
          const CONTROL_POINT_MIDPOINT: u32 = {CONTROL_POINT_MIDPOINT}u;\n\
          const CONTROL_POINT_LITERAL: u32 = {CONTROL_POINT_LITERAL}u;\n\
@@ -97,7 +99,8 @@ gpu_struct! {
         clump_strength: f32,
         /// 1 = wet fur darker and shinier.
         wet_look: u32,
-        _pad0: f32,
+        /// 1 = Algorithm 2's step 2 also discards lookups that land in another clump.
+        separate_clumps: u32,
     }
 }
 
@@ -120,9 +123,9 @@ gpu_struct! {
     }
 }
 
-pub const MESH_VERTEX_ATTRIBUTES: [wgpu::VertexAttribute; 5] = wgpu::vertex_attr_array![0 => Float32x3, 1 => Float32x3, 2 => Float32x3, 3 => Float32x3, 4 => Float32x2];
-pub const STRAND_VERTEX_ATTRIBUTES: [wgpu::VertexAttribute; 1] =
-    wgpu::vertex_attr_array![5 => Float32x3];
+pub const MESH_VERTEX_ATTRIBUTES: [wgpu::VertexAttribute; 5] =
+    wgpu::vertex_attr_array![0 => Float32x3, 1 => Float32x3, 2 => Float32x3, 3 => Float32x3, 4 => Float32x2];
+pub const STRAND_VERTEX_ATTRIBUTES: [wgpu::VertexAttribute; 1] = wgpu::vertex_attr_array![5 => Float32x3];
 
 pub fn mesh_vertex_layout() -> wgpu::VertexBufferLayout<'static> {
     wgpu::VertexBufferLayout {
@@ -141,16 +144,9 @@ pub fn strand_vertex_layout() -> wgpu::VertexBufferLayout<'static> {
 }
 
 /// The passes' shader sources: the constants, `common.wgsl`, then the pass itself.
-pub const PASS_SHADERS: [(&str, &str); 2] = [
-    ("base", include_str!("passes/base.wgsl")),
-    ("shells", include_str!("passes/shells.wgsl")),
-];
+pub const PASS_SHADERS: [(&str, &str); 2] =
+    [("base", include_str!("passes/base.wgsl")), ("shells", include_str!("passes/shells.wgsl"))];
 
 pub fn shader_source(pass_wgsl: &str) -> String {
-    format!(
-        "{}\n{}\n{}",
-        wgsl_constants(),
-        include_str!("passes/common.wgsl"),
-        pass_wgsl
-    )
+    format!("{}\n{}\n{}", wgsl_constants(), include_str!("passes/common.wgsl"), pass_wgsl)
 }

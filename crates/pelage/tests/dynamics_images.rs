@@ -16,10 +16,7 @@ fn figure_7_curls_differ_from_straight_fur() {
         let curled = render(ctx, &config);
         assert_matches_golden(name, &curled);
         let difference = mean_difference(&curled, &straight);
-        assert!(
-            difference > 0.3,
-            "{name} looks like straight fur (mean difference {difference:.3}/255)"
-        );
+        assert!(difference > 0.3, "{name} looks like straight fur (mean difference {difference:.3}/255)");
     }
 }
 
@@ -51,10 +48,7 @@ fn gravity_moves_the_fur_toward_its_side() {
     let pulled_right = render(ctx, &right_config);
     let (ll, lr) = half_coverage(&pulled_left, &left_config);
     let (rl, rr) = half_coverage(&pulled_right, &right_config);
-    assert!(
-        ll > rl && lr < rr,
-        "gravity to the left: halves {ll:.4}/{lr:.4}; to the right: {rl:.4}/{rr:.4}"
-    );
+    assert!(ll > rl && lr < rr, "gravity to the left: halves {ll:.4}/{lr:.4}; to the right: {rl:.4}/{rr:.4}");
     assert!(
         (ll - lr) - (rl - rr) > 0.004,
         "the bend must shift coverage clearly ({ll:.4}/{lr:.4} vs {rl:.4}/{rr:.4})"
@@ -72,8 +66,5 @@ fn wind_blows_the_fur_downwind() {
     let still = render(ctx, &calm);
     let (bl, br) = half_coverage(&blown, &config);
     let (cl, cr) = half_coverage(&still, &calm);
-    assert!(
-        br - bl > cr - cl + 0.004,
-        "wind to the right: halves {bl:.4}/{br:.4}; calm: {cl:.4}/{cr:.4}"
-    );
+    assert!(br - bl > cr - cl + 0.004, "wind to the right: halves {bl:.4}/{br:.4}; calm: {cl:.4}/{cr:.4}");
 }

@@ -15,14 +15,8 @@ fn fur_reaches_beyond_the_skin() {
     bare.fur.length = 0.0;
     let skin = render(ctx, &bare);
     let (with, without) = (coverage(&furry, &config), coverage(&skin, &bare));
-    assert!(
-        without > 0.1,
-        "the skin alone must cover part of the frame ({without})"
-    );
-    assert!(
-        with > without * 1.05,
-        "fur must reach past the skin: coverage {with} vs {without}"
-    );
+    assert!(without > 0.1, "the skin alone must cover part of the frame ({without})");
+    assert!(with > without * 1.05, "fur must reach past the skin: coverage {with} vs {without}");
 }
 
 #[test]
@@ -34,17 +28,11 @@ fn longer_fur_and_more_layers_change_the_picture() {
     let long_image = render(ctx, &long);
     assert_matches_golden("torus_long_dense", &long_image);
     let base_image = render(ctx, &base);
-    assert!(
-        coverage(&long_image, &long) > coverage(&base_image, &base) * 1.03,
-        "longer fur must cover more"
-    );
+    assert!(coverage(&long_image, &long) > coverage(&base_image, &base) * 1.03, "longer fur must cover more");
     let mut more_layers = base.clone();
     more_layers.fur.layers = base.fur.layers * 2;
     let layered = render(ctx, &more_layers);
-    assert!(
-        mean_difference(&layered, &base_image) > 0.5,
-        "doubling the layers must change the picture"
-    );
+    assert!(mean_difference(&layered, &base_image) > 0.5, "doubling the layers must change the picture");
 }
 
 #[test]

@@ -7,12 +7,9 @@ fn module(name: &str, wgsl: &str) -> naga::Module {
     let source = shader_source(wgsl);
     let module = naga::front::wgsl::parse_str(&source)
         .unwrap_or_else(|e| panic!("{name}.wgsl: {}", e.emit_to_string(&source)));
-    naga::valid::Validator::new(
-        naga::valid::ValidationFlags::all(),
-        naga::valid::Capabilities::empty(),
-    )
-    .validate(&module)
-    .unwrap_or_else(|e| panic!("{name}.wgsl does not validate: {e:?}"));
+    naga::valid::Validator::new(naga::valid::ValidationFlags::all(), naga::valid::Capabilities::empty())
+        .validate(&module)
+        .unwrap_or_else(|e| panic!("{name}.wgsl does not validate: {e:?}"));
     module
 }
 
@@ -25,31 +22,15 @@ fn wgsl_layout(module: &naga::Module, name: &str) -> (u32, Vec<(String, u32)>) {
         .iter()
         .find(|(_, t)| t.name.as_deref() == Some(name))
         .unwrap_or_else(|| panic!("no struct {name}"));
-    let naga::TypeInner::Struct { members, .. } = &ty.inner else {
-        panic!("{name} is not a struct")
-    };
-    let fields = members
-        .iter()
-        .map(|m| (m.name.clone().unwrap_or_default(), m.offset))
-        .collect();
+    let naga::TypeInner::Struct { members, .. } = &ty.inner else { panic!("{name} is not a struct") };
+    let fields = members.iter().map(|m| (m.name.clone().unwrap_or_default(), m.offset)).collect();
     (layouter[handle].size, fields)
 }
 
-fn assert_same_layout(
-    module: &naga::Module,
-    name: &str,
-    rust_size: usize,
-    rust_fields: &[(&str, usize)],
-) {
+fn assert_same_layout(module: &naga::Module, name: &str, rust_size: usize, rust_fields: &[(&str, usize)]) {
     let (size, fields) = wgsl_layout(module, name);
-    let rust: Vec<(String, u32)> = rust_fields
-        .iter()
-        .map(|&(n, o)| (n.to_string(), o as u32))
-        .collect();
-    assert_eq!(
-        fields, rust,
-        "{name}: WGSL fields (left) vs Rust fields (right)"
-    );
+    let rust: Vec<(String, u32)> = rust_fields.iter().map(|&(n, o)| (n.to_string(), o as u32)).collect();
+    assert_eq!(fields, rust, "{name}: WGSL fields (left) vs Rust fields (right)");
     assert_eq!(size as usize, rust_size, "{name}: WGSL size vs Rust size");
 }
 
@@ -63,12 +44,7 @@ fn every_pass_validates_and_uniforms_match_rust() {
             std::mem::size_of::<ViewUniforms>(),
             ViewUniforms::FIELDS,
         );
-        assert_same_layout(
-            &module,
-            "FurUniforms",
-            std::mem::size_of::<FurUniforms>(),
-            FurUniforms::FIELDS,
-        );
+        assert_same_layout(&module, "FurUniforms", std::mem::size_of::<FurUniforms>(), FurUniforms::FIELDS);
     }
 }
 
@@ -90,10 +66,7 @@ fn bindings_are_the_rust_constants() {
             .find(|(_, g)| g.name.as_deref() == Some(name))
             .unwrap_or_else(|| panic!("no global {name}"))
             .1;
-        let b = global
-            .binding
-            .as_ref()
-            .unwrap_or_else(|| panic!("{name} has no binding"));
+        let b = global.binding.as_ref().unwrap_or_else(|| panic!("{name} has no binding"));
         assert_eq!((b.group, b.binding), (0, binding), "{name}");
     }
 }
@@ -104,8 +77,5 @@ fn vertex_attributes_match_the_structs() {
     let offsets: Vec<u64> = MESH_VERTEX_ATTRIBUTES.iter().map(|a| a.offset).collect();
     let fields: Vec<u64> = MeshVertex::FIELDS.iter().map(|&(_, o)| o as u64).collect();
     assert_eq!(offsets, fields);
-    assert_eq!(
-        STRAND_VERTEX_ATTRIBUTES[0].offset,
-        StrandVertex::FIELDS[0].1 as u64
-    );
+    assert_eq!(STRAND_VERTEX_ATTRIBUTES[0].offset, StrandVertex::FIELDS[0].1 as u64);
 }

@@ -17,12 +17,7 @@ pub struct VertexCarry {
 
 impl VertexCarry {
     pub fn new(mesh: &Mesh) -> VertexCarry {
-        let positions = mesh
-            .source_position
-            .iter()
-            .map(|&p| p as usize + 1)
-            .max()
-            .unwrap_or(0);
+        let positions = mesh.source_position.iter().map(|&p| p as usize + 1).max().unwrap_or(0);
         let mut around: Vec<Vec<(u32, f32)>> = vec![Vec::new(); positions];
         for (face, tri) in triangles(&mesh.indices).enumerate() {
             let p = tri.map(|i| mesh.positions[i as usize]);
@@ -42,11 +37,7 @@ impl VertexCarry {
             for (face, area) in &faces {
                 carry.faces.push(*face);
                 // Degenerate neighbourhoods (all areas zero) fall back to a plain average.
-                carry.weights.push(if total > 0.0 {
-                    area / total
-                } else {
-                    1.0 / faces.len() as f32
-                });
+                carry.weights.push(if total > 0.0 { area / total } else { 1.0 / faces.len() as f32 });
             }
             carry.starts.push(carry.faces.len() as u32);
         }
@@ -54,24 +45,11 @@ impl VertexCarry {
     }
 
     /// Writes each render vertex's tip offset p − p0 (mesh units) from per-strand q (fur lengths).
-    pub fn carry(
-        &self,
-        offset: impl Fn(usize) -> Vec3 + Sync,
-        fur_length: f32,
-        out: &mut [[f32; 3]],
-    ) {
-        out.par_iter_mut()
-            .with_min_len(4096)
-            .zip(self.source.par_iter())
-            .for_each(|(o, &s)| {
-                let (a, b) = (
-                    self.starts[s as usize] as usize,
-                    self.starts[s as usize + 1] as usize,
-                );
-                let sum: Vec3 = (a..b)
-                    .map(|j| offset(self.faces[j] as usize) * self.weights[j])
-                    .sum();
-                *o = (sum * fur_length).to_array();
-            });
+    pub fn carry(&self, offset: impl Fn(usize) -> Vec3 + Sync, fur_length: f32, out: &mut [[f32; 3]]) {
+        out.par_iter_mut().with_min_len(4096).zip(self.source.par_iter()).for_each(|(o, &s)| {
+            let (a, b) = (self.starts[s as usize] as usize, self.starts[s as usize + 1] as usize);
+            let sum: Vec3 = (a..b).map(|j| offset(self.faces[j] as usize) * self.weights[j]).sum();
+            *o = (sum * fur_length).to_array();
+        });
     }
 }

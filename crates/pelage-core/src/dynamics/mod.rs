@@ -122,9 +122,8 @@ impl Forcing {
         time: f32,
     ) -> Forcing {
         let to_model = motion.rotation.transpose();
-        let wind = Vec3::from_array(config.wind.direction).normalize_or_zero()
-            * config.wind.strength
-            + extra_wind;
+        let wind =
+            Vec3::from_array(config.wind.direction).normalize_or_zero() * config.wind.strength + extra_wind;
         let wind_model = to_model * wind / config.mass;
         let frame = motion.linear_acceleration / fur_length.max(1e-12);
         Forcing {
@@ -185,10 +184,7 @@ impl StrandSystem {
         let (mut normals, mut rest_tips) = (Vec::new(), Vec::new());
         for tri in triangles(&mesh.indices) {
             let p = tri.map(|i| mesh.positions[i as usize]);
-            let n = (p[1] - p[0])
-                .cross(p[2] - p[0])
-                .try_normalize()
-                .unwrap_or(Vec3::Y);
+            let n = (p[1] - p[0]).cross(p[2] - p[0]).try_normalize().unwrap_or(Vec3::Y);
             let root = (p[0] + p[1] + p[2]) / 3.0;
             normals.push(n);
             rest_tips.push((root - centre) / l0 + n);
@@ -198,14 +194,7 @@ impl StrandSystem {
         let gusts = Gusts::new(wind, radius);
         let blocks = count.div_ceil(LANES);
         let zero = [[0.0; LANES]; 3];
-        let mut rest = vec![
-            RestBlock {
-                n: zero,
-                x: zero,
-                gust: [[0.0; LANES]; 2 * wind::WAVES]
-            };
-            blocks
-        ];
+        let mut rest = vec![RestBlock { n: zero, x: zero, gust: [[0.0; LANES]; 2 * wind::WAVES] }; blocks];
         for (i, (&n, &x)) in normals.iter().zip(&rest_tips).enumerate() {
             let block = &mut rest[i / LANES];
             put(&mut block.n, i % LANES, n);
@@ -218,13 +207,7 @@ impl StrandSystem {
         for i in count..blocks * LANES {
             put(&mut rest[i / LANES].n, i % LANES, Vec3::Y);
         }
-        StrandSystem {
-            state: vec![StateBlock { q: zero, v: zero }; blocks],
-            rest,
-            count,
-            gusts,
-            time: 0.0,
-        }
+        StrandSystem { state: vec![StateBlock { q: zero, v: zero }; blocks], rest, count, gusts, time: 0.0 }
     }
 
     pub fn len(&self) -> usize {
@@ -278,14 +261,7 @@ impl StrandSystem {
         let h = dt / count as f32;
         for _ in 0..count {
             self.time += h;
-            self.substep(
-                config,
-                h,
-                &Forcing {
-                    time: self.time,
-                    ..*forcing
-                },
-            );
+            self.substep(config, h, &Forcing { time: self.time, ..*forcing });
         }
     }
 
@@ -304,8 +280,7 @@ impl StrandSystem {
         (0..self.count)
             .map(|i| {
                 0.5 * (config.mass * self.velocity(i).length_squared()
-                    + config.stiffness * self.offset(i).length_squared())
-                    as f64
+                    + config.stiffness * self.offset(i).length_squared()) as f64
             })
             .sum()
     }
@@ -325,20 +300,12 @@ struct Kernel {
 }
 
 fn skew(w: Vec3) -> glam::Mat3 {
-    glam::Mat3::from_cols(
-        Vec3::new(0.0, w.z, -w.y),
-        Vec3::new(-w.z, 0.0, w.x),
-        Vec3::new(w.y, -w.x, 0.0),
-    )
+    glam::Mat3::from_cols(Vec3::new(0.0, w.z, -w.y), Vec3::new(-w.z, 0.0, w.x), Vec3::new(w.y, -w.x, 0.0))
 }
 
 impl Kernel {
     fn new(config: &DynamicsConfig, h: f32, f: &Forcing, gusts: &Gusts) -> Kernel {
-        let (k, m, c) = (
-            config.stiffness.max(0.0),
-            config.mass.max(1e-6),
-            config.damping.max(0.0),
-        );
+        let (k, m, c) = (config.stiffness.max(0.0), config.mass.max(1e-6), config.damping.max(0.0));
         let (w, a) = (skew(f.angular_velocity), skew(f.angular_acceleration));
         Kernel {
             h,
@@ -404,11 +371,7 @@ impl Kernel {
 fn constrain(d: &mut [f32; 3], v: &mut [f32; 3], n: [f32; 3]) {
     let dot = |a: &[f32; 3], b: &[f32; 3]| a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
     let below = dot(d, &n).min(0.0);
-    let sinking = if below < 0.0 {
-        dot(v, &n).min(0.0)
-    } else {
-        0.0
-    };
+    let sinking = if below < 0.0 { dot(v, &n).min(0.0) } else { 0.0 };
     for a in 0..3 {
         d[a] -= n[a] * below;
         v[a] -= n[a] * sinking;

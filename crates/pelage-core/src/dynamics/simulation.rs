@@ -28,12 +28,7 @@ impl FurSimulation {
         let fur_length = assets.fur_length(config);
         Ok(FurSimulation {
             weather: Weather::new(assets, config)?,
-            strands: StrandSystem::new(
-                &assets.mesh,
-                fur_length,
-                bounds.center(),
-                &config.dynamics.wind,
-            ),
+            strands: StrandSystem::new(&assets.mesh, fur_length, bounds.center(), &config.dynamics.wind),
             carry: VertexCarry::new(&assets.mesh),
             tips: vec![[0.0; 3]; assets.mesh.positions.len()],
             centre: bounds.center(),
@@ -70,10 +65,7 @@ impl FurSimulation {
     /// Brings the fur to rest under the conditions at t = 0 (`dynamics.settle` seconds, clock held).
     pub fn settle(&mut self, config: &Config) {
         if config.dynamics.enabled {
-            let forcing = Forcing {
-                time: 0.0,
-                ..self.forcing(config, 0.0)
-            };
+            let forcing = Forcing { time: 0.0, ..self.forcing(config, 0.0) };
             let h = config.dynamics.substep;
             for _ in 0..(config.dynamics.settle / h).ceil() as usize {
                 self.strands.substep(&config.dynamics, h, &forcing);
@@ -98,16 +90,14 @@ impl FurSimulation {
             }
         }
         let to_model = self.model_matrix(config).inverse();
-        self.weather
-            .advance(assets, config, self.time, dt, to_model);
+        self.weather.advance(assets, config, self.time, dt, to_model);
         self.time += dt;
         self.update_tips();
     }
 
     fn update_tips(&mut self) {
         let strands = &self.strands;
-        self.carry
-            .carry(|f| strands.offset(f), self.fur_length, &mut self.tips);
+        self.carry.carry(|f| strands.offset(f), self.fur_length, &mut self.tips);
     }
 
     pub fn tips(&self) -> &[[f32; 3]] {
@@ -116,10 +106,7 @@ impl FurSimulation {
 
     /// Model → world at the current time.
     pub fn model_matrix(&self, config: &Config) -> Mat4 {
-        config
-            .scenario
-            .pose(self.time, self.radius)
-            .matrix(self.centre)
+        config.scenario.pose(self.time, self.radius).matrix(self.centre)
     }
 }
 
@@ -130,12 +117,8 @@ mod tests {
     use crate::scenario::{Event, Scenario};
 
     fn assets(config: &Config) -> FurAssets {
-        let mesh = torus(&TorusParams {
-            major_segments: 12,
-            minor_segments: 8,
-            ..Default::default()
-        })
-        .unwrap();
+        let mesh =
+            torus(&TorusParams { major_segments: 12, minor_segments: 8, ..Default::default() }).unwrap();
         FurAssets::prepare(mesh, config).unwrap()
     }
 
@@ -147,10 +130,7 @@ mod tests {
         let mut sim = FurSimulation::new(&assets, &config).unwrap();
         sim.settle(&config);
         let settled = sim.tips().to_vec();
-        assert!(
-            settled.iter().any(|t| t[1] < -1e-3),
-            "gravity must pull some tips down"
-        );
+        assert!(settled.iter().any(|t| t[1] < -1e-3), "gravity must pull some tips down");
         sim.advance(&assets, &config, 0.5);
         let drift = sim
             .tips()
@@ -158,24 +138,15 @@ mod tests {
             .zip(&settled)
             .map(|(a, b)| (Vec3::from_array(*a) - Vec3::from_array(*b)).length())
             .fold(0.0, f32::max);
-        assert!(
-            drift < 1e-3 * assets.fur_length(&config),
-            "a settled static scene drifted by {drift}"
-        );
+        assert!(drift < 1e-3 * assets.fur_length(&config), "a settled static scene drifted by {drift}");
     }
 
     #[test]
     fn a_spin_moves_the_model_and_the_fur() {
         let mut config = Config::default();
         config.fur.texture.size = 16;
-        config.scenario = Scenario {
-            events: vec![Event::Spin {
-                start: 0.0,
-                end: 2.0,
-                speed: 180.0,
-                ramp: 0.5,
-            }],
-        };
+        config.scenario =
+            Scenario { events: vec![Event::Spin { start: 0.0, end: 2.0, speed: 180.0, ramp: 0.5 }] };
         let assets = assets(&config);
         let mut sim = FurSimulation::new(&assets, &config).unwrap();
         sim.settle(&config);

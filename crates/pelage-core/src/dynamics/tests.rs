@@ -6,12 +6,7 @@ use crate::mesh::{torus, TorusParams};
 use crate::scenario::{Event, Motion, Scenario};
 
 fn small_torus() -> Mesh {
-    torus(&TorusParams {
-        major_segments: 8,
-        minor_segments: 6,
-        ..Default::default()
-    })
-    .unwrap()
+    torus(&TorusParams { major_segments: 8, minor_segments: 6, ..Default::default() }).unwrap()
 }
 
 fn system(mesh: &Mesh) -> StrandSystem {
@@ -27,11 +22,7 @@ fn assert_constrained(s: &StrandSystem) {
         let (q, v, n) = (s.offset(i), s.velocity(i), s.normal(i));
         assert!(q.is_finite() && v.is_finite(), "non-finite state {q} {v}");
         let d = n + q;
-        assert!(
-            d.length() <= 1.0 + 1e-4,
-            "strand stretched to {}",
-            d.length()
-        );
+        assert!(d.length() <= 1.0 + 1e-4, "strand stretched to {}", d.length());
         assert!(d.dot(n) >= -1e-4, "tip below the surface: {}", d.dot(n));
     }
 }
@@ -58,15 +49,7 @@ fn perturbed(mesh: &Mesh, kick: Vec3, spin: Vec3) -> StrandSystem {
     for i in 0..s.len() {
         s.set_state(i, kick, spin);
     }
-    s.substep(
-        &DynamicsConfig {
-            stiffness: 0.0,
-            damping: 0.0,
-            ..Default::default()
-        },
-        0.0,
-        &Forcing::NONE,
-    );
+    s.substep(&DynamicsConfig { stiffness: 0.0, damping: 0.0, ..Default::default() }, 0.0, &Forcing::NONE);
     s
 }
 
@@ -120,21 +103,12 @@ proptest! {
 fn gravity_bends_tips_toward_gravity() {
     let mesh = small_torus();
     let mut s = system(&mesh);
-    let config = DynamicsConfig {
-        gravity: [0.0, 0.0, -9.81],
-        ..Default::default()
-    };
+    let config = DynamicsConfig { gravity: [0.0, 0.0, -9.81], ..Default::default() };
     let forcing = Forcing::new(&config, Vec3::ZERO, 0.0, &still(), 0.2, 0.0);
     s.step(&config, 3.0, &forcing);
     let along: Vec<f32> = s.offsets().iter().map(|q| q.dot(Vec3::NEG_Z)).collect();
-    assert!(
-        along.iter().all(|&a| a > -1e-5),
-        "a tip moved against gravity"
-    );
-    assert!(
-        along.iter().sum::<f32>() / along.len() as f32 > 0.05,
-        "gravity barely bends the fur"
-    );
+    assert!(along.iter().all(|&a| a > -1e-5), "a tip moved against gravity");
+    assert!(along.iter().sum::<f32>() / along.len() as f32 > 0.05, "gravity barely bends the fur");
 }
 
 #[test]
@@ -152,11 +126,7 @@ fn reversing_the_wind_reverses_the_bend() {
             },
             ..Default::default()
         };
-        s.step(
-            &config,
-            3.0,
-            &Forcing::new(&config, Vec3::ZERO, 0.0, &still(), 0.2, 0.0),
-        );
+        s.step(&config, 3.0, &Forcing::new(&config, Vec3::ZERO, 0.0, &still(), 0.2, 0.0));
         s.offsets().to_vec()
     };
     let (forward, backward) = (bend(1.0), bend(-1.0));
@@ -166,10 +136,7 @@ fn reversing_the_wind_reverses_the_bend() {
     for (i, (f, b)) in forward.iter().zip(&backward).enumerate() {
         let n = reference.normal(i);
         if n.z.abs() < 1e-3 {
-            assert!(
-                (f.z + b.z).abs() < 1e-4 && (f.x - b.x).abs() < 1e-4 && f.z > 0.05,
-                "{f} vs {b}"
-            );
+            assert!((f.z + b.z).abs() < 1e-4 && (f.x - b.x).abs() < 1e-4 && f.z > 0.05, "{f} vs {b}");
             checked += 1;
         }
     }
@@ -182,26 +149,12 @@ fn reversing_the_wind_reverses_the_bend() {
 fn spinning_up_makes_the_fur_lag() {
     let mesh = small_torus();
     let mut s = system(&mesh);
-    let config = DynamicsConfig {
-        gravity: [0.0; 3],
-        ..Default::default()
-    };
-    let spin = Scenario {
-        events: vec![Event::Spin {
-            start: 0.0,
-            end: 5.0,
-            speed: 360.0,
-            ramp: 1.0,
-        }],
-    };
+    let config = DynamicsConfig { gravity: [0.0; 3], ..Default::default() };
+    let spin = Scenario { events: vec![Event::Spin { start: 0.0, end: 5.0, speed: 360.0, ramp: 1.0 }] };
     let dt = 1.0 / 60.0;
     for frame in 0..30 {
         let motion = Motion::at(&spin, frame as f32 * dt, 1.0);
-        s.step(
-            &config,
-            dt,
-            &Forcing::new(&config, Vec3::ZERO, 0.0, &motion, 0.2, frame as f32 * dt),
-        );
+        s.step(&config, dt, &Forcing::new(&config, Vec3::ZERO, 0.0, &motion, 0.2, frame as f32 * dt));
     }
     // Tangential direction of the spin at each rest tip: ω × r. Lag means q points against it.
     let lag: f32 = (0..s.len())
@@ -231,12 +184,7 @@ fn static_motion_settles_and_identical_runs_agree() {
 
 #[test]
 fn carried_tips_are_area_weighted_and_shared_across_seams() {
-    let mesh = torus(&TorusParams {
-        major_segments: 6,
-        minor_segments: 4,
-        ..Default::default()
-    })
-    .unwrap();
+    let mesh = torus(&TorusParams { major_segments: 6, minor_segments: 4, ..Default::default() }).unwrap();
     let carry = VertexCarry::new(&mesh);
     let count = mesh.triangle_count();
     let uniform = vec![Vec3::new(0.1, 0.2, -0.3); count];

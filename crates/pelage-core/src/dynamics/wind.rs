@@ -24,12 +24,8 @@ impl Gusts {
         let mut vectors = [Vec3::ZERO; WAVES];
         let mut waves = [(0.0, 0.0); WAVES];
         for i in 0..WAVES {
-            let dir = Vec3::new(
-                rng.range(-1.0, 1.0),
-                rng.range(-1.0, 1.0),
-                rng.range(-1.0, 1.0),
-            )
-            .normalize_or(Vec3::X);
+            let dir = Vec3::new(rng.range(-1.0, 1.0), rng.range(-1.0, 1.0), rng.range(-1.0, 1.0))
+                .normalize_or(Vec3::X);
             vectors[i] = dir * (std::f32::consts::TAU / (wavelength * rng.range(0.7, 1.3)));
             waves[i] = (
                 std::f32::consts::TAU * wind.gust_frequency * rng.range(0.7, 1.3),

@@ -19,9 +19,7 @@ pub fn angle_weighted_normals(positions: &[Vec3], indices: &[u32]) -> Vec<Vec3> 
             sum[tri[corner] as usize] += face * a.dot(b).clamp(-1.0, 1.0).acos();
         }
     }
-    sum.into_iter()
-        .map(|n| n.try_normalize().unwrap_or(Vec3::Y))
-        .collect()
+    sum.into_iter().map(|n| n.try_normalize().unwrap_or(Vec3::Y)).collect()
 }
 
 /// dP/dU and dP/dV of one triangle (world units per UV unit), or None where the UVs are degenerate.
@@ -58,9 +56,7 @@ pub fn tangent_frames(
     let mut tangents = Vec::with_capacity(positions.len());
     let mut bitangents = Vec::with_capacity(positions.len());
     for ((&n, t), b) in normals.iter().zip(tan).zip(bit) {
-        let u = (t - n * n.dot(t))
-            .try_normalize()
-            .unwrap_or_else(|| n.any_orthonormal_vector());
+        let u = (t - n * n.dot(t)).try_normalize().unwrap_or_else(|| n.any_orthonormal_vector());
         let sign = if n.cross(u).dot(b) < 0.0 { -1.0 } else { 1.0 };
         tangents.push(u);
         bitangents.push(n.cross(u) * sign);
@@ -96,13 +92,7 @@ mod tests {
     fn angle_weighting_ignores_how_a_side_is_split() {
         // A corner of a cube: one face split into two triangles, the others whole.
         // Area or count weighting would tilt the normal toward the split face; angles do not.
-        let p = [
-            Vec3::ZERO,
-            Vec3::X,
-            Vec3::Y,
-            Vec3::Z,
-            Vec3::new(1.0, 1.0, 0.0),
-        ];
+        let p = [Vec3::ZERO, Vec3::X, Vec3::Y, Vec3::Z, Vec3::new(1.0, 1.0, 0.0)];
         let idx = [0, 2, 4, 0, 4, 1, 0, 1, 3, 0, 3, 2];
         let n = angle_weighted_normals(&p, &idx)[0];
         assert!((n - Vec3::splat(-1.0).normalize()).length() < 1e-5, "{n}");
@@ -110,11 +100,7 @@ mod tests {
 
     #[test]
     fn tangent_frame_follows_uv_and_is_orthonormal() {
-        let p = [
-            Vec3::ZERO,
-            Vec3::new(2.0, 0.0, 0.0),
-            Vec3::new(0.0, 0.0, -3.0),
-        ];
+        let p = [Vec3::ZERO, Vec3::new(2.0, 0.0, 0.0), Vec3::new(0.0, 0.0, -3.0)];
         let uv = [Vec2::ZERO, Vec2::X, Vec2::Y];
         let n = vec![Vec3::Y; 3];
         let (t, b) = tangent_frames(&p, &n, &uv, &[0, 1, 2]);

@@ -20,10 +20,7 @@ pub use torus::{torus, TorusParams};
 #[derive(Debug, thiserror::Error)]
 pub enum MeshError {
     #[error("{path}: cannot read the file: {source}")]
-    Io {
-        path: String,
-        source: std::io::Error,
-    },
+    Io { path: String, source: std::io::Error },
     #[error("{path}: unknown mesh format (expected .obj, .obj.gz or .ply)")]
     UnknownFormat { path: String },
     #[error("line {line}: {message}")]
@@ -88,14 +85,8 @@ pub struct Bounds {
 
 impl Bounds {
     pub fn of(points: &[Vec3]) -> Bounds {
-        let init = Bounds {
-            min: Vec3::splat(f32::MAX),
-            max: Vec3::splat(f32::MIN),
-        };
-        points.iter().fold(init, |b, &p| Bounds {
-            min: b.min.min(p),
-            max: b.max.max(p),
-        })
+        let init = Bounds { min: Vec3::splat(f32::MAX), max: Vec3::splat(f32::MIN) };
+        points.iter().fold(init, |b, &p| Bounds { min: b.min.min(p), max: b.max.max(p) })
     }
     pub fn center(&self) -> Vec3 {
         (self.min + self.max) * 0.5
@@ -110,15 +101,11 @@ impl Mesh {
     pub fn load(path: &Path) -> Result<Mesh, MeshError> {
         let name = path.display().to_string();
         let lower = name.to_ascii_lowercase();
-        let io = |source| MeshError::Io {
-            path: name.clone(),
-            source,
-        };
+        let io = |source| MeshError::Io { path: name.clone(), source };
         let raw = if lower.ends_with(".obj.gz") {
             let file = std::fs::File::open(path).map_err(io)?;
             let mut text = String::new();
-            std::io::Read::read_to_string(&mut flate2::read::GzDecoder::new(file), &mut text)
-                .map_err(io)?;
+            std::io::Read::read_to_string(&mut flate2::read::GzDecoder::new(file), &mut text).map_err(io)?;
             parse_obj(&text)
         } else if lower.ends_with(".obj") {
             let bytes = std::fs::read(path).map_err(io)?;
@@ -158,8 +145,7 @@ impl Mesh {
             });
             mesh.indices.push(vertex);
         }
-        let (tangents, bitangents) =
-            tangent_frames(&mesh.positions, &mesh.normals, &mesh.uvs, &mesh.indices);
+        let (tangents, bitangents) = tangent_frames(&mesh.positions, &mesh.normals, &mesh.uvs, &mesh.indices);
         mesh.tangents = tangents;
         mesh.bitangents = bitangents;
         Ok(mesh)
@@ -170,14 +156,8 @@ impl Mesh {
     }
 
     pub fn bounds(&self) -> Bounds {
-        let init = Bounds {
-            min: Vec3::splat(f32::MAX),
-            max: Vec3::splat(f32::MIN),
-        };
-        self.positions.iter().fold(init, |b, &p| Bounds {
-            min: b.min.min(p),
-            max: b.max.max(p),
-        })
+        let init = Bounds { min: Vec3::splat(f32::MAX), max: Vec3::splat(f32::MIN) };
+        self.positions.iter().fold(init, |b, &p| Bounds { min: b.min.min(p), max: b.max.max(p) })
     }
 }
 
@@ -195,31 +175,18 @@ fn validate(raw: &RawMesh) -> Result<(), MeshError> {
         return Err(MeshError::NonFinite { index });
     }
     if raw.uvs.iter().any(|t| !t.is_finite()) || raw.normals.iter().any(|n| !n.is_finite()) {
-        return Err(MeshError::Invalid(
-            "a UV or normal has a non-finite value".into(),
-        ));
+        return Err(MeshError::Invalid("a UV or normal has a non-finite value".into()));
     }
-    let check = |indices: &[u32], len: usize, what: &str| match indices
-        .iter()
-        .find(|&&i| i as usize >= len)
-    {
-        Some(i) => Err(MeshError::Invalid(format!(
-            "{what} index {} is out of range ({len} {what}s)",
-            i + 1
-        ))),
+    let check = |indices: &[u32], len: usize, what: &str| match indices.iter().find(|&&i| i as usize >= len) {
+        Some(i) => Err(MeshError::Invalid(format!("{what} index {} is out of range ({len} {what}s)", i + 1))),
         None => Ok(()),
     };
     check(&raw.position_indices, raw.positions.len(), "vertex")?;
     check(&raw.uv_indices, raw.uvs.len(), "UV")?;
     check(&raw.normal_indices, raw.normals.len(), "normal")?;
-    for (len, what) in [
-        (raw.uv_indices.len(), "UV"),
-        (raw.normal_indices.len(), "normal"),
-    ] {
+    for (len, what) in [(raw.uv_indices.len(), "UV"), (raw.normal_indices.len(), "normal")] {
         if len != 0 && len != raw.position_indices.len() {
-            return Err(MeshError::Invalid(format!(
-                "some faces have {what}s and others do not"
-            )));
+            return Err(MeshError::Invalid(format!("some faces have {what}s and others do not")));
         }
     }
     Ok(())
@@ -236,8 +203,5 @@ fn position_normals(raw: &RawMesh) -> Vec<Vec3> {
     for (&p, &n) in raw.position_indices.iter().zip(&raw.normal_indices) {
         sum[p as usize] += raw.normals[n as usize];
     }
-    sum.iter()
-        .zip(computed)
-        .map(|(s, c)| s.try_normalize().unwrap_or(c))
-        .collect()
+    sum.iter().zip(computed).map(|(s, c)| s.try_normalize().unwrap_or(c)).collect()
 }

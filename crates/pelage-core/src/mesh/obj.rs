@@ -5,33 +5,23 @@ use glam::{Vec2, Vec3};
 use super::{MeshError, RawMesh};
 
 fn parse_error(line: usize, message: impl Into<String>) -> MeshError {
-    MeshError::Parse {
-        line,
-        message: message.into(),
-    }
+    MeshError::Parse { line, message: message.into() }
 }
 
 fn floats<const N: usize>(fields: &[&str], line: usize, what: &str) -> Result<[f32; N], MeshError> {
     if fields.len() < N {
-        return Err(parse_error(
-            line,
-            format!("`{what}` needs {N} numbers, found {}", fields.len()),
-        ));
+        return Err(parse_error(line, format!("`{what}` needs {N} numbers, found {}", fields.len())));
     }
     let mut out = [0.0; N];
     for (o, f) in out.iter_mut().zip(fields) {
-        *o = f
-            .parse()
-            .map_err(|_| parse_error(line, format!("`{f}` is not a number")))?;
+        *o = f.parse().map_err(|_| parse_error(line, format!("`{f}` is not a number")))?;
     }
     Ok(out)
 }
 
 /// Resolves a 1-based (or negative, relative) OBJ index against the `count` elements defined so far.
 fn resolve(field: &str, count: usize, line: usize, what: &str) -> Result<u32, MeshError> {
-    let i: i64 = field
-        .parse()
-        .map_err(|_| parse_error(line, format!("`{field}` is not a {what} index")))?;
+    let i: i64 = field.parse().map_err(|_| parse_error(line, format!("`{field}` is not a {what} index")))?;
     let resolved = if i < 0 { count as i64 + i } else { i - 1 };
     if i == 0 || resolved < 0 || resolved >= count as i64 {
         return Err(parse_error(
@@ -51,23 +41,14 @@ struct Corner {
 
 fn parse_corner(token: &str, mesh: &RawMesh, line: usize) -> Result<Corner, MeshError> {
     let mut parts = token.split('/');
-    let position = resolve(
-        parts.next().unwrap_or(""),
-        mesh.positions.len(),
-        line,
-        "vertex",
-    )?;
+    let position = resolve(parts.next().unwrap_or(""), mesh.positions.len(), line, "vertex")?;
     let optional = |part: Option<&str>, count, what| match part {
         None | Some("") => Ok(None),
         Some(f) => resolve(f, count, line, what).map(Some),
     };
     let uv = optional(parts.next(), mesh.uvs.len(), "UV")?;
     let normal = optional(parts.next(), mesh.normals.len(), "normal")?;
-    Ok(Corner {
-        position,
-        uv,
-        normal,
-    })
+    Ok(Corner { position, uv, normal })
 }
 
 /// Parses OBJ text. Materials, groups and smoothing groups are ignored.
@@ -83,17 +64,13 @@ pub fn parse_obj(text: &str) -> Result<RawMesh, MeshError> {
         };
         let rest: Vec<&str> = fields.collect();
         match keyword {
-            "v" => mesh
-                .positions
-                .push(Vec3::from_array(floats::<3>(&rest, line, "v")?)),
+            "v" => mesh.positions.push(Vec3::from_array(floats::<3>(&rest, line, "v")?)),
             "vt" => {
                 // Files put v = 0 at the image's bottom; textures here have row 0 at the top.
                 let [u, v] = floats::<2>(&rest, line, "vt")?;
                 mesh.uvs.push(Vec2::new(u, 1.0 - v));
             }
-            "vn" => mesh
-                .normals
-                .push(Vec3::from_array(floats::<3>(&rest, line, "vn")?)),
+            "vn" => mesh.normals.push(Vec3::from_array(floats::<3>(&rest, line, "vn")?)),
             "f" => {
                 if rest.len() < 3 {
                     return Err(parse_error(
@@ -101,13 +78,10 @@ pub fn parse_obj(text: &str) -> Result<RawMesh, MeshError> {
                         format!("a face needs 3 or more corners, found {}", rest.len()),
                     ));
                 }
-                let corners: Vec<Corner> = rest
-                    .iter()
-                    .map(|t| parse_corner(t, &mesh, line))
-                    .collect::<Result<_, _>>()?;
+                let corners: Vec<Corner> =
+                    rest.iter().map(|t| parse_corner(t, &mesh, line)).collect::<Result<_, _>>()?;
                 for c in &corners {
-                    let consistent =
-                        |seen: &mut Option<bool>, now: bool| *seen.get_or_insert(now) == now;
+                    let consistent = |seen: &mut Option<bool>, now: bool| *seen.get_or_insert(now) == now;
                     if !consistent(&mut has_uv, c.uv.is_some())
                         || !consistent(&mut has_normal, c.normal.is_some())
                     {
@@ -159,11 +133,7 @@ f -4/-1 -1/-3 -3/-2
         let raw = parse_obj(QUAD_WITH_SEAM).unwrap();
         assert_eq!(raw.position_indices, vec![0, 1, 2, 0, 2, 3, 1, 4, 2]);
         assert_eq!(raw.uv_indices, vec![0, 1, 2, 0, 2, 3, 6, 4, 5]);
-        assert_eq!(
-            raw.uvs[2],
-            Vec2::new(1.0, 0.0),
-            "v is flipped to texture rows (row 0 on top)"
-        );
+        assert_eq!(raw.uvs[2], Vec2::new(1.0, 0.0), "v is flipped to texture rows (row 0 on top)");
     }
 
     #[test]
@@ -181,28 +151,16 @@ f -4/-1 -1/-3 -3/-2
     #[test]
     fn bad_input_names_the_line() {
         let cases = [
-            (
-                "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 4\n",
-                "line 4: vertex index 4 is out of range",
-            ),
+            ("v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 4\n", "line 4: vertex index 4 is out of range"),
             ("v 0 0\n", "line 1: `v` needs 3 numbers"),
             ("v 0 zero 0\n", "line 1: `zero` is not a number"),
             ("v 0 0 0\nf 1 1\n", "line 2: a face needs 3 or more corners"),
-            (
-                "v 0 0 0\nf 0 1 1\n",
-                "line 2: vertex index 0 is out of range",
-            ),
-            (
-                "v 0 0 0\nvt 0 0\nf 1/1 1 1\n",
-                "line 3: face corners mix forms",
-            ),
+            ("v 0 0 0\nf 0 1 1\n", "line 2: vertex index 0 is out of range"),
+            ("v 0 0 0\nvt 0 0\nf 1/1 1 1\n", "line 3: face corners mix forms"),
         ];
         for (text, expected) in cases {
             let message = parse_obj(text).unwrap_err().to_string();
-            assert!(
-                message.starts_with(expected),
-                "{message:?} should start with {expected:?}"
-            );
+            assert!(message.starts_with(expected), "{message:?} should start with {expected:?}");
         }
     }
 
@@ -213,9 +171,6 @@ f -4/-1 -1/-3 -3/-2
         let empty = parse_obj("v 0 0 0\n").unwrap();
         assert!(matches!(Mesh::from_raw(empty), Err(MeshError::Empty)));
         let nan = parse_obj("v 0 NaN 0\nv 1 0 0\nv 0 1 0\nvt 0 0\nf 1/1 2/1 3/1\n").unwrap();
-        assert!(matches!(
-            Mesh::from_raw(nan),
-            Err(MeshError::NonFinite { index: 0 })
-        ));
+        assert!(matches!(Mesh::from_raw(nan), Err(MeshError::NonFinite { index: 0 })));
     }
 }

@@ -85,9 +85,7 @@ impl Reader<'_> {
                 let token = tokens
                     .next()
                     .ok_or_else(|| invalid("the file ends before its data does (truncated?)"))?;
-                token
-                    .parse()
-                    .map_err(|_| invalid(format!("`{token}` is not a number")))
+                token.parse().map_err(|_| invalid(format!("`{token}` is not a number")))
             }
             Reader::Binary(bytes) => {
                 let n = scalar.size();
@@ -120,15 +118,11 @@ fn parse_header(text: &str) -> Result<(bool, Vec<Element>), MeshError> {
             }
             ["element", name, count] => elements.push(Element {
                 name: name.to_string(),
-                count: count
-                    .parse()
-                    .map_err(|_| invalid(format!("bad element count `{count}`")))?,
+                count: count.parse().map_err(|_| invalid(format!("bad element count `{count}`")))?,
                 properties: Vec::new(),
             }),
             ["property", "list", count, item, name] => {
-                let element = elements
-                    .last_mut()
-                    .ok_or_else(|| invalid("property before any element"))?;
+                let element = elements.last_mut().ok_or_else(|| invalid("property before any element"))?;
                 element.properties.push(Property {
                     name: name.to_string(),
                     list_count: Some(Scalar::parse(count)?),
@@ -136,18 +130,14 @@ fn parse_header(text: &str) -> Result<(bool, Vec<Element>), MeshError> {
                 });
             }
             ["property", ty, name] => {
-                let element = elements
-                    .last_mut()
-                    .ok_or_else(|| invalid("property before any element"))?;
+                let element = elements.last_mut().ok_or_else(|| invalid("property before any element"))?;
                 element.properties.push(Property {
                     name: name.to_string(),
                     list_count: None,
                     scalar: Scalar::parse(ty)?,
                 });
             }
-            ["end_header"] => {
-                return Ok((binary.ok_or_else(|| invalid("no `format` line"))?, elements))
-            }
+            ["end_header"] => return Ok((binary.ok_or_else(|| invalid("no `format` line"))?, elements)),
             _ => {}
         }
     }
@@ -156,17 +146,10 @@ fn parse_header(text: &str) -> Result<(bool, Vec<Element>), MeshError> {
 
 /// Looks up the index of the first property named any of `names`.
 fn find(element: &Element, names: &[&str]) -> Option<usize> {
-    element
-        .properties
-        .iter()
-        .position(|p| names.contains(&p.name.as_str()))
+    element.properties.iter().position(|p| names.contains(&p.name.as_str()))
 }
 
-fn read_vertices(
-    element: &Element,
-    reader: &mut Reader,
-    mesh: &mut RawMesh,
-) -> Result<(), MeshError> {
+fn read_vertices(element: &Element, reader: &mut Reader, mesh: &mut RawMesh) -> Result<(), MeshError> {
     let xyz = ["x", "y", "z"].map(|n| find(element, &[n]));
     let [Some(x), Some(y), Some(z)] = xyz else {
         return Err(invalid("vertices need x, y and z"));
@@ -184,22 +167,13 @@ fn read_vertices(
             }
             *value = reader.next(property.scalar)?;
         }
-        mesh.positions.push(Vec3::new(
-            values[x] as f32,
-            values[y] as f32,
-            values[z] as f32,
-        ));
+        mesh.positions.push(Vec3::new(values[x] as f32, values[y] as f32, values[z] as f32));
         if let [Some(a), Some(b), Some(c)] = normal {
-            mesh.normals.push(Vec3::new(
-                values[a] as f32,
-                values[b] as f32,
-                values[c] as f32,
-            ));
+            mesh.normals.push(Vec3::new(values[a] as f32, values[b] as f32, values[c] as f32));
         }
         if let [Some(s), Some(t)] = uv {
             // v = 0 at the image's bottom in files, at the top in textures here.
-            mesh.uvs
-                .push(Vec2::new(values[s] as f32, 1.0 - values[t] as f32));
+            mesh.uvs.push(Vec2::new(values[s] as f32, 1.0 - values[t] as f32));
         }
     }
     Ok(())
@@ -217,9 +191,7 @@ fn read_faces(element: &Element, reader: &mut Reader, mesh: &mut RawMesh) -> Res
             };
             let count = reader.next(count_type)?;
             if !(0.0..=1e6).contains(&count) {
-                return Err(invalid(format!(
-                    "face {face} has an invalid corner count {count}"
-                )));
+                return Err(invalid(format!("face {face} has an invalid corner count {count}")));
             }
             corners.clear();
             for _ in 0..count as usize {
@@ -253,12 +225,9 @@ pub fn parse_ply(bytes: &[u8]) -> Result<RawMesh, MeshError> {
         .windows(10)
         .position(|w| w == b"end_header")
         .ok_or_else(|| invalid("no `end_header` line (not a PLY file?)"))?;
-    let body_start = bytes[header_end..]
-        .iter()
-        .position(|&b| b == b'\n')
-        .map_or(bytes.len(), |p| header_end + p + 1);
-    let header =
-        std::str::from_utf8(&bytes[..body_start]).map_err(|_| invalid("the header is not text"))?;
+    let body_start =
+        bytes[header_end..].iter().position(|&b| b == b'\n').map_or(bytes.len(), |p| header_end + p + 1);
+    let header = std::str::from_utf8(&bytes[..body_start]).map_err(|_| invalid("the header is not text"))?;
     let (binary, elements) = parse_header(header)?;
     let body = &bytes[body_start..];
     let mut reader = if binary {
@@ -327,11 +296,7 @@ mod tests {
         let mesh = parse_ply(ASCII.as_bytes()).unwrap();
         assert_eq!(mesh.positions.len(), 4);
         assert_eq!(mesh.position_indices, vec![0, 1, 2, 0, 2, 3]);
-        assert_eq!(
-            mesh.uvs[2],
-            Vec2::new(1.0, 0.0),
-            "v is flipped to texture rows"
-        );
+        assert_eq!(mesh.uvs[2], Vec2::new(1.0, 0.0), "v is flipped to texture rows");
         assert_eq!(mesh.uv_indices, mesh.position_indices);
     }
 
@@ -346,17 +311,12 @@ mod tests {
     #[test]
     fn bad_ply_is_an_error() {
         let out_of_range = parse_ply(&binary_ply(3, 0)).unwrap_err().to_string();
-        assert!(
-            out_of_range.contains("vertex index 3 is out of range"),
-            "{out_of_range}"
-        );
+        assert!(out_of_range.contains("vertex index 3 is out of range"), "{out_of_range}");
         let truncated = parse_ply(&binary_ply(2, 3)).unwrap_err().to_string();
         assert!(truncated.contains("truncated"), "{truncated}");
         let garbage = parse_ply(b"\x00\x01garbage").unwrap_err().to_string();
         assert!(garbage.contains("end_header"), "{garbage}");
-        let ascii_truncated = parse_ply(&ASCII.as_bytes()[..ASCII.len() - 4])
-            .unwrap_err()
-            .to_string();
+        let ascii_truncated = parse_ply(&ASCII.as_bytes()[..ASCII.len() - 4]).unwrap_err().to_string();
         assert!(ascii_truncated.contains("truncated"), "{ascii_truncated}");
     }
 }

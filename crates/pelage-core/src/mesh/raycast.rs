@@ -31,20 +31,12 @@ impl Raycaster {
         let mut uvs = Vec::with_capacity(mesh.triangle_count());
         for tri in triangles(&mesh.indices) {
             let p = tri.map(|i| Vec3A::from(mesh.positions[i as usize]));
-            tris.push(Triangle {
-                v0: p[0],
-                v1: p[1],
-                v2: p[2],
-            });
+            tris.push(Triangle { v0: p[0], v1: p[1], v2: p[2] });
             uvs.push(tri.map(|i| mesh.uvs[i as usize]));
         }
         let mut build_time = std::time::Duration::ZERO;
         let bvh = build_bvh2_from_tris(&tris, BvhBuildParams::medium_build(), &mut build_time);
-        Raycaster {
-            bvh,
-            triangles: tris,
-            uvs,
-        }
+        Raycaster { bvh, triangles: tris, uvs }
     }
 
     /// The nearest hit of the ray from `origin` along `direction` (model space), if any.
@@ -65,12 +57,7 @@ impl Raycaster {
         let t = &self.triangles[triangle];
         let w = barycentric(position, [t.v0.into(), t.v1.into(), t.v2.into()]);
         let uv = self.uvs[triangle];
-        Some(Hit {
-            distance: hit.t,
-            triangle,
-            position,
-            uv: uv[0] * w.x + uv[1] * w.y + uv[2] * w.z,
-        })
+        Some(Hit { distance: hit.t, triangle, position, uv: uv[0] * w.x + uv[1] * w.y + uv[2] * w.z })
     }
 }
 
@@ -104,22 +91,13 @@ mod tests {
         for theta in [0.3f32, 1.7, 4.0] {
             let ring = Vec3::new(theta.cos(), 0.0, theta.sin());
             let hit = caster.cast(ring + Vec3::Y * 5.0, Vec3::NEG_Y).expect("hit");
-            assert!(
-                (hit.position - (ring + Vec3::Y * 0.35)).length() < 2e-3,
-                "{theta}: {hit:?}"
-            );
+            assert!((hit.position - (ring + Vec3::Y * 0.35)).length() < 2e-3, "{theta}: {hit:?}");
             assert!((hit.distance - (5.0 - 0.35)).abs() < 2e-3);
-            assert!(
-                (hit.uv - Vec2::new(theta / TAU, 0.25)).length() < 2e-3,
-                "{theta}: {hit:?}"
-            );
+            assert!((hit.uv - Vec2::new(theta / TAU, 0.25)).length() < 2e-3, "{theta}: {hit:?}");
         }
         // From outside along the x axis: the outer equator, V = 0.
         let hit = caster.cast(Vec3::new(5.0, 0.0, 0.0), Vec3::NEG_X).unwrap();
-        assert!(
-            (hit.position.x - 1.35).abs() < 2e-3 && hit.uv.y.min(1.0 - hit.uv.y) < 2e-3,
-            "{hit:?}"
-        );
+        assert!((hit.position.x - 1.35).abs() < 2e-3 && hit.uv.y.min(1.0 - hit.uv.y) < 2e-3, "{hit:?}");
         // Through the hole, and away from the torus: misses.
         assert!(caster.cast(Vec3::Y * 5.0, Vec3::NEG_Y).is_none());
         assert!(caster.cast(Vec3::Y * 5.0, Vec3::Y).is_none());

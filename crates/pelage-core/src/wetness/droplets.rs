@@ -27,18 +27,10 @@ impl SurfaceSampler {
             let uv = 0.5 * (t[1] - t[0]).perp_dot(t[2] - t[0]).abs();
             total += world;
             cumulative.push(total);
-            uv_per_world.push(if world > 0.0 {
-                (uv / world).sqrt()
-            } else {
-                0.0
-            });
+            uv_per_world.push(if world > 0.0 { (uv / world).sqrt() } else { 0.0 });
             uvs.push(t);
         }
-        SurfaceSampler {
-            cumulative,
-            uv_per_world,
-            uvs,
-        }
+        SurfaceSampler { cumulative, uv_per_world, uvs }
     }
 
     /// A uniformly random surface point: its triangle and UV.
@@ -48,16 +40,10 @@ impl SurfaceSampler {
             return None;
         }
         let pick = rng.next_f32() * total;
-        let tri = self
-            .cumulative
-            .partition_point(|&c| c <= pick)
-            .min(self.cumulative.len() - 1);
+        let tri = self.cumulative.partition_point(|&c| c <= pick).min(self.cumulative.len() - 1);
         let (a, b) = (rng.next_f32().sqrt(), rng.next_f32());
         let t = self.uvs[tri];
-        Some((
-            tri,
-            t[0] * (1.0 - a) + t[1] * (a * (1.0 - b)) + t[2] * (a * b),
-        ))
+        Some((tri, t[0] * (1.0 - a) + t[1] * (a * (1.0 - b)) + t[2] * (a * b)))
     }
 
     /// A world-space radius at triangle `tri`, in UV units.
@@ -82,10 +68,7 @@ pub struct DropRanges {
 
 impl Rain {
     pub fn new(seed: u64) -> Rain {
-        Rain {
-            rng: Rng::new(seed),
-            carry: 0.0,
-        }
+        Rain { rng: Rng::new(seed), carry: 0.0 }
     }
 
     pub fn fall(
@@ -105,11 +88,7 @@ impl Rain {
             };
             let radius = sampler.uv_radius(tri, self.rng.range(ranges.radius[0], ranges.radius[1]));
             let wetness = self.rng.range(ranges.wetness[0], ranges.wetness[1]);
-            mask.blend_droplet(Droplet {
-                center: uv,
-                radius,
-                wetness,
-            });
+            mask.blend_droplet(Droplet { center: uv, radius, wetness });
         }
         count
     }
@@ -140,11 +119,7 @@ pub fn paint_image(
             );
             let value = grey[(y * width + x) as usize] as f32 / 255.0;
             if value > 0.0 {
-                mask.blend_droplet(Droplet {
-                    center: c,
-                    radius: clump_radius,
-                    wetness: wetness * value,
-                });
+                mask.blend_droplet(Droplet { center: c, radius: clump_radius, wetness: wetness * value });
             }
         }
     }

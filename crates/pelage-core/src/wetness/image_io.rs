@@ -17,12 +17,7 @@ pub fn write_mask_png(mask: &WetnessMask, path: &Path) -> Result<(), String> {
         .collect();
     let mut encoded = Vec::new();
     image::codecs::png::PngEncoder::new(&mut encoded)
-        .write_image(
-            &samples,
-            mask.size(),
-            mask.size(),
-            image::ExtendedColorType::Rgba16,
-        )
+        .write_image(&samples, mask.size(), mask.size(), image::ExtendedColorType::Rgba16)
         .map_err(|e| format!("{}: {e}", path.display()))?;
     write_atomic(path, &encoded).map_err(|e| format!("{}: cannot write: {e}", path.display()))
 }
@@ -41,12 +36,8 @@ pub fn load_mask_png(mask: &mut WetnessMask, path: &Path) -> Result<(), String> 
             mask.size()
         ));
     }
-    let texels = image
-        .pixels()
-        .map(|p| p.0.map(|v| v as f32 / 65535.0))
-        .collect();
-    mask.load_texels(texels)
-        .map_err(|e| format!("{}: {e}", path.display()))
+    let texels = image.pixels().map(|p| p.0.map(|v| v as f32 / 65535.0)).collect();
+    mask.load_texels(texels).map_err(|e| format!("{}: {e}", path.display()))
 }
 
 /// RGBA8 picture of the mask: dry texels black, wet ones blue by ρ, outside the charts dark grey.
@@ -57,12 +48,7 @@ pub fn mask_visualization(mask: &WetnessMask) -> Vec<u8> {
         .flat_map(|(t, &chart)| match (chart, t[3] > 0.0) {
             (false, _) => [40, 40, 40, 255],
             (true, false) => [0, 0, 0, 255],
-            (true, true) => [
-                (30.0 * t[3]) as u8,
-                (90.0 * t[3]) as u8,
-                (80.0 + 175.0 * t[3]) as u8,
-                255,
-            ],
+            (true, true) => [(30.0 * t[3]) as u8, (90.0 * t[3]) as u8, (80.0 + 175.0 * t[3]) as u8, 255],
         })
         .collect()
 }
@@ -71,10 +57,7 @@ pub fn mask_visualization(mask: &WetnessMask) -> Vec<u8> {
 pub fn load_grey(path: &Path) -> Result<(Vec<u8>, u32, u32), String> {
     let image = image::open(path)
         .map_err(|e| {
-            format!(
-                "{}: cannot read the wetness image: {e} (expected a PNG or JPEG)",
-                path.display()
-            )
+            format!("{}: cannot read the wetness image: {e} (expected a PNG or JPEG)", path.display())
         })?
         .to_luma8();
     let (w, h) = (image.width(), image.height());

@@ -49,18 +49,8 @@ pub struct WetnessMask {
 impl WetnessMask {
     /// A dry mask; `charts` (size × size, from `rasterize_charts`) marks where wetness may go.
     pub fn new(size: u32, charts: Vec<bool>) -> WetnessMask {
-        assert_eq!(
-            charts.len(),
-            (size * size) as usize,
-            "one chart flag per texel"
-        );
-        WetnessMask {
-            size,
-            texels: vec![[0.0; 4]; (size * size) as usize],
-            charts,
-            dirty: None,
-            wet: None,
-        }
+        assert_eq!(charts.len(), (size * size) as usize, "one chart flag per texel");
+        WetnessMask { size, texels: vec![[0.0; 4]; (size * size) as usize], charts, dirty: None, wet: None }
     }
 
     pub fn size(&self) -> u32 {
@@ -110,21 +100,12 @@ impl WetnessMask {
             return;
         }
         let n = self.size as f32;
-        let lo = ((drop.center - Vec2::splat(drop.radius)) * n)
-            .floor()
-            .max(Vec2::ZERO);
-        let hi = ((drop.center + Vec2::splat(drop.radius)) * n)
-            .ceil()
-            .min(Vec2::splat(n));
+        let lo = ((drop.center - Vec2::splat(drop.radius)) * n).floor().max(Vec2::ZERO);
+        let hi = ((drop.center + Vec2::splat(drop.radius)) * n).ceil().min(Vec2::splat(n));
         if lo.x >= hi.x || lo.y >= hi.y {
             return;
         }
-        let rect = Rect {
-            x0: lo.x as u32,
-            y0: lo.y as u32,
-            x1: hi.x as u32,
-            y1: hi.y as u32,
-        };
+        let rect = Rect { x0: lo.x as u32, y0: lo.y as u32, x1: hi.x as u32, y1: hi.y as u32 };
         let rho_drop = drop.wetness.min(1.0);
         for y in rect.y0..rect.y1 {
             for x in rect.x0..rect.x1 {
@@ -188,12 +169,7 @@ impl WetnessMask {
     /// Dries every texel at once.
     pub fn dry_all(&mut self) {
         self.texels.iter_mut().for_each(|t| *t = [0.0; 4]);
-        self.mark(Rect {
-            x0: 0,
-            y0: 0,
-            x1: self.size,
-            y1: self.size,
-        });
+        self.mark(Rect { x0: 0, y0: 0, x1: self.size, y1: self.size });
         self.wet = None;
     }
 
@@ -206,23 +182,14 @@ impl WetnessMask {
     /// Replaces the texels (an imported mask); chart texels only.
     pub fn load_texels(&mut self, texels: Vec<[f32; 4]>) -> Result<(), String> {
         if texels.len() != self.texels.len() {
-            return Err(format!(
-                "the mask has {} texels, expected {}",
-                texels.len(),
-                self.texels.len()
-            ));
+            return Err(format!("the mask has {} texels, expected {}", texels.len(), self.texels.len()));
         }
         self.texels = texels
             .into_iter()
             .zip(&self.charts)
             .map(|(t, &c)| if c && t[3] > 0.0 { t } else { [0.0; 4] })
             .collect();
-        let all = Rect {
-            x0: 0,
-            y0: 0,
-            x1: self.size,
-            y1: self.size,
-        };
+        let all = Rect { x0: 0, y0: 0, x1: self.size, y1: self.size };
         self.mark(all);
         self.wet = Some(all);
         Ok(())
@@ -235,11 +202,7 @@ pub fn rasterize_charts(uvs: &[Vec2], indices: &[u32], size: u32) -> Vec<bool> {
     let n = size as f32;
     let mut inside = vec![false; (size * size) as usize];
     for tri in indices.chunks_exact(3) {
-        let t = [
-            uvs[tri[0] as usize] * n,
-            uvs[tri[1] as usize] * n,
-            uvs[tri[2] as usize] * n,
-        ];
+        let t = [uvs[tri[0] as usize] * n, uvs[tri[1] as usize] * n, uvs[tri[2] as usize] * n];
         let area = (t[1] - t[0]).perp_dot(t[2] - t[0]);
         if area == 0.0 || !area.is_finite() {
             continue;

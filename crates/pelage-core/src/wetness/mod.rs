@@ -13,7 +13,7 @@ use std::path::PathBuf;
 
 use serde::{Deserialize, Serialize};
 
-pub use clump::{clump_offset, clump_profile, Clump};
+pub use clump::{clump_offset, clump_profile, Clump, ClumpParams, CLUMP_IDENTITY};
 pub use droplets::{paint_image, soak, DropRanges, Rain, SurfaceSampler};
 pub use image_io::{load_grey, load_mask_png, mask_visualization, write_mask_png};
 pub use mask::{rasterize_charts, Droplet, Rect, WetnessMask};
@@ -34,11 +34,19 @@ pub struct WetnessConfig {
     pub clump_shape: f32,
     /// Scales the clump offset d.
     pub clump_strength: f32,
+    /// **[deviation, off = SPEC]** Algorithm 2's step 2 also discards a fragment whose displaced
+    /// lookup lands in another clump. SPEC's step 2 only discards lookups that leave the wet area,
+    /// so soaked fur (neighbouring clumps touching) shows no gaps between clumps; this separates them.
+    pub separate_clumps: bool,
     /// Clump radius for painted images and soaking, in UV units.
     pub clump_radius: f32,
     /// Wet fur looks darker and shinier (off by default, as in the paper).
     pub wet_look: bool,
     pub rain: RainConfig,
+    /// Seconds of rain before the start (a still render's frame, an animation's first frame).
+    pub initial_rain: f32,
+    /// Soak everything to this ρ before the start, in clumps of `clump_radius` (0 = dry).
+    pub initial_soak: f32,
     /// A greyscale image (PNG/JPEG) painted into the mask at the start: white = wet.
     pub image: Option<PathBuf>,
     /// Droplets placed at the start.
@@ -53,9 +61,12 @@ impl Default for WetnessConfig {
             evaporation: 0.05,
             clump_shape: 1.0,
             clump_strength: 1.0,
+            separate_clumps: false,
             clump_radius: 0.02,
             wet_look: false,
             rain: RainConfig::default(),
+            initial_rain: 0.0,
+            initial_soak: 0.0,
             image: None,
             droplets: Vec::new(),
         }
@@ -76,12 +87,7 @@ pub struct RainConfig {
 
 impl Default for RainConfig {
     fn default() -> Self {
-        RainConfig {
-            rate: 300.0,
-            radius: [0.02, 0.05],
-            wetness: [0.3, 0.8],
-            seed: 11,
-        }
+        RainConfig { rate: 300.0, radius: [0.02, 0.05], wetness: [0.3, 0.8], seed: 11 }
     }
 }
 

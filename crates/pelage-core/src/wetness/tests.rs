@@ -8,11 +8,7 @@ fn open_mask(size: u32) -> WetnessMask {
 }
 
 fn drop(u: f32, v: f32, radius: f32, wetness: f32) -> Droplet {
-    Droplet {
-        center: Vec2::new(u, v),
-        radius,
-        wetness,
-    }
+    Droplet { center: Vec2::new(u, v), radius, wetness }
 }
 
 #[test]
@@ -21,20 +17,8 @@ fn a_first_droplet_starts_a_clump_on_dry_texels_only_within_its_radius() {
     mask.blend_droplet(drop(0.5, 0.5, 0.1, 0.6));
     let inside = mask.at(Vec2::new(0.52, 0.47));
     assert_eq!(inside, [0.5, 0.5, 0.1, 0.6]);
-    assert_eq!(
-        mask.at(Vec2::new(0.5, 0.65)),
-        [0.0; 4],
-        "texels outside r stay untouched"
-    );
-    assert_eq!(
-        mask.take_dirty(),
-        Some(Rect {
-            x0: 12,
-            y0: 12,
-            x1: 20,
-            y1: 20
-        })
-    );
+    assert_eq!(mask.at(Vec2::new(0.5, 0.65)), [0.0; 4], "texels outside r stay untouched");
+    assert_eq!(mask.take_dirty(), Some(Rect { x0: 12, y0: 12, x1: 20, y1: 20 }));
     assert_eq!(mask.take_dirty(), None);
 }
 
@@ -61,31 +45,17 @@ fn wetness_clamps_at_one_and_negative_droplets_dry_exactly() {
     mask.blend_droplet(drop(0.5, 0.5, 0.1, -0.4));
     assert!((mask.at(Vec2::new(0.5, 0.5))[3] - 0.6).abs() < 1e-6);
     mask.blend_droplet(drop(0.5, 0.5, 0.3, -5.0));
-    assert!(
-        mask.texels().iter().all(|t| *t == [0.0; 4]),
-        "fully dried texels are exactly dry"
-    );
+    assert!(mask.texels().iter().all(|t| *t == [0.0; 4]), "fully dried texels are exactly dry");
     mask.blend_droplet(drop(0.2, 0.2, 0.1, -0.5));
-    assert!(
-        mask.texels().iter().all(|t| *t == [0.0; 4]),
-        "drying dry fur leaves it dry"
-    );
+    assert!(mask.texels().iter().all(|t| *t == [0.0; 4]), "drying dry fur leaves it dry");
 }
 
 #[test]
 fn texels_outside_every_chart_never_get_wet() {
     // Two charts on the left and right thirds of the UV square; the middle belongs to none.
-    let uvs = [
-        (0.0, 0.0),
-        (0.33, 0.0),
-        (0.33, 1.0),
-        (0.0, 1.0),
-        (0.67, 0.0),
-        (1.0, 0.0),
-        (1.0, 1.0),
-        (0.67, 1.0),
-    ]
-    .map(|(u, v)| Vec2::new(u, v));
+    let uvs =
+        [(0.0, 0.0), (0.33, 0.0), (0.33, 1.0), (0.0, 1.0), (0.67, 0.0), (1.0, 0.0), (1.0, 1.0), (0.67, 1.0)]
+            .map(|(u, v)| Vec2::new(u, v));
     let indices = [0, 1, 2, 0, 2, 3, 4, 5, 6, 4, 6, 7];
     let charts = rasterize_charts(&uvs, &indices, 64);
     let mut mask = WetnessMask::new(64, charts);
@@ -112,23 +82,13 @@ fn evaporation_dries_in_the_expected_time() {
 
 #[test]
 fn rain_falls_at_its_rate_deterministically_and_only_on_charts() {
-    let mesh = torus(&TorusParams {
-        major_segments: 24,
-        minor_segments: 12,
-        ..Default::default()
-    })
-    .unwrap();
+    let mesh = torus(&TorusParams { major_segments: 24, minor_segments: 12, ..Default::default() }).unwrap();
     let sampler = SurfaceSampler::new(&mesh);
-    let ranges = DropRanges {
-        radius: [0.1, 0.2],
-        wetness: [0.5, 0.5],
-    };
+    let ranges = DropRanges { radius: [0.1, 0.2], wetness: [0.5, 0.5] };
     let run = || {
         let mut mask = open_mask(64);
         let mut rain = Rain::new(3);
-        let count: usize = (0..10)
-            .map(|_| rain.fall(&mut mask, &sampler, 25.0, 0.1, ranges))
-            .sum();
+        let count: usize = (0..10).map(|_| rain.fall(&mut mask, &sampler, 25.0, 0.1, ranges)).sum();
         (count, mask)
     };
     let (count, mask) = run();
@@ -141,15 +101,8 @@ fn rain_falls_at_its_rate_deterministically_and_only_on_charts() {
 fn a_painted_image_shows_its_shape() {
     // A white square on the left half of a black image.
     let (w, h) = (32u32, 32u32);
-    let grey: Vec<u8> = (0..w * h)
-        .map(|i| {
-            if (i % w) < 12 && (i / w) > 8 && (i / w) < 24 {
-                255
-            } else {
-                0
-            }
-        })
-        .collect();
+    let grey: Vec<u8> =
+        (0..w * h).map(|i| if (i % w) < 12 && (i / w) > 8 && (i / w) < 24 { 255 } else { 0 }).collect();
     let mut mask = open_mask(64);
     paint_image(&mut mask, &grey, w, h, 0.03, 1.0, 1);
     assert!(mask.at(Vec2::new(0.2, 0.5))[3] > 0.0);
@@ -169,9 +122,7 @@ fn the_mask_round_trips_through_a_16_bit_png() {
         assert!(a.iter().zip(b).all(|(x, y)| (x - y).abs() < 1e-4));
     }
     let mut wrong = open_mask(16);
-    assert!(load_mask_png(&mut wrong, &path)
-        .unwrap_err()
-        .contains("mask_size"));
+    assert!(load_mask_png(&mut wrong, &path).unwrap_err().contains("mask_size"));
     std::fs::remove_file(&path).unwrap();
     let picture = mask_visualization(&mask);
     assert_eq!(&picture[..4], &[0, 0, 0, 255], "dry is black");

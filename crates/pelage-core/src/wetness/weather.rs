@@ -4,8 +4,7 @@
 use glam::{Vec2, Vec3};
 
 use super::{
-    load_grey, paint_image, soak, DropRanges, Droplet, Rain, SurfaceSampler, WetnessConfig,
-    WetnessMask,
+    load_grey, paint_image, soak, DropRanges, Droplet, Rain, SurfaceSampler, WetnessConfig, WetnessMask,
 };
 use crate::assets::FurAssets;
 use crate::config::Config;
@@ -22,10 +21,7 @@ pub struct Weather {
 }
 
 fn drop_ranges(config: &WetnessConfig, radius: f32) -> DropRanges {
-    DropRanges {
-        radius: config.rain.radius.map(|r| r * radius),
-        wetness: config.rain.wetness,
-    }
+    DropRanges { radius: config.rain.radius.map(|r| r * radius), wetness: config.rain.wetness }
 }
 
 impl Weather {
@@ -35,15 +31,7 @@ impl Weather {
         let mut mask = WetnessMask::new(assets.mask_size, assets.charts.clone());
         if let Some(path) = &w.image {
             let (grey, width, height) = load_grey(path)?;
-            paint_image(
-                &mut mask,
-                &grey,
-                width,
-                height,
-                w.clump_radius,
-                1.0,
-                w.rain.seed,
-            );
+            paint_image(&mut mask, &grey, width, height, w.clump_radius, 1.0, w.rain.seed);
         }
         for d in &w.droplets {
             mask.blend_droplet(Droplet {
@@ -52,14 +40,18 @@ impl Weather {
                 wetness: d.wetness,
             });
         }
-        let bounds = assets.mesh.bounds();
-        Ok(Weather {
+        if w.initial_soak > 0.0 {
+            soak(&mut mask, w.clump_radius, w.initial_soak, w.rain.seed);
+        }
+        let mut weather = Weather {
             mask,
             sampler: SurfaceSampler::new(&assets.mesh),
             rain: Rain::new(w.rain.seed),
             raycaster: None,
-            radius: bounds.radius(),
-        })
+            radius: assets.mesh.bounds().radius(),
+        };
+        weather.rain_for(w, w.initial_rain);
+        Ok(weather)
     }
 
     pub fn mask(&self) -> &WetnessMask {
@@ -73,13 +65,7 @@ impl Weather {
     /// Rain for `seconds` with the configured rate and drop sizes (`pelage render --rain-seconds`).
     pub fn rain_for(&mut self, config: &WetnessConfig, seconds: f32) {
         let ranges = drop_ranges(config, self.radius);
-        self.rain.fall(
-            &mut self.mask,
-            &self.sampler,
-            config.rain.rate,
-            seconds,
-            ranges,
-        );
+        self.rain.fall(&mut self.mask, &self.sampler, config.rain.rate, seconds, ranges);
     }
 
     /// A droplet where the ray (model space) hits the mesh; returns the hit UV.
@@ -94,24 +80,13 @@ impl Weather {
         let caster = self.raycaster.get_or_insert_with(|| Raycaster::new(mesh));
         let hit = caster.cast(origin, direction)?;
         let uv_radius = self.sampler.uv_radius(hit.triangle, radius * self.radius);
-        self.mask.blend_droplet(Droplet {
-            center: hit.uv,
-            radius: uv_radius,
-            wetness,
-        });
+        self.mask.blend_droplet(Droplet { center: hit.uv, radius: uv_radius, wetness });
         Some(hit.uv)
     }
 
     /// The scenario's water events over (t, t + dt], then evaporation. `to_model` maps world points
     /// at time t into the model frame (the object may have moved).
-    pub fn advance(
-        &mut self,
-        assets: &FurAssets,
-        config: &Config,
-        t: f32,
-        dt: f32,
-        to_model: glam::Mat4,
-    ) {
+    pub fn advance(&mut self, assets: &FurAssets, config: &Config, t: f32, dt: f32, to_model: glam::Mat4) {
         let w = &config.wetness;
         let mut drying = w.evaporation;
         for event in &config.scenario.events {
@@ -129,13 +104,7 @@ impl Weather {
                         );
                     }
                 }
-                Event::Splash {
-                    at,
-                    origin,
-                    toward,
-                    radius,
-                    wetness,
-                } if at >= t && at < t + dt => {
+                Event::Splash { at, origin, toward, radius, wetness } if at >= t && at < t + dt => {
                     let (o, p) = (
                         to_model.transform_point3(Vec3::from_array(origin)),
                         to_model.transform_point3(Vec3::from_array(toward)),

@@ -28,7 +28,7 @@ struct FurUniforms {
     clump_shape: f32,
     clump_strength: f32,
     wet_look: u32,
-    _pad0: f32,
+    separate_clumps: u32,
 }
 
 struct MeshVertex {
@@ -144,7 +144,10 @@ fn clump_offset(c_pixel: vec2<f32>, h: f32) -> Clump {
         return Clump(vec2<f32>(0.0), false, rho);
     }
     let d = fur.clump_strength * clump_profile(h) * rho * (c_pixel - c_mask);
-    if mask_at(c_pixel + d).a == 0.0 {
+    let landing = mask_at(c_pixel + d);
+    // Step 2: the displaced lookup left the wet area; optionally also: it left this clump.
+    let other_clump = fur.separate_clumps != 0u && distance(landing.rg, c_mask) > CLUMP_IDENTITY;
+    if landing.a == 0.0 || other_clump {
         return Clump(d, false, rho);
     }
     return Clump(d, true, rho);

@@ -49,10 +49,7 @@ fn create_pipeline(
             compilation_options: Default::default(),
             buffers: &[Some(mesh_vertex_layout()), Some(strand_vertex_layout())],
         },
-        primitive: wgpu::PrimitiveState {
-            cull_mode: desc.cull_mode,
-            ..Default::default()
-        },
+        primitive: wgpu::PrimitiveState { cull_mode: desc.cull_mode, ..Default::default() },
         depth_stencil: Some(wgpu::DepthStencilState {
             format: crate::DEPTH_FORMAT,
             depth_write_enabled: Some(desc.depth_write),
@@ -60,10 +57,7 @@ fn create_pipeline(
             stencil: Default::default(),
             bias: Default::default(),
         }),
-        multisample: wgpu::MultisampleState {
-            count: target.sample_count,
-            ..Default::default()
-        },
+        multisample: wgpu::MultisampleState { count: target.sample_count, ..Default::default() },
         fragment: Some(wgpu::FragmentState {
             module: &module,
             entry_point: Some(desc.entry.1),

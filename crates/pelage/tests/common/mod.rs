@@ -27,9 +27,7 @@ pub fn gpu() -> Option<&'static GpuContext> {
 }
 
 pub fn scene_path(name: &str, extension: &str) -> PathBuf {
-    Path::new(env!("CARGO_MANIFEST_DIR"))
-        .join("tests/scenes")
-        .join(format!("{name}.{extension}"))
+    Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/scenes").join(format!("{name}.{extension}"))
 }
 
 pub fn scene_config(name: &str) -> Config {
@@ -38,9 +36,7 @@ pub fn scene_config(name: &str) -> Config {
 
 /// A shipped preset from `presets/`, shrunk to test size (256×192, 12 layers).
 pub fn preset_config(name: &str) -> Config {
-    let path = Path::new(env!("CARGO_MANIFEST_DIR"))
-        .join("../../presets")
-        .join(format!("{name}.toml"));
+    let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../presets").join(format!("{name}.toml"));
     let mut config = Config::load(&path).unwrap_or_else(|e| panic!("{e}"));
     (config.output.width, config.output.height, config.fur.layers) = (256, 192, 12);
     config.camera.distance = Some(4.6);
@@ -49,10 +45,7 @@ pub fn preset_config(name: &str) -> Config {
 
 /// Fraction of each image half (left, right) covered by the furry object.
 pub fn half_coverage(image: &RenderedImage, config: &Config) -> (f64, f64) {
-    let bg = config
-        .shading
-        .background
-        .map(|c| (c * 255.0).round() as i32);
+    let bg = config.shading.background.map(|c| (c * 255.0).round() as i32);
     let (mut left, mut right) = (0usize, 0usize);
     for (i, p) in image.rgba.chunks(4).enumerate() {
         if (0..3).any(|c| (p[c] as i32 - bg[c]).abs() > 6) {
@@ -67,6 +60,38 @@ pub fn half_coverage(image: &RenderedImage, config: &Config) -> (f64, f64) {
     (left as f64 / half, right as f64 / half)
 }
 
+/// A mesh from the shared test models (`../shared/models/`, beside the repository).
+pub fn shared_model(name: &str) -> PathBuf {
+    let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../../shared/models").join(name);
+    assert!(
+        path.exists(),
+        "{} is missing: the shared test meshes must sit beside the repository",
+        path.display()
+    );
+    path
+}
+
+/// Renders `mesh` as `config` says.
+pub fn render_mesh(ctx: &GpuContext, config: &Config, mesh: &Path) -> RenderedImage {
+    let assets = FurAssets::prepare(pelage::Mesh::load(mesh).unwrap(), config).unwrap();
+    pelage::render_image(ctx, &assets, config).unwrap()
+}
+
+/// The same scene lit so that only fur shows: black skin and background, no specular. Its mean
+/// brightness measures how much fur covers the frame.
+pub fn fur_only(config: &Config) -> Config {
+    let mut c = config.clone();
+    c.shading.skin_brightness = 0.0;
+    c.shading.background = [0.0; 3];
+    c.shading.specular_strength = 0.0;
+    c
+}
+
+pub fn mean_brightness(image: &RenderedImage) -> f64 {
+    image.rgba.chunks(4).map(|p| (p[0] as f64 + p[1] as f64 + p[2] as f64) / 3.0).sum::<f64>()
+        / (image.width * image.height) as f64
+}
+
 /// Renders the torus as `config` says.
 pub fn render(ctx: &GpuContext, config: &Config) -> RenderedImage {
     let assets = FurAssets::prepare(torus(&config.torus).unwrap(), config).unwrap();
@@ -75,26 +100,15 @@ pub fn render(ctx: &GpuContext, config: &Config) -> RenderedImage {
 
 /// Fraction of pixels that differ from the background by more than a few levels.
 pub fn coverage(image: &RenderedImage, config: &Config) -> f64 {
-    let bg = config
-        .shading
-        .background
-        .map(|c| (c * 255.0).round() as i32);
-    let covered = image
-        .rgba
-        .chunks(4)
-        .filter(|p| (0..3).any(|c| (p[c] as i32 - bg[c]).abs() > 6))
-        .count();
+    let bg = config.shading.background.map(|c| (c * 255.0).round() as i32);
+    let covered = image.rgba.chunks(4).filter(|p| (0..3).any(|c| (p[c] as i32 - bg[c]).abs() > 6)).count();
     covered as f64 / (image.width * image.height) as f64
 }
 
 /// Mean absolute difference per channel, in levels of 255.
 pub fn mean_difference(a: &RenderedImage, b: &RenderedImage) -> f64 {
-    let sum: u64 = a
-        .rgba
-        .iter()
-        .zip(&b.rgba)
-        .map(|(&x, &y)| (x as i32 - y as i32).unsigned_abs() as u64)
-        .sum();
+    let sum: u64 =
+        a.rgba.iter().zip(&b.rgba).map(|(&x, &y)| (x as i32 - y as i32).unsigned_abs() as u64).sum();
     sum as f64 / a.rgba.len() as f64
 }
 
@@ -136,44 +150,24 @@ pub fn assert_matches_golden(name: &str, image: &RenderedImage) {
         return;
     }
     let golden = image::open(&golden_path)
-        .unwrap_or_else(|e| {
-            panic!(
-                "{}: {e}; run with PELAGE_BLESS=1 to create it",
-                golden_path.display()
-            )
-        })
+        .unwrap_or_else(|e| panic!("{}: {e}; run with PELAGE_BLESS=1 to create it", golden_path.display()))
         .to_rgba8();
-    assert_eq!(
-        (golden.width(), golden.height()),
-        (image.width, image.height),
-        "{name}: golden size"
-    );
+    assert_eq!((golden.width(), golden.height()), (image.width, image.height), "{name}: golden size");
     let golden = golden.into_raw();
     let mut difference = Vec::with_capacity(golden.len());
     let mut bad = 0usize;
     for (a, b) in image.rgba.chunks(4).zip(golden.chunks(4)) {
-        let d = (0..3)
-            .map(|c| (a[c] as i32 - b[c] as i32).abs())
-            .max()
-            .unwrap();
+        let d = (0..3).map(|c| (a[c] as i32 - b[c] as i32).abs()).max().unwrap();
         bad += usize::from(d > LEVEL_TOLERANCE);
         let shown = (d * 8).min(255) as u8;
         difference.extend_from_slice(&[shown, shown, shown, 255]);
     }
     let fraction = bad as f64 / (image.width * image.height) as f64;
-    let mean = image
-        .rgba
-        .iter()
-        .zip(&golden)
-        .map(|(&x, &y)| (x as i32 - y as i32).abs() as f64)
-        .sum::<f64>()
+    let mean = image.rgba.iter().zip(&golden).map(|(&x, &y)| (x as i32 - y as i32).abs() as f64).sum::<f64>()
         / golden.len() as f64;
     if fraction > PIXEL_FRACTION || mean > MEAN_TOLERANCE {
         write(&scene_path(&format!("{name}-actual"), "png"), &image.rgba);
-        write(
-            &scene_path(&format!("{name}-difference"), "png"),
-            &difference,
-        );
+        write(&scene_path(&format!("{name}-difference"), "png"), &difference);
         panic!("{name}: {:.3}% of pixels differ by more than {LEVEL_TOLERANCE}/255 (mean {mean:.2}/255); see {name}-actual.png and {name}-difference.png in tests/scenes", fraction * 100.0);
     }
 }
