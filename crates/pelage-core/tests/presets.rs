@@ -37,3 +37,13 @@ fn the_scenario_preset_is_the_built_in_demo() {
     let config = pelage_core::Config::load(&path).unwrap();
     assert_eq!(config.scenario, pelage_core::scenario::Scenario::demo());
 }
+
+#[test]
+fn the_wet_scenario_rains_splashes_and_dries() {
+    use pelage_core::scenario::Event;
+    let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../../presets/scenario-wet.toml");
+    let events = pelage_core::Config::load(&path).unwrap().scenario.events;
+    assert!(events.iter().any(|e| matches!(e, Event::Rain { .. })));
+    assert!(events.iter().any(|e| matches!(e, Event::Splash { .. })));
+    assert!(events.iter().any(|e| matches!(e, Event::Dry { .. })));
+}

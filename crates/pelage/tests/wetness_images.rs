@@ -99,3 +99,14 @@ fn spot_gets_wet_too() {
     let dry = mean_brightness(&render_mesh(ctx, &fur_only(&dry(&config)), &spot));
     assert!(wet < dry * 0.98, "fur brightness wet {wet:.2} vs dry {dry:.2}");
 }
+
+#[test]
+fn clump_shape_w_changes_spots_clumps_too() {
+    let Some(ctx) = gpu() else { return };
+    let spot = shared_model("spot_cc1.obj");
+    let straight_in = render_mesh(ctx, &scene_config("spot_rain_clumps_w0"), &spot);
+    assert_matches_golden("spot_rain_clumps_w0", &straight_in);
+    let bent_in = render_mesh(ctx, &scene_config("spot_rain_clumps"), &spot);
+    let difference = mean_difference(&straight_in, &bent_in);
+    assert!(difference > 0.2, "w = 0 and w = 1 must look different on Spot (mean difference {difference:.3})");
+}

@@ -127,3 +127,39 @@ fn the_mask_round_trips_through_a_16_bit_png() {
     let picture = mask_visualization(&mask);
     assert_eq!(&picture[..4], &[0, 0, 0, 255], "dry is black");
 }
+
+#[test]
+fn a_splash_wets_the_mask_where_the_ray_hits() {
+    use crate::assets::FurAssets;
+    use crate::config::Config;
+    use glam::Vec3;
+    let mut config = Config::default();
+    config.fur.texture.size = 16;
+    let assets = FurAssets::prepare(torus(&TorusParams::default()).unwrap(), &config).unwrap();
+    let mut weather = Weather::new(&assets, &config).unwrap();
+    // Straight down onto the top of the tube at ring angle 0: U = 0, V = 1/4.
+    let uv = weather.splash(&assets.mesh, Vec3::new(1.0, 5.0, 0.02), Vec3::NEG_Y, 0.05, 0.9).expect("a hit");
+    assert!((uv - Vec2::new(0.02 / std::f32::consts::TAU, 0.25)).length() < 0.01, "{uv}");
+    let texel = weather.mask().at(uv);
+    assert!((texel[3] - 0.9).abs() < 1e-6 && (Vec2::new(texel[0], texel[1]) - uv).length() < 1e-6);
+    assert!(
+        weather.splash(&assets.mesh, Vec3::new(0.0, 5.0, 0.0), Vec3::NEG_Y, 0.05, 0.9).is_none(),
+        "the hole misses"
+    );
+}
+
+#[test]
+fn explicit_droplets_in_the_configuration_wet_the_start() {
+    use crate::assets::FurAssets;
+    use crate::config::Config;
+    let config = Config::from_toml(
+        "[fur.texture]\nsize = 16\n[[wetness.droplets]]\nuv = [0.5, 0.3]\nradius = 0.05\nwetness = 0.7\n",
+        "t",
+    )
+    .unwrap();
+    let assets = FurAssets::prepare(torus(&TorusParams::default()).unwrap(), &config).unwrap();
+    let weather = Weather::new(&assets, &config).unwrap();
+    assert_eq!(weather.mask().at(Vec2::new(0.5, 0.3)), [0.5, 0.3, 0.05, 0.7]);
+    assert!(Config::from_toml("[[wetness.droplets]]\nuv = [0.5, 0.3]\nradius = 0.0\nwetness = 0.7\n", "t")
+        .is_err());
+}
