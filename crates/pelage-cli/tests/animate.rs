@@ -1,19 +1,12 @@
 //! `pelage animate` end to end: frames written, deterministic, moving when the scenario moves,
 //! settled when it does not.
 
-use std::path::{Path, PathBuf};
+mod common;
+
+use std::path::Path;
 use std::process::{Command, Output};
 
-fn pelage(args: &[&str], dir: &Path) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_pelage")).args(args).current_dir(dir).output().expect("the binary runs")
-}
-
-fn scratch(name: &str) -> PathBuf {
-    let dir = std::env::temp_dir().join(format!("pelage-animate-{name}-{}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&dir);
-    std::fs::create_dir_all(&dir).unwrap();
-    dir
-}
+use common::*;
 
 const SMALL: [&str; 8] = ["--width", "64", "--height", "48", "--layers", "4", "--msaa", "1"];
 
@@ -21,8 +14,7 @@ fn animate(dir: &Path, out: &str, extra: &[&str]) -> Vec<Vec<u8>> {
     let mut args = vec!["animate", "--frames", "6", "--fps", "10", "--output-dir", out];
     args.extend_from_slice(&SMALL);
     args.extend_from_slice(extra);
-    let result = pelage(&args, dir);
-    assert!(result.status.success(), "{}", String::from_utf8_lossy(&result.stderr));
+    ok(pelage(&args, dir));
     let mut names: Vec<_> = std::fs::read_dir(dir.join(out))
         .unwrap()
         .map(|e| e.unwrap().file_name().into_string().unwrap())
@@ -30,10 +22,6 @@ fn animate(dir: &Path, out: &str, extra: &[&str]) -> Vec<Vec<u8>> {
     names.sort();
     assert_eq!(names, (0..6).map(|i| format!("frame_{i:05}.png")).collect::<Vec<_>>());
     names.iter().map(|n| image::open(dir.join(out).join(n)).unwrap().to_rgba8().into_raw()).collect()
-}
-
-fn mean_difference(a: &[u8], b: &[u8]) -> f64 {
-    a.iter().zip(b).map(|(&x, &y)| (x as i32 - y as i32).abs() as f64).sum::<f64>() / a.len() as f64
 }
 
 #[test]
@@ -100,12 +88,7 @@ fn animate_refuses_bad_input_with_one_line() {
         (pelage(&["animate", "--output-dir", "afile"], &dir), "not a folder"),
     ];
     for (out, expected) in cases {
-        let stderr = String::from_utf8_lossy(&out.stderr);
-        assert_eq!(out.status.code(), Some(2), "{stderr}");
-        assert!(
-            stderr.contains(expected) && stderr.trim_end().lines().count() == 1,
-            "{stderr:?} should be one line mentioning {expected:?}"
-        );
+        assert_refused(&out, expected, expected);
     }
     assert!(!dir.join("frames").exists(), "nothing is written before the input is checked");
 }

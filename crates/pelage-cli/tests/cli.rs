@@ -1,19 +1,10 @@
 //! End to end: the real `pelage` binary, on the shared headless adapter.
 
-use std::path::{Path, PathBuf};
-use std::process::{Command, Output};
+mod common;
 
-fn pelage(args: &[&str], dir: &Path) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_pelage")).args(args).current_dir(dir).output().expect("the binary runs")
-}
+use std::path::Path;
 
-/// A fresh scratch folder per test.
-fn scratch(name: &str) -> PathBuf {
-    let dir = std::env::temp_dir().join(format!("pelage-cli-{name}-{}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&dir);
-    std::fs::create_dir_all(&dir).unwrap();
-    dir
-}
+use common::*;
 
 #[test]
 fn default_render_writes_the_requested_png() {
@@ -106,12 +97,12 @@ fn bad_input_exits_2_with_one_line() {
     ];
     for (args, expected) in cases {
         let out = pelage(args, &dir);
-        let stderr = String::from_utf8_lossy(&out.stderr);
-        assert_eq!(out.status.code(), Some(2), "{args:?} should exit 2; stderr: {stderr}");
-        assert!(stderr.contains(expected), "{args:?}: {stderr:?} should mention {expected:?}");
-        assert!(!stderr.contains("panicked"), "{args:?} panicked: {stderr}");
-        if !args.contains(&"abc") {
-            assert_eq!(stderr.trim_end().lines().count(), 1, "{args:?}: one line expected, got {stderr:?}");
+        if args.contains(&"abc") {
+            // clap's own usage error: exit 2 with a hint, several lines by design.
+            assert_eq!(out.status.code(), Some(2));
+            assert!(String::from_utf8_lossy(&out.stderr).contains(expected));
+        } else {
+            assert_refused(&out, expected, &format!("{args:?}"));
         }
     }
     assert!(!dir.join("pelage.png").exists(), "a failed run must not write an output");

@@ -1,32 +1,11 @@
 //! Water from the command line: rain, soaking, mask export/import/view, and the wet scenario's
 //! dry → wet → dry sequence.
 
-use std::path::{Path, PathBuf};
-use std::process::{Command, Output};
+mod common;
 
-fn pelage(args: &[&str], dir: &Path) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_pelage")).args(args).current_dir(dir).output().expect("the binary runs")
-}
+use std::path::Path;
 
-fn scratch(name: &str) -> PathBuf {
-    let dir = std::env::temp_dir().join(format!("pelage-wet-{name}-{}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&dir);
-    std::fs::create_dir_all(&dir).unwrap();
-    dir
-}
-
-fn ok(out: Output) -> Output {
-    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
-    out
-}
-
-fn pixels(path: &Path) -> Vec<u8> {
-    image::open(path).unwrap().to_rgba8().into_raw()
-}
-
-fn mean_difference(a: &[u8], b: &[u8]) -> f64 {
-    a.iter().zip(b).map(|(&x, &y)| (x as i32 - y as i32).abs() as f64).sum::<f64>() / a.len() as f64
-}
+use common::*;
 
 const SMALL: [&str; 6] = ["--width", "96", "--height", "72", "--layers", "6"];
 
@@ -100,9 +79,6 @@ fn bad_water_input_is_one_line() {
         (&["render", "--mask-in", "notimage.png"], "notimage.png: cannot read the wetness mask"),
     ];
     for (args, expected) in cases {
-        let out = pelage(args, &dir);
-        let stderr = String::from_utf8_lossy(&out.stderr);
-        assert_eq!(out.status.code(), Some(2), "{args:?}: {stderr}");
-        assert!(stderr.contains(expected) && stderr.trim_end().lines().count() == 1, "{args:?}: {stderr:?}");
+        assert_refused(&pelage(args, &dir), expected, &format!("{args:?}"));
     }
 }

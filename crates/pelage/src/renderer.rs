@@ -5,14 +5,14 @@ use glam::{Mat4, Vec3};
 use pelage_core::wetness::WetnessMask;
 use pelage_core::{Camera, Config, FurAssets};
 
-use crate::passes::{BasePass, ShellPass, TargetDesc};
+use crate::passes::{MeshPass, TargetDesc, BASE_PASS, SHELL_PASS};
 use crate::resources::FurResources;
 use crate::uniforms::{control_point_code, FurUniforms, ViewUniforms};
 
 pub struct FurRenderer {
     resources: FurResources,
-    base: BasePass,
-    shells: ShellPass,
+    base: MeshPass,
+    shells: MeshPass,
     target: TargetDesc,
 }
 
@@ -77,8 +77,8 @@ impl FurRenderer {
         target: TargetDesc,
     ) -> FurRenderer {
         let resources = FurResources::new(device, queue, assets);
-        let base = BasePass::new(device, &resources, target);
-        let shells = ShellPass::new(device, &resources, target);
+        let base = MeshPass::new(device, &resources, target, &BASE_PASS);
+        let shells = MeshPass::new(device, &resources, target, &SHELL_PASS);
         FurRenderer { resources, base, shells, target }
     }
 

@@ -145,7 +145,7 @@ pub fn strand_vertex_layout() -> wgpu::VertexBufferLayout<'static> {
 
 /// The passes' shader sources: the constants, `common.wgsl`, then the pass itself.
 pub const PASS_SHADERS: [(&str, &str); 2] =
-    [("base", include_str!("passes/base.wgsl")), ("shells", include_str!("passes/shells.wgsl"))];
+    [("base", crate::passes::BASE_PASS.wgsl), ("shells", crate::passes::SHELL_PASS.wgsl)];
 
 pub fn shader_source(pass_wgsl: &str) -> String {
     format!("{}\n{}\n{}", wgsl_constants(), include_str!("passes/common.wgsl"), pass_wgsl)

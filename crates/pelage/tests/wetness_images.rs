@@ -108,5 +108,8 @@ fn clump_shape_w_changes_spots_clumps_too() {
     assert_matches_golden("spot_rain_clumps_w0", &straight_in);
     let bent_in = render_mesh(ctx, &scene_config("spot_rain_clumps"), &spot);
     let difference = mean_difference(&straight_in, &bent_in);
-    assert!(difference > 0.2, "w = 0 and w = 1 must look different on Spot (mean difference {difference:.3})");
+    assert!(
+        difference > 0.2,
+        "w = 0 and w = 1 must look different on Spot (mean difference {difference:.3})"
+    );
 }

@@ -3,9 +3,10 @@
 mod base;
 mod shells;
 
-pub use base::BasePass;
-pub use shells::ShellPass;
+pub use base::BASE_PASS;
+pub use shells::SHELL_PASS;
 
+use crate::resources::FurResources;
 use crate::uniforms::{mesh_vertex_layout, shader_source, strand_vertex_layout};
 
 /// What a pipeline needs to know about the target it draws into.
@@ -15,21 +16,60 @@ pub struct TargetDesc {
     pub sample_count: u32,
 }
 
-/// The settings that differ between the base and shell pipelines.
-struct PipelineDesc<'a> {
-    label: &'a str,
-    wgsl: &'a str,
-    entry: (&'a str, &'a str),
-    cull_mode: Option<wgpu::Face>,
-    depth_write: bool,
-    blend: Option<wgpu::BlendState>,
+/// How many instances a pass draws of the mesh.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Instances {
+    One,
+    /// One per layer: instance n is layer n.
+    PerLayer,
+}
+
+/// What differs between the passes: shader, culling, depth writes, blending, instances.
+pub struct PipelineDesc {
+    pub label: &'static str,
+    pub wgsl: &'static str,
+    pub entry: (&'static str, &'static str),
+    pub cull_mode: Option<wgpu::Face>,
+    pub depth_write: bool,
+    pub blend: Option<wgpu::BlendState>,
+    pub instances: Instances,
+}
+
+/// A pass over the fur mesh: its pipeline, drawn with the shared resources.
+pub struct MeshPass {
+    pipeline: wgpu::RenderPipeline,
+    instances: Instances,
+}
+
+impl MeshPass {
+    pub fn new(
+        device: &wgpu::Device,
+        resources: &FurResources,
+        target: TargetDesc,
+        desc: &PipelineDesc,
+    ) -> MeshPass {
+        MeshPass {
+            pipeline: create_pipeline(device, &resources.bind_group_layout, target, desc),
+            instances: desc.instances,
+        }
+    }
+
+    pub fn draw<'a>(&'a self, pass: &mut wgpu::RenderPass<'a>, resources: &'a FurResources) {
+        pass.set_pipeline(&self.pipeline);
+        resources.bind(pass);
+        let instances = match self.instances {
+            Instances::One => 1,
+            Instances::PerLayer => resources.layer_count,
+        };
+        pass.draw_indexed(0..resources.index_count, 0, 0..instances);
+    }
 }
 
 fn create_pipeline(
     device: &wgpu::Device,
     layout: &wgpu::BindGroupLayout,
     target: TargetDesc,
-    desc: PipelineDesc,
+    desc: &PipelineDesc,
 ) -> wgpu::RenderPipeline {
     let module = device.create_shader_module(wgpu::ShaderModuleDescriptor {
         label: Some(desc.label),

@@ -1,0 +1,41 @@
+//! Shared by the end-to-end tests: run the real binary, scratch folders, picture comparison.
+
+#![allow(dead_code)]
+
+use std::path::{Path, PathBuf};
+use std::process::{Command, Output};
+
+pub fn pelage(args: &[&str], dir: &Path) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_pelage")).args(args).current_dir(dir).output().expect("the binary runs")
+}
+
+/// A fresh, empty folder for one test.
+pub fn scratch(name: &str) -> PathBuf {
+    let dir = std::env::temp_dir().join(format!("pelage-cli-{name}-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dir);
+    std::fs::create_dir_all(&dir).unwrap();
+    dir
+}
+
+/// The run succeeded (else its stderr is the failure message).
+pub fn ok(out: Output) -> Output {
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    out
+}
+
+/// Exit code 2 and one line on stderr that mentions `expected`, never a panic.
+pub fn assert_refused(out: &Output, expected: &str, what: &str) {
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(out.status.code(), Some(2), "{what} should exit 2; stderr: {stderr}");
+    assert!(stderr.contains(expected), "{what}: {stderr:?} should mention {expected:?}");
+    assert!(!stderr.contains("panicked"), "{what} panicked: {stderr}");
+    assert_eq!(stderr.trim_end().lines().count(), 1, "{what}: one line expected, got {stderr:?}");
+}
+
+pub fn pixels(path: &Path) -> Vec<u8> {
+    image::open(path).unwrap().to_rgba8().into_raw()
+}
+
+pub fn mean_difference(a: &[u8], b: &[u8]) -> f64 {
+    a.iter().zip(b).map(|(&x, &y)| (x as i32 - y as i32).abs() as f64).sum::<f64>() / a.len() as f64
+}
