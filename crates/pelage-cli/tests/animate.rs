@@ -92,3 +92,26 @@ fn animate_refuses_bad_input_with_one_line() {
     }
     assert!(!dir.join("frames").exists(), "nothing is written before the input is checked");
 }
+
+#[test]
+fn video_is_encoded_when_ffmpeg_is_there_and_refused_clearly_when_not() {
+    let dir = scratch("video");
+    let mut args = vec!["animate", "--frames", "4", "--output-dir", "v", "--video", "out.mp4"];
+    args.extend_from_slice(&SMALL);
+    let out = pelage(&args, &dir);
+    let on_path = std::env::split_paths(&std::env::var_os("PATH").unwrap_or_default())
+        .any(|d| d.join("ffmpeg").is_file());
+    if on_path {
+        ok(out);
+        let size = std::fs::metadata(dir.join("out.mp4")).expect("the video is written").len();
+        assert!(size > 100, "a real video, {size} bytes");
+        let leftovers: Vec<_> = std::fs::read_dir(&dir)
+            .unwrap()
+            .filter_map(|e| e.ok())
+            .filter(|e| e.file_name().to_string_lossy().contains("partial"))
+            .collect();
+        assert!(leftovers.is_empty(), "the temporary video is renamed into place");
+    } else {
+        assert_refused(&out, "ffmpeg is not on PATH", "--video without ffmpeg");
+    }
+}
