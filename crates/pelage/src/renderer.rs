@@ -7,7 +7,7 @@ use pelage_core::{Camera, Config, FurAssets};
 
 use crate::passes::{MeshPass, TargetDesc, BASE_PASS, SHELL_PASS};
 use crate::resources::FurResources;
-use crate::uniforms::{control_point_code, FurUniforms, ViewUniforms};
+use crate::uniforms::{control_point_code, FurUniforms, ShellShading, ViewUniforms};
 
 pub struct FurRenderer {
     resources: FurResources,
@@ -76,9 +76,20 @@ impl FurRenderer {
         assets: &FurAssets,
         target: TargetDesc,
     ) -> FurRenderer {
+        FurRenderer::with_shading(device, queue, assets, target, ShellShading::Full)
+    }
+
+    /// Like `new`, with the shells shaded as `shading` says (the benchmark's plain and floor variants).
+    pub fn with_shading(
+        device: &wgpu::Device,
+        queue: &wgpu::Queue,
+        assets: &FurAssets,
+        target: TargetDesc,
+        shading: ShellShading,
+    ) -> FurRenderer {
         let resources = FurResources::new(device, queue, assets);
-        let base = MeshPass::new(device, &resources, target, &BASE_PASS);
-        let shells = MeshPass::new(device, &resources, target, &SHELL_PASS);
+        let base = MeshPass::new(device, &resources, target, &BASE_PASS, None);
+        let shells = MeshPass::new(device, &resources, target, &SHELL_PASS, Some(shading));
         FurRenderer { resources, base, shells, target }
     }
 

@@ -13,6 +13,15 @@ pub use pelage_core::wetness::CLUMP_IDENTITY;
 pub const WET_DARKENING: f32 = 0.45;
 pub const WET_SHINE: f32 = 2.0;
 
+/// The shell pass' `SHADING_MODE` override: the full method, plain shells, or the fill/blend floor.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum ShellShading {
+    #[default]
+    Full = 0,
+    Plain = 1,
+    Floor = 2,
+}
+
 /// `FurUniforms::control_point` values.
 pub const CONTROL_POINT_MIDPOINT: u32 = 0;
 pub const CONTROL_POINT_LITERAL: u32 = 1;
@@ -33,6 +42,9 @@ pub fn wgsl_constants() -> String {
          const WET_DARKENING: f32 = {WET_DARKENING:?};\n\
          const CLUMP_IDENTITY: f32 = {CLUMP_IDENTITY:?};\n\
          const WET_SHINE: f32 = {WET_SHINE:?};\n\
+         const SHADING_FULL: u32 = {}u;\n\
+         const SHADING_PLAIN: u32 = {}u;\n\
+         const SHADING_FLOOR: u32 = {}u;\n\
          const CONTROL_POINT_MIDPOINT: u32 = {CONTROL_POINT_MIDPOINT}u;\n\
          const CONTROL_POINT_LITERAL: u32 = {CONTROL_POINT_LITERAL}u;\n\
          const BINDING_VIEW: u32 = {BINDING_VIEW}u;\n\
@@ -40,7 +52,10 @@ pub fn wgsl_constants() -> String {
          const BINDING_COLOR_TEXTURE: u32 = {BINDING_COLOR_TEXTURE}u;\n\
          const BINDING_GEOMETRY_TEXTURE: u32 = {BINDING_GEOMETRY_TEXTURE}u;\n\
          const BINDING_SAMPLER: u32 = {BINDING_SAMPLER}u;\n\
-         const BINDING_WETNESS_MASK: u32 = {BINDING_WETNESS_MASK}u;\n"
+         const BINDING_WETNESS_MASK: u32 = {BINDING_WETNESS_MASK}u;\n",
+        ShellShading::Full as u32,
+        ShellShading::Plain as u32,
+        ShellShading::Floor as u32
     )
 }
 

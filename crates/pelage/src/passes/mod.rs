@@ -7,7 +7,7 @@ pub use base::BASE_PASS;
 pub use shells::SHELL_PASS;
 
 use crate::resources::FurResources;
-use crate::uniforms::{mesh_vertex_layout, shader_source, strand_vertex_layout};
+use crate::uniforms::{mesh_vertex_layout, shader_source, strand_vertex_layout, ShellShading};
 
 /// What a pipeline needs to know about the target it draws into.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -42,16 +42,16 @@ pub struct MeshPass {
 }
 
 impl MeshPass {
+    /// `shading` sets the shell shader's `SHADING_MODE` override (None for shaders without it).
     pub fn new(
         device: &wgpu::Device,
         resources: &FurResources,
         target: TargetDesc,
         desc: &PipelineDesc,
+        shading: Option<ShellShading>,
     ) -> MeshPass {
-        MeshPass {
-            pipeline: create_pipeline(device, &resources.bind_group_layout, target, desc),
-            instances: desc.instances,
-        }
+        let pipeline = create_pipeline(device, &resources.bind_group_layout, target, desc, shading);
+        MeshPass { pipeline, instances: desc.instances }
     }
 
     pub fn draw<'a>(&'a self, pass: &mut wgpu::RenderPass<'a>, resources: &'a FurResources) {
@@ -70,7 +70,11 @@ fn create_pipeline(
     layout: &wgpu::BindGroupLayout,
     target: TargetDesc,
     desc: &PipelineDesc,
+    shading: Option<ShellShading>,
 ) -> wgpu::RenderPipeline {
+    let constants: Vec<(&str, f64)> =
+        shading.map(|m| ("SHADING_MODE", m as u32 as f64)).into_iter().collect();
+    let options = || wgpu::PipelineCompilationOptions { constants: &constants, ..Default::default() };
     let module = device.create_shader_module(wgpu::ShaderModuleDescriptor {
         label: Some(desc.label),
         source: wgpu::ShaderSource::Wgsl(shader_source(desc.wgsl).into()),
@@ -86,7 +90,7 @@ fn create_pipeline(
         vertex: wgpu::VertexState {
             module: &module,
             entry_point: Some(desc.entry.0),
-            compilation_options: Default::default(),
+            compilation_options: options(),
             buffers: &[Some(mesh_vertex_layout()), Some(strand_vertex_layout())],
         },
         primitive: wgpu::PrimitiveState { cull_mode: desc.cull_mode, ..Default::default() },
@@ -101,7 +105,7 @@ fn create_pipeline(
         fragment: Some(wgpu::FragmentState {
             module: &module,
             entry_point: Some(desc.entry.1),
-            compilation_options: Default::default(),
+            compilation_options: options(),
             targets: &[Some(wgpu::ColorTargetState {
                 format: target.format,
                 blend: desc.blend,

@@ -1,6 +1,11 @@
 // All N layers in one instanced draw, innermost first (instance n = layer n), depth test on,
 // depth writes off, alpha blended (SPEC "Rendering", steps 2–3; clumping per Algorithm 2).
 
+// SHADING_FULL: the paper's method. SHADING_PLAIN: plain shells after Lengyel 2001 (no curls, no
+// wetness, no clumps). SHADING_FLOOR: geometry alpha in a constant colour, the fill/blend floor.
+// The benchmark compares the three; everything else uses the full method.
+override SHADING_MODE: u32 = SHADING_FULL;
+
 struct ShellVarying {
     @builtin(position) clip: vec4<f32>,
     @location(0) world: vec3<f32>,
@@ -14,13 +19,19 @@ struct ShellVarying {
 fn vs_shell(v: MeshVertex, s: StrandVertex, @builtin(instance_index) layer: u32) -> ShellVarying {
     let h = f32(layer + 1u) / f32(fur.layer_count);
     let frame = StrandFrame(v.normal, v.tangent, v.bitangent, s.tip_delta);
-    let rho = vertex_wetness(v.uv);
-    let world = (view.model * vec4<f32>(v.position + vertex_offset(h, frame, rho), 1.0)).xyz;
+    var offset = beta(h, frame);
+    var tangent = normalize(beta_derivative(h, frame));
+    if SHADING_MODE == SHADING_FULL {
+        let rho = vertex_wetness(v.uv);
+        offset = vertex_offset(h, frame, rho);
+        tangent = strand_tangent(h, frame, rho);
+    }
+    let world = (view.model * vec4<f32>(v.position + offset, 1.0)).xyz;
     var out: ShellVarying;
     out.clip = view.view_proj * vec4<f32>(world, 1.0);
     out.world = world;
     out.uv = v.uv;
-    out.tangent = (view.model * vec4<f32>(strand_tangent(h, frame, rho), 0.0)).xyz;
+    out.tangent = (view.model * vec4<f32>(tangent, 0.0)).xyz;
     out.height = h;
     out.layer = layer;
     return out;
@@ -29,11 +40,20 @@ fn vs_shell(v: MeshVertex, s: StrandVertex, @builtin(instance_index) layer: u32)
 @fragment
 fn fs_shell(in: ShellVarying) -> @location(0) vec4<f32> {
     let h = in.height;
-    let clump = clump_offset(in.uv, h);
+    var clump = Clump(vec2<f32>(0.0), true, 0.0);
+    if SHADING_MODE == SHADING_FULL {
+        clump = clump_offset(in.uv, h);
+    }
     // Step 3: d moves both lookups; in the geometry texture it is carried through the tiling.
     let uv_color = in.uv + clump.offset;
     let uv_geo = (in.uv + clump.offset) * fur.tiling;
     let alpha = textureSampleLevel(geometry_texture, repeat_sampler, uv_geo, in.layer, 0.0).r;
+    if SHADING_MODE == SHADING_FLOOR {
+        if alpha < ALPHA_DISCARD {
+            discard;
+        }
+        return vec4<f32>(0.5, 0.4, 0.3, alpha);
+    }
     let k_color = textureSampleLevel(color_texture, repeat_sampler, uv_color, 0.0).rgb;
     if !clump.keep || alpha < ALPHA_DISCARD {
         discard;
