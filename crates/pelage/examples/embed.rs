@@ -48,6 +48,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         &mut encoder,
         &FrameTarget { color: &color_view, resolve: None, depth: &depth_view },
         &config,
+        None,
     );
     queue.submit([encoder.finish()]);
     device.poll(wgpu::PollType::wait_indefinitely())?;

@@ -54,7 +54,8 @@ impl GpuContext {
         })?;
         let (device, queue) = pollster::block_on(adapter.request_device(&wgpu::DeviceDescriptor {
             label: Some("pelage"),
-            required_features: wgpu::Features::empty(),
+            // Timestamps let the benchmark read GPU time; nothing else needs a feature.
+            required_features: adapter.features() & wgpu::Features::TIMESTAMP_QUERY,
             required_limits: adapter.limits(),
             ..Default::default()
         }))

@@ -22,6 +22,7 @@
 pub struct ReadmeDoctests;
 
 pub mod context;
+pub mod gpu_timer;
 pub mod offscreen;
 pub mod passes;
 pub mod renderer;

@@ -6,8 +6,10 @@ use pelage_core::dynamics::FurSimulation;
 use pelage_core::{Camera, Config, FurAssets};
 
 use crate::context::{supports_msaa4, GpuContext};
+use crate::gpu_timer::GpuTimer;
 use crate::passes::TargetDesc;
 use crate::renderer::{FrameTarget, FurRenderer};
+use crate::uniforms::ShellShading;
 use crate::{DEPTH_FORMAT, OUTPUT_FORMAT};
 
 /// Colour (multisampled or not), resolve, depth and a read-back buffer of one size.
@@ -17,9 +19,10 @@ pub struct OffscreenTarget {
     pub sample_count: u32,
     color: wgpu::Texture,
     resolve: Option<wgpu::Texture>,
-    depth: wgpu::Texture,
     readback: wgpu::Buffer,
     padded_row: u32,
+    /// Colour, resolve and depth views, made once.
+    views: (wgpu::TextureView, Option<wgpu::TextureView>, wgpu::TextureView),
 }
 
 fn texture(
@@ -58,7 +61,9 @@ impl OffscreenTarget {
             usage: wgpu::BufferUsages::COPY_DST | wgpu::BufferUsages::MAP_READ,
             mapped_at_creation: false,
         });
-        OffscreenTarget { width, height, sample_count, color, resolve, depth, readback, padded_row }
+        let view = |t: &wgpu::Texture| t.create_view(&Default::default());
+        let views = (view(&color), resolve.as_ref().map(view), view(&depth));
+        OffscreenTarget { width, height, sample_count, color, resolve, readback, padded_row, views }
     }
 
     pub fn target_desc(&self) -> TargetDesc {
@@ -66,15 +71,16 @@ impl OffscreenTarget {
     }
 
     /// Records a frame of `renderer` into this target.
-    pub fn draw(&self, device_encoder: &mut wgpu::CommandEncoder, renderer: &FurRenderer, config: &Config) {
-        let color = self.color.create_view(&Default::default());
-        let resolve = self.resolve.as_ref().map(|t| t.create_view(&Default::default()));
-        let depth = self.depth.create_view(&Default::default());
-        renderer.encode(
-            device_encoder,
-            &FrameTarget { color: &color, resolve: resolve.as_ref(), depth: &depth },
-            config,
-        );
+    pub fn draw(
+        &self,
+        encoder: &mut wgpu::CommandEncoder,
+        renderer: &FurRenderer,
+        config: &Config,
+        timestamps: Option<wgpu::RenderPassTimestampWrites>,
+    ) {
+        let frame =
+            FrameTarget { color: &self.views.0, resolve: self.views.1.as_ref(), depth: &self.views.2 };
+        renderer.encode(encoder, &frame, config, timestamps);
     }
 
     /// Copies the (resolved) colour into the read-back buffer.
@@ -163,27 +169,75 @@ pub fn check_limits(adapter: &wgpu::Adapter, assets: &FurAssets, config: &Config
 }
 
 /// A fur renderer bound to an offscreen target and a framed camera: made once, reused for every
-/// frame of an animation.
+/// frame of an animation or benchmark.
 pub struct OffscreenRenderer {
     pub target: OffscreenTarget,
     pub renderer: FurRenderer,
     pub camera: Camera,
+    /// GPU pass time, where the device has timestamp queries.
+    timer: Option<GpuTimer>,
 }
 
 impl OffscreenRenderer {
     pub fn new(ctx: &GpuContext, assets: &FurAssets, config: &Config) -> Result<OffscreenRenderer, String> {
+        OffscreenRenderer::with_shading(ctx, assets, config, ShellShading::Full)
+    }
+
+    pub fn with_shading(
+        ctx: &GpuContext,
+        assets: &FurAssets,
+        config: &Config,
+        shading: ShellShading,
+    ) -> Result<OffscreenRenderer, String> {
         check_limits(&ctx.adapter, assets, config)?;
         let (width, height) = (config.output.width, config.output.height);
         let msaa = config.output.msaa == 4 && supports_msaa4(&ctx.adapter, OUTPUT_FORMAT);
         let target = OffscreenTarget::new(&ctx.device, width, height, if msaa { 4 } else { 1 });
-        let renderer = FurRenderer::new(&ctx.device, &ctx.queue, assets, target.target_desc());
+        let renderer =
+            FurRenderer::with_shading(&ctx.device, &ctx.queue, assets, target.target_desc(), shading);
         let aspect = width as f32 / height as f32;
         let camera =
             Camera::framing(&assets.mesh.positions, assets.fur_length(config), &config.camera, aspect);
-        Ok(OffscreenRenderer { target, renderer, camera })
+        let timer = GpuTimer::new(&ctx.device, &ctx.queue);
+        Ok(OffscreenRenderer { target, renderer, camera, timer })
     }
 
-    /// Draws the simulation's current state (object pose, strand tips, wetness) and reads it back.
+    /// Draws the simulation's current state (object pose, strand tips, wetness) and waits for the
+    /// GPU: wall time with the queue drained, and the pass' GPU time where timestamps exist.
+    pub fn draw(
+        &self,
+        ctx: &GpuContext,
+        assets: &FurAssets,
+        config: &Config,
+        simulation: &mut FurSimulation,
+    ) -> Result<(Duration, Option<Duration>), String> {
+        let start = Instant::now();
+        let model = simulation.model_matrix(config);
+        self.renderer.update(&ctx.queue, assets, config, &self.camera, model);
+        self.renderer.set_strands(&ctx.queue, simulation.tips());
+        self.renderer.upload_wetness(&ctx.queue, simulation.weather_mut().mask_mut());
+        let mut encoder = ctx.device.create_command_encoder(&Default::default());
+        self.target.draw(&mut encoder, &self.renderer, config, self.timer.as_ref().map(GpuTimer::writes));
+        if let Some(timer) = &self.timer {
+            timer.resolve(&mut encoder);
+        }
+        ctx.queue.submit([encoder.finish()]);
+        ctx.device
+            .poll(wgpu::PollType::wait_indefinitely())
+            .map_err(|e| format!("device lost while rendering: {e}"))?;
+        let wall = start.elapsed();
+        Ok((wall, self.timer.as_ref().and_then(|t| t.read(&ctx.device))))
+    }
+
+    /// Copies the last frame back to memory: RGBA8, sRGB, top row first.
+    pub fn read(&self, ctx: &GpuContext) -> Result<Vec<u8>, String> {
+        let mut encoder = ctx.device.create_command_encoder(&Default::default());
+        self.target.copy_out(&mut encoder);
+        ctx.queue.submit([encoder.finish()]);
+        self.target.read_rgba(&ctx.device)
+    }
+
+    /// `draw` then `read`.
     pub fn render(
         &self,
         ctx: &GpuContext,
@@ -191,24 +245,9 @@ impl OffscreenRenderer {
         config: &Config,
         simulation: &mut FurSimulation,
     ) -> Result<(Vec<u8>, RenderTimings), String> {
+        let (frame, _) = self.draw(ctx, assets, config, simulation)?;
         let start = Instant::now();
-        let model = simulation.model_matrix(config);
-        self.renderer.update(&ctx.queue, assets, config, &self.camera, model);
-        self.renderer.set_strands(&ctx.queue, simulation.tips());
-        self.renderer.upload_wetness(&ctx.queue, simulation.weather_mut().mask_mut());
-        let mut encoder = ctx.device.create_command_encoder(&Default::default());
-        self.target.draw(&mut encoder, &self.renderer, config);
-        ctx.queue.submit([encoder.finish()]);
-        ctx.device
-            .poll(wgpu::PollType::wait_indefinitely())
-            .map_err(|e| format!("device lost while rendering: {e}"))?;
-        let frame = start.elapsed();
-
-        let start = Instant::now();
-        let mut encoder = ctx.device.create_command_encoder(&Default::default());
-        self.target.copy_out(&mut encoder);
-        ctx.queue.submit([encoder.finish()]);
-        let rgba = self.target.read_rgba(&ctx.device)?;
+        let rgba = self.read(ctx)?;
         Ok((rgba, RenderTimings { frame, readback: start.elapsed(), ..Default::default() }))
     }
 }

@@ -150,8 +150,14 @@ impl FurRenderer {
         queue.write_buffer(&self.resources.strand_buffer, 0, bytemuck::cast_slice(tips));
     }
 
-    /// Records one frame: clear, skin, then every shell.
-    pub fn encode(&self, encoder: &mut wgpu::CommandEncoder, frame: &FrameTarget, config: &Config) {
+    /// Records one frame: clear, skin, then every shell; `timestamps` times the pass on the GPU.
+    pub fn encode(
+        &self,
+        encoder: &mut wgpu::CommandEncoder,
+        frame: &FrameTarget,
+        config: &Config,
+        timestamps: Option<wgpu::RenderPassTimestampWrites>,
+    ) {
         let [r, g, b] = config.shading.background.map(srgb_to_linear);
         let mut pass = encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
             label: Some("pelage fur"),
@@ -172,7 +178,7 @@ impl FurRenderer {
                 }),
                 stencil_ops: None,
             }),
-            timestamp_writes: None,
+            timestamp_writes: timestamps,
             occlusion_query_set: None,
             multiview_mask: None,
         });
