@@ -2,6 +2,7 @@
 //! exit code 2; nothing panics on bad input.
 
 mod animate;
+mod bench;
 mod progress;
 mod render;
 mod scene;
@@ -33,6 +34,8 @@ enum Command {
     Render(render::RenderArgs),
     /// Render a scenario (object motion, wind, gravity) to numbered PNGs, optionally a video.
     Animate(animate::AnimateArgs),
+    /// Measure the paper's Table 1 here (models × layers × resolutions) and the overhead ratios.
+    Bench(bench::BenchArgs),
     /// Print the GPU adapter, backend, driver and limits Pelage would use.
     Info,
 }
@@ -41,6 +44,7 @@ fn run(cli: Cli) -> Result<(), String> {
     match cli.command {
         Command::Render(args) => render::run(args),
         Command::Animate(args) => animate::run(args),
+        Command::Bench(args) => bench::run(args),
         Command::Info => {
             let ctx = pelage::GpuContext::headless().map_err(|e| e.to_string())?;
             print!("{}", ctx.describe());

@@ -33,14 +33,25 @@ pub enum MeshError {
     NoUvs,
     #[error("{0}")]
     Invalid(String),
+    #[error("{path}: {source}")]
+    InFile { path: String, source: Box<MeshError> },
 }
 
 impl MeshError {
     /// Prefixes the file name, so that a parse error says where it happened.
     pub fn in_file(self, path: &Path) -> MeshError {
         match self {
-            MeshError::Io { .. } | MeshError::UnknownFormat { .. } => self,
-            other => MeshError::Invalid(format!("{}: {other}", path.display())),
+            MeshError::Io { .. } | MeshError::UnknownFormat { .. } | MeshError::InFile { .. } => self,
+            other => MeshError::InFile { path: path.display().to_string(), source: Box::new(other) },
+        }
+    }
+
+    /// The mesh has no UV parameterization (it would need unwrapping).
+    pub fn is_missing_uvs(&self) -> bool {
+        match self {
+            MeshError::NoUvs => true,
+            MeshError::InFile { source, .. } => source.is_missing_uvs(),
+            _ => false,
         }
     }
 }

@@ -1,0 +1,177 @@
+//! `pelage bench`: the paper's Table 1 (models × layers × resolutions) on real meshes with the full
+//! method on, plus the ratios that say how close we are to the floor. A benchmark: it prints numbers
+//! and never fails on speed.
+
+mod measure;
+mod plot;
+mod report;
+
+use std::path::{Path, PathBuf};
+
+use clap::Args;
+use pelage::core::mesh::{torus, TorusParams};
+use pelage::{Config, GpuContext, Mesh};
+use serde::{Deserialize, Serialize};
+
+use crate::progress::Progress;
+pub use measure::CaseResult;
+
+#[derive(Args)]
+pub struct BenchArgs {
+    /// Benchmark configuration (TOML: models, layers, resolutions, budgets, fur preset).
+    #[arg(long, value_name = "FILE")]
+    pub config: Option<PathBuf>,
+    /// A small subset (torus and spot_cc1, 800×600) that runs in under two minutes on a CPU renderer.
+    #[arg(long)]
+    pub quick: bool,
+    /// Where results.md, results.csv, results.json and fps_vs_triangles.png go.
+    #[arg(long, default_value = "bench-results")]
+    pub output_dir: PathBuf,
+    /// Folder of the test meshes (falls back to procedural tori of the same size where absent).
+    #[arg(long, default_value = "../shared/models")]
+    pub models: PathBuf,
+}
+
+/// One row of the paper's Table 1 and the mesh that stands in for it here.
+#[derive(Debug, Clone, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct BenchModel {
+    /// The paper's model name.
+    pub paper: String,
+    pub paper_triangles: u32,
+    /// File in the models folder; absent = the procedural torus.
+    pub file: Option<String>,
+    /// The paper's fps: 16 layers 800×600, 16 layers 1680×1050, 64 layers 800×600, 64 layers 1680×1050.
+    pub paper_fps: [f32; 4],
+}
+
+#[derive(Debug, Clone, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct BenchConfig {
+    pub models: Vec<BenchModel>,
+    pub layers: Vec<u32>,
+    pub resolutions: Vec<[u32; 2]>,
+    /// Frames drawn before timing starts.
+    pub warmup_frames: u32,
+    /// Timing stops after this many frames or `seconds` per variant, whichever comes first.
+    pub max_frames: u32,
+    pub seconds: f32,
+    /// Fur preset for every case (the full method's curls, rain and wind are set on top).
+    pub preset: Option<PathBuf>,
+}
+
+fn model(paper: &str, paper_triangles: u32, file: Option<&str>, paper_fps: [f32; 4]) -> BenchModel {
+    BenchModel { paper: paper.into(), paper_triangles, file: file.map(Into::into), paper_fps }
+}
+
+impl Default for BenchConfig {
+    /// Table 1's models, each with the test mesh nearest its size.
+    fn default() -> Self {
+        BenchConfig {
+            models: vec![
+                model("Torus", 9_360, None, [267.0, 117.0, 90.0, 35.0]),
+                model("Pear", 20_845, Some("spot_cc1.obj"), [256.0, 117.0, 84.0, 34.0]),
+                model("Hippo", 44_452, Some("diplodocus_cgal.obj"), [154.0, 80.0, 51.0, 24.0]),
+                model("Cow", 92_689, Some("spot_cc2.obj"), [78.0, 63.0, 28.0, 21.0]),
+                model("Horse", 95_533, Some("horse.obj"), [66.0, 52.0, 23.0, 17.0]),
+                model("Bunny", 142_307, Some("stanford_bunny.obj"), [24.0, 22.0, 8.0, 8.0]),
+                model("Elephant", 154_789, Some("elephant_refined_cgal.obj"), [25.0, 21.0, 7.0, 7.0]),
+                model("Lion", 365_118, Some("dragon_365k.obj.gz"), [3.0, 3.0, 0.5, 0.5]),
+            ],
+            layers: vec![16, 64],
+            resolutions: vec![[800, 600], [1680, 1050]],
+            warmup_frames: 2,
+            max_frames: 30,
+            seconds: 3.0,
+            preset: None,
+        }
+    }
+}
+
+impl BenchConfig {
+    fn quick() -> BenchConfig {
+        let full = BenchConfig::default();
+        BenchConfig {
+            models: full.models.into_iter().take(2).collect(),
+            resolutions: vec![[800, 600]],
+            warmup_frames: 1,
+            max_frames: 6,
+            seconds: 1.0,
+            ..BenchConfig::default()
+        }
+    }
+}
+
+/// A procedural torus with about `triangles` triangles, 78:60 segments like the paper's.
+fn torus_of(triangles: u32) -> Result<Mesh, String> {
+    let major = ((triangles as f32 / 2.0 * 78.0 / 60.0).sqrt()).round().max(3.0) as u32;
+    let minor = ((triangles as f32 / 2.0) / major as f32).round().max(3.0) as u32;
+    torus(&TorusParams { major_segments: major, minor_segments: minor, ..Default::default() })
+        .map_err(|e| e.to_string())
+}
+
+/// The mesh for a model, and what was used: the file, or a torus stand-in and why.
+pub fn load_model(model: &BenchModel, folder: &Path) -> Result<(Mesh, String), String> {
+    let Some(file) = &model.file else {
+        return Ok((torus_of(model.paper_triangles)?, "procedural torus".into()));
+    };
+    let path = folder.join(file);
+    if !path.exists() {
+        return Ok((torus_of(model.paper_triangles)?, format!("torus stand-in ({file} not found)")));
+    }
+    match Mesh::load(&path) {
+        Ok(mesh) => Ok((mesh, file.clone())),
+        Err(e) if e.is_missing_uvs() => {
+            Ok((torus_of(model.paper_triangles)?, format!("torus stand-in ({file} has no UVs)")))
+        }
+        Err(e) => Err(e.to_string()),
+    }
+}
+
+pub fn run(args: BenchArgs) -> Result<(), String> {
+    let bench = match (&args.config, args.quick) {
+        (Some(path), _) => {
+            let text = std::fs::read_to_string(path).map_err(|e| format!("{}: {e}", path.display()))?;
+            toml::from_str::<BenchConfig>(&text)
+                .map_err(|e| format!("{}: {}", path.display(), e.message()))?
+        }
+        (None, true) => BenchConfig::quick(),
+        (None, false) => BenchConfig::default(),
+    };
+    if bench.models.is_empty()
+        || bench.layers.is_empty()
+        || bench.resolutions.is_empty()
+        || bench.max_frames == 0
+    {
+        return Err("the benchmark needs at least one model, layer count, resolution and frame".into());
+    }
+    let base = match &bench.preset {
+        Some(path) => Config::load(path).map_err(|e| e.to_string())?,
+        None => Config::default(),
+    };
+    std::fs::create_dir_all(&args.output_dir).map_err(|e| format!("{}: {e}", args.output_dir.display()))?;
+    let ctx = GpuContext::headless().map_err(|e| e.to_string())?;
+    let total = bench.models.len() * bench.layers.len() * bench.resolutions.len();
+    println!("benchmarking {total} cases on {}", ctx.adapter_summary());
+    let mut progress = Progress::new("cases", total);
+    let mut results = Vec::new();
+    for model in &bench.models {
+        let (mesh, source) = load_model(model, &args.models)?;
+        for &layers in &bench.layers {
+            for &[width, height] in &bench.resolutions {
+                let case = measure::Case { model, source: &source, mesh: &mesh, layers, width, height };
+                results.push(measure::run_case(&ctx, &base, &bench, &case)?);
+                progress.update(results.len());
+            }
+        }
+    }
+    let summary = report::Summary::new(&results, &ctx.adapter_summary());
+    print!("{}", summary.ratios_table());
+    report::write_all(&args.output_dir, &results, &summary)?;
+    plot::write(&args.output_dir.join("fps_vs_triangles.png"), &results)?;
+    println!(
+        "wrote results.md, results.csv, results.json and fps_vs_triangles.png to {}",
+        args.output_dir.display()
+    );
+    Ok(())
+}
