@@ -94,6 +94,12 @@ impl GpuContext {
             "msaa 4x:  {}",
             if supports_msaa4(&self.adapter, crate::OUTPUT_FORMAT) { "yes" } else { "no" }
         );
+        let timestamps = self.device.features().contains(wgpu::Features::TIMESTAMP_QUERY);
+        let _ = writeln!(
+            out,
+            "timers:   {}",
+            if timestamps { "GPU timestamp queries" } else { "none (wall time)" }
+        );
         out
     }
 }
