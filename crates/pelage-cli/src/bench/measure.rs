@@ -202,12 +202,14 @@ fn substep_seconds(mesh: &Mesh, config: &Config) -> f64 {
     )
 }
 
-/// Seconds to copy the strand state of `strands` strands (96 bytes each: what a step reads and
-/// writes), median of several runs: the streaming floor P3 compares the step with.
+/// Seconds to copy the strand state of `strands` strands (72 bytes each: q, dq/dt, n, the rest tip
+/// and the gust coefficients, what a substep reads), median of several runs, one thread: the
+/// streaming floor P3 compares the substep with.
 pub fn memcpy_seconds(strands: usize) -> f64 {
-    let bytes = strands.max(1) * 96;
+    let bytes = strands.max(1) * 72;
     let source = vec![1u8; bytes];
     let mut target = vec![0u8; bytes];
+    target.copy_from_slice(&source); // fault the pages in before timing
     median(
         (0..15)
             .map(|_| {
