@@ -9,14 +9,7 @@ use pelage_core::wetness::{soak, Droplet, WetnessMask};
 
 fn strand_substep(c: &mut Criterion) {
     let config = DynamicsConfig::default();
-    let forcing = Forcing {
-        uniform: Vec3::new(0.0, -9.81, 0.0),
-        gust_wind: Vec3::new(20.0, 0.0, 0.0),
-        gusts: 0.5,
-        angular_velocity: Vec3::new(0.0, 3.0, 0.0),
-        angular_acceleration: Vec3::new(0.0, 1.0, 0.0),
-        time: 0.0,
-    };
+    let forcing = Forcing::benchmark();
     // The paper's torus and its largest model's strand count.
     for (name, major, minor) in [("9k strands", 78, 60), ("365k strands", 427, 428)] {
         let mesh = torus(&TorusParams { major_segments: major, minor_segments: minor, ..Default::default() })

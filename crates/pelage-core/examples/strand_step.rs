@@ -26,14 +26,7 @@ fn main() {
     let mut strands = StrandSystem::new(&mesh, 0.05, Vec3::ZERO, &config.wind);
     let carry = VertexCarry::new(&mesh);
     let mut tips = vec![[0.0f32; 3]; mesh.positions.len()];
-    let forcing = Forcing {
-        uniform: Vec3::new(0.0, -9.81, 0.0),
-        gust_wind: Vec3::new(20.0, 0.0, 0.0),
-        gusts: 0.5,
-        angular_velocity: Vec3::new(0.0, 3.0, 0.0),
-        angular_acceleration: Vec3::new(0.0, 1.0, 0.0),
-        time: 0.0,
-    };
+    let forcing = Forcing::benchmark();
     let h = config.substep;
     let single = rayon::ThreadPoolBuilder::new().num_threads(1).build().unwrap();
     let step_1 = single.install(|| median_ms(|| strands.substep(&config, h, &forcing), 31));

@@ -183,14 +183,7 @@ fn substep_seconds(mesh: &Mesh, config: &Config) -> f64 {
     use pelage::core::dynamics::{Forcing, StrandSystem};
     use pelage::glam::Vec3;
     let mut strands = StrandSystem::new(mesh, 0.05, Vec3::ZERO, &config.dynamics.wind);
-    let forcing = Forcing {
-        uniform: Vec3::new(0.0, -9.81, 0.0),
-        gust_wind: Vec3::new(15.0, 0.0, 0.0),
-        gusts: 0.5,
-        angular_velocity: Vec3::new(0.0, 0.5, 0.0),
-        angular_acceleration: Vec3::ZERO,
-        time: 0.0,
-    };
+    let forcing = Forcing::benchmark();
     median(
         (0..15)
             .map(|_| {

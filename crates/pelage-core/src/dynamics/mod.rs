@@ -112,6 +112,18 @@ impl Forcing {
         time: 0.0,
     };
 
+    /// Every force on — gravity, gusty wind, spin and spin-up: the load the benchmarks time.
+    pub fn benchmark() -> Forcing {
+        Forcing {
+            uniform: Vec3::new(0.0, -9.81, 0.0),
+            gust_wind: Vec3::new(20.0, 0.0, 0.0),
+            gusts: 0.5,
+            angular_velocity: Vec3::new(0.0, 3.0, 0.0),
+            angular_acceleration: Vec3::new(0.0, 1.0, 0.0),
+            time: 0.0,
+        }
+    }
+
     /// Gravity, wind (world, force) and the motion's inertial terms, brought into the model frame.
     pub fn new(
         config: &DynamicsConfig,

@@ -80,7 +80,7 @@ mod tests {
         assert!(clump.offset.dot(pixel - centre) > 0.0, "{clump:?}");
         assert!((clump.offset - (pixel - centre) * 0.8).length() < 1e-5);
         // The root layer of w = 1 fur does not move; a dry texel never moves.
-        assert_eq!(clump_offset(&mask, pixel, 1.0 / 16.0, params(1.0)).offset.length() < 1e-6, true);
+        assert!(clump_offset(&mask, pixel, 1.0 / 16.0, params(1.0)).offset.length() < 1e-6);
         let dry = clump_offset(&mask, Vec2::new(0.05, 0.05), 1.0, params(1.0));
         assert_eq!(dry, Clump { offset: Vec2::ZERO, keep: true });
     }
