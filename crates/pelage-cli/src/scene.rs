@@ -82,6 +82,9 @@ pub struct SceneArgs {
     /// Vertical field of view, degrees [default: 35].
     #[arg(long)]
     pub fov: Option<f32>,
+    /// Mipmap the fur texture: no shimmer in motion, softer silhouettes.
+    #[arg(long)]
+    pub mipmaps: bool,
     /// Gravity, world space, in fur lengths/s², as X,Y,Z [default: 0,-9.81,0].
     #[arg(long, value_name = "X,Y,Z", value_parser = parse_vec3, allow_hyphen_values = true)]
     pub gravity: Option<[f32; 3]>,
@@ -190,6 +193,7 @@ impl SceneArgs {
         if self.distance.is_some() {
             c.camera.distance = self.distance;
         }
+        c.fur.mipmaps |= self.mipmaps;
         set(&mut c.dynamics.gravity, self.gravity);
         if let Some(wind) = self.wind {
             let strength = (wind[0] * wind[0] + wind[1] * wind[1] + wind[2] * wind[2]).sqrt();

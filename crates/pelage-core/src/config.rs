@@ -39,6 +39,9 @@ pub struct FurConfig {
     pub tiling: f32,
     /// Stretch the tile along U or V so strands stay round where the UV map is anisotropic.
     pub isotropic_tiling: bool,
+    /// Mipmap the geometry texture: distant fur fades instead of shimmering in motion, at the cost
+    /// of softer strands at the silhouette.
+    pub mipmaps: bool,
     /// Strand scattering and shape inside one tile.
     pub texture: FurTextureParams,
     /// Colour texture (PNG or JPEG); absent = the procedural two-tone coat.
@@ -58,6 +61,7 @@ impl Default for FurConfig {
             length: 0.12,
             tiling: 5.0,
             isotropic_tiling: true,
+            mipmaps: false,
             texture: FurTextureParams::default(),
             color_texture: None,
             curl_radius: 0.0,

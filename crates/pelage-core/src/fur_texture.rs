@@ -69,6 +69,31 @@ impl FurGeometryTexture {
     }
 }
 
+impl FurGeometryTexture {
+    /// The mip chain below the full tile, each level all layers (layer-major), level 1 first: a 2×2
+    /// box filter, so coverage is preserved and strands fade instead of aliasing at a distance.
+    /// Stops at 1×1 or at an odd size.
+    pub fn mip_levels(&self) -> Vec<Vec<u8>> {
+        let mut levels: Vec<Vec<u8>> = Vec::new();
+        let mut size = self.size;
+        while size > 1 && size % 2 == 0 {
+            let (from, half) = (levels.last().map_or(&self.texels, |l| l), size / 2);
+            let mut next = Vec::with_capacity((half * half * self.layers) as usize);
+            for layer in from.chunks_exact((size * size) as usize) {
+                for y in 0..half {
+                    for x in 0..half {
+                        let at = |dx: u32, dy: u32| layer[((2 * y + dy) * size + 2 * x + dx) as usize] as u32;
+                        next.push(((at(0, 0) + at(1, 0) + at(0, 1) + at(1, 1) + 2) / 4) as u8);
+                    }
+                }
+            }
+            levels.push(next);
+            size = half;
+        }
+        levels
+    }
+}
+
 /// Shortest offset from `a` to `b` on a torus of circumference `size`: what makes the tile seamless.
 fn wrapped_delta(a: f32, b: f32, size: f32) -> f32 {
     let d = b - a;
@@ -192,6 +217,20 @@ mod tests {
         let a = generate_fur_texture(&small(), 4);
         assert_eq!(a, generate_fur_texture(&small(), 4));
         assert_ne!(a.texels, generate_fur_texture(&FurTextureParams { seed: 2, ..small() }, 4).texels);
+    }
+
+    #[test]
+    fn mip_levels_keep_coverage_and_halve_down_to_one_texel() {
+        let tex = generate_fur_texture(&small(), 3);
+        let levels = tex.mip_levels();
+        assert_eq!(levels.len(), 6, "64 → 32 → 16 → 8 → 4 → 2 → 1");
+        assert_eq!(levels.last().unwrap().len(), 3, "one texel per layer at the end");
+        let mean = |t: &[u8]| t.iter().map(|&v| v as f64).sum::<f64>() / t.len() as f64;
+        for level in &levels {
+            assert!((mean(level) - mean(&tex.texels)).abs() < 1.0, "a box filter keeps the coverage");
+        }
+        let odd = generate_fur_texture(&FurTextureParams { size: 24, ..small() }, 1);
+        assert_eq!(odd.mip_levels().len(), 3, "24 → 12 → 6 → 3, then odd");
     }
 
     #[test]

@@ -53,6 +53,8 @@ pub fn fur_uniforms(assets: &FurAssets, config: &Config) -> FurUniforms {
         clump_strength: config.wetness.clump_strength,
         wet_look: u32::from(config.wetness.wet_look),
         separate_clumps: u32::from(config.wetness.separate_clumps),
+        mipmaps: u32::from(config.fur.mipmaps),
+        ..Default::default()
     }
 }
 

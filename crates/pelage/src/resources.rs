@@ -88,21 +88,22 @@ fn upload_texture(
     label: &str,
     size: wgpu::Extent3d,
     format: wgpu::TextureFormat,
-    data: &[u8],
+    (mip_level_count, data): (u32, &[u8]),
 ) -> wgpu::Texture {
     device.create_texture_with_data(
         queue,
         &wgpu::TextureDescriptor {
             label: Some(label),
             size,
-            mip_level_count: 1,
+            mip_level_count,
             sample_count: 1,
             dimension: wgpu::TextureDimension::D2,
             format,
             usage: wgpu::TextureUsages::TEXTURE_BINDING | wgpu::TextureUsages::COPY_DST,
             view_formats: &[],
         },
-        wgpu::util::TextureDataOrder::LayerMajor,
+        // Every layer's level 0, then every layer's level 1, …: how the fur texture stores its mips.
+        wgpu::util::TextureDataOrder::MipMajor,
         data,
     )
 }
@@ -128,13 +129,22 @@ impl FurResources {
             buffer("pelage fur", bytemuck::bytes_of(&FurUniforms::default()), U::UNIFORM | U::COPY_DST);
 
         let geo = &assets.geometry_texture;
+        let mips = geo.mip_levels();
         let geometry = upload_texture(
             device,
             queue,
             "pelage fur geometry",
             wgpu::Extent3d { width: geo.size, height: geo.size, depth_or_array_layers: geo.layers },
             wgpu::TextureFormat::R8Unorm,
-            &geo.texels,
+            (
+                1 + mips.len() as u32,
+                &[geo.texels.as_slice()]
+                    .into_iter()
+                    .chain(mips.iter().map(Vec::as_slice))
+                    .flatten()
+                    .copied()
+                    .collect::<Vec<u8>>(),
+            ),
         );
         let color = &assets.color_texture;
         let color_texture = upload_texture(
@@ -143,7 +153,7 @@ impl FurResources {
             "pelage fur colour",
             wgpu::Extent3d { width: color.width, height: color.height, depth_or_array_layers: 1 },
             wgpu::TextureFormat::Rgba8UnormSrgb,
-            &color.rgba,
+            (1, &color.rgba),
         );
         let dry = vec![0u8; (assets.mask_size * assets.mask_size * 16) as usize];
         let wetness_mask = upload_texture(
@@ -152,7 +162,7 @@ impl FurResources {
             "pelage wetness mask",
             wgpu::Extent3d { width: assets.mask_size, height: assets.mask_size, depth_or_array_layers: 1 },
             wgpu::TextureFormat::Rgba32Float,
-            &dry,
+            (1, &dry),
         );
         let sampler = device.create_sampler(&wgpu::SamplerDescriptor {
             label: Some("pelage repeat"),
@@ -160,6 +170,7 @@ impl FurResources {
             address_mode_v: wgpu::AddressMode::Repeat,
             mag_filter: wgpu::FilterMode::Linear,
             min_filter: wgpu::FilterMode::Linear,
+            mipmap_filter: wgpu::MipmapFilterMode::Linear,
             ..Default::default()
         });
 

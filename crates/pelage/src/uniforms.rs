@@ -116,6 +116,11 @@ gpu_struct! {
         wet_look: u32,
         /// 1 = Algorithm 2's step 2 also discards lookups that land in another clump.
         separate_clumps: u32,
+        /// 1 = the geometry texture is mipmapped (distant fur fades instead of shimmering).
+        mipmaps: u32,
+        _pad0: u32,
+        _pad1: u32,
+        _pad2: u32,
     }
 }
 

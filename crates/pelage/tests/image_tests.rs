@@ -58,3 +58,26 @@ fn same_inputs_give_the_same_image() {
     let config = scene_config("torus_default");
     assert_eq!(render(ctx, &config).rgba, render(ctx, &config).rgba);
 }
+
+/// Sum of absolute differences between horizontal neighbours: how much fine detail (or aliasing).
+fn high_frequency(image: &pelage::RenderedImage) -> f64 {
+    image
+        .rgba
+        .chunks(4)
+        .zip(image.rgba.chunks(4).skip(1))
+        .map(|(a, b)| (0..3).map(|c| (a[c] as f64 - b[c] as f64).abs()).sum::<f64>())
+        .sum()
+}
+
+#[test]
+fn mipmaps_calm_distant_fur() {
+    let Some(ctx) = gpu() else { return };
+    let config = scene_config("torus_far_mipmapped");
+    let mipmapped = render(ctx, &config);
+    assert_matches_golden("torus_far_mipmapped", &mipmapped);
+    let mut crisp = config.clone();
+    crisp.fur.mipmaps = false;
+    let aliased = render(ctx, &crisp);
+    let (smooth, noisy) = (high_frequency(&mipmapped), high_frequency(&aliased));
+    assert!(smooth < noisy * 0.9, "mipmapped detail {smooth:.0} should be well below level-0 {noisy:.0}");
+}

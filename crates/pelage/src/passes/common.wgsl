@@ -29,6 +29,10 @@ struct FurUniforms {
     clump_strength: f32,
     wet_look: u32,
     separate_clumps: u32,
+    mipmaps: u32,
+    _pad0: u32,
+    _pad1: u32,
+    _pad2: u32,
 }
 
 struct MeshVertex {

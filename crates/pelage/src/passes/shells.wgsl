@@ -40,6 +40,17 @@ fn vs_shell(v: MeshVertex, s: StrandVertex, @builtin(instance_index) layer: u32)
 @fragment
 fn fs_shell(in: ShellVarying) -> @location(0) vec4<f32> {
     let h = in.height;
+    // With mipmaps on, the tile's screen-space footprint (taken while control flow is still
+    // uniform) picks the geometry texture's level so distant fur fades instead of shimmering; off,
+    // level 0 keeps every strand crisp. The level follows
+    // the footprint's shorter axis: shells seen edge-on at the silhouette would otherwise blur
+    // into bands (anisotropic filtering does this properly, but costs 100× on a CPU rasterizer).
+    let fx = dpdx(in.uv * fur.tiling);
+    let fy = dpdy(in.uv * fur.tiling);
+    let minor = min(length(fx), length(fy));
+    let scale = select(0.0, minor, fur.mipmaps != 0u);
+    let footprint_x = fx * (scale / max(length(fx), 1e-12));
+    let footprint_y = fy * (scale / max(length(fy), 1e-12));
     var clump = Clump(vec2<f32>(0.0), true, 0.0);
     if SHADING_MODE == SHADING_FULL {
         clump = clump_offset(in.uv, h);
@@ -47,7 +58,7 @@ fn fs_shell(in: ShellVarying) -> @location(0) vec4<f32> {
     // Step 3: d moves both lookups; in the geometry texture it is carried through the tiling.
     let uv_color = in.uv + clump.offset;
     let uv_geo = (in.uv + clump.offset) * fur.tiling;
-    let alpha = textureSampleLevel(geometry_texture, repeat_sampler, uv_geo, in.layer, 0.0).r;
+    let alpha = textureSampleGrad(geometry_texture, repeat_sampler, uv_geo, in.layer, footprint_x, footprint_y).r;
     if SHADING_MODE == SHADING_FLOOR {
         if alpha < ALPHA_DISCARD {
             discard;
