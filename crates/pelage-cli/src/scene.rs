@@ -55,7 +55,7 @@ pub struct SceneArgs {
     /// Strand Bézier control point: midpoint (even layers) or literal (the paper's p0) [default: midpoint].
     #[arg(long, value_parser = parse_control_point)]
     pub control_point: Option<ControlPoint>,
-    /// Fur colour texture, PNG or JPEG [default: a procedural two-tone coat].
+    /// Fur colour texture, PNG or JPEG [default: the OBJ material's map_Kd, else a procedural two-tone coat].
     #[arg(long, value_name = "FILE")]
     pub color_texture: Option<PathBuf>,
     /// Direction towards the light, world space, as X,Y,Z [default: 0.4,0.8,0.45].
@@ -224,10 +224,17 @@ impl SceneArgs {
     }
 }
 
-/// Loads the mesh named on the command line, or builds the default torus.
+/// Loads the mesh named on the command line (saying what loading worked around), or builds the
+/// default torus.
 pub fn load_mesh(path: Option<&Path>, config: &Config) -> Result<Mesh, String> {
     match path {
-        Some(path) => Mesh::load(path).map_err(|e| e.to_string()),
+        Some(path) => {
+            let mesh = Mesh::load(path).map_err(|e| e.to_string())?;
+            for note in &mesh.notes {
+                eprintln!("note: {}: {note}", path.display());
+            }
+            Ok(mesh)
+        }
         None => torus(&config.torus).map_err(|e| format!("torus: {e}")),
     }
 }

@@ -24,7 +24,8 @@ pub struct FurAssets {
 
 impl FurAssets {
     pub fn prepare(mesh: Mesh, config: &Config) -> Result<FurAssets, TextureError> {
-        let color_texture = match &config.fur.color_texture {
+        // The configured texture first, then the one the mesh's material names, then the coat.
+        let color_texture = match config.fur.color_texture.as_ref().or(mesh.color_texture.as_ref()) {
             Some(path) => ColorTexture::load(path)?,
             None => ColorTexture::procedural(PROCEDURAL_COLOR_SIZE, config.fur.texture.seed),
         };

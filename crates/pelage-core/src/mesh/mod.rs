@@ -2,6 +2,7 @@
 //! (normal n, tangent u, bitangent v) that the shells are displaced along (SPEC "Inputs").
 
 mod frame;
+mod material;
 mod obj;
 mod ply;
 pub mod raycast;
@@ -69,6 +70,9 @@ pub struct RawMesh {
     pub uv_indices: Vec<u32>,
     /// Per triangle corner: index into `normals` (empty when the mesh has none).
     pub normal_indices: Vec<u32>,
+    /// OBJ: the `mtllib` file and the first `usemtl` material, for the colour texture (`map_Kd`).
+    pub material_library: Option<String>,
+    pub material: Option<String>,
 }
 
 /// A render-ready mesh: one vertex per distinct (position, UV) pair, so that UV seams are split,
@@ -85,6 +89,12 @@ pub struct Mesh {
     /// Index of the original position each vertex was split from.
     pub source_position: Vec<u32>,
     pub indices: Vec<u32>,
+    /// Degenerate triangles (repeated corners or zero area) dropped on load.
+    pub dropped_triangles: usize,
+    /// The colour texture the file's material names (OBJ `map_Kd`), if any.
+    pub color_texture: Option<std::path::PathBuf>,
+    /// What loading noticed and worked around, for the user to read.
+    pub notes: Vec<String>,
 }
 
 /// Axis-aligned bounds and bounding sphere, for camera framing and for fur length in mesh units.
@@ -126,7 +136,13 @@ impl Mesh {
         } else {
             return Err(MeshError::UnknownFormat { path: name });
         };
-        raw.and_then(Mesh::from_raw).map_err(|e| e.in_file(path))
+        let raw = raw.map_err(|e| e.in_file(path))?;
+        let material = raw.material_library.clone().map(|library| (library, raw.material.clone()));
+        let mut mesh = Mesh::from_raw(raw).map_err(|e| e.in_file(path))?;
+        if let Some((library, material)) = material {
+            material::resolve_color_texture(&mut mesh, path, &library, material.as_deref());
+        }
+        Ok(mesh)
     }
 
     /// Validates the raw geometry, splits seams and builds normals and tangent frames.
@@ -145,8 +161,23 @@ impl Mesh {
             bitangents: Vec::new(),
             source_position: Vec::new(),
             indices: Vec::with_capacity(raw.position_indices.len()),
+            dropped_triangles: 0,
+            color_texture: None,
+            notes: Vec::new(),
         };
-        for (&p, &t) in raw.position_indices.iter().zip(&raw.uv_indices) {
+        let keep = proper_triangles(&raw);
+        mesh.dropped_triangles = keep.iter().filter(|&&k| !k).count();
+        if mesh.dropped_triangles == keep.len() {
+            return Err(MeshError::Empty);
+        }
+        if mesh.dropped_triangles > 0 {
+            mesh.notes.push(format!(
+                "dropped {} degenerate triangles (repeated corners or zero area)",
+                mesh.dropped_triangles
+            ));
+        }
+        let corners = raw.position_indices.iter().zip(&raw.uv_indices).enumerate();
+        for (_, (&p, &t)) in corners.filter(|(i, _)| keep[i / 3]) {
             let vertex = *key_to_vertex.entry((p, t)).or_insert_with(|| {
                 mesh.positions.push(raw.positions[p as usize]);
                 mesh.normals.push(normals_per_position[p as usize]);
@@ -201,6 +232,20 @@ fn validate(raw: &RawMesh) -> Result<(), MeshError> {
         }
     }
     Ok(())
+}
+
+/// Which triangles are proper: three distinct corners spanning a non-zero area.
+fn proper_triangles(raw: &RawMesh) -> Vec<bool> {
+    raw.position_indices
+        .chunks_exact(3)
+        .map(|t| {
+            let p = [t[0], t[1], t[2]].map(|i| raw.positions[i as usize]);
+            t[0] != t[1]
+                && t[1] != t[2]
+                && t[0] != t[2]
+                && (p[1] - p[0]).cross(p[2] - p[0]).length_squared() > 0.0
+        })
+        .collect()
 }
 
 /// One normal per original position, shared by all its seam copies so that shells stay watertight:

@@ -99,6 +99,8 @@ pub fn parse_obj(text: &str) -> Result<RawMesh, MeshError> {
                     }
                 }
             }
+            "mtllib" if mesh.material_library.is_none() => mesh.material_library = Some(rest.join(" ")),
+            "usemtl" if mesh.material.is_none() => mesh.material = rest.first().map(|m| m.to_string()),
             _ => {}
         }
     }
