@@ -31,10 +31,10 @@ pub struct SceneArgs {
     /// Repeats of the fur tile over the UV square [default: 5].
     #[arg(long)]
     pub tiling: Option<f32>,
-    /// Strands per fur tile [default: 1400].
+    /// Strands per fur tile [default: 3000].
     #[arg(long)]
     pub density: Option<u32>,
-    /// Strand radius at the root, in texels of the 256-texel tile [default: 2.4].
+    /// Strand radius at the root, in texels of the 256-texel tile [default: 1.6].
     #[arg(long)]
     pub root_radius: Option<f32>,
     /// Tip thinning, 0 (cylinders) to 1 (pointed) [default: 0.8].

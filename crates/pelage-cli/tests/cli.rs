@@ -118,3 +118,46 @@ fn help_explains_units_and_defaults() {
         assert!(help.contains(needle), "render --help lacks {needle:?}");
     }
 }
+
+#[test]
+fn documented_defaults_match_the_configuration() {
+    // The help texts state defaults by hand; they must be what `--print-config` says.
+    let config = String::from_utf8(ok(pelage(&["render", "--print-config"], Path::new("."))).stdout).unwrap();
+    let config: toml::Value = toml::from_str(&config).unwrap();
+    let help = String::from_utf8(pelage(&["render", "--help"], Path::new(".")).stdout).unwrap();
+    let number = |path: &[&str]| {
+        let value = path.iter().fold(&config, |v, k| &v[k]);
+        value
+            .as_float()
+            .map(|f| format!("{}", f as f32))
+            .or_else(|| value.as_integer().map(|i| i.to_string()))
+            .unwrap()
+    };
+    for (flag, path) in [
+        ("--layers", &["fur", "layers"][..]),
+        ("--length", &["fur", "length"]),
+        ("--tiling", &["fur", "tiling"]),
+        ("--density", &["fur", "texture", "density"]),
+        ("--root-radius", &["fur", "texture", "root_radius"]),
+        ("--taper", &["fur", "texture", "taper"]),
+        ("--length-min", &["fur", "texture", "length_min"]),
+        ("--specular", &["shading", "specular_strength"]),
+        ("--shininess", &["shading", "specular_exponent"]),
+        ("--shadow", &["shading", "shadow"]),
+        ("--yaw", &["camera", "yaw"]),
+        ("--pitch", &["camera", "pitch"]),
+        ("--fov", &["camera", "fov"]),
+        ("--stiffness", &["dynamics", "stiffness"]),
+        ("--damping", &["dynamics", "damping"]),
+        ("--clump-shape", &["wetness", "clump_shape"]),
+        ("--evaporation", &["wetness", "evaporation"]),
+        ("--width", &["output", "width"]),
+        ("--msaa", &["output", "msaa"]),
+    ] {
+        let expected = format!("[default: {}]", number(path));
+        let block =
+            help.split(&format!("      {flag} ")).nth(1).unwrap_or_else(|| panic!("{flag} not in help"));
+        let text = block.split("\n      -").next().unwrap();
+        assert!(text.contains(&expected), "{flag}: help says {text:?}, the configuration {expected}");
+    }
+}
