@@ -116,22 +116,21 @@ fn variant(
     ctx: &GpuContext,
     bench: &BenchConfig,
     config: &Config,
-    mesh: &Mesh,
+    assets: &FurAssets,
     shading: ShellShading,
     step: bool,
 ) -> Result<(Vec<Duration>, Vec<Duration>, bool), String> {
-    let assets = FurAssets::prepare(mesh.clone(), config).map_err(|e| e.to_string())?;
-    let offscreen = OffscreenRenderer::with_shading(ctx, &assets, config, shading)?;
-    let mut simulation = FurSimulation::new(&assets, config)?;
+    let offscreen = OffscreenRenderer::with_shading(ctx, assets, config, shading)?;
+    let mut simulation = FurSimulation::new(assets, config)?;
     simulation.settle(config);
     let mut steps = Vec::new();
     let (frames, gpu_timed) = time_frames(bench, || {
         if step {
             let start = Instant::now();
-            simulation.advance(&assets, config, 1.0 / 60.0);
+            simulation.advance(assets, config, 1.0 / 60.0);
             steps.push(start.elapsed());
         }
-        offscreen.draw(ctx, &assets, config, &mut simulation)
+        offscreen.draw(ctx, assets, config, &mut simulation)
     })?;
     Ok((frames, steps, gpu_timed))
 }
@@ -145,9 +144,11 @@ pub fn run_case(
     let full_config = full_method(base, case);
     full_config.validate().map_err(|e| e.to_string())?;
     let plain_config = plain_shells(&full_config);
-    let (full, steps, gpu_full) = variant(ctx, bench, &full_config, case.mesh, ShellShading::Full, true)?;
-    let (plain, _, gpu_plain) = variant(ctx, bench, &plain_config, case.mesh, ShellShading::Plain, false)?;
-    let (floor, _, gpu_floor) = variant(ctx, bench, &plain_config, case.mesh, ShellShading::Floor, false)?;
+    // The three variants share the mesh and textures; only shading and conditions differ.
+    let assets = FurAssets::prepare(case.mesh.clone(), &full_config).map_err(|e| e.to_string())?;
+    let (full, steps, gpu_full) = variant(ctx, bench, &full_config, &assets, ShellShading::Full, true)?;
+    let (plain, _, gpu_plain) = variant(ctx, bench, &plain_config, &assets, ShellShading::Plain, false)?;
+    let (floor, _, gpu_floor) = variant(ctx, bench, &plain_config, &assets, ShellShading::Floor, false)?;
     let column = match (case.layers, case.width) {
         (16, 800) => Some(0),
         (16, 1680) => Some(1),
