@@ -11,7 +11,7 @@ use pelage::{Config, Mesh};
 /// Flags override the preset, which overrides the defaults.
 #[derive(Args)]
 pub struct SceneArgs {
-    /// Mesh to render: .obj, .obj.gz or .ply, with UVs. Default: the procedural torus (9,360 triangles).
+    /// Mesh to render: .obj, .obj.gz, .ply, .gltf or .glb, with UVs. Default: the procedural torus (9,360 triangles).
     pub mesh: Option<PathBuf>,
     /// TOML preset (see presets/); keys it leaves out keep their defaults.
     #[arg(long, value_name = "FILE")]

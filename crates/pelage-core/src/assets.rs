@@ -5,7 +5,7 @@ use glam::Vec2;
 use crate::color_texture::{ColorTexture, TextureError};
 use crate::config::Config;
 use crate::fur_texture::{generate_fur_texture, FurGeometryTexture};
-use crate::mesh::{uv_stretch, Mesh};
+use crate::mesh::{uv_stretch, MaterialTexture, Mesh};
 use crate::wetness::rasterize_charts;
 
 /// Size of the procedural colour texture.
@@ -24,10 +24,11 @@ pub struct FurAssets {
 
 impl FurAssets {
     pub fn prepare(mesh: Mesh, config: &Config) -> Result<FurAssets, TextureError> {
-        // The configured texture first, then the one the mesh's material names, then the coat.
-        let color_texture = match config.fur.color_texture.as_ref().or(mesh.color_texture.as_ref()) {
-            Some(path) => ColorTexture::load(path)?,
-            None => ColorTexture::procedural(PROCEDURAL_COLOR_SIZE, config.fur.texture.seed),
+        // The configured texture first, then the one the mesh's material brings, then the coat.
+        let color_texture = match (&config.fur.color_texture, &mesh.material_texture) {
+            (Some(path), _) | (None, Some(MaterialTexture::File(path))) => ColorTexture::load(path)?,
+            (None, Some(MaterialTexture::Image(image))) => image.clone(),
+            (None, None) => ColorTexture::procedural(PROCEDURAL_COLOR_SIZE, config.fur.texture.seed),
         };
         let geometry_texture = generate_fur_texture(&config.fur.texture, config.fur.layers);
         let uv_stretch = uv_stretch(&mesh.positions, &mesh.uvs, &mesh.indices);

@@ -2,7 +2,7 @@
 
 use std::path::{Path, PathBuf};
 
-use super::Mesh;
+use super::{MaterialTexture, Mesh};
 
 /// The `map_Kd` of `material` (or of the first material) in the `.mtl` text; options before the
 /// file name (`-s 1 1 1 …`) are skipped by taking the last token.
@@ -41,7 +41,7 @@ pub fn resolve_color_texture(mesh: &mut Mesh, obj: &Path, library: &str, materia
             Some(file) => {
                 let texture: PathBuf = mtl_path.parent().unwrap_or(Path::new("")).join(file);
                 if texture.exists() {
-                    mesh.color_texture = Some(texture);
+                    mesh.material_texture = Some(MaterialTexture::File(texture));
                 } else {
                     mesh.notes.push(format!(
                         "{}: map_Kd {} not found; using the procedural coat",
@@ -70,7 +70,9 @@ mod tests {
     fn the_shared_textured_bunny_brings_its_texture() {
         let obj = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../../shared/models/bunny10k_textured.obj");
         let mesh = Mesh::load(&obj).unwrap();
-        let texture = mesh.color_texture.expect("map_Kd resolved");
+        let Some(MaterialTexture::File(texture)) = mesh.material_texture else {
+            panic!("map_Kd not resolved")
+        };
         assert!(texture.ends_with("bunny10k_texture.png") && texture.exists());
     }
 
@@ -81,7 +83,7 @@ mod tests {
         let obj = dir.join("m.obj");
         std::fs::write(&obj, "mtllib gone.mtl\nv 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 2 0\nvt 0 0\nusemtl x\nf 1/1 2/1 3/1\nf 1/1 3/1 4/1\n").unwrap();
         let mesh = Mesh::load(&obj).unwrap();
-        assert!(mesh.color_texture.is_none());
+        assert!(mesh.material_texture.is_none());
         assert!(mesh.notes.iter().any(|n| n.contains("gone.mtl")), "{:?}", mesh.notes);
         // The second triangle is degenerate (collinear corners) and is dropped, and said so.
         assert_eq!((mesh.triangle_count(), mesh.dropped_triangles), (1, 1));

@@ -2,6 +2,7 @@
 //! (normal n, tangent u, bitangent v) that the shells are displaced along (SPEC "Inputs").
 
 mod frame;
+mod gltf;
 mod material;
 mod obj;
 mod ply;
@@ -12,6 +13,7 @@ use std::path::Path;
 
 use glam::{Vec2, Vec3};
 
+pub use self::gltf::parse_gltf;
 pub use frame::{angle_weighted_normals, tangent_frames, uv_stretch};
 pub use obj::parse_obj;
 pub use ply::parse_ply;
@@ -22,7 +24,7 @@ pub use torus::{torus, TorusParams};
 pub enum MeshError {
     #[error("{path}: cannot read the file: {source}")]
     Io { path: String, source: std::io::Error },
-    #[error("{path}: unknown mesh format (expected .obj, .obj.gz or .ply)")]
+    #[error("{path}: unknown mesh format (expected .obj, .obj.gz, .ply, .gltf or .glb)")]
     UnknownFormat { path: String },
     #[error("line {line}: {message}")]
     Parse { line: usize, message: String },
@@ -91,10 +93,17 @@ pub struct Mesh {
     pub indices: Vec<u32>,
     /// Degenerate triangles (repeated corners or zero area) dropped on load.
     pub dropped_triangles: usize,
-    /// The colour texture the file's material names (OBJ `map_Kd`), if any.
-    pub color_texture: Option<std::path::PathBuf>,
+    /// The colour texture the file's material brings (OBJ `map_Kd`, glTF base colour), if any.
+    pub material_texture: Option<MaterialTexture>,
     /// What loading noticed and worked around, for the user to read.
     pub notes: Vec<String>,
+}
+
+/// A material's colour texture: a file to read, or an image the mesh file carried.
+#[derive(Debug, Clone, PartialEq)]
+pub enum MaterialTexture {
+    File(std::path::PathBuf),
+    Image(crate::color_texture::ColorTexture),
 }
 
 /// Axis-aligned bounds and bounding sphere, for camera framing and for fur length in mesh units.
@@ -118,7 +127,7 @@ impl Bounds {
 }
 
 impl Mesh {
-    /// Loads `.obj`, `.obj.gz` or `.ply`; errors name the file.
+    /// Loads `.obj`, `.obj.gz`, `.ply`, `.gltf` or `.glb`; errors name the file.
     pub fn load(path: &Path) -> Result<Mesh, MeshError> {
         let name = path.display().to_string();
         let lower = name.to_ascii_lowercase();
@@ -133,6 +142,13 @@ impl Mesh {
             parse_obj(&String::from_utf8_lossy(&bytes))
         } else if lower.ends_with(".ply") {
             parse_ply(&std::fs::read(path).map_err(io)?)
+        } else if lower.ends_with(".gltf") || lower.ends_with(".glb") {
+            let bytes = std::fs::read(path).map_err(io)?;
+            let (raw, texture) =
+                parse_gltf(&bytes, path.parent().unwrap_or(Path::new(""))).map_err(|e| e.in_file(path))?;
+            let mut mesh = Mesh::from_raw(raw).map_err(|e| e.in_file(path))?;
+            mesh.material_texture = texture.map(MaterialTexture::Image);
+            return Ok(mesh);
         } else {
             return Err(MeshError::UnknownFormat { path: name });
         };
@@ -162,7 +178,7 @@ impl Mesh {
             source_position: Vec::new(),
             indices: Vec::with_capacity(raw.position_indices.len()),
             dropped_triangles: 0,
-            color_texture: None,
+            material_texture: None,
             notes: Vec::new(),
         };
         let keep = proper_triangles(&raw);

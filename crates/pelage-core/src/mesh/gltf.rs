@@ -1,0 +1,195 @@
+//! glTF 2.0 (`.gltf` with external or embedded buffers, `.glb`): every triangle primitive of the
+//! default scene with its node transforms applied, UVs (set 0), normals, and the first primitive's
+//! base-colour texture as the fur colour.
+
+use std::path::Path;
+
+use base64::Engine as _;
+use glam::{Mat3, Mat4, Vec2, Vec3};
+
+use super::{MeshError, RawMesh};
+use crate::color_texture::ColorTexture;
+
+fn invalid(message: impl Into<String>) -> MeshError {
+    MeshError::Invalid(message.into())
+}
+
+/// Bytes behind a URI: a `data:` URI (base64) or a file beside the glTF.
+fn read_uri(uri: &str, folder: &Path, what: &str) -> Result<Vec<u8>, MeshError> {
+    if let Some(rest) = uri.strip_prefix("data:") {
+        let (_, payload) = rest
+            .split_once(";base64,")
+            .ok_or_else(|| invalid(format!("{what}: only base64 data URIs are supported")))?;
+        return base64::engine::general_purpose::STANDARD
+            .decode(payload)
+            .map_err(|e| invalid(format!("{what}: bad base64 data: {e}")));
+    }
+    let path = folder.join(uri.replace("%20", " "));
+    std::fs::read(&path).map_err(|e| invalid(format!("{what} '{}' cannot be read: {e}", path.display())))
+}
+
+fn buffers(
+    document: &gltf::Document,
+    blob: Option<Vec<u8>>,
+    folder: &Path,
+) -> Result<Vec<Vec<u8>>, MeshError> {
+    let mut blob = blob;
+    let mut out = Vec::new();
+    for buffer in document.buffers() {
+        let what = format!("buffer {}", buffer.index());
+        let data = match buffer.source() {
+            gltf::buffer::Source::Bin => {
+                blob.take().ok_or_else(|| invalid(format!("{what}: the GLB has no binary chunk")))?
+            }
+            gltf::buffer::Source::Uri(uri) => read_uri(uri, folder, &what)?,
+        };
+        if data.len() < buffer.length() {
+            return Err(invalid(format!(
+                "{what} holds {} bytes but declares {}",
+                data.len(),
+                buffer.length()
+            )));
+        }
+        out.push(data);
+    }
+    Ok(out)
+}
+
+/// Every accessor and buffer view stays inside its data: checked here, because reading past them
+/// would panic inside the glTF reader.
+fn check_ranges(document: &gltf::Document, buffers: &[Vec<u8>]) -> Result<(), MeshError> {
+    for view in document.views() {
+        if view.offset() + view.length() > buffers[view.buffer().index()].len() {
+            return Err(invalid(format!("buffer view {} reaches past its buffer", view.index())));
+        }
+    }
+    for accessor in document.accessors() {
+        let Some(view) = accessor.view() else { continue };
+        let element = accessor.size();
+        let stride = view.stride().unwrap_or(element);
+        let needed = accessor.offset() + stride * accessor.count().saturating_sub(1) + element;
+        if accessor.count() > 0 && needed > view.length() {
+            return Err(invalid(format!(
+                "accessor {} reads past buffer view {} ({needed} > {} bytes)",
+                accessor.index(),
+                view.index(),
+                view.length()
+            )));
+        }
+    }
+    Ok(())
+}
+
+/// The first primitive's base-colour texture, decoded.
+fn base_color(
+    document: &gltf::Document,
+    buffers: &[Vec<u8>],
+    folder: &Path,
+) -> Result<Option<ColorTexture>, MeshError> {
+    let texture = document
+        .meshes()
+        .flat_map(|m| m.primitives().collect::<Vec<_>>())
+        .find_map(|p| p.material().pbr_metallic_roughness().base_color_texture());
+    let Some(info) = texture else { return Ok(None) };
+    let image = info.texture().source();
+    let what = format!("texture image {}", image.index());
+    let bytes = match image.source() {
+        gltf::image::Source::View { view, .. } => {
+            let data = &buffers[view.buffer().index()];
+            data.get(view.offset()..view.offset() + view.length())
+                .ok_or_else(|| invalid(format!("{what}: view out of range")))?
+                .to_vec()
+        }
+        gltf::image::Source::Uri { uri, .. } => read_uri(uri, folder, &what)?,
+    };
+    let decoded = image::load_from_memory(&bytes)
+        .map_err(|e| invalid(format!("{what} is not an image: {e}")))?
+        .to_rgba8();
+    Ok(Some(ColorTexture { width: decoded.width(), height: decoded.height(), rgba: decoded.into_raw() }))
+}
+
+fn add_primitive(
+    raw: &mut RawMesh,
+    primitive: &gltf::Primitive,
+    buffers: &[Vec<u8>],
+    world: Mat4,
+) -> Result<(), MeshError> {
+    if primitive.mode() != gltf::mesh::Mode::Triangles {
+        return Ok(());
+    }
+    let reader = primitive.reader(|b| buffers.get(b.index()).map(Vec::as_slice));
+    let positions: Vec<Vec3> = reader
+        .read_positions()
+        .ok_or_else(|| invalid("a primitive has no POSITION"))?
+        .map(Vec3::from_array)
+        .collect();
+    let uvs: Vec<Vec2> = match reader.read_tex_coords(0) {
+        Some(t) => t.into_f32().map(Vec2::from_array).collect(),
+        None => return Err(MeshError::NoUvs),
+    };
+    let normals: Option<Vec<Vec3>> = reader.read_normals().map(|n| n.map(Vec3::from_array).collect());
+    let count = positions.len() as u32;
+    let indices: Vec<u32> = match reader.read_indices() {
+        Some(i) => i.into_u32().collect(),
+        None => (0..count).collect(),
+    };
+    if uvs.len() != positions.len() || normals.as_ref().is_some_and(|n| n.len() != positions.len()) {
+        return Err(invalid("a primitive's attributes have different lengths"));
+    }
+    if let Some(bad) = indices.iter().find(|&&i| i >= count) {
+        return Err(invalid(format!("index {bad} is out of range ({count} vertices)")));
+    }
+    let base = raw.positions.len() as u32;
+    let normal_matrix = Mat3::from_mat4(world).inverse().transpose();
+    raw.positions.extend(positions.iter().map(|&p| world.transform_point3(p)));
+    raw.uvs.extend(uvs);
+    if let Some(normals) = normals {
+        raw.normals.extend(normals.iter().map(|&n| (normal_matrix * n).normalize_or_zero()));
+    }
+    let corners: Vec<u32> = indices.chunks_exact(3).flatten().map(|&i| base + i).collect();
+    raw.position_indices.extend(&corners);
+    raw.uv_indices.extend(&corners);
+    if !raw.normals.is_empty() {
+        raw.normal_indices.extend(&corners);
+    }
+    Ok(())
+}
+
+fn add_node(raw: &mut RawMesh, node: gltf::Node, buffers: &[Vec<u8>], parent: Mat4) -> Result<(), MeshError> {
+    let world = parent * Mat4::from_cols_array_2d(&node.transform().matrix());
+    if let Some(mesh) = node.mesh() {
+        for primitive in mesh.primitives() {
+            add_primitive(raw, &primitive, buffers, world)?;
+        }
+    }
+    for child in node.children() {
+        add_node(raw, child, buffers, world)?;
+    }
+    Ok(())
+}
+
+/// Parses a glTF or GLB file's default scene (or its first) into one raw mesh and its texture.
+pub fn parse_gltf(bytes: &[u8], folder: &Path) -> Result<(RawMesh, Option<ColorTexture>), MeshError> {
+    let gltf::Gltf { document, blob } =
+        gltf::Gltf::from_slice(bytes).map_err(|e| invalid(format!("glTF: {e}")))?;
+    let buffers = buffers(&document, blob, folder)?;
+    check_ranges(&document, &buffers)?;
+    let scene = document
+        .default_scene()
+        .or_else(|| document.scenes().next())
+        .ok_or_else(|| invalid("glTF: no scene"))?;
+    let mut raw = RawMesh::default();
+    for node in scene.nodes() {
+        add_node(&mut raw, node, &buffers, Mat4::IDENTITY)?;
+    }
+    if raw.normals.len() != raw.positions.len() {
+        // Some primitives had normals and others not: compute them all instead.
+        raw.normals.clear();
+        raw.normal_indices.clear();
+    }
+    Ok((raw, base_color(&document, &buffers, folder)?))
+}
+
+#[cfg(test)]
+#[path = "gltf_tests.rs"]
+mod tests;

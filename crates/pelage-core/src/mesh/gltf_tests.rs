@@ -1,0 +1,98 @@
+use base64::Engine as _;
+
+use crate::mesh::{MaterialTexture, Mesh};
+
+fn b64(bytes: &[u8]) -> String {
+    base64::engine::general_purpose::STANDARD.encode(bytes)
+}
+
+/// A unit quad with UVs, drawn by two nodes (one moved 5 along x), with a 2×2 PNG base colour.
+fn quad_gltf(buffer_uri: Option<&str>, index_count: u32, image: &[u8]) -> String {
+    let mut data = Vec::new();
+    for p in [[0.0f32, 0.0, 0.0], [1.0, 0.0, 0.0], [1.0, 1.0, 0.0], [0.0, 1.0, 0.0]] {
+        p.iter().for_each(|c| data.extend(c.to_le_bytes()));
+    }
+    for t in [[0.0f32, 1.0], [1.0, 1.0], [1.0, 0.0], [0.0, 0.0]] {
+        t.iter().for_each(|c| data.extend(c.to_le_bytes()));
+    }
+    for i in [0u16, 1, 2, 0, 2, 3] {
+        data.extend(i.to_le_bytes());
+    }
+    let uri =
+        buffer_uri.map_or(format!("data:application/octet-stream;base64,{}", b64(&data)), str::to_string);
+    format!(
+        r#"{{
+  "asset": {{"version": "2.0"}},
+  "scene": 0,
+  "scenes": [{{"nodes": [0, 1]}}],
+  "nodes": [{{"mesh": 0}}, {{"mesh": 0, "translation": [5, 0, 0]}}],
+  "meshes": [{{"primitives": [{{"attributes": {{"POSITION": 0, "TEXCOORD_0": 1}}, "indices": 2, "material": 0}}]}}],
+  "materials": [{{"pbrMetallicRoughness": {{"baseColorTexture": {{"index": 0}}}}}}],
+  "textures": [{{"source": 0}}],
+  "images": [{{"uri": "data:image/png;base64,{image}"}}],
+  "accessors": [
+    {{"bufferView": 0, "componentType": 5126, "count": 4, "type": "VEC3", "min": [0, 0, 0], "max": [1, 1, 0]}},
+    {{"bufferView": 1, "componentType": 5126, "count": 4, "type": "VEC2"}},
+    {{"bufferView": 2, "componentType": 5123, "count": {index_count}, "type": "SCALAR"}}
+  ],
+  "bufferViews": [
+    {{"buffer": 0, "byteOffset": 0, "byteLength": 48}},
+    {{"buffer": 0, "byteOffset": 48, "byteLength": 32}},
+    {{"buffer": 0, "byteOffset": 80, "byteLength": 12}}
+  ],
+  "buffers": [{{"byteLength": 92, "uri": "{uri}"}}]
+}}"#,
+        image = b64(image),
+    )
+}
+
+fn png_2x2() -> Vec<u8> {
+    let mut out = Vec::new();
+    let pixels = [255u8, 0, 0, 255, 0, 255, 0, 255, 0, 0, 255, 255, 255, 255, 255, 255];
+    image::ImageEncoder::write_image(
+        image::codecs::png::PngEncoder::new(&mut out),
+        &pixels,
+        2,
+        2,
+        image::ExtendedColorType::Rgba8,
+    )
+    .unwrap();
+    out
+}
+
+fn write(name: &str, text: &str) -> std::path::PathBuf {
+    let dir = std::env::temp_dir().join(format!("pelage-gltf-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let path = dir.join(name);
+    std::fs::write(&path, text).unwrap();
+    path
+}
+
+#[test]
+fn two_nodes_with_transforms_and_a_texture() {
+    let path = write("quad.gltf", &quad_gltf(None, 6, &png_2x2()));
+    let mesh = Mesh::load(&path).unwrap();
+    assert_eq!(mesh.triangle_count(), 4, "one quad per node");
+    let b = mesh.bounds();
+    assert_eq!((b.min.x, b.max.x), (0.0, 6.0), "the second node is moved 5 along x");
+    let Some(MaterialTexture::Image(texture)) = &mesh.material_texture else {
+        panic!("no base colour texture")
+    };
+    assert_eq!((texture.width, texture.height), (2, 2));
+    assert_eq!(&texture.rgba[..4], &[255, 0, 0, 255]);
+    assert!(mesh.uvs.iter().any(|uv| *uv == glam::Vec2::new(1.0, 0.0)), "glTF UVs are texture rows already");
+}
+
+#[test]
+fn broken_gltf_files_are_clear_errors() {
+    let cases = [
+        ("missing.gltf", quad_gltf(Some("missing.bin"), 6, &png_2x2()), "missing.bin"),
+        ("range.gltf", quad_gltf(None, 60, &png_2x2()), "reads past buffer view"),
+        ("notimage.gltf", quad_gltf(None, 6, b"this is no png"), "is not an image"),
+        ("garbage.gltf", "{ not json".to_string(), "glTF"),
+    ];
+    for (name, text, expected) in cases {
+        let message = Mesh::load(&write(name, &text)).unwrap_err().to_string();
+        assert!(message.contains(name) && message.contains(expected), "{name}: {message}");
+    }
+}
