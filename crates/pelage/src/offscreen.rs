@@ -192,9 +192,21 @@ impl OffscreenRenderer {
         check_limits(&ctx.adapter, assets, config)?;
         let (width, height) = (config.output.width, config.output.height);
         let msaa = config.output.msaa == 4 && supports_msaa4(&ctx.adapter, OUTPUT_FORMAT);
+        // A frame too big for the device's memory becomes an error here, not a panic later.
+        let out_of_memory = ctx.device.push_error_scope(wgpu::ErrorFilter::OutOfMemory);
+        let invalid = ctx.device.push_error_scope(wgpu::ErrorFilter::Validation);
         let target = OffscreenTarget::new(&ctx.device, width, height, if msaa { 4 } else { 1 });
         let renderer =
             FurRenderer::with_shading(&ctx.device, &ctx.queue, assets, target.target_desc(), shading);
+        if let Some(e) = pollster::block_on(invalid.pop()) {
+            return Err(format!("the GPU refused the frame's resources: {e}"));
+        }
+        if let Some(e) = pollster::block_on(out_of_memory.pop()) {
+            return Err(format!(
+                "not enough GPU memory for {width}×{height} with {} layers ({e}); lower output.width/height, output.msaa or fur.layers",
+                assets.geometry_texture.layers
+            ));
+        }
         let aspect = width as f32 / height as f32;
         let camera =
             Camera::framing(&assets.mesh.positions, assets.fur_length(config), &config.camera, aspect);
