@@ -19,9 +19,10 @@ use crate::scene::SceneArgs;
 pub struct AnimateArgs {
     #[command(flatten)]
     pub scene: SceneArgs,
-    /// Number of frames to render.
-    #[arg(long, default_value_t = 120)]
-    pub frames: u32,
+    /// Number of frames to render [default: the whole scenario plus half a second, or 120 frames
+    /// for a scene with no timed events].
+    #[arg(long)]
+    pub frames: Option<u32>,
     /// Frames per second of scenario time (the simulation steps at dynamics.substep regardless).
     #[arg(long, default_value_t = 30.0)]
     pub fps: f32,
@@ -40,18 +41,22 @@ pub struct AnimateArgs {
 }
 
 /// The preset's scenario, or the built-in demo when it has none; `--spin` and `--static` adjust it.
-fn scenario(args: &AnimateArgs, config: &mut Config) {
-    let duration = args.frames as f32 / args.fps;
+/// Returns how many frames to render.
+fn scenario(args: &AnimateArgs, config: &mut Config) -> u32 {
     if args.still {
         config.scenario = Scenario::default();
-        return;
-    }
-    if let Some(speed) = args.spin {
-        config.scenario.events.push(Event::Spin { start: 0.0, end: duration + 1.0, speed, ramp: 0.5 });
-    } else if config.scenario.events.is_empty() {
+    } else if config.scenario.events.is_empty() && args.spin.is_none() {
         eprintln!("note: the preset has no [[scenario.events]]; playing the built-in demo (spin, shake, wind). --static for none.");
         config.scenario = Scenario::demo();
     }
+    let scripted = config.scenario.end();
+    let frames =
+        args.frames.unwrap_or(if scripted > 0.0 { ((scripted + 0.5) * args.fps).ceil() as u32 } else { 120 });
+    if let Some(speed) = args.spin.filter(|_| !args.still) {
+        let end = frames as f32 / args.fps + 1.0;
+        config.scenario.events.push(Event::Spin { start: 0.0, end, speed, ramp: 0.5 });
+    }
+    frames.clamp(1, 100_000)
 }
 
 fn find_on_path(program: &str) -> Option<PathBuf> {
@@ -76,8 +81,8 @@ fn start_ffmpeg(ffmpeg: &Path, config: &Config, fps: f32, temporary: &Path) -> R
 }
 
 fn check(args: &AnimateArgs) -> Result<Option<PathBuf>, String> {
-    if args.frames == 0 || args.frames > 100_000 {
-        return Err(format!("--frames {} is out of range (allowed: 1 to 100000)", args.frames));
+    if let Some(frames) = args.frames.filter(|f| !(1..=100_000).contains(f)) {
+        return Err(format!("--frames {frames} is out of range (allowed: 1 to 100000)"));
     }
     if !(1.0..=1000.0).contains(&args.fps) {
         return Err(format!("--fps {} is out of range (allowed: 1 to 1000)", args.fps));
@@ -96,7 +101,7 @@ fn check(args: &AnimateArgs) -> Result<Option<PathBuf>, String> {
 pub fn run(args: AnimateArgs) -> Result<(), String> {
     let mut config = args.scene.config()?;
     let ffmpeg = check(&args)?;
-    scenario(&args, &mut config);
+    let frames = scenario(&args, &mut config);
     config.validate().map_err(|e| e.to_string())?;
     let mesh = crate::scene::load_mesh(args.scene.mesh.as_deref(), &config)?;
     let assets = FurAssets::prepare(mesh, &config).map_err(|e| e.to_string())?;
@@ -118,10 +123,10 @@ pub fn run(args: AnimateArgs) -> Result<(), String> {
 
     let mut simulation = FurSimulation::new(&assets, &config)?;
     simulation.settle(&config);
-    let mut progress = Progress::new("frames", args.frames as usize);
+    let mut progress = Progress::new("frames", frames as usize);
     let (mut simulate, mut draw) = (Duration::ZERO, Duration::ZERO);
     let start = Instant::now();
-    for frame in 0..args.frames {
+    for frame in 0..frames {
         if frame > 0 {
             let t = Instant::now();
             simulation.advance(&assets, &config, 1.0 / args.fps);
@@ -147,10 +152,10 @@ pub fn run(args: AnimateArgs) -> Result<(), String> {
         std::fs::rename(&temporary, video).map_err(|e| format!("{}: cannot write: {e}", video.display()))?;
         println!("wrote {}", video.display());
     }
-    let n = args.frames as f64;
+    let n = frames as f64;
     println!(
         "wrote {} frames ({}×{}) to {} in {:.1} s: {:.1} frames/s; dynamics {:.2} ms/frame, GPU {:.1} ms/frame",
-        args.frames, config.output.width, config.output.height, args.output_dir.display(), start.elapsed().as_secs_f64(),
+        frames, config.output.width, config.output.height, args.output_dir.display(), start.elapsed().as_secs_f64(),
         n / start.elapsed().as_secs_f64(), simulate.as_secs_f64() * 1e3 / (n - 1.0).max(1.0), draw.as_secs_f64() * 1e3 / n
     );
     Ok(())

@@ -63,6 +63,7 @@ fn the_wet_scenario_gets_wet_and_dries_back() {
     args.extend(SMALL);
     ok(pelage(&args, &dir));
     let frame = |i: usize| pixels(&dir.join(format!("f/frame_{i:05}.png")));
+    assert!(!dir.join("f/frame_00013.png").exists(), "13 frames, no more");
     let (dry, soaked, dried) = (frame(0), frame(5), frame(12));
     assert!(mean_difference(&dry, &soaked) > 1.0, "at 2.5 s the fur is wet and clumped");
     assert!(mean_difference(&dry, &dried) < 0.1, "by 6 s it has dried back to the first frame's look");
