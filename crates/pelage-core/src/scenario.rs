@@ -114,33 +114,51 @@ impl Pose {
     }
 }
 
-/// 0 → 1 → 0 over [start, end] with smooth ramps of `ramp` seconds.
-fn envelope(t: f32, start: f32, end: f32, ramp: f32) -> f32 {
-    if t <= start || t >= end {
-        return 0.0;
-    }
-    let ramp = ramp.max(1e-4).min((end - start) * 0.5);
-    let smooth = |x: f32| {
-        let x = x.clamp(0.0, 1.0);
-        x * x * (3.0 - 2.0 * x)
-    };
-    smooth((t - start) / ramp).min(smooth((end - t) / ramp))
+/// 0 → 1 → 0 over [start, end], easing in and out over `ramp` seconds with smoothstep, with its
+/// derivatives and integral in closed form: the strands feel the motion's exact rates, however
+/// long the animation (numerical differences in f32 lose them once the angle grows).
+#[derive(Debug, Clone, Copy)]
+struct Envelope {
+    start: f32,
+    end: f32,
+    ramp: f32,
 }
 
-/// ∫ envelope from `start` to t, by the trapezoid rule on a fixed grid (deterministic, smooth enough).
-fn envelope_integral(t: f32, start: f32, end: f32, ramp: f32) -> f32 {
-    let upper = t.min(end);
-    if upper <= start {
-        return 0.0;
+/// smoothstep s(x) = 3x² − 2x³ on [0, 1], s′, s″ and ∫₀ˣ s = x³ − x⁴/2.
+fn smooth(x: f32) -> [f32; 4] {
+    let x = x.clamp(0.0, 1.0);
+    [x * x * (3.0 - 2.0 * x), 6.0 * x * (1.0 - x), 6.0 - 12.0 * x, x * x * x * (1.0 - 0.5 * x)]
+}
+
+impl Envelope {
+    fn new(start: f32, end: f32, ramp: f32) -> Envelope {
+        Envelope { start, end, ramp: ramp.max(1e-4).min((end - start) * 0.5) }
     }
-    let steps = 256;
-    let h = (upper - start) / steps as f32;
-    let sum: f32 = (0..=steps)
-        .map(|i| {
-            envelope(start + i as f32 * h, start, end, ramp) * if i == 0 || i == steps { 0.5 } else { 1.0 }
-        })
-        .sum();
-    sum * h
+
+    /// (e, e′, e″) at t.
+    fn at(&self, t: f32) -> [f32; 3] {
+        let r = self.ramp;
+        if t <= self.start || t >= self.end {
+            [0.0; 3]
+        } else if t < self.start + r {
+            let [v, d, dd, _] = smooth((t - self.start) / r);
+            [v, d / r, dd / (r * r)]
+        } else if t > self.end - r {
+            let [v, d, dd, _] = smooth((self.end - t) / r);
+            [v, -d / r, dd / (r * r)]
+        } else {
+            [1.0, 0.0, 0.0]
+        }
+    }
+
+    /// ∫ e from `start` to t.
+    fn integral(&self, t: f32) -> f32 {
+        let (r, t) = (self.ramp, t.clamp(self.start, self.end));
+        let rising = r * smooth(((t - self.start) / r).min(1.0))[3];
+        let plateau = (t.min(self.end - r) - (self.start + r)).max(0.0);
+        let falling = if t > self.end - r { r * (0.5 - smooth((self.end - t) / r)[3]) } else { 0.0 };
+        rising + plateau + falling
+    }
 }
 
 impl Scenario {
@@ -174,12 +192,12 @@ impl Scenario {
         for event in &self.events {
             match *event {
                 Event::Spin { start, end, speed, ramp } => {
-                    pose.angle += speed.to_radians() * envelope_integral(t, start, end, ramp)
+                    pose.angle += speed.to_radians() * Envelope::new(start, end, ramp).integral(t)
                 }
                 Event::Shake { start, end, amplitude, frequency, ramp } => {
                     let phase = std::f32::consts::TAU * frequency * (t - start);
-                    pose.translation +=
-                        Vec3::from_array(amplitude) * radius * phase.sin() * envelope(t, start, end, ramp);
+                    let [e, ..] = Envelope::new(start, end, ramp).at(t);
+                    pose.translation += Vec3::from_array(amplitude) * radius * phase.sin() * e;
                 }
                 _ => {}
             }
@@ -192,7 +210,7 @@ impl Scenario {
         let (mut force, mut gusts) = (Vec3::ZERO, 0.0f32);
         for event in &self.events {
             if let Event::Wind { start, end, direction, strength, gusts: g, ramp } = *event {
-                let e = envelope(t, start, end, ramp);
+                let [e, ..] = Envelope::new(start, end, ramp).at(t);
                 force += Vec3::from_array(direction).normalize_or_zero() * strength * e;
                 gusts = gusts.max(g * e);
             }
@@ -242,17 +260,29 @@ pub struct Motion {
 }
 
 impl Motion {
-    /// Differentiates the scenario's pose numerically (central differences, fixed h): generic over
-    /// any kind of motion an event can describe.
+    /// The scenario's rates at t, in closed form: a spin's ω = speed·e and α = speed·e′; a shake's
+    /// x = A·sin(φ)·e has x″ = A(−ω²·sin φ·e + 2ω·cos φ·e′ + sin φ·e″).
     pub fn at(scenario: &Scenario, t: f32, radius: f32) -> Motion {
-        let h = 1e-3;
-        let (before, now, after) =
-            (scenario.pose(t - h, radius), scenario.pose(t, radius), scenario.pose(t + h, radius));
-        let rotation = now.rotation();
-        let accel_world = (after.translation - 2.0 * now.translation + before.translation) / (h * h);
+        let (mut omega, mut alpha, mut accel_world) = (0.0, 0.0, Vec3::ZERO);
+        for event in &scenario.events {
+            match *event {
+                Event::Spin { start, end, speed, ramp } => {
+                    let [e, de, _] = Envelope::new(start, end, ramp).at(t);
+                    omega += speed.to_radians() * e;
+                    alpha += speed.to_radians() * de;
+                }
+                Event::Shake { start, end, amplitude, frequency, ramp } => {
+                    let [e, de, dde] = Envelope::new(start, end, ramp).at(t);
+                    let w = std::f32::consts::TAU * frequency;
+                    let (sin, cos) = (w * (t - start)).sin_cos();
+                    let a = -w * w * sin * e + 2.0 * w * cos * de + sin * dde;
+                    accel_world += Vec3::from_array(amplitude) * radius * a;
+                }
+                _ => {}
+            }
+        }
+        let rotation = scenario.pose(t, radius).rotation();
         // Rotation about y only: the y axis is the same in both frames.
-        let omega = (after.angle - before.angle) / (2.0 * h);
-        let alpha = (after.angle - 2.0 * now.angle + before.angle) / (h * h);
         Motion {
             rotation,
             angular_velocity: Vec3::Y * omega,
@@ -316,5 +346,60 @@ mod tests {
             "[[events]]\nkind = \"spin\"\nstart = 0.0\nend = 1.0\nsped = 1.0\n"
         )
         .is_err());
+    }
+}
+
+#[cfg(test)]
+mod long_run_tests {
+    use super::*;
+
+    #[test]
+    fn a_long_spin_keeps_exact_rates() {
+        // Minutes into a steady spin the angle is large; the rates the strands feel must not drift.
+        let s = Scenario { events: vec![Event::Spin { start: 0.0, end: 1000.0, speed: 180.0, ramp: 0.5 }] };
+        for t in [1.0f32, 60.0, 500.0] {
+            let m = Motion::at(&s, t, 1.0);
+            assert!(
+                (m.angular_velocity.y - std::f32::consts::PI).abs() < 1e-4,
+                "t = {t}: ω = {}",
+                m.angular_velocity.y
+            );
+            assert!(m.angular_acceleration.y.abs() < 1e-3, "t = {t}: α = {}", m.angular_acceleration.y);
+        }
+    }
+
+    #[test]
+    fn closed_form_rates_match_differences_of_the_pose_while_easing() {
+        let s = Scenario {
+            events: vec![
+                Event::Spin { start: 0.0, end: 2.0, speed: 90.0, ramp: 0.4 },
+                Event::Shake { start: 0.0, end: 2.0, amplitude: [0.1, 0.0, 0.0], frequency: 2.0, ramp: 0.3 },
+            ],
+        };
+        // h large enough that f32 rounding of the angle stays below the tolerance.
+        let h = 4e-3;
+        for t in [0.1f32, 0.25, 1.8] {
+            let (a, b, c) = (s.pose(t - h, 1.0), s.pose(t, 1.0), s.pose(t + h, 1.0));
+            let m = Motion::at(&s, t, 1.0);
+            let omega = (c.angle - a.angle) / (2.0 * h);
+            let alpha = (c.angle - 2.0 * b.angle + a.angle) / (h * h);
+            let accel = (c.translation.x - 2.0 * b.translation.x + a.translation.x) / (h * h);
+            let model = m.rotation * m.linear_acceleration;
+            assert!(
+                (m.angular_velocity.y - omega).abs() < 1e-3,
+                "t {t}: ω {} vs {omega}",
+                m.angular_velocity.y
+            );
+            assert!(
+                (m.angular_acceleration.y - alpha).abs() < 0.05,
+                "t {t}: α {} vs {alpha}",
+                m.angular_acceleration.y
+            );
+            assert!(
+                (model.x - accel).abs() < 0.05 * accel.abs().max(1.0),
+                "t {t}: x″ {} vs {accel}",
+                model.x
+            );
+        }
     }
 }
