@@ -5,7 +5,7 @@ use glam::Vec2;
 use crate::color_texture::{ColorTexture, TextureError};
 use crate::config::Config;
 use crate::fur_texture::{generate_fur_texture, FurGeometryTexture};
-use crate::mesh::{uv_stretch, MaterialTexture, Mesh};
+use crate::mesh::{uv_stretch, Bounds, MaterialTexture, Mesh};
 use crate::wetness::rasterize_charts;
 
 /// Size of the procedural colour texture.
@@ -20,6 +20,8 @@ pub struct FurAssets {
     /// Edge of the wetness mask, and which of its texels lie on a UV chart.
     pub mask_size: u32,
     pub charts: Vec<bool>,
+    /// The mesh's bounds, measured once: fur length, framing and strands derive from them.
+    pub bounds: Bounds,
 }
 
 impl FurAssets {
@@ -34,12 +36,13 @@ impl FurAssets {
         let uv_stretch = uv_stretch(&mesh.positions, &mesh.uvs, &mesh.indices);
         let mask_size = config.wetness.mask_size;
         let charts = rasterize_charts(&mesh.uvs, &mesh.indices, mask_size);
-        Ok(FurAssets { mesh, geometry_texture, color_texture, uv_stretch, mask_size, charts })
+        let bounds = mesh.bounds();
+        Ok(FurAssets { mesh, geometry_texture, color_texture, uv_stretch, mask_size, charts, bounds })
     }
 
     /// L0 in mesh units: the configured length is a fraction of the bounding radius.
     pub fn fur_length(&self, config: &Config) -> f32 {
-        config.fur.length * self.mesh.bounds().radius()
+        config.fur.length * self.bounds.radius()
     }
 
     /// Repeats of the geometry tile along U and V. With isotropic tiling the tile is stretched so

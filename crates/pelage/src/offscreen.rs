@@ -159,7 +159,8 @@ pub fn check_limits(adapter: &wgpu::Adapter, assets: &FurAssets, config: &Config
         ));
     }
     let color = &assets.color_texture;
-    if color.width > edge || color.height > edge || assets.geometry_texture.size > edge {
+    // (The fur tile is capped at 2048 by the configuration, which every adapter holds.)
+    if color.width > edge || color.height > edge {
         return Err(format!(
             "a {}×{} colour texture exceeds this adapter's largest texture ({edge}×{edge})",
             color.width, color.height

@@ -24,7 +24,7 @@ pub struct FurSimulation {
 impl FurSimulation {
     /// Fails only on a wetness image that cannot be read.
     pub fn new(assets: &FurAssets, config: &Config) -> Result<FurSimulation, String> {
-        let bounds = assets.mesh.bounds();
+        let bounds = assets.bounds;
         let fur_length = assets.fur_length(config);
         Ok(FurSimulation {
             weather: Weather::new(assets, config)?,

@@ -48,7 +48,7 @@ impl Weather {
             sampler: SurfaceSampler::new(&assets.mesh),
             rain: Rain::new(w.rain.seed),
             raycaster: None,
-            radius: assets.mesh.bounds().radius(),
+            radius: assets.bounds.radius(),
         };
         weather.rain_for(w, w.initial_rain);
         Ok(weather)
