@@ -87,6 +87,16 @@ impl Default for WindConfig {
     }
 }
 
+/// How a step of `dt` seconds is split: equal substeps no longer than `substep`, at most 240 of
+/// them (backward Euler stays stable at any length). Nothing for a dt that is not positive.
+pub fn substeps(dt: f32, substep: f32) -> (usize, f32) {
+    if !(dt > 0.0) || !dt.is_finite() {
+        return (0, 0.0);
+    }
+    let count = (dt / substep.max(1e-5)).ceil().clamp(1.0, 240.0) as usize;
+    (count, dt / count as f32)
+}
+
 /// What pushes the strands during one step, already in the model frame and in fur lengths.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Forcing {
@@ -266,11 +276,7 @@ impl StrandSystem {
     /// Advances by `dt` seconds in equal substeps no longer than `config.substep`; a very long dt is
     /// capped at 240 substeps (backward Euler stays stable at any substep length).
     pub fn step(&mut self, config: &DynamicsConfig, dt: f32, forcing: &Forcing) {
-        if !(dt > 0.0) || !dt.is_finite() {
-            return;
-        }
-        let count = (dt / config.substep.max(1e-5)).ceil().clamp(1.0, 240.0) as usize;
-        let h = dt / count as f32;
+        let (count, h) = substeps(dt, config.substep);
         for _ in 0..count {
             self.time += h;
             self.substep(config, h, &Forcing { time: self.time, ..*forcing });

@@ -3,7 +3,7 @@
 
 use glam::{Mat4, Vec3};
 
-use super::{Forcing, StrandSystem, VertexCarry};
+use super::{substeps, Forcing, StrandSystem, VertexCarry};
 use crate::assets::FurAssets;
 use crate::config::Config;
 use crate::scenario::Motion;
@@ -80,8 +80,7 @@ impl FurSimulation {
         if !(dt > 0.0) {
             return;
         }
-        let count = (dt / config.dynamics.substep).ceil().max(1.0) as usize;
-        let h = dt / count as f32;
+        let (count, h) = substeps(dt, config.dynamics.substep);
         for i in 0..count {
             let t = self.time + (i as f32 + 1.0) * h;
             if config.dynamics.enabled {

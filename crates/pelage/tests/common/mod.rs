@@ -45,19 +45,8 @@ pub fn preset_config(name: &str) -> Config {
 
 /// Fraction of each image half (left, right) covered by the furry object.
 pub fn half_coverage(image: &RenderedImage, config: &Config) -> (f64, f64) {
-    let bg = config.shading.background.map(|c| (c * 255.0).round() as i32);
-    let (mut left, mut right) = (0usize, 0usize);
-    for (i, p) in image.rgba.chunks(4).enumerate() {
-        if (0..3).any(|c| (p[c] as i32 - bg[c]).abs() > 6) {
-            if (i as u32 % image.width) < image.width / 2 {
-                left += 1;
-            } else {
-                right += 1;
-            }
-        }
-    }
-    let half = (image.width * image.height / 2) as f64;
-    (left as f64 / half, right as f64 / half)
+    let w = image.width;
+    (coverage_in(image, config, 0..w / 2), coverage_in(image, config, w / 2..w))
 }
 
 /// A mesh from the shared test models (`../shared/models/`, beside the repository).
@@ -100,9 +89,21 @@ pub fn render(ctx: &GpuContext, config: &Config) -> RenderedImage {
 
 /// Fraction of pixels that differ from the background by more than a few levels.
 pub fn coverage(image: &RenderedImage, config: &Config) -> f64 {
+    coverage_in(image, config, 0..image.width)
+}
+
+/// `coverage` over a band of columns.
+pub fn coverage_in(image: &RenderedImage, config: &Config, columns: std::ops::Range<u32>) -> f64 {
     let bg = config.shading.background.map(|c| (c * 255.0).round() as i32);
-    let covered = image.rgba.chunks(4).filter(|p| (0..3).any(|c| (p[c] as i32 - bg[c]).abs() > 6)).count();
-    covered as f64 / (image.width * image.height) as f64
+    let covered = image
+        .rgba
+        .chunks(4)
+        .enumerate()
+        .filter(|(i, p)| {
+            columns.contains(&(*i as u32 % image.width)) && (0..3).any(|c| (p[c] as i32 - bg[c]).abs() > 6)
+        })
+        .count();
+    covered as f64 / (columns.len() as u32 * image.height) as f64
 }
 
 /// Mean absolute difference per channel, in levels of 255.
