@@ -6,6 +6,7 @@ mod bench;
 mod progress;
 mod render;
 mod scene;
+mod unwrap;
 
 use std::process::ExitCode;
 
@@ -36,6 +37,9 @@ enum Command {
     Animate(animate::AnimateArgs),
     /// Measure the paper's Table 1 here (models × layers × resolutions) and the overhead ratios.
     Bench(bench::BenchArgs),
+    /// Give a mesh without UVs a parameterization and save it as OBJ (loading does this
+    /// automatically, every time; this does it once).
+    Unwrap(unwrap::UnwrapArgs),
     /// Print the GPU adapter, backend, driver and limits Pelage would use.
     Info,
 }
@@ -45,6 +49,7 @@ fn run(cli: Cli) -> Result<(), String> {
         Command::Render(args) => render::run(args),
         Command::Animate(args) => animate::run(args),
         Command::Bench(args) => bench::run(args),
+        Command::Unwrap(args) => unwrap::run(args),
         Command::Info => {
             let ctx = pelage::GpuContext::headless().map_err(|e| e.to_string())?;
             print!("{}", ctx.describe());

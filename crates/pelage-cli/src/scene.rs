@@ -11,7 +11,7 @@ use pelage::{Config, Mesh};
 /// Flags override the preset, which overrides the defaults.
 #[derive(Args)]
 pub struct SceneArgs {
-    /// Mesh to render: .obj, .obj.gz, .ply, .gltf or .glb, with UVs. Default: the procedural torus (9,360 triangles).
+    /// Mesh to render: .obj, .obj.gz, .ply, .gltf or .glb (one without UVs is unwrapped). Default: the procedural torus (9,360 triangles).
     pub mesh: Option<PathBuf>,
     /// TOML preset (see presets/); keys it leaves out keep their defaults.
     #[arg(long, value_name = "FILE")]
@@ -229,7 +229,9 @@ impl SceneArgs {
 pub fn load_mesh(path: Option<&Path>, config: &Config) -> Result<Mesh, String> {
     match path {
         Some(path) => {
-            let mesh = Mesh::load(path).map_err(|e| e.to_string())?;
+            let bar = crate::progress::StepBar::new();
+            let mesh =
+                Mesh::load_with(path, &config.unwrap, &|step| bar.report(step)).map_err(|e| e.to_string())?;
             for note in &mesh.notes {
                 eprintln!("note: {}: {note}", path.display());
             }

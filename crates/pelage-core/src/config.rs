@@ -8,7 +8,7 @@ use serde::{Deserialize, Serialize};
 use crate::camera::CameraConfig;
 use crate::dynamics::DynamicsConfig;
 use crate::fur_texture::FurTextureParams;
-use crate::mesh::TorusParams;
+use crate::mesh::{TorusParams, UnwrapConfig};
 use crate::scenario::Scenario;
 use crate::shells::{ControlPoint, MAX_LAYERS};
 use crate::wetness::WetnessConfig;
@@ -26,6 +26,8 @@ pub struct Config {
     pub wetness: WetnessConfig,
     /// What happens over time in `pelage animate`.
     pub scenario: Scenario,
+    /// How meshes without UVs are unwrapped on load.
+    pub unwrap: UnwrapConfig,
 }
 
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -258,6 +260,11 @@ impl Config {
             }
         }
         self.scenario.validate().map_err(ConfigError::Invalid)?;
+        let u = &self.unwrap;
+        check("unwrap.page_size", u.page_size, 64, 8192)?;
+        check("unwrap.padding", u.padding, 0, u.page_size / 8)?;
+        check("unwrap.max_chart_angle", u.max_chart_angle, 1.0, 89.0)?;
+        check("unwrap.max_area_distortion", u.max_area_distortion, 1.0, 1000.0)?;
         check("output.width", o.width, 1, 8192)?;
         check("output.height", o.height, 1, 8192)?;
         if o.msaa != 1 && o.msaa != 4 {

@@ -9,6 +9,7 @@ pub mod dynamics;
 pub mod fur_texture;
 pub mod mesh;
 pub mod output;
+pub mod raster;
 pub mod rng;
 pub mod scenario;
 pub mod shells;

@@ -111,7 +111,7 @@ fn torus_of(triangles: u32) -> Result<Mesh, String> {
 }
 
 /// The mesh for a model, and what was used: the file, or a torus stand-in and why.
-pub fn load_model(model: &BenchModel, folder: &Path) -> Result<(Mesh, String), String> {
+pub fn load_model(model: &BenchModel, folder: &Path, base: &Config) -> Result<(Mesh, String), String> {
     let Some(file) = &model.file else {
         return Ok((torus_of(model.paper_triangles)?, "procedural torus".into()));
     };
@@ -119,13 +119,12 @@ pub fn load_model(model: &BenchModel, folder: &Path) -> Result<(Mesh, String), S
     if !path.exists() {
         return Ok((torus_of(model.paper_triangles)?, format!("torus stand-in ({file} not found)")));
     }
-    match Mesh::load(&path) {
-        Ok(mesh) => Ok((mesh, file.clone())),
-        Err(e) if e.is_missing_uvs() => {
-            Ok((torus_of(model.paper_triangles)?, format!("torus stand-in ({file} has no UVs)")))
-        }
-        Err(e) => Err(e.to_string()),
-    }
+    // Meshes without UVs are unwrapped on load, as `pelage render` does; the row says so.
+    let bar = crate::progress::StepBar::new();
+    let mesh = Mesh::load_with(&path, &base.unwrap, &|step| bar.report(step)).map_err(|e| e.to_string())?;
+    let source =
+        if mesh.unwrap_report.is_some() { format!("{file} (unwrapped on load)") } else { file.clone() };
+    Ok((mesh, source))
 }
 
 pub fn run(args: BenchArgs) -> Result<(), String> {
@@ -156,7 +155,7 @@ pub fn run(args: BenchArgs) -> Result<(), String> {
     let mut progress = Progress::new("cases", total);
     let mut results = Vec::new();
     for model in &bench.models {
-        let (mesh, source) = load_model(model, &args.models)?;
+        let (mesh, source) = load_model(model, &args.models, &base)?;
         for &layers in &bench.layers {
             for &[width, height] in &bench.resolutions {
                 let case = measure::Case { model, source: &source, mesh: &mesh, layers, width, height };

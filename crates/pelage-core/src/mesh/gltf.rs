@@ -123,17 +123,18 @@ fn add_primitive(
         .ok_or_else(|| invalid("a primitive has no POSITION"))?
         .map(Vec3::from_array)
         .collect();
-    let uvs: Vec<Vec2> = match reader.read_tex_coords(0) {
-        Some(t) => t.into_f32().map(Vec2::from_array).collect(),
-        None => return Err(MeshError::NoUvs),
-    };
+    let uvs: Option<Vec<Vec2>> =
+        reader.read_tex_coords(0).map(|t| t.into_f32().map(Vec2::from_array).collect());
     let normals: Option<Vec<Vec3>> = reader.read_normals().map(|n| n.map(Vec3::from_array).collect());
     let count = positions.len() as u32;
     let indices: Vec<u32> = match reader.read_indices() {
         Some(i) => i.into_u32().collect(),
         None => (0..count).collect(),
     };
-    if uvs.len() != positions.len() || normals.as_ref().is_some_and(|n| n.len() != positions.len()) {
+    let same_length = |len: usize| len == positions.len();
+    if !uvs.as_ref().is_none_or(|t| same_length(t.len()))
+        || !normals.as_ref().is_none_or(|n| same_length(n.len()))
+    {
         return Err(invalid("a primitive's attributes have different lengths"));
     }
     if let Some(bad) = indices.iter().find(|&&i| i >= count) {
@@ -142,13 +143,15 @@ fn add_primitive(
     let base = raw.positions.len() as u32;
     let normal_matrix = Mat3::from_mat4(world).inverse().transpose();
     raw.positions.extend(positions.iter().map(|&p| world.transform_point3(p)));
-    raw.uvs.extend(uvs);
     if let Some(normals) = normals {
         raw.normals.extend(normals.iter().map(|&n| (normal_matrix * n).normalize_or_zero()));
     }
     let corners: Vec<u32> = indices.chunks_exact(3).flatten().map(|&i| base + i).collect();
     raw.position_indices.extend(&corners);
-    raw.uv_indices.extend(&corners);
+    if let Some(uvs) = uvs {
+        raw.uv_indices.extend(corners.iter().map(|&c| c - base + raw.uvs.len() as u32));
+        raw.uvs.extend(uvs);
+    }
     if !raw.normals.is_empty() {
         raw.normal_indices.extend(&corners);
     }
@@ -181,6 +184,11 @@ pub fn parse_gltf(bytes: &[u8], folder: &Path) -> Result<(RawMesh, Option<ColorT
     let mut raw = RawMesh::default();
     for node in scene.nodes() {
         add_node(&mut raw, node, &buffers, Mat4::IDENTITY)?;
+    }
+    if raw.uv_indices.len() != raw.position_indices.len() {
+        // Some primitives have no UVs: the whole mesh is unwrapped instead.
+        raw.uvs.clear();
+        raw.uv_indices.clear();
     }
     if raw.normals.len() != raw.positions.len() {
         // Some primitives had normals and others not: compute them all instead.

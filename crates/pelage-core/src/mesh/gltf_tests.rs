@@ -96,3 +96,15 @@ fn broken_gltf_files_are_clear_errors() {
         assert!(message.contains(name) && message.contains(expected), "{name}: {message}");
     }
 }
+
+#[test]
+fn a_primitive_without_uvs_is_unwrapped_on_load() {
+    let text = quad_gltf(None, 6, &png_2x2()).replace(r#", "TEXCOORD_0": 1"#, "");
+    let mesh = Mesh::load(&write("bare.gltf", &text)).unwrap();
+    let report = mesh.unwrap_report.expect("unwrapped");
+    assert_eq!(mesh.triangle_count(), 4);
+    assert_eq!(report.overlapping_texels, 0);
+    assert!(mesh.uvs.iter().all(|t| (0.0..=1.0).contains(&t.x) && (0.0..=1.0).contains(&t.y)));
+    assert!(mesh.material_texture.is_none(), "a texture cannot be placed without the file's UVs");
+    assert!(mesh.notes.iter().any(|n| n.contains("no UVs")), "{:?}", mesh.notes);
+}

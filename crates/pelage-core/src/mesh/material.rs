@@ -2,8 +2,6 @@
 
 use std::path::{Path, PathBuf};
 
-use super::{MaterialTexture, Mesh};
-
 /// The `map_Kd` of `material` (or of the first material) in the `.mtl` text; options before the
 /// file name (`-s 1 1 1 …`) are skipped by taking the last token.
 pub fn map_kd(mtl: &str, material: Option<&str>) -> Option<String> {
@@ -30,33 +28,29 @@ pub fn map_kd(mtl: &str, material: Option<&str>) -> Option<String> {
     }
 }
 
-/// Reads the material library beside `obj` and records the texture, or a note saying why not.
-pub fn resolve_color_texture(mesh: &mut Mesh, obj: &Path, library: &str, material: Option<&str>) {
+/// The colour texture named by the material library beside `obj`: `Ok(None)` when the material has
+/// no `map_Kd`, `Err(note)` when the library or the texture is missing (the procedural coat is used).
+pub fn color_texture(obj: &Path, library: &str, material: Option<&str>) -> Result<Option<PathBuf>, String> {
     let folder = obj.parent().unwrap_or(Path::new(""));
     let mtl_path = folder.join(library);
-    match std::fs::read_to_string(&mtl_path) {
-        Err(e) => mesh.notes.push(format!("{}: {e}; using the procedural coat", mtl_path.display())),
-        Ok(text) => match map_kd(&text, material) {
-            None => {}
-            Some(file) => {
-                let texture: PathBuf = mtl_path.parent().unwrap_or(Path::new("")).join(file);
-                if texture.exists() {
-                    mesh.material_texture = Some(MaterialTexture::File(texture));
-                } else {
-                    mesh.notes.push(format!(
-                        "{}: map_Kd {} not found; using the procedural coat",
-                        mtl_path.display(),
-                        texture.display()
-                    ));
-                }
-            }
-        },
+    let text = std::fs::read_to_string(&mtl_path)
+        .map_err(|e| format!("{}: {e}; using the procedural coat", mtl_path.display()))?;
+    let Some(file) = map_kd(&text, material) else { return Ok(None) };
+    let texture: PathBuf = mtl_path.parent().unwrap_or(Path::new("")).join(file);
+    if !texture.exists() {
+        return Err(format!(
+            "{}: map_Kd {} not found; using the procedural coat",
+            mtl_path.display(),
+            texture.display()
+        ));
     }
+    Ok(Some(texture))
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::mesh::{MaterialTexture, Mesh};
 
     #[test]
     fn map_kd_of_the_used_material() {

@@ -3,11 +3,13 @@
 
 mod frame;
 mod gltf;
+mod load;
 mod material;
 mod obj;
 mod ply;
 pub mod raycast;
 mod torus;
+mod unwrap;
 
 use std::path::Path;
 
@@ -15,9 +17,11 @@ use glam::{Vec2, Vec3};
 
 pub use self::gltf::parse_gltf;
 pub use frame::{angle_weighted_normals, tangent_frames, uv_stretch};
-pub use obj::parse_obj;
+pub use load::{read_raw, RawFile};
+pub use obj::{parse_obj, write_obj};
 pub use ply::parse_ply;
 pub use torus::{torus, TorusParams};
+pub use unwrap::{unwrap, LoadStep, UnwrapConfig, UnwrapReport};
 
 /// Why a mesh could not be loaded. Every message names the problem and, where there is one, the fix.
 #[derive(Debug, thiserror::Error)]
@@ -32,7 +36,7 @@ pub enum MeshError {
     Empty,
     #[error("vertex {index} has a non-finite coordinate (NaN or infinity)")]
     NonFinite { index: usize },
-    #[error("the mesh has no UV coordinates; Pelage needs a UV parameterization (export the mesh with UVs, e.g. from Blender: UV > Smart UV Project)")]
+    #[error("the mesh has no UV coordinates; unwrap it first (`mesh::unwrap`, or `pelage unwrap MESH --output MESH_WITH_UV.obj`)")]
     NoUvs,
     #[error("{0}")]
     Invalid(String),
@@ -46,15 +50,6 @@ impl MeshError {
         match self {
             MeshError::Io { .. } | MeshError::UnknownFormat { .. } | MeshError::InFile { .. } => self,
             other => MeshError::InFile { path: path.display().to_string(), source: Box::new(other) },
-        }
-    }
-
-    /// The mesh has no UV parameterization (it would need unwrapping).
-    pub fn is_missing_uvs(&self) -> bool {
-        match self {
-            MeshError::NoUvs => true,
-            MeshError::InFile { source, .. } => source.is_missing_uvs(),
-            _ => false,
         }
     }
 }
@@ -97,6 +92,8 @@ pub struct Mesh {
     pub material_texture: Option<MaterialTexture>,
     /// What loading noticed and worked around, for the user to read.
     pub notes: Vec<String>,
+    /// Set when the file had no UVs and they were unwrapped on load.
+    pub unwrap_report: Option<UnwrapReport>,
 }
 
 /// A material's colour texture: a file to read, or an image the mesh file carried.
@@ -127,40 +124,6 @@ impl Bounds {
 }
 
 impl Mesh {
-    /// Loads `.obj`, `.obj.gz`, `.ply`, `.gltf` or `.glb`; errors name the file.
-    pub fn load(path: &Path) -> Result<Mesh, MeshError> {
-        let name = path.display().to_string();
-        let lower = name.to_ascii_lowercase();
-        let io = |source| MeshError::Io { path: name.clone(), source };
-        let raw = if lower.ends_with(".obj.gz") {
-            let file = std::fs::File::open(path).map_err(io)?;
-            let mut text = String::new();
-            std::io::Read::read_to_string(&mut flate2::read::GzDecoder::new(file), &mut text).map_err(io)?;
-            parse_obj(&text)
-        } else if lower.ends_with(".obj") {
-            let bytes = std::fs::read(path).map_err(io)?;
-            parse_obj(&String::from_utf8_lossy(&bytes))
-        } else if lower.ends_with(".ply") {
-            parse_ply(&std::fs::read(path).map_err(io)?)
-        } else if lower.ends_with(".gltf") || lower.ends_with(".glb") {
-            let bytes = std::fs::read(path).map_err(io)?;
-            let (raw, texture) =
-                parse_gltf(&bytes, path.parent().unwrap_or(Path::new(""))).map_err(|e| e.in_file(path))?;
-            let mut mesh = Mesh::from_raw(raw).map_err(|e| e.in_file(path))?;
-            mesh.material_texture = texture.map(MaterialTexture::Image);
-            return Ok(mesh);
-        } else {
-            return Err(MeshError::UnknownFormat { path: name });
-        };
-        let raw = raw.map_err(|e| e.in_file(path))?;
-        let material = raw.material_library.clone().map(|library| (library, raw.material.clone()));
-        let mut mesh = Mesh::from_raw(raw).map_err(|e| e.in_file(path))?;
-        if let Some((library, material)) = material {
-            material::resolve_color_texture(&mut mesh, path, &library, material.as_deref());
-        }
-        Ok(mesh)
-    }
-
     /// Validates the raw geometry, splits seams and builds normals and tangent frames.
     pub fn from_raw(raw: RawMesh) -> Result<Mesh, MeshError> {
         validate(&raw)?;
@@ -180,6 +143,7 @@ impl Mesh {
             dropped_triangles: 0,
             material_texture: None,
             notes: Vec::new(),
+            unwrap_report: None,
         };
         let keep = proper_triangles(&raw);
         mesh.dropped_triangles = keep.iter().filter(|&&k| !k).count();
@@ -191,6 +155,14 @@ impl Mesh {
                 "dropped {} degenerate triangles (repeated corners or zero area)",
                 mesh.dropped_triangles
             ));
+        }
+        let mut used = vec![false; raw.positions.len()];
+        for (i, &p) in raw.position_indices.iter().enumerate() {
+            used[p as usize] |= keep[i / 3];
+        }
+        let unused = used.iter().filter(|&&u| !u).count();
+        if unused > 0 {
+            mesh.notes.push(format!("dropped {unused} vertices that no triangle uses"));
         }
         let corners = raw.position_indices.iter().zip(&raw.uv_indices).enumerate();
         for (_, (&p, &t)) in corners.filter(|(i, _)| keep[i / 3]) {

@@ -107,6 +107,45 @@ pub fn parse_obj(text: &str) -> Result<RawMesh, MeshError> {
     Ok(mesh)
 }
 
+/// Writes `raw` as OBJ text (`v`, `vt` with v flipped back to OBJ's bottom-up convention, `vn`,
+/// `f`), after `header` comment lines. Numbers are written exactly, so reading it back gives the
+/// same positions.
+pub fn write_obj(raw: &RawMesh, header: &str) -> String {
+    use std::fmt::Write as _;
+    let mut out = String::with_capacity(raw.positions.len() * 40 + raw.position_indices.len() * 12);
+    for line in header.lines() {
+        let _ = writeln!(out, "# {line}");
+    }
+    for p in &raw.positions {
+        let _ = writeln!(out, "v {} {} {}", p.x, p.y, p.z);
+    }
+    for t in &raw.uvs {
+        let _ = writeln!(out, "vt {} {}", t.x, 1.0 - t.y);
+    }
+    for n in &raw.normals {
+        let _ = writeln!(out, "vn {} {} {}", n.x, n.y, n.z);
+    }
+    for (c, p) in raw.position_indices.iter().enumerate() {
+        let _ = write!(out, "{}{}", if c % 3 == 0 { "f " } else { " " }, p + 1);
+        match (raw.uv_indices.get(c), raw.normal_indices.get(c)) {
+            (Some(t), Some(n)) => {
+                let _ = write!(out, "/{}/{}", t + 1, n + 1);
+            }
+            (Some(t), None) => {
+                let _ = write!(out, "/{}", t + 1);
+            }
+            (None, Some(n)) => {
+                let _ = write!(out, "//{}", n + 1);
+            }
+            (None, None) => {}
+        }
+        if c % 3 == 2 {
+            out.push('\n');
+        }
+    }
+    out
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -174,5 +213,18 @@ f -4/-1 -1/-3 -3/-2
         assert!(matches!(Mesh::from_raw(empty), Err(MeshError::Empty)));
         let nan = parse_obj("v 0 NaN 0\nv 1 0 0\nv 0 1 0\nvt 0 0\nf 1/1 2/1 3/1\n").unwrap();
         assert!(matches!(Mesh::from_raw(nan), Err(MeshError::NonFinite { index: 0 })));
+    }
+
+    #[test]
+    fn written_obj_reads_back_the_same() {
+        let raw = parse_obj(QUAD_WITH_SEAM).unwrap();
+        let text = write_obj(&raw, "made by a test\nsecond line");
+        assert!(text.starts_with("# made by a test\n# second line\n"));
+        let back = parse_obj(&text).unwrap();
+        assert_eq!(back.positions, raw.positions);
+        assert_eq!((back.position_indices, back.uv_indices), (raw.position_indices, raw.uv_indices.clone()));
+        for (a, b) in back.uvs.iter().zip(&raw.uvs) {
+            assert!((*a - *b).abs().max_element() < 1e-6, "{a} vs {b}");
+        }
     }
 }

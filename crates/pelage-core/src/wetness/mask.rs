@@ -199,29 +199,10 @@ impl WetnessMask {
 /// Rasterizes the UV triangles into a size × size chart mask (texel centres inside a triangle),
 /// grown by one texel so fragments at a chart's edge still find their own texel wettable.
 pub fn rasterize_charts(uvs: &[Vec2], indices: &[u32], size: u32) -> Vec<bool> {
-    let n = size as f32;
     let mut inside = vec![false; (size * size) as usize];
     for tri in indices.chunks_exact(3) {
-        let t = [uvs[tri[0] as usize] * n, uvs[tri[1] as usize] * n, uvs[tri[2] as usize] * n];
-        let area = (t[1] - t[0]).perp_dot(t[2] - t[0]);
-        if area == 0.0 || !area.is_finite() {
-            continue;
-        }
-        let lo = t[0].min(t[1]).min(t[2]).floor().max(Vec2::ZERO);
-        let hi = t[0].max(t[1]).max(t[2]).ceil().min(Vec2::splat(n));
-        for y in lo.y as u32..hi.y as u32 {
-            for x in lo.x as u32..hi.x as u32 {
-                let p = Vec2::new(x as f32 + 0.5, y as f32 + 0.5);
-                let w = [
-                    (t[1] - p).perp_dot(t[2] - p),
-                    (t[2] - p).perp_dot(t[0] - p),
-                    (t[0] - p).perp_dot(t[1] - p),
-                ];
-                if w.iter().all(|&w| w * area.signum() >= 0.0) {
-                    inside[(y * size + x) as usize] = true;
-                }
-            }
-        }
+        let corners = [tri[0], tri[1], tri[2]].map(|i| uvs[i as usize]);
+        crate::raster::for_each_texel(corners, size, |x, y| inside[(y * size + x) as usize] = true);
     }
     let mut grown = inside.clone();
     for y in 0..size as i32 {

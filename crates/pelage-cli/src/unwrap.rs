@@ -1,0 +1,132 @@
+//! `pelage unwrap`: give a mesh without UVs a parameterization once and save it, so later loads
+//! skip the unwrap. The user's files are never overwritten unless `--force` says so, and never the
+//! input itself.
+
+use std::path::{Path, PathBuf};
+
+use clap::Args;
+use pelage::core::mesh::{read_raw, unwrap, write_obj, UnwrapConfig};
+use pelage::core::output::{write_atomic, write_png};
+use pelage::core::raster::coverage_counts;
+use pelage::glam::Vec2;
+use pelage::Config;
+
+use crate::progress::StepBar;
+
+#[derive(Args)]
+pub struct UnwrapArgs {
+    /// Mesh to unwrap: .obj, .obj.gz, .ply, .gltf or .glb. UVs it has already are replaced.
+    pub mesh: PathBuf,
+    /// The OBJ file to write: the same vertices and triangles with `vt` coordinates.
+    #[arg(short, long, value_name = "MESH_WITH_UV.obj")]
+    pub output: PathBuf,
+    /// Replace the output file if it exists.
+    #[arg(long)]
+    pub force: bool,
+    /// Also draw the UV layout to this PNG: charts blue, texels covered twice (overlaps) red.
+    #[arg(long, value_name = "FILE")]
+    pub layout: Option<PathBuf>,
+    /// Take the [unwrap] settings from this TOML preset; the flags below override it.
+    #[arg(long, value_name = "FILE")]
+    pub preset: Option<PathBuf>,
+    /// Atlas resolution the charts are packed for, in texels [default: 1024].
+    #[arg(long)]
+    pub page_size: Option<u32>,
+    /// Empty texels around each chart in that atlas [default: 4].
+    #[arg(long)]
+    pub padding: Option<u32>,
+    /// Largest angle in degrees between a face and its chart's mean normal; lower = flatter
+    /// charts, more seams [default: 70].
+    #[arg(long)]
+    pub max_chart_angle: Option<f32>,
+}
+
+impl UnwrapArgs {
+    fn config(&self) -> Result<UnwrapConfig, String> {
+        let mut config = match &self.preset {
+            Some(path) => Config::load(path).map_err(|e| e.to_string())?,
+            None => Config::default(),
+        };
+        let u = &mut config.unwrap;
+        u.page_size = self.page_size.unwrap_or(u.page_size);
+        u.padding = self.padding.unwrap_or(u.padding);
+        u.max_chart_angle = self.max_chart_angle.unwrap_or(u.max_chart_angle);
+        config.validate().map_err(|e| e.to_string())?;
+        Ok(config.unwrap)
+    }
+}
+
+/// Refuses an output that would lose something: the input itself, an existing file without
+/// `--force`, a missing folder or another format.
+fn check_output(input: &Path, output: &Path, force: bool) -> Result<(), String> {
+    let shown = output.display();
+    if !output.to_string_lossy().to_ascii_lowercase().ends_with(".obj") {
+        return Err(format!("{shown}: the output must be an .obj file"));
+    }
+    if let (Ok(a), Ok(b)) = (input.canonicalize(), output.canonicalize()) {
+        if a == b {
+            return Err(format!("{shown}: that is the input mesh; choose another output file"));
+        }
+    }
+    if output.exists() && !force {
+        return Err(format!("{shown} exists; pass --force to replace it"));
+    }
+    match output.parent().filter(|p| !p.as_os_str().is_empty()) {
+        Some(folder) if !folder.is_dir() => {
+            Err(format!("{shown}: the folder {} does not exist", folder.display()))
+        }
+        _ => Ok(()),
+    }
+}
+
+pub fn run(args: UnwrapArgs) -> Result<(), String> {
+    let config = args.config()?;
+    check_output(&args.mesh, &args.output, args.force)?;
+    if let Some(layout) = &args.layout {
+        crate::render::check_output(layout)?;
+    }
+    let mut file = read_raw(&args.mesh).map_err(|e| e.to_string())?;
+    for note in &file.notes {
+        eprintln!("note: {}: {note}", args.mesh.display());
+    }
+    if !file.raw.uv_indices.is_empty() {
+        eprintln!("note: {}: replacing the UVs the file has", args.mesh.display());
+    }
+    let triangles = file.raw.position_indices.len() / 3;
+    let bar = StepBar::new();
+    let report = unwrap(&mut file.raw, &config, &|step| bar.report(step))
+        .map_err(|e| e.in_file(&args.mesh).to_string())?;
+    let source = args.mesh.file_name().map_or(String::new(), |n| n.to_string_lossy().into_owned());
+    let header = format!("{source} unwrapped by pelage {}\n{}", env!("CARGO_PKG_VERSION"), report.summary());
+    write_atomic(&args.output, write_obj(&file.raw, &header).as_bytes())
+        .map_err(|e| format!("{}: cannot write: {e}", args.output.display()))?;
+    if let Some(layout) = &args.layout {
+        write_layout(layout, &file.raw.uvs, &file.raw.uv_indices, config.page_size.min(2048))?;
+    }
+    println!("{}: {triangles} triangles, {}", args.output.display(), report.summary());
+    if let Some(peak) = peak_memory_mib() {
+        println!("peak memory {peak} MiB");
+    }
+    Ok(())
+}
+
+/// The UV layout as a picture: background black, chart texels blue, overlapping texels red.
+fn write_layout(path: &Path, uvs: &[Vec2], indices: &[u32], size: u32) -> Result<(), String> {
+    let rgba: Vec<u8> = coverage_counts(uvs, indices, size)
+        .iter()
+        .flat_map(|&c| match c {
+            0 => [0, 0, 0, 255],
+            1 => [40, 110, 230, 255],
+            _ => [255, 40, 40, 255],
+        })
+        .collect();
+    write_png(path, size, size, &rgba)
+}
+
+/// This process's peak resident memory (Linux), to show large meshes stay within bounds.
+pub fn peak_memory_mib() -> Option<u64> {
+    let status = std::fs::read_to_string("/proc/self/status").ok()?;
+    let line = status.lines().find(|l| l.starts_with("VmHWM:"))?;
+    let kib: u64 = line.split_whitespace().nth(1)?.parse().ok()?;
+    Some(kib / 1024)
+}

@@ -1,0 +1,145 @@
+//! Reading mesh files: format by extension, the material's colour texture, and an automatic UV
+//! unwrap for files without UVs, cached in memory (never beside the user's files).
+
+use std::path::{Path, PathBuf};
+use std::sync::Mutex;
+use std::time::SystemTime;
+
+use glam::Vec2;
+
+use super::gltf::parse_gltf;
+use super::unwrap::{unwrap, LoadStep, UnwrapConfig, UnwrapReport};
+use super::{material, parse_obj, parse_ply, MaterialTexture, Mesh, MeshError, RawMesh};
+
+/// A file's geometry as parsed, its material's colour texture, and notes for the user.
+pub struct RawFile {
+    pub raw: RawMesh,
+    pub texture: Option<MaterialTexture>,
+    pub notes: Vec<String>,
+}
+
+/// Reads `.obj`, `.obj.gz`, `.ply`, `.gltf` or `.glb` without building the render mesh; errors
+/// name the file.
+pub fn read_raw(path: &Path) -> Result<RawFile, MeshError> {
+    let name = path.display().to_string();
+    let lower = name.to_ascii_lowercase();
+    let io = |source| MeshError::Io { path: name.clone(), source };
+    let in_file = |e: MeshError| e.in_file(path);
+    let raw = if lower.ends_with(".obj.gz") {
+        let file = std::fs::File::open(path).map_err(io)?;
+        let mut text = String::new();
+        std::io::Read::read_to_string(&mut flate2::read::GzDecoder::new(file), &mut text).map_err(io)?;
+        parse_obj(&text).map_err(in_file)?
+    } else if lower.ends_with(".obj") {
+        let bytes = std::fs::read(path).map_err(io)?;
+        parse_obj(&String::from_utf8_lossy(&bytes)).map_err(in_file)?
+    } else if lower.ends_with(".ply") {
+        parse_ply(&std::fs::read(path).map_err(io)?).map_err(in_file)?
+    } else if lower.ends_with(".gltf") || lower.ends_with(".glb") {
+        let bytes = std::fs::read(path).map_err(io)?;
+        let (raw, texture) = parse_gltf(&bytes, path.parent().unwrap_or(Path::new(""))).map_err(in_file)?;
+        return Ok(RawFile { raw, texture: texture.map(MaterialTexture::Image), notes: Vec::new() });
+    } else {
+        return Err(MeshError::UnknownFormat { path: name });
+    };
+    let mut file = RawFile { raw, texture: None, notes: Vec::new() };
+    if let Some(library) = file.raw.material_library.clone() {
+        match material::color_texture(path, &library, file.raw.material.as_deref()) {
+            Ok(texture) => file.texture = texture.map(MaterialTexture::File),
+            Err(note) => file.notes.push(note),
+        }
+    }
+    Ok(file)
+}
+
+impl Mesh {
+    /// Loads a mesh file with the default unwrap settings and no progress reports.
+    pub fn load(path: &Path) -> Result<Mesh, MeshError> {
+        Mesh::load_with(path, &UnwrapConfig::default(), &|_| {})
+    }
+
+    /// Loads a mesh file; one without UVs is unwrapped automatically (and said so in `notes`).
+    /// `progress` hears about the unwrap's stages, for a progress bar.
+    pub fn load_with(
+        path: &Path,
+        unwrap: &UnwrapConfig,
+        progress: &(dyn Fn(LoadStep) + Sync),
+    ) -> Result<Mesh, MeshError> {
+        let RawFile { mut raw, mut texture, mut notes } = read_raw(path)?;
+        let mut unwrap_report = None;
+        if raw.uv_indices.is_empty() {
+            let report = cached_unwrap(path, &mut raw, unwrap, progress).map_err(|e| e.in_file(path))?;
+            unwrap_report = Some(report);
+            notes.push(format!(
+                "the file has no UVs; unwrapped them ({}). `pelage unwrap` saves a copy with them",
+                report.summary()
+            ));
+            if texture.take().is_some() {
+                notes.push("its material's texture was ignored: without UVs it cannot be placed".into());
+            }
+        }
+        let mut mesh = Mesh::from_raw(raw).map_err(|e| e.in_file(path))?;
+        mesh.material_texture = texture;
+        mesh.unwrap_report = unwrap_report;
+        notes.append(&mut mesh.notes);
+        mesh.notes = notes;
+        Ok(mesh)
+    }
+}
+
+/// Which file and settings an unwrap was made for: a changed file or setting unwraps again.
+#[derive(PartialEq, Eq, Hash)]
+struct CacheKey {
+    path: PathBuf,
+    modified: Option<SystemTime>,
+    len: u64,
+    config: [u32; 4],
+}
+
+struct CachedUnwrap {
+    uvs: Vec<Vec2>,
+    uv_indices: Vec<u32>,
+    report: UnwrapReport,
+}
+
+/// Unwraps made in this process, so reopening a mesh (the viewer, a benchmark over layers) is
+/// instant. Bounded: a few meshes' UVs are a few MB.
+static CACHE: Mutex<Vec<(CacheKey, CachedUnwrap)>> = Mutex::new(Vec::new());
+const CACHE_ENTRIES: usize = 8;
+
+fn cached_unwrap(
+    path: &Path,
+    raw: &mut RawMesh,
+    config: &UnwrapConfig,
+    progress: &(dyn Fn(LoadStep) + Sync),
+) -> Result<UnwrapReport, MeshError> {
+    let meta = std::fs::metadata(path).ok();
+    let key = CacheKey {
+        path: path.canonicalize().unwrap_or_else(|_| path.to_path_buf()),
+        modified: meta.as_ref().and_then(|m| m.modified().ok()),
+        len: meta.map_or(0, |m| m.len()),
+        config: [
+            config.page_size,
+            config.padding,
+            config.max_chart_angle.to_bits(),
+            config.max_area_distortion.to_bits(),
+        ],
+    };
+    let cache = CACHE.lock().unwrap_or_else(|poisoned| poisoned.into_inner());
+    if let Some((_, hit)) =
+        cache.iter().find(|(k, hit)| *k == key && hit.uv_indices.len() == raw.position_indices.len())
+    {
+        raw.uvs = hit.uvs.clone();
+        raw.uv_indices = hit.uv_indices.clone();
+        return Ok(hit.report);
+    }
+    drop(cache);
+    let report = unwrap(raw, config, progress)?;
+    let mut cache = CACHE.lock().unwrap_or_else(|poisoned| poisoned.into_inner());
+    if cache.len() >= CACHE_ENTRIES {
+        cache.remove(0);
+    }
+    let entry = CachedUnwrap { uvs: raw.uvs.clone(), uv_indices: raw.uv_indices.clone(), report };
+    cache.push((key, entry));
+    Ok(report)
+}
