@@ -65,7 +65,7 @@ fn bad_input_exits_2_with_one_line() {
         ("inf.ply", b"ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty float z\nproperty float u\nproperty float v\nelement face 1\nproperty list uchar int vertex_indices\nend_header\n0 0 inf 0 0\n1 0 0 1 0\n0 1 0 0 1\n3 0 1 2\n"),
         ("empty.obj", b"# nothing here\n"),
         ("garbage.obj", b"\x7fELF\x02\x01\x01\x00\x00\x00\xff\xfe binary, not text\n\x00\x00"),
-        ("nouv.obj", b"v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n"),
+        ("flat.obj", b"v 0 0 0\nv 1 0 0\nv 2 0 0\nf 1 2 3\n"),
         ("mesh.stl", b"solid x\n"),
         ("typo.toml", b"[fur]\nlayres = 8\n"),
     ];
@@ -82,7 +82,8 @@ fn bad_input_exits_2_with_one_line() {
         (&["render", "inf.ply"], "non-finite"),
         (&["render", "empty.obj"], "no triangles"),
         (&["render", "garbage.obj"], "garbage.obj: the mesh has no triangles"),
-        (&["render", "nouv.obj"], "no UV coordinates"),
+        // No UVs and nothing to unwrap: every triangle is degenerate.
+        (&["render", "flat.obj"], "flat.obj"),
         (&["render", "--layers", "0"], "fur.layers = 0 is out of range"),
         (&["render", "--layers", "257"], "fur.layers = 257 is out of range"),
         (&["render", "--preset", "typo.toml"], "layres"),

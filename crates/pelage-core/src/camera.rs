@@ -18,6 +18,14 @@ pub struct CameraConfig {
     pub fov: f32,
 }
 
+impl CameraConfig {
+    /// Unit vector from the target towards the eye.
+    pub fn back(&self) -> Vec3 {
+        let (yaw, pitch) = (self.yaw.to_radians(), self.pitch.to_radians());
+        Vec3::new(pitch.cos() * yaw.sin(), pitch.sin(), pitch.cos() * yaw.cos())
+    }
+}
+
 impl Default for CameraConfig {
     fn default() -> Self {
         CameraConfig { yaw: 20.0, pitch: 35.0, distance: None, fov: 35.0 }
@@ -42,8 +50,7 @@ impl Camera {
         let pad = fur_length.max(0.0);
         let target = bounds.center();
         let radius = (bounds.radius() + pad).max(1e-6);
-        let (yaw, pitch) = (config.yaw.to_radians(), config.pitch.to_radians());
-        let back = Vec3::new(pitch.cos() * yaw.sin(), pitch.sin(), pitch.cos() * yaw.cos());
+        let back = config.back();
         let right = Vec3::Y.cross(back).try_normalize().unwrap_or(Vec3::X);
         let up = back.cross(right);
         let tan_y = (config.fov.to_radians() * 0.5).tan();
@@ -58,6 +65,14 @@ impl Camera {
             .fold(0.0f32, f32::max)
             * 1.08;
         let distance = config.distance.unwrap_or(fit.max(radius * 1.01));
+        Camera::orbit(target, &CameraConfig { distance: Some(distance), ..config.clone() }, aspect, radius)
+    }
+
+    /// Looks at `target` from `config`'s yaw, pitch and distance (the mesh radius when absent);
+    /// near and far planes enclose a sphere of `radius` around the target.
+    pub fn orbit(target: Vec3, config: &CameraConfig, aspect: f32, radius: f32) -> Camera {
+        let back = config.back();
+        let distance = config.distance.unwrap_or(radius * 3.0);
         Camera {
             eye: target + back * distance,
             target,
@@ -66,6 +81,15 @@ impl Camera {
             near: (distance - radius * 1.5).max(distance * 0.01),
             far: distance + radius * 1.5,
         }
+    }
+
+    /// The ray through a pixel (x right, y down, in a `width` × `height` viewport): origin at the
+    /// eye and a unit direction, in world space.
+    pub fn ray(&self, x: f32, y: f32, width: f32, height: f32) -> (Vec3, Vec3) {
+        let ndc = glam::Vec2::new(x / width * 2.0 - 1.0, 1.0 - y / height * 2.0);
+        let inverse = self.view_projection().inverse();
+        let far = inverse.project_point3(Vec3::new(ndc.x, ndc.y, 1.0));
+        (self.eye, (far - self.eye).normalize_or(self.target - self.eye))
     }
 
     pub fn view(&self) -> Mat4 {
@@ -130,5 +154,17 @@ mod tests {
         assert!(top.y > centre.y);
         let nearer = camera.target + (camera.eye - camera.target).normalize();
         assert!(vp.project_point3(nearer).z < centre.z);
+    }
+
+    #[test]
+    fn the_centre_pixel_looks_at_the_target() {
+        let camera = Camera::orbit(Vec3::new(1.0, 2.0, 3.0), &CameraConfig::default(), 2.0, 1.0);
+        let (origin, direction) = camera.ray(400.0, 200.0, 800.0, 400.0);
+        let expected = (camera.target - camera.eye).normalize();
+        assert!(origin == camera.eye && direction.dot(expected) > 0.99999, "{direction} vs {expected}");
+        // A pixel right of centre looks right of the target.
+        let (_, right) = camera.ray(600.0, 200.0, 800.0, 400.0);
+        let side = expected.cross(Vec3::Y);
+        assert!(right.dot(side) > 0.1, "{right}");
     }
 }

@@ -37,8 +37,18 @@ impl GpuContext {
     /// Opens the best adapter the environment allows.
     pub fn headless() -> Result<GpuContext, GpuError> {
         let instance = wgpu::Instance::new(wgpu::InstanceDescriptor::new_without_display_handle_from_env());
+        GpuContext::with_instance(instance, None)
+    }
+
+    /// Opens the best adapter of `instance` the environment allows that can present to `surface`
+    /// (a window's), when one is given.
+    pub fn with_instance(
+        instance: wgpu::Instance,
+        surface: Option<&wgpu::Surface>,
+    ) -> Result<GpuContext, GpuError> {
         let backends = wgpu::Backends::from_env().unwrap_or(wgpu::Backends::all());
         let mut adapters = pollster::block_on(instance.enumerate_adapters(backends));
+        adapters.retain(|a| surface.is_none_or(|s| a.is_surface_supported(s)));
         if let Ok(wanted) = std::env::var("WGPU_ADAPTER_NAME") {
             let available = adapters.iter().map(|a| a.get_info().name).collect::<Vec<_>>().join(", ");
             adapters.retain(|a| a.get_info().name.to_lowercase().contains(&wanted.to_lowercase()));

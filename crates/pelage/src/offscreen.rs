@@ -48,10 +48,11 @@ fn texture(
 impl OffscreenTarget {
     pub fn new(device: &wgpu::Device, width: u32, height: u32, sample_count: u32) -> OffscreenTarget {
         use wgpu::TextureUsages as U;
-        let color =
-            texture(device, width, height, sample_count, OUTPUT_FORMAT, U::RENDER_ATTACHMENT | U::COPY_SRC);
-        let resolve = (sample_count > 1)
-            .then(|| texture(device, width, height, 1, OUTPUT_FORMAT, U::RENDER_ATTACHMENT | U::COPY_SRC));
+        // The single-sampled picture can also be sampled: a viewer shows it in its window.
+        let shown = U::RENDER_ATTACHMENT | U::COPY_SRC | U::TEXTURE_BINDING;
+        let color_usage = if sample_count > 1 { U::RENDER_ATTACHMENT | U::COPY_SRC } else { shown };
+        let color = texture(device, width, height, sample_count, OUTPUT_FORMAT, color_usage);
+        let resolve = (sample_count > 1).then(|| texture(device, width, height, 1, OUTPUT_FORMAT, shown));
         let depth = texture(device, width, height, sample_count, DEPTH_FORMAT, U::RENDER_ATTACHMENT);
         let padded_row =
             (width * 4).div_ceil(wgpu::COPY_BYTES_PER_ROW_ALIGNMENT) * wgpu::COPY_BYTES_PER_ROW_ALIGNMENT;
@@ -64,6 +65,11 @@ impl OffscreenTarget {
         let view = |t: &wgpu::Texture| t.create_view(&Default::default());
         let views = (view(&color), resolve.as_ref().map(view), view(&depth));
         OffscreenTarget { width, height, sample_count, color, resolve, readback, padded_row, views }
+    }
+
+    /// The finished (resolved) picture, for sampling.
+    pub fn picture(&self) -> &wgpu::TextureView {
+        self.views.1.as_ref().unwrap_or(&self.views.0)
     }
 
     pub fn target_desc(&self) -> TargetDesc {
@@ -213,6 +219,11 @@ impl OffscreenRenderer {
             Camera::framing(&assets.mesh.positions, assets.fur_length(config), &config.camera, aspect);
         let timer = GpuTimer::new(&ctx.device, &ctx.queue);
         Ok(OffscreenRenderer { target, renderer, camera, timer })
+    }
+
+    /// A new target of `width` × `height` (the pipelines stay); the camera is the caller's to set.
+    pub fn resize(&mut self, ctx: &GpuContext, width: u32, height: u32) {
+        self.target = OffscreenTarget::new(&ctx.device, width.max(1), height.max(1), self.target.sample_count);
     }
 
     /// Draws the simulation's current state (object pose, strand tips, wetness) and waits for the

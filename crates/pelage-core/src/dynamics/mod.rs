@@ -11,7 +11,7 @@ mod simulation;
 mod wind;
 
 pub use carry::VertexCarry;
-pub use simulation::FurSimulation;
+pub use simulation::{FurSimulation, ManualMotion};
 pub use wind::Gusts;
 
 use glam::Vec3;

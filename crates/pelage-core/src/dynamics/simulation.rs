@@ -6,7 +6,7 @@ use glam::{Mat4, Vec3};
 use super::{substeps, Forcing, StrandSystem, VertexCarry};
 use crate::assets::FurAssets;
 use crate::config::Config;
-use crate::scenario::Motion;
+use crate::scenario::{Motion, Pose};
 use crate::wetness::Weather;
 
 pub struct FurSimulation {
@@ -19,6 +19,22 @@ pub struct FurSimulation {
     fur_length: f32,
     time: f32,
     weather: Weather,
+    /// Motion the application adds on top of the scenario.
+    pub manual: ManualMotion,
+}
+
+/// Motion an application adds on top of the scenario (a viewer's turntable, a grabbed and swung
+/// object), held constant over one `advance`: a rotation about y through the centre and a
+/// translation, with the rates the strands feel.
+#[derive(Debug, Clone, Copy, Default, PartialEq)]
+pub struct ManualMotion {
+    /// Radians about y, rad/s and rad/s².
+    pub angle: f32,
+    pub angular_speed: f32,
+    pub angular_acceleration: f32,
+    /// World offset (mesh units) and its acceleration (mesh units/s²).
+    pub translation: Vec3,
+    pub acceleration: Vec3,
 }
 
 impl FurSimulation {
@@ -35,6 +51,7 @@ impl FurSimulation {
             radius: bounds.radius(),
             fur_length,
             time: 0.0,
+            manual: ManualMotion::default(),
         })
     }
 
@@ -58,7 +75,12 @@ impl FurSimulation {
 
     fn forcing(&self, config: &Config, t: f32) -> Forcing {
         let (wind, gusts) = config.scenario.wind(t);
-        let motion = Motion::at(&config.scenario, t, self.radius);
+        let mut motion = Motion::at(&config.scenario, t, self.radius);
+        let m = self.manual;
+        motion.rotation = self.pose(config, t).rotation();
+        motion.angular_velocity += Vec3::Y * m.angular_speed;
+        motion.angular_acceleration += Vec3::Y * m.angular_acceleration;
+        motion.linear_acceleration += motion.rotation.transpose() * m.acceleration;
         Forcing::new(&config.dynamics, wind, gusts, &motion, self.fur_length, t)
     }
 
@@ -103,9 +125,15 @@ impl FurSimulation {
         &self.tips
     }
 
+    /// The scenario's pose at t with the manual motion added.
+    fn pose(&self, config: &Config, t: f32) -> Pose {
+        let pose = config.scenario.pose(t, self.radius);
+        Pose { angle: pose.angle + self.manual.angle, translation: pose.translation + self.manual.translation }
+    }
+
     /// Model → world at the current time.
     pub fn model_matrix(&self, config: &Config) -> Mat4 {
-        config.scenario.pose(self.time, self.radius).matrix(self.centre)
+        self.pose(config, self.time).matrix(self.centre)
     }
 }
 
@@ -156,5 +184,23 @@ mod tests {
         }
         assert_ne!(sim.model_matrix(&config), Mat4::IDENTITY);
         assert_ne!(sim.tips(), &before[..]);
+    }
+
+    #[test]
+    fn a_grabbed_object_pushed_sideways_leaves_its_fur_behind() {
+        let mut config = Config::default();
+        config.fur.texture.size = 16;
+        config.dynamics.gravity = [0.0; 3];
+        let assets = assets(&config);
+        let mut sim = FurSimulation::new(&assets, &config).unwrap();
+        sim.settle(&config);
+        sim.manual = ManualMotion { translation: Vec3::X, acceleration: Vec3::X * 2.0, ..Default::default() };
+        for _ in 0..6 {
+            sim.advance(&assets, &config, 1.0 / 30.0);
+        }
+        // The model moved; the tips lag towards −x (the object accelerates away under them).
+        assert_eq!(sim.model_matrix(&config).transform_point3(Vec3::ZERO), Vec3::X);
+        let mean_x = sim.tips().iter().map(|t| t[0]).sum::<f32>() / sim.tips().len() as f32;
+        assert!(mean_x < -1e-3 * assets.fur_length(&config), "{mean_x}");
     }
 }
