@@ -7,6 +7,7 @@ mod progress;
 mod render;
 mod scene;
 mod unwrap;
+mod view;
 
 use std::process::ExitCode;
 
@@ -37,6 +38,8 @@ enum Command {
     Animate(animate::AnimateArgs),
     /// Measure the paper's Table 1 here (models × layers × resolutions) and the overhead ratios.
     Bench(bench::BenchArgs),
+    /// Open the interactive viewer: orbit, tune every setting, splash water, rain, dry, watch it.
+    View(view::ViewArgs),
     /// Give a mesh without UVs a parameterization and save it as OBJ (loading does this
     /// automatically, every time; this does it once).
     Unwrap(unwrap::UnwrapArgs),
@@ -50,6 +53,7 @@ fn run(cli: Cli) -> Result<(), String> {
         Command::Animate(args) => animate::run(args),
         Command::Bench(args) => bench::run(args),
         Command::Unwrap(args) => unwrap::run(args),
+        Command::View(args) => view::run(args),
         Command::Info => {
             let ctx = pelage::GpuContext::headless().map_err(|e| e.to_string())?;
             print!("{}", ctx.describe());

@@ -12,6 +12,9 @@ use crate::renderer::{FrameTarget, FurRenderer};
 use crate::uniforms::ShellShading;
 use crate::{DEPTH_FORMAT, OUTPUT_FORMAT};
 
+/// How `OffscreenTarget::picture` views the finished picture.
+pub const PICTURE_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Rgba8Unorm;
+
 /// Colour (multisampled or not), resolve, depth and a read-back buffer of one size.
 pub struct OffscreenTarget {
     pub width: u32,
@@ -23,6 +26,8 @@ pub struct OffscreenTarget {
     padded_row: u32,
     /// Colour, resolve and depth views, made once.
     views: (wgpu::TextureView, Option<wgpu::TextureView>, wgpu::TextureView),
+    /// The finished picture viewed as plain `Rgba8Unorm`: its bytes as they are (sRGB-encoded).
+    picture: wgpu::TextureView,
 }
 
 fn texture(
@@ -41,7 +46,8 @@ fn texture(
         dimension: wgpu::TextureDimension::D2,
         format,
         usage,
-        view_formats: &[],
+        // The single-sampled colour can also be viewed without sRGB decoding (see `picture`).
+        view_formats: if samples == 1 && format == OUTPUT_FORMAT { &[PICTURE_FORMAT] } else { &[] },
     })
 }
 
@@ -64,12 +70,17 @@ impl OffscreenTarget {
         });
         let view = |t: &wgpu::Texture| t.create_view(&Default::default());
         let views = (view(&color), resolve.as_ref().map(view), view(&depth));
-        OffscreenTarget { width, height, sample_count, color, resolve, readback, padded_row, views }
+        let picture = resolve
+            .as_ref()
+            .unwrap_or(&color)
+            .create_view(&wgpu::TextureViewDescriptor { format: Some(PICTURE_FORMAT), ..Default::default() });
+        OffscreenTarget { width, height, sample_count, color, resolve, readback, padded_row, views, picture }
     }
 
-    /// The finished (resolved) picture, for sampling.
+    /// The finished (resolved) picture for sampling, as `PICTURE_FORMAT`: texels read back
+    /// sRGB-encoded, as a UI that blends in gamma space (egui) wants them.
     pub fn picture(&self) -> &wgpu::TextureView {
-        self.views.1.as_ref().unwrap_or(&self.views.0)
+        &self.picture
     }
 
     pub fn target_desc(&self) -> TargetDesc {
@@ -223,7 +234,8 @@ impl OffscreenRenderer {
 
     /// A new target of `width` × `height` (the pipelines stay); the camera is the caller's to set.
     pub fn resize(&mut self, ctx: &GpuContext, width: u32, height: u32) {
-        self.target = OffscreenTarget::new(&ctx.device, width.max(1), height.max(1), self.target.sample_count);
+        self.target =
+            OffscreenTarget::new(&ctx.device, width.max(1), height.max(1), self.target.sample_count);
     }
 
     /// Draws the simulation's current state (object pose, strand tips, wetness) and waits for the

@@ -128,7 +128,10 @@ impl FurSimulation {
     /// The scenario's pose at t with the manual motion added.
     fn pose(&self, config: &Config, t: f32) -> Pose {
         let pose = config.scenario.pose(t, self.radius);
-        Pose { angle: pose.angle + self.manual.angle, translation: pose.translation + self.manual.translation }
+        Pose {
+            angle: pose.angle + self.manual.angle,
+            translation: pose.translation + self.manual.translation,
+        }
     }
 
     /// Model → world at the current time.

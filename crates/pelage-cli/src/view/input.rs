@@ -1,0 +1,117 @@
+//! Pointer and keys over the 3D view, from the window or a script alike: left drag orbits (shift:
+//! pan, alt: swing the object), middle drag pans, the wheel zooms, a click drops water where it
+//! hits (ctrl: dries), a right drag sprays.
+
+use pelage::glam::Vec2;
+
+use super::scene::ViewerScene;
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Button {
+    Left,
+    Middle,
+    Right,
+}
+
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq)]
+pub struct Mods {
+    pub shift: bool,
+    pub ctrl: bool,
+    pub alt: bool,
+}
+
+/// What a key does; the window maps physical keys and the script names to these.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Action {
+    FrameAll,
+    Screenshot,
+    ToggleRain,
+    ToggleTurntable,
+    ToggleVsync,
+    SoakAll,
+    DryAll,
+    Quit,
+}
+
+impl Action {
+    /// The key for each action, as typed (also the script's `key` names).
+    pub fn from_key(name: &str) -> Option<Action> {
+        Some(match name.to_ascii_lowercase().as_str() {
+            "f" | "home" => Action::FrameAll,
+            "f12" | "p" => Action::Screenshot,
+            "r" => Action::ToggleRain,
+            "t" => Action::ToggleTurntable,
+            "v" => Action::ToggleVsync,
+            "s" => Action::SoakAll,
+            "d" => Action::DryAll,
+            "escape" | "q" => Action::Quit,
+            _ => return None,
+        })
+    }
+}
+
+/// A press in progress: which button, where it started, whether it has moved like a drag.
+struct Press {
+    button: Button,
+    start: Vec2,
+    dragging: bool,
+    last_spray: Vec2,
+}
+
+#[derive(Default)]
+pub struct Pointer {
+    pub position: Vec2,
+    pub mods: Mods,
+    press: Option<Press>,
+}
+
+/// Pixels a press may move and still count as a click.
+const CLICK_SLOP: f32 = 4.0;
+/// Pixels between droplets of a spray.
+const SPRAY_STEP: f32 = 12.0;
+
+impl Pointer {
+    /// The pointer moved to `position` (view pixels).
+    pub fn moved(&mut self, position: Vec2, scene: &mut ViewerScene) {
+        let delta = position - self.position;
+        self.position = position;
+        let Some(press) = &mut self.press else { return };
+        press.dragging |= position.distance(press.start) > CLICK_SLOP;
+        if !press.dragging {
+            return;
+        }
+        match (press.button, self.mods) {
+            (Button::Left, Mods { alt: true, .. }) => scene.swing(delta),
+            (Button::Left, Mods { shift: true, .. }) | (Button::Middle, _) => scene.pan(delta),
+            (Button::Left, _) => scene.orbit(delta),
+            (Button::Right, mods) => {
+                if position.distance(press.last_spray) >= SPRAY_STEP {
+                    press.last_spray = position;
+                    scene.splash_at(position, mods.ctrl);
+                }
+            }
+        }
+    }
+
+    pub fn button(&mut self, button: Button, pressed: bool, scene: &mut ViewerScene) {
+        if pressed {
+            let position = self.position;
+            self.press = Some(Press { button, start: position, dragging: false, last_spray: position });
+            if button == Button::Right {
+                scene.splash_at(position, self.mods.ctrl);
+            }
+            return;
+        }
+        let Some(press) = self.press.take() else { return };
+        if press.button == Button::Left && !press.dragging {
+            scene.splash_at(self.position, self.mods.ctrl);
+        }
+        if press.button == Button::Left && self.mods.alt || press.dragging {
+            scene.release_grab();
+        }
+    }
+
+    pub fn wheel(&mut self, lines: f32, scene: &mut ViewerScene) {
+        scene.zoom(lines);
+    }
+}

@@ -1,0 +1,277 @@
+//! `pelage view`: a window on the same render path as the CLI, with a panel for every setting,
+//! water under the mouse, and a script mode that replays input for tests.
+
+mod input;
+mod panel;
+mod scene;
+mod script;
+mod window;
+
+use std::path::PathBuf;
+use std::sync::Arc;
+use std::time::Instant;
+
+use clap::Args;
+use pelage::glam::Vec2;
+use pelage::Config;
+use winit::application::ApplicationHandler;
+use winit::event::{ElementState, MouseButton, MouseScrollDelta, WindowEvent};
+use winit::event_loop::{ActiveEventLoop, EventLoop};
+use winit::window::{Window, WindowId};
+
+use input::{Action, Button, Pointer};
+use panel::{PanelRequests, PanelState, FIGURE7, MASK_SIZE};
+use scene::ViewerScene;
+use script::Command;
+
+#[derive(Args)]
+pub struct ViewArgs {
+    /// Mesh to open: .obj, .obj.gz, .ply, .gltf or .glb (or drop one on the window). Default: the torus.
+    pub mesh: Option<PathBuf>,
+    /// TOML preset to start from (see presets/).
+    #[arg(long, value_name = "FILE")]
+    pub preset: Option<PathBuf>,
+    /// Replay timed input from FILE (clicks, drags, keys, `set KEY VALUE`, waits, screenshots) at a
+    /// fixed 1/30 s per frame, then exit; see the commands in crates/pelage-cli/src/view/script.rs.
+    #[arg(long, value_name = "FILE")]
+    pub script: Option<PathBuf>,
+    /// Window size in pixels, WIDTHxHEIGHT.
+    #[arg(long, default_value = "1280x800", value_parser = parse_size)]
+    pub size: [u32; 2],
+}
+
+fn parse_size(text: &str) -> Result<[u32; 2], String> {
+    let (w, h) = text.split_once('x').ok_or("expected WIDTHxHEIGHT, e.g. 1280x800")?;
+    let parse = |s: &str| s.parse::<u32>().ok().filter(|v| (64..=8192).contains(v));
+    Ok([parse(w).ok_or("width: 64 to 8192")?, parse(h).ok_or("height: 64 to 8192")?])
+}
+
+/// A configuration with one value changed by its dotted key (`fur.layers`), the value in TOML.
+fn with_value(config: &Config, key: &str, value: &str) -> Result<Config, String> {
+    let mut tree = toml::Value::try_from(config).map_err(|e| e.to_string())?;
+    let parsed: toml::Value = toml::from_str::<toml::Table>(&format!("v = {value}"))
+        .map_err(|_| format!("set {key}: `{value}` is not a TOML value"))?
+        .remove("v")
+        .ok_or("no value")?;
+    let mut slot = &mut tree;
+    for part in key.split('.') {
+        slot = slot
+            .get_mut(part)
+            .ok_or(format!("set: no setting `{key}` (see `pelage render --print-config`)"))?;
+    }
+    *slot = parsed;
+    Config::from_toml(&toml::to_string(&tree).map_err(|e| e.to_string())?, "set").map_err(|e| e.to_string())
+}
+
+struct Running {
+    window: Arc<Window>,
+    gpu: window::Gpu,
+    scene: ViewerScene,
+    egui: egui::Context,
+    egui_input: egui_winit::State,
+    scene_texture: Option<egui::TextureId>,
+    mask: Option<egui::TextureHandle>,
+    panel: PanelState,
+    pointer: Pointer,
+    /// The 3D view's rectangle in window pixels.
+    view: egui::Rect,
+    last_frame: Instant,
+    screenshot: Option<PathBuf>,
+}
+
+struct Player {
+    commands: std::collections::VecDeque<Command>,
+    /// Frames or seconds still to wait.
+    wait_frames: u32,
+    wait_until: Option<Instant>,
+}
+
+struct App {
+    start: Option<(Option<PathBuf>, Config, [u32; 2])>,
+    player: Option<Player>,
+    running: Option<Running>,
+    result: Result<(), String>,
+}
+
+pub fn run(args: ViewArgs) -> Result<(), String> {
+    let config = match &args.preset {
+        Some(path) => Config::load(path).map_err(|e| e.to_string())?,
+        None => Config::default(),
+    };
+    let player = match &args.script {
+        Some(path) => {
+            let text = std::fs::read_to_string(path).map_err(|e| format!("{}: {e}", path.display()))?;
+            let commands = script::parse(&text).map_err(|e| format!("{}: {e}", path.display()))?;
+            Some(Player { commands: commands.into(), wait_frames: 0, wait_until: None })
+        }
+        None => None,
+    };
+    let event_loop = EventLoop::new()
+        .map_err(|e| format!("cannot open a window: {e} (no display? set DISPLAY, or run under xvfb-run)"))?;
+    let mut app = App { start: Some((args.mesh, config, args.size)), player, running: None, result: Ok(()) };
+    event_loop.run_app(&mut app).map_err(|e| format!("the window closed with an error: {e}"))?;
+    app.result
+}
+
+impl App {
+    fn open(&mut self, event_loop: &ActiveEventLoop) -> Result<Running, String> {
+        let (mesh, config, [w, h]) = self.start.take().ok_or("already open")?;
+        let attributes = Window::default_attributes()
+            .with_title("Pelage")
+            .with_inner_size(winit::dpi::PhysicalSize::new(w, h));
+        let window =
+            Arc::new(event_loop.create_window(attributes).map_err(|e| format!("cannot open a window: {e}"))?);
+        let gpu = window::Gpu::new(window.clone(), event_loop.owned_display_handle())?;
+        let panel = PanelState::new(mesh.as_ref());
+        let view = [w.saturating_sub(panel::PANEL_WIDTH as u32).max(1), h];
+        let scene = ViewerScene::new(&gpu.ctx, mesh, config, view)?;
+        let egui = egui::Context::default();
+        let egui_input = egui_winit::State::new(
+            egui.clone(),
+            egui::ViewportId::ROOT,
+            &window,
+            Some(window.scale_factor() as f32),
+            None,
+            None,
+        );
+        Ok(Running {
+            window,
+            gpu,
+            scene,
+            egui,
+            egui_input,
+            scene_texture: None,
+            mask: None,
+            panel,
+            pointer: Pointer::default(),
+            view: egui::Rect::NOTHING,
+            last_frame: Instant::now(),
+            screenshot: None,
+        })
+    }
+}
+
+impl Running {
+    fn pixels_per_point(&self) -> f32 {
+        self.egui.pixels_per_point()
+    }
+
+    /// Window pixel → view pixel, if it is over the 3D view and not over the mask thumbnail.
+    fn in_view(&self, pixel: Vec2) -> Option<Vec2> {
+        let point = egui::pos2(pixel.x, pixel.y) / self.pixels_per_point();
+        let mask = egui::Rect::from_min_size(
+            egui::pos2(self.view.left() + 8.0, self.view.bottom() - 8.0 - MASK_SIZE),
+            egui::vec2(MASK_SIZE, MASK_SIZE),
+        );
+        (self.view.contains(point) && !mask.contains(point))
+            .then(|| (point - self.view.min) * self.pixels_per_point())
+            .map(|v| Vec2::new(v.x, v.y))
+    }
+
+    fn pointer_moved(&mut self, pixel: Vec2) {
+        let local = (egui::pos2(pixel.x, pixel.y) / self.pixels_per_point() - self.view.min)
+            * self.pixels_per_point();
+        self.pointer.moved(Vec2::new(local.x, local.y), &mut self.scene);
+    }
+
+    fn button(&mut self, button: Button, pressed: bool, pixel: Vec2) {
+        if !pressed || self.in_view(pixel).is_some() {
+            self.pointer.button(button, pressed, &mut self.scene);
+        }
+    }
+
+    fn action(&mut self, action: Action, event_loop: &ActiveEventLoop) {
+        match action {
+            Action::FrameAll => self.scene.frame_all(),
+            Action::Screenshot => self.screenshot = Some(format!("pelage-{}.png", chrono_stamp()).into()),
+            Action::ToggleRain => self.scene.tools.raining ^= true,
+            Action::ToggleTurntable => self.scene.turntable ^= true,
+            Action::ToggleVsync => {
+                self.panel.vsync ^= true;
+                self.gpu.set_vsync(self.panel.vsync);
+            }
+            Action::SoakAll => self.scene.soak_all(),
+            Action::DryAll => self.scene.dry_all(),
+            Action::Quit => event_loop.exit(),
+        }
+    }
+
+    fn apply(&mut self, requests: PanelRequests) {
+        let ctx = &self.gpu.ctx;
+        if let Some(path) = requests.open_mesh {
+            let mesh = (!path.trim().is_empty()).then(|| PathBuf::from(path.trim()));
+            self.scene.open(ctx, mesh, self.scene.config.clone());
+        }
+        if let Some(path) = requests.load_preset {
+            match Config::load(std::path::Path::new(&path)) {
+                Ok(config) => self.scene.config = config,
+                Err(e) => self.scene.error = Some(e.to_string()),
+            }
+        }
+        if let Some(path) = requests.save_preset {
+            let written = pelage::core::output::write_atomic(
+                std::path::Path::new(&path),
+                self.scene.config.to_toml().as_bytes(),
+            );
+            self.panel.message = Some(match written {
+                Ok(()) => format!("saved {path}"),
+                Err(e) => format!("{path}: cannot write: {e}"),
+            });
+        }
+        if let Some(name) = requests.figure7 {
+            let text = FIGURE7.iter().find(|(n, _)| *n == name).map_or("", |(_, t)| t);
+            if let Ok(preset) = Config::from_toml(text, name) {
+                (self.scene.config.fur.curl_radius, self.scene.config.fur.curl_frequency) =
+                    (preset.fur.curl_radius, preset.fur.curl_frequency);
+            }
+        }
+        if requests.screenshot {
+            self.screenshot = Some(format!("pelage-{}.png", chrono_stamp()).into());
+        }
+        if let Some(on) = requests.vsync {
+            self.gpu.set_vsync(on);
+        }
+    }
+
+    /// One frame: time, the panel, the scene offscreen, then everything into the window.
+    fn frame(&mut self, fixed_dt: Option<f32>) -> Result<(), String> {
+        let now = Instant::now();
+        let dt = fixed_dt.unwrap_or((now - self.last_frame).as_secs_f32());
+        self.last_frame = now;
+        self.scene.step(&self.gpu.ctx, dt);
+        let input = self.egui_input.take_egui_input(&self.window);
+        let mut requests = PanelRequests::default();
+        let mut view = self.view;
+        let texture = self.scene_texture;
+        let (scene, panel, mask) = (&mut self.scene, &mut self.panel, &mut self.mask);
+        let mut output =
+            self.egui.run_ui(input, |ui| (requests, view) = window::layout(ui, scene, panel, mask, texture));
+        self.view = view;
+        self.apply(requests);
+        let ppp = self.pixels_per_point();
+        let size = [
+            (self.view.width() * ppp).round().max(1.0) as u32,
+            (self.view.height() * ppp).round().max(1.0) as u32,
+        ];
+        self.scene.resize(&self.gpu.ctx, size);
+        let drawn = Instant::now();
+        self.scene.draw(&self.gpu.ctx)?;
+        self.panel.record_frame(drawn.elapsed().as_secs_f32() * 1000.0);
+        self.scene_texture = Some(self.gpu.scene_texture(&self.scene, self.scene_texture));
+        self.egui_input.handle_platform_output(&self.window, std::mem::take(&mut output.platform_output));
+        let shot = self.screenshot.take();
+        self.gpu.paint(&self.egui, output, shot.as_deref())?;
+        if let Some(path) = shot {
+            self.panel.message = Some(format!("wrote {}", path.display()));
+        }
+        Ok(())
+    }
+}
+
+/// Seconds since the epoch, for screenshot names that never overwrite an earlier one.
+fn chrono_stamp() -> String {
+    let now = std::time::SystemTime::now().duration_since(std::time::UNIX_EPOCH).unwrap_or_default();
+    format!("{}-{:03}", now.as_secs(), now.subsec_millis())
+}
+
+mod events;

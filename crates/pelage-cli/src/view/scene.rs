@@ -1,0 +1,252 @@
+//! What the viewer shows and changes: the configuration, the furry mesh, its simulation and an
+//! offscreen renderer (the CLI's render path), the orbit camera, and the water tools.
+
+use std::path::{Path, PathBuf};
+
+use pelage::core::camera::CameraConfig;
+use pelage::core::dynamics::{FurSimulation, ManualMotion};
+use pelage::core::wetness::soak;
+use pelage::glam::{Vec2, Vec3};
+use pelage::{Camera, Config, FurAssets, GpuContext, OffscreenRenderer};
+
+/// The water tools' settings, from the panel.
+pub struct WaterTools {
+    /// Droplet radius as a fraction of the mesh's bounding radius.
+    pub radius: f32,
+    /// Droplet wetness ρ (a dry click uses its negative).
+    pub wetness: f32,
+    pub raining: bool,
+}
+
+/// Spring that pulls a grabbed object towards the pointer and back home when let go: the object
+/// accelerates smoothly, so the fur feels a swing rather than a jump.
+#[derive(Default)]
+struct Grab {
+    target: Vec3,
+    position: Vec3,
+    velocity: Vec3,
+}
+
+pub struct ViewerScene {
+    pub config: Config,
+    /// The configuration the assets were built with: some changes need new assets.
+    built: Config,
+    pub mesh_path: Option<PathBuf>,
+    assets: FurAssets,
+    pub simulation: FurSimulation,
+    offscreen: OffscreenRenderer,
+    /// Camera around the mesh centre; `pan` moves the point looked at.
+    pub camera: CameraConfig,
+    pan: Vec3,
+    pub tools: WaterTools,
+    pub turntable: bool,
+    /// Turntable speed, degrees per second.
+    pub turntable_speed: f32,
+    grab: Grab,
+    /// The last thing that went wrong (a mesh that did not load, a preset with an error).
+    pub error: Option<String>,
+}
+
+fn load(path: Option<&Path>, config: &Config) -> Result<FurAssets, String> {
+    let mesh = crate::scene::load_mesh(path, config)?;
+    FurAssets::prepare(mesh, config).map_err(|e| e.to_string())
+}
+
+impl ViewerScene {
+    pub fn new(
+        ctx: &GpuContext,
+        mesh_path: Option<PathBuf>,
+        config: Config,
+        size: [u32; 2],
+    ) -> Result<ViewerScene, String> {
+        let assets = load(mesh_path.as_deref(), &config)?;
+        let mut scene_config = config.clone();
+        (scene_config.output.width, scene_config.output.height) = (size[0].max(1), size[1].max(1));
+        let offscreen = OffscreenRenderer::new(ctx, &assets, &scene_config)?;
+        let mut simulation = FurSimulation::new(&assets, &config)?;
+        simulation.settle(&config);
+        let camera = CameraConfig {
+            distance: Some(offscreen.camera.eye.distance(offscreen.camera.target)),
+            ..config.camera.clone()
+        };
+        Ok(ViewerScene {
+            built: config.clone(),
+            config,
+            mesh_path,
+            assets,
+            simulation,
+            offscreen,
+            camera,
+            pan: Vec3::ZERO,
+            tools: WaterTools { radius: 0.08, wetness: 0.8, raining: false },
+            turntable: false,
+            turntable_speed: 45.0,
+            grab: Grab::default(),
+            error: None,
+        })
+    }
+
+    pub fn mask_size(&self) -> usize {
+        self.simulation.weather().mask().size() as usize
+    }
+
+    pub fn triangles(&self) -> usize {
+        self.assets.mesh.triangle_count()
+    }
+
+    /// Replaces the scene with a mesh (and configuration); on failure the current one stays and
+    /// the error is kept for the window to show.
+    pub fn open(&mut self, ctx: &GpuContext, mesh_path: Option<PathBuf>, config: Config) {
+        let size = self.size();
+        match ViewerScene::new(ctx, mesh_path, config, size) {
+            Ok(scene) => *self = scene,
+            Err(e) => self.error = Some(e),
+        }
+    }
+
+    pub fn size(&self) -> [u32; 2] {
+        [self.offscreen.target.width, self.offscreen.target.height]
+    }
+
+    pub fn resize(&mut self, ctx: &GpuContext, size: [u32; 2]) {
+        if size != self.size() && size[0] > 0 && size[1] > 0 {
+            self.offscreen.resize(ctx, size[0], size[1]);
+        }
+    }
+
+    /// The camera framing the whole furry mesh again, pan undone.
+    pub fn frame_all(&mut self) {
+        let aspect = self.aspect();
+        let framed = Camera::framing(
+            &self.assets.mesh.positions,
+            self.assets.fur_length(&self.config),
+            &CameraConfig { distance: None, ..self.camera.clone() },
+            aspect,
+        );
+        self.camera.distance = Some(framed.eye.distance(framed.target));
+        self.pan = Vec3::ZERO;
+    }
+
+    fn aspect(&self) -> f32 {
+        let [w, h] = self.size();
+        w as f32 / h as f32
+    }
+
+    pub fn view_camera(&self) -> Camera {
+        Camera::orbit(
+            self.assets.bounds.center() + self.pan,
+            &self.camera,
+            self.aspect(),
+            self.assets.bounds.radius() + self.assets.fur_length(&self.config),
+        )
+    }
+
+    pub fn orbit(&mut self, delta: Vec2) {
+        self.camera.yaw = (self.camera.yaw - delta.x * 0.4).rem_euclid(360.0);
+        self.camera.pitch = (self.camera.pitch + delta.y * 0.4).clamp(-89.0, 89.0);
+    }
+
+    pub fn pan(&mut self, delta: Vec2) {
+        let camera = self.view_camera();
+        let forward = (camera.target - camera.eye).normalize();
+        let right = forward.cross(Vec3::Y).normalize_or(Vec3::X);
+        let up = right.cross(forward);
+        let per_pixel =
+            camera.eye.distance(camera.target) * (camera.fov_y * 0.5).tan() * 2.0 / self.size()[1] as f32;
+        self.pan += (-right * delta.x + up * delta.y) * per_pixel;
+    }
+
+    /// Wheel lines: positive moves closer.
+    pub fn zoom(&mut self, lines: f32) {
+        let radius = self.assets.bounds.radius();
+        let d = self.camera.distance.unwrap_or(radius * 3.0) * 0.9f32.powf(lines);
+        self.camera.distance = Some(d.clamp(radius * 0.05, radius * 50.0));
+    }
+
+    /// Moves the grab target by a pointer delta (pixels), in the view plane.
+    pub fn swing(&mut self, delta: Vec2) {
+        let before = self.pan;
+        self.pan(-delta);
+        self.grab.target += self.pan - before;
+        self.pan = before;
+    }
+
+    pub fn release_grab(&mut self) {
+        self.grab.target = Vec3::ZERO;
+    }
+
+    /// A droplet (or, with `dry`, a drying one) where the pixel's ray hits the mesh. Returns
+    /// whether it hit.
+    pub fn splash_at(&mut self, pixel: Vec2, dry: bool) -> bool {
+        let [w, h] = self.size();
+        let (origin, direction) = self.view_camera().ray(pixel.x, pixel.y, w as f32, h as f32);
+        let to_model = self.simulation.model_matrix(&self.config).inverse();
+        let (o, d) = (to_model.transform_point3(origin), to_model.transform_vector3(direction));
+        let wetness = if dry { -1.0 } else { self.tools.wetness };
+        self.simulation.weather_mut().splash(&self.assets.mesh, o, d, self.tools.radius, wetness).is_some()
+    }
+
+    pub fn soak_all(&mut self) {
+        let w = &self.config.wetness;
+        soak(self.simulation.weather_mut().mask_mut(), w.clump_radius, 1.0, w.rain.seed);
+    }
+
+    pub fn dry_all(&mut self) {
+        self.simulation.weather_mut().mask_mut().evaporate(f32::INFINITY, 1.0);
+    }
+
+    /// Advances time by `dt`: turntable, grab spring, rain, the strands and drying.
+    pub fn step(&mut self, ctx: &GpuContext, dt: f32) {
+        if self.needs_new_assets() {
+            let (path, config) = (self.mesh_path.clone(), self.config.clone());
+            let camera = (self.camera.clone(), self.pan);
+            self.open(ctx, path, config);
+            (self.camera, self.pan) = camera;
+            self.built = self.config.clone();
+        }
+        let dt = dt.clamp(0.0, 0.1);
+        let mut manual = self.simulation.manual;
+        let speed = if self.turntable { self.turntable_speed.to_radians() } else { 0.0 };
+        manual.angular_acceleration = (speed - manual.angular_speed) / dt.max(1e-3);
+        manual.angular_speed = speed;
+        manual.angle = (manual.angle + speed * dt) % std::f32::consts::TAU;
+        // Critically damped spring, 4 Hz: the object follows the pointer with a smooth swing.
+        let g = &mut self.grab;
+        let k = (std::f32::consts::TAU * 4.0).powi(2);
+        let acceleration = (g.target - g.position) * k - g.velocity * 2.0 * k.sqrt();
+        g.velocity += acceleration * dt;
+        g.position += g.velocity * dt;
+        self.simulation.manual = ManualMotion { translation: g.position, acceleration, ..manual };
+        if self.tools.raining {
+            self.simulation.weather_mut().rain_for(&self.config.wetness, dt);
+        }
+        self.simulation.advance(&self.assets, &self.config, dt);
+    }
+
+    fn needs_new_assets(&self) -> bool {
+        let (a, b) = (&self.config, &self.built);
+        a.fur.layers != b.fur.layers
+            || a.fur.texture != b.fur.texture
+            || a.fur.color_texture != b.fur.color_texture
+            || a.fur.mipmaps != b.fur.mipmaps
+            || a.wetness.mask_size != b.wetness.mask_size
+            || a.torus != b.torus
+            || a.unwrap != b.unwrap
+            || a.output.msaa != b.output.msaa
+    }
+
+    /// Renders the scene into the offscreen picture (waits for the GPU).
+    pub fn draw(&mut self, ctx: &GpuContext) -> Result<(), String> {
+        self.offscreen.camera = self.view_camera();
+        self.offscreen.draw(ctx, &self.assets, &self.config, &mut self.simulation).map(|_| ())
+    }
+
+    pub fn picture(&self) -> &wgpu::TextureView {
+        self.offscreen.target.picture()
+    }
+
+    /// The last drawn scene as RGBA8.
+    pub fn read(&self, ctx: &GpuContext) -> Result<Vec<u8>, String> {
+        self.offscreen.read(ctx)
+    }
+}

@@ -1,0 +1,142 @@
+//! `pelage view --script FILE`: timed events replayed through the same input path as a mouse and
+//! keyboard, then exit. One command per line, `#` starts a comment:
+//!
+//! ```text
+//! wait 0.5                 # seconds; frames keep rendering
+//! frames 3                 # wait for this many frames
+//! click 400 300            # left click at a window pixel (ctrl+click 400 300 dries)
+//! rclick 400 300           # right click: a droplet
+//! drag 100 100 300 120     # left drag (orbit); shift+drag pans, alt+drag swings the object
+//! rdrag 100 100 300 120    # right drag: spray (ctrl+rdrag dries)
+//! scroll 2                 # wheel lines, positive zooms in
+//! key f                    # a key as typed: f, r, t, v, s, d, F12, Escape …
+//! set wetness.evaporation 0.2   # a configuration value, as the panel sets it
+//! open mesh.obj            # open a mesh, as the panel's open button or a dropped file
+//! resize 900 640
+//! screenshot shot.png      # the whole window, panel included
+//! screenshot-scene scene.png    # the 3D view only
+//! exit
+//! ```
+
+use std::path::PathBuf;
+
+use super::input::{Button, Mods};
+
+#[derive(Debug, Clone, PartialEq)]
+pub enum Command {
+    Wait(f32),
+    Frames(u32),
+    Click { button: Button, mods: Mods, at: [f32; 2] },
+    Drag { button: Button, mods: Mods, from: [f32; 2], to: [f32; 2] },
+    Scroll(f32),
+    Key(String),
+    Set { key: String, value: String },
+    Open(PathBuf),
+    Resize(u32, u32),
+    Screenshot(PathBuf),
+    SceneShot(PathBuf),
+    Exit,
+}
+
+/// Splits `ctrl+shift+click` into its modifiers and the verb.
+fn modifiers(word: &str) -> (Mods, &str) {
+    let mut mods = Mods::default();
+    let mut parts: Vec<&str> = word.split('+').collect();
+    let verb = parts.pop().unwrap_or_default();
+    for part in parts {
+        match part {
+            "ctrl" => mods.ctrl = true,
+            "shift" => mods.shift = true,
+            "alt" => mods.alt = true,
+            _ => {}
+        }
+    }
+    (mods, verb)
+}
+
+fn numbers<const N: usize>(args: &[&str], line: usize) -> Result<[f32; N], String> {
+    if args.len() != N {
+        return Err(format!("line {line}: expected {N} numbers, found {}", args.len()));
+    }
+    let mut out = [0.0; N];
+    for (o, a) in out.iter_mut().zip(args) {
+        *o = a
+            .parse()
+            .ok()
+            .filter(|v: &f32| v.is_finite())
+            .ok_or(format!("line {line}: `{a}` is not a number"))?;
+    }
+    Ok(out)
+}
+
+pub fn parse(text: &str) -> Result<Vec<Command>, String> {
+    let mut commands = Vec::new();
+    for (i, raw) in text.lines().enumerate() {
+        let line = i + 1;
+        let content = raw.split('#').next().unwrap_or("").trim();
+        let words: Vec<&str> = content.split_whitespace().collect();
+        let Some((&first, args)) = words.split_first() else { continue };
+        let (mods, verb) = modifiers(first);
+        let command = match verb {
+            "wait" => Command::Wait(numbers::<1>(args, line)?[0].max(0.0)),
+            "frames" => Command::Frames(numbers::<1>(args, line)?[0].max(0.0) as u32),
+            "click" | "rclick" => {
+                let button = if verb == "click" { Button::Left } else { Button::Right };
+                Command::Click { button, mods, at: numbers::<2>(args, line)? }
+            }
+            "drag" | "rdrag" => {
+                let [x0, y0, x1, y1] = numbers::<4>(args, line)?;
+                let button = if verb == "drag" { Button::Left } else { Button::Right };
+                Command::Drag { button, mods, from: [x0, y0], to: [x1, y1] }
+            }
+            "scroll" => Command::Scroll(numbers::<1>(args, line)?[0]),
+            "key" if args.len() == 1 => Command::Key(args[0].to_string()),
+            "set" if args.len() == 2 => Command::Set { key: args[0].to_string(), value: args[1].to_string() },
+            "open" if args.len() == 1 => Command::Open(args[0].into()),
+            "resize" => {
+                let [w, h] = numbers::<2>(args, line)?;
+                if !(1.0..=8192.0).contains(&w) || !(1.0..=8192.0).contains(&h) {
+                    return Err(format!("line {line}: a window is 1 to 8192 pixels a side"));
+                }
+                Command::Resize(w as u32, h as u32)
+            }
+            "screenshot" if args.len() == 1 => Command::Screenshot(args[0].into()),
+            "screenshot-scene" if args.len() == 1 => Command::SceneShot(args[0].into()),
+            "exit" => Command::Exit,
+            _ => return Err(format!("line {line}: cannot read `{content}` (see `pelage view --help`)")),
+        };
+        commands.push(command);
+    }
+    Ok(commands)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn every_command_parses() {
+        let text = "wait 0.5 # settle\nframes 2\nclick 10 20\nctrl+rclick 1 2\nshift+drag 0 0 5 5\n\
+                    scroll -1\nkey F12\nset fur.layers 8\nresize 640 480\nscreenshot a.png\n\
+                    screenshot-scene b.png\n\nexit\n";
+        let commands = parse(text).unwrap();
+        assert_eq!(commands.len(), 12);
+        let ctrl = Mods { ctrl: true, ..Default::default() };
+        assert_eq!(commands[3], Command::Click { button: Button::Right, mods: ctrl, at: [1.0, 2.0] });
+        assert_eq!(commands[7], Command::Set { key: "fur.layers".into(), value: "8".into() });
+        assert_eq!(commands[11], Command::Exit);
+    }
+
+    #[test]
+    fn mistakes_name_the_line() {
+        for (text, expected) in [
+            ("wait soon\n", "line 1: `soon` is not a number"),
+            ("frames 1\nclick 1\n", "line 2: expected 2 numbers"),
+            ("jump 3\n", "line 1: cannot read `jump 3`"),
+            ("resize 0 10\n", "line 1: a window is"),
+        ] {
+            let message = parse(text).unwrap_err();
+            assert!(message.starts_with(expected), "{message}");
+        }
+    }
+}

@@ -1,0 +1,265 @@
+//! The window's GPU side: the surface, egui's renderer, and one frame — the scene drawn offscreen
+//! by the library's render path, shown as an image in the egui layout, then the panel over it.
+
+use std::sync::Arc;
+
+use pelage::core::output::write_png;
+use pelage::core::wetness::mask_visualization;
+use pelage::GpuContext;
+use winit::window::Window;
+
+use super::panel::{self, PanelRequests, PanelState};
+use super::scene::ViewerScene;
+
+pub struct Gpu {
+    pub ctx: GpuContext,
+    surface: wgpu::Surface<'static>,
+    config: wgpu::SurfaceConfiguration,
+    egui: egui_wgpu::Renderer,
+}
+
+impl Gpu {
+    pub fn new(window: Arc<Window>, display: winit::event_loop::OwnedDisplayHandle) -> Result<Gpu, String> {
+        let mut descriptor = wgpu::InstanceDescriptor::new_without_display_handle_from_env();
+        descriptor.display = Some(Box::new(display));
+        let instance = wgpu::Instance::new(descriptor);
+        let surface = instance
+            .create_surface(window.clone())
+            .map_err(|e| format!("cannot draw into the window: {e}"))?;
+        let ctx = GpuContext::with_instance(instance, Some(&surface)).map_err(|e| e.to_string())?;
+        let caps = surface.get_capabilities(&ctx.adapter);
+        // egui blends in gamma space and wants a non-sRGB target; the scene picture is sRGB and
+        // egui's shader encodes it for such a target.
+        let format = caps
+            .formats
+            .iter()
+            .copied()
+            .find(|f| !f.is_srgb())
+            .or(caps.formats.first().copied())
+            .ok_or("the window offers no pixel format")?;
+        let size = window.inner_size();
+        let config = wgpu::SurfaceConfiguration {
+            usage: wgpu::TextureUsages::RENDER_ATTACHMENT,
+            format,
+            width: size.width.max(1),
+            height: size.height.max(1),
+            present_mode: wgpu::PresentMode::AutoVsync,
+            desired_maximum_frame_latency: 2,
+            alpha_mode: caps.alpha_modes[0],
+            view_formats: vec![],
+            color_space: Default::default(),
+        };
+        surface.configure(&ctx.device, &config);
+        let egui = egui_wgpu::Renderer::new(&ctx.device, format, egui_wgpu::RendererOptions::default());
+        Ok(Gpu { ctx, surface, config, egui })
+    }
+
+    /// Follows the window's size; a minimized (zero-sized) window keeps the last configuration.
+    pub fn resize(&mut self, width: u32, height: u32) {
+        if width > 0 && height > 0 && (width, height) != (self.config.width, self.config.height) {
+            (self.config.width, self.config.height) = (width, height);
+            self.surface.configure(&self.ctx.device, &self.config);
+        }
+    }
+
+    pub fn set_vsync(&mut self, on: bool) {
+        self.config.present_mode =
+            if on { wgpu::PresentMode::AutoVsync } else { wgpu::PresentMode::AutoNoVsync };
+        self.surface.configure(&self.ctx.device, &self.config);
+    }
+
+    /// The scene picture as an egui texture (re-bound every frame: a resize makes a new one).
+    pub fn scene_texture(&mut self, scene: &ViewerScene, id: Option<egui::TextureId>) -> egui::TextureId {
+        let filter = wgpu::FilterMode::Linear;
+        match id {
+            Some(id) => {
+                self.egui.update_egui_texture_from_wgpu_texture(
+                    &self.ctx.device,
+                    scene.picture(),
+                    filter,
+                    id,
+                );
+                id
+            }
+            None => self.egui.register_native_texture(&self.ctx.device, scene.picture(), filter),
+        }
+    }
+
+    /// Tessellates and draws egui's output into the window (and, for a screenshot, into a PNG).
+    pub fn paint(
+        &mut self,
+        egui_ctx: &egui::Context,
+        mut output: egui::FullOutput,
+        shot: Option<&std::path::Path>,
+    ) -> Result<(), String> {
+        let mut textures = std::mem::take(&mut output.textures_delta);
+        for (id, deltas) in &textures.set {
+            for delta in deltas {
+                self.egui.update_texture(&self.ctx.device, &self.ctx.queue, *id, delta);
+            }
+        }
+        let jobs = egui_ctx.tessellate(std::mem::take(&mut output.shapes), output.pixels_per_point);
+        let screen = egui_wgpu::ScreenDescriptor {
+            size_in_pixels: [self.config.width, self.config.height],
+            pixels_per_point: output.pixels_per_point,
+        };
+        let mut encoder = self.ctx.device.create_command_encoder(&Default::default());
+        let extra = self.egui.update_buffers(&self.ctx.device, &self.ctx.queue, &mut encoder, &jobs, &screen);
+        let frame = match self.surface.get_current_texture() {
+            wgpu::CurrentSurfaceTexture::Success(frame) | wgpu::CurrentSurfaceTexture::Suboptimal(frame) => {
+                Some(frame)
+            }
+            wgpu::CurrentSurfaceTexture::Outdated | wgpu::CurrentSurfaceTexture::Lost => {
+                self.surface.configure(&self.ctx.device, &self.config);
+                None
+            }
+            _ => None,
+        };
+        if let Some(frame) = &frame {
+            let view = frame.texture.create_view(&Default::default());
+            self.egui_pass(&mut encoder, &view, &jobs, &screen);
+        }
+        let capture = shot.map(|_| Capture::new(&self.ctx.device, &self.config));
+        if let Some(capture) = &capture {
+            self.egui_pass(&mut encoder, &capture.view, &jobs, &screen);
+            capture.copy_out(&mut encoder);
+        }
+        self.ctx.queue.submit(extra.into_iter().chain([encoder.finish()]));
+        if let Some(frame) = frame {
+            self.ctx.queue.present(frame);
+        }
+        for id in &textures.free {
+            self.egui.free_texture(id);
+        }
+        textures.clear();
+        match (capture, shot) {
+            (Some(capture), Some(path)) => capture.save(&self.ctx.device, path),
+            _ => Ok(()),
+        }
+    }
+
+    fn egui_pass(
+        &self,
+        encoder: &mut wgpu::CommandEncoder,
+        view: &wgpu::TextureView,
+        jobs: &[egui::ClippedPrimitive],
+        screen: &egui_wgpu::ScreenDescriptor,
+    ) {
+        let pass = encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
+            label: Some("pelage viewer ui"),
+            color_attachments: &[Some(wgpu::RenderPassColorAttachment {
+                view,
+                depth_slice: None,
+                resolve_target: None,
+                ops: wgpu::Operations {
+                    load: wgpu::LoadOp::Clear(wgpu::Color::BLACK),
+                    store: wgpu::StoreOp::Store,
+                },
+            })],
+            depth_stencil_attachment: None,
+            timestamp_writes: None,
+            occlusion_query_set: None,
+            multiview_mask: None,
+        });
+        self.egui.render(&mut pass.forget_lifetime(), jobs, screen);
+    }
+}
+
+/// A window-sized texture in the window's format that a screenshot frame is also drawn into.
+struct Capture {
+    texture: wgpu::Texture,
+    view: wgpu::TextureView,
+    buffer: wgpu::Buffer,
+    padded_row: u32,
+}
+
+impl Capture {
+    fn new(device: &wgpu::Device, config: &wgpu::SurfaceConfiguration) -> Capture {
+        let texture = device.create_texture(&wgpu::TextureDescriptor {
+            label: Some("pelage screenshot"),
+            size: wgpu::Extent3d { width: config.width, height: config.height, depth_or_array_layers: 1 },
+            mip_level_count: 1,
+            sample_count: 1,
+            dimension: wgpu::TextureDimension::D2,
+            format: config.format,
+            usage: wgpu::TextureUsages::RENDER_ATTACHMENT | wgpu::TextureUsages::COPY_SRC,
+            view_formats: &[],
+        });
+        let padded_row = (config.width * 4).div_ceil(wgpu::COPY_BYTES_PER_ROW_ALIGNMENT)
+            * wgpu::COPY_BYTES_PER_ROW_ALIGNMENT;
+        let buffer = device.create_buffer(&wgpu::BufferDescriptor {
+            label: Some("pelage screenshot read-back"),
+            size: padded_row as u64 * config.height as u64,
+            usage: wgpu::BufferUsages::COPY_DST | wgpu::BufferUsages::MAP_READ,
+            mapped_at_creation: false,
+        });
+        let view = texture.create_view(&Default::default());
+        Capture { texture, view, buffer, padded_row }
+    }
+
+    fn copy_out(&self, encoder: &mut wgpu::CommandEncoder) {
+        encoder.copy_texture_to_buffer(
+            self.texture.as_image_copy(),
+            wgpu::TexelCopyBufferInfo {
+                buffer: &self.buffer,
+                layout: wgpu::TexelCopyBufferLayout {
+                    offset: 0,
+                    bytes_per_row: Some(self.padded_row),
+                    rows_per_image: None,
+                },
+            },
+            self.texture.size(),
+        );
+    }
+
+    /// Reads the picture back and writes it as RGBA PNG (BGRA windows swizzled).
+    fn save(&self, device: &wgpu::Device, path: &std::path::Path) -> Result<(), String> {
+        let slice = self.buffer.slice(..);
+        slice.map_async(wgpu::MapMode::Read, |_| {});
+        device.poll(wgpu::PollType::wait_indefinitely()).map_err(|e| format!("device lost: {e}"))?;
+        let (width, height) = (self.texture.width(), self.texture.height());
+        let bgra = matches!(
+            self.texture.format(),
+            wgpu::TextureFormat::Bgra8Unorm | wgpu::TextureFormat::Bgra8UnormSrgb
+        );
+        let mut rgba = Vec::with_capacity((width * height * 4) as usize);
+        {
+            let mapped = slice.get_mapped_range().map_err(|e| format!("cannot read the screenshot: {e}"))?;
+            for row in mapped.chunks(self.padded_row as usize) {
+                for p in row[..(width * 4) as usize].chunks_exact(4) {
+                    rgba.extend(if bgra { [p[2], p[1], p[0], 255] } else { [p[0], p[1], p[2], 255] });
+                }
+            }
+        }
+        self.buffer.unmap();
+        write_png(path, width, height, &rgba)
+    }
+}
+
+/// Lays out one frame: the panel, the scene picture filling the rest, the mask thumbnail.
+/// Returns the panel's requests and the view's rectangle in points.
+pub fn layout(
+    root: &mut egui::Ui,
+    scene: &mut ViewerScene,
+    state: &mut PanelState,
+    mask: &mut Option<egui::TextureHandle>,
+    scene_texture: Option<egui::TextureId>,
+) -> (PanelRequests, egui::Rect) {
+    let image = egui::ColorImage::from_rgba_unmultiplied(
+        [scene.mask_size(); 2],
+        &mask_visualization(scene.simulation.weather().mask()),
+    );
+    match mask {
+        Some(handle) => handle.set(image, egui::TextureOptions::NEAREST),
+        None => *mask = Some(root.ctx().load_texture("wetness mask", image, egui::TextureOptions::NEAREST)),
+    }
+    let requests = panel::show(root, scene, state, mask.as_ref());
+    let mut rect = egui::Rect::NOTHING;
+    egui::CentralPanel::no_frame().show(root, |ui| {
+        rect = ui.max_rect();
+        if let Some(id) = scene_texture {
+            ui.put(rect, egui::Image::new((id, rect.size())));
+        }
+    });
+    (requests, rect)
+}

@@ -1,0 +1,149 @@
+//! `pelage view` under Xvfb, driven by a script through the same input path as a mouse: a click
+//! on the fur makes a clump, a setting changes the picture, the window resizes, the frame-time
+//! graph is drawn, and the viewer's scene matches `pelage render` of the same configuration.
+
+mod common;
+
+use std::path::Path;
+use std::process::{Child, Command};
+
+use common::*;
+
+/// A private X server for one test; killed when dropped.
+struct Xvfb {
+    child: Child,
+    display: String,
+}
+
+impl Xvfb {
+    fn start() -> Xvfb {
+        // One display per test of this process (tests run in parallel).
+        static NEXT: std::sync::atomic::AtomicU32 = std::sync::atomic::AtomicU32::new(0);
+        let number = 100 + (std::process::id() % 400) * 4 + NEXT.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
+        let display = format!(":{number}");
+        let child = Command::new("Xvfb")
+            .args([display.as_str(), "-screen", "0", "1280x1024x24", "-nolisten", "tcp"])
+            .spawn()
+            .expect("Xvfb runs (apt-get install xvfb); the viewer tests need a display");
+        let socket = format!("/tmp/.X11-unix/X{number}");
+        for _ in 0..100 {
+            if Path::new(&socket).exists() {
+                break;
+            }
+            std::thread::sleep(std::time::Duration::from_millis(50));
+        }
+        Xvfb { child, display }
+    }
+}
+
+impl Drop for Xvfb {
+    fn drop(&mut self) {
+        let _ = self.child.kill();
+        let _ = self.child.wait();
+    }
+}
+
+fn rgba(path: &Path) -> image::RgbaImage {
+    image::open(path).unwrap_or_else(|e| panic!("{}: {e}", path.display())).to_rgba8()
+}
+
+/// Mean absolute difference per channel over a square of `half` pixels around (x, y).
+fn box_difference(a: &image::RgbaImage, b: &image::RgbaImage, (x, y): (u32, u32), half: u32) -> f64 {
+    let mut sum = 0.0;
+    let mut count = 0.0;
+    for py in y - half..y + half {
+        for px in x - half..x + half {
+            let (p, q) = (a.get_pixel(px, py).0, b.get_pixel(px, py).0);
+            sum += (0..3).map(|c| (p[c] as f64 - q[c] as f64).abs()).sum::<f64>();
+            count += 3.0;
+        }
+    }
+    sum / count
+}
+
+const SCRIPT: &str = "\
+frames 3
+screenshot before.png
+screenshot-scene scene.png
+click 480 420
+frames 4
+screenshot after.png
+set fur.layers 4
+frames 3
+screenshot-scene fewer-layers.png
+resize 820 600
+frames 3
+screenshot resized.png
+exit
+";
+
+#[test]
+fn a_scripted_session_splashes_tunes_resizes_and_matches_the_cli() {
+    let dir = scratch("view");
+    std::fs::write(dir.join("session.txt"), SCRIPT).unwrap();
+    let x = Xvfb::start();
+    let out = Command::new(env!("CARGO_BIN_EXE_pelage"))
+        .args(["view", "--script", "session.txt", "--size", "1000x700"])
+        .env("DISPLAY", &x.display)
+        .current_dir(&dir)
+        .output()
+        .unwrap();
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+
+    let (before, after) = (rgba(&dir.join("before.png")), rgba(&dir.join("after.png")));
+    assert_eq!(before.dimensions(), (1000, 700));
+    // The click's droplet makes a clump there; fur far from it is unchanged.
+    let at_click = box_difference(&before, &after, (480, 420), 30);
+    let far_away = box_difference(&before, &after, (150, 330), 30);
+    eprintln!("difference at the click {at_click:.2}, elsewhere {far_away:.2}");
+    assert!(at_click > 4.0 && at_click > far_away * 4.0, "click {at_click:.2}, elsewhere {far_away:.2}");
+
+    // The frame-time graph's bars, in the panel.
+    let bars = after.enumerate_pixels().filter(|(x, _, p)| *x >= 700 && p.0[..3] == [90, 220, 120]).count();
+    assert!(bars > 100, "{bars} graph pixels");
+
+    // Fewer layers: visibly thinner fur.
+    let (scene, fewer) = (rgba(&dir.join("scene.png")), rgba(&dir.join("fewer-layers.png")));
+    let mean = |a: &image::RgbaImage, b: &image::RgbaImage| mean_difference(a.as_raw(), b.as_raw());
+    assert!(mean(&scene, &fewer) > 2.0, "changing fur.layers changed nothing");
+    assert_eq!(rgba(&dir.join("resized.png")).dimensions(), (820, 600));
+
+    // The viewer's scene is the CLI's render of the same configuration: the view is 700×700.
+    ok(pelage(&["render", "-o", "cli.png", "--width", "700", "--height", "700"], &dir));
+    let cli = rgba(&dir.join("cli.png"));
+    assert_eq!(cli.dimensions(), scene.dimensions());
+    let difference = mean(&cli, &scene);
+    eprintln!("viewer vs CLI: {difference:.3} levels; fewer layers: {:.2}", mean(&scene, &fewer));
+    assert!(difference < 1.5, "viewer and CLI differ by {difference:.2} levels");
+}
+
+#[test]
+fn a_mesh_that_fails_to_load_keeps_the_scene_and_shows_the_error() {
+    let dir = scratch("view-bad");
+    std::fs::write(dir.join("broken.obj"), "v 0 0 0\nf 1 2 3\n").unwrap();
+    let script = "frames 2\nscreenshot-scene a.png\nopen broken.obj\nframes 2\nscreenshot-scene b.png\nscreenshot w.png\n";
+    std::fs::write(dir.join("s.txt"), script).unwrap();
+    let x = Xvfb::start();
+    let run = |args: &[&str]| {
+        Command::new(env!("CARGO_BIN_EXE_pelage"))
+            .args(args)
+            .env("DISPLAY", &x.display)
+            .current_dir(&dir)
+            .output()
+            .unwrap()
+    };
+    ok(run(&["view", "--script", "s.txt", "--size", "640x400"]));
+    // The torus stays (same picture), and the panel shows the error in its colour.
+    let (a, b) = (rgba(&dir.join("a.png")), rgba(&dir.join("b.png")));
+    assert!(mean_difference(a.as_raw(), b.as_raw()) < 0.5, "the scene changed");
+    let red = rgba(&dir.join("w.png"))
+        .enumerate_pixels()
+        .filter(|(x, _, p)| *x >= 340 && p.0[..3] == [255, 110, 90])
+        .count();
+    assert!(red > 20, "no error text ({red} pixels)");
+    // At start, a broken mesh or script is a one-line error and exit 2, not a crash.
+    assert_refused(&run(&["view", "broken.obj", "--size", "400x300"]), "broken.obj", "a broken mesh");
+    assert_refused(&run(&["view", "--script", "missing.txt"]), "missing.txt", "a missing script");
+    std::fs::write(dir.join("typo.txt"), "jump 3\n").unwrap();
+    assert_refused(&run(&["view", "--script", "typo.txt"]), "line 1", "a bad script");
+}
