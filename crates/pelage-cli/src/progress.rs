@@ -93,7 +93,12 @@ impl StepBar {
         }
         match step.total {
             Some(total) => {
-                let bar = state.bar.get_or_insert_with(|| Progress::labelled(step.stage, step.unit, total));
+                let since = state.since;
+                // The bar appears a second late; its rate counts from the stage's start.
+                let bar = state.bar.get_or_insert_with(|| Progress {
+                    start: since,
+                    ..Progress::labelled(step.stage, step.unit, total)
+                });
                 bar.update(step.done.min(total));
             }
             None if std::io::stderr().is_terminal() => {

@@ -30,10 +30,7 @@ fn default_render_writes_the_requested_png() {
 
 #[test]
 fn a_real_mesh_with_uvs_renders() {
-    let mesh = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../../shared/models/spot_triangulated.obj");
-    if !mesh.exists() {
-        panic!("{} is missing: the shared test meshes must sit beside the repository", mesh.display());
-    }
+    let mesh = shared_model("spot_triangulated.obj");
     let dir = scratch("mesh");
     let out = pelage(
         &[

@@ -3,19 +3,9 @@
 
 mod common;
 
-use std::path::{Path, PathBuf};
+use std::path::Path;
 
 use common::*;
-
-fn shared(name: &str) -> PathBuf {
-    let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../../shared/models").join(name);
-    assert!(
-        path.exists(),
-        "{} is missing: the shared test meshes must sit beside the repository",
-        path.display()
-    );
-    path
-}
 
 /// The `v`, `vt` and `f` line counts of an OBJ file, and whether every face corner has a UV.
 fn obj_counts(path: &Path) -> (usize, usize, usize, bool) {
@@ -31,7 +21,7 @@ fn obj_counts(path: &Path) -> (usize, usize, usize, bool) {
 #[test]
 fn unwrap_writes_an_obj_with_uvs_and_the_same_triangles() {
     let dir = scratch("unwrap");
-    let input = shared("cat_lowres.obj");
+    let input = shared_model("cat_lowres.obj");
     let out = ok(pelage(
         &["unwrap", input.to_str().unwrap(), "--output", "cat_uv.obj", "--layout", "layout.png"],
         &dir,
@@ -60,7 +50,7 @@ fn unwrap_writes_an_obj_with_uvs_and_the_same_triangles() {
 fn unwrap_never_overwrites_without_being_told() {
     let dir = scratch("unwrap-refuse");
     let input = dir.join("toy.obj");
-    std::fs::copy(shared("stuffedtoy.obj"), &input).unwrap();
+    std::fs::copy(shared_model("stuffedtoy.obj"), &input).unwrap();
     std::fs::write(dir.join("mine.obj"), "my own file").unwrap();
     assert_refused(
         &pelage(&["unwrap", "toy.obj", "-o", "toy.obj", "--force"], &dir),
@@ -91,7 +81,7 @@ fn unwrap_never_overwrites_without_being_told() {
 fn the_largest_scan_unwraps_within_two_gibibytes() {
     // 365,118 triangles in 109 components with holes, non-manifold edges and zero-area faces.
     let dir = scratch("unwrap-dragon");
-    let input = shared("dragon_365k.obj.gz");
+    let input = shared_model("dragon_365k.obj.gz");
     let out = ok(pelage(&["unwrap", input.to_str().unwrap(), "-o", "dragon.obj"], &dir));
     let stdout = String::from_utf8_lossy(&out.stdout);
     let peak: u64 = stdout

@@ -19,7 +19,8 @@ impl Xvfb {
     fn start() -> Xvfb {
         // One display per test of this process (tests run in parallel).
         static NEXT: std::sync::atomic::AtomicU32 = std::sync::atomic::AtomicU32::new(0);
-        let number = 100 + (std::process::id() % 400) * 4 + NEXT.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
+        let number =
+            100 + (std::process::id() % 400) * 4 + NEXT.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
         let display = format!(":{number}");
         let child = Command::new("Xvfb")
             .args([display.as_str(), "-screen", "0", "1280x1024x24", "-nolisten", "tcp"])

@@ -31,8 +31,13 @@ pub struct ViewArgs {
     /// TOML preset to start from (see presets/).
     #[arg(long, value_name = "FILE")]
     pub preset: Option<PathBuf>,
-    /// Replay timed input from FILE (clicks, drags, keys, `set KEY VALUE`, waits, screenshots) at a
-    /// fixed 1/30 s per frame, then exit; see the commands in crates/pelage-cli/src/view/script.rs.
+    /// Replay timed input from FILE at a fixed 1/30 s per frame, then exit (for tests and demos).
+    ///
+    /// One command per line (`#` comments): `wait SECONDS`, `frames N`, `click X Y` and `rclick X Y`
+    /// (window pixels; prefix `ctrl+` to dry), `drag X0 Y0 X1 Y1` (orbit; `shift+drag` pans,
+    /// `alt+drag` swings the object) and `rdrag …` (spray), `scroll LINES`, `key NAME` (f, r, t, s,
+    /// d, v, F12, Escape), `set KEY VALUE` (e.g. `set fur.layers 8`), `open MESH`, `resize W H`,
+    /// `screenshot FILE.png` (the window), `screenshot-scene FILE.png` (the 3D view), `exit`.
     #[arg(long, value_name = "FILE")]
     pub script: Option<PathBuf>,
     /// Window size in pixels, WIDTHxHEIGHT.
@@ -275,3 +280,18 @@ fn chrono_stamp() -> String {
 }
 
 mod events;
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn set_changes_one_value_and_refuses_bad_ones() {
+        let config = with_value(&Config::default(), "fur.layers", "8").unwrap();
+        assert_eq!(config.fur.layers, 8);
+        assert_eq!(with_value(&config, "dynamics.wind.strength", "3.5").unwrap().dynamics.wind.strength, 3.5);
+        assert!(with_value(&config, "fur.layres", "8").unwrap_err().contains("no setting `fur.layres`"));
+        assert!(with_value(&config, "fur.layers", "0").unwrap_err().contains("fur.layers"));
+        assert!(with_value(&config, "fur.layers", "eight").unwrap_err().contains("not a TOML value"));
+    }
+}

@@ -31,6 +31,8 @@ pub struct ViewerScene {
     pub config: Config,
     /// The configuration the assets were built with: some changes need new assets.
     built: Config,
+    /// The last configuration that passed validation; an edit that fails it is undone.
+    valid: Config,
     pub mesh_path: Option<PathBuf>,
     assets: FurAssets,
     pub simulation: FurSimulation,
@@ -71,6 +73,7 @@ impl ViewerScene {
         };
         Ok(ViewerScene {
             built: config.clone(),
+            valid: config.clone(),
             config,
             mesh_path,
             assets,
@@ -197,6 +200,13 @@ impl ViewerScene {
 
     /// Advances time by `dt`: turntable, grab spring, rain, the strands and drying.
     pub fn step(&mut self, ctx: &GpuContext, dt: f32) {
+        match self.config.validate() {
+            Ok(()) => self.valid = self.config.clone(),
+            Err(e) => {
+                self.error = Some(e.to_string());
+                self.config = self.valid.clone();
+            }
+        }
         if self.needs_new_assets() {
             let (path, config) = (self.mesh_path.clone(), self.config.clone());
             let camera = (self.camera.clone(), self.pan);

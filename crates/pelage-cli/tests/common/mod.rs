@@ -39,3 +39,14 @@ pub fn pixels(path: &Path) -> Vec<u8> {
 pub fn mean_difference(a: &[u8], b: &[u8]) -> f64 {
     a.iter().zip(b).map(|(&x, &y)| (x as i32 - y as i32).abs() as f64).sum::<f64>() / a.len() as f64
 }
+
+/// A mesh from the shared test models (`../shared/models/`, beside the repository).
+pub fn shared_model(name: &str) -> PathBuf {
+    let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../../shared/models").join(name);
+    assert!(
+        path.exists(),
+        "{} is missing: the shared test meshes must sit beside the repository",
+        path.display()
+    );
+    path
+}
