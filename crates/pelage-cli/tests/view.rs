@@ -1,6 +1,7 @@
 //! `pelage view` under Xvfb, driven by a script through the same input path as a mouse: a click
-//! on the fur makes a clump, a setting changes the picture, the window resizes, the frame-time
-//! graph is drawn, and the viewer's scene matches `pelage render` of the same configuration.
+//! on the fur makes a clump, a dragged panel slider and a `set` change the picture, the window
+//! resizes, the frame-time graph is drawn, and the viewer's scene matches `pelage render` of the
+//! same configuration.
 
 mod common;
 
@@ -69,6 +70,10 @@ screenshot-scene scene.png
 click 480 420
 frames 4
 screenshot after.png
+screenshot-scene clicked.png
+drag 753 256 800 256
+frames 3
+screenshot-scene longer.png
 set fur.layers 4
 frames 3
 screenshot-scene fewer-layers.png
@@ -103,10 +108,14 @@ fn a_scripted_session_splashes_tunes_resizes_and_matches_the_cli() {
     let bars = after.enumerate_pixels().filter(|(x, _, p)| *x >= 700 && p.0[..3] == [90, 220, 120]).count();
     assert!(bars > 100, "{bars} graph pixels");
 
-    // Fewer layers: visibly thinner fur.
-    let (scene, fewer) = (rgba(&dir.join("scene.png")), rgba(&dir.join("fewer-layers.png")));
+    // Dragging the panel's fur-length slider lengthens the fur; `set` then changes the layers.
+    let shot = |name: &str| rgba(&dir.join(name));
+    let (scene, clicked, longer, fewer) =
+        (shot("scene.png"), shot("clicked.png"), shot("longer.png"), shot("fewer-layers.png"));
     let mean = |a: &image::RgbaImage, b: &image::RgbaImage| mean_difference(a.as_raw(), b.as_raw());
-    assert!(mean(&scene, &fewer) > 2.0, "changing fur.layers changed nothing");
+    eprintln!("slider: {:.2} levels, set: {:.2}", mean(&clicked, &longer), mean(&longer, &fewer));
+    assert!(mean(&clicked, &longer) > 2.0, "dragging the length slider changed nothing");
+    assert!(mean(&longer, &fewer) > 2.0, "changing fur.layers changed nothing");
     assert_eq!(rgba(&dir.join("resized.png")).dimensions(), (820, 600));
 
     // The viewer's scene is the CLI's render of the same configuration: the view is 700×700.
@@ -114,7 +123,7 @@ fn a_scripted_session_splashes_tunes_resizes_and_matches_the_cli() {
     let cli = rgba(&dir.join("cli.png"));
     assert_eq!(cli.dimensions(), scene.dimensions());
     let difference = mean(&cli, &scene);
-    eprintln!("viewer vs CLI: {difference:.3} levels; fewer layers: {:.2}", mean(&scene, &fewer));
+    eprintln!("viewer vs CLI: {difference:.3} levels");
     assert!(difference < 1.5, "viewer and CLI differ by {difference:.2} levels");
 }
 

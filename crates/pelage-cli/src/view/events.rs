@@ -56,22 +56,13 @@ impl Running {
                 player.wait_until = Some(Instant::now() + std::time::Duration::from_secs_f32(*seconds))
             }
             Command::Frames(n) => player.wait_frames = *n,
-            Command::Click { button, mods, at } => {
+            Command::Press { button, mods, at } => {
                 self.pointer.mods = *mods;
-                self.scripted_move(*at);
                 self.scripted_button(*button, true, *at);
-                self.scripted_button(*button, false, *at);
-                self.pointer.mods = Default::default();
             }
-            Command::Drag { button, mods, from, to } => {
-                self.pointer.mods = *mods;
-                self.scripted_move(*from);
-                self.scripted_button(*button, true, *from);
-                for i in 1..=10 {
-                    let t = i as f32 / 10.0;
-                    self.scripted_move([from[0] + (to[0] - from[0]) * t, from[1] + (to[1] - from[1]) * t]);
-                }
-                self.scripted_button(*button, false, *to);
+            Command::Move(at) => self.scripted_move(*at),
+            Command::Release { button, at } => {
+                self.scripted_button(*button, false, *at);
                 self.pointer.mods = Default::default();
             }
             Command::Scroll(lines) => self.pointer.wheel(*lines, &mut self.scene),
@@ -116,7 +107,11 @@ impl App {
         player.wait_until = None;
         while let Some(command) = player.commands.pop_front() {
             running.play(&command, player, event_loop)?;
-            if player.wait_frames > 0
+            // Pointer steps take a frame each, so widgets see a press before the motion.
+            let pointer =
+                matches!(command, Command::Press { .. } | Command::Move(_) | Command::Release { .. });
+            if pointer
+                || player.wait_frames > 0
                 || player.wait_until.is_some()
                 || matches!(command, Command::Screenshot(_) | Command::Exit)
             {

@@ -370,9 +370,8 @@ pub fn show(
         if let Some(error) = &scene.error {
             ui.colored_label(Color32::from_rgb(255, 110, 90), error);
         }
-        if let Some(message) = &state.message {
-            ui.label(message);
-        }
+        // Always one line, so the controls below stay where scripts and habits expect them.
+        ui.label(state.message.as_deref().unwrap_or(" "));
         files(ui, state, &mut requests);
         egui::ScrollArea::vertical().show(ui, |ui| {
             egui::CollapsingHeader::new("Fur").default_open(true).show(ui, |ui| fur(ui, &mut scene.config));

@@ -26,11 +26,23 @@ use super::input::{Button, Mods};
 pub enum Command {
     Wait(f32),
     Frames(u32),
-    Click { button: Button, mods: Mods, at: [f32; 2] },
-    Drag { button: Button, mods: Mods, from: [f32; 2], to: [f32; 2] },
+    /// A button goes down at a pixel with modifiers held (until its release).
+    Press {
+        button: Button,
+        mods: Mods,
+        at: [f32; 2],
+    },
+    Move([f32; 2]),
+    Release {
+        button: Button,
+        at: [f32; 2],
+    },
     Scroll(f32),
     Key(String),
-    Set { key: String, value: String },
+    Set {
+        key: String,
+        value: String,
+    },
     Open(PathBuf),
     Resize(u32, u32),
     Screenshot(PathBuf),
@@ -69,6 +81,10 @@ fn numbers<const N: usize>(args: &[&str], line: usize) -> Result<[f32; N], Strin
     Ok(out)
 }
 
+/// Frames a scripted drag takes from press to release.
+const DRAG_STEPS: usize = 8;
+
+/// Reads a script; clicks and drags become their presses, moves and releases, one per frame.
 pub fn parse(text: &str) -> Result<Vec<Command>, String> {
     let mut commands = Vec::new();
     for (i, raw) in text.lines().enumerate() {
@@ -82,12 +98,21 @@ pub fn parse(text: &str) -> Result<Vec<Command>, String> {
             "frames" => Command::Frames(numbers::<1>(args, line)?[0].max(0.0) as u32),
             "click" | "rclick" => {
                 let button = if verb == "click" { Button::Left } else { Button::Right };
-                Command::Click { button, mods, at: numbers::<2>(args, line)? }
+                let at = numbers::<2>(args, line)?;
+                commands.extend([Command::Move(at), Command::Press { button, mods, at }]);
+                Command::Release { button, at }
             }
             "drag" | "rdrag" => {
+                // Spread over frames, as a hand would: a UI widget sees a press, then motion.
                 let [x0, y0, x1, y1] = numbers::<4>(args, line)?;
                 let button = if verb == "drag" { Button::Left } else { Button::Right };
-                Command::Drag { button, mods, from: [x0, y0], to: [x1, y1] }
+                commands.extend([Command::Move([x0, y0]), Command::Press { button, mods, at: [x0, y0] }]);
+                let steps = DRAG_STEPS as f32;
+                commands.extend((1..=DRAG_STEPS).map(|i| {
+                    let t = i as f32 / steps;
+                    Command::Move([x0 + (x1 - x0) * t, y0 + (y1 - y0) * t])
+                }));
+                Command::Release { button, at: [x1, y1] }
             }
             "scroll" => Command::Scroll(numbers::<1>(args, line)?[0]),
             "key" if args.len() == 1 => Command::Key(args[0].to_string()),
@@ -120,11 +145,15 @@ mod tests {
                     scroll -1\nkey F12\nset fur.layers 8\nresize 640 480\nscreenshot a.png\n\
                     screenshot-scene b.png\n\nexit\n";
         let commands = parse(text).unwrap();
-        assert_eq!(commands.len(), 12);
+        // Each click is a move, a press and a release; a drag adds one move per step.
+        assert_eq!(commands.len(), 12 + 2 * 2 + 2 + DRAG_STEPS);
         let ctrl = Mods { ctrl: true, ..Default::default() };
-        assert_eq!(commands[3], Command::Click { button: Button::Right, mods: ctrl, at: [1.0, 2.0] });
-        assert_eq!(commands[7], Command::Set { key: "fur.layers".into(), value: "8".into() });
-        assert_eq!(commands[11], Command::Exit);
+        assert_eq!(commands[6], Command::Press { button: Button::Right, mods: ctrl, at: [1.0, 2.0] });
+        let shift = Mods { shift: true, ..Default::default() };
+        assert_eq!(commands[9], Command::Press { button: Button::Left, mods: shift, at: [0.0, 0.0] });
+        assert_eq!(commands[9 + DRAG_STEPS], Command::Move([5.0, 5.0]));
+        assert!(commands.contains(&Command::Set { key: "fur.layers".into(), value: "8".into() }));
+        assert_eq!(commands.last(), Some(&Command::Exit));
     }
 
     #[test]
