@@ -77,6 +77,9 @@ screenshot-scene longer.png
 set fur.layers 4
 frames 3
 screenshot-scene fewer-layers.png
+minimize
+frames 2
+restore
 resize 820 600
 frames 3
 screenshot resized.png

@@ -75,6 +75,10 @@ impl Running {
                 let config = self.scene.config.clone();
                 self.scene.open(&self.gpu.ctx, Some(path.clone()), config);
             }
+            Command::Minimize(on) => {
+                self.window.set_minimized(*on);
+                player.wait_frames = 2;
+            }
             Command::Resize(w, h) => {
                 let _ = self.window.request_inner_size(winit::dpi::PhysicalSize::new(*w, *h));
                 player.wait_frames = 2;
@@ -203,10 +207,11 @@ impl ApplicationHandler for App {
                     return self.fail(event_loop, e);
                 }
                 let Some(running) = self.running.as_mut() else { return };
-                if !minimized {
-                    if let Err(e) = running.frame(fixed) {
-                        return self.fail(event_loop, e);
-                    }
+                if minimized {
+                    // Nothing to show: poll gently until the window is restored.
+                    std::thread::sleep(std::time::Duration::from_millis(50));
+                } else if let Err(e) = running.frame(fixed) {
+                    return self.fail(event_loop, e);
                 }
                 running.window.request_redraw();
             }

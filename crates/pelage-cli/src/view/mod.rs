@@ -36,7 +36,7 @@ pub struct ViewArgs {
     /// One command per line (`#` comments): `wait SECONDS`, `frames N`, `click X Y` and `rclick X Y`
     /// (window pixels; prefix `ctrl+` to dry), `drag X0 Y0 X1 Y1` (orbit; `shift+drag` pans,
     /// `alt+drag` swings the object) and `rdrag …` (spray), `scroll LINES`, `key NAME` (f, r, t, s,
-    /// d, v, F12, Escape), `set KEY VALUE` (e.g. `set fur.layers 8`), `open MESH`, `resize W H`,
+    /// d, v, F12, Escape), `set KEY VALUE` (e.g. `set fur.layers 8`), `open MESH`, `resize W H`, `minimize`, `restore`,
     /// `screenshot FILE.png` (the window), `screenshot-scene FILE.png` (the 3D view), `exit`.
     #[arg(long, value_name = "FILE")]
     pub script: Option<PathBuf>,

@@ -13,6 +13,7 @@
 //! set wetness.evaporation 0.2   # a configuration value, as the panel sets it
 //! open mesh.obj            # open a mesh, as the panel's open button or a dropped file
 //! resize 900 640
+//! minimize / restore
 //! screenshot shot.png      # the whole window, panel included
 //! screenshot-scene scene.png    # the 3D view only
 //! exit
@@ -45,6 +46,7 @@ pub enum Command {
     },
     Open(PathBuf),
     Resize(u32, u32),
+    Minimize(bool),
     Screenshot(PathBuf),
     SceneShot(PathBuf),
     Exit,
@@ -117,6 +119,8 @@ pub fn parse(text: &str) -> Result<Vec<Command>, String> {
             "scroll" => Command::Scroll(numbers::<1>(args, line)?[0]),
             "key" if args.len() == 1 => Command::Key(args[0].to_string()),
             "set" if args.len() == 2 => Command::Set { key: args[0].to_string(), value: args[1].to_string() },
+            "minimize" => Command::Minimize(true),
+            "restore" => Command::Minimize(false),
             "open" if args.len() == 1 => Command::Open(args[0].into()),
             "resize" => {
                 let [w, h] = numbers::<2>(args, line)?;
