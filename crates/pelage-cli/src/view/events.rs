@@ -155,6 +155,11 @@ impl ApplicationHandler for App {
     fn window_event(&mut self, event_loop: &ActiveEventLoop, _: WindowId, event: WindowEvent) {
         let Some(running) = self.running.as_mut() else { return };
         let consumed = running.egui_input.on_window_event(&running.window, &event).consumed;
+        if !matches!(event, WindowEvent::RedrawRequested) {
+            // Any input wakes a still scene (the panel may have changed something).
+            running.last_activity = Instant::now();
+            running.window.request_redraw();
+        }
         match event {
             WindowEvent::CloseRequested => event_loop.exit(),
             WindowEvent::Resized(size) => running.gpu.resize(size.width, size.height),
@@ -213,7 +218,11 @@ impl ApplicationHandler for App {
                 } else if let Err(e) = running.frame(fixed) {
                     return self.fail(event_loop, e);
                 }
-                running.window.request_redraw();
+                // A still scene waits for the next event instead of redrawing the same picture;
+                // a script always runs on.
+                if fixed.is_some() || running.wants_frame() {
+                    running.window.request_redraw();
+                }
             }
             _ => {}
         }

@@ -81,8 +81,14 @@ struct Running {
     /// The 3D view's rectangle in window pixels.
     view: egui::Rect,
     last_frame: Instant,
+    /// The last input or change: the fur settles for a few seconds after it, then a still scene
+    /// stops being redrawn.
+    last_activity: Instant,
     screenshot: Option<PathBuf>,
 }
+
+/// Seconds the viewer keeps drawing after the last input, for the fur to settle.
+const SETTLE_SECONDS: f32 = 3.0;
 
 struct Player {
     commands: std::collections::VecDeque<Command>,
@@ -151,12 +157,18 @@ impl App {
             pointer: Pointer::default(),
             view: egui::Rect::NOTHING,
             last_frame: Instant::now(),
+            last_activity: Instant::now(),
             screenshot: None,
         })
     }
 }
 
 impl Running {
+    /// Whether to draw another frame now: something moves, or input came in recently.
+    fn wants_frame(&self) -> bool {
+        self.scene.is_moving() || self.last_activity.elapsed().as_secs_f32() < SETTLE_SECONDS
+    }
+
     fn pixels_per_point(&self) -> f32 {
         self.egui.pixels_per_point()
     }
@@ -252,6 +264,10 @@ impl Running {
         let mut output =
             self.egui.run_ui(input, |ui| (requests, view) = window::layout(ui, scene, panel, mask, texture));
         self.view = view;
+        // egui asks for an immediate repaint while it animates (a tooltip, a collapsing header).
+        if output.viewport_output.get(&egui::ViewportId::ROOT).is_some_and(|v| v.repaint_delay.is_zero()) {
+            self.last_activity = Instant::now();
+        }
         self.apply(requests);
         let ppp = self.pixels_per_point();
         let size = [

@@ -195,7 +195,7 @@ impl ViewerScene {
     }
 
     pub fn dry_all(&mut self) {
-        self.simulation.weather_mut().mask_mut().evaporate(f32::INFINITY, 1.0);
+        self.simulation.weather_mut().mask_mut().dry_all();
     }
 
     /// Advances time by `dt`: turntable, grab spring, rain, the strands and drying.
@@ -231,6 +231,20 @@ impl ViewerScene {
             self.simulation.weather_mut().rain_for(&self.config.wetness, dt);
         }
         self.simulation.advance(&self.assets, &self.config, dt);
+    }
+
+    /// Whether the picture keeps changing on its own: a spin, rain, a swing, wind, drying water
+    /// or a scenario. A still scene is not redrawn until something happens.
+    pub fn is_moving(&self) -> bool {
+        let g = &self.grab;
+        let c = &self.config;
+        self.turntable
+            || self.tools.raining
+            || g.velocity.length() > 1e-4 * self.assets.bounds.radius()
+            || g.target != g.position
+            || (c.dynamics.enabled && c.dynamics.wind.strength != 0.0)
+            || (self.simulation.weather().mask().is_wet() && c.wetness.evaporation > 0.0)
+            || !c.scenario.events.is_empty()
     }
 
     fn needs_new_assets(&self) -> bool {

@@ -173,6 +173,11 @@ impl WetnessMask {
         self.wet = None;
     }
 
+    /// Whether any texel is wet (so evaporation still changes the picture).
+    pub fn is_wet(&self) -> bool {
+        self.wet.is_some()
+    }
+
     /// Fraction of chart texels that are wet.
     pub fn wet_fraction(&self) -> f32 {
         let charts = self.charts.iter().filter(|&&c| c).count().max(1);
