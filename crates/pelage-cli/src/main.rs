@@ -39,6 +39,13 @@ enum Command {
     /// Measure the paper's Table 1 here (models × layers × resolutions) and the overhead ratios.
     Bench(bench::BenchArgs),
     /// Open the interactive viewer: orbit, tune every setting, splash water, rain, dry, watch it.
+    ///
+    /// Mouse over the view: left drag orbits, shift+left or middle drag pans, the wheel zooms,
+    /// alt+left drag grabs the object and swings it (the fur lags and settles); a click drops water
+    /// where it lands, a right drag sprays, ctrl+click or ctrl+right drag dries. Keys: F frame all,
+    /// R rain, T turntable, S soak all, D dry all, V vsync, F12 screenshot (pelage-TIME.png), Esc
+    /// quit. The panel holds every setting (hover for units and the paper's symbols), presets and
+    /// the Figure 7 curls; drop a mesh file on the window to open it.
     View(view::ViewArgs),
     /// Give a mesh without UVs a parameterization and save it as OBJ (loading does this
     /// automatically, every time; this does it once).

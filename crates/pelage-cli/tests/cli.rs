@@ -80,7 +80,7 @@ fn bad_input_exits_2_with_one_line() {
         (&["render", "empty.obj"], "no triangles"),
         (&["render", "garbage.obj"], "garbage.obj: the mesh has no triangles"),
         // No UVs and nothing to unwrap: every triangle is degenerate.
-        (&["render", "flat.obj"], "flat.obj"),
+        (&["render", "flat.obj"], "flat.obj: every triangle is degenerate"),
         (&["render", "--layers", "0"], "fur.layers = 0 is out of range"),
         (&["render", "--layers", "257"], "fur.layers = 257 is out of range"),
         (&["render", "--preset", "typo.toml"], "layres"),

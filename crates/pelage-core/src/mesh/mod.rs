@@ -148,7 +148,10 @@ impl Mesh {
         let keep = proper_triangles(&raw);
         mesh.dropped_triangles = keep.iter().filter(|&&k| !k).count();
         if mesh.dropped_triangles == keep.len() {
-            return Err(MeshError::Empty);
+            return Err(MeshError::Invalid(format!(
+                "every triangle is degenerate ({} with repeated corners or zero area); nothing to put fur on",
+                keep.len()
+            )));
         }
         if mesh.dropped_triangles > 0 {
             mesh.notes.push(format!(
