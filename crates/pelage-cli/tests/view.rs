@@ -77,6 +77,13 @@ screenshot-scene longer.png
 set fur.layers 4
 frames 3
 screenshot-scene fewer-layers.png
+alt+drag 300 350 420 350
+screenshot-scene swung.png
+frames 60
+screenshot-scene settled.png
+key t
+frames 3
+screenshot-scene spun.png
 minimize
 frames 2
 restore
@@ -119,6 +126,12 @@ fn a_scripted_session_splashes_tunes_resizes_and_matches_the_cli() {
     eprintln!("slider: {:.2} levels, set: {:.2}", mean(&clicked, &longer), mean(&longer, &fewer));
     assert!(mean(&clicked, &longer) > 2.0, "dragging the length slider changed nothing");
     assert!(mean(&longer, &fewer) > 2.0, "changing fur.layers changed nothing");
+    // Alt+drag swings the object; let go, it springs back and settles; the turntable key spins it.
+    let (swung, settled, spun) = (shot("swung.png"), shot("settled.png"), shot("spun.png"));
+    let (swing, back, turn) = (mean(&fewer, &swung), mean(&fewer, &settled), mean(&settled, &spun));
+    eprintln!("swing: {swing:.2} levels, back home: {back:.2}, turntable: {turn:.2}");
+    assert!(swing > 4.0 && back < 2.0, "alt+drag: swing {swing:.2}, two seconds after letting go {back:.2}");
+    assert!(turn > 2.0, "the turntable did not turn");
     assert_eq!(rgba(&dir.join("resized.png")).dimensions(), (820, 600));
 
     // The viewer's scene is the CLI's render of the same configuration: the view is 700×700.

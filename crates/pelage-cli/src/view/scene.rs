@@ -27,6 +27,28 @@ struct Grab {
     velocity: Vec3,
 }
 
+impl Grab {
+    /// Angular frequency of the spring: the object follows the pointer within about a quarter
+    /// second, with no overshoot.
+    const OMEGA: f32 = std::f32::consts::TAU * 2.0;
+
+    /// Advances the critically damped spring towards the target in closed form (stable for any
+    /// frame time, even a CPU renderer's half second) and returns the mean acceleration over the
+    /// step, which the strands feel.
+    fn follow(&mut self, dt: f32) -> Vec3 {
+        if dt <= 0.0 {
+            return Vec3::ZERO;
+        }
+        let w = Self::OMEGA;
+        let (e0, v0) = (self.position - self.target, self.velocity);
+        let b = v0 + e0 * w;
+        let decay = (-w * dt).exp();
+        self.position = self.target + (e0 + b * dt) * decay;
+        self.velocity = (v0 - b * w * dt) * decay;
+        (self.velocity - v0) / dt
+    }
+}
+
 pub struct ViewerScene {
     pub config: Config,
     /// The configuration the assets were built with: some changes need new assets.
@@ -220,13 +242,8 @@ impl ViewerScene {
         manual.angular_acceleration = (speed - manual.angular_speed) / dt.max(1e-3);
         manual.angular_speed = speed;
         manual.angle = (manual.angle + speed * dt) % std::f32::consts::TAU;
-        // Critically damped spring, 4 Hz: the object follows the pointer with a smooth swing.
-        let g = &mut self.grab;
-        let k = (std::f32::consts::TAU * 4.0).powi(2);
-        let acceleration = (g.target - g.position) * k - g.velocity * 2.0 * k.sqrt();
-        g.velocity += acceleration * dt;
-        g.position += g.velocity * dt;
-        self.simulation.manual = ManualMotion { translation: g.position, acceleration, ..manual };
+        let acceleration = self.grab.follow(dt);
+        self.simulation.manual = ManualMotion { translation: self.grab.position, acceleration, ..manual };
         if self.tools.raining {
             self.simulation.weather_mut().rain_for(&self.config.wetness, dt);
         }
@@ -272,5 +289,24 @@ impl ViewerScene {
     /// The last drawn scene as RGBA8.
     pub fn read(&self, ctx: &GpuContext) -> Result<Vec<u8>, String> {
         self.offscreen.read(ctx)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_grab_spring_returns_home_without_overshoot_at_any_frame_time() {
+        for dt in [1.0 / 60.0, 1.0 / 30.0, 0.5] {
+            let mut grab = Grab { position: Vec3::X, ..Default::default() };
+            let mut closest = f32::MAX;
+            for _ in 0..(3.0 / dt) as usize {
+                grab.follow(dt);
+                assert!(grab.position.x >= -1e-6, "overshoot at dt {dt}: {}", grab.position.x);
+                closest = closest.min(grab.position.x);
+            }
+            assert!(closest < 1e-3, "dt {dt}: still {closest} away after 3 s");
+        }
     }
 }
