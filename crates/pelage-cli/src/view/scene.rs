@@ -238,10 +238,12 @@ impl ViewerScene {
         }
         let dt = dt.clamp(0.0, 0.1);
         let mut manual = self.simulation.manual;
-        let speed = if self.turntable { self.turntable_speed.to_radians() } else { 0.0 };
-        manual.angular_acceleration = (speed - manual.angular_speed) / dt.max(1e-3);
+        // The turntable eases to its speed (time constant 0.4 s): a step would jolt the fur.
+        let target = if self.turntable { self.turntable_speed.to_radians() } else { 0.0 };
+        let speed = target + (manual.angular_speed - target) * (-dt / 0.4).exp();
+        manual.angular_acceleration = if dt > 0.0 { (speed - manual.angular_speed) / dt } else { 0.0 };
+        manual.angle = (manual.angle + (speed + manual.angular_speed) * 0.5 * dt) % std::f32::consts::TAU;
         manual.angular_speed = speed;
-        manual.angle = (manual.angle + speed * dt) % std::f32::consts::TAU;
         let acceleration = self.grab.follow(dt);
         self.simulation.manual = ManualMotion { translation: self.grab.position, acceleration, ..manual };
         if self.tools.raining {
