@@ -34,14 +34,18 @@ fn triangle_uv_derivatives(p: [Vec3; 3], t: [Vec2; 3]) -> Option<(Vec3, Vec3)> {
 }
 
 /// Per-vertex unit tangent u and bitangent v, orthogonal to the normal; v keeps the UV handedness.
+/// Vertices with the same `group` (seam copies of one position) get one frame, summed over all
+/// their triangles: the curl offset φ(h) is built from it, so shells stay closed across UV seams.
 pub fn tangent_frames(
     positions: &[Vec3],
     normals: &[Vec3],
     uvs: &[Vec2],
     indices: &[u32],
+    group: &[u32],
 ) -> (Vec<Vec3>, Vec<Vec3>) {
-    let mut tan = vec![Vec3::ZERO; positions.len()];
-    let mut bit = vec![Vec3::ZERO; positions.len()];
+    let groups = group.iter().max().map_or(0, |&g| g as usize + 1);
+    let mut tan = vec![Vec3::ZERO; groups];
+    let mut bit = vec![Vec3::ZERO; groups];
     for tri in triangles(indices) {
         let p = tri.map(|i| positions[i as usize]);
         let Some((du, dv)) = triangle_uv_derivatives(p, tri.map(|i| uvs[i as usize])) else {
@@ -49,13 +53,14 @@ pub fn tangent_frames(
         };
         let area = 0.5 * (p[1] - p[0]).cross(p[2] - p[0]).length();
         for i in tri {
-            tan[i as usize] += du.normalize_or_zero() * area;
-            bit[i as usize] += dv.normalize_or_zero() * area;
+            tan[group[i as usize] as usize] += du.normalize_or_zero() * area;
+            bit[group[i as usize] as usize] += dv.normalize_or_zero() * area;
         }
     }
     let mut tangents = Vec::with_capacity(positions.len());
     let mut bitangents = Vec::with_capacity(positions.len());
-    for ((&n, t), b) in normals.iter().zip(tan).zip(bit) {
+    for (&n, &g) in normals.iter().zip(group) {
+        let (t, b) = (tan[g as usize], bit[g as usize]);
         let u = (t - n * n.dot(t)).try_normalize().unwrap_or_else(|| n.any_orthonormal_vector());
         let sign = if n.cross(u).dot(b) < 0.0 { -1.0 } else { 1.0 };
         tangents.push(u);
@@ -103,13 +108,13 @@ mod tests {
         let p = [Vec3::ZERO, Vec3::new(2.0, 0.0, 0.0), Vec3::new(0.0, 0.0, -3.0)];
         let uv = [Vec2::ZERO, Vec2::X, Vec2::Y];
         let n = vec![Vec3::Y; 3];
-        let (t, b) = tangent_frames(&p, &n, &uv, &[0, 1, 2]);
+        let (t, b) = tangent_frames(&p, &n, &uv, &[0, 1, 2], &[0, 1, 2]);
         assert!((t[0] - Vec3::X).length() < 1e-6);
         assert!((b[0] - Vec3::NEG_Z).length() < 1e-6);
         assert!(t[0].dot(n[0]).abs() < 1e-6 && b[0].dot(t[0]).abs() < 1e-6);
         // Mirrored UVs flip the bitangent, not the tangent.
         let mirrored = [Vec2::ZERO, Vec2::X, Vec2::NEG_Y];
-        let (t2, b2) = tangent_frames(&p, &n, &mirrored, &[0, 1, 2]);
+        let (t2, b2) = tangent_frames(&p, &n, &mirrored, &[0, 1, 2], &[0, 1, 2]);
         assert!((t2[0] - Vec3::X).length() < 1e-6 && (b2[0] - Vec3::Z).length() < 1e-6);
         let s = uv_stretch(&p, &uv, &[0, 1, 2]);
         assert!((s - Vec2::new(2.0, 3.0)).length() < 1e-5, "{s}");

@@ -178,7 +178,8 @@ impl Mesh {
             });
             mesh.indices.push(vertex);
         }
-        let (tangents, bitangents) = tangent_frames(&mesh.positions, &mesh.normals, &mesh.uvs, &mesh.indices);
+        let (tangents, bitangents) =
+            tangent_frames(&mesh.positions, &mesh.normals, &mesh.uvs, &mesh.indices, &mesh.source_position);
         mesh.tangents = tangents;
         mesh.bitangents = bitangents;
         Ok(mesh)

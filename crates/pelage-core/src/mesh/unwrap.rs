@@ -217,14 +217,15 @@ mod tests {
         assert_eq!(report.overlapping_texels, 0, "{}", report.summary());
         assert!(report.charts >= 1 && report.utilization > 0.2, "{}", report.summary());
         assert!(report.stretch >= 1.0 && report.stretch < 1.5, "{}", report.summary());
-        // Seam copies of one position share a normal, so shells stay closed across chart seams.
+        // Seam copies of one position share the whole frame (normal for β, tangent and bitangent
+        // for the curl φ), so shells stay closed across chart seams.
         let mesh = Mesh::from_raw(raw).unwrap();
-        let mut normal_of = std::collections::HashMap::new();
+        let mut frame_of = std::collections::HashMap::new();
         for (v, &p) in mesh.source_position.iter().enumerate() {
-            let n = *normal_of.entry(p).or_insert(mesh.normals[v]);
-            assert_eq!(n, mesh.normals[v]);
+            let frame = (mesh.normals[v], mesh.tangents[v], mesh.bitangents[v]);
+            assert_eq!(*frame_of.entry(p).or_insert(frame), frame);
         }
-        assert!(mesh.positions.len() > normal_of.len(), "the unwrap cut seams");
+        assert!(mesh.positions.len() > frame_of.len(), "the unwrap cut seams");
     }
 
     #[test]
