@@ -20,8 +20,13 @@ pub struct FurResources {
 }
 
 fn mesh_vertices(mesh: &Mesh) -> Vec<MeshVertex> {
+    let mut first_copy = std::collections::HashMap::new();
+    for (v, &p) in mesh.source_position.iter().enumerate() {
+        first_copy.entry(p).or_insert(v);
+    }
     (0..mesh.positions.len())
         .map(|i| MeshVertex {
+            wet_uv: mesh.uvs[first_copy[&mesh.source_position[i]]].to_array(),
             position: mesh.positions[i].to_array(),
             normal: mesh.normals[i].to_array(),
             tangent: mesh.tangents[i].to_array(),
@@ -232,5 +237,24 @@ impl FurResources {
         pass.set_vertex_buffer(0, self.vertex_buffer.slice(..));
         pass.set_vertex_buffer(1, self.strand_buffer.slice(..));
         pass.set_index_buffer(self.index_buffer.slice(..), wgpu::IndexFormat::Uint32);
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn seam_copies_read_wetness_at_one_uv() {
+        let mesh = pelage_core::mesh::torus(&Default::default()).unwrap();
+        let vertices = mesh_vertices(&mesh);
+        let mut seen = std::collections::HashMap::new();
+        let mut seam_copies = 0;
+        for (v, &p) in vertices.iter().zip(&mesh.source_position) {
+            let first = *seen.entry(p).or_insert(v);
+            assert_eq!(first.wet_uv, v.wet_uv, "copies of position {p} read wetness at different UVs");
+            seam_copies += usize::from(first.uv != v.uv);
+        }
+        assert!(seam_copies > 0, "the torus has seam copies with their own UVs");
     }
 }

@@ -132,6 +132,9 @@ gpu_struct! {
         tangent: [f32; 3],
         bitangent: [f32; 3],
         uv: [f32; 2],
+        /// The UV of the position's first seam copy: every copy reads its wetness ρ (which
+        /// straightens curls) there, so curly wet fur stays closed across UV seams.
+        wet_uv: [f32; 2],
     }
 }
 
@@ -143,9 +146,10 @@ gpu_struct! {
     }
 }
 
-pub const MESH_VERTEX_ATTRIBUTES: [wgpu::VertexAttribute; 5] =
-    wgpu::vertex_attr_array![0 => Float32x3, 1 => Float32x3, 2 => Float32x3, 3 => Float32x3, 4 => Float32x2];
-pub const STRAND_VERTEX_ATTRIBUTES: [wgpu::VertexAttribute; 1] = wgpu::vertex_attr_array![5 => Float32x3];
+pub const MESH_VERTEX_ATTRIBUTES: [wgpu::VertexAttribute; 6] = wgpu::vertex_attr_array![
+    0 => Float32x3, 1 => Float32x3, 2 => Float32x3, 3 => Float32x3, 4 => Float32x2, 5 => Float32x2
+];
+pub const STRAND_VERTEX_ATTRIBUTES: [wgpu::VertexAttribute; 1] = wgpu::vertex_attr_array![6 => Float32x3];
 
 pub fn mesh_vertex_layout() -> wgpu::VertexBufferLayout<'static> {
     wgpu::VertexBufferLayout {

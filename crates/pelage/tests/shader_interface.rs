@@ -78,4 +78,21 @@ fn vertex_attributes_match_the_structs() {
     let fields: Vec<u64> = MeshVertex::FIELDS.iter().map(|&(_, o)| o as u64).collect();
     assert_eq!(offsets, fields);
     assert_eq!(STRAND_VERTEX_ATTRIBUTES[0].offset, StrandVertex::FIELDS[0].1 as u64);
+    // And their shader locations must be the WGSL structs' @location, member by member.
+    let module = module("shells", PASS_SHADERS[1].1);
+    for (name, attributes) in
+        [("MeshVertex", &MESH_VERTEX_ATTRIBUTES[..]), ("StrandVertex", &STRAND_VERTEX_ATTRIBUTES)]
+    {
+        let ty = module.types.iter().find(|(_, t)| t.name.as_deref() == Some(name)).unwrap().1;
+        let naga::TypeInner::Struct { members, .. } = &ty.inner else { panic!("{name} is not a struct") };
+        let wgsl: Vec<u32> = members
+            .iter()
+            .map(|m| match m.binding {
+                Some(naga::Binding::Location { location, .. }) => location,
+                _ => panic!("{name}: a member without @location"),
+            })
+            .collect();
+        let rust: Vec<u32> = attributes.iter().map(|a| a.shader_location).collect();
+        assert_eq!(wgsl, rust, "{name}: WGSL @locations (left) vs the Rust attribute list (right)");
+    }
 }

@@ -41,11 +41,12 @@ struct MeshVertex {
     @location(2) tangent: vec3<f32>,
     @location(3) bitangent: vec3<f32>,
     @location(4) uv: vec2<f32>,
+    @location(5) wet_uv: vec2<f32>,
 }
 
 // Per-vertex strand state from the dynamics: p − p0, the tip's displacement from rest.
 struct StrandVertex {
-    @location(5) tip_delta: vec3<f32>,
+    @location(6) tip_delta: vec3<f32>,
 }
 
 @group(0) @binding(BINDING_VIEW) var<uniform> view: ViewUniforms;

@@ -22,7 +22,7 @@ fn vs_shell(v: MeshVertex, s: StrandVertex, @builtin(instance_index) layer: u32)
     var offset = beta(h, frame);
     var tangent = normalize(beta_derivative(h, frame));
     if SHADING_MODE == SHADING_FULL {
-        let rho = vertex_wetness(v.uv);
+        let rho = vertex_wetness(v.wet_uv);
         offset = vertex_offset(h, frame, rho);
         tangent = strand_tangent(h, frame, rho);
     }
