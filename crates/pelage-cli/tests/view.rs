@@ -132,7 +132,14 @@ fn a_scripted_session_splashes_tunes_resizes_and_matches_the_cli() {
     eprintln!("swing: {swing:.2} levels, back home: {back:.2}, turntable: {turn:.2}");
     assert!(swing > 4.0 && back < 2.0, "alt+drag: swing {swing:.2}, two seconds after letting go {back:.2}");
     assert!(turn > 2.0, "the turntable did not turn");
-    assert_eq!(rgba(&dir.join("resized.png")).dimensions(), (820, 600));
+    let resized = rgba(&dir.join("resized.png"));
+    assert_eq!(resized.dimensions(), (820, 600));
+    // New layers rebuilt the fur, and the water stayed: the mask thumbnail still shows it.
+    let wet = (8..168).flat_map(|x| (432..592).map(move |y| (x, y))).filter(|&(x, y)| {
+        let p = resized.get_pixel(x, y).0;
+        p[2] > 150 && p[0] < 100
+    });
+    assert!(wet.count() > 20, "the droplet was lost when the fur was rebuilt");
 
     // The viewer's scene is the CLI's render of the same configuration: the view is 700×700.
     ok(pelage(&["render", "-o", "cli.png", "--width", "700", "--height", "700"], &dir));

@@ -62,6 +62,8 @@ pub struct ViewerScene {
     /// Camera around the mesh centre; `pan` moves the point looked at.
     pub camera: CameraConfig,
     pan: Vec3,
+    /// The user zoomed or panned: a resize keeps their view instead of framing the object.
+    zoomed: bool,
     pub tools: WaterTools,
     pub turntable: bool,
     /// Turntable speed, degrees per second.
@@ -103,6 +105,7 @@ impl ViewerScene {
             offscreen,
             camera,
             pan: Vec3::ZERO,
+            zoomed: false,
             tools: WaterTools { radius: 0.08, wetness: 0.8, raining: false },
             turntable: false,
             turntable_speed: 45.0,
@@ -121,11 +124,36 @@ impl ViewerScene {
 
     /// Replaces the scene with a mesh (and configuration); on failure the current one stays and
     /// the error is kept for the window to show.
-    pub fn open(&mut self, ctx: &GpuContext, mesh_path: Option<PathBuf>, config: Config) {
+    pub fn open(&mut self, ctx: &GpuContext, mesh_path: Option<PathBuf>, config: Config) -> bool {
         let size = self.size();
         match ViewerScene::new(ctx, mesh_path, config, size) {
-            Ok(scene) => *self = scene,
-            Err(e) => self.error = Some(e),
+            Ok(mut scene) => {
+                // The tools and the turntable are the user's, not the mesh's.
+                std::mem::swap(&mut scene.tools, &mut self.tools);
+                (scene.turntable, scene.turntable_speed) = (self.turntable, self.turntable_speed);
+                *self = scene;
+                true
+            }
+            Err(e) => {
+                self.error = Some(e);
+                false
+            }
+        }
+    }
+
+    /// New assets for the same mesh (layers, fur texture, mask size … changed): the view, the
+    /// water (when the mask keeps its size), the swing and the turntable's angle carry over.
+    fn rebuild(&mut self, ctx: &GpuContext) {
+        let water = self.simulation.weather().mask().texels().to_vec();
+        let manual = self.simulation.manual;
+        let view = (self.camera.clone(), self.pan, self.zoomed, std::mem::take(&mut self.grab));
+        if self.open(ctx, self.mesh_path.clone(), self.config.clone()) {
+            let mask = self.simulation.weather_mut().mask_mut();
+            if mask.texels().len() == water.len() {
+                let _ = mask.load_texels(water);
+            }
+            self.simulation.manual = manual;
+            (self.camera, self.pan, self.zoomed, self.grab) = view;
         }
     }
 
@@ -136,6 +164,10 @@ impl ViewerScene {
     pub fn resize(&mut self, ctx: &GpuContext, size: [u32; 2]) {
         if size != self.size() && size[0] > 0 && size[1] > 0 {
             self.offscreen.resize(ctx, size[0], size[1]);
+            // Until the user zooms or pans, the whole object stays framed at any window shape.
+            if !self.zoomed {
+                self.frame_all();
+            }
         }
     }
 
@@ -150,6 +182,7 @@ impl ViewerScene {
         );
         self.camera.distance = Some(framed.eye.distance(framed.target));
         self.pan = Vec3::ZERO;
+        self.zoomed = false;
     }
 
     fn aspect(&self) -> f32 {
@@ -172,6 +205,7 @@ impl ViewerScene {
     }
 
     pub fn pan(&mut self, delta: Vec2) {
+        self.zoomed = true;
         let camera = self.view_camera();
         let forward = (camera.target - camera.eye).normalize();
         let right = forward.cross(Vec3::Y).normalize_or(Vec3::X);
@@ -184,16 +218,18 @@ impl ViewerScene {
     /// Wheel lines: positive moves closer.
     pub fn zoom(&mut self, lines: f32) {
         let radius = self.assets.bounds.radius();
+        self.zoomed = true;
         let d = self.camera.distance.unwrap_or(radius * 3.0) * 0.9f32.powf(lines);
         self.camera.distance = Some(d.clamp(radius * 0.05, radius * 50.0));
     }
 
     /// Moves the grab target by a pointer delta (pixels), in the view plane.
     pub fn swing(&mut self, delta: Vec2) {
-        let before = self.pan;
+        // The view-plane step of a pan, applied to the grab target instead of the camera.
+        let (pan, zoomed) = (self.pan, self.zoomed);
         self.pan(-delta);
-        self.grab.target += self.pan - before;
-        self.pan = before;
+        self.grab.target += self.pan - pan;
+        (self.pan, self.zoomed) = (pan, zoomed);
     }
 
     pub fn release_grab(&mut self) {
@@ -230,10 +266,7 @@ impl ViewerScene {
             }
         }
         if self.needs_new_assets() {
-            let (path, config) = (self.mesh_path.clone(), self.config.clone());
-            let camera = (self.camera.clone(), self.pan);
-            self.open(ctx, path, config);
-            (self.camera, self.pan) = camera;
+            self.rebuild(ctx);
             self.built = self.config.clone();
         }
         let dt = dt.clamp(0.0, 0.1);
