@@ -1,6 +1,7 @@
 //! `pelage view`: a window on the same render path as the CLI, with a panel for every setting,
 //! water under the mouse, and a script mode that replays input for tests.
 
+mod advanced;
 mod input;
 mod panel;
 mod scene;
@@ -133,7 +134,10 @@ impl App {
         let window =
             Arc::new(event_loop.create_window(attributes).map_err(|e| format!("cannot open a window: {e}"))?);
         let gpu = window::Gpu::new(window.clone(), event_loop.owned_display_handle())?;
-        let panel = PanelState::new(mesh.as_ref());
+        let mut panel = PanelState::new(mesh.as_ref());
+        let shown = |p: &Option<PathBuf>| p.as_ref().map(|p| p.display().to_string()).unwrap_or_default();
+        (panel.color_field, panel.image_field) =
+            (shown(&config.fur.color_texture), shown(&config.wetness.image));
         let view = [w.saturating_sub(panel::PANEL_WIDTH as u32).max(1), h];
         let scene = ViewerScene::new(&gpu.ctx, mesh, config, view)?;
         let egui = egui::Context::default();

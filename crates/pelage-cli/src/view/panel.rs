@@ -6,6 +6,7 @@ use std::path::PathBuf;
 use egui::{Color32, RichText, Ui};
 use pelage::Config;
 
+use super::advanced;
 use super::scene::ViewerScene;
 
 /// What the panel asks the window to do, beyond editing the scene.
@@ -27,6 +28,9 @@ pub struct PanelState {
     pub frame_ms: std::collections::VecDeque<f32>,
     pub vsync: bool,
     pub message: Option<String>,
+    /// Path fields of the advanced group: the colour texture and the wetness image.
+    pub color_field: String,
+    pub image_field: String,
 }
 
 /// Colour of the frame-time bars (plain rectangles, so a screenshot shows exactly this colour).
@@ -53,6 +57,8 @@ impl PanelState {
             frame_ms: Default::default(),
             vsync: true,
             message: None,
+            color_field: String::new(),
+            image_field: String::new(),
         }
     }
 
@@ -64,11 +70,23 @@ impl PanelState {
     }
 }
 
-fn slider(ui: &mut Ui, label: &str, value: &mut f32, range: std::ops::RangeInclusive<f32>, tip: &str) {
+pub(super) fn slider(
+    ui: &mut Ui,
+    label: &str,
+    value: &mut f32,
+    range: std::ops::RangeInclusive<f32>,
+    tip: &str,
+) {
     ui.add(egui::Slider::new(value, range).text(label)).on_hover_text(tip);
 }
 
-fn slider_u32(ui: &mut Ui, label: &str, value: &mut u32, range: std::ops::RangeInclusive<u32>, tip: &str) {
+pub(super) fn slider_u32(
+    ui: &mut Ui,
+    label: &str,
+    value: &mut u32,
+    range: std::ops::RangeInclusive<u32>,
+    tip: &str,
+) {
     ui.add(egui::Slider::new(value, range).text(label)).on_hover_text(tip);
 }
 
@@ -213,99 +231,6 @@ fn camera(ui: &mut Ui, scene: &mut ViewerScene) {
     }
 }
 
-/// The settings most sessions leave alone: numerics, seeds, sizes, the torus and the unwrap.
-fn advanced(ui: &mut Ui, c: &mut Config) {
-    use pelage::core::shells::ControlPoint;
-    ui.horizontal(|ui| {
-        ui.radio_value(&mut c.fur.control_point, ControlPoint::Midpoint, "midpoint")
-            .on_hover_text("Bézier control point p_root + ½L0·n (SPEC): even layers");
-        ui.radio_value(&mut c.fur.control_point, ControlPoint::Literal, "literal p0")
-            .on_hover_text("The paper's p0: layers bunch towards the tip");
-    });
-    ui.horizontal(|ui| {
-        ui.radio_value(&mut c.output.msaa, 1, "1 sample");
-        ui.radio_value(&mut c.output.msaa, 4, "4× MSAA").on_hover_text("Multisampling of the 3D view");
-    });
-    let d = &mut c.dynamics;
-    slider(ui, "substep", &mut d.substep, 0.001..=0.05, "Fixed simulation step h, seconds");
-    slider(ui, "settle", &mut d.settle, 0.0..=10.0, "Seconds the fur settles before the first frame");
-    slider(
-        ui,
-        "gust scale",
-        &mut d.wind.gust_scale,
-        0.01..=10.0,
-        "Size of a gust over the surface, mesh radii",
-    );
-    ui.add(egui::DragValue::new(&mut d.wind.seed).prefix("wind seed "));
-    let w = &mut c.wetness;
-    slider_u32(
-        ui,
-        "mask size",
-        &mut w.mask_size,
-        16..=1024,
-        "Edge of the wetness mask, texels (the paper: 256)",
-    );
-    slider(
-        ui,
-        "rain: smallest drop",
-        &mut w.rain.radius[0],
-        0.0..=0.5,
-        "Rain drop radius range, fraction of the mesh radius",
-    );
-    slider(
-        ui,
-        "rain: largest drop",
-        &mut w.rain.radius[1],
-        0.0..=0.5,
-        "Rain drop radius range, fraction of the mesh radius",
-    );
-    slider(ui, "rain: driest drop", &mut w.rain.wetness[0], 0.0..=1.0, "Rain drop wetness range ρ");
-    slider(ui, "rain: wettest drop", &mut w.rain.wetness[1], 0.0..=1.0, "Rain drop wetness range ρ");
-    ui.add(egui::DragValue::new(&mut w.rain.seed).prefix("rain seed "));
-    slider(
-        ui,
-        "start: rain seconds",
-        &mut w.initial_rain,
-        0.0..=10.0,
-        "Seconds of rain before the start (applies on reopen)",
-    );
-    slider(
-        ui,
-        "start: soak",
-        &mut w.initial_soak,
-        0.0..=1.0,
-        "ρ everything is soaked to at the start (applies on reopen)",
-    );
-    let t = &mut c.torus;
-    slider(ui, "torus R", &mut t.major_radius, 0.1..=5.0, "Default mesh: major radius");
-    slider(ui, "torus r", &mut t.minor_radius, 0.05..=2.0, "Default mesh: minor radius");
-    slider_u32(ui, "torus segments", &mut t.major_segments, 3..=400, "Around the ring");
-    slider_u32(ui, "torus rings", &mut t.minor_segments, 3..=300, "Around the tube");
-    let u = &mut c.unwrap;
-    slider_u32(
-        ui,
-        "unwrap page",
-        &mut u.page_size,
-        64..=4096,
-        "Atlas the charts of a mesh without UVs are packed for, texels",
-    );
-    slider_u32(ui, "unwrap padding", &mut u.padding, 0..=16, "Texels between charts in that atlas");
-    slider(
-        ui,
-        "unwrap chart angle",
-        &mut u.max_chart_angle,
-        5.0..=89.0,
-        "Largest angle between a face and its chart, degrees",
-    );
-    slider(
-        ui,
-        "unwrap distortion",
-        &mut u.max_area_distortion,
-        1.0..=20.0,
-        "Largest area distortion before a chart is split",
-    );
-}
-
 fn frame_graph(ui: &mut Ui, state: &PanelState) {
     let latest = state.frame_ms.back().copied().unwrap_or(0.0);
     ui.label(format!("{:.1} ms  ·  {:.1} fps", latest, 1000.0 / latest.max(1e-3)));
@@ -384,7 +309,8 @@ pub fn show(
                 .show(ui, |ui| wetness(ui, scene));
             egui::CollapsingHeader::new("Shading").show(ui, |ui| shading(ui, &mut scene.config));
             egui::CollapsingHeader::new("Camera").show(ui, |ui| camera(ui, scene));
-            egui::CollapsingHeader::new("Advanced").show(ui, |ui| advanced(ui, &mut scene.config));
+            egui::CollapsingHeader::new("Advanced")
+                .show(ui, |ui| advanced::show(ui, &mut scene.config, state));
         });
     });
     if let Some(mask) = mask {
