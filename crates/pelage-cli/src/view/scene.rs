@@ -1,13 +1,13 @@
 //! What the viewer shows and changes: the configuration, the furry mesh, its simulation and an
 //! offscreen renderer (the CLI's render path), the orbit camera, and the water tools.
 
-use std::path::{Path, PathBuf};
+use std::path::PathBuf;
 
 use pelage::core::camera::CameraConfig;
 use pelage::core::dynamics::{FurSimulation, ManualMotion};
 use pelage::core::wetness::soak;
 use pelage::glam::{Vec2, Vec3};
-use pelage::{Camera, Config, FurAssets, GpuContext, OffscreenRenderer};
+use pelage::{Camera, Config, FurAssets, GpuContext, Mesh, OffscreenRenderer};
 
 /// The water tools' settings, from the panel.
 pub struct WaterTools {
@@ -73,19 +73,26 @@ pub struct ViewerScene {
     pub error: Option<String>,
 }
 
-fn load(path: Option<&Path>, config: &Config) -> Result<FurAssets, String> {
-    let mesh = crate::scene::load_mesh(path, config)?;
-    FurAssets::prepare(mesh, config).map_err(|e| e.to_string())
-}
-
 impl ViewerScene {
+    /// Loads the mesh (the torus when there is no path) and builds a scene of `size` pixels.
     pub fn new(
         ctx: &GpuContext,
         mesh_path: Option<PathBuf>,
         config: Config,
         size: [u32; 2],
     ) -> Result<ViewerScene, String> {
-        let assets = load(mesh_path.as_deref(), &config)?;
+        let mesh = crate::scene::load_mesh(mesh_path.as_deref(), &config)?;
+        ViewerScene::with_mesh(ctx, mesh, mesh_path, config, size)
+    }
+
+    fn with_mesh(
+        ctx: &GpuContext,
+        mesh: Mesh,
+        mesh_path: Option<PathBuf>,
+        config: Config,
+        size: [u32; 2],
+    ) -> Result<ViewerScene, String> {
+        let assets = FurAssets::prepare(mesh, &config).map_err(|e| e.to_string())?;
         let mut scene_config = config.clone();
         (scene_config.output.width, scene_config.output.height) = (size[0].max(1), size[1].max(1));
         let offscreen = OffscreenRenderer::new(ctx, &assets, &scene_config)?;
@@ -125,10 +132,15 @@ impl ViewerScene {
     /// Replaces the scene with a mesh (and configuration); on failure the current one stays and
     /// the error is kept for the window to show.
     pub fn open(&mut self, ctx: &GpuContext, mesh_path: Option<PathBuf>, config: Config) -> bool {
-        let size = self.size();
-        match ViewerScene::new(ctx, mesh_path, config, size) {
+        let scene = ViewerScene::new(ctx, mesh_path, config, self.size());
+        self.replace(scene)
+    }
+
+    /// Takes a newly built scene, keeping the user's tools and turntable; keeps the error if the
+    /// build failed.
+    fn replace(&mut self, built: Result<ViewerScene, String>) -> bool {
+        match built {
             Ok(mut scene) => {
-                // The tools and the turntable are the user's, not the mesh's.
                 std::mem::swap(&mut scene.tools, &mut self.tools);
                 (scene.turntable, scene.turntable_speed) = (self.turntable, self.turntable_speed);
                 *self = scene;
@@ -141,20 +153,29 @@ impl ViewerScene {
         }
     }
 
-    /// New assets for the same mesh (layers, fur texture, mask size … changed): the view, the
-    /// water (when the mask keeps its size), the swing and the turntable's angle carry over.
+    /// New assets (layers, fur texture, mask size … changed) for the mesh already loaded — read
+    /// again only when the torus or the unwrap settings changed. The view, the water (when the
+    /// mask keeps its size), the swing and the turntable's angle carry over.
     fn rebuild(&mut self, ctx: &GpuContext) {
+        let (path, config, size) = (self.mesh_path.clone(), self.config.clone(), self.size());
+        let built = if config.torus != self.built.torus || config.unwrap != self.built.unwrap {
+            ViewerScene::new(ctx, path, config, size)
+        } else {
+            ViewerScene::with_mesh(ctx, self.assets.mesh.clone(), path, config, size)
+        };
         let water = self.simulation.weather().mask().texels().to_vec();
-        let manual = self.simulation.manual;
-        let view = (self.camera.clone(), self.pan, self.zoomed, std::mem::take(&mut self.grab));
-        if self.open(ctx, self.mesh_path.clone(), self.config.clone()) {
+        let (manual, camera, pan, zoomed) =
+            (self.simulation.manual, self.camera.clone(), self.pan, self.zoomed);
+        let grab = std::mem::take(&mut self.grab);
+        if self.replace(built) {
             let mask = self.simulation.weather_mut().mask_mut();
             if mask.texels().len() == water.len() {
                 let _ = mask.load_texels(water);
             }
             self.simulation.manual = manual;
-            (self.camera, self.pan, self.zoomed, self.grab) = view;
+            (self.camera, self.pan, self.zoomed) = (camera, pan, zoomed);
         }
+        self.grab = grab;
     }
 
     pub fn size(&self) -> [u32; 2] {

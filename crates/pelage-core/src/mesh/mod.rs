@@ -190,8 +190,7 @@ impl Mesh {
     }
 
     pub fn bounds(&self) -> Bounds {
-        let init = Bounds { min: Vec3::splat(f32::MAX), max: Vec3::splat(f32::MIN) };
-        self.positions.iter().fold(init, |b, &p| Bounds { min: b.min.min(p), max: b.max.max(p) })
+        Bounds::of(&self.positions)
     }
 }
 
