@@ -75,8 +75,9 @@ struct Running {
     scene: ViewerScene,
     egui: egui::Context,
     egui_input: egui_winit::State,
-    scene_texture: Option<egui::TextureId>,
-    mask: Option<egui::TextureHandle>,
+    /// The egui texture showing the scene, and the picture it is bound to.
+    scene_texture: Option<(egui::TextureId, wgpu::TextureView)>,
+    mask: window::MaskThumbnail,
     panel: PanelState,
     pointer: Pointer,
     /// The 3D view's rectangle in window pixels.
@@ -156,7 +157,7 @@ impl App {
             egui,
             egui_input,
             scene_texture: None,
-            mask: None,
+            mask: window::MaskThumbnail::default(),
             panel,
             pointer: Pointer::default(),
             view: egui::Rect::NOTHING,
@@ -263,7 +264,7 @@ impl Running {
         let input = self.egui_input.take_egui_input(&self.window);
         let mut requests = PanelRequests::default();
         let mut view = self.view;
-        let texture = self.scene_texture;
+        let texture = self.scene_texture.as_ref().map(|(id, _)| *id);
         let (scene, panel, mask) = (&mut self.scene, &mut self.panel, &mut self.mask);
         let mut output =
             self.egui.run_ui(input, |ui| (requests, view) = window::layout(ui, scene, panel, mask, texture));
@@ -282,7 +283,7 @@ impl Running {
         let drawn = Instant::now();
         self.scene.draw(&self.gpu.ctx)?;
         self.panel.record_frame(drawn.elapsed().as_secs_f32() * 1000.0);
-        self.scene_texture = Some(self.gpu.scene_texture(&self.scene, self.scene_texture));
+        self.gpu.show_picture(self.scene.picture(), &mut self.scene_texture);
         self.egui_input.handle_platform_output(&self.window, std::mem::take(&mut output.platform_output));
         let shot = self.screenshot.take();
         self.gpu.paint(&self.egui, output, shot.as_deref())?;

@@ -285,7 +285,7 @@ pub fn show(
     root: &mut Ui,
     scene: &mut ViewerScene,
     state: &mut PanelState,
-    mask: Option<&egui::TextureHandle>,
+    mask: &egui::TextureHandle,
 ) -> PanelRequests {
     let mut requests = PanelRequests::default();
     egui::Panel::right("pelage-panel").resizable(false).exact_size(PANEL_WIDTH).show(root, |ui| {
@@ -313,13 +313,11 @@ pub fn show(
                 .show(ui, |ui| advanced::show(ui, &mut scene.config, state));
         });
     });
-    if let Some(mask) = mask {
-        egui::Area::new(egui::Id::unique("wetness-mask"))
-            .anchor(egui::Align2::LEFT_BOTTOM, egui::vec2(8.0, -8.0))
-            .show(root.ctx(), |ui| {
-                ui.add(egui::Image::new(mask).fit_to_exact_size(egui::vec2(MASK_SIZE, MASK_SIZE)))
-                    .on_hover_text("Wetness mask: dry black, wet blue");
-            });
-    }
+    egui::Area::new(egui::Id::unique("wetness-mask"))
+        .anchor(egui::Align2::LEFT_BOTTOM, egui::vec2(8.0, -8.0))
+        .show(root.ctx(), |ui| {
+            ui.add(egui::Image::new(mask).fit_to_exact_size(egui::vec2(MASK_SIZE, MASK_SIZE)))
+                .on_hover_text("Wetness mask: dry black, wet blue");
+        });
     requests
 }

@@ -121,10 +121,6 @@ impl ViewerScene {
         })
     }
 
-    pub fn mask_size(&self) -> usize {
-        self.simulation.weather().mask().size() as usize
-    }
-
     pub fn triangles(&self) -> usize {
         self.assets.mesh.triangle_count()
     }
@@ -279,11 +275,13 @@ impl ViewerScene {
 
     /// Advances time by `dt`: turntable, grab spring, rain, the strands and drying.
     pub fn step(&mut self, ctx: &GpuContext, dt: f32) {
-        match self.config.validate() {
-            Ok(()) => self.valid = self.config.clone(),
-            Err(e) => {
-                self.error = Some(e.to_string());
-                self.config = self.valid.clone();
+        if self.config != self.valid {
+            match self.config.validate() {
+                Ok(()) => self.valid = self.config.clone(),
+                Err(e) => {
+                    self.error = Some(e.to_string());
+                    self.config = self.valid.clone();
+                }
             }
         }
         if self.needs_new_assets() {

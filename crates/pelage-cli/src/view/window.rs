@@ -4,7 +4,7 @@
 use std::sync::Arc;
 
 use pelage::core::output::write_png;
-use pelage::core::wetness::mask_visualization;
+use pelage::core::wetness::{mask_visualization, WetnessMask};
 use pelage::GpuContext;
 use winit::window::Window;
 
@@ -68,20 +68,26 @@ impl Gpu {
         self.surface.configure(&self.ctx.device, &self.config);
     }
 
-    /// The scene picture as an egui texture (re-bound every frame: a resize makes a new one).
-    pub fn scene_texture(&mut self, scene: &ViewerScene, id: Option<egui::TextureId>) -> egui::TextureId {
+    /// Shows the scene picture as an egui texture, bound again only when the picture is a new
+    /// one (a resize or a rebuild makes a new target).
+    pub fn show_picture(
+        &mut self,
+        picture: &wgpu::TextureView,
+        shown: &mut Option<(egui::TextureId, wgpu::TextureView)>,
+    ) {
         let filter = wgpu::FilterMode::Linear;
-        match id {
-            Some(id) => {
-                self.egui.update_egui_texture_from_wgpu_texture(
-                    &self.ctx.device,
-                    scene.picture(),
-                    filter,
-                    id,
-                );
-                id
+        match shown {
+            Some((_, view)) if view == picture => {}
+            Some((id, view)) => {
+                self.egui.update_egui_texture_from_wgpu_texture(&self.ctx.device, picture, filter, *id);
+                *view = picture.clone();
             }
-            None => self.egui.register_native_texture(&self.ctx.device, scene.picture(), filter),
+            None => {
+                *shown = Some((
+                    self.egui.register_native_texture(&self.ctx.device, picture, filter),
+                    picture.clone(),
+                ))
+            }
         }
     }
 
@@ -236,24 +242,41 @@ impl Capture {
     }
 }
 
+/// The wetness mask as an egui texture, re-made only when the mask has changed.
+#[derive(Default)]
+pub struct MaskThumbnail {
+    handle: Option<egui::TextureHandle>,
+    revision: Option<u64>,
+}
+
+impl MaskThumbnail {
+    fn refresh(&mut self, ctx: &egui::Context, mask: &WetnessMask) -> &egui::TextureHandle {
+        if self.revision != Some(mask.revision()) || self.handle.is_none() {
+            let size = mask.size() as usize;
+            let image = egui::ColorImage::from_rgba_unmultiplied([size, size], &mask_visualization(mask));
+            match &mut self.handle {
+                Some(handle) => handle.set(image, egui::TextureOptions::NEAREST),
+                None => {
+                    self.handle = Some(ctx.load_texture("wetness mask", image, egui::TextureOptions::NEAREST))
+                }
+            }
+            self.revision = Some(mask.revision());
+        }
+        self.handle.as_ref().expect("made above")
+    }
+}
+
 /// Lays out one frame: the panel, the scene picture filling the rest, the mask thumbnail.
 /// Returns the panel's requests and the view's rectangle in points.
 pub fn layout(
     root: &mut egui::Ui,
     scene: &mut ViewerScene,
     state: &mut PanelState,
-    mask: &mut Option<egui::TextureHandle>,
+    mask: &mut MaskThumbnail,
     scene_texture: Option<egui::TextureId>,
 ) -> (PanelRequests, egui::Rect) {
-    let image = egui::ColorImage::from_rgba_unmultiplied(
-        [scene.mask_size(); 2],
-        &mask_visualization(scene.simulation.weather().mask()),
-    );
-    match mask {
-        Some(handle) => handle.set(image, egui::TextureOptions::NEAREST),
-        None => *mask = Some(root.ctx().load_texture("wetness mask", image, egui::TextureOptions::NEAREST)),
-    }
-    let requests = panel::show(root, scene, state, mask.as_ref());
+    let mask = mask.refresh(root.ctx(), scene.simulation.weather().mask()).clone();
+    let requests = panel::show(root, scene, state, &mask);
     let mut rect = egui::Rect::NOTHING;
     egui::CentralPanel::no_frame().show(root, |ui| {
         rect = ui.max_rect();

@@ -33,7 +33,7 @@ impl Rect {
     }
 }
 
-#[derive(Debug, Clone, PartialEq)]
+#[derive(Debug, Clone)]
 pub struct WetnessMask {
     size: u32,
     /// RGBA = (c_u, c_v, r, ρ) per texel, row 0 at v = 0.
@@ -44,13 +44,31 @@ pub struct WetnessMask {
     dirty: Option<Rect>,
     /// Bounds of the texels that may be wet (evaporation visits only these).
     wet: Option<Rect>,
+    /// A stamp unique to this mask's current texels (see `revision`).
+    revision: u64,
+}
+
+/// Masks are equal when their contents are; the revision only tells states of one mask apart.
+impl PartialEq for WetnessMask {
+    fn eq(&self, other: &Self) -> bool {
+        (self.size, &self.texels, &self.charts, self.dirty, self.wet)
+            == (other.size, &other.texels, &other.charts, other.dirty, other.wet)
+    }
+}
+
+/// Hands out revisions, process-wide: no two states of any masks share one.
+static REVISIONS: std::sync::atomic::AtomicU64 = std::sync::atomic::AtomicU64::new(0);
+
+fn next_revision() -> u64 {
+    REVISIONS.fetch_add(1, std::sync::atomic::Ordering::Relaxed)
 }
 
 impl WetnessMask {
     /// A dry mask; `charts` (size × size, from `rasterize_charts`) marks where wetness may go.
     pub fn new(size: u32, charts: Vec<bool>) -> WetnessMask {
         assert_eq!(charts.len(), (size * size) as usize, "one chart flag per texel");
-        WetnessMask { size, texels: vec![[0.0; 4]; (size * size) as usize], charts, dirty: None, wet: None }
+        let texels = vec![[0.0; 4]; (size * size) as usize];
+        WetnessMask { size, texels, charts, dirty: None, wet: None, revision: next_revision() }
     }
 
     pub fn size(&self) -> u32 {
@@ -81,6 +99,14 @@ impl WetnessMask {
 
     fn mark(&mut self, rect: Rect) {
         self.dirty = Some(self.dirty.map_or(rect, |d| d.union(rect)));
+        self.revision = next_revision();
+    }
+
+    /// Changes whenever any texel may have: a second consumer of the texels (a viewer's
+    /// picture of the mask) redraws only when this differs from what it last drew. Unique across
+    /// masks, so a replaced mask never looks unchanged.
+    pub fn revision(&self) -> u64 {
+        self.revision
     }
 
     /// The rectangle changed since the last call (what the GPU copy must re-upload), and forgets it.

@@ -163,3 +163,17 @@ fn explicit_droplets_in_the_configuration_wet_the_start() {
     assert!(Config::from_toml("[[wetness.droplets]]\nuv = [0.5, 0.3]\nradius = 0.0\nwetness = 0.7\n", "t")
         .is_err());
 }
+
+#[test]
+fn the_revision_changes_with_the_texels_and_never_repeats_across_masks() {
+    let (mut mask, other) = (open_mask(32), open_mask(32));
+    assert_ne!(mask.revision(), other.revision(), "two new masks are told apart");
+    let before = mask.revision();
+    let _ = (mask.at(Vec2::new(0.5, 0.5)), mask.take_dirty());
+    assert_eq!(mask.revision(), before, "reading changes nothing");
+    mask.blend_droplet(drop(0.5, 0.5, 0.1, 0.6));
+    let wet = mask.revision();
+    assert_ne!(wet, before);
+    mask.evaporate(0.1, 1.0);
+    assert_ne!(mask.revision(), wet, "drying changes it too");
+}
