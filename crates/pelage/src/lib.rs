@@ -25,6 +25,7 @@ pub mod context;
 pub mod gpu_timer;
 pub mod offscreen;
 pub mod passes;
+pub mod readback;
 pub mod renderer;
 pub mod resources;
 pub mod uniforms;

@@ -8,6 +8,7 @@ use pelage_core::{Camera, Config, FurAssets};
 use crate::context::{supports_msaa4, GpuContext};
 use crate::gpu_timer::GpuTimer;
 use crate::passes::TargetDesc;
+use crate::readback::Readback;
 use crate::renderer::{FrameTarget, FurRenderer};
 use crate::uniforms::ShellShading;
 use crate::{DEPTH_FORMAT, OUTPUT_FORMAT};
@@ -22,8 +23,7 @@ pub struct OffscreenTarget {
     pub sample_count: u32,
     color: wgpu::Texture,
     resolve: Option<wgpu::Texture>,
-    readback: wgpu::Buffer,
-    padded_row: u32,
+    readback: Readback,
     /// Colour, resolve and depth views, made once.
     views: (wgpu::TextureView, Option<wgpu::TextureView>, wgpu::TextureView),
     /// The finished picture viewed as plain `Rgba8Unorm`: its bytes as they are (sRGB-encoded).
@@ -60,21 +60,14 @@ impl OffscreenTarget {
         let color = texture(device, width, height, sample_count, OUTPUT_FORMAT, color_usage);
         let resolve = (sample_count > 1).then(|| texture(device, width, height, 1, OUTPUT_FORMAT, shown));
         let depth = texture(device, width, height, sample_count, DEPTH_FORMAT, U::RENDER_ATTACHMENT);
-        let padded_row =
-            (width * 4).div_ceil(wgpu::COPY_BYTES_PER_ROW_ALIGNMENT) * wgpu::COPY_BYTES_PER_ROW_ALIGNMENT;
-        let readback = device.create_buffer(&wgpu::BufferDescriptor {
-            label: Some("pelage read-back"),
-            size: padded_row as u64 * height as u64,
-            usage: wgpu::BufferUsages::COPY_DST | wgpu::BufferUsages::MAP_READ,
-            mapped_at_creation: false,
-        });
+        let readback = Readback::new(device, width, height);
         let view = |t: &wgpu::Texture| t.create_view(&Default::default());
         let views = (view(&color), resolve.as_ref().map(view), view(&depth));
         let picture = resolve
             .as_ref()
             .unwrap_or(&color)
             .create_view(&wgpu::TextureViewDescriptor { format: Some(PICTURE_FORMAT), ..Default::default() });
-        OffscreenTarget { width, height, sample_count, color, resolve, readback, padded_row, views, picture }
+        OffscreenTarget { width, height, sample_count, color, resolve, readback, views, picture }
     }
 
     /// The finished (resolved) picture for sampling, as `PICTURE_FORMAT`: texels read back
@@ -102,38 +95,12 @@ impl OffscreenTarget {
 
     /// Copies the (resolved) colour into the read-back buffer.
     pub fn copy_out(&self, encoder: &mut wgpu::CommandEncoder) {
-        let source = self.resolve.as_ref().unwrap_or(&self.color);
-        encoder.copy_texture_to_buffer(
-            source.as_image_copy(),
-            wgpu::TexelCopyBufferInfo {
-                buffer: &self.readback,
-                layout: wgpu::TexelCopyBufferLayout {
-                    offset: 0,
-                    bytes_per_row: Some(self.padded_row),
-                    rows_per_image: None,
-                },
-            },
-            wgpu::Extent3d { width: self.width, height: self.height, depth_or_array_layers: 1 },
-        );
+        self.readback.copy_from(encoder, self.resolve.as_ref().unwrap_or(&self.color));
     }
 
     /// Maps the read-back buffer and returns tightly packed RGBA8 (sRGB), top row first.
     pub fn read_rgba(&self, device: &wgpu::Device) -> Result<Vec<u8>, String> {
-        let slice = self.readback.slice(..);
-        slice.map_async(wgpu::MapMode::Read, |_| {});
-        device
-            .poll(wgpu::PollType::wait_indefinitely())
-            .map_err(|e| format!("the device was lost while reading back: {e}"))?;
-        let mut out = Vec::with_capacity((self.width * self.height * 4) as usize);
-        {
-            let mapped =
-                slice.get_mapped_range().map_err(|e| format!("cannot map the read-back buffer: {e}"))?;
-            for row in mapped.chunks(self.padded_row as usize) {
-                out.extend_from_slice(&row[..(self.width * 4) as usize]);
-            }
-        }
-        self.readback.unmap();
-        Ok(out)
+        self.readback.read(device)
     }
 }
 

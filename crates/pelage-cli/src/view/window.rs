@@ -5,6 +5,7 @@ use std::sync::Arc;
 
 use pelage::core::output::write_png;
 use pelage::core::wetness::{mask_visualization, WetnessMask};
+use pelage::readback::Readback;
 use pelage::GpuContext;
 use winit::window::Window;
 
@@ -175,8 +176,7 @@ impl Gpu {
 struct Capture {
     texture: wgpu::Texture,
     view: wgpu::TextureView,
-    buffer: wgpu::Buffer,
-    padded_row: u32,
+    readback: Readback,
 }
 
 impl Capture {
@@ -191,54 +191,28 @@ impl Capture {
             usage: wgpu::TextureUsages::RENDER_ATTACHMENT | wgpu::TextureUsages::COPY_SRC,
             view_formats: &[],
         });
-        let padded_row = (config.width * 4).div_ceil(wgpu::COPY_BYTES_PER_ROW_ALIGNMENT)
-            * wgpu::COPY_BYTES_PER_ROW_ALIGNMENT;
-        let buffer = device.create_buffer(&wgpu::BufferDescriptor {
-            label: Some("pelage screenshot read-back"),
-            size: padded_row as u64 * config.height as u64,
-            usage: wgpu::BufferUsages::COPY_DST | wgpu::BufferUsages::MAP_READ,
-            mapped_at_creation: false,
-        });
         let view = texture.create_view(&Default::default());
-        Capture { texture, view, buffer, padded_row }
+        Capture { view, readback: Readback::new(device, config.width, config.height), texture }
     }
 
     fn copy_out(&self, encoder: &mut wgpu::CommandEncoder) {
-        encoder.copy_texture_to_buffer(
-            self.texture.as_image_copy(),
-            wgpu::TexelCopyBufferInfo {
-                buffer: &self.buffer,
-                layout: wgpu::TexelCopyBufferLayout {
-                    offset: 0,
-                    bytes_per_row: Some(self.padded_row),
-                    rows_per_image: None,
-                },
-            },
-            self.texture.size(),
-        );
+        self.readback.copy_from(encoder, &self.texture);
     }
 
-    /// Reads the picture back and writes it as RGBA PNG (BGRA windows swizzled).
+    /// Reads the picture back and writes it as an opaque RGBA PNG (BGRA windows swizzled).
     fn save(&self, device: &wgpu::Device, path: &std::path::Path) -> Result<(), String> {
-        let slice = self.buffer.slice(..);
-        slice.map_async(wgpu::MapMode::Read, |_| {});
-        device.poll(wgpu::PollType::wait_indefinitely()).map_err(|e| format!("device lost: {e}"))?;
-        let (width, height) = (self.texture.width(), self.texture.height());
         let bgra = matches!(
             self.texture.format(),
             wgpu::TextureFormat::Bgra8Unorm | wgpu::TextureFormat::Bgra8UnormSrgb
         );
-        let mut rgba = Vec::with_capacity((width * height * 4) as usize);
-        {
-            let mapped = slice.get_mapped_range().map_err(|e| format!("cannot read the screenshot: {e}"))?;
-            for row in mapped.chunks(self.padded_row as usize) {
-                for p in row[..(width * 4) as usize].chunks_exact(4) {
-                    rgba.extend(if bgra { [p[2], p[1], p[0], 255] } else { [p[0], p[1], p[2], 255] });
-                }
+        let mut rgba = self.readback.read(device)?;
+        for p in rgba.chunks_exact_mut(4) {
+            if bgra {
+                p.swap(0, 2);
             }
+            p[3] = 255;
         }
-        self.buffer.unmap();
-        write_png(path, width, height, &rgba)
+        write_png(path, self.texture.width(), self.texture.height(), &rgba)
     }
 }
 

@@ -1,0 +1,59 @@
+//! Copying a 4-byte-per-texel texture back to memory: one buffer with rows padded to wgpu's copy
+//! alignment, read out tightly packed. The offscreen target and the viewer's screenshots share it.
+
+/// A mappable buffer for one `width` × `height` texture of 4-byte texels.
+pub struct Readback {
+    buffer: wgpu::Buffer,
+    width: u32,
+    height: u32,
+    padded_row: u32,
+}
+
+impl Readback {
+    pub fn new(device: &wgpu::Device, width: u32, height: u32) -> Readback {
+        let align = wgpu::COPY_BYTES_PER_ROW_ALIGNMENT;
+        let padded_row = (width * 4).div_ceil(align) * align;
+        let buffer = device.create_buffer(&wgpu::BufferDescriptor {
+            label: Some("pelage read-back"),
+            size: padded_row as u64 * height as u64,
+            usage: wgpu::BufferUsages::COPY_DST | wgpu::BufferUsages::MAP_READ,
+            mapped_at_creation: false,
+        });
+        Readback { buffer, width, height, padded_row }
+    }
+
+    /// Records the copy of `texture` (this size, 4 bytes a texel) into the buffer.
+    pub fn copy_from(&self, encoder: &mut wgpu::CommandEncoder, texture: &wgpu::Texture) {
+        encoder.copy_texture_to_buffer(
+            texture.as_image_copy(),
+            wgpu::TexelCopyBufferInfo {
+                buffer: &self.buffer,
+                layout: wgpu::TexelCopyBufferLayout {
+                    offset: 0,
+                    bytes_per_row: Some(self.padded_row),
+                    rows_per_image: None,
+                },
+            },
+            wgpu::Extent3d { width: self.width, height: self.height, depth_or_array_layers: 1 },
+        );
+    }
+
+    /// Waits for the copy and returns the texels tightly packed, top row first.
+    pub fn read(&self, device: &wgpu::Device) -> Result<Vec<u8>, String> {
+        let slice = self.buffer.slice(..);
+        slice.map_async(wgpu::MapMode::Read, |_| {});
+        device
+            .poll(wgpu::PollType::wait_indefinitely())
+            .map_err(|e| format!("the device was lost while reading back: {e}"))?;
+        let mut out = Vec::with_capacity((self.width * self.height * 4) as usize);
+        {
+            let mapped =
+                slice.get_mapped_range().map_err(|e| format!("cannot map the read-back buffer: {e}"))?;
+            for row in mapped.chunks(self.padded_row as usize) {
+                out.extend_from_slice(&row[..(self.width * 4) as usize]);
+            }
+        }
+        self.buffer.unmap();
+        Ok(out)
+    }
+}
