@@ -35,10 +35,11 @@ pub struct RenderArgs {
     pub print_config: bool,
 }
 
-pub fn check_output(path: &Path) -> Result<(), String> {
-    let is_png = path.extension().is_some_and(|e| e.eq_ignore_ascii_case("png"));
-    if !is_png {
-        return Err(format!("{}: the output must be a .png file", path.display()));
+/// Refuses an output path that cannot be written as asked: another extension than `extension`,
+/// or a folder that does not exist (checked before any work is done).
+pub fn check_output(path: &Path, extension: &str) -> Result<(), String> {
+    if !path.extension().is_some_and(|e| e.eq_ignore_ascii_case(extension)) {
+        return Err(format!("{}: the output must be a .{extension} file", path.display()));
     }
     match path.parent().filter(|p| !p.as_os_str().is_empty()) {
         Some(folder) if !folder.is_dir() => {
@@ -64,7 +65,7 @@ pub fn run(args: RenderArgs) -> Result<(), String> {
         return Ok(());
     }
     for path in [Some(&args.output), args.mask_out.as_ref(), args.mask_view.as_ref()].into_iter().flatten() {
-        check_output(path)?;
+        check_output(path, "png")?;
     }
     let start = Instant::now();
     let mesh = crate::scene::load_mesh(args.scene.mesh.as_deref(), &config)?;

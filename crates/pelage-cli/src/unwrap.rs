@@ -59,10 +59,8 @@ impl UnwrapArgs {
 /// Refuses an output that would lose something: the input itself, an existing file without
 /// `--force`, a missing folder or another format.
 fn check_output(input: &Path, output: &Path, force: bool) -> Result<(), String> {
+    crate::render::check_output(output, "obj")?;
     let shown = output.display();
-    if !output.to_string_lossy().to_ascii_lowercase().ends_with(".obj") {
-        return Err(format!("{shown}: the output must be an .obj file"));
-    }
     if let (Ok(a), Ok(b)) = (input.canonicalize(), output.canonicalize()) {
         if a == b {
             return Err(format!("{shown}: that is the input mesh; choose another output file"));
@@ -71,19 +69,14 @@ fn check_output(input: &Path, output: &Path, force: bool) -> Result<(), String> 
     if output.exists() && !force {
         return Err(format!("{shown} exists; pass --force to replace it"));
     }
-    match output.parent().filter(|p| !p.as_os_str().is_empty()) {
-        Some(folder) if !folder.is_dir() => {
-            Err(format!("{shown}: the folder {} does not exist", folder.display()))
-        }
-        _ => Ok(()),
-    }
+    Ok(())
 }
 
 pub fn run(args: UnwrapArgs) -> Result<(), String> {
     let config = args.config()?;
     check_output(&args.mesh, &args.output, args.force)?;
     if let Some(layout) = &args.layout {
-        crate::render::check_output(layout)?;
+        crate::render::check_output(layout, "png")?;
     }
     let mut file = read_raw(&args.mesh).map_err(|e| e.to_string())?;
     for note in &file.notes {
