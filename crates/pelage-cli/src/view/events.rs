@@ -41,7 +41,7 @@ impl Running {
         };
         let event = egui::Event::PointerButton { pos, button: egui_button(button), pressed, modifiers };
         self.egui_input.egui_input_mut().events.push(event);
-        self.button(button, pressed, Vec2::from_array(at));
+        self.button(button, pressed);
     }
 
     /// Runs one script command; false while it is still waiting.
@@ -178,9 +178,7 @@ impl ApplicationHandler for App {
             }
             WindowEvent::MouseInput { state, button, .. } if !consumed || state == ElementState::Released => {
                 if let Some(button) = button_of(button) {
-                    let pixel = running.pointer.position
-                        + Vec2::new(running.view.min.x, running.view.min.y) * running.pixels_per_point();
-                    running.button(button, state == ElementState::Pressed, pixel);
+                    running.button(button, state == ElementState::Pressed);
                 }
             }
             WindowEvent::MouseWheel { delta, .. } if !consumed => {

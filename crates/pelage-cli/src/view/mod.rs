@@ -178,26 +178,30 @@ impl Running {
         self.egui.pixels_per_point()
     }
 
-    /// Window pixel → view pixel, if it is over the 3D view and not over the mask thumbnail.
-    fn in_view(&self, pixel: Vec2) -> Option<Vec2> {
-        let point = egui::pos2(pixel.x, pixel.y) / self.pixels_per_point();
+    /// Window pixel → pixel of the 3D view (origin at its top-left corner).
+    fn to_view(&self, pixel: Vec2) -> Vec2 {
+        pixel - Vec2::new(self.view.min.x, self.view.min.y) * self.pixels_per_point()
+    }
+
+    /// Whether the pointer is over the 3D view, and not over the mask thumbnail in its corner.
+    fn pointer_over_view(&self) -> bool {
+        let p = self.pointer.position / self.pixels_per_point();
+        let point = self.view.min + egui::vec2(p.x, p.y);
         let mask = egui::Rect::from_min_size(
             egui::pos2(self.view.left() + 8.0, self.view.bottom() - 8.0 - MASK_SIZE),
             egui::vec2(MASK_SIZE, MASK_SIZE),
         );
-        (self.view.contains(point) && !mask.contains(point))
-            .then(|| (point - self.view.min) * self.pixels_per_point())
-            .map(|v| Vec2::new(v.x, v.y))
+        self.view.contains(point) && !mask.contains(point)
     }
 
     fn pointer_moved(&mut self, pixel: Vec2) {
-        let local = (egui::pos2(pixel.x, pixel.y) / self.pixels_per_point() - self.view.min)
-            * self.pixels_per_point();
-        self.pointer.moved(Vec2::new(local.x, local.y), &mut self.scene);
+        let local = self.to_view(pixel);
+        self.pointer.moved(local, &mut self.scene);
     }
 
-    fn button(&mut self, button: Button, pressed: bool, pixel: Vec2) {
-        if !pressed || self.in_view(pixel).is_some() {
+    /// A press counts only over the view (the panel has its own); a release always ends a drag.
+    fn button(&mut self, button: Button, pressed: bool) {
+        if !pressed || self.pointer_over_view() {
             self.pointer.button(button, pressed, &mut self.scene);
         }
     }
