@@ -246,7 +246,9 @@ mod tests {
         let mut raw = bare_torus();
         let config = UnwrapConfig { padding: 600, ..Default::default() };
         let message = unwrap(&mut raw, &config, &|_| {}).unwrap_err().to_string();
+        // The library's own words name the broken rule; ours say where to fix it.
         assert!(message.contains("unwrap"), "{message}");
+        assert!(message.contains("padding") && message.contains("[unwrap] settings"), "{message}");
     }
 
     #[test]
