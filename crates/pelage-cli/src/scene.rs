@@ -5,7 +5,8 @@ use std::path::{Path, PathBuf};
 
 use clap::Args;
 use pelage::core::mesh::torus;
-use pelage::core::shells::ControlPoint;
+use pelage::core::shells::{ControlPoint, CurlUnits};
+use pelage::core::wetness::ClumpTest;
 use pelage::{Config, Mesh};
 
 /// Flags override the preset, which overrides the defaults.
@@ -46,9 +47,14 @@ pub struct SceneArgs {
     /// Seed of the fur texture and procedural colours [default: 1].
     #[arg(long)]
     pub seed: Option<u64>,
-    /// Curl radius Kα relative to the fur length (Figure 7: 0.05 wavy, 0.009 small curls) [default: 0].
+    /// Curl radius Kα in units of R, the mesh's bounding radius (Figure 7: 0.05 wavy, 0.039 large
+    /// curls, 0.009 small curls) [default: 0].
     #[arg(long)]
     pub curl_radius: Option<f32>,
+    /// What --curl-radius is measured in: bounding-radius (SPEC) or fur-length (the first reading,
+    /// under which the Figure 7 styles look alike) [default: bounding-radius].
+    #[arg(long, value_parser = parse_curl_units)]
+    pub curl_units: Option<CurlUnits>,
     /// Curl frequency ω in radians over the strand (Figure 7: 1.0 wavy, 7.2 small curls) [default: 0].
     #[arg(long)]
     pub curl_frequency: Option<f32>,
@@ -109,7 +115,7 @@ pub struct SceneArgs {
     /// Rain for this many seconds before the start (rate and drop sizes from [wetness.rain]).
     #[arg(long, value_name = "SECONDS")]
     pub rain_seconds: Option<f32>,
-    /// Soak the whole surface to this wetness ρ (0 to 1) before the start, in clumps.
+    /// Soak the whole surface to exactly this wetness ρ (0 to 1) before the start, in clumps.
     #[arg(long, value_name = "RHO")]
     pub soak: Option<f32>,
     /// Greyscale image (PNG/JPEG) painted into the wetness mask over the UV square: white = wet.
@@ -124,13 +130,16 @@ pub struct SceneArgs {
     /// Drying: wetness ρ lost per second [default: 0.05].
     #[arg(long)]
     pub evaporation: Option<f32>,
-    /// Also discard clump lookups that land in a neighbouring clump, so soaked fur parts into
-    /// separate clumps (a deviation from the paper's Algorithm 2; off by default).
+    /// Algorithm 2's step-1 test: displaced (the lookup must stay in its clump: bundles with gaps,
+    /// SPEC) or undisplaced (the first reading: soaked fur shows no clumps) [default: displaced].
+    #[arg(long, value_parser = parse_clump_test)]
+    pub clump_test: Option<ClumpTest>,
+    /// Clumps round in UV instead of on the surface (ellipses where the UV map is stretched).
     #[arg(long)]
-    pub separate_clumps: bool,
-    /// Wet fur darker and shinier (not in the paper).
+    pub no_round_clumps: bool,
+    /// Wet fur in the paper's plain colour, not darker and glossier.
     #[arg(long)]
-    pub wet_look: bool,
+    pub no_wet_look: bool,
     /// Samples per pixel, 1 or 4; 4 falls back to 1 where unsupported [default: 4].
     #[arg(long)]
     pub msaa: Option<u32>,
@@ -150,6 +159,22 @@ fn parse_control_point(text: &str) -> Result<ControlPoint, String> {
         "midpoint" => Ok(ControlPoint::Midpoint),
         "literal" => Ok(ControlPoint::Literal),
         _ => Err(format!("`{text}` is not midpoint or literal")),
+    }
+}
+
+fn parse_curl_units(text: &str) -> Result<CurlUnits, String> {
+    match text {
+        "bounding-radius" => Ok(CurlUnits::BoundingRadius),
+        "fur-length" => Ok(CurlUnits::FurLength),
+        _ => Err(format!("`{text}` is not bounding-radius or fur-length")),
+    }
+}
+
+fn parse_clump_test(text: &str) -> Result<ClumpTest, String> {
+    match text {
+        "displaced" => Ok(ClumpTest::Displaced),
+        "undisplaced" => Ok(ClumpTest::Undisplaced),
+        _ => Err(format!("`{text}` is not displaced or undisplaced")),
     }
 }
 
@@ -179,6 +204,7 @@ impl SceneArgs {
         set(&mut c.fur.texture.seed, self.seed);
         set(&mut c.fur.curl_radius, self.curl_radius);
         set(&mut c.fur.curl_frequency, self.curl_frequency);
+        set(&mut c.fur.curl_units, self.curl_units);
         set(&mut c.fur.control_point, self.control_point);
         if self.color_texture.is_some() {
             c.fur.color_texture = self.color_texture.clone();
@@ -217,8 +243,9 @@ impl SceneArgs {
         set(&mut c.wetness.clump_shape, self.clump_shape);
         set(&mut c.wetness.clump_strength, self.clump_strength);
         set(&mut c.wetness.evaporation, self.evaporation);
-        c.wetness.separate_clumps |= self.separate_clumps;
-        c.wetness.wet_look |= self.wet_look;
+        set(&mut c.wetness.clump_test, self.clump_test);
+        c.wetness.round_clumps &= !self.no_round_clumps;
+        c.wetness.wet_look &= !self.no_wet_look;
         c.validate().map_err(|e| e.to_string())?;
         Ok(c)
     }

@@ -5,7 +5,7 @@ use criterion::{criterion_group, criterion_main, BatchSize, Criterion};
 use glam::{Vec2, Vec3};
 use pelage_core::dynamics::{DynamicsConfig, Forcing, StrandSystem};
 use pelage_core::mesh::{torus, TorusParams};
-use pelage_core::wetness::{soak, Droplet, WetnessMask};
+use pelage_core::wetness::{Droplet, WetnessMask};
 
 fn strand_substep(c: &mut Criterion) {
     let config = DynamicsConfig::default();
@@ -35,7 +35,7 @@ fn droplets(c: &mut Criterion) {
 
 fn evaporation(c: &mut Criterion) {
     let mut soaked = WetnessMask::new(256, vec![true; 256 * 256]);
-    soak(&mut soaked, 0.02, 1.0, 1);
+    soaked.soak(0.02, 1.0, 1);
     c.bench_function("evaporate, soaked 256²", |b| {
         b.iter_batched_ref(|| soaked.clone(), |mask| mask.evaporate(0.05, 1.0 / 60.0), BatchSize::SmallInput)
     });

@@ -6,7 +6,7 @@ use crate::color_texture::{ColorTexture, TextureError};
 use crate::config::Config;
 use crate::fur_texture::{generate_fur_texture, FurGeometryTexture};
 use crate::mesh::{uv_stretch, Bounds, MaterialTexture, Mesh};
-use crate::wetness::rasterize_charts;
+use crate::wetness::{rasterize_charts, WetnessMask};
 
 /// Size of the procedural colour texture.
 const PROCEDURAL_COLOR_SIZE: u32 = 256;
@@ -45,15 +45,36 @@ impl FurAssets {
         config.fur.length * self.bounds.radius()
     }
 
+    /// The UV map's aspect: surface length per UV unit along U and V, scaled to a geometric mean
+    /// of 1 ((1, 1) where it cannot be measured).
+    pub fn uv_aspect(&self) -> Vec2 {
+        let s = self.uv_stretch;
+        if !(s.x > 0.0 && s.y > 0.0 && s.is_finite()) {
+            return Vec2::ONE;
+        }
+        s / (s.x * s.y).sqrt()
+    }
+
     /// Repeats of the geometry tile along U and V. With isotropic tiling the tile is stretched so
     /// its texels are square on the surface, keeping the geometric mean at `fur.tiling`.
     pub fn tiling(&self, config: &Config) -> Vec2 {
-        let t = config.fur.tiling;
-        let s = self.uv_stretch;
-        if !config.fur.isotropic_tiling || s.x <= 0.0 || s.y <= 0.0 {
-            return Vec2::splat(t);
+        let aspect = if config.fur.isotropic_tiling { self.uv_aspect() } else { Vec2::ONE };
+        aspect * config.fur.tiling
+    }
+
+    /// The metric clump radii are measured in: the UV aspect, so clumps are round on the surface
+    /// (SPEC "Clumping"), or plain UV distance with `wetness.round_clumps` off.
+    pub fn clump_metric(&self, config: &Config) -> Vec2 {
+        if config.wetness.round_clumps {
+            self.uv_aspect()
+        } else {
+            Vec2::ONE
         }
-        s * (t / (s.x * s.y).sqrt())
+    }
+
+    /// A dry wetness mask for these assets: their chart layout and clump metric.
+    pub fn wetness_mask(&self, config: &Config) -> WetnessMask {
+        WetnessMask::new(self.mask_size, self.charts.clone()).with_metric(self.clump_metric(config))
     }
 }
 

@@ -10,7 +10,7 @@ use crate::dynamics::DynamicsConfig;
 use crate::fur_texture::FurTextureParams;
 use crate::mesh::{TorusParams, UnwrapConfig};
 use crate::scenario::Scenario;
-use crate::shells::{ControlPoint, MAX_LAYERS};
+use crate::shells::{ControlPoint, CurlUnits, MAX_LAYERS};
 use crate::wetness::WetnessConfig;
 
 #[derive(Debug, Clone, PartialEq, Default, Serialize, Deserialize)]
@@ -35,7 +35,8 @@ pub struct Config {
 pub struct FurConfig {
     /// Number of shells N.
     pub layers: u32,
-    /// Fur length L0 as a fraction of the mesh's bounding radius (so one value suits any mesh scale).
+    /// Fur length L0 as a fraction of R, the mesh's bounding radius (half its bounding box's
+    /// diagonal), so one value suits any mesh scale.
     pub length: f32,
     /// How many times the geometry tile repeats over the UV square.
     pub tiling: f32,
@@ -48,8 +49,12 @@ pub struct FurConfig {
     pub texture: FurTextureParams,
     /// Colour texture (PNG or JPEG); absent = the procedural two-tone coat.
     pub color_texture: Option<PathBuf>,
-    /// Curl radius Kα, relative to the fur length (SPEC "Curls").
+    /// Curl radius Kα, in units of R (the bounding radius: half the bounding box's diagonal), as
+    /// the paper's Figure 7 gives it (SPEC "Curls").
     pub curl_radius: f32,
+    /// What `curl_radius` is measured in: `bounding-radius` (SPEC, revised) or `fur-length` (the
+    /// first reading, kept to compare).
+    pub curl_units: CurlUnits,
     /// Curl frequency ω, radians over the strand length.
     pub curl_frequency: f32,
     /// Middle control point of the strand Bézier (SPEC "Strand dynamics").
@@ -67,6 +72,7 @@ impl Default for FurConfig {
             texture: FurTextureParams::default(),
             color_texture: None,
             curl_radius: 0.0,
+            curl_units: CurlUnits::BoundingRadius,
             curl_frequency: 0.0,
             control_point: ControlPoint::Midpoint,
         }

@@ -12,6 +12,7 @@ pub mod output;
 pub mod raster;
 pub mod rng;
 pub mod scenario;
+pub mod shading;
 pub mod shells;
 pub mod wetness;
 

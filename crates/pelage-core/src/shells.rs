@@ -22,6 +22,29 @@ pub enum ControlPoint {
     Literal,
 }
 
+/// What the curl radius Kα is measured in (SPEC "Curls").
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, serde::Serialize, serde::Deserialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum CurlUnits {
+    /// **[choice, revised]** Units of R, the mesh's bounding radius (half its bounding box's
+    /// diagonal), the radius the fur length is a fraction of: Figure 7's numbers as printed.
+    #[default]
+    BoundingRadius,
+    /// The first reading: units of the fur length L0. Every Figure 7 curl then stays under the
+    /// spacing between strands and the four styles render alike (kept to compare).
+    FurLength,
+}
+
+impl CurlUnits {
+    /// Kα in mesh units, for a mesh of bounding radius R and fur length L0.
+    pub fn scale(self, radius: f32, bounding_radius: f32, fur_length: f32) -> f32 {
+        match self {
+            CurlUnits::BoundingRadius => radius * bounding_radius,
+            CurlUnits::FurLength => radius * fur_length,
+        }
+    }
+}
+
 /// The surface frame and strand state at one vertex.
 #[derive(Debug, Clone, Copy)]
 pub struct StrandFrame {
@@ -32,7 +55,8 @@ pub struct StrandFrame {
     pub tip_delta: Vec3,
 }
 
-/// Curl parameters in absolute units: Kα already scaled by L0, and the wetness ρ at the vertex.
+/// Curl parameters in absolute units: Kα in mesh units (see `CurlUnits::scale`), and the wetness ρ at
+/// the vertex.
 #[derive(Debug, Clone, Copy)]
 pub struct Curl {
     pub radius: f32,

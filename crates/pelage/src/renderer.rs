@@ -7,7 +7,7 @@ use pelage_core::{Camera, Config, FurAssets};
 
 use crate::passes::{MeshPass, TargetDesc, BASE_PASS, SHELL_PASS};
 use crate::resources::FurResources;
-use crate::uniforms::{control_point_code, FurUniforms, ShellShading, ViewUniforms};
+use crate::uniforms::{clump_test_code, control_point_code, FurUniforms, ShellShading, ViewUniforms};
 
 pub struct FurRenderer {
     resources: FurResources,
@@ -41,7 +41,7 @@ pub fn fur_uniforms(assets: &FurAssets, config: &Config) -> FurUniforms {
         tiling: assets.tiling(config).to_array(),
         fur_length,
         layer_count: assets.geometry_texture.layers,
-        curl_radius: config.fur.curl_radius * fur_length,
+        curl_radius: config.fur.curl_units.scale(config.fur.curl_radius, assets.bounds.radius(), fur_length),
         curl_frequency: config.fur.curl_frequency,
         wetness: config.wetness.global,
         control_point: control_point_code(config.fur.control_point),
@@ -52,8 +52,9 @@ pub fn fur_uniforms(assets: &FurAssets, config: &Config) -> FurUniforms {
         clump_shape: config.wetness.clump_shape,
         clump_strength: config.wetness.clump_strength,
         wet_look: u32::from(config.wetness.wet_look),
-        separate_clumps: u32::from(config.wetness.separate_clumps),
+        clump_test: clump_test_code(config.wetness.clump_test),
         mipmaps: u32::from(config.fur.mipmaps),
+        clump_metric: assets.clump_metric(config).to_array(),
         ..Default::default()
     }
 }

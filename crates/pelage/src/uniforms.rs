@@ -3,15 +3,14 @@
 
 use bytemuck::{Pod, Zeroable};
 use pelage_core::shells::ControlPoint;
+use pelage_core::wetness::ClumpTest;
 
 /// Fragments of a layer whose geometry alpha is below this are discarded (Algorithm 2, step 4).
 pub const ALPHA_DISCARD: f32 = 0.02;
 /// Share of the skin colour that does not depend on the light.
 pub const SKIN_AMBIENT: f32 = 0.35;
+pub use pelage_core::shading::{WET_DARKENING, WET_SHINE};
 pub use pelage_core::wetness::CLUMP_IDENTITY;
-/// The optional wet look: colour × (1 − WET_DARKENING·ρ), specular × (1 + WET_SHINE·ρ).
-pub const WET_DARKENING: f32 = 0.45;
-pub const WET_SHINE: f32 = 2.0;
 
 /// The shell pass' `SHADING_MODE` override: the full method, plain shells, or the fill/blend floor.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
@@ -21,6 +20,10 @@ pub enum ShellShading {
     Plain = 1,
     Floor = 2,
 }
+
+/// `FurUniforms::clump_test` values.
+pub const CLUMP_TEST_DISPLACED: u32 = 0;
+pub const CLUMP_TEST_UNDISPLACED: u32 = 1;
 
 /// `FurUniforms::control_point` values.
 pub const CONTROL_POINT_MIDPOINT: u32 = 0;
@@ -46,6 +49,8 @@ pub fn wgsl_constants() -> String {
          const SHADING_PLAIN: u32 = {}u;\n\
          const SHADING_FLOOR: u32 = {}u;\n\
          const CONTROL_POINT_MIDPOINT: u32 = {CONTROL_POINT_MIDPOINT}u;\n\
+         const CLUMP_TEST_DISPLACED: u32 = {CLUMP_TEST_DISPLACED}u;\n\
+         const CLUMP_TEST_UNDISPLACED: u32 = {CLUMP_TEST_UNDISPLACED}u;\n\
          const CONTROL_POINT_LITERAL: u32 = {CONTROL_POINT_LITERAL}u;\n\
          const BINDING_VIEW: u32 = {BINDING_VIEW}u;\n\
          const BINDING_FUR: u32 = {BINDING_FUR}u;\n\
@@ -57,6 +62,13 @@ pub fn wgsl_constants() -> String {
         ShellShading::Plain as u32,
         ShellShading::Floor as u32
     )
+}
+
+pub fn clump_test_code(test: ClumpTest) -> u32 {
+    match test {
+        ClumpTest::Displaced => CLUMP_TEST_DISPLACED,
+        ClumpTest::Undisplaced => CLUMP_TEST_UNDISPLACED,
+    }
 }
 
 pub fn control_point_code(control: ControlPoint) -> u32 {
@@ -101,7 +113,7 @@ gpu_struct! {
         /// L0 in mesh units.
         fur_length: f32,
         layer_count: u32,
-        /// Kα in mesh units (already multiplied by L0).
+        /// Kα in mesh units (`CurlUnits::scale`).
         curl_radius: f32,
         curl_frequency: f32,
         wetness: f32,
@@ -112,15 +124,15 @@ gpu_struct! {
         skin_brightness: f32,
         clump_shape: f32,
         clump_strength: f32,
-        /// 1 = wet fur darker and shinier.
+        /// 1 = wet fur darker and glossier.
         wet_look: u32,
-        /// 1 = Algorithm 2's step 2 also discards lookups that land in another clump.
-        separate_clumps: u32,
+        /// Algorithm 2's step-1 test: `CLUMP_TEST_DISPLACED` or `CLUMP_TEST_UNDISPLACED`.
+        clump_test: u32,
         /// 1 = the geometry texture is mipmapped (distant fur fades instead of shimmering).
         mipmaps: u32,
         _pad0: u32,
-        _pad1: u32,
-        _pad2: u32,
+        /// The wetness mask's metric: clump radii are ‖(p − c)·clump_metric‖ (round clumps).
+        clump_metric: [f32; 2],
     }
 }
 

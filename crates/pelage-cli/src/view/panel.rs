@@ -4,6 +4,7 @@
 use std::path::PathBuf;
 
 use egui::{Color32, RichText, Ui};
+use pelage::core::wetness::ClumpTest;
 use pelage::Config;
 
 use super::advanced;
@@ -129,7 +130,7 @@ fn fur(ui: &mut Ui, c: &mut Config) {
 }
 
 fn curls(ui: &mut Ui, c: &mut Config, requests: &mut PanelRequests) {
-    slider(ui, "curl radius", &mut c.fur.curl_radius, 0.0..=0.3, "Kα of Eq. 3, relative to the fur length");
+    slider(ui, "curl radius", &mut c.fur.curl_radius, 0.0..=0.15, "Kα of Eq. 3, in units of R (the mesh's bounding radius)");
     slider(
         ui,
         "curl frequency",
@@ -188,9 +189,14 @@ fn wetness(ui: &mut Ui, scene: &mut ViewerScene) {
         0.002..=0.1,
         "Clump radius for soaking and images, UV units",
     );
-    ui.checkbox(&mut w.separate_clumps, "separate clumps")
-        .on_hover_text("Deviation: gaps between touching clumps");
-    ui.checkbox(&mut w.wet_look, "wet look").on_hover_text("Deviation: wet fur darker and shinier");
+    let mut displaced = w.clump_test == ClumpTest::Displaced;
+    ui.checkbox(&mut displaced, "displaced clump test").on_hover_text(
+        "Algorithm 2 step 1 on c_pixel + d (SPEC): bundles with gaps. Off: the first reading, no clumps",
+    );
+    w.clump_test = if displaced { ClumpTest::Displaced } else { ClumpTest::Undisplaced };
+    ui.checkbox(&mut w.round_clumps, "round clumps")
+        .on_hover_text("Clump radii measured on the surface, not in UV (stretched UV maps)");
+    ui.checkbox(&mut w.wet_look, "wet look").on_hover_text("Not in the paper: wet fur darker and glossier");
     ui.separator();
     let t = &mut scene.tools;
     slider(ui, "droplet radius", &mut t.radius, 0.01..=0.5, "Click droplets, a fraction of the mesh radius");

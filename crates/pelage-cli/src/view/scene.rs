@@ -5,7 +5,6 @@ use std::path::PathBuf;
 
 use pelage::core::camera::CameraConfig;
 use pelage::core::dynamics::{FurSimulation, ManualMotion};
-use pelage::core::wetness::soak;
 use pelage::glam::{Vec2, Vec3};
 use pelage::{Camera, Config, FurAssets, GpuContext, Mesh, OffscreenRenderer};
 
@@ -266,7 +265,7 @@ impl ViewerScene {
 
     pub fn soak_all(&mut self) {
         let w = &self.config.wetness;
-        soak(self.simulation.weather_mut().mask_mut(), w.clump_radius, 1.0, w.rain.seed);
+        self.simulation.weather_mut().mask_mut().soak(w.clump_radius, 1.0, w.rain.seed);
     }
 
     pub fn dry_all(&mut self) {
@@ -325,6 +324,7 @@ impl ViewerScene {
             || a.fur.color_texture != b.fur.color_texture
             || a.fur.mipmaps != b.fur.mipmaps
             || a.wetness.mask_size != b.wetness.mask_size
+            || a.wetness.round_clumps != b.wetness.round_clumps
             || a.torus != b.torus
             || a.unwrap != b.unwrap
             || a.output.msaa != b.output.msaa

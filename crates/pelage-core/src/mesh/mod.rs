@@ -103,7 +103,8 @@ pub enum MaterialTexture {
     Image(crate::color_texture::ColorTexture),
 }
 
-/// Axis-aligned bounds and bounding sphere, for camera framing and for fur length in mesh units.
+/// Axis-aligned bounds, for camera framing, and R (`radius`), the bounding radius that the fur
+/// length, the curl radius and every other size given relative to the mesh are fractions of.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Bounds {
     pub min: Vec3,
@@ -118,6 +119,7 @@ impl Bounds {
     pub fn center(&self) -> Vec3 {
         (self.min + self.max) * 0.5
     }
+    /// R: half the bounding box's diagonal (not the smallest enclosing sphere's radius).
     pub fn radius(&self) -> f32 {
         (self.max - self.min).length() * 0.5
     }

@@ -22,30 +22,49 @@ pub struct Clump {
 /// Two texels belong to one clump when their centres are this close (UV units); as in the shader.
 pub const CLUMP_IDENTITY: f32 = 1e-5;
 
-/// How clumps are shaped: w and strength of Eq. 5, and whether step 2 also separates clumps.
+/// Which lookup Algorithm 2's step 1 ("ignore pixel from a different clump") tests.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, serde::Serialize, serde::Deserialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum ClumpTest {
+    /// **[choice, revised]** The displaced lookup c_pixel + d: it must lie within r_mask of
+    /// c_mask and on a texel of the same clump. Soaked fur parts into converging bundles.
+    #[default]
+    Displaced,
+    /// The first reading: c_pixel itself, inside its own clump by construction, so soaked fur
+    /// kept 95 % of its wet fragments and showed no clumps (kept to compare).
+    Undisplaced,
+}
+
+/// How clumps are shaped: w and strength of Eq. 5, which step-1 test, and the mask's metric.
 #[derive(Debug, Clone, Copy)]
 pub struct ClumpParams {
     pub layers: u32,
     pub shape: f32,
     pub strength: f32,
-    pub separate: bool,
+    pub test: ClumpTest,
 }
 
 /// Algorithm 2, steps 1–3, for the fragment at `c_pixel` (UV) of the layer at height h:
 /// d = strength · f(h) · ρ_mask · (c_pixel − c_mask). Dry texels keep their own coordinates.
+/// Distances to the centre are measured in the mask's metric (round clumps on the surface).
 pub fn clump_offset(mask: &WetnessMask, c_pixel: Vec2, h: f32, p: ClumpParams) -> Clump {
     let [cu, cv, r, rho] = mask.at(c_pixel);
     if rho == 0.0 {
         return Clump { offset: Vec2::ZERO, keep: true };
     }
     let centre = Vec2::new(cu, cv);
-    if c_pixel.distance(centre) > r {
-        return Clump { offset: Vec2::ZERO, keep: false };
-    }
     let offset = (c_pixel - centre) * (p.strength * clump_profile(h, p.layers, p.shape) * rho);
-    let landing = mask.at(c_pixel + offset);
-    let other_clump = p.separate && Vec2::new(landing[0], landing[1]).distance(centre) > CLUMP_IDENTITY;
-    Clump { offset, keep: landing[3] != 0.0 && !other_clump }
+    let lookup = c_pixel + offset;
+    let landing = mask.at(lookup);
+    // Step 1: the fragment (or its lookup) left its clump; step 2: the lookup left the wet area.
+    let outside = match p.test {
+        ClumpTest::Displaced => {
+            mask.distance(lookup, centre) > r
+                || Vec2::new(landing[0], landing[1]).distance(centre) > CLUMP_IDENTITY
+        }
+        ClumpTest::Undisplaced => mask.distance(c_pixel, centre) > r,
+    };
+    Clump { offset, keep: !outside && landing[3] != 0.0 }
 }
 
 #[cfg(test)]
@@ -53,9 +72,12 @@ mod tests {
     use super::*;
     use crate::wetness::Droplet;
 
-    fn params(strength: f32) -> ClumpParams {
-        ClumpParams { layers: 16, shape: 1.0, strength, separate: false }
+    fn params(strength: f32, test: ClumpTest) -> ClumpParams {
+        ClumpParams { layers: 16, shape: 1.0, strength, test }
     }
+
+    const DISPLACED: ClumpTest = ClumpTest::Displaced;
+    const UNDISPLACED: ClumpTest = ClumpTest::Undisplaced;
 
     #[test]
     fn profile_ends_as_spec_says() {
@@ -75,40 +97,64 @@ mod tests {
         let centre = Vec2::new(0.5, 0.5);
         mask.blend_droplet(Droplet { center: centre, radius: 0.1, wetness: 0.8 });
         let pixel = Vec2::new(0.55, 0.52);
-        let clump = clump_offset(&mask, pixel, 1.0, params(1.0));
-        assert!(clump.keep);
+        let clump = clump_offset(&mask, pixel, 1.0, params(1.0, DISPLACED));
+        assert!(clump.keep, "the lookup lands at 0.097 of r = 0.1");
         assert!(clump.offset.dot(pixel - centre) > 0.0, "{clump:?}");
         assert!((clump.offset - (pixel - centre) * 0.8).length() < 1e-5);
         // The root layer of w = 1 fur does not move; a dry texel never moves.
-        assert!(clump_offset(&mask, pixel, 1.0 / 16.0, params(1.0)).offset.length() < 1e-6);
-        let dry = clump_offset(&mask, Vec2::new(0.05, 0.05), 1.0, params(1.0));
+        assert!(clump_offset(&mask, pixel, 1.0 / 16.0, params(1.0, DISPLACED)).offset.length() < 1e-6);
+        let dry = clump_offset(&mask, Vec2::new(0.05, 0.05), 1.0, params(1.0, DISPLACED));
         assert_eq!(dry, Clump { offset: Vec2::ZERO, keep: true });
     }
 
     #[test]
-    fn fragments_outside_their_clump_or_leaving_the_wet_area_are_discarded() {
+    fn the_displaced_test_discards_lookups_that_leave_the_clump() {
         let mut mask = WetnessMask::new(64, vec![true; 64 * 64]);
         mask.blend_droplet(Droplet { center: Vec2::new(0.5, 0.5), radius: 0.09, wetness: 1.0 });
-        // Texel 37 (centre 0.586) is wet, but a fragment at its outer edge lies beyond r: step 1.
+        // At the tip of soaked fur the lookup lies twice as far out: 0.046 → 0.092 > r, on
+        // texel 37 (centre 0.586), still wet: only the displaced test discards it.
+        let pixel = Vec2::new(0.546, 0.5);
+        assert!(!clump_offset(&mask, pixel, 1.0, params(1.0, DISPLACED)).keep);
+        assert!(clump_offset(&mask, pixel, 1.0, params(1.0, UNDISPLACED)).keep, "first reading keeps it");
+        // Halfway up (f = 0.75) a fragment 0.045 out looks up 0.079 out: inside, kept.
+        assert!(clump_offset(&mask, Vec2::new(0.545, 0.5), 0.5, params(1.0, DISPLACED)).keep);
+        // The first reading's step 1: a wet texel's fragment beyond r (texel 37, centre 0.586).
         assert!(mask.at(Vec2::new(0.593, 0.5))[3] > 0.0);
-        assert!(!clump_offset(&mask, Vec2::new(0.593, 0.5), 0.5, params(1.0)).keep);
-        assert!(clump_offset(&mask, Vec2::new(0.52, 0.5), 0.5, params(1.0)).keep);
-        // Strength 3 pushes the lookup of an edge fragment beyond the wet disc: step 2.
-        let edge = clump_offset(&mask, Vec2::new(0.42, 0.5), 1.0, params(3.0));
+        assert!(!clump_offset(&mask, Vec2::new(0.593, 0.5), 0.5, params(1.0, UNDISPLACED)).keep);
+        // Step 2 alone: strength 3 pushes an edge fragment's lookup off the wet disc.
+        let edge = clump_offset(&mask, Vec2::new(0.42, 0.5), 1.0, params(3.0, UNDISPLACED));
         assert!(!edge.keep && edge.offset.x < 0.0, "{edge:?}");
     }
 
     #[test]
-    fn separated_clumps_discard_lookups_that_land_in_a_neighbour() {
+    fn lookups_that_land_in_a_neighbouring_clump_are_discarded() {
         let mut mask = WetnessMask::new(64, vec![true; 64 * 64]);
-        mask.blend_droplet(Droplet { center: Vec2::new(0.4, 0.5), radius: 0.1, wetness: 1.0 });
-        mask.blend_droplet(Droplet { center: Vec2::new(0.6, 0.5), radius: 0.1, wetness: 1.0 });
-        // A fragment of the left clump near the boundary looks up inside the right clump.
-        let pixel = Vec2::new(0.48, 0.5);
-        let [cu, ..] = mask.at(pixel);
-        assert!((cu - 0.4).abs() < 1e-6 || (cu - 0.6).abs() < 1e-6);
-        assert!(clump_offset(&mask, pixel, 1.0, params(1.0)).keep, "SPEC's step 2: still wet, kept");
-        let separate = ClumpParams { separate: true, ..params(1.0) };
-        assert!(!clump_offset(&mask, pixel, 1.0, separate).keep, "separated: it left its clump");
+        mask.blend_droplet(Droplet { center: Vec2::new(0.4, 0.5), radius: 0.15, wetness: 1.0 });
+        mask.blend_droplet(Droplet { center: Vec2::new(0.6, 0.5), radius: 0.15, wetness: 1.0 });
+        // Texels from 0.45 on took the second droplet's centre (a = ρ_drop/ρ_total = 1).
+        let pixel = Vec2::new(0.43, 0.5);
+        let [cu, _, r, _] = mask.at(pixel);
+        assert!((cu - 0.4).abs() < 1e-6, "{cu}");
+        let lookup = pixel.x + (pixel.x - cu);
+        assert!(lookup - cu < r && (mask.at(Vec2::new(lookup, 0.5))[0] - cu).abs() > 1e-3);
+        assert!(!clump_offset(&mask, pixel, 1.0, params(1.0, DISPLACED)).keep, "another clump's texel");
+        assert!(clump_offset(&mask, pixel, 1.0, params(1.0, UNDISPLACED)).keep);
+    }
+
+    /// Issue 11: at the tip of a soaked mask Algorithm 2 must part the fur into clumps — keep at
+    /// most 40 % of the wet fragments (the first reading kept 95 %).
+    #[test]
+    fn soaked_tips_keep_few_fragments() {
+        let mut mask = WetnessMask::new(256, vec![true; 256 * 256]).with_metric(Vec2::new(1.7, 1.0 / 1.7));
+        mask.soak(0.02, 1.0, 3);
+        let kept = |test| {
+            let n = 400;
+            let grid = (0..n * n).map(|i| Vec2::new((i % n) as f32 + 0.37, (i / n) as f32 + 0.61) / n as f32);
+            grid.filter(|&p| clump_offset(&mask, p, 1.0, params(1.0, test)).keep).count() as f32
+                / (n * n) as f32
+        };
+        let (displaced, undisplaced) = (kept(DISPLACED), kept(UNDISPLACED));
+        assert!(displaced <= 0.4 && displaced > 0.1, "displaced test keeps {displaced}");
+        assert!(undisplaced > 0.9, "undisplaced test keeps {undisplaced}");
     }
 }

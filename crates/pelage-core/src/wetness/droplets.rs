@@ -1,5 +1,5 @@
 //! Where droplets come from: rain over the surface (area-weighted, seeded), a greyscale image
-//! painted into the mask (the paper's Fig. 12c), and soaking everything at once.
+//! painted into the mask (the paper's Fig. 12c). Soaking is `WetnessMask::soak`.
 
 use glam::Vec2;
 
@@ -94,8 +94,9 @@ impl Rain {
     }
 }
 
-/// Paints a greyscale image into the mask: droplets on a jittered grid of clump-sized cells, each
-/// as wet as the image is bright there (black = dry). The image spans the UV square, row 0 at v = 0.
+/// Paints a greyscale image into the mask: droplets on a jittered grid of clump-sized cells (square
+/// on the surface, in the mask's metric), each as wet as the image is bright there (black = dry).
+/// The image spans the UV square, row 0 at v = 0.
 pub fn paint_image(
     mask: &mut WetnessMask,
     grey: &[u8],
@@ -106,12 +107,12 @@ pub fn paint_image(
     seed: u64,
 ) {
     let mut rng = Rng::new(seed);
-    let cells = (1.0 / clump_radius.max(1e-3)).ceil() as u32;
-    for j in 0..cells {
-        for i in 0..cells {
+    let cells = (mask.metric() / clump_radius.max(1e-3)).ceil().max(Vec2::ONE).as_uvec2();
+    for j in 0..cells.y {
+        for i in 0..cells.x {
             let c = Vec2::new(
-                (i as f32 + rng.range(0.25, 0.75)) / cells as f32,
-                (j as f32 + rng.range(0.25, 0.75)) / cells as f32,
+                (i as f32 + rng.range(0.25, 0.75)) / cells.x as f32,
+                (j as f32 + rng.range(0.25, 0.75)) / cells.y as f32,
             );
             let (x, y) = (
                 ((c.x * width as f32) as u32).min(width - 1),
@@ -123,10 +124,4 @@ pub fn paint_image(
             }
         }
     }
-}
-
-/// Soaks the whole surface: overlapping clump-sized droplets on a jittered grid.
-pub fn soak(mask: &mut WetnessMask, clump_radius: f32, wetness: f32, seed: u64) {
-    let white = vec![255u8; 1];
-    paint_image(mask, &white, 1, 1, clump_radius, wetness, seed);
 }

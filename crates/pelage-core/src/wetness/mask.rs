@@ -46,13 +46,17 @@ pub struct WetnessMask {
     wet: Option<Rect>,
     /// A stamp unique to this mask's current texels (see `revision`).
     revision: u64,
+    /// Surface length per UV unit along U and V, normalized to a geometric mean of 1: radii are
+    /// measured as ‖(p − c)·metric‖, so clumps are round on the surface, not in UV (SPEC
+    /// "Clumping"). (1, 1) measures plain UV distance.
+    metric: Vec2,
 }
 
 /// Masks are equal when their contents are; the revision only tells states of one mask apart.
 impl PartialEq for WetnessMask {
     fn eq(&self, other: &Self) -> bool {
-        (self.size, &self.texels, &self.charts, self.dirty, self.wet)
-            == (other.size, &other.texels, &other.charts, other.dirty, other.wet)
+        (self.size, &self.texels, &self.charts, self.dirty, self.wet, self.metric)
+            == (other.size, &other.texels, &other.charts, other.dirty, other.wet, other.metric)
     }
 }
 
@@ -68,7 +72,39 @@ impl WetnessMask {
     pub fn new(size: u32, charts: Vec<bool>) -> WetnessMask {
         assert_eq!(charts.len(), (size * size) as usize, "one chart flag per texel");
         let texels = vec![[0.0; 4]; (size * size) as usize];
-        WetnessMask { size, texels, charts, dirty: None, wet: None, revision: next_revision() }
+        let revision = next_revision();
+        WetnessMask { size, texels, charts, dirty: None, wet: None, revision, metric: Vec2::ONE }
+    }
+
+    /// The same mask measuring radii with `metric` (see the field; both components positive).
+    pub fn with_metric(mut self, metric: Vec2) -> WetnessMask {
+        if metric.x > 0.0 && metric.y > 0.0 && metric.is_finite() {
+            self.metric = metric;
+        }
+        self
+    }
+
+    pub fn metric(&self) -> Vec2 {
+        self.metric
+    }
+
+    /// The surface distance between two UV points, in the mask's radius units.
+    pub fn distance(&self, a: Vec2, b: Vec2) -> f32 {
+        ((a - b) * self.metric).length()
+    }
+
+    /// The texel rectangle that holds every point within `radius` of `center`; None if empty.
+    fn footprint(&self, center: Vec2, radius: f32) -> Option<Rect> {
+        let n = self.size as f32;
+        let reach = Vec2::splat(radius) / self.metric;
+        let lo = ((center - reach) * n).floor().max(Vec2::ZERO);
+        let hi = ((center + reach) * n).ceil().min(Vec2::splat(n));
+        (lo.x < hi.x && lo.y < hi.y).then(|| Rect { x0: lo.x as u32, y0: lo.y as u32, x1: hi.x as u32, y1: hi.y as u32 })
+    }
+
+    /// The UV of texel (x, y)'s centre.
+    pub fn texel_center(&self, x: u32, y: u32) -> Vec2 {
+        (Vec2::new(x as f32, y as f32) + 0.5) / self.size as f32
     }
 
     pub fn size(&self) -> u32 {
@@ -125,19 +161,15 @@ impl WetnessMask {
         {
             return;
         }
-        let n = self.size as f32;
-        let lo = ((drop.center - Vec2::splat(drop.radius)) * n).floor().max(Vec2::ZERO);
-        let hi = ((drop.center + Vec2::splat(drop.radius)) * n).ceil().min(Vec2::splat(n));
-        if lo.x >= hi.x || lo.y >= hi.y {
+        let Some(rect) = self.footprint(drop.center, drop.radius) else {
             return;
-        }
-        let rect = Rect { x0: lo.x as u32, y0: lo.y as u32, x1: hi.x as u32, y1: hi.y as u32 };
+        };
         let rho_drop = drop.wetness.min(1.0);
         for y in rect.y0..rect.y1 {
             for x in rect.x0..rect.x1 {
                 let i = (y * self.size + x) as usize;
-                let p = Vec2::new((x as f32 + 0.5) / n, (y as f32 + 0.5) / n);
-                if !self.charts[i] || p.distance(drop.center) > drop.radius {
+                let p = self.texel_center(x, y);
+                if !self.charts[i] || self.distance(p, drop.center) > drop.radius {
                     continue;
                 }
                 let [cu, cv, r, rho] = self.texels[i];
@@ -190,6 +222,23 @@ impl WetnessMask {
         if !still_wet {
             self.wet = None;
         }
+    }
+
+    /// Rewrites every chart texel with `texel(x, y)` (texels off the charts stay dry); a texel whose
+    /// ρ is not positive becomes dry.
+    pub(super) fn assign(&mut self, mut texel: impl FnMut(u32, u32) -> [f32; 4]) {
+        let mut any = false;
+        for y in 0..self.size {
+            for x in 0..self.size {
+                let i = (y * self.size + x) as usize;
+                let t = if self.charts[i] { texel(x, y) } else { [0.0; 4] };
+                self.texels[i] = if t[3] > 0.0 { t } else { [0.0; 4] };
+                any |= t[3] > 0.0;
+            }
+        }
+        let all = Rect { x0: 0, y0: 0, x1: self.size, y1: self.size };
+        self.mark(all);
+        self.wet = any.then_some(all);
     }
 
     /// Dries every texel at once.

@@ -5,6 +5,7 @@ mod clump;
 mod droplets;
 mod image_io;
 mod mask;
+mod soak;
 #[cfg(test)]
 mod tests;
 mod weather;
@@ -13,8 +14,8 @@ use std::path::PathBuf;
 
 use serde::{Deserialize, Serialize};
 
-pub use clump::{clump_offset, clump_profile, Clump, ClumpParams, CLUMP_IDENTITY};
-pub use droplets::{paint_image, soak, DropRanges, Rain, SurfaceSampler};
+pub use clump::{clump_offset, clump_profile, Clump, ClumpParams, ClumpTest, CLUMP_IDENTITY};
+pub use droplets::{paint_image, DropRanges, Rain, SurfaceSampler};
 pub use image_io::{load_grey, load_mask_png, mask_visualization, write_mask_png};
 pub use mask::{rasterize_charts, Droplet, Rect, WetnessMask};
 pub use weather::Weather;
@@ -34,18 +35,21 @@ pub struct WetnessConfig {
     pub clump_shape: f32,
     /// Scales the clump offset d.
     pub clump_strength: f32,
-    /// **[deviation, off = SPEC]** Algorithm 2's step 2 also discards a fragment whose displaced
-    /// lookup lands in another clump. SPEC's step 2 only discards lookups that leave the wet area,
-    /// so soaked fur (neighbouring clumps touching) shows no gaps between clumps; this separates them.
-    pub separate_clumps: bool,
-    /// Clump radius for painted images and soaking, in UV units.
+    /// Which lookup Algorithm 2's step 1 tests: `displaced` (SPEC, revised: c_pixel + d must stay
+    /// in the fragment's clump, so bundles converge with gaps between them) or `undisplaced` (the
+    /// first reading: c_pixel itself, always inside, so soaked fur shows no clumps).
+    pub clump_test: ClumpTest,
+    /// Clumps are round on the surface: radii are corrected for the UV map's aspect, as isotropic
+    /// tiling corrects the fur tile (off: round in UV, ellipses on stretched UVs like the torus').
+    pub round_clumps: bool,
+    /// Clump radius for painted images and soaking, in UV units (geometric mean of U and V).
     pub clump_radius: f32,
-    /// Wet fur looks darker and shinier (off by default, as in the paper).
+    /// Wet fur looks wet: darker and glossier where ρ > 0 (not in the paper; off gives its plain colour).
     pub wet_look: bool,
     pub rain: RainConfig,
     /// Seconds of rain before the start (a still render's frame, an animation's first frame).
     pub initial_rain: f32,
-    /// Soak everything to this ρ before the start, in clumps of `clump_radius` (0 = dry).
+    /// Soak everything to exactly this ρ before the start, in clumps of `clump_radius` (0 = dry).
     pub initial_soak: f32,
     /// A greyscale image (PNG/JPEG) painted into the mask at the start: white = wet.
     pub image: Option<PathBuf>,
@@ -61,9 +65,10 @@ impl Default for WetnessConfig {
             evaporation: 0.05,
             clump_shape: 1.0,
             clump_strength: 1.0,
-            separate_clumps: false,
+            clump_test: ClumpTest::Displaced,
+            round_clumps: true,
             clump_radius: 0.02,
-            wet_look: false,
+            wet_look: true,
             rain: RainConfig::default(),
             initial_rain: 0.0,
             initial_soak: 0.0,

@@ -177,3 +177,39 @@ fn the_revision_changes_with_the_texels_and_never_repeats_across_masks() {
     mask.evaporate(0.1, 1.0);
     assert_ne!(mask.revision(), wet, "drying changes it too");
 }
+
+#[test]
+fn soaking_sets_rho_exactly_and_parts_the_surface_into_round_clumps() {
+    let metric = Vec2::new(2.0, 0.5);
+    let mut mask = open_mask(128).with_metric(metric);
+    mask.blend_droplet(drop(0.3, 0.3, 0.1, 0.9));
+    mask.soak(0.05, 0.3, 7);
+    let texels = mask.texels();
+    assert!(texels.iter().all(|t| t[3] == 0.3), "every texel at ρ = 0.3, the earlier drop overwritten");
+    let mut centres: Vec<[u32; 2]> = texels.iter().map(|t| [t[0].to_bits(), t[1].to_bits()]).collect();
+    centres.sort();
+    centres.dedup();
+    // Spacing 2·0.05 on the surface: 1/(0.1/2) × 1/(0.1/0.5) = 20 × 5 cells.
+    assert_eq!(centres.len(), 100);
+    let mut span = [0.0f32; 2];
+    for (i, t) in texels.iter().enumerate() {
+        let p = mask.texel_center(i as u32 % 128, i as u32 / 128);
+        let c = Vec2::new(t[0], t[1]);
+        assert!(mask.distance(p, c) <= t[2], "texel {i} lies outside its clump's radius");
+        span = [span[0].max((p.x - c.x).abs()), span[1].max((p.y - c.y).abs())];
+    }
+    // Round on the surface: 4× longer in V than in U in UV units.
+    let aspect = span[1] / span[0];
+    assert!((3.0..5.5).contains(&aspect), "clump aspect in UV {aspect}");
+    mask.soak(0.05, 0.0, 7);
+    assert!(!mask.is_wet() && mask.texels().iter().all(|t| *t == [0.0; 4]), "soaking to 0 dries");
+}
+
+#[test]
+fn droplets_are_round_in_the_masks_metric() {
+    let mut mask = open_mask(64).with_metric(Vec2::new(2.0, 0.5));
+    mask.blend_droplet(drop(0.5, 0.5, 0.1, 1.0));
+    // Reach: 0.05 along U, 0.2 along V.
+    assert!(mask.at(Vec2::new(0.54, 0.5))[3] > 0.0 && mask.at(Vec2::new(0.57, 0.5))[3] == 0.0);
+    assert!(mask.at(Vec2::new(0.5, 0.68))[3] > 0.0 && mask.at(Vec2::new(0.5, 0.72))[3] == 0.0);
+}

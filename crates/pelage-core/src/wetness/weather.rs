@@ -4,7 +4,7 @@
 use glam::{Vec2, Vec3};
 
 use super::{
-    load_grey, paint_image, soak, DropRanges, Droplet, Rain, SurfaceSampler, WetnessConfig, WetnessMask,
+    load_grey, paint_image, DropRanges, Droplet, Rain, SurfaceSampler, WetnessConfig, WetnessMask,
 };
 use crate::assets::FurAssets;
 use crate::config::Config;
@@ -28,7 +28,7 @@ impl Weather {
     /// The mask at t = 0: dry, then the configured image and droplets. Errors name the image file.
     pub fn new(assets: &FurAssets, config: &Config) -> Result<Weather, String> {
         let w = &config.wetness;
-        let mut mask = WetnessMask::new(assets.mask_size, assets.charts.clone());
+        let mut mask = assets.wetness_mask(config);
         if let Some(path) = &w.image {
             let (grey, width, height) = load_grey(path)?;
             paint_image(&mut mask, &grey, width, height, w.clump_radius, 1.0, w.rain.seed);
@@ -41,7 +41,7 @@ impl Weather {
             });
         }
         if w.initial_soak > 0.0 {
-            soak(&mut mask, w.clump_radius, w.initial_soak, w.rain.seed);
+            mask.soak(w.clump_radius, w.initial_soak, w.rain.seed);
         }
         let mut weather = Weather {
             mask,
@@ -112,7 +112,7 @@ impl Weather {
                     self.splash(&assets.mesh, o, p - o, radius, wetness);
                 }
                 Event::Soak { at, wetness } if at >= t && at < t + dt => {
-                    soak(&mut self.mask, w.clump_radius, wetness, w.rain.seed)
+                    self.mask.soak(w.clump_radius, wetness, w.rain.seed)
                 }
                 Event::Dry { start, end, rate } if t + dt > start && t < end => drying += rate,
                 _ => {}

@@ -28,11 +28,10 @@ struct FurUniforms {
     clump_shape: f32,
     clump_strength: f32,
     wet_look: u32,
-    separate_clumps: u32,
+    clump_test: u32,
     mipmaps: u32,
     _pad0: u32,
-    _pad1: u32,
-    _pad2: u32,
+    clump_metric: vec2<f32>,
 }
 
 struct MeshVertex {
@@ -92,7 +91,7 @@ fn beta_derivative(h: f32, f: StrandFrame) -> vec3<f32> {
     return f.normal * (along * fur.fur_length) + f.tip_delta * (2.0 * h);
 }
 
-// φ(h) = α(h)(cos(ωh)u + sin(ωh)v), α(h) = (1 − ρ)Kα·h; Kα is already scaled by L0.
+// φ(h) = α(h)(cos(ωh)u + sin(ωh)v), α(h) = (1 − ρ)Kα·h; Kα in mesh units (R·Kα by default).
 fn curl_offset(h: f32, f: StrandFrame, rho: f32) -> vec3<f32> {
     let alpha = (1.0 - rho) * fur.curl_radius * h;
     let angle = fur.curl_frequency * h;
@@ -135,8 +134,14 @@ struct Clump {
     wetness: f32,
 }
 
+// A UV vector's length on the surface, in the mask's radius units (round clumps on stretched UVs).
+fn clump_distance(v: vec2<f32>) -> f32 {
+    return length(v * fur.clump_metric);
+}
+
 // Algorithm 2, steps 1–3: the texture-coordinate offset d toward the clump centre and whether the
-// fragment survives. Dry fur (ρ = 0) keeps its own coordinates.
+// fragment survives. Dry fur (ρ = 0) keeps its own coordinates. Step 1 tests the displaced lookup
+// (SPEC, revised): it must stay within r_mask of c_mask, on a texel of the same clump.
 fn clump_offset(c_pixel: vec2<f32>, h: f32) -> Clump {
     let mask = mask_at(c_pixel);
     let rho = mask.a;
@@ -145,22 +150,20 @@ fn clump_offset(c_pixel: vec2<f32>, h: f32) -> Clump {
     }
     let c_mask = mask.rg;
     let r_mask = mask.b;
-    if distance(c_pixel, c_mask) > r_mask {
-        return Clump(vec2<f32>(0.0), false, rho);
-    }
     let d = fur.clump_strength * clump_profile(h) * rho * (c_pixel - c_mask);
     let landing = mask_at(c_pixel + d);
-    // Step 2: the displaced lookup left the wet area; optionally also: it left this clump.
-    let other_clump = fur.separate_clumps != 0u && distance(landing.rg, c_mask) > CLUMP_IDENTITY;
-    if landing.a == 0.0 || other_clump {
-        return Clump(d, false, rho);
+    var outside = clump_distance(c_pixel - c_mask) > r_mask;
+    if fur.clump_test == CLUMP_TEST_DISPLACED {
+        outside = clump_distance(c_pixel + d - c_mask) > r_mask || distance(landing.rg, c_mask) > CLUMP_IDENTITY;
     }
-    return Clump(d, true, rho);
+    // Step 2: the displaced lookup left the wet area.
+    return Clump(d, !outside && landing.a != 0.0, rho);
 }
 
-// Kajiya-Kay with the shadow factor γ (SPEC "Rendering", the paper's Eq. 6). L and E are both unit
-// vectors from the fragment, towards the light and towards the camera: read so, the '+' form is
-// cos(θ_L − θ_E), the highlight real-time fur shaders use, and it moves with the light.
+// Kajiya-Kay with the shadow factor γ (SPEC "Rendering", the paper's Eq. 6). L is the unit vector
+// from the fragment towards the light, E the viewing direction from the camera towards the
+// fragment **[choice]**: so the '+' form peaks on the reflection cone θ_E = π − θ_L, where a
+// strand's highlight is (with E towards the camera it peaked on the light's own cone).
 fn kajiya_kay(t: vec3<f32>, k_color: vec3<f32>, e: vec3<f32>, h: f32, shine: f32) -> vec3<f32> {
     let l = view.light_direction;
     let sin_tl = length(cross(t, l));
@@ -172,8 +175,8 @@ fn kajiya_kay(t: vec3<f32>, k_color: vec3<f32>, e: vec3<f32>, h: f32, shine: f32
     return gamma * (diffuse + vec3<f32>(specular));
 }
 
-// The optional wet look (not in the paper): wet fur darker and shinier. Returns the colour scale
-// and the specular scale for wetness ρ.
+// The wet look (not in the paper; on by default): wet fur darker and glossier. Returns the colour
+// scale and the specular scale for wetness ρ.
 fn wet_look(rho: f32) -> vec2<f32> {
     if fur.wet_look == 0u {
         return vec2<f32>(1.0, 1.0);

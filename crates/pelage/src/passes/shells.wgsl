@@ -70,6 +70,6 @@ fn fs_shell(in: ShellVarying) -> @location(0) vec4<f32> {
         discard;
     }
     let wet = wet_look(max(fur.wetness, clump.wetness));
-    let e = normalize(view.eye_position - in.world);
+    let e = normalize(in.world - view.eye_position);
     return vec4<f32>(kajiya_kay(normalize(in.tangent), k_color * wet.x, e, h, wet.y), alpha);
 }

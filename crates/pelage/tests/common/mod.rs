@@ -3,6 +3,8 @@
 
 #![allow(dead_code)]
 
+pub mod metrics;
+
 use std::path::{Path, PathBuf};
 use std::sync::OnceLock;
 
@@ -140,8 +142,30 @@ const LEVEL_TOLERANCE: i32 = 6;
 const PIXEL_FRACTION: f64 = 0.005;
 const MEAN_TOLERANCE: f64 = 1.0;
 
-/// Compares against `tests/scenes/NAME.png`. PELAGE_BLESS=1 writes the golden instead.
+/// Whether the goldens apply: they are tied to lavapipe (Mesa's Vulkan on the CPU). On any other
+/// adapter the comparison is skipped, saying so, and every property check still runs.
+fn goldens_apply() -> bool {
+    let Some(ctx) = gpu() else { return false };
+    let info = ctx.adapter.get_info();
+    let lavapipe = info.backend == wgpu::Backend::Vulkan && info.name.contains("llvmpipe");
+    if !lavapipe {
+        static SAID: std::sync::Once = std::sync::Once::new();
+        SAID.call_once(|| {
+            eprintln!(
+                "golden images skipped: they are made on lavapipe, this adapter is {} ({:?}); the property checks still run",
+                info.name, info.backend
+            )
+        });
+    }
+    lavapipe
+}
+
+/// Compares against `tests/scenes/NAME.png` (on lavapipe only, see `goldens_apply`).
+/// PELAGE_BLESS=1 writes the golden instead.
 pub fn assert_matches_golden(name: &str, image: &RenderedImage) {
+    if !goldens_apply() {
+        return;
+    }
     let golden_path = scene_path(name, "png");
     let write = |path: &Path, rgba: &[u8]| {
         pelage::core::output::write_png(path, image.width, image.height, rgba).unwrap()

@@ -1,0 +1,107 @@
+//! Issue 11: the paper's effects must be *visible*, not merely present. Each test renders the
+//! default torus (default camera, 800×600, 16 layers unless said) and measures on the CPU how far
+//! an effect moves the picture, against the floor of merely moving every strand (`tiling` 5 →
+//! 5.02). The first readings of SPEC (Kα in fur lengths, step 1 on the undisplaced lookup) fail
+//! these thresholds; the tests check that too, so they cannot pass on an invisible effect.
+
+mod common;
+
+use common::metrics::{b16, clump_contrast, fringe_background_share, local_contrast, skin_share};
+use common::*;
+use pelage::core::shells::CurlUnits;
+use pelage::core::wetness::ClumpTest;
+use pelage::{Config, RenderedImage};
+
+fn preset(name: &str) -> Config {
+    let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../../presets").join(format!("{name}.toml"));
+    Config::load(&path).unwrap_or_else(|e| panic!("{e}"))
+}
+
+/// b16 between `config` and the same with every strand moved (tiling 5.02): the noise floor.
+fn floor(ctx: &pelage::GpuContext, config: &Config, image: &RenderedImage) -> f64 {
+    let mut moved = config.clone();
+    moved.fur.tiling = 5.02;
+    b16(image, &render(ctx, &moved))
+}
+
+#[test]
+fn figure_7_styles_differ_visibly_from_straight_fur_and_from_each_other() {
+    let Some(ctx) = gpu() else { return };
+    let straight_config = preset("fig7-straight");
+    let straight = render(ctx, &straight_config);
+    let noise = floor(ctx, &straight_config, &straight);
+    let styles: Vec<(&str, RenderedImage)> =
+        ["wavy", "large-curls", "small-curls"].map(|s| (s, render(ctx, &preset(&format!("fig7-{s}"))))).into();
+    for (name, image) in &styles {
+        let d = b16(image, &straight);
+        eprintln!("fig7 {name} vs straight: b16 {d:.2} (floor {noise:.2})");
+        assert!(d >= 4.0 && d >= 5.0 * noise, "{name}: b16 {d:.2} vs straight, floor {noise:.2}");
+    }
+    for (i, (a, image_a)) in styles.iter().enumerate() {
+        for (b, image_b) in &styles[i + 1..] {
+            let d = b16(image_a, image_b);
+            eprintln!("fig7 {a} vs {b}: b16 {d:.2}");
+            assert!(d >= 4.0, "{a} vs {b}: b16 {d:.2}");
+        }
+    }
+    // The first reading (Kα in fur lengths) renders the curls like straight fur.
+    let mut first = preset("fig7-wavy");
+    first.fur.curl_units = CurlUnits::FurLength;
+    let d = b16(&render(ctx, &first), &straight);
+    assert!(d < 4.0, "Kα in fur lengths was measured invisible (b16 2.2); now {d:.2}");
+}
+
+/// Dry, soaked and skin-only (no strands: the fur texture empty) renders of one configuration.
+fn soaked_set(ctx: &pelage::GpuContext, config: &Config) -> [RenderedImage; 3] {
+    let mut soaked = config.clone();
+    soaked.wetness.initial_soak = 1.0;
+    let mut skin = config.clone();
+    skin.fur.texture.density = 0;
+    [render(ctx, config), render(ctx, &soaked), render(ctx, &skin)]
+}
+
+#[test]
+fn soaked_fur_parts_into_clumps_with_skin_between_them() {
+    let Some(ctx) = gpu() else { return };
+    let config = Config::default();
+    let [dry, soaked, skin] = soaked_set(ctx, &config);
+    let (seen, dry_seen) = (skin_share(&soaked, &skin), skin_share(&dry, &skin));
+    let fringe = fringe_background_share(&soaked, &dry, &skin);
+    let contrast = clump_contrast(&soaked, &dry);
+    eprintln!("soaked: skin {seen:.3} (dry {dry_seen:.3}), fringe background {fringe:.3}, clump contrast {contrast:.3}");
+    assert!(seen >= 0.08, "skin through soaked fur: {seen:.3}");
+    assert!(fringe >= 0.30, "background through the soaked fringe: {fringe:.3}");
+    assert!(contrast >= 1.2, "clump-scale contrast wet/dry: {contrast:.3}");
+    // The first reading (step 1 on the undisplaced lookup) showed no clumps.
+    let mut first = config.clone();
+    first.wetness.clump_test = ClumpTest::Undisplaced;
+    let [_, first_soaked, _] = soaked_set(ctx, &first);
+    let first_seen = skin_share(&first_soaked, &skin);
+    assert!(first_seen < 0.04, "the undisplaced test was measured at 1.5 % skin; now {first_seen:.3}");
+}
+
+#[test]
+fn figure_9_clump_shape_changes_the_picture() {
+    let Some(ctx) = gpu() else { return };
+    let mut bent = Config::default();
+    bent.wetness.initial_soak = 1.0;
+    bent.wetness.clump_shape = 1.0;
+    let mut straight = bent.clone();
+    straight.wetness.clump_shape = 0.0;
+    let bent_image = render(ctx, &bent);
+    let noise = floor(ctx, &bent, &bent_image);
+    let d = b16(&render(ctx, &straight), &bent_image);
+    eprintln!("fig9 w=0 vs w=1: b16 {d:.2} (floor {noise:.2})");
+    assert!(d >= 3.0 * noise, "w = 0 vs w = 1: b16 {d:.2}, floor {noise:.2}");
+}
+
+#[test]
+fn a_five_second_shower_raises_local_contrast() {
+    let Some(ctx) = gpu() else { return };
+    let dry_config = Config::default();
+    let mut rain = dry_config.clone();
+    rain.wetness.initial_rain = 5.0;
+    let ratio = local_contrast(&render(ctx, &rain), &render(ctx, &dry_config));
+    eprintln!("rain 5 s: local contrast ×{ratio:.3}");
+    assert!(ratio >= 1.15, "5 s of rain: local contrast ×{ratio:.3}");
+}
