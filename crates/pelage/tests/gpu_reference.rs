@@ -53,7 +53,8 @@ fn unit(rng: &mut Rng) -> Vec3 {
 
 /// A soaked mask with a few droplets on top (merged clumps), measured in a stretched metric.
 fn test_mask() -> WetnessMask {
-    let mut mask = WetnessMask::new(MASK, vec![true; (MASK * MASK) as usize]).with_metric(Vec2::new(1.6, 0.625));
+    let mut mask =
+        WetnessMask::new(MASK, vec![true; (MASK * MASK) as usize]).with_metric(Vec2::new(1.6, 0.625));
     mask.soak(0.06, 0.8, 5);
     for (u, v, r) in [(0.3, 0.4, 0.1), (0.7, 0.6, 0.15), (0.45, 0.5, 0.08)] {
         mask.blend_droplet(Droplet { center: Vec2::new(u, v), radius: r, wetness: 0.5 });
@@ -108,12 +109,21 @@ fn uniforms(test: ClumpTest) -> (FurUniforms, ViewUniforms) {
         clump_metric: [1.6, 0.625],
         ..Default::default()
     };
-    let view = ViewUniforms { light_direction: Vec3::new(0.4, 0.8, 0.45).normalize().to_array(), ..Default::default() };
+    let view = ViewUniforms {
+        light_direction: Vec3::new(0.4, 0.8, 0.45).normalize().to_array(),
+        ..Default::default()
+    };
     (fur, view)
 }
 
 /// Runs `gpu_reference.wgsl` over `cases` with these uniforms and mask.
-fn evaluate_on_gpu(ctx: &GpuContext, cases: &[Case], fur: &FurUniforms, view: &ViewUniforms, mask: &WetnessMask) -> Vec<Evaluation> {
+fn evaluate_on_gpu(
+    ctx: &GpuContext,
+    cases: &[Case],
+    fur: &FurUniforms,
+    view: &ViewUniforms,
+    mask: &WetnessMask,
+) -> Vec<Evaluation> {
     use wgpu::util::DeviceExt;
     let device = &ctx.device;
     let source = shader_source(include_str!("gpu_reference.wgsl"));
@@ -121,8 +131,17 @@ fn evaluate_on_gpu(ctx: &GpuContext, cases: &[Case], fur: &FurUniforms, view: &V
         label: Some("gpu reference"),
         source: wgpu::ShaderSource::Wgsl(source.into()),
     });
-    let entry = |binding, ty| wgpu::BindGroupLayoutEntry { binding, visibility: wgpu::ShaderStages::COMPUTE, ty, count: None };
-    let uniform = wgpu::BindingType::Buffer { ty: wgpu::BufferBindingType::Uniform, has_dynamic_offset: false, min_binding_size: None };
+    let entry = |binding, ty| wgpu::BindGroupLayoutEntry {
+        binding,
+        visibility: wgpu::ShaderStages::COMPUTE,
+        ty,
+        count: None,
+    };
+    let uniform = wgpu::BindingType::Buffer {
+        ty: wgpu::BufferBindingType::Uniform,
+        has_dynamic_offset: false,
+        min_binding_size: None,
+    };
     let storage = |read_only| wgpu::BindingType::Buffer {
         ty: wgpu::BufferBindingType::Storage { read_only },
         has_dynamic_offset: false,
@@ -136,7 +155,11 @@ fn evaluate_on_gpu(ctx: &GpuContext, cases: &[Case], fur: &FurUniforms, view: &V
     let layouts = [
         device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
             label: None,
-            entries: &[entry(BINDING_VIEW, uniform), entry(BINDING_FUR, uniform), entry(BINDING_WETNESS_MASK, texture)],
+            entries: &[
+                entry(BINDING_VIEW, uniform),
+                entry(BINDING_FUR, uniform),
+                entry(BINDING_WETNESS_MASK, texture),
+            ],
         }),
         device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
             label: None,
@@ -198,7 +221,10 @@ fn evaluate_on_gpu(ctx: &GpuContext, cases: &[Case], fur: &FurUniforms, view: &V
             entries: &[
                 wgpu::BindGroupEntry { binding: BINDING_VIEW, resource: view_buffer.as_entire_binding() },
                 wgpu::BindGroupEntry { binding: BINDING_FUR, resource: fur_buffer.as_entire_binding() },
-                wgpu::BindGroupEntry { binding: BINDING_WETNESS_MASK, resource: wgpu::BindingResource::TextureView(&mask_view) },
+                wgpu::BindGroupEntry {
+                    binding: BINDING_WETNESS_MASK,
+                    resource: wgpu::BindingResource::TextureView(&mask_view),
+                },
             ],
         }),
         device.create_bind_group(&wgpu::BindGroupDescriptor {
@@ -240,25 +266,50 @@ fn the_gpu_computes_what_the_cpu_reference_says() {
     for test in [ClumpTest::Displaced, ClumpTest::Undisplaced] {
         let (fur, view) = uniforms(test);
         let evaluations = evaluate_on_gpu(ctx, &cases, &fur, &view, &mask);
-        let kk = KajiyaKay { specular_strength: fur.specular_strength, specular_exponent: fur.specular_exponent, shadow: fur.shadow };
-        let params = ClumpParams { layers: LAYERS, shape: fur.clump_shape, strength: fur.clump_strength, test };
+        let kk = KajiyaKay {
+            specular_strength: fur.specular_strength,
+            specular_exponent: fur.specular_exponent,
+            shadow: fur.shadow,
+        };
+        let params =
+            ClumpParams { layers: LAYERS, shape: fur.clump_shape, strength: fur.clump_strength, test };
         let (mut kept, mut disagreements) = (0, 0);
         for (i, (c, e)) in cases.iter().zip(&evaluations).enumerate() {
             let xyz = |v: [f32; 4]| Vec3::new(v[0], v[1], v[2]);
-            let frame = StrandFrame { normal: xyz(c.normal), tangent: xyz(c.tangent), bitangent: xyz(c.bitangent), tip_delta: xyz(c.tip_delta) };
+            let frame = StrandFrame {
+                normal: xyz(c.normal),
+                tangent: xyz(c.tangent),
+                bitangent: xyz(c.bitangent),
+                tip_delta: xyz(c.tip_delta),
+            };
             let (h, rho, shine) = (c.normal[3], c.tangent[3], c.bitangent[3]);
             let curl = Curl { radius: fur.curl_radius, frequency: fur.curl_frequency, wetness: rho };
             close(&e.beta, beta(h, fur.fur_length, &frame, ControlPoint::Midpoint), "β", i);
             close(&e.curl, curl_offset(h, &frame, &curl), "φ", i);
-            close(&e.tangent, strand_tangent(h, fur.fur_length, &frame, &curl, ControlPoint::Midpoint), "strand tangent", i);
-            let shade = kk.shade(xyz(c.shade_t), Vec3::from_array(view.light_direction), xyz(c.shade_e), xyz(c.k_color), h, shine);
+            close(
+                &e.tangent,
+                strand_tangent(h, fur.fur_length, &frame, &curl, ControlPoint::Midpoint),
+                "strand tangent",
+                i,
+            );
+            let shade = kk.shade(
+                xyz(c.shade_t),
+                Vec3::from_array(view.light_direction),
+                xyz(c.shade_e),
+                xyz(c.k_color),
+                h,
+                shine,
+            );
             close(&e.shade, shade, "Kajiya-Kay", i);
             let (colour, specular) = wet_look(rho, true);
             close(&e.wet, Vec3::new(colour, specular, 0.0), "wet look", i);
             let fragment = Vec2::new(c.fragment[0], c.fragment[1]);
             let mask_rho = mask.at(fragment)[3];
             assert!((e.tangent[3] - mask_rho.max(fur.wetness)).abs() < 1e-6, "case {i}: vertex wetness");
-            assert!((e.shade[3] - clump_profile(c.fragment[2], LAYERS, fur.clump_shape)).abs() < 1e-5, "case {i}: f(h)");
+            assert!(
+                (e.shade[3] - clump_profile(c.fragment[2], LAYERS, fur.clump_shape)).abs() < 1e-5,
+                "case {i}: f(h)"
+            );
             let clump = clump_offset(&mask, fragment, c.fragment[2], params);
             close(&[e.clump[0], e.clump[1], 0.0], clump.offset.extend(0.0), "clump offset d", i);
             assert_eq!(e.clump[3], mask_rho, "case {i}: ρ_mask");
@@ -266,7 +317,11 @@ fn the_gpu_computes_what_the_cpu_reference_says() {
             // A lookup within rounding of a clump's edge may fall either way; nothing else may.
             disagreements += usize::from((e.clump[2] == 1.0) != clump.keep);
         }
-        assert!(disagreements <= 5, "{test:?}: GPU and CPU disagree on {disagreements} of {} discards", cases.len());
+        assert!(
+            disagreements <= 5,
+            "{test:?}: GPU and CPU disagree on {disagreements} of {} discards",
+            cases.len()
+        );
         // The grid must exercise both outcomes, or the comparison proves nothing.
         let discarded = cases.len() - kept;
         eprintln!("{test:?}: {kept} kept, {discarded} discarded, {disagreements} disagreements");

@@ -1,5 +1,5 @@
 //! Issue 11: the paper's effects must be *visible*, not merely present. Each test renders the
-//! default torus (default camera, 800×600, 16 layers unless said) and measures on the CPU how far
+//! default torus (default camera, 800×600, 16 layers; Figure 7's presets: 32) and measures on the CPU how far
 //! an effect moves the picture, against the floor of merely moving every strand (`tiling` 5 →
 //! 5.02). The first readings of SPEC (Kα in fur lengths, step 1 on the undisplaced lookup) fail
 //! these thresholds; the tests check that too, so they cannot pass on an invisible effect.
@@ -13,7 +13,8 @@ use pelage::core::wetness::ClumpTest;
 use pelage::{Config, RenderedImage};
 
 fn preset(name: &str) -> Config {
-    let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../../presets").join(format!("{name}.toml"));
+    let path =
+        std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../../presets").join(format!("{name}.toml"));
     Config::load(&path).unwrap_or_else(|e| panic!("{e}"))
 }
 
@@ -30,8 +31,9 @@ fn figure_7_styles_differ_visibly_from_straight_fur_and_from_each_other() {
     let straight_config = preset("fig7-straight");
     let straight = render(ctx, &straight_config);
     let noise = floor(ctx, &straight_config, &straight);
-    let styles: Vec<(&str, RenderedImage)> =
-        ["wavy", "large-curls", "small-curls"].map(|s| (s, render(ctx, &preset(&format!("fig7-{s}"))))).into();
+    let styles: Vec<(&str, RenderedImage)> = ["wavy", "large-curls", "small-curls"]
+        .map(|s| (s, render(ctx, &preset(&format!("fig7-{s}")))))
+        .into();
     for (name, image) in &styles {
         let d = b16(image, &straight);
         eprintln!("fig7 {name} vs straight: b16 {d:.2} (floor {noise:.2})");
@@ -51,7 +53,8 @@ fn figure_7_styles_differ_visibly_from_straight_fur_and_from_each_other() {
     assert!(d < 4.0, "Kα in fur lengths was measured invisible (b16 2.2); now {d:.2}");
 }
 
-/// Dry, soaked and skin-only (no strands: the fur texture empty) renders of one configuration.
+/// Dry, soaked, and skin alone (no strands: the fur texture empty) renders of one configuration,
+/// in the paper's plain colour (the wet look darkens wet skin; that is not skin showing through).
 fn soaked_set(ctx: &pelage::GpuContext, config: &Config) -> [RenderedImage; 3] {
     let mut soaked = config.clone();
     soaked.wetness.initial_soak = 1.0;
@@ -60,24 +63,45 @@ fn soaked_set(ctx: &pelage::GpuContext, config: &Config) -> [RenderedImage; 3] {
     [render(ctx, config), render(ctx, &soaked), render(ctx, &skin)]
 }
 
+/// Skin "seen" counts mesh pixels that match the skin-only render within 3 levels. Dry fur
+/// already matches it where strands point at the light (Kajiya-Kay's diffuse term ‖T × L‖ goes
+/// dark there, as dark as the skin): about 12 % of the mesh on this torus. What clumping uncovers
+/// is the increase over that, so the threshold (8 % of the mesh) is on the difference.
 #[test]
 fn soaked_fur_parts_into_clumps_with_skin_between_them() {
     let Some(ctx) = gpu() else { return };
-    let config = Config::default();
+    let mut config = Config::default();
+    config.wetness.wet_look = false;
     let [dry, soaked, skin] = soaked_set(ctx, &config);
     let (seen, dry_seen) = (skin_share(&soaked, &skin), skin_share(&dry, &skin));
     let fringe = fringe_background_share(&soaked, &dry, &skin);
     let contrast = clump_contrast(&soaked, &dry);
     eprintln!("soaked: skin {seen:.3} (dry {dry_seen:.3}), fringe background {fringe:.3}, clump contrast {contrast:.3}");
-    assert!(seen >= 0.08, "skin through soaked fur: {seen:.3}");
+    assert!(seen - dry_seen >= 0.08, "skin through soaked fur: {seen:.3}, dry {dry_seen:.3}");
     assert!(fringe >= 0.30, "background through the soaked fringe: {fringe:.3}");
     assert!(contrast >= 1.2, "clump-scale contrast wet/dry: {contrast:.3}");
-    // The first reading (step 1 on the undisplaced lookup) showed no clumps.
+    // The first reading (step 1 on the undisplaced lookup) uncovered nothing.
     let mut first = config.clone();
     first.wetness.clump_test = ClumpTest::Undisplaced;
     let [_, first_soaked, _] = soaked_set(ctx, &first);
     let first_seen = skin_share(&first_soaked, &skin);
-    assert!(first_seen < 0.04, "the undisplaced test was measured at 1.5 % skin; now {first_seen:.3}");
+    assert!(
+        first_seen - dry_seen < 0.03,
+        "the undisplaced test uncovered {first_seen:.3} vs dry {dry_seen:.3}"
+    );
+}
+
+/// The wet look (on by default): soaked fur is darker than the same fur in the paper's plain colour.
+#[test]
+fn wet_fur_looks_darker() {
+    let Some(ctx) = gpu() else { return };
+    let mut wet = fur_only(&Config::default());
+    wet.wetness.initial_soak = 1.0;
+    let mut plain = wet.clone();
+    plain.wetness.wet_look = false;
+    let (dark, bright) = (mean_brightness(&render(ctx, &wet)), mean_brightness(&render(ctx, &plain)));
+    eprintln!("soaked fur brightness: wet look {dark:.2}, plain {bright:.2}");
+    assert!(dark < 0.8 * bright, "wet look {dark:.2} vs plain {bright:.2}");
 }
 
 #[test]

@@ -130,7 +130,13 @@ fn fur(ui: &mut Ui, c: &mut Config) {
 }
 
 fn curls(ui: &mut Ui, c: &mut Config, requests: &mut PanelRequests) {
-    slider(ui, "curl radius", &mut c.fur.curl_radius, 0.0..=0.15, "Kα of Eq. 3, in units of R (the mesh's bounding radius)");
+    slider(
+        ui,
+        "curl radius",
+        &mut c.fur.curl_radius,
+        0.0..=0.15,
+        "Kα of Eq. 3, in units of R (the mesh's bounding radius)",
+    );
     slider(
         ui,
         "curl frequency",

@@ -112,7 +112,7 @@ impl ViewerScene {
             camera,
             pan: Vec3::ZERO,
             zoomed: false,
-            tools: WaterTools { radius: 0.08, wetness: 0.8, raining: false },
+            tools: WaterTools { radius: 0.1, wetness: 1.0, raining: false },
             turntable: false,
             turntable_speed: 45.0,
             grab: Grab::default(),

@@ -99,7 +99,12 @@ impl WetnessMask {
         let reach = Vec2::splat(radius) / self.metric;
         let lo = ((center - reach) * n).floor().max(Vec2::ZERO);
         let hi = ((center + reach) * n).ceil().min(Vec2::splat(n));
-        (lo.x < hi.x && lo.y < hi.y).then(|| Rect { x0: lo.x as u32, y0: lo.y as u32, x1: hi.x as u32, y1: hi.y as u32 })
+        (lo.x < hi.x && lo.y < hi.y).then(|| Rect {
+            x0: lo.x as u32,
+            y0: lo.y as u32,
+            x1: hi.x as u32,
+            y1: hi.y as u32,
+        })
     }
 
     /// The UV of texel (x, y)'s centre.

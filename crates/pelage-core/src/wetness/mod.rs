@@ -92,7 +92,7 @@ pub struct RainConfig {
 
 impl Default for RainConfig {
     fn default() -> Self {
-        RainConfig { rate: 300.0, radius: [0.02, 0.05], wetness: [0.3, 0.8], seed: 11 }
+        RainConfig { rate: 120.0, radius: [0.04, 0.08], wetness: [0.5, 1.0], seed: 11 }
     }
 }
 

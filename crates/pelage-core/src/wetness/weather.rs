@@ -3,9 +3,7 @@
 
 use glam::{Vec2, Vec3};
 
-use super::{
-    load_grey, paint_image, DropRanges, Droplet, Rain, SurfaceSampler, WetnessConfig, WetnessMask,
-};
+use super::{load_grey, paint_image, DropRanges, Droplet, Rain, SurfaceSampler, WetnessConfig, WetnessMask};
 use crate::assets::FurAssets;
 use crate::config::Config;
 use crate::mesh::raycast::Raycaster;

@@ -16,8 +16,11 @@ fn channel(image: &RenderedImage, c: usize) -> Plane {
 }
 
 fn luminance(image: &RenderedImage) -> Plane {
-    let values =
-        image.rgba.chunks(4).map(|p| 0.2126 * p[0] as f64 + 0.7152 * p[1] as f64 + 0.0722 * p[2] as f64).collect();
+    let values = image
+        .rgba
+        .chunks(4)
+        .map(|p| 0.2126 * p[0] as f64 + 0.7152 * p[1] as f64 + 0.0722 * p[2] as f64)
+        .collect();
     Plane { width: image.width as usize, height: image.height as usize, values }
 }
 
@@ -65,7 +68,8 @@ fn box_blur(plane: &Plane, size: usize) -> Plane {
 /// scipy.ndimage.gaussian_filter(sigma), truncated at 4σ.
 fn gaussian(plane: &Plane, sigma: f64) -> Plane {
     let radius = (4.0 * sigma + 0.5) as isize;
-    let mut weights: Vec<f64> = (-radius..=radius).map(|i| (-(i * i) as f64 / (2.0 * sigma * sigma)).exp()).collect();
+    let mut weights: Vec<f64> =
+        (-radius..=radius).map(|i| (-(i * i) as f64 / (2.0 * sigma * sigma)).exp()).collect();
     let sum: f64 = weights.iter().sum();
     weights.iter_mut().for_each(|w| *w /= sum);
     convolve(plane, &weights, radius)
@@ -104,9 +108,12 @@ pub fn b16(a: &RenderedImage, b: &RenderedImage) -> f64 {
 pub fn skin_share(image: &RenderedImage, skin: &RenderedImage) -> f64 {
     same_size(image, skin);
     let mesh = foreground(skin, 10);
-    let seen = image.rgba.chunks(4).zip(skin.rgba.chunks(4)).zip(&mesh).filter(|((a, b), &m)| {
-        m && (0..3).all(|c| (a[c] as i32 - b[c] as i32).abs() <= 3)
-    });
+    let seen = image
+        .rgba
+        .chunks(4)
+        .zip(skin.rgba.chunks(4))
+        .zip(&mesh)
+        .filter(|((a, b), &m)| m && (0..3).all(|c| (a[c] as i32 - b[c] as i32).abs() <= 3));
     seen.count() as f64 / mesh.iter().filter(|&&m| m).count().max(1) as f64
 }
 
@@ -127,7 +134,8 @@ pub fn clump_contrast(wet: &RenderedImage, dry: &RenderedImage) -> f64 {
     let dog_std = |image: &RenderedImage| {
         let l = luminance(image);
         let (fine, coarse) = (gaussian(&l, 1.5), gaussian(&l, 12.0));
-        let d: Vec<f64> = (0..mask.len()).filter(|&i| mask[i]).map(|i| fine.values[i] - coarse.values[i]).collect();
+        let d: Vec<f64> =
+            (0..mask.len()).filter(|&i| mask[i]).map(|i| fine.values[i] - coarse.values[i]).collect();
         std(&d)
     };
     dog_std(wet) / dog_std(dry)
