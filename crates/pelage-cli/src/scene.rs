@@ -12,7 +12,7 @@ use pelage::{Config, Mesh};
 /// Flags override the preset, which overrides the defaults.
 #[derive(Args)]
 pub struct SceneArgs {
-    /// Mesh to render: .obj, .obj.gz, .ply, .gltf or .glb (one without UVs is unwrapped). Default: the procedural torus (9,360 triangles).
+    /// Mesh to render: .obj, .obj.gz, .ply, .gltf or .glb (one without UVs is unwrapped). Default: the preset's `mesh`, else the procedural torus (9,360 triangles).
     pub mesh: Option<PathBuf>,
     /// TOML preset (see presets/); keys it leaves out keep their defaults.
     #[arg(long, value_name = "FILE")]
@@ -58,7 +58,8 @@ pub struct SceneArgs {
     /// Curl frequency ω in radians over the strand (Figure 7: 1.0 wavy, 7.2 small curls) [default: 0].
     #[arg(long)]
     pub curl_frequency: Option<f32>,
-    /// Strand Bézier control point: midpoint (even layers) or literal (the paper's p0) [default: midpoint].
+    /// Strand Bézier control point: midpoint (even layers), literal (the paper's p0) or straight
+    /// (layers shift linearly, as Lengyel 2001: the paper's Figure 6 b) [default: midpoint].
     #[arg(long, value_parser = parse_control_point)]
     pub control_point: Option<ControlPoint>,
     /// Fur colour texture, PNG or JPEG [default: the OBJ material's map_Kd, else a procedural two-tone coat].
@@ -121,6 +122,10 @@ pub struct SceneArgs {
     /// Greyscale image (PNG/JPEG) painted into the wetness mask over the UV square: white = wet.
     #[arg(long, value_name = "FILE")]
     pub wetness_image: Option<PathBuf>,
+    /// Text written in water across the middle of the UV square (Figure 12 c: --wetness-text CGI10);
+    /// a built-in font: A–Z, 0–9, space and . , - ! ?
+    #[arg(long, value_name = "TEXT")]
+    pub wetness_text: Option<String>,
     /// Clump shape w: 0 = strands lean straight to the clump centre, 1 = they bend in [default: 1].
     #[arg(long)]
     pub clump_shape: Option<f32>,
@@ -140,6 +145,9 @@ pub struct SceneArgs {
     /// Wet fur in the paper's plain colour, not darker and glossier.
     #[arg(long)]
     pub no_wet_look: bool,
+    /// Draw the virtual mass-spring strands (one per triangle, root → tip) as white lines (Figure 4).
+    #[arg(long)]
+    pub show_strands: bool,
     /// Samples per pixel, 1 or 4; 4 falls back to 1 where unsupported [default: 4].
     #[arg(long)]
     pub msaa: Option<u32>,
@@ -158,7 +166,8 @@ fn parse_control_point(text: &str) -> Result<ControlPoint, String> {
     match text {
         "midpoint" => Ok(ControlPoint::Midpoint),
         "literal" => Ok(ControlPoint::Literal),
-        _ => Err(format!("`{text}` is not midpoint or literal")),
+        "straight" => Ok(ControlPoint::Straight),
+        _ => Err(format!("`{text}` is not midpoint, literal or straight")),
     }
 }
 
@@ -194,6 +203,7 @@ impl SceneArgs {
         set(&mut c.output.width, self.width);
         set(&mut c.output.height, self.height);
         set(&mut c.output.msaa, self.msaa);
+        c.output.show_strands |= self.show_strands;
         set(&mut c.fur.layers, self.layers);
         set(&mut c.fur.length, self.length);
         set(&mut c.fur.tiling, self.tiling);
@@ -238,6 +248,9 @@ impl SceneArgs {
         if self.wetness_image.is_some() {
             c.wetness.image = self.wetness_image.clone();
         }
+        if self.wetness_text.is_some() {
+            c.wetness.text = self.wetness_text.clone();
+        }
         set(&mut c.wetness.initial_rain, self.rain_seconds);
         set(&mut c.wetness.initial_soak, self.soak);
         set(&mut c.wetness.clump_shape, self.clump_shape);
@@ -251,10 +264,10 @@ impl SceneArgs {
     }
 }
 
-/// Loads the mesh named on the command line (saying what loading worked around), or builds the
-/// default torus.
+/// Loads the mesh named on the command line, else the configuration's (saying what loading worked
+/// around), or builds the default torus.
 pub fn load_mesh(path: Option<&Path>, config: &Config) -> Result<Mesh, String> {
-    match path {
+    match path.or(config.mesh.as_deref()) {
         Some(path) => {
             let bar = crate::progress::StepBar::new();
             let mesh =

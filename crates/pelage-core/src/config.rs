@@ -16,6 +16,9 @@ use crate::wetness::WetnessConfig;
 #[derive(Debug, Clone, PartialEq, Default, Serialize, Deserialize)]
 #[serde(deny_unknown_fields, default)]
 pub struct Config {
+    /// The mesh to render when the command line names none (relative to the preset's folder);
+    /// absent: the embedded torus.
+    pub mesh: Option<PathBuf>,
     pub fur: FurConfig,
     pub shading: ShadingConfig,
     pub camera: CameraConfig,
@@ -117,11 +120,14 @@ pub struct OutputConfig {
     pub height: u32,
     /// Samples per pixel: 1 or 4 (4 falls back to 1 where the adapter cannot).
     pub msaa: u32,
+    /// Draw the virtual mass-spring strands (root → tip, one per triangle) as lines over the fur,
+    /// as the paper's Figure 4 does.
+    pub show_strands: bool,
 }
 
 impl Default for OutputConfig {
     fn default() -> Self {
-        OutputConfig { width: 800, height: 600, msaa: 4 }
+        OutputConfig { width: 800, height: 600, msaa: 4, show_strands: false }
     }
 }
 
@@ -168,7 +174,9 @@ impl Config {
             .map_err(|source| ConfigError::Io { path: path.display().to_string(), source })?;
         let mut config = Config::from_toml(&text, &path.display().to_string())?;
         let folder = path.parent().unwrap_or(Path::new(""));
-        for file in [&mut config.fur.color_texture, &mut config.wetness.image].into_iter().flatten() {
+        for file in
+            [&mut config.mesh, &mut config.fur.color_texture, &mut config.wetness.image].into_iter().flatten()
+        {
             if file.is_relative() {
                 *file = folder.join(&*file);
             }
@@ -239,6 +247,9 @@ impl Config {
             }
         }
         let w = &self.wetness;
+        if let Some(text) = &w.text {
+            crate::wetness::check_text(text).map_err(ConfigError::Invalid)?;
+        }
         check("wetness.global", w.global, 0.0, 1.0)?;
         check("wetness.mask_size", w.mask_size, 16, 4096)?;
         check("wetness.evaporation", w.evaporation, 0.0, 100.0)?;

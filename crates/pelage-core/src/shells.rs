@@ -20,6 +20,9 @@ pub enum ControlPoint {
     Midpoint,
     /// The paper taken literally: p0, which bunches the layers towards the tip.
     Literal,
+    /// (p_root + p)/2: the strand is the straight line to its tip, so every layer shifts linearly
+    /// with h — the tangent-space displacement of Lengyel et al. 2001, the paper's Figure 6 (b).
+    Straight,
 }
 
 /// What the curl radius Kα is measured in (SPEC "Curls").
@@ -66,20 +69,22 @@ pub struct Curl {
 
 /// β(h): the Bézier strand's point at h, relative to the root.
 pub fn beta(h: f32, fur_length: f32, f: &StrandFrame, control: ControlPoint) -> Vec3 {
-    let along = match control {
-        ControlPoint::Midpoint => h,
-        ControlPoint::Literal => 2.0 * h - h * h,
+    let (along, bend) = match control {
+        ControlPoint::Midpoint => (h, h * h),
+        ControlPoint::Literal => (2.0 * h - h * h, h * h),
+        ControlPoint::Straight => (h, h),
     };
-    f.normal * (along * fur_length) + f.tip_delta * (h * h)
+    f.normal * (along * fur_length) + f.tip_delta * bend
 }
 
 /// dβ/dh.
 pub fn beta_derivative(h: f32, fur_length: f32, f: &StrandFrame, control: ControlPoint) -> Vec3 {
-    let along = match control {
-        ControlPoint::Midpoint => 1.0,
-        ControlPoint::Literal => 2.0 - 2.0 * h,
+    let (along, bend) = match control {
+        ControlPoint::Midpoint => (1.0, 2.0 * h),
+        ControlPoint::Literal => (2.0 - 2.0 * h, 2.0 * h),
+        ControlPoint::Straight => (1.0, 1.0),
     };
-    f.normal * (along * fur_length) + f.tip_delta * (2.0 * h)
+    f.normal * (along * fur_length) + f.tip_delta * bend
 }
 
 /// φ(h) = α(h)(cos(ωh)u + sin(ωh)v), α(h) = (1 − ρ)Kα·h.
@@ -140,7 +145,7 @@ mod tests {
     fn derivatives_match_finite_differences() {
         let frame = StrandFrame { tip_delta: Vec3::new(0.1, -0.05, 0.2), ..FRAME };
         let curl = Curl { radius: 0.05, frequency: 7.2, wetness: 0.3 };
-        for control in [ControlPoint::Midpoint, ControlPoint::Literal] {
+        for control in [ControlPoint::Midpoint, ControlPoint::Literal, ControlPoint::Straight] {
             for h in [0.1f32, 0.5, 0.9] {
                 let e = 1e-3;
                 let numeric = (vertex_offset(h + e, 0.5, &frame, &curl, control)

@@ -218,6 +218,12 @@ impl OffscreenRenderer {
         let model = simulation.model_matrix(config);
         self.renderer.update(&ctx.queue, assets, config, &self.camera, model);
         self.renderer.set_strands(&ctx.queue, simulation.tips());
+        if config.output.show_strands {
+            self.renderer.set_strand_lines(
+                &ctx.queue,
+                &simulation.strand_lines(&assets.mesh, crate::passes::STRANDS_SHOWN),
+            );
+        }
         self.renderer.upload_wetness(&ctx.queue, simulation.weather_mut().mask_mut());
         let mut encoder = ctx.device.create_command_encoder(&Default::default());
         self.target.draw(&mut encoder, &self.renderer, config, self.timer.as_ref().map(GpuTimer::writes));

@@ -5,7 +5,7 @@ use glam::{Mat4, Vec3};
 use pelage_core::wetness::WetnessMask;
 use pelage_core::{Camera, Config, FurAssets};
 
-use crate::passes::{MeshPass, TargetDesc, BASE_PASS, SHELL_PASS};
+use crate::passes::{MeshPass, StrandLinesPass, TargetDesc, BASE_PASS, SHELL_PASS};
 use crate::resources::FurResources;
 use crate::uniforms::{clump_test_code, control_point_code, FurUniforms, ShellShading, ViewUniforms};
 
@@ -13,6 +13,7 @@ pub struct FurRenderer {
     resources: FurResources,
     base: MeshPass,
     shells: MeshPass,
+    strand_lines: StrandLinesPass,
     target: TargetDesc,
 }
 
@@ -92,7 +93,8 @@ impl FurRenderer {
         let resources = FurResources::new(device, queue, assets);
         let base = MeshPass::new(device, &resources, target, &BASE_PASS, None);
         let shells = MeshPass::new(device, &resources, target, &SHELL_PASS, Some(shading));
-        FurRenderer { resources, base, shells, target }
+        let strand_lines = StrandLinesPass::new(device, &resources, target);
+        FurRenderer { resources, base, shells, strand_lines, target }
     }
 
     pub fn target(&self) -> TargetDesc {
@@ -152,7 +154,14 @@ impl FurRenderer {
         queue.write_buffer(&self.resources.strand_buffer, 0, bytemuck::cast_slice(tips));
     }
 
-    /// Records one frame: clear, skin, then every shell; `timestamps` times the pass on the GPU.
+    /// The strand segments `encode` draws when `output.show_strands` is on
+    /// (`FurSimulation::strand_lines`).
+    pub fn set_strand_lines(&self, queue: &wgpu::Queue, points: &[[f32; 3]]) {
+        self.strand_lines.set_lines(queue, points);
+    }
+
+    /// Records one frame: clear, skin, every shell, then the strands if shown; `timestamps` times
+    /// the pass on the GPU.
     pub fn encode(
         &self,
         encoder: &mut wgpu::CommandEncoder,
@@ -186,5 +195,8 @@ impl FurRenderer {
         });
         self.base.draw(&mut pass, &self.resources);
         self.shells.draw(&mut pass, &self.resources);
+        if config.output.show_strands {
+            self.strand_lines.draw(&mut pass, &self.resources);
+        }
     }
 }

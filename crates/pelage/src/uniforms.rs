@@ -28,6 +28,7 @@ pub const CLUMP_TEST_UNDISPLACED: u32 = 1;
 /// `FurUniforms::control_point` values.
 pub const CONTROL_POINT_MIDPOINT: u32 = 0;
 pub const CONTROL_POINT_LITERAL: u32 = 1;
+pub const CONTROL_POINT_STRAIGHT: u32 = 2;
 
 /// Bind group 0 slots; `common.wgsl` declares its bindings with these names.
 pub const BINDING_VIEW: u32 = 0;
@@ -52,6 +53,7 @@ pub fn wgsl_constants() -> String {
          const CLUMP_TEST_DISPLACED: u32 = {CLUMP_TEST_DISPLACED}u;\n\
          const CLUMP_TEST_UNDISPLACED: u32 = {CLUMP_TEST_UNDISPLACED}u;\n\
          const CONTROL_POINT_LITERAL: u32 = {CONTROL_POINT_LITERAL}u;\n\
+         const CONTROL_POINT_STRAIGHT: u32 = {CONTROL_POINT_STRAIGHT}u;\n\
          const BINDING_VIEW: u32 = {BINDING_VIEW}u;\n\
          const BINDING_FUR: u32 = {BINDING_FUR}u;\n\
          const BINDING_COLOR_TEXTURE: u32 = {BINDING_COLOR_TEXTURE}u;\n\
@@ -75,6 +77,7 @@ pub fn control_point_code(control: ControlPoint) -> u32 {
     match control {
         ControlPoint::Midpoint => CONTROL_POINT_MIDPOINT,
         ControlPoint::Literal => CONTROL_POINT_LITERAL,
+        ControlPoint::Straight => CONTROL_POINT_STRAIGHT,
     }
 }
 
@@ -180,8 +183,11 @@ pub fn strand_vertex_layout() -> wgpu::VertexBufferLayout<'static> {
 }
 
 /// The passes' shader sources: the constants, `common.wgsl`, then the pass itself.
-pub const PASS_SHADERS: [(&str, &str); 2] =
-    [("base", crate::passes::BASE_PASS.wgsl), ("shells", crate::passes::SHELL_PASS.wgsl)];
+pub const PASS_SHADERS: [(&str, &str); 3] = [
+    ("base", crate::passes::BASE_PASS.wgsl),
+    ("shells", crate::passes::SHELL_PASS.wgsl),
+    ("strands", crate::passes::STRAND_LINES_PASS.wgsl),
+];
 
 pub fn shader_source(pass_wgsl: &str) -> String {
     format!("{}\n{}\n{}", wgsl_constants(), include_str!("passes/common.wgsl"), pass_wgsl)

@@ -48,6 +48,15 @@ pub fn show(ui: &mut Ui, c: &mut Config, state: &mut PanelState) {
             .on_hover_text("Bézier control point p_root + ½L0·n (SPEC): even layers");
         ui.radio_value(&mut c.fur.control_point, ControlPoint::Literal, "literal p0")
             .on_hover_text("The paper's p0: layers bunch towards the tip");
+        ui.radio_value(&mut c.fur.control_point, ControlPoint::Straight, "straight")
+            .on_hover_text("Layers shift linearly (Lengyel 2001; the paper's Figure 6 b)");
+    });
+    ui.horizontal(|ui| {
+        use pelage::core::shells::CurlUnits;
+        ui.radio_value(&mut c.fur.curl_units, CurlUnits::BoundingRadius, "Kα in R")
+            .on_hover_text("Curl radius in units of the bounding radius (SPEC)");
+        ui.radio_value(&mut c.fur.curl_units, CurlUnits::FurLength, "Kα in L0")
+            .on_hover_text("The first reading: in fur lengths (Figure 7 styles look alike)");
     });
     ui.horizontal(|ui| {
         ui.radio_value(&mut c.output.msaa, 1, "1 sample");

@@ -157,6 +157,9 @@ fn dynamics(ui: &mut Ui, scene: &mut ViewerScene) {
     let d = &mut scene.config.dynamics;
     ui.checkbox(&mut d.enabled, "strands move")
         .on_hover_text("One mass-spring strand per triangle bends the shells (β)");
+    ui.checkbox(&mut scene.config.output.show_strands, "show strands")
+        .on_hover_text("Draw the virtual strands, root to tip, as white lines (the paper's Figure 4)");
+    let d = &mut scene.config.dynamics;
     slider(ui, "stiffness", &mut d.stiffness, 0.0..=400.0, "Spring constant k, 1/s² per unit mass");
     slider(ui, "damping", &mut d.damping, 0.0..=60.0, "Damping c, 1/s per unit mass");
     slider(ui, "mass", &mut d.mass, 0.05..=10.0, "Strand mass m (scales wind, not gravity)");

@@ -125,6 +125,21 @@ impl FurSimulation {
         &self.tips
     }
 
+    /// The virtual strands as line segments in mesh space, (root, tip) for at most `most` evenly
+    /// spread triangles: root at the centroid, tip p = p0 + (p − p0) — the white lines of the
+    /// paper's Figure 4 (all 9,360 of the torus would paint it white).
+    pub fn strand_lines(&self, mesh: &crate::Mesh, most: usize) -> Vec<[f32; 3]> {
+        let stride = self.strands.len().div_ceil(most.max(1)).max(1);
+        let mut lines = Vec::with_capacity(self.strands.len() / stride * 2 + 2);
+        let strands = crate::mesh::triangles(&mesh.indices).enumerate().take(self.strands.len());
+        for (i, tri) in strands.step_by(stride) {
+            let root = tri.map(|v| mesh.positions[v as usize]).iter().sum::<Vec3>() / 3.0;
+            let tip = root + (self.strands.normal(i) + self.strands.offset(i)) * self.fur_length;
+            lines.extend([root.to_array(), tip.to_array()]);
+        }
+        lines
+    }
+
     /// The scenario's pose at t with the manual motion added.
     fn pose(&self, config: &Config, t: f32) -> Pose {
         let pose = config.scenario.pose(t, self.radius);

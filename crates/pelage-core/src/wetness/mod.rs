@@ -8,6 +8,7 @@ mod mask;
 mod soak;
 #[cfg(test)]
 mod tests;
+mod text;
 mod weather;
 
 use std::path::PathBuf;
@@ -18,6 +19,7 @@ pub use clump::{clump_offset, clump_profile, Clump, ClumpParams, ClumpTest, CLUM
 pub use droplets::{paint_image, DropRanges, Rain, SurfaceSampler};
 pub use image_io::{load_grey, load_mask_png, mask_visualization, write_mask_png};
 pub use mask::{rasterize_charts, Droplet, Rect, WetnessMask};
+pub use text::{check_text, text_picture, TEXT_CHARACTERS};
 pub use weather::Weather;
 
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -53,6 +55,9 @@ pub struct WetnessConfig {
     pub initial_soak: f32,
     /// A greyscale image (PNG/JPEG) painted into the mask at the start: white = wet.
     pub image: Option<PathBuf>,
+    /// Text written in water at the start, across the middle of the UV square (the paper's
+    /// Figure 12 c); a built-in 5×7 font: A–Z, 0–9, space and . , - ! ?
+    pub text: Option<String>,
     /// Droplets placed at the start.
     pub droplets: Vec<DropletConfig>,
 }
@@ -73,6 +78,7 @@ impl Default for WetnessConfig {
             initial_rain: 0.0,
             initial_soak: 0.0,
             image: None,
+            text: None,
             droplets: Vec::new(),
         }
     }

@@ -31,6 +31,10 @@ impl Weather {
             let (grey, width, height) = load_grey(path)?;
             paint_image(&mut mask, &grey, width, height, w.clump_radius, 1.0, w.rain.seed);
         }
+        if let Some(text) = &w.text {
+            let (grey, size) = super::text_picture(text);
+            paint_image(&mut mask, &grey, size, size, w.clump_radius, 1.0, w.rain.seed);
+        }
         for d in &w.droplets {
             mask.blend_droplet(Droplet {
                 center: Vec2::from_array(d.uv),

@@ -4,6 +4,7 @@ use super::{Instances, PipelineDesc};
 
 pub const BASE_PASS: PipelineDesc = PipelineDesc {
     label: "pelage base",
+    topology: wgpu::PrimitiveTopology::TriangleList,
     wgsl: include_str!("base.wgsl"),
     entry: ("vs_base", "fs_base"),
     cull_mode: Some(wgpu::Face::Back),

@@ -74,21 +74,28 @@ struct StrandFrame {
     tip_delta: vec3<f32>,
 }
 
-// β(h) = h·L0·n + h²(p − p0) (midpoint control), or (2h − h²)·L0·n + h²(p − p0) (literal).
+// β(h) = h·L0·n + h²(p − p0) (midpoint control), (2h − h²)·L0·n + h²(p − p0) (literal), or
+// h·L0·n + h·(p − p0) (straight: Lengyel's linear displacement, Figure 6 b).
 fn beta(h: f32, f: StrandFrame) -> vec3<f32> {
     var along = h;
+    var bend = h * h;
     if fur.control_point == CONTROL_POINT_LITERAL {
         along = 2.0 * h - h * h;
+    } else if fur.control_point == CONTROL_POINT_STRAIGHT {
+        bend = h;
     }
-    return f.normal * (along * fur.fur_length) + f.tip_delta * (h * h);
+    return f.normal * (along * fur.fur_length) + f.tip_delta * bend;
 }
 
 fn beta_derivative(h: f32, f: StrandFrame) -> vec3<f32> {
     var along = 1.0;
+    var bend = 2.0 * h;
     if fur.control_point == CONTROL_POINT_LITERAL {
         along = 2.0 - 2.0 * h;
+    } else if fur.control_point == CONTROL_POINT_STRAIGHT {
+        bend = 1.0;
     }
-    return f.normal * (along * fur.fur_length) + f.tip_delta * (2.0 * h);
+    return f.normal * (along * fur.fur_length) + f.tip_delta * bend;
 }
 
 // φ(h) = α(h)(cos(ωh)u + sin(ωh)v), α(h) = (1 − ρ)Kα·h; Kα in mesh units (R·Kα by default).

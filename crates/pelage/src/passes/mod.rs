@@ -2,9 +2,11 @@
 
 mod base;
 mod shells;
+mod strands;
 
 pub use base::BASE_PASS;
 pub use shells::SHELL_PASS;
+pub use strands::{StrandLinesPass, STRANDS_SHOWN, STRAND_LINES_PASS};
 
 use crate::resources::FurResources;
 use crate::uniforms::{mesh_vertex_layout, shader_source, strand_vertex_layout, ShellShading};
@@ -24,9 +26,10 @@ pub enum Instances {
     PerLayer,
 }
 
-/// What differs between the passes: shader, culling, depth writes, blending, instances.
+/// What differs between the passes: shader, primitives, culling, depth writes, blending, instances.
 pub struct PipelineDesc {
     pub label: &'static str,
+    pub topology: wgpu::PrimitiveTopology,
     pub wgsl: &'static str,
     pub entry: (&'static str, &'static str),
     pub cull_mode: Option<wgpu::Face>,
@@ -50,7 +53,8 @@ impl MeshPass {
         desc: &PipelineDesc,
         shading: Option<ShellShading>,
     ) -> MeshPass {
-        let pipeline = create_pipeline(device, &resources.bind_group_layout, target, desc, shading);
+        let buffers = [Some(mesh_vertex_layout()), Some(strand_vertex_layout())];
+        let pipeline = create_pipeline(device, &resources.bind_group_layout, target, desc, &buffers, shading);
         MeshPass { pipeline, instances: desc.instances }
     }
 
@@ -70,6 +74,7 @@ fn create_pipeline(
     layout: &wgpu::BindGroupLayout,
     target: TargetDesc,
     desc: &PipelineDesc,
+    buffers: &[Option<wgpu::VertexBufferLayout>],
     shading: Option<ShellShading>,
 ) -> wgpu::RenderPipeline {
     let constants: Vec<(&str, f64)> =
@@ -91,9 +96,13 @@ fn create_pipeline(
             module: &module,
             entry_point: Some(desc.entry.0),
             compilation_options: options(),
-            buffers: &[Some(mesh_vertex_layout()), Some(strand_vertex_layout())],
+            buffers,
         },
-        primitive: wgpu::PrimitiveState { cull_mode: desc.cull_mode, ..Default::default() },
+        primitive: wgpu::PrimitiveState {
+            topology: desc.topology,
+            cull_mode: desc.cull_mode,
+            ..Default::default()
+        },
         depth_stencil: Some(wgpu::DepthStencilState {
             format: crate::DEPTH_FORMAT,
             depth_write_enabled: Some(desc.depth_write),

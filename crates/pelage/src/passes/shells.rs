@@ -7,6 +7,7 @@ use super::{Instances, PipelineDesc};
 
 pub const SHELL_PASS: PipelineDesc = PipelineDesc {
     label: "pelage shells",
+    topology: wgpu::PrimitiveTopology::TriangleList,
     wgsl: include_str!("shells.wgsl"),
     entry: ("vs_shell", "fs_shell"),
     cull_mode: Some(wgpu::Face::Back),
