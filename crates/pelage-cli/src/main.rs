@@ -3,6 +3,7 @@
 
 mod animate;
 mod bench;
+mod figures;
 mod progress;
 mod render;
 mod scene;
@@ -38,6 +39,9 @@ enum Command {
     Animate(animate::AnimateArgs),
     /// Measure the paper's Table 1 here (models × layers × resolutions) and the overhead ratios.
     Bench(bench::BenchArgs),
+    /// Render the paper's figures from presets/figures/: every panel, a labelled contact sheet
+    /// per figure and index.md with the command behind every panel.
+    Figures(figures::FiguresArgs),
     /// Open the interactive viewer: orbit, tune every setting, splash water, rain, dry, watch it.
     ///
     /// Mouse over the view: left drag orbits, shift+left or middle drag pans, the wheel zooms,
@@ -59,6 +63,7 @@ fn run(cli: Cli) -> Result<(), String> {
         Command::Render(args) => render::run(args),
         Command::Animate(args) => animate::run(args),
         Command::Bench(args) => bench::run(args),
+        Command::Figures(args) => figures::run(args),
         Command::Unwrap(args) => unwrap::run(args),
         Command::View(args) => view::run(args),
         Command::Info => {

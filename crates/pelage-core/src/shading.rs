@@ -7,7 +7,7 @@ use glam::Vec3;
 /// fills the gaps between strands and light is trapped inside.
 pub const WET_DARKENING: f32 = 0.5;
 /// The wet look: specular × (1 + WET_SHINE·ρ); a water film makes strands glossier.
-pub const WET_SHINE: f32 = 2.5;
+pub const WET_SHINE: f32 = 1.5;
 
 /// The constants of Kajiya-Kay shading: K_s, the exponent p and K_shadow.
 #[derive(Debug, Clone, Copy)]
@@ -70,7 +70,7 @@ mod tests {
         let outer = kk.shade(t, l, e, Vec3::ONE, 1.0, 1.0);
         assert!((inner.x / outer.x - 1.25 / 2.0).abs() < 1e-6);
         let (colour, shine) = wet_look(1.0, true);
-        assert!(colour < 0.7 && shine > 2.0);
+        assert!(colour < 0.7 && shine > 1.5 - 1e-6);
         assert_eq!(wet_look(1.0, false), (1.0, 1.0));
     }
 }

@@ -3,6 +3,7 @@
 
 mod common;
 
+use common::metrics::b16;
 use common::*;
 
 #[test]
@@ -15,8 +16,10 @@ fn figure_7_curls_differ_from_straight_fur() {
         let config = preset_config(name);
         let curled = render(ctx, &config);
         assert_matches_golden(name, &curled);
-        let difference = mean_difference(&curled, &straight);
-        assert!(difference > 0.3, "{name} looks like straight fur (mean difference {difference:.3}/255)");
+        // b16 (8-px box at this size) against straight fur at the same layer count.
+        let difference = b16(&curled, &straight);
+        eprintln!("{name}: b16 {difference:.2} vs straight");
+        assert!(difference > 3.0, "{name} looks like straight fur (b16 {difference:.2})");
     }
 }
 
@@ -34,7 +37,8 @@ fn wet_curly_fur_renders_like_wet_straight_fur() {
         "soaked fur must lose its curl (α = (1 − ρ)Kα·h)"
     );
     curly.wetness.global = 0.0;
-    assert!(mean_difference(&render(ctx, &curly), &wet_straight) > 0.3);
+    let dry = b16(&render(ctx, &curly), &wet_straight);
+    assert!(dry > 3.0, "dry curls must show against soaked straight fur (b16 {dry:.2})");
 }
 
 #[test]

@@ -46,8 +46,10 @@ fn light_direction_moves_the_highlight() {
     let right_image = render(ctx, &right);
     let (lx, _) = highlight_centroid(&left_image, 0.02);
     let (rx, _) = highlight_centroid(&right_image, 0.02);
+    // The highlight lies on the reflection cone (tests/highlight.rs holds it to the formula): on
+    // this torus, on the far side from the light. It must move when the light does.
     assert!(
-        rx - lx > 0.1 * left_image.width as f64,
+        lx - rx > 0.1 * left_image.width as f64,
         "highlight centroid: light left {lx:.1}, light right {rx:.1}"
     );
 }

@@ -3,6 +3,7 @@
 
 mod common;
 
+use common::metrics::b16;
 use common::*;
 use pelage::RenderedImage;
 
@@ -51,15 +52,37 @@ fn showers_leave_clumps_with_less_fur_between_them() {
     );
 }
 
+/// b16 between clump shapes w = 0 and w = 1 of `config` soaked, and the floor: b16 between
+/// w = 1 and w = 1 with every strand moved (tiling + 0.02). `draw` renders a configuration.
+fn clump_shape_effect(
+    config: &pelage::Config,
+    draw: impl Fn(&pelage::Config) -> RenderedImage,
+) -> (f64, f64) {
+    let mut bent = config.clone();
+    (bent.wetness.initial_soak, bent.wetness.clump_shape) = (1.0, 1.0);
+    let mut lean = bent.clone();
+    lean.wetness.clump_shape = 0.0;
+    let mut moved = bent.clone();
+    moved.fur.tiling += 0.02;
+    let bent_image = draw(&bent);
+    (b16(&draw(&lean), &bent_image), b16(&draw(&moved), &bent_image))
+}
+
 #[test]
 fn clump_shape_w_changes_the_clumps() {
     let Some(ctx) = gpu() else { return };
     let straight_in = scene_config("torus_rain_clumps_w0");
-    let image = render(ctx, &straight_in);
-    assert_matches_golden("torus_rain_clumps_w0", &image);
-    let bent_in = render(ctx, &scene_config("torus_rain_clumps"));
-    let difference = mean_difference(&image, &bent_in);
-    assert!(difference > 0.3, "w = 0 and w = 1 must look different (mean difference {difference:.3})");
+    assert_matches_golden("torus_rain_clumps_w0", &render(ctx, &straight_in));
+    // Figure 9's close-up, at test size: measured 4.2 against a floor of 1.5 (at 800×600 the
+    // default view gives 4×: tests/visibility.rs).
+    let mut close = pelage::Config::load(&preset_path("figures/fig09c-bend")).unwrap();
+    (close.output.width, close.output.height) = (256, 192);
+    let (difference, floor) = clump_shape_effect(&close, |c| render(ctx, c));
+    eprintln!("torus w = 0 vs w = 1: b16 {difference:.2} (floor {floor:.2})");
+    assert!(
+        difference > 2.0 * floor,
+        "w = 0 and w = 1 must look different (b16 {difference:.2}, floor {floor:.2})"
+    );
 }
 
 #[test]
@@ -106,10 +129,12 @@ fn clump_shape_w_changes_spots_clumps_too() {
     let spot = shared_model("spot_cc1.obj");
     let straight_in = render_mesh(ctx, &scene_config("spot_rain_clumps_w0"), &spot);
     assert_matches_golden("spot_rain_clumps_w0", &straight_in);
-    let bent_in = render_mesh(ctx, &scene_config("spot_rain_clumps"), &spot);
-    let difference = mean_difference(&straight_in, &bent_in);
+    // Soaked; at 256×192 Spot's fine fur puts the floor high: measured 4.0 against 2.4.
+    let (difference, floor) =
+        clump_shape_effect(&scene_config("spot_rain_clumps"), |c| render_mesh(ctx, c, &spot));
+    eprintln!("Spot w = 0 vs w = 1: b16 {difference:.2} (floor {floor:.2})");
     assert!(
-        difference > 0.2,
-        "w = 0 and w = 1 must look different on Spot (mean difference {difference:.3})"
+        difference > 1.3 * floor,
+        "w = 0 and w = 1 must look different on Spot (b16 {difference:.2}, floor {floor:.2})"
     );
 }

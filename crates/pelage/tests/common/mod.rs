@@ -36,11 +36,16 @@ pub fn scene_config(name: &str) -> Config {
     Config::load(&scene_path(name, "toml")).unwrap_or_else(|e| panic!("{e}"))
 }
 
-/// A shipped preset from `presets/`, shrunk to test size (256×192, 12 layers).
+/// `presets/NAME.toml`.
+pub fn preset_path(name: &str) -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR")).join("../../presets").join(format!("{name}.toml"))
+}
+
+/// A shipped preset from `presets/`, shrunk to test size (256×192; its own layer count, which
+/// Figure 7's curls need).
 pub fn preset_config(name: &str) -> Config {
-    let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../presets").join(format!("{name}.toml"));
-    let mut config = Config::load(&path).unwrap_or_else(|e| panic!("{e}"));
-    (config.output.width, config.output.height, config.fur.layers) = (256, 192, 12);
+    let mut config = Config::load(&preset_path(name)).unwrap_or_else(|e| panic!("{e}"));
+    (config.output.width, config.output.height) = (256, 192);
     config.camera.distance = Some(4.6);
     config
 }

@@ -1,0 +1,200 @@
+//! `pelage figures`: the paper's figures, one command. Each panel is a preset in
+//! `presets/figures/` (usable alone with `pelage render --preset`); `index.toml` there gives
+//! each figure's caption and panels. Writes every panel's PNG, a labelled contact sheet per
+//! figure and `index.md` with the command behind every panel.
+
+mod sheet;
+
+use std::path::{Path, PathBuf};
+
+use clap::Args;
+use pelage::core::dynamics::FurSimulation;
+use pelage::core::output::{write_atomic, write_png};
+use pelage::core::wetness::mask_visualization;
+use pelage::{Config, FurAssets, GpuContext};
+use serde::Deserialize;
+
+use crate::progress::Progress;
+use sheet::Panel;
+
+#[derive(Args)]
+pub struct FiguresArgs {
+    /// Folder for the panels (one subfolder per figure), the contact sheets and index.md;
+    /// created if missing. Files of the same names are replaced.
+    #[arg(long, default_value = "figures")]
+    pub output_dir: PathBuf,
+    /// Only these figures, comma-separated (e.g. 7,9) [default: all: 1,3,4,6,7,8,9,10,11,12,13].
+    #[arg(long, value_delimiter = ',', value_name = "IDS")]
+    pub only: Vec<String>,
+    /// Width of each panel in pixels.
+    #[arg(long, default_value_t = 400)]
+    pub width: u32,
+    /// Height of each panel in pixels.
+    #[arg(long, default_value_t = 300)]
+    pub height: u32,
+    /// The figures' index [default: presets/figures/index.toml here, else in the source tree].
+    #[arg(long, value_name = "FILE")]
+    pub index: Option<PathBuf>,
+}
+
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct Index {
+    figure: Vec<Figure>,
+}
+
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct Figure {
+    id: String,
+    caption: String,
+    panels: Vec<PanelSpec>,
+}
+
+/// A panel: a preset's render, or (`mask_of`) the wetness mask a preset starts from.
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct PanelSpec {
+    label: String,
+    preset: Option<PathBuf>,
+    mask_of: Option<PathBuf>,
+}
+
+fn index_path(given: Option<&Path>) -> Result<PathBuf, String> {
+    if let Some(path) = given {
+        return Ok(path.to_path_buf());
+    }
+    let here = PathBuf::from("presets/figures/index.toml");
+    let source = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../presets/figures/index.toml");
+    [here, source].into_iter().find(|p| p.is_file()).ok_or_else(|| {
+        "presets/figures/index.toml not found: run from the repository root or pass --index FILE".into()
+    })
+}
+
+fn load_index(path: &Path) -> Result<Vec<Figure>, String> {
+    let text = std::fs::read_to_string(path).map_err(|e| format!("{}: {e}", path.display()))?;
+    let index: Index = toml::from_str(&text).map_err(|e| format!("{}: {}", path.display(), e.message()))?;
+    for figure in &index.figure {
+        for panel in &figure.panels {
+            if panel.preset.is_some() == panel.mask_of.is_some() {
+                return Err(format!(
+                    "{}: figure {} panel {:?} needs exactly one of preset and mask_of",
+                    path.display(),
+                    figure.id,
+                    panel.label
+                ));
+            }
+        }
+    }
+    Ok(index.figure)
+}
+
+/// The figures `--only` names, in the index's order; an unknown id lists the known ones.
+fn selected(figures: Vec<Figure>, only: &[String]) -> Result<Vec<Figure>, String> {
+    let ids: Vec<&str> = figures.iter().map(|f| f.id.as_str()).collect();
+    if let Some(unknown) = only.iter().find(|o| !ids.contains(&o.trim())) {
+        return Err(format!("--only {unknown}: no such figure (there are {})", ids.join(", ")));
+    }
+    Ok(figures.into_iter().filter(|f| only.is_empty() || only.iter().any(|o| o.trim() == f.id)).collect())
+}
+
+/// The preset at `path`, at the panel size, exactly as `pelage render --preset --width --height`.
+fn panel_config(path: &Path, args: &FiguresArgs) -> Result<Config, String> {
+    let mut config = Config::load(path).map_err(|e| e.to_string())?;
+    (config.output.width, config.output.height) = (args.width, args.height);
+    config.validate().map_err(|e| e.to_string())?;
+    Ok(config)
+}
+
+/// Renders one panel: the preset's picture, or its starting wetness mask as a picture.
+fn render_panel(ctx: &GpuContext, preset: &Path, mask: bool, args: &FiguresArgs) -> Result<Panel, String> {
+    let config = panel_config(preset, args)?;
+    let mesh = crate::scene::load_mesh(None, &config).map_err(|e| format!("{}: {e}", preset.display()))?;
+    let assets = FurAssets::prepare(mesh, &config).map_err(|e| format!("{}: {e}", preset.display()))?;
+    let mut simulation = FurSimulation::new(&assets, &config)?;
+    if mask {
+        let m = simulation.weather().mask();
+        return Ok(Panel { width: m.size(), height: m.size(), rgba: mask_visualization(m) });
+    }
+    let image = pelage::render_still(ctx, &assets, &config, &mut simulation)?;
+    Ok(Panel { width: image.width, height: image.height, rgba: image.rgba })
+}
+
+fn stem(path: &Path) -> String {
+    path.file_stem().map_or_else(|| "panel".into(), |s| s.to_string_lossy().into_owned())
+}
+
+pub fn run(args: FiguresArgs) -> Result<(), String> {
+    let index = index_path(args.index.as_deref())?;
+    let folder = index.parent().unwrap_or(Path::new(""));
+    let figures = selected(load_index(&index)?, &args.only)?;
+    // Every preset is checked before anything is rendered: a typo fails in a second, not after minutes.
+    for figure in &figures {
+        for panel in &figure.panels {
+            let preset = folder.join(panel.preset.as_ref().or(panel.mask_of.as_ref()).expect("checked"));
+            panel_config(&preset, &args)?;
+        }
+    }
+    std::fs::create_dir_all(&args.output_dir)
+        .map_err(|e| format!("{}: cannot create the folder: {e}", args.output_dir.display()))?;
+    let ctx = GpuContext::headless().map_err(|e| e.to_string())?;
+    let total = figures.iter().map(|f| f.panels.len()).sum();
+    let mut progress = Progress::new("panels", total);
+    let mut done = 0;
+    let mut markdown = format!(
+        "# The paper's figures, rendered by Pelage\n\nMade by `pelage figures --width {} --height {}` on {}.\n\
+         Each panel below is one command; run it from the repository root.\n",
+        args.width,
+        args.height,
+        ctx.adapter_summary()
+    );
+    for figure in &figures {
+        let name = format!("fig{:0>2}", figure.id);
+        let subfolder = args.output_dir.join(&name);
+        std::fs::create_dir_all(&subfolder).map_err(|e| format!("{}: {e}", subfolder.display()))?;
+        markdown += &format!("\n## {}\n\n![{}]({name}.png)\n\n", figure.caption, figure.caption);
+        let mut panels = Vec::new();
+        for spec in &figure.panels {
+            let (preset, mask) = match (&spec.preset, &spec.mask_of) {
+                (Some(p), _) => (folder.join(p), false),
+                (None, Some(p)) => (folder.join(p), true),
+                (None, None) => unreachable!("load_index checks every panel"),
+            };
+            let panel = render_panel(&ctx, &preset, mask, &args)?;
+            let file = subfolder.join(format!("{}{}.png", stem(&preset), if mask { "-mask" } else { "" }));
+            write_png(&file, panel.width, panel.height, &panel.rgba)?;
+            markdown += &panel_line(&spec.label, &preset, &file, mask, &args);
+            panels.push((spec.label.clone(), panel));
+            done += 1;
+            progress.update(done);
+        }
+        let contact = sheet::compose(&figure.caption, &panels, args.width, args.height)?;
+        write_png(
+            &args.output_dir.join(format!("{name}.png")),
+            contact.width,
+            contact.height,
+            &contact.rgba,
+        )?;
+    }
+    let index_md = args.output_dir.join("index.md");
+    write_atomic(&index_md, markdown.as_bytes()).map_err(|e| format!("{}: {e}", index_md.display()))?;
+    println!("wrote {} figures ({total} panels) and {}", figures.len(), index_md.display());
+    Ok(())
+}
+
+/// One index.md line: the label and the command that renders that panel on its own.
+fn panel_line(label: &str, preset: &Path, file: &Path, mask: bool, args: &FiguresArgs) -> String {
+    let size = format!("--width {} --height {}", args.width, args.height);
+    let command = if mask {
+        let picture = file.with_file_name(format!("{}.png", stem(preset)));
+        format!(
+            "pelage render --preset {} {size} -o {} --mask-view {}",
+            preset.display(),
+            picture.display(),
+            file.display()
+        )
+    } else {
+        format!("pelage render --preset {} {size} -o {}", preset.display(), file.display())
+    };
+    format!("- {label}: `{command}`\n")
+}
