@@ -47,3 +47,20 @@ fn the_wet_scenario_rains_splashes_and_dries() {
     assert!(events.iter().any(|e| matches!(e, Event::Splash { .. })));
     assert!(events.iter().any(|e| matches!(e, Event::Dry { .. })));
 }
+
+#[test]
+fn figure_presets_are_valid_and_their_files_exist() {
+    let folder = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../../presets/figures");
+    let mut count = 0;
+    for entry in std::fs::read_dir(&folder).unwrap() {
+        let path = entry.unwrap().path();
+        if path.extension().is_some_and(|e| e == "toml") && !path.ends_with("index.toml") {
+            let config = pelage_core::Config::load(&path).unwrap_or_else(|e| panic!("{e}"));
+            for file in [&config.mesh, &config.fur.color_texture].into_iter().flatten() {
+                assert!(file.exists(), "{}: {} is missing", path.display(), file.display());
+            }
+            count += 1;
+        }
+    }
+    assert!(count >= 20, "only {count} figure presets in {}", folder.display());
+}
