@@ -1,20 +1,32 @@
 //! Every preset shipped in `presets/` parses and validates, and means something (differs from the defaults).
 
+use std::path::PathBuf;
+
+/// Every preset in `presets/FOLDER` (not the figures' index), loaded; a preset that fails panics.
+fn presets_in(folder: &str) -> Vec<(PathBuf, pelage_core::Config)> {
+    let folder = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../../presets").join(folder);
+    let mut presets: Vec<_> = std::fs::read_dir(&folder)
+        .unwrap()
+        .map(|entry| entry.unwrap().path())
+        .filter(|p| p.extension().is_some_and(|e| e == "toml") && !p.ends_with("index.toml"))
+        .map(|p| {
+            let config = pelage_core::Config::load(&p).unwrap_or_else(|e| panic!("{e}"));
+            (p, config)
+        })
+        .collect();
+    presets.sort_by(|a, b| a.0.cmp(&b.0));
+    presets
+}
+
 #[test]
 fn shipped_presets_are_valid() {
-    let folder = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../../presets");
-    let mut count = 0;
-    for entry in std::fs::read_dir(&folder).unwrap() {
-        let path = entry.unwrap().path();
-        if path.extension().is_some_and(|e| e == "toml") {
-            let config = pelage_core::Config::load(&path).unwrap_or_else(|e| panic!("{e}"));
-            if !path.ends_with("paper-torus.toml") && !path.ends_with("fig7-straight.toml") {
-                assert_ne!(config, pelage_core::Config::default(), "{} changes nothing", path.display());
-            }
-            count += 1;
+    let presets = presets_in("");
+    for (path, config) in &presets {
+        if !path.ends_with("paper-torus.toml") {
+            assert_ne!(*config, pelage_core::Config::default(), "{} changes nothing", path.display());
         }
     }
-    assert!(count >= 3, "only {count} presets found in {}", folder.display());
+    assert!(presets.len() >= 3, "only {} presets found", presets.len());
 }
 
 #[test]
@@ -50,17 +62,11 @@ fn the_wet_scenario_rains_splashes_and_dries() {
 
 #[test]
 fn figure_presets_are_valid_and_their_files_exist() {
-    let folder = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../../presets/figures");
-    let mut count = 0;
-    for entry in std::fs::read_dir(&folder).unwrap() {
-        let path = entry.unwrap().path();
-        if path.extension().is_some_and(|e| e == "toml") && !path.ends_with("index.toml") {
-            let config = pelage_core::Config::load(&path).unwrap_or_else(|e| panic!("{e}"));
-            for file in [&config.mesh, &config.fur.color_texture].into_iter().flatten() {
-                assert!(file.exists(), "{}: {} is missing", path.display(), file.display());
-            }
-            count += 1;
+    let presets = presets_in("figures");
+    for (path, config) in &presets {
+        for file in [&config.mesh, &config.fur.color_texture].into_iter().flatten() {
+            assert!(file.exists(), "{}: {} is missing", path.display(), file.display());
         }
     }
-    assert!(count >= 20, "only {count} figure presets in {}", folder.display());
+    assert!(presets.len() >= 20, "only {} figure presets", presets.len());
 }

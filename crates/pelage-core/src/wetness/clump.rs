@@ -154,6 +154,7 @@ mod tests {
                 / (n * n) as f32
         };
         let (displaced, undisplaced) = (kept(DISPLACED), kept(UNDISPLACED));
+        eprintln!("tip layer keeps {displaced:.3} of soaked fragments (undisplaced: {undisplaced:.3})");
         assert!(displaced <= 0.4 && displaced > 0.1, "displaced test keeps {displaced}");
         assert!(undisplaced > 0.9, "undisplaced test keeps {undisplaced}");
     }
