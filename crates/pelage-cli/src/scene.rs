@@ -6,7 +6,7 @@ use std::path::{Path, PathBuf};
 use clap::Args;
 use pelage::core::mesh::torus;
 use pelage::core::shells::{ControlPoint, CurlUnits};
-use pelage::core::wetness::ClumpTest;
+use pelage::core::wetness::{ClumpTest, Contraction};
 use pelage::{Config, Mesh};
 
 /// Flags override the preset, which overrides the defaults.
@@ -139,6 +139,10 @@ pub struct SceneArgs {
     /// SPEC) or undisplaced (the first reading: soaked fur shows no clumps) [default: displaced].
     #[arg(long, value_parser = parse_clump_test)]
     pub clump_test: Option<ClumpTest>,
+    /// How the clump offset contracts a clump: linear (the exact inverse of a linear contraction:
+    /// bundles converge to points) or paper (Eq. 5 as printed: soaked tips half as wide) [default: linear].
+    #[arg(long, value_parser = parse_contraction)]
+    pub clump_contraction: Option<Contraction>,
     /// Clumps round in UV instead of on the surface (ellipses where the UV map is stretched).
     #[arg(long)]
     pub no_round_clumps: bool,
@@ -176,6 +180,14 @@ fn parse_curl_units(text: &str) -> Result<CurlUnits, String> {
         "bounding-radius" => Ok(CurlUnits::BoundingRadius),
         "fur-length" => Ok(CurlUnits::FurLength),
         _ => Err(format!("`{text}` is not bounding-radius or fur-length")),
+    }
+}
+
+fn parse_contraction(text: &str) -> Result<Contraction, String> {
+    match text {
+        "paper" => Ok(Contraction::Paper),
+        "linear" => Ok(Contraction::Linear),
+        _ => Err(format!("`{text}` is not paper or linear")),
     }
 }
 
@@ -257,6 +269,7 @@ impl SceneArgs {
         set(&mut c.wetness.clump_strength, self.clump_strength);
         set(&mut c.wetness.evaporation, self.evaporation);
         set(&mut c.wetness.clump_test, self.clump_test);
+        set(&mut c.wetness.clump_contraction, self.clump_contraction);
         c.wetness.round_clumps &= !self.no_round_clumps;
         c.wetness.wet_look &= !self.no_wet_look;
         c.validate().map_err(|e| e.to_string())?;

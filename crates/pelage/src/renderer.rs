@@ -7,7 +7,9 @@ use pelage_core::{Camera, Config, FurAssets};
 
 use crate::passes::{MeshPass, StrandLinesPass, TargetDesc, BASE_PASS, SHELL_PASS};
 use crate::resources::FurResources;
-use crate::uniforms::{clump_test_code, control_point_code, FurUniforms, ShellShading, ViewUniforms};
+use crate::uniforms::{
+    clump_test_code, contraction_code, control_point_code, FurUniforms, ShellShading, ViewUniforms,
+};
 
 pub struct FurRenderer {
     resources: FurResources,
@@ -56,6 +58,7 @@ pub fn fur_uniforms(assets: &FurAssets, config: &Config) -> FurUniforms {
         clump_test: clump_test_code(config.wetness.clump_test),
         mipmaps: u32::from(config.fur.mipmaps),
         clump_metric: assets.clump_metric(config).to_array(),
+        clump_contraction: contraction_code(config.wetness.clump_contraction),
         ..Default::default()
     }
 }

@@ -3,7 +3,7 @@
 
 use bytemuck::{Pod, Zeroable};
 use pelage_core::shells::ControlPoint;
-use pelage_core::wetness::ClumpTest;
+use pelage_core::wetness::{ClumpTest, Contraction};
 
 /// Fragments of a layer whose geometry alpha is below this are discarded (Algorithm 2, step 4).
 pub const ALPHA_DISCARD: f32 = 0.02;
@@ -24,6 +24,11 @@ pub enum ShellShading {
 /// `FurUniforms::clump_test` values.
 pub const CLUMP_TEST_DISPLACED: u32 = 0;
 pub const CLUMP_TEST_UNDISPLACED: u32 = 1;
+
+/// `FurUniforms::clump_contraction` values.
+pub const CLUMP_CONTRACTION_PAPER: u32 = 0;
+pub const CLUMP_CONTRACTION_LINEAR: u32 = 1;
+pub use pelage_core::wetness::MAX_CONTRACTION;
 
 /// `FurUniforms::control_point` values.
 pub const CONTROL_POINT_MIDPOINT: u32 = 0;
@@ -51,6 +56,9 @@ pub fn wgsl_constants() -> String {
          const SHADING_FLOOR: u32 = {}u;\n\
          const CONTROL_POINT_MIDPOINT: u32 = {CONTROL_POINT_MIDPOINT}u;\n\
          const CLUMP_TEST_DISPLACED: u32 = {CLUMP_TEST_DISPLACED}u;\n\
+         const CLUMP_CONTRACTION_PAPER: u32 = {CLUMP_CONTRACTION_PAPER}u;\n\
+         const CLUMP_CONTRACTION_LINEAR: u32 = {CLUMP_CONTRACTION_LINEAR}u;\n\
+         const MAX_CONTRACTION: f32 = {MAX_CONTRACTION:?};\n\
          const CLUMP_TEST_UNDISPLACED: u32 = {CLUMP_TEST_UNDISPLACED}u;\n\
          const CONTROL_POINT_LITERAL: u32 = {CONTROL_POINT_LITERAL}u;\n\
          const CONTROL_POINT_STRAIGHT: u32 = {CONTROL_POINT_STRAIGHT}u;\n\
@@ -64,6 +72,13 @@ pub fn wgsl_constants() -> String {
         ShellShading::Plain as u32,
         ShellShading::Floor as u32
     )
+}
+
+pub fn contraction_code(contraction: Contraction) -> u32 {
+    match contraction {
+        Contraction::Paper => CLUMP_CONTRACTION_PAPER,
+        Contraction::Linear => CLUMP_CONTRACTION_LINEAR,
+    }
 }
 
 pub fn clump_test_code(test: ClumpTest) -> u32 {
@@ -133,7 +148,8 @@ gpu_struct! {
         clump_test: u32,
         /// 1 = the geometry texture is mipmapped (distant fur fades instead of shimmering).
         mipmaps: u32,
-        _pad0: u32,
+        /// `CLUMP_CONTRACTION_PAPER` or `CLUMP_CONTRACTION_LINEAR`.
+        clump_contraction: u32,
         /// The wetness mask's metric: clump radii are ‖(p − c)·clump_metric‖ (round clumps).
         clump_metric: [f32; 2],
     }

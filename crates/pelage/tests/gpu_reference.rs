@@ -10,9 +10,13 @@ use common::gpu;
 use pelage::core::rng::Rng;
 use pelage::core::shading::{wet_look, KajiyaKay};
 use pelage::core::shells::{beta, curl_offset, strand_tangent, ControlPoint, Curl, StrandFrame};
-use pelage::core::wetness::{clump_offset, clump_profile, ClumpParams, ClumpTest, Droplet, WetnessMask};
+use pelage::core::wetness::{
+    clump_offset, clump_profile, ClumpParams, ClumpTest, Contraction, Droplet, WetnessMask,
+};
 use pelage::glam::{Vec2, Vec3};
-use pelage::uniforms::{clump_test_code, control_point_code, shader_source, FurUniforms, ViewUniforms};
+use pelage::uniforms::{
+    clump_test_code, contraction_code, control_point_code, shader_source, FurUniforms, ViewUniforms,
+};
 use pelage::uniforms::{BINDING_FUR, BINDING_VIEW, BINDING_WETNESS_MASK};
 use pelage::GpuContext;
 
@@ -90,7 +94,7 @@ fn cases() -> Vec<Case> {
         .collect()
 }
 
-fn uniforms(test: ClumpTest) -> (FurUniforms, ViewUniforms) {
+fn uniforms(test: ClumpTest, contraction: Contraction) -> (FurUniforms, ViewUniforms) {
     let fur = FurUniforms {
         tiling: [5.0, 5.0],
         fur_length: 0.23,
@@ -106,6 +110,7 @@ fn uniforms(test: ClumpTest) -> (FurUniforms, ViewUniforms) {
         clump_strength: 1.2,
         wet_look: 1,
         clump_test: clump_test_code(test),
+        clump_contraction: contraction_code(contraction),
         clump_metric: [1.6, 0.625],
         ..Default::default()
     };
@@ -263,16 +268,26 @@ fn the_gpu_computes_what_the_cpu_reference_says() {
     let Some(ctx) = gpu() else { return };
     let cases = cases();
     let mask = test_mask();
-    for test in [ClumpTest::Displaced, ClumpTest::Undisplaced] {
-        let (fur, view) = uniforms(test);
+    let variants = [
+        (ClumpTest::Displaced, Contraction::Paper),
+        (ClumpTest::Undisplaced, Contraction::Paper),
+        (ClumpTest::Displaced, Contraction::Linear),
+    ];
+    for (test, contraction) in variants {
+        let (fur, view) = uniforms(test, contraction);
         let evaluations = evaluate_on_gpu(ctx, &cases, &fur, &view, &mask);
         let kk = KajiyaKay {
             specular_strength: fur.specular_strength,
             specular_exponent: fur.specular_exponent,
             shadow: fur.shadow,
         };
-        let params =
-            ClumpParams { layers: LAYERS, shape: fur.clump_shape, strength: fur.clump_strength, test };
+        let params = ClumpParams {
+            layers: LAYERS,
+            shape: fur.clump_shape,
+            strength: fur.clump_strength,
+            contraction,
+            test,
+        };
         let (mut kept, mut disagreements) = (0, 0);
         for (i, (c, e)) in cases.iter().zip(&evaluations).enumerate() {
             let xyz = |v: [f32; 4]| Vec3::new(v[0], v[1], v[2]);
@@ -324,7 +339,9 @@ fn the_gpu_computes_what_the_cpu_reference_says() {
         );
         // The grid must exercise both outcomes, or the comparison proves nothing.
         let discarded = cases.len() - kept;
-        eprintln!("{test:?}: {kept} kept, {discarded} discarded, {disagreements} disagreements");
+        eprintln!(
+            "{test:?}, {contraction:?}: {kept} kept, {discarded} discarded, {disagreements} disagreements"
+        );
         assert!(kept > 1000 && discarded > 100, "{test:?}: {kept} kept, {discarded} discarded");
     }
 }

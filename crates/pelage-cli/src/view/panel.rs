@@ -4,7 +4,7 @@
 use std::path::PathBuf;
 
 use egui::{Color32, RichText, Ui};
-use pelage::core::wetness::ClumpTest;
+use pelage::core::wetness::{ClumpTest, Contraction};
 use pelage::Config;
 
 use super::advanced;
@@ -203,6 +203,11 @@ fn wetness(ui: &mut Ui, scene: &mut ViewerScene) {
         "Algorithm 2 step 1 on c_pixel + d (SPEC): bundles with gaps. Off: the first reading, no clumps",
     );
     w.clump_test = if displaced { ClumpTest::Displaced } else { ClumpTest::Undisplaced };
+    let mut pointed = w.clump_contraction == Contraction::Linear;
+    ui.checkbox(&mut pointed, "pointed clumps").on_hover_text(
+        "Linear contraction, the exact inverse of Eq. 5's: bundles converge to points. Off: Eq. 5 as printed",
+    );
+    w.clump_contraction = if pointed { Contraction::Linear } else { Contraction::Paper };
     ui.checkbox(&mut w.round_clumps, "round clumps")
         .on_hover_text("Clump radii measured on the surface, not in UV (stretched UV maps)");
     ui.checkbox(&mut w.wet_look, "wet look").on_hover_text("Not in the paper: wet fur darker and glossier");

@@ -35,17 +35,49 @@ pub enum ClumpTest {
     Undisplaced,
 }
 
-/// How clumps are shaped: w and strength of Eq. 5, which step-1 test, and the mask's metric.
+/// How the offset d contracts a clump's strands towards its centre.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, serde::Serialize, serde::Deserialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum Contraction {
+    /// Eq. 5 as printed: d = a·(c_pixel − c_mask), a = strength·f(h)·ρ. The strand pattern at
+    /// distance s from the centre shows at s/(1 + a): at a soaked tip a bundle half as wide.
+    Paper,
+    /// **[deviation, default]** The exact inverse of a linear contraction: d = a/(1 − a)·(c_pixel −
+    /// c_mask), so the pattern at s shows at s·(1 − a) and soaked bundles converge to points at their
+    /// tips, as the paper's Figures 1 d and 13 show. Chosen by measurement on the soaked torus
+    /// (800×600): skin seen through the fur 40 % of the mesh (dry 12 %) against 28 % for Eq. 5 as
+    /// printed, clump-scale contrast ×1.39 against ×1.35.
+    #[default]
+    Linear,
+}
+
+/// The most a linear contraction may reach (1 would divide by zero at a soaked tip).
+pub const MAX_CONTRACTION: f32 = 0.97;
+
+/// How clumps are shaped: w and strength of Eq. 5, the contraction and the step-1 test.
 #[derive(Debug, Clone, Copy)]
 pub struct ClumpParams {
     pub layers: u32,
     pub shape: f32,
     pub strength: f32,
+    pub contraction: Contraction,
     pub test: ClumpTest,
 }
 
+/// The factor d = factor·(c_pixel − c_mask) for a = strength·f(h)·ρ.
+pub fn contraction_factor(a: f32, contraction: Contraction) -> f32 {
+    match contraction {
+        Contraction::Paper => a,
+        Contraction::Linear => {
+            let a = a.min(MAX_CONTRACTION);
+            a / (1.0 - a)
+        }
+    }
+}
+
 /// Algorithm 2, steps 1–3, for the fragment at `c_pixel` (UV) of the layer at height h:
-/// d = strength · f(h) · ρ_mask · (c_pixel − c_mask). Dry texels keep their own coordinates.
+/// d = strength · f(h) · ρ_mask · (c_pixel − c_mask) (Eq. 5; see `Contraction` for the linear
+/// variant). Dry texels keep their own coordinates.
 /// Distances to the centre are measured in the mask's metric (round clumps on the surface).
 pub fn clump_offset(mask: &WetnessMask, c_pixel: Vec2, h: f32, p: ClumpParams) -> Clump {
     let [cu, cv, r, rho] = mask.at(c_pixel);
@@ -53,7 +85,8 @@ pub fn clump_offset(mask: &WetnessMask, c_pixel: Vec2, h: f32, p: ClumpParams) -
         return Clump { offset: Vec2::ZERO, keep: true };
     }
     let centre = Vec2::new(cu, cv);
-    let offset = (c_pixel - centre) * (p.strength * clump_profile(h, p.layers, p.shape) * rho);
+    let a = p.strength * clump_profile(h, p.layers, p.shape) * rho;
+    let offset = (c_pixel - centre) * contraction_factor(a, p.contraction);
     let lookup = c_pixel + offset;
     let landing = mask.at(lookup);
     // Step 1: the fragment (or its lookup) left its clump; step 2: the lookup left the wet area.
@@ -72,8 +105,26 @@ mod tests {
     use super::*;
     use crate::wetness::Droplet;
 
+    /// Eq. 5 as printed (the examples below are worked out for it).
     fn params(strength: f32, test: ClumpTest) -> ClumpParams {
-        ClumpParams { layers: 16, shape: 1.0, strength, test }
+        ClumpParams { layers: 16, shape: 1.0, strength, contraction: Contraction::Paper, test }
+    }
+
+    #[test]
+    fn the_linear_contraction_is_the_exact_inverse() {
+        let mut mask = WetnessMask::new(64, vec![true; 64 * 64]);
+        let centre = Vec2::new(0.5, 0.5);
+        mask.blend_droplet(Droplet { center: centre, radius: 0.2, wetness: 1.0 });
+        let linear = ClumpParams { contraction: Contraction::Linear, ..params(0.5, DISPLACED) };
+        // a = 0.5 at the tip: the lookup lies at s/(1 − a) = 2s, so the pattern shows at s·(1 − a).
+        let pixel = Vec2::new(0.54, 0.5);
+        let clump = clump_offset(&mask, pixel, 1.0, linear);
+        assert!((pixel + clump.offset - (centre + (pixel - centre) * 2.0)).length() < 1e-6, "{clump:?}");
+        assert_eq!(contraction_factor(0.3, Contraction::Paper), 0.3);
+        assert!(
+            (contraction_factor(1.0, Contraction::Linear) - MAX_CONTRACTION / (1.0 - MAX_CONTRACTION)).abs()
+                < 1e-3
+        );
     }
 
     const DISPLACED: ClumpTest = ClumpTest::Displaced;
@@ -147,15 +198,16 @@ mod tests {
     fn soaked_tips_keep_few_fragments() {
         let mut mask = WetnessMask::new(256, vec![true; 256 * 256]).with_metric(Vec2::new(1.7, 1.0 / 1.7));
         mask.soak(0.02, 1.0, 3);
-        let kept = |test| {
+        let kept = |p: ClumpParams| {
             let n = 400;
             let grid = (0..n * n).map(|i| Vec2::new((i % n) as f32 + 0.37, (i / n) as f32 + 0.61) / n as f32);
-            grid.filter(|&p| clump_offset(&mask, p, 1.0, params(1.0, test)).keep).count() as f32
-                / (n * n) as f32
+            grid.filter(|&c| clump_offset(&mask, c, 1.0, p).keep).count() as f32 / (n * n) as f32
         };
-        let (displaced, undisplaced) = (kept(DISPLACED), kept(UNDISPLACED));
-        eprintln!("tip layer keeps {displaced:.3} of soaked fragments (undisplaced: {undisplaced:.3})");
+        let (displaced, undisplaced) = (kept(params(1.0, DISPLACED)), kept(params(1.0, UNDISPLACED)));
+        let pointed = kept(ClumpParams { contraction: Contraction::Linear, ..params(1.0, DISPLACED) });
+        eprintln!("tip layer keeps {pointed:.3} of soaked fragments (Eq. 5 as printed {displaced:.3}, undisplaced {undisplaced:.3})");
         assert!(displaced <= 0.4 && displaced > 0.1, "displaced test keeps {displaced}");
+        assert!(pointed < 0.05, "linear contraction: bundles end in points, keeps {pointed}");
         assert!(undisplaced > 0.9, "undisplaced test keeps {undisplaced}");
     }
 }

@@ -15,7 +15,10 @@ use std::path::PathBuf;
 
 use serde::{Deserialize, Serialize};
 
-pub use clump::{clump_offset, clump_profile, Clump, ClumpParams, ClumpTest, CLUMP_IDENTITY};
+pub use clump::{
+    clump_offset, clump_profile, contraction_factor, Clump, ClumpParams, ClumpTest, Contraction,
+    CLUMP_IDENTITY, MAX_CONTRACTION,
+};
 pub use droplets::{paint_image, DropRanges, Rain, SurfaceSampler};
 pub use image_io::{load_grey, load_mask_png, mask_visualization, write_mask_png};
 pub use mask::{rasterize_charts, Droplet, Rect, WetnessMask};
@@ -37,6 +40,9 @@ pub struct WetnessConfig {
     pub clump_shape: f32,
     /// Scales the clump offset d.
     pub clump_strength: f32,
+    /// How d contracts a clump: `linear` (the exact inverse of a linear contraction: soaked bundles
+    /// converge to points) or `paper` (Eq. 5 as printed: soaked tips half as wide).
+    pub clump_contraction: Contraction,
     /// Which lookup Algorithm 2's step 1 tests: `displaced` (SPEC, revised: c_pixel + d must stay
     /// in the fragment's clump, so bundles converge with gaps between them) or `undisplaced` (the
     /// first reading: c_pixel itself, always inside, so soaked fur shows no clumps).
@@ -70,6 +76,7 @@ impl Default for WetnessConfig {
             evaporation: 0.05,
             clump_shape: 1.0,
             clump_strength: 1.0,
+            clump_contraction: Contraction::Linear,
             clump_test: ClumpTest::Displaced,
             round_clumps: true,
             clump_radius: 0.02,

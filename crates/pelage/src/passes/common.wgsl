@@ -30,7 +30,7 @@ struct FurUniforms {
     wet_look: u32,
     clump_test: u32,
     mipmaps: u32,
-    _pad0: u32,
+    clump_contraction: u32,
     clump_metric: vec2<f32>,
 }
 
@@ -141,6 +141,16 @@ struct Clump {
     wetness: f32,
 }
 
+// d = factor·(c_pixel − c_mask) for a = strength·f(h)·ρ: Eq. 5 as printed, or the exact inverse
+// of a linear contraction (soaked bundles converge to points).
+fn contraction_factor(a: f32) -> f32 {
+    if fur.clump_contraction == CLUMP_CONTRACTION_LINEAR {
+        let c = min(a, MAX_CONTRACTION);
+        return c / (1.0 - c);
+    }
+    return a;
+}
+
 // A UV vector's length on the surface, in the mask's radius units (round clumps on stretched UVs).
 fn clump_distance(v: vec2<f32>) -> f32 {
     return length(v * fur.clump_metric);
@@ -157,7 +167,7 @@ fn clump_offset(c_pixel: vec2<f32>, h: f32) -> Clump {
     }
     let c_mask = mask.rg;
     let r_mask = mask.b;
-    let d = fur.clump_strength * clump_profile(h) * rho * (c_pixel - c_mask);
+    let d = contraction_factor(fur.clump_strength * clump_profile(h) * rho) * (c_pixel - c_mask);
     let landing = mask_at(c_pixel + d);
     var outside = clump_distance(c_pixel - c_mask) > r_mask;
     if fur.clump_test == CLUMP_TEST_DISPLACED {
