@@ -29,6 +29,10 @@ use clap::{Parser, Subcommand};
 struct Cli {
     #[command(subcommand)]
     command: Command,
+    /// Let mesh files refer to files outside their own folder (glTF buffer and image URIs, OBJ
+    /// mtllib and map_Kd that are absolute or climb out with ..). Off: such a model is refused.
+    #[arg(long, global = true)]
+    allow_outside_paths: bool,
 }
 
 #[derive(Subcommand)]
@@ -74,8 +78,20 @@ fn run(cli: Cli) -> Result<(), String> {
     }
 }
 
+/// Mesa's device-select layer probes Wayland on every Vulkan start and prints "XDG_RUNTIME_DIR is
+/// invalid or not set" twice when there is none; headless commands never present, so they turn
+/// the layer off unless the user chose otherwise. The viewer keeps it (it picks the GPU there).
+fn quiet_headless_vulkan(command: &Command) {
+    if !matches!(command, Command::View(_)) && std::env::var_os("NODEVICE_SELECT").is_none() {
+        std::env::set_var("NODEVICE_SELECT", "1");
+    }
+}
+
 fn main() -> ExitCode {
-    match run(Cli::parse()) {
+    let cli = Cli::parse();
+    quiet_headless_vulkan(&cli.command);
+    pelage::core::files::allow_outside_paths(cli.allow_outside_paths);
+    match run(cli) {
         Ok(()) => ExitCode::SUCCESS,
         Err(message) => {
             eprintln!("error: {message}");

@@ -159,3 +159,21 @@ fn documented_defaults_match_the_configuration() {
         assert!(text.contains(&expected), "{flag}: help says {text:?}, the configuration {expected}");
     }
 }
+
+#[test]
+fn headless_runs_print_no_mesa_wayland_noise() {
+    let dir = scratch("quiet");
+    let out = std::process::Command::new(env!("CARGO_BIN_EXE_pelage"))
+        .args(["render", "-o", "q.png", "--width", "32", "--height", "24", "--layers", "2"])
+        .current_dir(&dir)
+        .env_remove("XDG_RUNTIME_DIR")
+        .env_remove("NODEVICE_SELECT")
+        .output()
+        .unwrap();
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert!(out.status.success(), "{stderr}");
+    assert!(!stderr.contains("XDG_RUNTIME_DIR"), "Mesa's device-select noise on stderr: {stderr}");
+    // One clean adapter line: no "(Vulkan, Cpu, driver …" echo of the name.
+    let stdout = String::from_utf8_lossy(&out.stdout);
+    assert!(!stdout.contains("driver ") && !stdout.contains("Cpu"), "{stdout}");
+}

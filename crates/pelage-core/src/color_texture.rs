@@ -13,7 +13,7 @@ pub struct ColorTexture {
 }
 
 #[derive(Debug, thiserror::Error)]
-#[error("{path}: cannot use as a colour texture: {reason} (expected a PNG or JPEG image)")]
+#[error("{path}: {reason}")]
 pub struct TextureError {
     pub path: String,
     pub reason: String,
@@ -21,9 +21,19 @@ pub struct TextureError {
 
 impl ColorTexture {
     pub fn load(path: &Path) -> Result<ColorTexture, TextureError> {
-        let error = |reason: String| TextureError { path: path.display().to_string(), reason };
-        let image = image::ImageReader::open(path)
-            .map_err(|e| error(e.to_string()))?
+        let shown = path.display().to_string();
+        let error = |e: String| TextureError {
+            path: shown.clone(),
+            reason: format!("cannot use as a colour texture: {e} (expected a PNG or JPEG image)"),
+        };
+        let bytes =
+            crate::files::read_regular(path, crate::files::MAX_IMAGE_BYTES, "texture").map_err(|e| {
+                TextureError {
+                    path: shown.clone(),
+                    reason: e.trim_start_matches(&format!("{shown}: ")).to_string(),
+                }
+            })?;
+        let image = image::ImageReader::new(std::io::Cursor::new(bytes))
             .with_guessed_format()
             .map_err(|e| error(e.to_string()))?
             .decode()

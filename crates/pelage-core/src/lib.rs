@@ -6,6 +6,7 @@ pub mod camera;
 pub mod color_texture;
 pub mod config;
 pub mod dynamics;
+pub mod files;
 pub mod fur_texture;
 pub mod mesh;
 pub mod output;

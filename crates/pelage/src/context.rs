@@ -21,6 +21,38 @@ pub struct GpuContext {
     pub queue: wgpu::Queue,
 }
 
+fn device_kind(kind: wgpu::DeviceType) -> &'static str {
+    match kind {
+        wgpu::DeviceType::DiscreteGpu => "discrete GPU",
+        wgpu::DeviceType::IntegratedGpu => "integrated GPU",
+        wgpu::DeviceType::VirtualGpu => "virtual GPU",
+        wgpu::DeviceType::Cpu => "CPU",
+        wgpu::DeviceType::Other => "other device",
+    }
+}
+
+/// The adapter line with what the driver strings repeat of the name left out.
+fn summary_line(name: &str, backend: &str, kind: &str, driver: &str, driver_info: &str) -> String {
+    let mut parts = vec![name.to_string(), backend.to_string(), kind.to_string()];
+    if !driver.is_empty() && !name.contains(driver) {
+        parts.push(driver.to_string());
+    }
+    // Drop parenthesised groups of the driver info that the name already says ("(LLVM 15.0.6)").
+    let mut info = driver_info.to_string();
+    while let Some(open) = info.find('(') {
+        let Some(close) = info[open..].find(')').map(|c| open + c) else { break };
+        if !name.contains(info[open + 1..close].trim()) {
+            break;
+        }
+        info.replace_range(open..=close, "");
+    }
+    let info = info.split_whitespace().collect::<Vec<_>>().join(" ");
+    if !info.is_empty() && !parts.iter().any(|p| p.contains(&info)) {
+        parts.push(info);
+    }
+    parts.join(", ")
+}
+
 /// Real GPUs before virtual and CPU ones; Vulkan before GL among equals.
 fn preference(info: &wgpu::AdapterInfo) -> (u8, u8) {
     let kind = match info.device_type {
@@ -74,11 +106,16 @@ impl GpuContext {
     }
 
     /// One line naming the adapter, for logs and benchmark reports.
+    /// One line: the adapter, backend, device type and driver, each said once
+    /// ("llvmpipe (LLVM 15.0.6, 256 bits), Vulkan, CPU, Mesa 22.3.6").
     pub fn adapter_summary(&self) -> String {
         let info = self.adapter.get_info();
-        format!(
-            "{} ({:?}, {:?}, driver {} {})",
-            info.name, info.backend, info.device_type, info.driver, info.driver_info
+        summary_line(
+            &info.name,
+            &format!("{:?}", info.backend),
+            device_kind(info.device_type),
+            &info.driver,
+            &info.driver_info,
         )
     }
 
@@ -119,4 +156,24 @@ pub fn supports_msaa4(adapter: &wgpu::Adapter, format: wgpu::TextureFormat) -> b
     [format, crate::DEPTH_FORMAT]
         .iter()
         .all(|&f| adapter.get_texture_format_features(f).flags.sample_count_supported(4))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::summary_line;
+
+    #[test]
+    fn the_adapter_line_says_each_thing_once() {
+        let line = summary_line(
+            "llvmpipe (LLVM 15.0.6, 256 bits)",
+            "Vulkan",
+            "CPU",
+            "llvmpipe",
+            "Mesa 22.3.6 (LLVM 15.0.6)",
+        );
+        assert_eq!(line, "llvmpipe (LLVM 15.0.6, 256 bits), Vulkan, CPU, Mesa 22.3.6");
+        let gpu = summary_line("NVIDIA H100", "Vulkan", "discrete GPU", "NVIDIA", "570.86");
+        assert_eq!(gpu, "NVIDIA H100, Vulkan, discrete GPU, 570.86");
+        assert_eq!(summary_line("GPU", "Gl", "CPU", "", ""), "GPU, Gl, CPU");
+    }
 }

@@ -24,8 +24,9 @@ fn read_uri(uri: &str, folder: &Path, what: &str) -> Result<Vec<u8>, MeshError> 
             .decode(payload)
             .map_err(|e| invalid(format!("{what}: bad base64 data: {e}")));
     }
-    let path = folder.join(uri.replace("%20", " "));
-    std::fs::read(&path).map_err(|e| invalid(format!("{what} '{}' cannot be read: {e}", path.display())))
+    // Invalid, not File: the error is then prefixed with the glTF that refers to the file.
+    let path = crate::files::resolve_reference(folder, uri, what).map_err(invalid)?;
+    crate::files::read_regular(&path, crate::files::MAX_MESH_BYTES, what).map_err(invalid)
 }
 
 fn buffers(

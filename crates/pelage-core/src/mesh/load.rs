@@ -10,6 +10,7 @@ use glam::Vec2;
 use super::gltf::parse_gltf;
 use super::unwrap::{unwrap, LoadStep, UnwrapConfig, UnwrapReport};
 use super::{material, parse_obj, parse_ply, MaterialTexture, Mesh, MeshError, RawMesh};
+use crate::files::{read_regular, MAX_MESH_BYTES};
 
 /// A file's geometry as parsed, its material's colour texture, and notes for the user.
 pub struct RawFile {
@@ -25,22 +26,27 @@ pub fn read_raw(path: &Path) -> Result<RawFile, MeshError> {
     let lower = name.to_ascii_lowercase();
     let io = |source| MeshError::Io { path: name.clone(), source };
     let in_file = |e: MeshError| e.in_file(path);
+    let known = [".obj.gz", ".obj", ".ply", ".gltf", ".glb"].iter().any(|e| lower.ends_with(e));
+    if !known {
+        return Err(MeshError::UnknownFormat { path: name });
+    }
+    let bytes = read_regular(path, MAX_MESH_BYTES, "mesh").map_err(MeshError::File)?;
     let raw = if lower.ends_with(".obj.gz") {
-        let file = std::fs::File::open(path).map_err(io)?;
-        let mut text = String::new();
-        std::io::Read::read_to_string(&mut flate2::read::GzDecoder::new(file), &mut text).map_err(io)?;
-        parse_obj(&text).map_err(in_file)?
+        // A small file may inflate without end: the text stops at the mesh cap.
+        let mut text = Vec::new();
+        std::io::Read::read_to_end(
+            &mut std::io::Read::take(flate2::read::GzDecoder::new(&bytes[..]), MAX_MESH_BYTES),
+            &mut text,
+        )
+        .map_err(io)?;
+        parse_obj(&String::from_utf8_lossy(&text)).map_err(in_file)?
     } else if lower.ends_with(".obj") {
-        let bytes = std::fs::read(path).map_err(io)?;
         parse_obj(&String::from_utf8_lossy(&bytes)).map_err(in_file)?
     } else if lower.ends_with(".ply") {
-        parse_ply(&std::fs::read(path).map_err(io)?).map_err(in_file)?
-    } else if lower.ends_with(".gltf") || lower.ends_with(".glb") {
-        let bytes = std::fs::read(path).map_err(io)?;
+        parse_ply(&bytes).map_err(in_file)?
+    } else {
         let (raw, texture) = parse_gltf(&bytes, path.parent().unwrap_or(Path::new(""))).map_err(in_file)?;
         return Ok(RawFile { raw, texture: texture.map(MaterialTexture::Image), notes: Vec::new() });
-    } else {
-        return Err(MeshError::UnknownFormat { path: name });
     };
     let mut file = RawFile { raw, texture: None, notes: Vec::new() };
     if let Some(library) = file.raw.material_library.clone() {

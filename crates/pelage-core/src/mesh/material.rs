@@ -2,6 +2,8 @@
 
 use std::path::{Path, PathBuf};
 
+use crate::files::{read_regular, resolve_reference, MAX_TEXT_BYTES};
+
 /// The `map_Kd` of `material` (or of the first material) in the `.mtl` text; options before the
 /// file name (`-s 1 1 1 …`) are skipped by taking the last token.
 pub fn map_kd(mtl: &str, material: Option<&str>) -> Option<String> {
@@ -32,11 +34,12 @@ pub fn map_kd(mtl: &str, material: Option<&str>) -> Option<String> {
 /// no `map_Kd`, `Err(note)` when the library or the texture is missing (the procedural coat is used).
 pub fn color_texture(obj: &Path, library: &str, material: Option<&str>) -> Result<Option<PathBuf>, String> {
     let folder = obj.parent().unwrap_or(Path::new(""));
-    let mtl_path = folder.join(library);
-    let text = std::fs::read_to_string(&mtl_path)
-        .map_err(|e| format!("{}: {e}; using the procedural coat", mtl_path.display()))?;
-    let Some(file) = map_kd(&text, material) else { return Ok(None) };
-    let texture: PathBuf = mtl_path.parent().unwrap_or(Path::new("")).join(file);
+    let coat = |e: String| format!("{e}; using the procedural coat");
+    let mtl_path = resolve_reference(folder, library, "mtllib").map_err(coat)?;
+    let bytes = read_regular(&mtl_path, MAX_TEXT_BYTES, "material library").map_err(coat)?;
+    let Some(file) = map_kd(&String::from_utf8_lossy(&bytes), material) else { return Ok(None) };
+    let texture: PathBuf =
+        resolve_reference(mtl_path.parent().unwrap_or(Path::new("")), &file, "map_Kd").map_err(coat)?;
     if !texture.exists() {
         return Err(format!(
             "{}: map_Kd {} not found; using the procedural coat",

@@ -28,6 +28,10 @@ pub use unwrap::{unwrap, LoadStep, UnwrapConfig, UnwrapReport};
 pub enum MeshError {
     #[error("{path}: cannot read the file: {source}")]
     Io { path: String, source: std::io::Error },
+    /// Not a readable regular file, too large, or (for a referenced file) outside the model's
+    /// folder; the message names the file.
+    #[error("{0}")]
+    File(String),
     #[error("{path}: unknown mesh format (expected .obj, .obj.gz, .ply, .gltf or .glb)")]
     UnknownFormat { path: String },
     #[error("line {line}: {message}")]
@@ -48,7 +52,10 @@ impl MeshError {
     /// Prefixes the file name, so that a parse error says where it happened.
     pub fn in_file(self, path: &Path) -> MeshError {
         match self {
-            MeshError::Io { .. } | MeshError::UnknownFormat { .. } | MeshError::InFile { .. } => self,
+            MeshError::Io { .. }
+            | MeshError::File(_)
+            | MeshError::UnknownFormat { .. }
+            | MeshError::InFile { .. } => self,
             other => MeshError::InFile { path: path.display().to_string(), source: Box::new(other) },
         }
     }

@@ -24,7 +24,8 @@ pub fn write_mask_png(mask: &WetnessMask, path: &Path) -> Result<(), String> {
 
 /// Reads a mask written by `write_mask_png` into `mask` (same size; chart texels only).
 pub fn load_mask_png(mask: &mut WetnessMask, path: &Path) -> Result<(), String> {
-    let image = image::open(path)
+    let bytes = crate::files::read_regular(path, crate::files::MAX_IMAGE_BYTES, "wetness mask")?;
+    let image = image::load_from_memory(&bytes)
         .map_err(|e| format!("{}: cannot read the wetness mask: {e}", path.display()))?
         .to_rgba16();
     if image.width() != mask.size() || image.height() != mask.size() {
@@ -55,7 +56,8 @@ pub fn mask_visualization(mask: &WetnessMask) -> Vec<u8> {
 
 /// A greyscale image (luminance, 8-bit) for `paint_image`.
 pub fn load_grey(path: &Path) -> Result<(Vec<u8>, u32, u32), String> {
-    let image = image::open(path)
+    let bytes = crate::files::read_regular(path, crate::files::MAX_IMAGE_BYTES, "wetness image")?;
+    let image = image::load_from_memory(&bytes)
         .map_err(|e| {
             format!("{}: cannot read the wetness image: {e} (expected a PNG or JPEG)", path.display())
         })?

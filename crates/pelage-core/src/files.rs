@@ -1,0 +1,137 @@
+//! Reading the files a user or a model names: regular files only (never a device such as
+//! /dev/zero, a folder or a pipe), never more than a stated size, and — for the files a model
+//! refers to (glTF buffers and images, OBJ `mtllib` and `map_Kd`) — only inside the model's folder.
+
+use std::io::Read;
+use std::path::{Component, Path, PathBuf};
+use std::sync::atomic::{AtomicBool, Ordering};
+
+/// The most a mesh file may hold.
+pub const MAX_MESH_BYTES: u64 = 4 << 30;
+/// The most a texture or wetness image file may hold.
+pub const MAX_IMAGE_BYTES: u64 = 512 << 20;
+/// The most a material library or preset may hold.
+pub const MAX_TEXT_BYTES: u64 = 16 << 20;
+
+static ALLOW_OUTSIDE: AtomicBool = AtomicBool::new(false);
+
+/// Lets models refer to files outside their own folder (absolute paths, `..` that climbs out):
+/// for people who mean it (`--allow-outside-paths`). Off by default, process-wide.
+pub fn allow_outside_paths(allow: bool) {
+    ALLOW_OUTSIDE.store(allow, Ordering::Relaxed);
+}
+
+fn human(bytes: u64) -> String {
+    if bytes >= 1 << 30 {
+        format!("{:.1} GiB", bytes as f64 / (1u64 << 30) as f64)
+    } else {
+        format!("{:.1} MiB", bytes as f64 / (1u64 << 20) as f64)
+    }
+}
+
+/// Reads `path` whole if it is a regular file of at most `cap` bytes; the error names the file
+/// and what it was to be (`what`: "mesh", "texture", …).
+pub fn read_regular(path: &Path, cap: u64, what: &str) -> Result<Vec<u8>, String> {
+    let shown = path.display();
+    let meta = std::fs::metadata(path).map_err(|e| match e.kind() {
+        std::io::ErrorKind::NotFound => format!("{shown}: no such file ({what})"),
+        _ => format!("{shown}: cannot read the {what}: {e}"),
+    })?;
+    if !meta.is_file() {
+        return Err(format!("{shown}: not a regular file (a folder, a device or a pipe) for the {what}"));
+    }
+    if meta.len() > cap {
+        return Err(format!(
+            "{shown}: {} is more than a {what} may hold ({})",
+            human(meta.len()),
+            human(cap)
+        ));
+    }
+    let mut bytes = Vec::with_capacity(meta.len() as usize);
+    let file = std::fs::File::open(path).map_err(|e| format!("{shown}: cannot read the {what}: {e}"))?;
+    // A file that grows while it is read still stops at the cap.
+    file.take(cap + 1)
+        .read_to_end(&mut bytes)
+        .map_err(|e| format!("{shown}: cannot read the {what}: {e}"))?;
+    if bytes.len() as u64 > cap {
+        return Err(format!("{shown}: grew past what a {what} may hold ({})", human(cap)));
+    }
+    Ok(bytes)
+}
+
+/// The file a model at `folder` refers to by `reference` (a glTF URI, percent-encoded, or an OBJ
+/// material path): refused when it is absolute, names a scheme (`file:`, `http:` …) or climbs out
+/// of the folder with `..`, unless `allow_outside_paths` is on.
+pub fn resolve_reference(folder: &Path, reference: &str, what: &str) -> Result<PathBuf, String> {
+    let decoded = percent_encoding::percent_decode_str(reference).decode_utf8_lossy().into_owned();
+    let scheme = decoded.split_once(':').is_some_and(|(s, _)| {
+        s.len() > 1 && s.chars().all(|c| c.is_ascii_alphanumeric() || "+.-".contains(c))
+    });
+    let relative = Path::new(&decoded);
+    let mut depth = 0i32;
+    let mut climbs_out = false;
+    for component in relative.components() {
+        match component {
+            Component::ParentDir => depth -= 1,
+            Component::Normal(_) => depth += 1,
+            Component::RootDir | Component::Prefix(_) => climbs_out = true,
+            Component::CurDir => {}
+        }
+        climbs_out |= depth < 0;
+    }
+    let outside = scheme || relative.is_absolute() || climbs_out;
+    if outside && !ALLOW_OUTSIDE.load(Ordering::Relaxed) {
+        return Err(format!(
+            "{what} '{reference}' lies outside the model's folder {}; models may only refer to files beside them (--allow-outside-paths allows it)",
+            if folder.as_os_str().is_empty() { Path::new(".").display() } else { folder.display() }
+        ));
+    }
+    if scheme {
+        return Err(format!("{what} '{reference}': only files and data: URIs can be read"));
+    }
+    Ok(folder.join(relative))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn references_stay_in_the_models_folder() {
+        let folder = Path::new("models/cat");
+        assert_eq!(
+            resolve_reference(folder, "fur%20coat.bin", "buffer 0").unwrap(),
+            folder.join("fur coat.bin")
+        );
+        assert_eq!(resolve_reference(folder, "tex/../a.png", "image").unwrap(), folder.join("tex/../a.png"));
+        for bad in [
+            "/etc/shadow",
+            "../../../../etc/passwd",
+            "a/../../b.bin",
+            "file:///etc/passwd",
+            "%2E%2E/x.bin",
+            "http://host/x",
+        ] {
+            let error = resolve_reference(folder, bad, "buffer 0").unwrap_err();
+            assert!(error.contains("outside the model's folder") && error.contains(bad), "{bad}: {error}");
+        }
+    }
+
+    #[test]
+    fn only_regular_files_of_a_bounded_size_are_read() {
+        let dir = std::env::temp_dir().join(format!("pelage-files-{}", std::process::id()));
+        std::fs::create_dir_all(&dir).unwrap();
+        let file = dir.join("small.bin");
+        std::fs::write(&file, [7u8; 100]).unwrap();
+        assert_eq!(read_regular(&file, 100, "buffer").unwrap().len(), 100);
+        assert!(read_regular(&file, 99, "buffer").unwrap_err().contains("more than a buffer may hold"));
+        assert!(read_regular(&dir, 1 << 20, "mesh").unwrap_err().contains("not a regular file"));
+        let start = std::time::Instant::now();
+        let zero = read_regular(Path::new("/dev/zero"), MAX_IMAGE_BYTES, "texture").unwrap_err();
+        assert!(zero.contains("not a regular file") && start.elapsed().as_secs() < 1, "{zero}");
+        assert!(read_regular(&dir.join("gone.png"), 10, "texture")
+            .unwrap_err()
+            .contains("no such file (texture)"));
+        std::fs::remove_dir_all(&dir).unwrap();
+    }
+}
