@@ -16,6 +16,7 @@ use crate::progress::Progress;
 use crate::scene::SceneArgs;
 
 #[derive(Args)]
+#[command(allow_negative_numbers = true)]
 pub struct AnimateArgs {
     #[command(flatten)]
     pub scene: SceneArgs,

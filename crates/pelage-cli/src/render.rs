@@ -12,6 +12,7 @@ use pelage::{Config, FurAssets, GpuContext};
 use crate::scene::SceneArgs;
 
 #[derive(Args)]
+#[command(allow_negative_numbers = true)]
 pub struct RenderArgs {
     #[command(flatten)]
     pub scene: SceneArgs,

@@ -4,6 +4,7 @@
 use std::path::{Path, PathBuf};
 
 use clap::Args;
+use pelage::core::config::ConfigError;
 use pelage::core::mesh::torus;
 use pelage::core::shells::{ControlPoint, CurlUnits};
 use pelage::core::wetness::{ClumpTest, Contraction};
@@ -272,8 +273,56 @@ impl SceneArgs {
         set(&mut c.wetness.clump_contraction, self.clump_contraction);
         c.wetness.round_clumps &= !self.no_round_clumps;
         c.wetness.wet_look &= !self.no_wet_look;
-        c.validate().map_err(|e| e.to_string())?;
+        c.validate().map_err(|e| self.in_flag_terms(e))?;
         Ok(c)
+    }
+
+    /// The flags given on this command line and the configuration key each sets.
+    fn given_flags(&self) -> Vec<(&'static str, &'static str)> {
+        let flags = [
+            (self.width.is_some(), "--width", "output.width"),
+            (self.height.is_some(), "--height", "output.height"),
+            (self.msaa.is_some(), "--msaa", "output.msaa"),
+            (self.layers.is_some(), "--layers", "fur.layers"),
+            (self.length.is_some(), "--length", "fur.length"),
+            (self.tiling.is_some(), "--tiling", "fur.tiling"),
+            (self.density.is_some(), "--density", "fur.texture.density"),
+            (self.root_radius.is_some(), "--root-radius", "fur.texture.root_radius"),
+            (self.taper.is_some(), "--taper", "fur.texture.taper"),
+            (self.length_min.is_some(), "--length-min", "fur.texture.length_min"),
+            (self.curl_radius.is_some(), "--curl-radius", "fur.curl_radius"),
+            (self.curl_frequency.is_some(), "--curl-frequency", "fur.curl_frequency"),
+            (self.light.is_some(), "--light", "shading.light_direction"),
+            (self.specular.is_some(), "--specular", "shading.specular_strength"),
+            (self.shininess.is_some(), "--shininess", "shading.specular_exponent"),
+            (self.shadow.is_some(), "--shadow", "shading.shadow"),
+            (self.yaw.is_some(), "--yaw", "camera.yaw"),
+            (self.pitch.is_some(), "--pitch", "camera.pitch"),
+            (self.distance.is_some(), "--distance", "camera.distance"),
+            (self.fov.is_some(), "--fov", "camera.fov"),
+            (self.gravity.is_some(), "--gravity", "dynamics.gravity"),
+            (self.wind.is_some(), "--wind", "dynamics.wind.strength"),
+            (self.gusts.is_some(), "--gusts", "dynamics.wind.gusts"),
+            (self.stiffness.is_some(), "--stiffness", "dynamics.stiffness"),
+            (self.damping.is_some(), "--damping", "dynamics.damping"),
+            (self.wetness.is_some(), "--wetness", "wetness.global"),
+            (self.rain_seconds.is_some(), "--rain-seconds", "wetness.initial_rain"),
+            (self.soak.is_some(), "--soak", "wetness.initial_soak"),
+            (self.clump_shape.is_some(), "--clump-shape", "wetness.clump_shape"),
+            (self.clump_strength.is_some(), "--clump-strength", "wetness.clump_strength"),
+            (self.evaporation.is_some(), "--evaporation", "wetness.evaporation"),
+        ];
+        flags.into_iter().filter(|f| f.0).map(|(_, flag, key)| (flag, key)).collect()
+    }
+
+    /// A range error names the flag the user typed, when a flag set the key, and the key too.
+    fn in_flag_terms(&self, error: ConfigError) -> String {
+        if let ConfigError::OutOfRange { key, value, allowed } = &error {
+            if let Some((flag, _)) = self.given_flags().into_iter().find(|(_, k)| k == key) {
+                return format!("{flag} {value} is out of range (allowed: {allowed}; the preset key {key})");
+            }
+        }
+        error.to_string()
     }
 }
 

@@ -14,6 +14,7 @@ use pelage::Config;
 use crate::progress::StepBar;
 
 #[derive(Args)]
+#[command(allow_negative_numbers = true)]
 pub struct UnwrapArgs {
     /// Mesh to unwrap: .obj, .obj.gz, .ply, .gltf or .glb. UVs it has already are replaced.
     pub mesh: PathBuf,

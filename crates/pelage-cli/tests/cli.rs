@@ -65,6 +65,8 @@ fn bad_input_exits_2_with_one_line() {
         ("flat.obj", b"v 0 0 0\nv 1 0 0\nv 2 0 0\nf 1 2 3\n"),
         ("mesh.stl", b"solid x\n"),
         ("typo.toml", b"[fur]\nlayres = 8\n"),
+        ("twice.toml", b"[fur]\nlayers = 3\n[fur]\nlength = 0.1\n"),
+        ("range.toml", b"[shading]\nspecular_exponent = 0\n"),
     ];
     for (name, bytes) in files {
         std::fs::write(dir.join(name), bytes).unwrap();
@@ -81,8 +83,17 @@ fn bad_input_exits_2_with_one_line() {
         (&["render", "garbage.obj"], "garbage.obj: the mesh has no triangles"),
         // No UVs and nothing to unwrap: every triangle is degenerate.
         (&["render", "flat.obj"], "flat.obj: every triangle is degenerate"),
-        (&["render", "--layers", "0"], "fur.layers = 0 is out of range"),
-        (&["render", "--layers", "257"], "fur.layers = 257 is out of range"),
+        // A range error names the flag the user typed (and the preset key); a preset's, its key.
+        (
+            &["render", "--layers", "0"],
+            "--layers 0 is out of range (allowed: 1 to 256; the preset key fur.layers)",
+        ),
+        (&["render", "--layers", "257"], "--layers 257 is out of range"),
+        (&["render", "--length", "-1"], "--length -1 is out of range"),
+        (&["render", "--shininess", "0"], "--shininess 0 is out of range"),
+        (&["render", "--preset", "range.toml"], "shading.specular_exponent = 0 is out of range"),
+        (&["render", "--light", "1e-45,0,0"], "--light [1e-45, 0.0, 0.0] is out of range"),
+        (&["render", "--preset", "twice.toml"], "twice.toml: line 3: invalid table header: duplicate key"),
         (&["render", "--preset", "typo.toml"], "layres"),
         (&["render", "--preset", "nothere.toml"], "nothere.toml"),
         (&["render", "-o", "picture.jpg"], "must be a .png"),

@@ -3,6 +3,7 @@
 
 use std::path::{Path, PathBuf};
 
+use glam::Vec3;
 use serde::{Deserialize, Serialize};
 
 use crate::camera::CameraConfig;
@@ -161,7 +162,14 @@ impl Config {
         let config: Config = toml::from_str(text).map_err(|e| ConfigError::Syntax {
             path: origin.to_string(),
             line: e.span().map_or(1, |s| text[..s.start.min(text.len())].matches('\n').count() + 1),
-            message: e.message().trim().to_string(),
+            // One line: toml's messages can span several ("invalid table header" / "duplicate key").
+            message: e
+                .message()
+                .lines()
+                .map(str::trim)
+                .filter(|l| !l.is_empty())
+                .collect::<Vec<_>>()
+                .join(": "),
         })?;
         config.validate()?;
         Ok(config)
@@ -213,11 +221,11 @@ impl Config {
                 });
             }
         }
-        if s.light_direction.iter().all(|&v| v == 0.0) {
+        if Vec3::from_array(s.light_direction).length() < 1e-6 {
             return Err(ConfigError::OutOfRange {
                 key: "shading.light_direction",
-                value: "[0, 0, 0]".into(),
-                allowed: "any non-zero vector".into(),
+                value: format!("{:?}", s.light_direction),
+                allowed: "a vector of length 1e-6 or more (it is normalized)".into(),
             });
         }
         for v in s.background {

@@ -17,6 +17,7 @@ use crate::progress::Progress;
 pub use measure::CaseResult;
 
 #[derive(Args)]
+#[command(allow_negative_numbers = true)]
 pub struct BenchArgs {
     /// Benchmark configuration (TOML: models, layers, resolutions, budgets, fur preset).
     #[arg(long, value_name = "FILE")]

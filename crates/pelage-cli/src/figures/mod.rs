@@ -18,6 +18,7 @@ use crate::progress::Progress;
 use sheet::Panel;
 
 #[derive(Args)]
+#[command(allow_negative_numbers = true)]
 pub struct FiguresArgs {
     /// Folder for the panels (one subfolder per figure), the contact sheets and index.md;
     /// created if missing. Files of the same names are replaced.

@@ -26,6 +26,7 @@ use scene::ViewerScene;
 use script::Command;
 
 #[derive(Args)]
+#[command(allow_negative_numbers = true)]
 pub struct ViewArgs {
     /// Mesh to open: .obj, .obj.gz, .ply, .gltf or .glb (or drop one on the window). Default: the torus.
     pub mesh: Option<PathBuf>,
