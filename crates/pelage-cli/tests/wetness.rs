@@ -76,7 +76,7 @@ fn bad_water_input_is_one_line() {
     let cases: [(&[&str], &str); 4] = [
         (&["render", "--wetness-image", "missing.png"], "missing.png"),
         (&["render", "--wetness-image", "notimage.png"], "notimage.png"),
-        (&["render", "--soak", "2"], "wetness.initial_soak = 2 is out of range"),
+        (&["render", "--soak", "2"], "--soak 2 is out of range"),
         (&["render", "--mask-in", "notimage.png"], "notimage.png: cannot read the wetness mask"),
     ];
     for (args, expected) in cases {
