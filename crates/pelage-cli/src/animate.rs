@@ -27,9 +27,14 @@ pub struct AnimateArgs {
     /// Frames per second of scenario time (the simulation steps at dynamics.substep regardless).
     #[arg(long, default_value_t = 30.0)]
     pub fps: f32,
-    /// Folder for frame_00000.png, frame_00001.png, …; created if missing.
+    /// Folder for frame_00000.png, frame_00001.png, …; created if missing. A folder that holds
+    /// frames of an earlier run is refused unless --overwrite is given.
     #[arg(long, default_value = "frames")]
     pub output_dir: PathBuf,
+    /// Remove the frames an earlier run left in --output-dir first, so no stale frame stays beside
+    /// the new ones.
+    #[arg(long)]
+    pub overwrite: bool,
     /// Also encode the frames as a video (e.g. out.mp4) with ffmpeg, which must be on PATH.
     #[arg(long, value_name = "FILE")]
     pub video: Option<PathBuf>,
@@ -91,12 +96,43 @@ fn check(args: &AnimateArgs) -> Result<Option<PathBuf>, String> {
     if args.output_dir.exists() && !args.output_dir.is_dir() {
         return Err(format!("{}: exists and is not a folder", args.output_dir.display()));
     }
+    let earlier = earlier_frames(&args.output_dir);
+    if !earlier.is_empty() && !args.overwrite {
+        return Err(format!(
+            "{}: holds {} frames of an earlier run; pass --overwrite to replace them (they are removed first) or choose another --output-dir",
+            args.output_dir.display(),
+            earlier.len()
+        ));
+    }
+    if args.output_dir.is_dir() {
+        crate::render::check_writable(&args.output_dir)
+            .map_err(|e| format!("{}: cannot write in it: {e}", args.output_dir.display()))?;
+    }
+    if let Some(video) = &args.video {
+        crate::render::check_output(video, video.extension().and_then(|e| e.to_str()).unwrap_or("mp4"))?;
+    }
     match &args.video {
         None => Ok(None),
         Some(video) => find_on_path("ffmpeg").map(Some).ok_or_else(|| {
             format!("--video {}: ffmpeg is not on PATH (Debian/Ubuntu: apt-get install ffmpeg); without --video the PNG frames need no ffmpeg", video.display())
         }),
     }
+}
+
+/// The `frame_NNNNN.png` files in `folder` (none when it does not exist).
+fn earlier_frames(folder: &Path) -> Vec<PathBuf> {
+    let Ok(entries) = std::fs::read_dir(folder) else { return Vec::new() };
+    entries
+        .filter_map(|e| e.ok().map(|e| e.path()))
+        .filter(|p| {
+            p.file_name().and_then(|n| n.to_str()).is_some_and(|n| {
+                n.len() == 15
+                    && n.starts_with("frame_")
+                    && n.ends_with(".png")
+                    && n[6..11].bytes().all(|b| b.is_ascii_digit())
+            })
+        })
+        .collect()
 }
 
 pub fn run(args: AnimateArgs) -> Result<(), String> {
@@ -110,6 +146,9 @@ pub fn run(args: AnimateArgs) -> Result<(), String> {
     let offscreen = OffscreenRenderer::new(&ctx, &assets, &config)?;
     std::fs::create_dir_all(&args.output_dir)
         .map_err(|e| format!("{}: cannot create: {e}", args.output_dir.display()))?;
+    for stale in earlier_frames(&args.output_dir) {
+        std::fs::remove_file(&stale).map_err(|e| format!("{}: cannot remove: {e}", stale.display()))?;
+    }
     let temporary_video = args.video.as_ref().map(|v| {
         v.with_file_name(format!(
             ".{}.partial.{}",

@@ -36,18 +36,30 @@ pub struct RenderArgs {
     pub print_config: bool,
 }
 
-/// Refuses an output path that cannot be written as asked: another extension than `extension`,
-/// or a folder that does not exist (checked before any work is done).
+/// Refuses an output path that cannot be written as asked — another extension than `extension`,
+/// an existing folder of that name, a folder that does not exist or cannot be written — before
+/// any work is done, so a bad secondary output never fails after the main one was replaced.
 pub fn check_output(path: &Path, extension: &str) -> Result<(), String> {
     if !path.extension().is_some_and(|e| e.eq_ignore_ascii_case(extension)) {
         return Err(format!("{}: the output must be a .{extension} file", path.display()));
     }
-    match path.parent().filter(|p| !p.as_os_str().is_empty()) {
-        Some(folder) if !folder.is_dir() => {
-            Err(format!("{}: the folder {} does not exist", path.display(), folder.display()))
-        }
-        _ => Ok(()),
+    if path.is_dir() {
+        return Err(format!("{}: is a folder; name a .{extension} file", path.display()));
     }
+    let folder = path.parent().filter(|p| !p.as_os_str().is_empty()).unwrap_or(Path::new("."));
+    if !folder.is_dir() {
+        return Err(format!("{}: the folder {} does not exist", path.display(), folder.display()));
+    }
+    check_writable(folder)
+        .map_err(|e| format!("{}: cannot write in {}: {e}", path.display(), folder.display()))
+}
+
+/// Whether a file can be created in `folder` (permissions, read-only mounts): a probe file,
+/// created and removed at once.
+pub fn check_writable(folder: &Path) -> std::io::Result<()> {
+    let probe = folder.join(format!(".pelage-probe.{}", std::process::id()));
+    std::fs::File::create(&probe)?;
+    std::fs::remove_file(&probe)
 }
 
 /// The simulation with this frame's water; an imported mask replaces the configured start.

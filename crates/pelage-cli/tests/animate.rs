@@ -18,6 +18,7 @@ fn animate(dir: &Path, out: &str, extra: &[&str]) -> Vec<Vec<u8>> {
     let mut names: Vec<_> = std::fs::read_dir(dir.join(out))
         .unwrap()
         .map(|e| e.unwrap().file_name().into_string().unwrap())
+        .filter(|n| n.starts_with("frame_"))
         .collect();
     names.sort();
     assert_eq!(names, (0..6).map(|i| format!("frame_{i:05}.png")).collect::<Vec<_>>());
@@ -114,4 +115,25 @@ fn video_is_encoded_when_ffmpeg_is_there_and_refused_clearly_when_not() {
     } else {
         assert_refused(&out, "ffmpeg is not on PATH", "--video without ffmpeg");
     }
+}
+
+#[test]
+fn a_folder_with_earlier_frames_is_refused_unless_overwritten() {
+    let dir = scratch("stale");
+    std::fs::create_dir(dir.join("out")).unwrap();
+    for i in [0, 7, 29] {
+        std::fs::write(dir.join(format!("out/frame_{i:05}.png")), b"old").unwrap();
+    }
+    std::fs::write(dir.join("out/notes.txt"), b"mine").unwrap();
+    let mut args = vec!["animate", "--frames", "6", "--fps", "10", "--output-dir", "out"];
+    args.extend_from_slice(&SMALL);
+    let refused = pelage(&args, &dir);
+    assert_refused(&refused, "holds 3 frames of an earlier run; pass --overwrite", "stale frames");
+    // --overwrite: exactly the new run's frames, the user's other files untouched.
+    assert_eq!(animate(&dir, "out", &["--overwrite"]).len(), 6);
+    let mut left: Vec<_> =
+        std::fs::read_dir(dir.join("out")).unwrap().map(|e| e.unwrap().file_name()).collect();
+    left.sort();
+    assert_eq!(left.len(), 7, "six new frames and notes.txt: {left:?}");
+    assert_eq!(std::fs::read(dir.join("out/notes.txt")).unwrap(), b"mine");
 }

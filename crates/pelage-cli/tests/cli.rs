@@ -71,6 +71,7 @@ fn bad_input_exits_2_with_one_line() {
     for (name, bytes) in files {
         std::fs::write(dir.join(name), bytes).unwrap();
     }
+    std::fs::create_dir(dir.join("folder.png")).unwrap();
     let cases: &[(&[&str], &str)] = &[
         (&["render", "missing.obj"], "missing.obj"),
         (&["render", "mesh.stl"], "unknown mesh format"),
@@ -98,6 +99,8 @@ fn bad_input_exits_2_with_one_line() {
         (&["render", "--preset", "nothere.toml"], "nothere.toml"),
         (&["render", "-o", "picture.jpg"], "must be a .png"),
         (&["render", "-o", "no/such/folder/x.png"], "does not exist"),
+        (&["render", "-o", "folder.png"], "folder.png: is a folder"),
+        (&["render", "--mask-view", "no/such/m.png", "-o", "fine.png"], "does not exist"),
         (
             &["render", "--color-texture", "typo.toml", "--width", "8", "--height", "8"],
             "typo.toml: cannot use as a colour texture",
@@ -115,6 +118,7 @@ fn bad_input_exits_2_with_one_line() {
         }
     }
     assert!(!dir.join("pelage.png").exists(), "a failed run must not write an output");
+    assert!(!dir.join("fine.png").exists(), "a bad secondary output stops the run before any work");
 }
 
 #[test]
