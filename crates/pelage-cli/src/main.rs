@@ -91,6 +91,8 @@ fn main() -> ExitCode {
     let cli = Cli::parse();
     quiet_headless_vulkan(&cli.command);
     pelage::core::files::allow_outside_paths(cli.allow_outside_paths);
+    // Ctrl+C or SIGTERM mid-write leaves no `.NAME.PID.tmp` behind.
+    pelage::core::output::remove_temporaries_on_signals();
     match run(cli) {
         Ok(()) => ExitCode::SUCCESS,
         Err(message) => {

@@ -137,3 +137,30 @@ fn a_folder_with_earlier_frames_is_refused_unless_overwritten() {
     assert_eq!(left.len(), 7, "six new frames and notes.txt: {left:?}");
     assert_eq!(std::fs::read(dir.join("out/notes.txt")).unwrap(), b"mine");
 }
+
+#[test]
+fn an_interrupted_run_leaves_no_temporary_files() {
+    let dir = scratch("interrupted");
+    let mut args = vec!["animate", "--frames", "400", "--fps", "30", "--output-dir", "out"];
+    args.extend_from_slice(&SMALL);
+    let mut child = Command::new(env!("CARGO_BIN_EXE_pelage")).args(&args).current_dir(&dir).spawn().unwrap();
+    let started = std::time::Instant::now();
+    while !dir.join("out/frame_00003.png").exists() && started.elapsed().as_secs() < 60 {
+        std::thread::sleep(std::time::Duration::from_millis(5));
+    }
+    // SAFETY: kill(2) on our own child.
+    unsafe { libc_kill(child.id() as i32, 2) };
+    let status = child.wait().unwrap();
+    assert!(!status.success(), "the run was interrupted");
+    let left: Vec<_> = std::fs::read_dir(dir.join("out"))
+        .unwrap()
+        .map(|e| e.unwrap().file_name().into_string().unwrap())
+        .filter(|n| n.ends_with(".tmp"))
+        .collect();
+    assert!(left.is_empty(), "temporaries left behind: {left:?}");
+}
+
+extern "C" {
+    #[link_name = "kill"]
+    fn libc_kill(pid: i32, signal: i32) -> i32;
+}

@@ -1,4 +1,6 @@
 //! Writing results without ever leaving a half-written file: write beside the target, then rename.
+//! A temporary being written is known to `remove_temporaries`, so an interrupted run (Ctrl+C,
+//! SIGTERM; see `remove_temporaries_on_signals`) leaves none behind either.
 
 use std::path::Path;
 
@@ -7,11 +9,113 @@ pub fn write_atomic(path: &Path, bytes: &[u8]) -> std::io::Result<()> {
     let folder = path.parent().filter(|p| !p.as_os_str().is_empty()).unwrap_or(Path::new("."));
     let name = path.file_name().ok_or_else(|| std::io::Error::other("the output path names no file"))?;
     let temporary = folder.join(format!(".{}.{}.tmp", name.to_string_lossy(), std::process::id()));
+    let _known = temporaries::Registered::new(&temporary);
     let result = std::fs::write(&temporary, bytes).and_then(|_| std::fs::rename(&temporary, path));
     if result.is_err() {
         let _ = std::fs::remove_file(&temporary);
     }
     result
+}
+
+pub use temporaries::{remove_temporaries, remove_temporaries_on_signals};
+
+#[cfg(unix)]
+mod temporaries {
+    use std::ffi::{c_char, CString};
+    use std::os::unix::ffi::OsStrExt;
+    use std::path::Path;
+    use std::ptr::null_mut;
+    use std::sync::atomic::{AtomicPtr, Ordering};
+
+    const SLOTS: usize = 64;
+
+    /// Temporaries being written, as C strings a signal handler may read: atomics only, no lock.
+    /// A C string is never freed: a handler on another thread may still be reading it (a few
+    /// dozen bytes per file written).
+    pub struct Registry([AtomicPtr<c_char>; SLOTS]);
+
+    impl Registry {
+        pub const fn new() -> Registry {
+            Registry([const { AtomicPtr::new(null_mut()) }; SLOTS])
+        }
+
+        /// The slot now holding `path` (None when all are taken or the path holds a NUL).
+        pub fn insert(&self, path: &Path) -> Option<usize> {
+            let name = CString::new(path.as_os_str().as_bytes()).ok()?.into_raw();
+            self.0.iter().position(|s| {
+                s.compare_exchange(null_mut(), name, Ordering::AcqRel, Ordering::Relaxed).is_ok()
+            })
+        }
+
+        pub fn forget(&self, slot: usize) {
+            self.0[slot].store(null_mut(), Ordering::Release);
+        }
+
+        /// Removes every file it holds. Async-signal-safe: atomic loads and unlink(2) only.
+        pub fn remove_all(&self) {
+            for slot in &self.0 {
+                let name = slot.load(Ordering::Acquire);
+                if !name.is_null() {
+                    // SAFETY: a NUL-terminated string from CString::into_raw, never freed.
+                    unsafe { libc::unlink(name) };
+                }
+            }
+        }
+    }
+
+    static TEMPORARIES: Registry = Registry::new();
+
+    /// One temporary of `write_atomic`, known while it lives.
+    pub struct Registered(Option<usize>);
+
+    impl Registered {
+        pub fn new(path: &Path) -> Registered {
+            Registered(TEMPORARIES.insert(path))
+        }
+    }
+
+    impl Drop for Registered {
+        fn drop(&mut self) {
+            if let Some(slot) = self.0 {
+                TEMPORARIES.forget(slot);
+            }
+        }
+    }
+
+    /// Removes every temporary being written (what the signal handlers do).
+    pub fn remove_temporaries() {
+        TEMPORARIES.remove_all();
+    }
+
+    extern "C" fn on_signal(signal: libc::c_int) {
+        remove_temporaries();
+        // SAFETY: signal(2) and raise(2) are async-signal-safe; the default action then ends the
+        // process as the signal would have.
+        unsafe {
+            libc::signal(signal, libc::SIG_DFL);
+            libc::raise(signal);
+        }
+    }
+
+    /// Installs SIGINT and SIGTERM handlers that remove the temporaries and then die of the signal.
+    pub fn remove_temporaries_on_signals() {
+        for signal in [libc::SIGINT, libc::SIGTERM] {
+            // SAFETY: the handler only does async-signal-safe work.
+            unsafe { libc::signal(signal, on_signal as *const () as libc::sighandler_t) };
+        }
+    }
+}
+
+#[cfg(not(unix))]
+mod temporaries {
+    pub struct Registered;
+    impl Registered {
+        pub fn new(_: &std::path::Path) -> Registered {
+            Registered
+        }
+    }
+    pub fn remove_temporaries() {}
+    pub fn remove_temporaries_on_signals() {}
 }
 
 /// Encodes RGBA8 pixels (top row first) as PNG and writes them atomically.
@@ -28,6 +132,25 @@ use image::ImageEncoder as _;
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[cfg(unix)]
+    #[test]
+    fn temporaries_being_written_are_removed_on_request() {
+        let dir = std::env::temp_dir().join(format!("pelage-temporaries-{}", std::process::id()));
+        std::fs::create_dir_all(&dir).unwrap();
+        let temporary = dir.join(".out.png.tmp");
+        std::fs::write(&temporary, b"half").unwrap();
+        // A registry of its own: the process-wide one holds other tests' temporaries.
+        let registry = temporaries::Registry::new();
+        let slot = registry.insert(&temporary).unwrap();
+        registry.remove_all();
+        assert!(!temporary.exists(), "a registered temporary is removed");
+        registry.forget(slot);
+        std::fs::write(&temporary, b"mine").unwrap();
+        registry.remove_all();
+        assert!(temporary.exists(), "once forgotten, the file is no longer touched");
+        std::fs::remove_dir_all(&dir).unwrap();
+    }
 
     #[test]
     fn png_round_trips_and_leaves_no_temporary() {
