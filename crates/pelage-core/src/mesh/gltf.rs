@@ -159,15 +159,18 @@ fn add_primitive(
     Ok(())
 }
 
-fn add_node(raw: &mut RawMesh, node: gltf::Node, buffers: &[Vec<u8>], parent: Mat4) -> Result<(), MeshError> {
-    let world = parent * Mat4::from_cols_array_2d(&node.transform().matrix());
-    if let Some(mesh) = node.mesh() {
-        for primitive in mesh.primitives() {
-            add_primitive(raw, &primitive, buffers, world)?;
+/// The node's meshes and its descendants', with their transforms: walked with a stack, not by
+/// recursion (a hostile file may nest thousands of levels; `check_json` bounds and un-cycles it).
+fn add_node(raw: &mut RawMesh, node: gltf::Node, buffers: &[Vec<u8>]) -> Result<(), MeshError> {
+    let mut stack = vec![(node, Mat4::IDENTITY)];
+    while let Some((node, parent)) = stack.pop() {
+        let world = parent * Mat4::from_cols_array_2d(&node.transform().matrix());
+        if let Some(mesh) = node.mesh() {
+            for primitive in mesh.primitives() {
+                add_primitive(raw, &primitive, buffers, world)?;
+            }
         }
-    }
-    for child in node.children() {
-        add_node(raw, child, buffers, world)?;
+        stack.extend(node.children().map(|child| (child, world)));
     }
     Ok(())
 }
@@ -175,7 +178,11 @@ fn add_node(raw: &mut RawMesh, node: gltf::Node, buffers: &[Vec<u8>], parent: Ma
 /// Parses a glTF or GLB file's default scene (or its first) into one raw mesh and its texture.
 pub fn parse_gltf(bytes: &[u8], folder: &Path) -> Result<(RawMesh, Option<ColorTexture>), MeshError> {
     let gltf::Gltf { document, blob } =
-        gltf::Gltf::from_slice(bytes).map_err(|e| invalid(format!("glTF: {e}")))?;
+        gltf::Gltf::from_slice_without_validation(bytes).map_err(|e| invalid(format!("glTF: {e}")))?;
+    // Our checks first: the crate's own validation panics on some of what they refuse.
+    super::gltf_checks::check_json(document.as_json())?;
+    let document =
+        gltf::Document::from_json(document.into_json()).map_err(|e| invalid(format!("glTF: {e}")))?;
     let buffers = buffers(&document, blob, folder)?;
     check_ranges(&document, &buffers)?;
     let scene = document
@@ -184,7 +191,7 @@ pub fn parse_gltf(bytes: &[u8], folder: &Path) -> Result<(RawMesh, Option<ColorT
         .ok_or_else(|| invalid("glTF: no scene"))?;
     let mut raw = RawMesh::default();
     for node in scene.nodes() {
-        add_node(&mut raw, node, &buffers, Mat4::IDENTITY)?;
+        add_node(&mut raw, node, &buffers)?;
     }
     if raw.uv_indices.len() != raw.position_indices.len() {
         // Some primitives have no UVs: the whole mesh is unwrapped instead.

@@ -108,3 +108,91 @@ fn a_primitive_without_uvs_is_unwrapped_on_load() {
     assert!(mesh.material_texture.is_none(), "a texture cannot be placed without the file's UVs");
     assert!(mesh.notes.iter().any(|n| n.contains("no UVs")), "{:?}", mesh.notes);
 }
+
+/// Each crash class fuzzing found in the glTF crates (panics, aborts, stack overflows) is now an
+/// error that names the problem.
+#[test]
+fn hostile_gltf_files_are_errors_not_crashes() {
+    let base = quad_gltf(None, 6, &png_2x2());
+    let deep_chain = {
+        let n = 20_000;
+        let chain: Vec<String> = (1..n).map(|i| format!("{{\"children\": [{}]}}", i + 1)).collect();
+        format!("{{\"mesh\": 0, \"children\": [1]}}, {}, {{}}", chain[..n - 2].join(", "))
+    };
+    let cases: Vec<(&str, String, &str)> = vec![
+        ("attr.gltf", base.replace("\"POSITION\": 0", "\"POSITION\": 99"), "POSITION refers to accessor 99"),
+        (
+            "signed.gltf",
+            base.replace("\"componentType\": 5123", "\"componentType\": 5122"),
+            "not allowed for indices",
+        ),
+        (
+            "uv32.gltf",
+            base.replace(
+                "\"componentType\": 5126, \"count\": 4, \"type\": \"VEC2\"",
+                "\"componentType\": 5125, \"count\": 4, \"type\": \"VEC2\"",
+            ),
+            "not allowed for TEXCOORD",
+        ),
+        (
+            "uv8.gltf",
+            base.replace(
+                "\"componentType\": 5126, \"count\": 4, \"type\": \"VEC2\"",
+                "\"componentType\": 5120, \"count\": 4, \"type\": \"VEC2\"",
+            ),
+            "not allowed for TEXCOORD",
+        ),
+        (
+            "stride.gltf",
+            base.replace(
+                "\"byteOffset\": 0, \"byteLength\": 48}",
+                "\"byteOffset\": 0, \"byteLength\": 48, \"byteStride\": 4}",
+            ),
+            "byteStride 4",
+        ),
+        (
+            "count0.gltf",
+            base.replace("\"count\": 4, \"type\": \"VEC3\"", "\"count\": 0, \"type\": \"VEC3\""),
+            "count is 0",
+        ),
+        (
+            "self.gltf",
+            base.replace(
+                "[{\"mesh\": 0}, {\"mesh\": 0, \"translation\": [5, 0, 0]}]",
+                "[{\"mesh\": 0, \"children\": [0]}, {\"mesh\": 0}]",
+            ),
+            "its own child",
+        ),
+        (
+            "cycle.gltf",
+            base.replace(
+                "[{\"mesh\": 0}, {\"mesh\": 0, \"translation\": [5, 0, 0]}]",
+                "[{\"mesh\": 0, \"children\": [1]}, {\"children\": [0]}]",
+            ),
+            "a cycle",
+        ),
+        (
+            "deep.gltf",
+            base.replace("\"scenes\": [{\"nodes\": [0, 1]}]", "\"scenes\": [{\"nodes\": [0]}]").replace(
+                "[{\"mesh\": 0}, {\"mesh\": 0, \"translation\": [5, 0, 0]}]",
+                &format!("[{deep_chain}]"),
+            ),
+            "deeper than 4096",
+        ),
+    ];
+    for (name, text, expected) in cases {
+        assert_ne!(text, base, "{name}: the case must change the file");
+        let message = Mesh::load(&write(name, &text)).unwrap_err().to_string();
+        assert!(message.contains(name) && message.contains(expected), "{name}: {message}");
+    }
+}
+
+/// The checks above refuse nothing the shared, valid glTF assets use (morph target deltas, skins).
+#[test]
+fn the_shared_gltf_assets_still_load() {
+    let models = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../../../shared/models");
+    for name in ["gltf/AnimatedMorphCube.gltf", "gltf/simple_skin.gltf", "wuson_skinned.glb"] {
+        let mesh = Mesh::load(&models.join(name)).unwrap_or_else(|e| panic!("{name}: {e}"));
+        assert!(mesh.triangle_count() > 0, "{name}");
+    }
+}

@@ -3,6 +3,7 @@
 
 mod frame;
 mod gltf;
+mod gltf_checks;
 mod load;
 mod material;
 mod obj;
