@@ -192,10 +192,6 @@ impl Config {
         Ok(config)
     }
 
-    pub fn to_toml(&self) -> String {
-        toml::to_string_pretty(self).expect("the configuration always serializes")
-    }
-
     /// Checks every numeric value against its allowed range.
     pub fn validate(&self) -> Result<(), ConfigError> {
         let (f, t, s, o, c) = (&self.fur, &self.fur.texture, &self.shading, &self.output, &self.camera);

@@ -5,6 +5,7 @@ pub mod assets;
 pub mod camera;
 pub mod color_texture;
 pub mod config;
+mod config_toml;
 pub mod dynamics;
 pub mod files;
 pub mod fur_texture;

@@ -1,0 +1,177 @@
+//! The configuration as TOML a person reads (`--print-config`, saved presets): floats in their
+//! shortest form (toml widens f32 to f64: 0.12 printed as 0.11999999731779099), arrays on one
+//! line, and every optional key that is unset shown commented out with what it means.
+
+use crate::config::Config;
+
+/// The keys that may be absent, by table ("" = top level): name, example value, meaning.
+pub const OPTIONAL_KEYS: &[(&str, &str, &str, &str)] = &[
+    ("", "mesh", "\"model.obj\"", "mesh to render when the command line names none (relative to the preset)"),
+    (
+        "fur",
+        "color_texture",
+        "\"coat.png\"",
+        "colour texture, PNG or JPEG; absent: the mesh's own, else a procedural coat",
+    ),
+    ("camera", "distance", "4.0", "mesh units from the centre; absent: frame the furry mesh"),
+    ("wetness", "image", "\"letters.png\"", "greyscale image painted into the mask, white = wet"),
+    ("wetness", "text", "\"CGI10\"", "text written in water across the UV square"),
+];
+
+/// Shortest text that reads back as the same f64; values that are exact f32s (all of Pelage's
+/// floats) print as the f32 they are.
+fn shortest(value: f64) -> String {
+    let narrow = value as f32;
+    let text = if narrow as f64 == value { format!("{narrow:?}") } else { format!("{value:?}") };
+    if text.contains(['.', 'e', 'i', 'n']) {
+        text
+    } else {
+        format!("{text}.0")
+    }
+}
+
+/// Rewrites the float literals of one TOML line, leaving quoted strings alone.
+fn shorten_floats(line: &str) -> String {
+    let mut out = String::with_capacity(line.len());
+    for (i, part) in line.split('"').enumerate() {
+        if i > 0 {
+            out.push('"');
+        }
+        if i % 2 == 1 {
+            out.push_str(part);
+            continue;
+        }
+        let mut rest = part;
+        while let Some(start) = rest.find(|c: char| c.is_ascii_digit() || c == '-') {
+            out.push_str(&rest[..start]);
+            let len = rest[start..]
+                .find(|c: char| !(c.is_ascii_alphanumeric() || "+-._".contains(c)))
+                .unwrap_or(rest.len() - start);
+            let token = &rest[start..start + len];
+            // Keys and bare words start with a letter, so a token starting with a digit or a sign
+            // is a number; only those with a fraction or an exponent are floats.
+            let float = token.contains(['.', 'e', 'E']) && !token.contains('_');
+            match token.parse::<f64>() {
+                Ok(v) if float => out.push_str(&shortest(v)),
+                _ => out.push_str(token),
+            }
+            rest = &rest[start + len..];
+        }
+        out.push_str(rest);
+    }
+    out
+}
+
+impl Config {
+    /// The configuration as TOML: every tunable, arrays inline, floats shortest, unset optional
+    /// keys commented out. Reads back (`from_toml`) as the same configuration.
+    pub fn to_toml(&self) -> String {
+        let text = toml::to_string(self).expect("the configuration always serializes");
+        let value: toml::Table = toml::from_str(&text).expect("it reads back");
+        let unset = |table: &str, key: &str| {
+            let mut at = Some(&value);
+            for part in table.split('.').filter(|p| !p.is_empty()) {
+                at = at.and_then(|t| t.get(part)).and_then(toml::Value::as_table);
+            }
+            at.is_some_and(|t| !t.contains_key(key))
+        };
+        let commented = |table: &str| -> String {
+            OPTIONAL_KEYS
+                .iter()
+                .filter(|(t, key, ..)| *t == table && unset(t, key))
+                .map(|(_, key, example, meaning)| format!("# {key} = {example}   # {meaning}\n"))
+                .collect()
+        };
+        let mut out = String::new();
+        let mut table = String::new();
+        for line in text.lines() {
+            if let Some(name) = line.strip_prefix('[').and_then(|l| l.strip_suffix(']')) {
+                // The unset keys of the table that ends here, right under its last key.
+                out.truncate(out.trim_end().len());
+                if !out.is_empty() {
+                    out.push('\n');
+                }
+                out.push_str(&commented(&table));
+                if !out.is_empty() {
+                    out.push('\n');
+                }
+                table = name.trim_matches(['[', ']']).to_string();
+            }
+            out.push_str(&shorten_floats(line));
+            out.push('\n');
+        }
+        out.push_str(&commented(&table));
+        out
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn printed_configurations_read_back_without_float_noise() {
+        let mut config = Config::default();
+        config.wetness.droplets.push(crate::wetness::DropletConfig {
+            uv: [0.25, 0.7],
+            radius: 0.05,
+            wetness: 0.8,
+        });
+        config.scenario = crate::scenario::Scenario::demo();
+        config.camera.distance = Some(3.3);
+        let text = config.to_toml();
+        assert_eq!(Config::from_toml(&text, "printed").unwrap(), config, "{text}");
+        assert!(
+            text.contains("length = 0.12\n") && text.contains("light_direction = [0.4, 0.8, 0.45]"),
+            "{text}"
+        );
+        assert!(!text.contains("0000000") && !text.contains("9999999"), "float noise:\n{text}");
+        assert!(text.contains("# color_texture = ") && !text.contains("# distance = "), "{text}");
+        assert!(text.starts_with("# mesh = "), "{text}");
+    }
+
+    #[test]
+    fn every_optional_key_is_listed() {
+        // A configuration with every optional key set: the keys the default leaves out are
+        // exactly the listed ones.
+        let mut full = Config::default();
+        full.mesh = Some("m.obj".into());
+        full.fur.color_texture = Some("c.png".into());
+        full.camera.distance = Some(2.0);
+        full.wetness.image = Some("w.png".into());
+        full.wetness.text = Some("HI".into());
+        let keys = |c: &Config| -> Vec<String> {
+            fn walk(prefix: &str, t: &toml::Table, out: &mut Vec<String>) {
+                for (k, v) in t {
+                    out.push(format!("{prefix}{k}"));
+                    if let Some(inner) = v.as_table() {
+                        walk(&format!("{prefix}{k}."), inner, out);
+                    }
+                }
+            }
+            let mut out = Vec::new();
+            walk("", &toml::from_str(&toml::to_string(c).unwrap()).unwrap(), &mut out);
+            out
+        };
+        let (all, default) = (keys(&full), keys(&Config::default()));
+        let mut missing: Vec<_> = all.iter().filter(|k| !default.contains(k)).cloned().collect();
+        missing.sort();
+        let mut listed: Vec<String> = OPTIONAL_KEYS
+            .iter()
+            .map(|(t, k, ..)| if t.is_empty() { k.to_string() } else { format!("{t}.{k}") })
+            .collect();
+        listed.sort();
+        assert_eq!(missing, listed);
+    }
+
+    #[test]
+    fn floats_are_shortened_outside_strings_only() {
+        assert_eq!(shorten_floats("length = 0.11999999731779099"), "length = 0.12");
+        assert_eq!(shorten_floats("a = [0.4000000059604645, -1e-7, 3]"), "a = [0.4, -1e-7, 3]");
+        assert_eq!(
+            shorten_floats("path = \"x0.11999999731779099.png\""),
+            "path = \"x0.11999999731779099.png\""
+        );
+        assert_eq!(shorten_floats("seed = 11"), "seed = 11");
+    }
+}
