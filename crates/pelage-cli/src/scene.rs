@@ -274,6 +274,14 @@ impl SceneArgs {
         c.wetness.round_clumps &= !self.no_round_clumps;
         c.wetness.wet_look &= !self.no_wet_look;
         c.validate().map_err(|e| self.in_flag_terms(e))?;
+        for (what, seconds) in pelage::core::work::estimates(&c) {
+            if seconds > 10.0 {
+                eprintln!(
+                    "note: {what} will take about {} (Ctrl+C stops it)",
+                    pelage::core::work::duration(seconds)
+                );
+            }
+        }
         Ok(c)
     }
 

@@ -67,6 +67,7 @@ fn bad_input_exits_2_with_one_line() {
         ("typo.toml", b"[fur]\nlayres = 8\n"),
         ("twice.toml", b"[fur]\nlayers = 3\n[fur]\nlength = 0.1\n"),
         ("range.toml", b"[shading]\nspecular_exponent = 0\n"),
+        ("deluge.toml", b"[wetness]\ninitial_rain = 3600.0\n[wetness.rain]\nrate = 1000000.0\n"),
     ];
     for (name, bytes) in files {
         std::fs::write(dir.join(name), bytes).unwrap();
@@ -94,6 +95,10 @@ fn bad_input_exits_2_with_one_line() {
         (&["render", "--shininess", "0"], "--shininess 0 is out of range"),
         (&["render", "--preset", "range.toml"], "shading.specular_exponent = 0 is out of range"),
         (&["render", "--light", "1e-45,0,0"], "--light [1e-45, 0.0, 0.0] is out of range"),
+        (
+            &["render", "--preset", "deluge.toml"],
+            "the rain (wetness.rain.rate × wetness.initial_rain and rain events) would take about",
+        ),
         (&["render", "--preset", "twice.toml"], "twice.toml: line 3: invalid table header: duplicate key"),
         (&["render", "--preset", "typo.toml"], "layres"),
         (&["render", "--preset", "nothere.toml"], "nothere.toml"),

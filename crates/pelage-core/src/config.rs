@@ -281,6 +281,7 @@ impl Config {
             }
         }
         self.scenario.validate().map_err(ConfigError::Invalid)?;
+        crate::work::check(self).map_err(ConfigError::Invalid)?;
         let u = &self.unwrap;
         check("unwrap.page_size", u.page_size, 64, 8192)?;
         check("unwrap.padding", u.padding, 0, u.page_size / 8)?;

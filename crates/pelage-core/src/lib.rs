@@ -17,6 +17,7 @@ pub mod scenario;
 pub mod shading;
 pub mod shells;
 pub mod wetness;
+pub mod work;
 
 pub use assets::FurAssets;
 pub use camera::{Camera, CameraConfig};

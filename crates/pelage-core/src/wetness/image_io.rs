@@ -25,20 +25,23 @@ pub fn write_mask_png(mask: &WetnessMask, path: &Path) -> Result<(), String> {
 /// Reads a mask written by `write_mask_png` into `mask` (same size; chart texels only).
 pub fn load_mask_png(mask: &mut WetnessMask, path: &Path) -> Result<(), String> {
     let bytes = crate::files::read_regular(path, crate::files::MAX_IMAGE_BYTES, "wetness mask")?;
-    let image = image::load_from_memory(&bytes)
-        .map_err(|e| format!("{}: cannot read the wetness mask: {e}", path.display()))?
-        .to_rgba16();
+    decode_mask_png(mask, &bytes).map_err(|e| format!("{}: {e}", path.display()))
+}
+
+/// `load_mask_png` on bytes in memory.
+pub fn decode_mask_png(mask: &mut WetnessMask, bytes: &[u8]) -> Result<(), String> {
+    let image =
+        image::load_from_memory(bytes).map_err(|e| format!("cannot read the wetness mask: {e}"))?.to_rgba16();
     if image.width() != mask.size() || image.height() != mask.size() {
         return Err(format!(
-            "{}: the mask is {}×{}, but wetness.mask_size is {}",
-            path.display(),
+            "the mask is {}×{}, but wetness.mask_size is {}",
             image.width(),
             image.height(),
             mask.size()
         ));
     }
     let texels = image.pixels().map(|p| p.0.map(|v| v as f32 / 65535.0)).collect();
-    mask.load_texels(texels).map_err(|e| format!("{}: {e}", path.display()))
+    mask.load_texels(texels)
 }
 
 /// RGBA8 picture of the mask: dry texels black, wet ones blue by ρ, outside the charts dark grey.

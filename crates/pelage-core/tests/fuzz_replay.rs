@@ -1,0 +1,52 @@
+//! The fuzz targets' seeds and every crasher the fuzzers or the issue found (`fuzz/seeds`,
+//! `fuzz/regressions`), replayed through the same loaders as an ordinary test: each input is an
+//! error or a mesh, never a panic. (The fuzzers themselves need nightly: see the README.)
+
+use std::path::Path;
+
+use pelage_core::mesh::{parse_gltf, parse_obj, parse_ply};
+use pelage_core::wetness::{decode_mask_png, WetnessMask};
+use pelage_core::{Config, Mesh};
+
+fn inputs(target: &str) -> Vec<(String, Vec<u8>)> {
+    let fuzz = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../fuzz");
+    let mut out = Vec::new();
+    for folder in ["seeds", "regressions"] {
+        let Ok(entries) = std::fs::read_dir(fuzz.join(folder).join(target)) else { continue };
+        for entry in entries {
+            let path = entry.unwrap().path();
+            out.push((path.display().to_string(), std::fs::read(&path).unwrap()));
+        }
+    }
+    out
+}
+
+#[test]
+fn every_seed_and_crasher_is_a_result_not_a_panic() {
+    let empty = std::env::temp_dir().join("pelage-fuzz-empty");
+    let mut count = 0;
+    for (_, bytes) in inputs("obj") {
+        let _ = parse_obj(&String::from_utf8_lossy(&bytes)).map(Mesh::from_raw);
+        count += 1;
+    }
+    for (_, bytes) in inputs("ply") {
+        let _ = parse_ply(&bytes).map(Mesh::from_raw);
+        count += 1;
+    }
+    let gltf = inputs("gltf");
+    for (name, bytes) in &gltf {
+        let result = parse_gltf(bytes, &empty);
+        assert_eq!(result.is_err(), name.contains("regressions"), "{name}: {:?}", result.err());
+    }
+    for (name, bytes) in inputs("preset") {
+        let config = Config::from_toml(&String::from_utf8_lossy(&bytes), &name).unwrap();
+        assert_eq!(Config::from_toml(&config.to_toml(), "printed").unwrap(), config, "{name}");
+        count += 1;
+    }
+    for (name, bytes) in inputs("mask_png") {
+        let mut mask = WetnessMask::new(16, vec![true; 256]);
+        decode_mask_png(&mut mask, &bytes).unwrap_or_else(|e| panic!("{name}: {e}"));
+        count += 1;
+    }
+    assert!(count + gltf.len() >= 15, "only {} inputs found", count + gltf.len());
+}

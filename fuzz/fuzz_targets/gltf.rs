@@ -1,0 +1,9 @@
+//! glTF JSON or GLB → raw mesh → render mesh: errors, never panics, never overflows the stack.
+//! External URIs resolve in an empty folder, so nothing outside is read.
+#![no_main]
+libfuzzer_sys::fuzz_target!(|data: &[u8]| {
+    let folder = std::env::temp_dir().join("pelage-fuzz-empty");
+    if let Ok((raw, _)) = pelage_core::mesh::parse_gltf(data, &folder) {
+        let _ = pelage_core::Mesh::from_raw(raw);
+    }
+});
