@@ -369,13 +369,16 @@ impl Kernel {
                 vel[a] = (v[a] + self.h * (acc - q[a] * self.k_over_m)) * self.denominator;
                 q_next[a] = q[a] + self.h * vel[a];
             }
-            // Constrain d = n + q, but add back only the correction: q keeps its precision (it is
-            // small next to n) whenever no constraint is active.
+            // Constrain d = n + q. Unconstrained, q stays as computed (it keeps its precision:
+            // it is small next to n); constrained, q = d − n exactly — adding the correction to a
+            // huge q_next (forces of 10⁴ fur lengths/s²) cancelled away the precision and let the
+            // strand stretch by 0.1 % (found by the random-configuration test).
             let before = [n[0] + q_next[0], n[1] + q_next[1], n[2] + q_next[2]];
             let mut d = before;
             constrain(&mut d, &mut vel, n);
+            let moved = d != before;
             for a in 0..3 {
-                s.q[a][i] = q_next[a] + (d[a] - before[a]);
+                s.q[a][i] = if moved { d[a] - n[a] } else { q_next[a] };
                 s.v[a][i] = vel[a];
             }
         }

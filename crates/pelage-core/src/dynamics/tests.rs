@@ -203,3 +203,64 @@ fn carried_tips_are_area_weighted_and_shared_across_seams() {
         }
     }
 }
+
+/// Issue 17: 10⁵ random configurations within the declared ranges (`Config::validate`), each
+/// advanced through `FurSimulation::advance` with a spin, a shake and gusty wind: no panic, no
+/// NaN in any strand, both constraints hold.
+#[test]
+fn random_configurations_within_their_ranges_stay_finite_and_constrained() {
+    use crate::rng::Rng;
+    let mut config = crate::Config::default();
+    (config.fur.texture.size, config.fur.layers, config.wetness.mask_size) = (8, 2, 16);
+    let assets = crate::FurAssets::prepare(small_torus(), &config).unwrap();
+    let mut rng = Rng::new(2026);
+    // Log-uniform in [lo, hi] (lo > 0), or uniform in [−m, m].
+    let log = |rng: &mut Rng, lo: f32, hi: f32| (lo.ln() + rng.next_f32() * (hi.ln() - lo.ln())).exp();
+    let signed = |rng: &mut Rng, m: f32| (rng.next_f32() * 2.0 - 1.0) * m;
+    for case in 0..100_000 {
+        let mut c = config.clone();
+        let d = &mut c.dynamics;
+        d.stiffness = if rng.next_f32() < 0.05 { 0.0 } else { log(&mut rng, 1e-3, 1e6) };
+        d.mass = log(&mut rng, 1e-4, 1e4);
+        d.damping = if rng.next_f32() < 0.05 { 0.0 } else { log(&mut rng, 1e-3, 1e5) };
+        d.substep = log(&mut rng, 1e-4, 0.1);
+        d.gravity = [signed(&mut rng, 1e5), signed(&mut rng, 1e5), signed(&mut rng, 1e5)];
+        d.wind.direction = [signed(&mut rng, 1.0), signed(&mut rng, 1.0), signed(&mut rng, 1.0)];
+        d.wind.strength = signed(&mut rng, 1e5);
+        d.wind.gusts = rng.next_f32() * 10.0;
+        c.scenario = Scenario {
+            events: vec![
+                Event::Spin { start: 0.0, end: 1.0, speed: signed(&mut rng, 3600.0), ramp: rng.next_f32() },
+                Event::Shake {
+                    start: 0.0,
+                    end: 1.0,
+                    amplitude: [signed(&mut rng, 1.0), 0.0, signed(&mut rng, 1.0)],
+                    frequency: log(&mut rng, 0.01, 50.0),
+                    ramp: rng.next_f32(),
+                },
+            ],
+        };
+        c.validate().unwrap_or_else(|e| panic!("case {case}: {e}"));
+        let mut simulation = FurSimulation::new(&assets, &c).unwrap();
+        // Two substeps a case keeps 10⁵ cases quick; the substep itself spans its whole range.
+        simulation.advance(&assets, &c, 2.0 * c.dynamics.substep);
+        let s = simulation.strands();
+        for i in 0..s.len() {
+            let (q, v, n) = (s.offset(i), s.velocity(i), s.normal(i));
+            assert!(
+                q.is_finite() && v.is_finite(),
+                "case {case}: non-finite strand {q} {v}: {:?}",
+                c.dynamics
+            );
+            let tip = n + q;
+            assert!(
+                tip.length() <= 1.0 + 1e-3,
+                "case {case}: stretched to {}: {:?}",
+                tip.length(),
+                c.dynamics
+            );
+            assert!(tip.dot(n) >= -1e-3, "case {case}: below the surface {}: {:?}", tip.dot(n), c.dynamics);
+        }
+        assert!(simulation.tips().iter().flatten().all(|t| t.is_finite()), "case {case}: vertex tips");
+    }
+}
