@@ -20,11 +20,13 @@ pub struct Case<'a> {
     pub height: u32,
 }
 
-/// Median and 95th percentile of a set of times, milliseconds.
+/// Minimum, median, 95th percentile and maximum of a set of times, milliseconds.
 #[derive(Debug, Clone, Copy, Serialize)]
 pub struct Stats {
+    pub min_ms: f64,
     pub median_ms: f64,
     pub p95_ms: f64,
+    pub max_ms: f64,
     pub frames: usize,
 }
 
@@ -33,11 +35,32 @@ impl Stats {
         times.sort();
         let ms = |d: Duration| d.as_secs_f64() * 1e3;
         let at = |q: f64| ms(times[((times.len() - 1) as f64 * q).round() as usize]);
-        Stats { median_ms: at(0.5), p95_ms: at(0.95), frames: times.len() }
+        Stats { min_ms: at(0.0), median_ms: at(0.5), p95_ms: at(0.95), max_ms: at(1.0), frames: times.len() }
     }
 
     pub fn fps(&self) -> f64 {
         1e3 / self.median_ms.max(1e-9)
+    }
+}
+
+/// A ratio measured once per repetition: its median and interquartile range.
+#[derive(Debug, Clone, Copy, Serialize)]
+pub struct Interval {
+    pub median: f64,
+    pub q1: f64,
+    pub q3: f64,
+}
+
+impl Interval {
+    pub fn of(mut values: Vec<f64>) -> Interval {
+        values.sort_by(f64::total_cmp);
+        let at = |q: f64| values[((values.len() - 1) as f64 * q).round() as usize];
+        Interval { median: at(0.5), q1: at(0.25), q3: at(0.75) }
+    }
+
+    /// The interquartile range is wider than ±10 % of the median: load moved it; no exact number.
+    pub fn noisy(&self) -> bool {
+        (self.q3 - self.q1) > 0.2 * self.median.abs()
     }
 }
 
@@ -55,6 +78,10 @@ pub struct CaseResult {
     pub plain: Stats,
     /// The same geometry with a trivial blended shader.
     pub floor: Stats,
+    /// P1 = full ÷ plain and P2 = full ÷ floor, taken per repetition (the variants interleaved:
+    /// full, plain, floor, full, …) so load that changes between repetitions cancels out.
+    pub p1: Interval,
+    pub p2: Interval,
     /// One frame's strand simulation (1/60 s of dynamics, substeps included).
     pub step: Stats,
     /// One strand substep alone (every force on), and copying the strand state's bytes once: the
@@ -93,46 +120,72 @@ fn plain_shells(full: &Config) -> Config {
     c
 }
 
-/// Times `frames` draws after `warmup`, stopping early past the time budget.
-fn time_frames(
-    bench: &BenchConfig,
-    mut frame: impl FnMut() -> Result<(Duration, Option<Duration>), String>,
-) -> Result<(Vec<Duration>, bool), String> {
-    for _ in 0..bench.warmup_frames {
-        frame()?;
+/// One variant's renderer and simulation, drawing a frame at a time.
+struct Runner<'a> {
+    ctx: &'a GpuContext,
+    config: &'a Config,
+    assets: &'a FurAssets,
+    offscreen: OffscreenRenderer,
+    simulation: FurSimulation,
+    step: bool,
+    steps: Vec<Duration>,
+}
+
+impl<'a> Runner<'a> {
+    fn new(
+        ctx: &'a GpuContext,
+        config: &'a Config,
+        assets: &'a FurAssets,
+        shading: ShellShading,
+        step: bool,
+    ) -> Result<Runner<'a>, String> {
+        let offscreen = OffscreenRenderer::with_shading(ctx, assets, config, shading)?;
+        let mut simulation = FurSimulation::new(assets, config)?;
+        simulation.settle(config);
+        Ok(Runner { ctx, config, assets, offscreen, simulation, step, steps: Vec::new() })
     }
-    let (start, mut times, mut gpu_timed) = (Instant::now(), Vec::new(), true);
-    while times.len() < bench.max_frames as usize
-        && (times.len() < 3 || start.elapsed().as_secs_f32() < bench.seconds)
+
+    /// One frame (after a strand step when stepping): its time, GPU where timestamps exist.
+    fn frame(&mut self) -> Result<(Duration, bool), String> {
+        if self.step {
+            let start = Instant::now();
+            self.simulation.advance(self.assets, self.config, 1.0 / 60.0);
+            self.steps.push(start.elapsed());
+        }
+        let (wall, gpu) = self.offscreen.draw(self.ctx, self.assets, self.config, &mut self.simulation)?;
+        Ok((gpu.unwrap_or(wall), gpu.is_some()))
+    }
+}
+
+/// Draws the variants in turn — a repetition is one frame of each, A B C A B C … — after
+/// `warmup` frames each, until `max_frames` repetitions or the time budget (three at least).
+/// Returns each variant's times and whether every time was a GPU time.
+pub fn interleave<F>(bench: &BenchConfig, variants: &mut [F]) -> Result<(Vec<Vec<Duration>>, bool), String>
+where
+    F: FnMut() -> Result<(Duration, bool), String>,
+{
+    for frame in variants.iter_mut() {
+        for _ in 0..bench.warmup_frames {
+            frame()?;
+        }
+    }
+    let budget = bench.seconds * variants.len() as f32;
+    let (start, mut times, mut gpu_timed) = (Instant::now(), vec![Vec::new(); variants.len()], true);
+    while times[0].len() < bench.max_frames as usize
+        && (times[0].len() < 3 || start.elapsed().as_secs_f32() < budget)
     {
-        let (wall, gpu) = frame()?;
-        gpu_timed &= gpu.is_some();
-        times.push(gpu.unwrap_or(wall));
+        for (frame, out) in variants.iter_mut().zip(&mut times) {
+            let (time, gpu) = frame()?;
+            gpu_timed &= gpu;
+            out.push(time);
+        }
     }
     Ok((times, gpu_timed))
 }
 
-fn variant(
-    ctx: &GpuContext,
-    bench: &BenchConfig,
-    config: &Config,
-    assets: &FurAssets,
-    shading: ShellShading,
-    step: bool,
-) -> Result<(Vec<Duration>, Vec<Duration>, bool), String> {
-    let offscreen = OffscreenRenderer::with_shading(ctx, assets, config, shading)?;
-    let mut simulation = FurSimulation::new(assets, config)?;
-    simulation.settle(config);
-    let mut steps = Vec::new();
-    let (frames, gpu_timed) = time_frames(bench, || {
-        if step {
-            let start = Instant::now();
-            simulation.advance(assets, config, 1.0 / 60.0);
-            steps.push(start.elapsed());
-        }
-        offscreen.draw(ctx, assets, config, &mut simulation)
-    })?;
-    Ok((frames, steps, gpu_timed))
+/// a[k] ÷ b[k] for each repetition k.
+pub fn per_repetition(a: &[Duration], b: &[Duration]) -> Interval {
+    Interval::of(a.iter().zip(b).map(|(x, y)| x.as_secs_f64() / y.as_secs_f64().max(1e-12)).collect())
 }
 
 pub fn run_case(
@@ -146,9 +199,17 @@ pub fn run_case(
     let plain_config = plain_shells(&full_config);
     // The three variants share the mesh and textures; only shading and conditions differ.
     let assets = FurAssets::prepare(case.mesh.clone(), &full_config).map_err(|e| e.to_string())?;
-    let (full, steps, gpu_full) = variant(ctx, bench, &full_config, &assets, ShellShading::Full, true)?;
-    let (plain, _, gpu_plain) = variant(ctx, bench, &plain_config, &assets, ShellShading::Plain, false)?;
-    let (floor, _, gpu_floor) = variant(ctx, bench, &plain_config, &assets, ShellShading::Floor, false)?;
+    let mut runners = [
+        Runner::new(ctx, &full_config, &assets, ShellShading::Full, true)?,
+        Runner::new(ctx, &plain_config, &assets, ShellShading::Plain, false)?,
+        Runner::new(ctx, &plain_config, &assets, ShellShading::Floor, false)?,
+    ];
+    let (times, gpu_timed) = {
+        let mut frames: Vec<_> = runners.iter_mut().map(|r| move || r.frame()).collect();
+        interleave(bench, &mut frames)?
+    };
+    let steps = std::mem::take(&mut runners[0].steps);
+    let [full, plain, floor]: [Vec<Duration>; 3] = times.try_into().expect("three variants");
     let column = match (case.layers, case.width) {
         (16, 800) => Some(0),
         (16, 1680) => Some(1),
@@ -163,13 +224,15 @@ pub fn run_case(
         layers: case.layers,
         width: case.width,
         height: case.height,
+        p1: per_repetition(&full, &plain),
+        p2: per_repetition(&full, &floor),
         full: Stats::of(full),
         plain: Stats::of(plain),
         floor: Stats::of(floor),
         step: Stats::of(steps),
         substep_ms: substep_seconds(case.mesh, &full_config) * 1e3,
         memcpy_ms: memcpy_seconds(case.mesh.triangle_count()) * 1e3,
-        gpu_timed: gpu_full && gpu_plain && gpu_floor,
+        gpu_timed,
         paper_fps: column.map(|c| case.model.paper_fps[c]),
     })
 }
@@ -214,4 +277,45 @@ pub fn memcpy_seconds(strands: usize) -> f64 {
             })
             .collect(),
     )
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use std::cell::Cell;
+
+    /// A variant whose frame takes `base` ms times the machine's load, which rises with every
+    /// frame anyone draws (another job ramping up between the variants).
+    fn variant<'a>(base: f64, calls: &'a Cell<u32>) -> impl FnMut() -> Result<(Duration, bool), String> + 'a {
+        move || {
+            calls.set(calls.get() + 1);
+            let load = 1.0 + 0.05 * calls.get() as f64;
+            Ok((Duration::from_secs_f64(base * load * 1e-3), true))
+        }
+    }
+
+    #[test]
+    fn interleaved_ratios_ignore_a_load_that_changes_between_variants() {
+        let bench = BenchConfig { warmup_frames: 1, max_frames: 20, seconds: 1e6, ..BenchConfig::default() };
+        let calls = Cell::new(0);
+        let mut variants = [variant(1.2, &calls), variant(1.0, &calls), variant(0.8, &calls)];
+        let (times, gpu) = interleave(&bench, &mut variants).unwrap();
+        assert!(gpu && times.iter().all(|t| t.len() == 20));
+        let p1 = per_repetition(&times[0], &times[1]);
+        let p2 = per_repetition(&times[0], &times[2]);
+        // Within a repetition the load moves by one step only: the ratios stay within 5 %.
+        assert!((p1.median - 1.2).abs() < 0.06 && !p1.noisy(), "{p1:?}");
+        assert!((p2.median - 1.5).abs() < 0.08 && !p2.noisy(), "{p2:?}");
+        // The same load, one variant after another: the ratio of medians is far off.
+        let calls = Cell::new(0);
+        let sequential: Vec<f64> = [1.2, 1.0]
+            .map(|base| {
+                let mut frame = variant(base, &calls);
+                let mut t: Vec<f64> = (0..20).map(|_| frame().unwrap().0.as_secs_f64()).collect();
+                t.sort_by(f64::total_cmp);
+                t[10]
+            })
+            .into();
+        assert!((sequential[0] / sequential[1] - 1.2).abs() > 0.12, "sequential {:?}", sequential);
+    }
 }

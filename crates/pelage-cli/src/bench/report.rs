@@ -7,15 +7,19 @@ use std::path::Path;
 use pelage::core::output::write_atomic;
 use serde::Serialize;
 
+use super::measure::Interval;
 use super::CaseResult;
 
-/// Per case: P1 = full ÷ plain shells, P2 = full ÷ fill/blend floor, P3 = one substep ÷ memcpy of
-/// the strand state, and the step's share of the frame.
+/// Per case: P1 = full ÷ plain shells, P2 = full ÷ fill/blend floor (medians over interleaved
+/// repetitions, with their interquartile ranges), P3 = one substep ÷ memcpy of the strand state,
+/// and the step's share of the frame.
 #[derive(Debug, Clone, Serialize)]
 pub struct Ratios {
     pub case: String,
     pub p1_full_over_plain: f64,
     pub p2_full_over_floor: f64,
+    pub p1: Interval,
+    pub p2: Interval,
     pub p3_substep_over_memcpy: f64,
     pub step_share_of_frame: f64,
 }
@@ -37,6 +41,16 @@ pub struct Summary {
     pub targets: &'static str,
 }
 
+/// "1.15 (1.10–1.20)", or "noisy: 1.15 (0.90–1.40)".
+fn interval(i: &Interval) -> String {
+    let text = format!("{:.2} ({:.2}–{:.2})", i.median, i.q1, i.q3);
+    if i.noisy() {
+        format!("noisy: {text}")
+    } else {
+        text
+    }
+}
+
 fn label(r: &CaseResult) -> String {
     format!("{} {}L {}×{}", r.paper, r.layers, r.width, r.height)
 }
@@ -49,8 +63,10 @@ impl Summary {
                 let frame = r.full.median_ms.max(1e-9);
                 Ratios {
                     case: label(r),
-                    p1_full_over_plain: r.full.median_ms / r.plain.median_ms.max(1e-9),
-                    p2_full_over_floor: r.full.median_ms / r.floor.median_ms.max(1e-9),
+                    p1_full_over_plain: r.p1.median,
+                    p2_full_over_floor: r.p2.median,
+                    p1: r.p1,
+                    p2: r.p2,
                     p3_substep_over_memcpy: r.substep_ms / r.memcpy_ms.max(1e-9),
                     step_share_of_frame: r.step.median_ms / (frame + r.step.median_ms),
                 }
@@ -92,18 +108,22 @@ impl Summary {
     }
 
     pub fn ratios_table(&self) -> String {
-        let mut out = String::from("\n| case | P1 full/plain | P2 full/floor | P3 substep/memcpy | step share |\n|---|---:|---:|---:|---:|\n");
+        let mut out = String::from("\n| case | P1 full/plain (IQR) | P2 full/floor (IQR) | P3 substep/memcpy | step share |\n|---|---:|---:|---:|---:|\n");
         for r in &self.ratios {
             let _ = writeln!(
                 out,
-                "| {} | {:.2} | {:.2} | {:.2} | {:.1}% |",
+                "| {} | {} | {} | {:.2} | {:.1}% |",
                 r.case,
-                r.p1_full_over_plain,
-                r.p2_full_over_floor,
+                interval(&r.p1),
+                interval(&r.p2),
                 r.p3_substep_over_memcpy,
                 r.step_share_of_frame * 100.0
             );
         }
+        let _ = writeln!(
+            out,
+            "\nP1 and P2 are taken per repetition (full, plain and floor drawn in turn), median and interquartile range; \"noisy\": the range is wider than ±10 % of the median."
+        );
         for (title, rows) in
             [("t(64)/t(16)", &self.layer_scaling), ("t(1680×1050)/t(800×600)", &self.resolution_scaling)]
         {
@@ -129,12 +149,12 @@ fn markdown(results: &[CaseResult], summary: &Summary) -> String {
         "# Pelage benchmark\n\nAdapter: {}. Frame times: {timing}; fps = 1000 / median.\n\n",
         summary.adapter
     );
-    out.push_str("| paper model (triangles) | mesh here | triangles | layers | resolution | paper fps | fps (full) | median ms | p95 ms | plain fps | floor fps | step ms |\n|---|---|---:|---:|---|---:|---:|---:|---:|---:|---:|---:|\n");
+    out.push_str("| paper model (triangles) | mesh here | triangles | layers | resolution | paper fps | fps (full) | ms min / median / max | p95 ms | plain fps | floor fps | step ms |\n|---|---|---:|---:|---|---:|---:|---:|---:|---:|---:|---:|\n");
     for r in results {
         let paper = r.paper_fps.map_or("–".to_string(), |f| format!("{f}"));
         let _ = writeln!(
             out,
-            "| {} | {} | {} | {} | {}×{} | {} | {:.1} | {:.1} | {:.1} | {:.1} | {:.1} | {:.2} |",
+            "| {} | {} | {} | {} | {}×{} | {} | {:.1} | {:.1} / {:.1} / {:.1} | {:.1} | {:.1} | {:.1} | {:.2} |",
             r.paper,
             r.source,
             r.triangles,
@@ -143,7 +163,9 @@ fn markdown(results: &[CaseResult], summary: &Summary) -> String {
             r.height,
             paper,
             r.full.fps(),
+            r.full.min_ms,
             r.full.median_ms,
+            r.full.max_ms,
             r.full.p95_ms,
             r.plain.fps(),
             r.floor.fps(),
