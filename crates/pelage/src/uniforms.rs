@@ -1,5 +1,5 @@
 //! Uniform structs shared with WGSL (`passes/common.wgsl`), vertex layouts, and the constants both
-//! sides use. A CPU test parses every shader with naga and checks these layouts against it.
+//! sides use (shader assembly lives in `passes`). A CPU test parses every shader with naga and checks these layouts against it.
 
 use bytemuck::{Pod, Zeroable};
 use pelage_core::shells::ControlPoint;
@@ -196,15 +196,4 @@ pub fn strand_vertex_layout() -> wgpu::VertexBufferLayout<'static> {
         step_mode: wgpu::VertexStepMode::Vertex,
         attributes: &STRAND_VERTEX_ATTRIBUTES,
     }
-}
-
-/// The passes' shader sources: the constants, `common.wgsl`, then the pass itself.
-pub const PASS_SHADERS: [(&str, &str); 3] = [
-    ("base", crate::passes::BASE_PASS.wgsl),
-    ("shells", crate::passes::SHELL_PASS.wgsl),
-    ("strands", crate::passes::STRAND_LINES_PASS.wgsl),
-];
-
-pub fn shader_source(pass_wgsl: &str) -> String {
-    format!("{}\n{}\n{}", wgsl_constants(), include_str!("passes/common.wgsl"), pass_wgsl)
 }

@@ -14,9 +14,8 @@ use pelage::core::wetness::{
     clump_offset, clump_profile, ClumpParams, ClumpTest, Contraction, Droplet, WetnessMask,
 };
 use pelage::glam::{Vec2, Vec3};
-use pelage::uniforms::{
-    clump_test_code, contraction_code, control_point_code, shader_source, FurUniforms, ViewUniforms,
-};
+use pelage::passes::shader_source;
+use pelage::uniforms::{clump_test_code, contraction_code, control_point_code, FurUniforms, ViewUniforms};
 use pelage::uniforms::{BINDING_FUR, BINDING_VIEW, BINDING_WETNESS_MASK};
 use pelage::GpuContext;
 

@@ -1,6 +1,7 @@
 //! CPU-only: every shader parses and validates with naga, and every uniform struct's size and field
 //! offsets in Rust match naga's layout of the WGSL declaration.
 
+use pelage::passes::{shader_source, PASS_SHADERS};
 use pelage::uniforms::*;
 
 fn module(name: &str, wgsl: &str) -> naga::Module {

@@ -9,7 +9,16 @@ pub use shells::SHELL_PASS;
 pub use strands::{StrandLinesPass, STRANDS_SHOWN, STRAND_LINES_PASS};
 
 use crate::resources::FurResources;
-use crate::uniforms::{mesh_vertex_layout, shader_source, strand_vertex_layout, ShellShading};
+use crate::uniforms::{mesh_vertex_layout, strand_vertex_layout, wgsl_constants, ShellShading};
+
+/// Every pass' own WGSL, by name (the shader-interface test parses each).
+pub const PASS_SHADERS: [(&str, &str); 3] =
+    [("base", BASE_PASS.wgsl), ("shells", SHELL_PASS.wgsl), ("strands", STRAND_LINES_PASS.wgsl)];
+
+/// A pass' full shader: the constants from `uniforms`, `common.wgsl`, then the pass itself.
+pub fn shader_source(pass_wgsl: &str) -> String {
+    format!("{}\n{}\n{}", wgsl_constants(), include_str!("common.wgsl"), pass_wgsl)
+}
 
 /// What a pipeline needs to know about the target it draws into.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
