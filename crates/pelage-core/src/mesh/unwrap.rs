@@ -104,6 +104,14 @@ pub fn unwrap(
         true
     };
     let atlas = uvunwrap::generate_with_progress(&[input], &options, report).map_err(unwrap_error)?;
+    if atlas.chart_count == 0 {
+        // No faces, only collinear ones, or coordinates too large to measure (1e30): nothing to
+        // flatten, and UVs of all zeros would look like success.
+        return Err(MeshError::Invalid(format!(
+            "nothing to unwrap: none of the {} triangles has a measurable area (no faces, collinear ones, or coordinates too large)",
+            raw.position_indices.len() / 3
+        )));
+    }
     let out = atlas.meshes.into_iter().next().ok_or_else(|| unwrap_failed("it returned no mesh"))?;
     if out.indices.len() != raw.position_indices.len() {
         return Err(unwrap_failed("it changed the triangle count"));
