@@ -3,11 +3,13 @@
 
 mod animate;
 mod bench;
+#[cfg(feature = "plot")]
 mod figures;
 mod progress;
 mod render;
 mod scene;
 mod unwrap;
+#[cfg(feature = "viewer")]
 mod view;
 
 use std::process::ExitCode;
@@ -45,6 +47,7 @@ enum Command {
     Bench(bench::BenchArgs),
     /// Render the paper's figures from presets/figures/: every panel, a labelled contact sheet
     /// per figure and index.md with the command behind every panel.
+    #[cfg(feature = "plot")]
     Figures(figures::FiguresArgs),
     /// Open the interactive viewer: orbit, tune every setting, splash water, rain, dry, watch it.
     ///
@@ -54,6 +57,7 @@ enum Command {
     /// R rain, T turntable, S soak all, D dry all, V vsync, F12 screenshot (pelage-TIME.png), Esc
     /// quit. The panel holds every setting (hover for units and the paper's symbols), presets and
     /// the Figure 7 curls; drop a mesh file on the window to open it.
+    #[cfg(feature = "viewer")]
     View(view::ViewArgs),
     /// Give a mesh without UVs a parameterization and save it as OBJ (loading does this
     /// automatically, every time; this does it once).
@@ -67,8 +71,10 @@ fn run(cli: Cli) -> Result<(), String> {
         Command::Render(args) => render::run(args),
         Command::Animate(args) => animate::run(args),
         Command::Bench(args) => bench::run(args),
+        #[cfg(feature = "plot")]
         Command::Figures(args) => figures::run(args),
         Command::Unwrap(args) => unwrap::run(args),
+        #[cfg(feature = "viewer")]
         Command::View(args) => view::run(args),
         Command::Info => {
             let ctx = pelage::GpuContext::headless().map_err(|e| e.to_string())?;
@@ -82,7 +88,13 @@ fn run(cli: Cli) -> Result<(), String> {
 /// invalid or not set" twice when there is none; headless commands never present, so they turn
 /// the layer off unless the user chose otherwise. The viewer keeps it (it picks the GPU there).
 fn quiet_headless_vulkan(command: &Command) {
-    if !matches!(command, Command::View(_)) && std::env::var_os("NODEVICE_SELECT").is_none() {
+    #[cfg(feature = "viewer")]
+    if matches!(command, Command::View(_)) {
+        return;
+    }
+    #[cfg(not(feature = "viewer"))]
+    let _ = command;
+    if std::env::var_os("NODEVICE_SELECT").is_none() {
         std::env::set_var("NODEVICE_SELECT", "1");
     }
 }

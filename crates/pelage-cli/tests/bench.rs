@@ -1,3 +1,4 @@
+#![cfg(feature = "plot")]
 //! `pelage bench` end to end on a tiny configuration: every output written, the ratios present.
 
 mod common;

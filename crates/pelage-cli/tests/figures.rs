@@ -1,3 +1,4 @@
+#![cfg(feature = "plot")]
 //! `pelage figures`: every figure's panels, contact sheets and index.md, and each panel's command
 //! in index.md renders the same picture on its own.
 

@@ -1,3 +1,4 @@
+#![cfg(feature = "viewer")]
 //! `pelage view` under Xvfb, driven by a script through the same input path as a mouse: a click
 //! on the fur makes a clump, a dragged panel slider and a `set` change the picture, the window
 //! resizes, the frame-time graph is drawn, and the viewer's scene matches `pelage render` of the

@@ -3,6 +3,7 @@
 //! and never fails on speed.
 
 mod measure;
+#[cfg(feature = "plot")]
 mod plot;
 mod report;
 
@@ -168,10 +169,9 @@ pub fn run(args: BenchArgs) -> Result<(), String> {
     let summary = report::Summary::new(&results, &ctx.adapter_summary());
     print!("{}", summary.ratios_table());
     report::write_all(&args.output_dir, &results, &summary)?;
+    #[cfg(feature = "plot")]
     plot::write(&args.output_dir.join("fps_vs_triangles.png"), &results)?;
-    println!(
-        "wrote results.md, results.csv, results.json and fps_vs_triangles.png to {}",
-        args.output_dir.display()
-    );
+    let plot = if cfg!(feature = "plot") { " and fps_vs_triangles.png" } else { " (built without the plot)" };
+    println!("wrote results.md, results.csv, results.json{plot} to {}", args.output_dir.display());
     Ok(())
 }
