@@ -96,15 +96,15 @@ fn the_largest_scan_unwraps_within_two_gibibytes() {
 #[test]
 fn meshes_with_nothing_to_chart_are_refused() {
     let dir = scratch("unwrap-nothing");
-    let files: [(&str, &str); 3] = [
-        ("collinear.obj", "v 0 0 0\nv 1 0 0\nv 2 0 0\nf 1 2 3\n"),
-        ("faceless.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\n"),
-        ("huge.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 1e30 0 0\nf 1 2 3\nf 1 2 4\n"),
+    let files: [(&str, &str, &str); 3] = [
+        ("collinear.obj", "v 0 0 0\nv 1 0 0\nv 2 0 0\nf 1 2 3\n", "every triangle is degenerate"),
+        ("faceless.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\n", "no triangles"),
+        ("huge.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 1e30 0 0\nf 1 2 3\nf 1 2 4\n", "nothing to unwrap"),
     ];
-    for (name, text) in files {
+    for (name, text, expected) in files {
         std::fs::write(dir.join(name), text).unwrap();
         let out = pelage(&["unwrap", name, "-o", "out.obj", "--force"], &dir);
-        assert_refused(&out, "nothing to unwrap", name);
+        assert_refused(&out, expected, name);
         assert!(!dir.join("out.obj").exists(), "{name}: no output written");
     }
 }

@@ -133,6 +133,12 @@ impl Bounds {
     }
 }
 
+fn all_degenerate(count: usize) -> MeshError {
+    MeshError::Invalid(format!(
+        "every triangle is degenerate ({count} with repeated corners or zero area); nothing to put fur on"
+    ))
+}
+
 impl Mesh {
     /// Validates the raw geometry, splits seams and builds normals and tangent frames.
     pub fn from_raw(raw: RawMesh) -> Result<Mesh, MeshError> {
@@ -158,10 +164,7 @@ impl Mesh {
         let keep = proper_triangles(&raw);
         mesh.dropped_triangles = keep.iter().filter(|&&k| !k).count();
         if mesh.dropped_triangles == keep.len() {
-            return Err(MeshError::Invalid(format!(
-                "every triangle is degenerate ({} with repeated corners or zero area); nothing to put fur on",
-                keep.len()
-            )));
+            return Err(all_degenerate(keep.len()));
         }
         if mesh.dropped_triangles > 0 {
             mesh.notes.push(format!(

@@ -84,6 +84,13 @@ pub fn unwrap(
     progress: &(dyn Fn(LoadStep) + Sync),
 ) -> Result<UnwrapReport, MeshError> {
     let start = std::time::Instant::now();
+    if raw.position_indices.is_empty() {
+        return Err(MeshError::Empty);
+    }
+    let keep = super::proper_triangles(raw);
+    if !keep.contains(&true) {
+        return Err(super::all_degenerate(keep.len()));
+    }
     let positions: Vec<[f32; 3]> = raw.positions.iter().map(|p| p.to_array()).collect();
     let input = uvunwrap::MeshInput::new(&positions, &raw.position_indices);
     let options = uvunwrap::Options {
@@ -105,10 +112,10 @@ pub fn unwrap(
     };
     let atlas = uvunwrap::generate_with_progress(&[input], &options, report).map_err(unwrap_error)?;
     if atlas.chart_count == 0 {
-        // No faces, only collinear ones, or coordinates too large to measure (1e30): nothing to
-        // flatten, and UVs of all zeros would look like success.
+        // Coordinates too large to measure (1e30): nothing to flatten, and UVs of all zeros
+        // would look like success.
         return Err(MeshError::Invalid(format!(
-            "nothing to unwrap: none of the {} triangles has a measurable area (no faces, collinear ones, or coordinates too large)",
+            "nothing to unwrap: none of the {} triangles has a measurable area (coordinates too large?)",
             raw.position_indices.len() / 3
         )));
     }
