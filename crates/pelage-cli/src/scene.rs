@@ -167,37 +167,39 @@ fn parse_vec3(text: &str) -> Result<[f32; 3], String> {
     parts.try_into().map_err(|_| format!("`{text}` needs exactly three numbers X,Y,Z"))
 }
 
+/// One of the named values, or an error that lists them ("`x` is not midpoint, literal or straight").
+fn choice<T: Copy>(text: &str, options: &[(&str, T)]) -> Result<T, String> {
+    options.iter().find(|(name, _)| *name == text).map(|(_, v)| *v).ok_or_else(|| {
+        let names: Vec<&str> = options.iter().map(|(n, _)| *n).collect();
+        let list = match names.as_slice() {
+            [init @ .., last] if !init.is_empty() => format!("{} or {last}", init.join(", ")),
+            _ => names.concat(),
+        };
+        format!("`{text}` is not {list}")
+    })
+}
+
 fn parse_control_point(text: &str) -> Result<ControlPoint, String> {
-    match text {
-        "midpoint" => Ok(ControlPoint::Midpoint),
-        "literal" => Ok(ControlPoint::Literal),
-        "straight" => Ok(ControlPoint::Straight),
-        _ => Err(format!("`{text}` is not midpoint, literal or straight")),
-    }
+    choice(
+        text,
+        &[
+            ("midpoint", ControlPoint::Midpoint),
+            ("literal", ControlPoint::Literal),
+            ("straight", ControlPoint::Straight),
+        ],
+    )
 }
 
 fn parse_curl_units(text: &str) -> Result<CurlUnits, String> {
-    match text {
-        "bounding-radius" => Ok(CurlUnits::BoundingRadius),
-        "fur-length" => Ok(CurlUnits::FurLength),
-        _ => Err(format!("`{text}` is not bounding-radius or fur-length")),
-    }
+    choice(text, &[("bounding-radius", CurlUnits::BoundingRadius), ("fur-length", CurlUnits::FurLength)])
 }
 
 fn parse_contraction(text: &str) -> Result<Contraction, String> {
-    match text {
-        "paper" => Ok(Contraction::Paper),
-        "linear" => Ok(Contraction::Linear),
-        _ => Err(format!("`{text}` is not paper or linear")),
-    }
+    choice(text, &[("paper", Contraction::Paper), ("linear", Contraction::Linear)])
 }
 
 fn parse_clump_test(text: &str) -> Result<ClumpTest, String> {
-    match text {
-        "displaced" => Ok(ClumpTest::Displaced),
-        "undisplaced" => Ok(ClumpTest::Undisplaced),
-        _ => Err(format!("`{text}` is not displaced or undisplaced")),
-    }
+    choice(text, &[("displaced", ClumpTest::Displaced), ("undisplaced", ClumpTest::Undisplaced)])
 }
 
 fn set<T>(slot: &mut T, value: Option<T>) {
@@ -348,5 +350,17 @@ pub fn load_mesh(path: Option<&Path>, config: &Config) -> Result<Mesh, String> {
             Ok(mesh)
         }
         None => torus(&config.torus).map_err(|e| format!("torus: {e}")),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn choices_name_every_option() {
+        assert_eq!(parse_control_point("straight"), Ok(ControlPoint::Straight));
+        assert_eq!(parse_control_point("bent").unwrap_err(), "`bent` is not midpoint, literal or straight");
+        assert_eq!(parse_contraction("x").unwrap_err(), "`x` is not paper or linear");
     }
 }

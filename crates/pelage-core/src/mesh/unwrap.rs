@@ -273,9 +273,10 @@ mod tests {
             position_indices: vec![0, 1, 2, 0, 0, 1],
             ..Default::default()
         };
-        match unwrap(&mut raw, &UnwrapConfig::default(), &|_| {}) {
-            Ok(_) => assert!(Mesh::from_raw(raw).is_err(), "nothing left to render"),
-            Err(e) => assert!(e.to_string().contains("unwrap"), "{e}"),
-        }
+        // Refused before the unwrapper runs, in the words the render mesh would use.
+        let error = unwrap(&mut raw, &UnwrapConfig::default(), &|_| {}).unwrap_err().to_string();
+        assert!(error.contains("every triangle is degenerate (2"), "{error}");
+        let mut empty = RawMesh::default();
+        assert!(matches!(unwrap(&mut empty, &UnwrapConfig::default(), &|_| {}), Err(MeshError::Empty)));
     }
 }
