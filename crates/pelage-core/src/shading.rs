@@ -5,7 +5,7 @@ use glam::Vec3;
 
 /// The wet look (not in the paper): colour × (1 − WET_DARKENING·ρ). Real wet fur darkens as water
 /// fills the gaps between strands and light is trapped inside.
-pub const WET_DARKENING: f32 = 0.5;
+pub const WET_DARKENING: f32 = 0.4;
 /// The wet look: specular × (1 + WET_SHINE·ρ); a water film makes strands glossier.
 pub const WET_SHINE: f32 = 1.5;
 

@@ -53,8 +53,7 @@ fn figure_7_styles_differ_visibly_from_straight_fur_and_from_each_other() {
     assert!(d < 4.0, "Kα in fur lengths was measured invisible (b16 2.2); now {d:.2}");
 }
 
-/// Dry, soaked, and skin alone (no strands: the fur texture empty) renders of one configuration,
-/// in the paper's plain colour (the wet look darkens wet skin; that is not skin showing through).
+/// Dry, soaked, and skin alone (no strands: the fur texture empty) renders of one configuration.
 fn soaked_set(ctx: &pelage::GpuContext, config: &Config) -> [RenderedImage; 3] {
     let mut soaked = config.clone();
     soaked.wetness.initial_soak = 1.0;
@@ -66,12 +65,12 @@ fn soaked_set(ctx: &pelage::GpuContext, config: &Config) -> [RenderedImage; 3] {
 /// Skin "seen" counts mesh pixels that match the skin-only render within 3 levels. Dry fur
 /// already matches it where strands point at the light (Kajiya-Kay's diffuse term ‖T × L‖ goes
 /// dark there, as dark as the skin): about 12 % of the mesh on this torus. What clumping uncovers
-/// is the increase over that, so the threshold (8 % of the mesh) is on the difference.
+/// is the increase over that, so the threshold (8 % of the mesh) is on the difference. Defaults,
+/// wet look included (it darkens the fur, never the skin).
 #[test]
 fn soaked_fur_parts_into_clumps_with_skin_between_them() {
     let Some(ctx) = gpu() else { return };
-    let mut config = Config::default();
-    config.wetness.wet_look = false;
+    let config = Config::default();
     let [dry, soaked, skin] = soaked_set(ctx, &config);
     let (seen, dry_seen) = (skin_share(&soaked, &skin), skin_share(&dry, &skin));
     let fringe = fringe_background_share(&soaked, &dry, &skin);
@@ -101,7 +100,7 @@ fn wet_fur_looks_darker() {
     plain.wetness.wet_look = false;
     let (dark, bright) = (mean_brightness(&render(ctx, &wet)), mean_brightness(&render(ctx, &plain)));
     eprintln!("soaked fur brightness: wet look {dark:.2}, plain {bright:.2}");
-    assert!(dark < 0.8 * bright, "wet look {dark:.2} vs plain {bright:.2}");
+    assert!(dark < 0.85 * bright, "wet look {dark:.2} vs plain {bright:.2}");
 }
 
 #[test]

@@ -17,7 +17,8 @@ fn vs_base(v: MeshVertex) -> SkinVarying {
 
 @fragment
 fn fs_base(in: SkinVarying) -> @location(0) vec4<f32> {
-    let k_color = textureSampleLevel(color_texture, repeat_sampler, in.uv, 0.0).rgb * wet_look(max(fur.wetness, mask_at(in.uv).a)).x;
+    // The wet look darkens the fur, not the skin: skin seen between wet clumps keeps its colour.
+    let k_color = textureSampleLevel(color_texture, repeat_sampler, in.uv, 0.0).rgb;
     // The skin is the coat colour darkened; a soft Lambert term keeps the shape readable.
     let lambert = max(dot(normalize(in.normal), view.light_direction), 0.0);
     return vec4<f32>(k_color * fur.skin_brightness * (SKIN_AMBIENT + (1.0 - SKIN_AMBIENT) * lambert), 1.0);
