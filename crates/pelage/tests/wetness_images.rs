@@ -73,8 +73,8 @@ fn clump_shape_w_changes_the_clumps() {
     let Some(ctx) = gpu() else { return };
     let straight_in = scene_config("torus_rain_clumps_w0");
     assert_matches_golden("torus_rain_clumps_w0", &render(ctx, &straight_in));
-    // Figure 9's close-up, at test size: measured 8.2 against a floor of 1.5 (at 800×600 the
-    // default view gives 10×: tests/visibility.rs).
+    // Figure 9's close-up, at test size: measured 7.5 against a floor of 1.4 (at 800×600 the
+    // default view gives 9×: tests/visibility.rs).
     let mut close = pelage::Config::load(&preset_path("figures/fig09c-bend")).unwrap();
     (close.output.width, close.output.height) = (256, 192);
     let (difference, floor) = clump_shape_effect(&close, |c| render(ctx, c));
@@ -129,7 +129,7 @@ fn clump_shape_w_changes_spots_clumps_too() {
     let spot = shared_model("spot_cc1.obj");
     let straight_in = render_mesh(ctx, &scene_config("spot_rain_clumps_w0"), &spot);
     assert_matches_golden("spot_rain_clumps_w0", &straight_in);
-    // Soaked; at 256×192 Spot's fine fur puts the floor high: measured 5.6 against 2.4.
+    // Soaked; at 256×192 Spot's fine fur puts the floor high: measured 5.0 against 2.0.
     let (difference, floor) =
         clump_shape_effect(&scene_config("spot_rain_clumps"), |c| render_mesh(ctx, c, &spot));
     eprintln!("Spot w = 0 vs w = 1: b16 {difference:.2} (floor {floor:.2})");
