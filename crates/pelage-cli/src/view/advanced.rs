@@ -3,7 +3,14 @@
 use egui::Ui;
 use pelage::Config;
 
-use super::panel::{slider, slider_u32, PanelState};
+use super::widgets::{slider, slider_u32};
+
+/// The text of the path fields, kept between frames while the user types.
+#[derive(Default)]
+pub struct PathFields {
+    pub color: String,
+    pub image: String,
+}
 
 /// A path field with a button that sets (or, left empty, clears) a configured file.
 fn path_field(
@@ -22,17 +29,17 @@ fn path_field(
     });
 }
 
-fn paths(ui: &mut Ui, c: &mut Config, state: &mut PanelState) {
+fn paths(ui: &mut Ui, c: &mut Config, fields: &mut PathFields) {
     path_field(
         ui,
-        &mut state.color_field,
+        &mut fields.color,
         &mut c.fur.color_texture,
         "colour texture (PNG/JPEG)",
         "Fur colour texture; empty = the material's or the procedural coat",
     );
     path_field(
         ui,
-        &mut state.image_field,
+        &mut fields.image,
         &mut c.wetness.image,
         "wetness image (PNG)",
         "Greyscale image painted into the mask at the start (applies on reopen)",
@@ -40,8 +47,8 @@ fn paths(ui: &mut Ui, c: &mut Config, state: &mut PanelState) {
 }
 
 /// The settings most sessions leave alone: numerics, seeds, sizes, the torus and the unwrap.
-pub fn show(ui: &mut Ui, c: &mut Config, state: &mut PanelState) {
-    paths(ui, c, state);
+pub fn show(ui: &mut Ui, c: &mut Config, fields: &mut PathFields) {
+    paths(ui, c, fields);
     use pelage::core::shells::ControlPoint;
     ui.horizontal(|ui| {
         ui.radio_value(&mut c.fur.control_point, ControlPoint::Midpoint, "midpoint")

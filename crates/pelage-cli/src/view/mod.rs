@@ -6,6 +6,7 @@ mod input;
 mod panel;
 mod scene;
 mod script;
+mod widgets;
 mod window;
 
 use std::path::PathBuf;
@@ -138,7 +139,7 @@ impl App {
         let gpu = window::Gpu::new(window.clone(), event_loop.owned_display_handle())?;
         let mut panel = PanelState::new(mesh.as_ref());
         let shown = |p: &Option<PathBuf>| p.as_ref().map(|p| p.display().to_string()).unwrap_or_default();
-        (panel.color_field, panel.image_field) =
+        (panel.paths.color, panel.paths.image) =
             (shown(&config.fur.color_texture), shown(&config.wetness.image));
         let view = [w.saturating_sub(panel::PANEL_WIDTH as u32).max(1), h];
         let scene = ViewerScene::new(&gpu.ctx, mesh, config, view)?;

@@ -9,6 +9,7 @@ use pelage::Config;
 
 use super::advanced;
 use super::scene::ViewerScene;
+use super::widgets::{slider, slider_u32, vector};
 
 /// What the panel asks the window to do, beyond editing the scene.
 #[derive(Default)]
@@ -30,8 +31,7 @@ pub struct PanelState {
     pub vsync: bool,
     pub message: Option<String>,
     /// Path fields of the advanced group: the colour texture and the wetness image.
-    pub color_field: String,
-    pub image_field: String,
+    pub paths: advanced::PathFields,
 }
 
 /// Colour of the frame-time bars (plain rectangles, so a screenshot shows exactly this colour).
@@ -58,8 +58,7 @@ impl PanelState {
             frame_ms: Default::default(),
             vsync: true,
             message: None,
-            color_field: String::new(),
-            image_field: String::new(),
+            paths: advanced::PathFields::default(),
         }
     }
 
@@ -69,35 +68,6 @@ impl PanelState {
         }
         self.frame_ms.push_back(ms);
     }
-}
-
-pub(super) fn slider(
-    ui: &mut Ui,
-    label: &str,
-    value: &mut f32,
-    range: std::ops::RangeInclusive<f32>,
-    tip: &str,
-) {
-    ui.add(egui::Slider::new(value, range).text(label)).on_hover_text(tip);
-}
-
-pub(super) fn slider_u32(
-    ui: &mut Ui,
-    label: &str,
-    value: &mut u32,
-    range: std::ops::RangeInclusive<u32>,
-    tip: &str,
-) {
-    ui.add(egui::Slider::new(value, range).text(label)).on_hover_text(tip);
-}
-
-fn vector(ui: &mut Ui, label: &str, value: &mut [f32; 3], tip: &str) {
-    ui.horizontal(|ui| {
-        for v in value.iter_mut() {
-            ui.add(egui::DragValue::new(v).speed(0.05));
-        }
-        ui.label(label).on_hover_text(tip);
-    });
 }
 
 fn fur(ui: &mut Ui, c: &mut Config) {
@@ -330,7 +300,7 @@ pub fn show(
             egui::CollapsingHeader::new("Shading").show(ui, |ui| shading(ui, &mut scene.config));
             egui::CollapsingHeader::new("Camera").show(ui, |ui| camera(ui, scene));
             egui::CollapsingHeader::new("Advanced")
-                .show(ui, |ui| advanced::show(ui, &mut scene.config, state));
+                .show(ui, |ui| advanced::show(ui, &mut scene.config, &mut state.paths));
         });
     });
     egui::Area::new(egui::Id::unique("wetness-mask"))
