@@ -18,6 +18,10 @@ pub struct SceneArgs {
     /// TOML preset (see presets/); keys it leaves out keep their defaults.
     #[arg(long, value_name = "FILE")]
     pub preset: Option<PathBuf>,
+    /// Set any tunable by its preset key, after the preset and before the other flags (repeat it):
+    /// --set fur.layers=32 --set shading.light_direction=[1,1,0]. `--print-config` lists the keys.
+    #[arg(long = "set", value_name = "KEY=VALUE")]
+    pub set: Vec<String>,
     /// Image width in pixels [default: 800].
     #[arg(long)]
     pub width: Option<u32>,
@@ -215,6 +219,9 @@ impl SceneArgs {
             Some(path) => Config::load(path).map_err(|e| e.to_string())?,
             None => Config::default(),
         };
+        for assignment in &self.set {
+            c.set_key(assignment)?;
+        }
         set(&mut c.output.width, self.width);
         set(&mut c.output.height, self.height);
         set(&mut c.output.msaa, self.msaa);

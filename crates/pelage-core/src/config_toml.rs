@@ -175,3 +175,58 @@ mod tests {
         assert_eq!(shorten_floats("seed = 11"), "seed = 11");
     }
 }
+
+impl Config {
+    /// Applies one `KEY=VALUE` (`fur.layers=32`, `shading.light_direction=[1,1,0]`,
+    /// `wetness.text=CGI10`): the value is read as TOML, or taken as a string when it is not TOML.
+    /// Unknown keys and values of the wrong type are errors that name the assignment; ranges are
+    /// checked by `validate`, as for presets.
+    pub fn set_key(&mut self, assignment: &str) -> Result<(), String> {
+        let fail = |why: String| format!("--set {assignment}: {why}");
+        let (key, raw) = assignment.split_once('=').ok_or_else(|| fail("expected KEY=VALUE".into()))?;
+        let path: Vec<&str> = key.trim().split('.').collect();
+        if path.iter().any(|p| p.is_empty()) {
+            return Err(fail("the key is empty or has an empty part".into()));
+        }
+        let raw = raw.trim();
+        let value = toml::from_str::<toml::Table>(&format!("v = {raw}"))
+            .ok()
+            .and_then(|mut t| t.remove("v"))
+            .unwrap_or_else(|| toml::Value::String(raw.to_string()));
+        let mut root = toml::Table::try_from(&*self).map_err(|e| fail(e.to_string()))?;
+        let (last, tables) = path.split_last().expect("at least one part");
+        let mut table = &mut root;
+        for part in tables {
+            let entry =
+                table.entry(part.to_string()).or_insert_with(|| toml::Value::Table(Default::default()));
+            table = entry.as_table_mut().ok_or_else(|| fail(format!("{part} is a value, not a table")))?;
+        }
+        table.insert(last.to_string(), value);
+        let text = toml::to_string(&root).map_err(|e| fail(e.to_string()))?;
+        *self = toml::from_str(&text)
+            .map_err(|e: toml::de::Error| fail(e.message().trim().replace('\n', ": ")))?;
+        Ok(())
+    }
+}
+
+#[cfg(test)]
+mod set_tests {
+    use super::*;
+
+    #[test]
+    fn set_key_changes_one_tunable_and_names_mistakes() {
+        let mut c = Config::default();
+        c.set_key("fur.layers=32").unwrap();
+        c.set_key("shading.light_direction = [1, 1, 0]").unwrap();
+        c.set_key("wetness.text=CGI10").unwrap();
+        c.set_key("camera.distance=3.5").unwrap();
+        assert_eq!((c.fur.layers, c.shading.light_direction), (32, [1.0, 1.0, 0.0]));
+        assert_eq!((c.wetness.text.as_deref(), c.camera.distance), (Some("CGI10"), Some(3.5)));
+        let unknown = c.set_key("fur.layres=3").unwrap_err();
+        assert!(unknown.contains("--set fur.layres=3") && unknown.contains("layres"), "{unknown}");
+        assert!(c.set_key("fur.layers=many").unwrap_err().contains("--set fur.layers=many"));
+        assert!(c.set_key("fur.layers").unwrap_err().contains("KEY=VALUE"));
+        assert!(c.set_key("fur.layers.x=1").unwrap_err().contains("not a table"));
+        assert_eq!(c.fur.layers, 32, "a refused assignment changes nothing");
+    }
+}

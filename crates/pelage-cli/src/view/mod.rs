@@ -56,19 +56,10 @@ fn parse_size(text: &str) -> Result<[u32; 2], String> {
 
 /// A configuration with one value changed by its dotted key (`fur.layers`), the value in TOML.
 fn with_value(config: &Config, key: &str, value: &str) -> Result<Config, String> {
-    let mut tree = toml::Value::try_from(config).map_err(|e| e.to_string())?;
-    let parsed: toml::Value = toml::from_str::<toml::Table>(&format!("v = {value}"))
-        .map_err(|_| format!("set {key}: `{value}` is not a TOML value"))?
-        .remove("v")
-        .ok_or("no value")?;
-    let mut slot = &mut tree;
-    for part in key.split('.') {
-        slot = slot
-            .get_mut(part)
-            .ok_or(format!("set: no setting `{key}` (see `pelage render --print-config`)"))?;
-    }
-    *slot = parsed;
-    Config::from_toml(&toml::to_string(&tree).map_err(|e| e.to_string())?, "set").map_err(|e| e.to_string())
+    let mut changed = config.clone();
+    changed.set_key(&format!("{key}={value}")).map_err(|e| e.replacen("--set", "set", 1))?;
+    changed.validate().map_err(|e| format!("set {key}: {e}"))?;
+    Ok(changed)
 }
 
 struct Running {
@@ -317,8 +308,12 @@ mod tests {
         let config = with_value(&Config::default(), "fur.layers", "8").unwrap();
         assert_eq!(config.fur.layers, 8);
         assert_eq!(with_value(&config, "dynamics.wind.strength", "3.5").unwrap().dynamics.wind.strength, 3.5);
-        assert!(with_value(&config, "fur.layres", "8").unwrap_err().contains("no setting `fur.layres`"));
+        assert!(with_value(&config, "fur.layres", "8")
+            .unwrap_err()
+            .contains("set fur.layres=8: unknown field `layres`"));
         assert!(with_value(&config, "fur.layers", "0").unwrap_err().contains("fur.layers"));
-        assert!(with_value(&config, "fur.layers", "eight").unwrap_err().contains("not a TOML value"));
+        assert!(with_value(&config, "fur.layers", "eight")
+            .unwrap_err()
+            .contains("set fur.layers=eight: invalid type"));
     }
 }
