@@ -22,6 +22,7 @@
 pub struct ReadmeDoctests;
 
 pub mod context;
+pub mod error;
 pub mod gpu_timer;
 pub mod offscreen;
 pub mod passes;
@@ -35,6 +36,7 @@ pub use pelage_core as core;
 pub use pelage_core::{Camera, Config, FurAssets, Mesh};
 
 pub use context::{GpuContext, GpuError};
+pub use error::RenderError;
 pub use offscreen::{
     render_image, render_still, OffscreenRenderer, OffscreenTarget, RenderTimings, RenderedImage,
 };

@@ -6,6 +6,7 @@ use pelage_core::dynamics::FurSimulation;
 use pelage_core::{Camera, Config, FurAssets};
 
 use crate::context::{supports_msaa4, GpuContext};
+use crate::error::RenderError;
 use crate::gpu_timer::GpuTimer;
 use crate::passes::TargetDesc;
 use crate::readback::Readback;
@@ -99,7 +100,7 @@ impl OffscreenTarget {
     }
 
     /// Maps the read-back buffer and returns tightly packed RGBA8 (sRGB), top row first.
-    pub fn read_rgba(&self, device: &wgpu::Device) -> Result<Vec<u8>, String> {
+    pub fn read_rgba(&self, device: &wgpu::Device) -> Result<Vec<u8>, RenderError> {
         self.readback.read(device)
     }
 }
@@ -126,29 +127,29 @@ pub struct RenderTimings {
 }
 
 /// Refuses a frame the adapter cannot hold, instead of failing inside the driver.
-pub fn check_limits(adapter: &wgpu::Adapter, assets: &FurAssets, config: &Config) -> Result<(), String> {
+pub fn check_limits(adapter: &wgpu::Adapter, assets: &FurAssets, config: &Config) -> Result<(), RenderError> {
     let limits = adapter.limits();
     let edge = limits.max_texture_dimension_2d;
     let (w, h) = (config.output.width, config.output.height);
     if w > edge || h > edge {
-        return Err(format!(
+        return Err(RenderError::Limits(format!(
             "{w}×{h} exceeds this adapter's largest texture ({edge}×{edge}); lower output.width/height"
-        ));
+        )));
     }
     let layers = assets.geometry_texture.layers;
     if layers > limits.max_texture_array_layers {
-        return Err(format!(
+        return Err(RenderError::Limits(format!(
             "{layers} layers exceed this adapter's {} texture array layers; lower fur.layers",
             limits.max_texture_array_layers
-        ));
+        )));
     }
     let color = &assets.color_texture;
     // (The fur tile is capped at 2048 by the configuration, which every adapter holds.)
     if color.width > edge || color.height > edge {
-        return Err(format!(
+        return Err(RenderError::Limits(format!(
             "a {}×{} colour texture exceeds this adapter's largest texture ({edge}×{edge})",
             color.width, color.height
-        ));
+        )));
     }
     Ok(())
 }
@@ -164,7 +165,11 @@ pub struct OffscreenRenderer {
 }
 
 impl OffscreenRenderer {
-    pub fn new(ctx: &GpuContext, assets: &FurAssets, config: &Config) -> Result<OffscreenRenderer, String> {
+    pub fn new(
+        ctx: &GpuContext,
+        assets: &FurAssets,
+        config: &Config,
+    ) -> Result<OffscreenRenderer, RenderError> {
         OffscreenRenderer::with_shading(ctx, assets, config, ShellShading::Full)
     }
 
@@ -173,7 +178,7 @@ impl OffscreenRenderer {
         assets: &FurAssets,
         config: &Config,
         shading: ShellShading,
-    ) -> Result<OffscreenRenderer, String> {
+    ) -> Result<OffscreenRenderer, RenderError> {
         check_limits(&ctx.adapter, assets, config)?;
         let (width, height) = (config.output.width, config.output.height);
         let msaa = config.output.msaa == 4 && supports_msaa4(&ctx.adapter, OUTPUT_FORMAT);
@@ -184,13 +189,15 @@ impl OffscreenRenderer {
         let renderer =
             FurRenderer::with_shading(&ctx.device, &ctx.queue, assets, target.target_desc(), shading);
         if let Some(e) = pollster::block_on(invalid.pop()) {
-            return Err(format!("the GPU refused the frame's resources: {e}"));
+            return Err(RenderError::Refused(e.to_string()));
         }
         if let Some(e) = pollster::block_on(out_of_memory.pop()) {
-            return Err(format!(
-                "not enough GPU memory for {width}×{height} with {} layers ({e}); lower output.width/height, output.msaa or fur.layers",
-                assets.geometry_texture.layers
-            ));
+            return Err(RenderError::OutOfMemory {
+                width,
+                height,
+                layers: assets.geometry_texture.layers,
+                detail: e.to_string(),
+            });
         }
         let aspect = width as f32 / height as f32;
         let camera =
@@ -213,7 +220,7 @@ impl OffscreenRenderer {
         assets: &FurAssets,
         config: &Config,
         simulation: &mut FurSimulation,
-    ) -> Result<(Duration, Option<Duration>), String> {
+    ) -> Result<(Duration, Option<Duration>), RenderError> {
         let start = Instant::now();
         let model = simulation.model_matrix(config);
         self.renderer.update(&ctx.queue, assets, config, &self.camera, model);
@@ -233,13 +240,13 @@ impl OffscreenRenderer {
         ctx.queue.submit([encoder.finish()]);
         ctx.device
             .poll(wgpu::PollType::wait_indefinitely())
-            .map_err(|e| format!("device lost while rendering: {e}"))?;
+            .map_err(|e| RenderError::DeviceLost { doing: "rendering", detail: e.to_string() })?;
         let wall = start.elapsed();
         Ok((wall, self.timer.as_ref().and_then(|t| t.read(&ctx.device))))
     }
 
     /// Copies the last frame back to memory: RGBA8, sRGB, top row first.
-    pub fn read(&self, ctx: &GpuContext) -> Result<Vec<u8>, String> {
+    pub fn read(&self, ctx: &GpuContext) -> Result<Vec<u8>, RenderError> {
         let mut encoder = ctx.device.create_command_encoder(&Default::default());
         self.target.copy_out(&mut encoder);
         ctx.queue.submit([encoder.finish()]);
@@ -253,7 +260,7 @@ impl OffscreenRenderer {
         assets: &FurAssets,
         config: &Config,
         simulation: &mut FurSimulation,
-    ) -> Result<(Vec<u8>, RenderTimings), String> {
+    ) -> Result<(Vec<u8>, RenderTimings), RenderError> {
         let (frame, _) = self.draw(ctx, assets, config, simulation)?;
         let start = Instant::now();
         let rgba = self.read(ctx)?;
@@ -263,8 +270,12 @@ impl OffscreenRenderer {
 
 /// Renders one still frame of `assets` as `config` says: the configured wetness applied, the fur
 /// settled under gravity and wind, the camera framed on the mesh.
-pub fn render_image(ctx: &GpuContext, assets: &FurAssets, config: &Config) -> Result<RenderedImage, String> {
-    let mut simulation = FurSimulation::new(assets, config)?;
+pub fn render_image(
+    ctx: &GpuContext,
+    assets: &FurAssets,
+    config: &Config,
+) -> Result<RenderedImage, RenderError> {
+    let mut simulation = FurSimulation::new(assets, config).map_err(RenderError::Scene)?;
     render_still(ctx, assets, config, &mut simulation)
 }
 
@@ -274,7 +285,7 @@ pub fn render_still(
     assets: &FurAssets,
     config: &Config,
     simulation: &mut FurSimulation,
-) -> Result<RenderedImage, String> {
+) -> Result<RenderedImage, RenderError> {
     let start = Instant::now();
     let offscreen = OffscreenRenderer::new(ctx, assets, config)?;
     let setup = start.elapsed();

@@ -39,16 +39,16 @@ impl Readback {
     }
 
     /// Waits for the copy and returns the texels tightly packed, top row first.
-    pub fn read(&self, device: &wgpu::Device) -> Result<Vec<u8>, String> {
+    pub fn read(&self, device: &wgpu::Device) -> Result<Vec<u8>, crate::error::RenderError> {
+        use crate::error::RenderError;
         let slice = self.buffer.slice(..);
         slice.map_async(wgpu::MapMode::Read, |_| {});
         device
             .poll(wgpu::PollType::wait_indefinitely())
-            .map_err(|e| format!("the device was lost while reading back: {e}"))?;
+            .map_err(|e| RenderError::DeviceLost { doing: "reading back", detail: e.to_string() })?;
         let mut out = Vec::with_capacity((self.width * self.height * 4) as usize);
         {
-            let mapped =
-                slice.get_mapped_range().map_err(|e| format!("cannot map the read-back buffer: {e}"))?;
+            let mapped = slice.get_mapped_range().map_err(|e| RenderError::Map(e.to_string()))?;
             for row in mapped.chunks(self.padded_row as usize) {
                 out.extend_from_slice(&row[..(self.width * 4) as usize]);
             }

@@ -333,7 +333,8 @@ impl ViewerScene {
     /// Renders the scene into the offscreen picture (waits for the GPU).
     pub fn draw(&mut self, ctx: &GpuContext) -> Result<(), String> {
         self.offscreen.camera = self.view_camera();
-        self.offscreen.draw(ctx, &self.assets, &self.config, &mut self.simulation).map(|_| ())
+        self.offscreen.draw(ctx, &self.assets, &self.config, &mut self.simulation)?;
+        Ok(())
     }
 
     pub fn picture(&self) -> &wgpu::TextureView {
@@ -342,7 +343,7 @@ impl ViewerScene {
 
     /// The last drawn scene as RGBA8.
     pub fn read(&self, ctx: &GpuContext) -> Result<Vec<u8>, String> {
-        self.offscreen.read(ctx)
+        Ok(self.offscreen.read(ctx)?)
     }
 }
 
