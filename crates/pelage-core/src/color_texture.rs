@@ -26,13 +26,8 @@ impl ColorTexture {
             path: shown.clone(),
             reason: format!("cannot use as a colour texture: {e} (expected a PNG or JPEG image)"),
         };
-        let bytes =
-            crate::files::read_regular(path, crate::files::MAX_IMAGE_BYTES, "texture").map_err(|e| {
-                TextureError {
-                    path: shown.clone(),
-                    reason: e.trim_start_matches(&format!("{shown}: ")).to_string(),
-                }
-            })?;
+        let bytes = crate::files::read_regular(path, crate::files::MAX_IMAGE_BYTES, "texture")
+            .map_err(|e| TextureError { path: e.path, reason: e.reason })?;
         let image = image::ImageReader::new(std::io::Cursor::new(bytes))
             .with_guessed_format()
             .map_err(|e| error(e.to_string()))?

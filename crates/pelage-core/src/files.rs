@@ -29,32 +29,41 @@ fn human(bytes: u64) -> String {
     }
 }
 
+/// Why `read_regular` read nothing: the file, and the reason without it (for callers that
+/// word the message around the file themselves).
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+#[error("{path}: {reason}")]
+pub struct FileError {
+    pub path: String,
+    pub reason: String,
+}
+
+impl From<FileError> for String {
+    fn from(e: FileError) -> String {
+        e.to_string()
+    }
+}
+
 /// Reads `path` whole if it is a regular file of at most `cap` bytes; the error names the file
 /// and what it was to be (`what`: "mesh", "texture", …).
-pub fn read_regular(path: &Path, cap: u64, what: &str) -> Result<Vec<u8>, String> {
-    let shown = path.display();
+pub fn read_regular(path: &Path, cap: u64, what: &str) -> Result<Vec<u8>, FileError> {
+    let fail = |reason: String| FileError { path: path.display().to_string(), reason };
     let meta = std::fs::metadata(path).map_err(|e| match e.kind() {
-        std::io::ErrorKind::NotFound => format!("{shown}: no such file ({what})"),
-        _ => format!("{shown}: cannot read the {what}: {e}"),
+        std::io::ErrorKind::NotFound => fail(format!("no such file ({what})")),
+        _ => fail(format!("cannot read the {what}: {e}")),
     })?;
     if !meta.is_file() {
-        return Err(format!("{shown}: not a regular file (a folder, a device or a pipe) for the {what}"));
+        return Err(fail(format!("not a regular file (a folder, a device or a pipe) for the {what}")));
     }
     if meta.len() > cap {
-        return Err(format!(
-            "{shown}: {} is more than a {what} may hold ({})",
-            human(meta.len()),
-            human(cap)
-        ));
+        return Err(fail(format!("{} is more than a {what} may hold ({})", human(meta.len()), human(cap))));
     }
     let mut bytes = Vec::with_capacity(meta.len() as usize);
-    let file = std::fs::File::open(path).map_err(|e| format!("{shown}: cannot read the {what}: {e}"))?;
+    let file = std::fs::File::open(path).map_err(|e| fail(format!("cannot read the {what}: {e}")))?;
     // A file that grows while it is read still stops at the cap.
-    file.take(cap + 1)
-        .read_to_end(&mut bytes)
-        .map_err(|e| format!("{shown}: cannot read the {what}: {e}"))?;
+    file.take(cap + 1).read_to_end(&mut bytes).map_err(|e| fail(format!("cannot read the {what}: {e}")))?;
     if bytes.len() as u64 > cap {
-        return Err(format!("{shown}: grew past what a {what} may hold ({})", human(cap)));
+        return Err(fail(format!("grew past what a {what} may hold ({})", human(cap))));
     }
     Ok(bytes)
 }
@@ -124,14 +133,15 @@ mod tests {
         let file = dir.join("small.bin");
         std::fs::write(&file, [7u8; 100]).unwrap();
         assert_eq!(read_regular(&file, 100, "buffer").unwrap().len(), 100);
-        assert!(read_regular(&file, 99, "buffer").unwrap_err().contains("more than a buffer may hold"));
-        assert!(read_regular(&dir, 1 << 20, "mesh").unwrap_err().contains("not a regular file"));
+        let message = |r: Result<Vec<u8>, FileError>| r.unwrap_err().to_string();
+        assert!(message(read_regular(&file, 99, "buffer")).contains("more than a buffer may hold"));
+        assert!(message(read_regular(&dir, 1 << 20, "mesh")).contains("not a regular file"));
         let start = std::time::Instant::now();
         let zero = read_regular(Path::new("/dev/zero"), MAX_IMAGE_BYTES, "texture").unwrap_err();
-        assert!(zero.contains("not a regular file") && start.elapsed().as_secs() < 1, "{zero}");
-        assert!(read_regular(&dir.join("gone.png"), 10, "texture")
-            .unwrap_err()
-            .contains("no such file (texture)"));
+        assert!(zero.reason.starts_with("not a regular file") && start.elapsed().as_secs() < 1, "{zero}");
+        assert_eq!(zero.path, "/dev/zero");
+        assert!(message(read_regular(&dir.join("gone.png"), 10, "texture"))
+            .ends_with("gone.png: no such file (texture)"));
         std::fs::remove_dir_all(&dir).unwrap();
     }
 }

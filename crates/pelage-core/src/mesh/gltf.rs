@@ -26,7 +26,7 @@ fn read_uri(uri: &str, folder: &Path, what: &str) -> Result<Vec<u8>, MeshError> 
     }
     // Invalid, not File: the error is then prefixed with the glTF that refers to the file.
     let path = crate::files::resolve_reference(folder, uri, what).map_err(invalid)?;
-    crate::files::read_regular(&path, crate::files::MAX_MESH_BYTES, what).map_err(invalid)
+    crate::files::read_regular(&path, crate::files::MAX_MESH_BYTES, what).map_err(|e| invalid(e.to_string()))
 }
 
 fn buffers(

@@ -30,7 +30,7 @@ pub fn read_raw(path: &Path) -> Result<RawFile, MeshError> {
     if !known {
         return Err(MeshError::UnknownFormat { path: name });
     }
-    let bytes = read_regular(path, MAX_MESH_BYTES, "mesh").map_err(MeshError::File)?;
+    let bytes = read_regular(path, MAX_MESH_BYTES, "mesh").map_err(|e| MeshError::File(e.to_string()))?;
     let raw = if lower.ends_with(".obj.gz") {
         // A small file may inflate without end: the text stops at the mesh cap.
         let mut text = Vec::new();

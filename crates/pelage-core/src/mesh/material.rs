@@ -36,7 +36,8 @@ pub fn color_texture(obj: &Path, library: &str, material: Option<&str>) -> Resul
     let folder = obj.parent().unwrap_or(Path::new(""));
     let coat = |e: String| format!("{e}; using the procedural coat");
     let mtl_path = resolve_reference(folder, library, "mtllib").map_err(coat)?;
-    let bytes = read_regular(&mtl_path, MAX_TEXT_BYTES, "material library").map_err(coat)?;
+    let bytes =
+        read_regular(&mtl_path, MAX_TEXT_BYTES, "material library").map_err(|e| coat(e.to_string()))?;
     let Some(file) = map_kd(&String::from_utf8_lossy(&bytes), material) else { return Ok(None) };
     let texture: PathBuf =
         resolve_reference(mtl_path.parent().unwrap_or(Path::new("")), &file, "map_Kd").map_err(coat)?;
