@@ -108,9 +108,27 @@ fn panel_config(path: &Path, args: &FiguresArgs) -> Result<Config, String> {
 }
 
 /// Renders one panel: the preset's picture, or its starting wetness mask as a picture.
-fn render_panel(ctx: &GpuContext, preset: &Path, mask: bool, args: &FiguresArgs) -> Result<Panel, String> {
+/// Meshes already loaded by earlier panels: the bunny and the cat serve several (their notes print once).
+type Meshes = std::collections::HashMap<String, pelage::Mesh>;
+
+fn render_panel(
+    ctx: &GpuContext,
+    meshes: &mut Meshes,
+    preset: &Path,
+    mask: bool,
+    args: &FiguresArgs,
+) -> Result<Panel, String> {
     let config = panel_config(preset, args)?;
-    let mesh = crate::scene::load_mesh(None, &config).map_err(|e| format!("{}: {e}", preset.display()))?;
+    // What decides the mesh: the file, or the torus, and the unwrap settings.
+    let key = format!("{:?} {:?} {:?}", config.mesh, config.torus, config.unwrap);
+    let mesh = match meshes.get(&key) {
+        Some(mesh) => mesh.clone(),
+        None => {
+            let mesh =
+                crate::scene::load_mesh(None, &config).map_err(|e| format!("{}: {e}", preset.display()))?;
+            meshes.entry(key).or_insert(mesh).clone()
+        }
+    };
     let assets = FurAssets::prepare(mesh, &config).map_err(|e| format!("{}: {e}", preset.display()))?;
     let mut simulation = FurSimulation::new(&assets, &config)?;
     if mask {
@@ -142,6 +160,7 @@ pub fn run(args: FiguresArgs) -> Result<(), String> {
     let total = figures.iter().map(|f| f.panels.len()).sum();
     let mut progress = Progress::new("panels", total);
     let mut done = 0;
+    let mut meshes = Meshes::new();
     let mut markdown = format!(
         "# The paper's figures, rendered by Pelage\n\nMade by `pelage figures --width {} --height {}` on {}.\n\
          Each panel below is one command; run it from the repository root.\n",
@@ -161,7 +180,7 @@ pub fn run(args: FiguresArgs) -> Result<(), String> {
                 (None, Some(p)) => (folder.join(p), true),
                 (None, None) => unreachable!("load_index checks every panel"),
             };
-            let panel = render_panel(&ctx, &preset, mask, &args)?;
+            let panel = render_panel(&ctx, &mut meshes, &preset, mask, &args)?;
             let file = subfolder.join(format!("{}{}.png", stem(&preset), if mask { "-mask" } else { "" }));
             write_png(&file, panel.width, panel.height, &panel.rgba)?;
             markdown += &panel_line(&spec.label, &preset, &file, mask, &args);
