@@ -42,9 +42,19 @@ fn models_cannot_reach_outside_their_folder() {
     .unwrap();
     let out = ok(render(&dir, "m.obj", &[]));
     assert!(String::from_utf8_lossy(&out.stderr).contains("outside the model's folder"));
-    // Who means it can allow it: the buffer is then read (and found too short to be vertices).
-    let out = render(&dir, "abs.gltf", &["--allow-outside-paths"]);
-    assert!(!String::from_utf8_lossy(&out.stderr).contains("outside the model's folder"));
+    // Who means it can allow it: a model whose buffer sits one folder up renders.
+    std::fs::create_dir_all(dir.join("model")).unwrap();
+    let triangle: Vec<u8> =
+        [0.0f32, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 1.0, 0.0].iter().flat_map(|v| v.to_le_bytes()).collect();
+    std::fs::write(dir.join("triangle.bin"), triangle).unwrap();
+    std::fs::write(dir.join("model/up.gltf"), gltf_with_buffer("../triangle.bin")).unwrap();
+    assert_refused(
+        &render(&dir, "model/up.gltf", &[]),
+        "'../triangle.bin' lies outside",
+        "a buffer one folder up",
+    );
+    ok(render(&dir, "model/up.gltf", &["--allow-outside-paths"]));
+    assert!(dir.join("out.png").exists(), "allowed, the model renders");
 }
 
 #[test]

@@ -67,7 +67,7 @@ impl Config {
     /// keys commented out. Reads back (`from_toml`) as the same configuration.
     pub fn to_toml(&self) -> String {
         let text = toml::to_string(self).expect("the configuration always serializes");
-        let value: toml::Table = toml::from_str(&text).expect("it reads back");
+        let value = toml::Table::try_from(self).expect("the configuration is a table");
         let unset = |table: &str, key: &str| {
             let mut at = Some(&value);
             for part in table.split('.').filter(|p| !p.is_empty()) {
