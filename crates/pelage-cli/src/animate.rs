@@ -1,5 +1,6 @@
-//! `pelage animate`: a scenario (object motion, wind, gravity) rendered to numbered PNGs at fixed
-//! time steps, optionally piped to ffmpeg as a video. The same inputs give identical frames.
+//! `pelage animate`: a scenario (object motion, wind, gravity) and a glTF clip rendered to numbered
+//! PNGs at fixed time steps, optionally piped to ffmpeg as a video. The same inputs give identical
+//! frames, and a frame range gives the same frames as the full run.
 
 use std::io::Write;
 use std::path::{Path, PathBuf};
@@ -12,6 +13,7 @@ use pelage::core::output::write_png;
 use pelage::core::scenario::{Event, Scenario};
 use pelage::{Config, FurAssets, GpuContext, OffscreenRenderer};
 
+use crate::frames::{existing_frames, frame_path, FrameSpec, MAX_FRAMES};
 use crate::progress::Progress;
 use crate::scene::SceneArgs;
 
@@ -20,10 +22,14 @@ use crate::scene::SceneArgs;
 pub struct AnimateArgs {
     #[command(flatten)]
     pub scene: SceneArgs,
-    /// Number of frames to render [default: the whole scenario plus half a second, or 120 frames
-    /// for a scene with no timed events].
-    #[arg(long)]
-    pub frames: Option<u32>,
+    /// How many frames (120), or an inclusive range of frame numbers (120-179) to render exactly
+    /// as the full run would: the simulation replays from frame 0, so chunks rendered on several
+    /// machines match [default: the clip × --loops, else the scenario plus half a second, else 120].
+    #[arg(long, value_name = "N|FIRST-LAST")]
+    pub frames: Option<String>,
+    /// With a clip playing and no --frames: how many times to play it through.
+    #[arg(long, default_value_t = 1)]
+    pub loops: u32,
     /// Frames per second of scenario time (the simulation steps at dynamics.substep regardless).
     #[arg(long, default_value_t = 30.0)]
     pub fps: f32,
@@ -31,10 +37,14 @@ pub struct AnimateArgs {
     /// frames of an earlier run is refused unless --overwrite is given.
     #[arg(long, default_value = "frames")]
     pub output_dir: PathBuf,
-    /// Remove the frames an earlier run left in --output-dir first, so no stale frame stays beside
-    /// the new ones.
-    #[arg(long)]
+    /// Replace the frames an earlier run left in --output-dir: without a range all of them are
+    /// removed first, so no stale frame stays beside the new ones; with a range only its own.
+    #[arg(long, conflicts_with = "skip_existing")]
     pub overwrite: bool,
+    /// Leave frames already in --output-dir alone and render only the missing ones (a restarted
+    /// render-farm task); the simulation still runs through them.
+    #[arg(long)]
+    pub skip_existing: bool,
     /// Also encode the frames as a video (e.g. out.mp4) with ffmpeg, which must be on PATH.
     #[arg(long, value_name = "FILE")]
     pub video: Option<PathBuf>,
@@ -46,23 +56,59 @@ pub struct AnimateArgs {
     pub still: bool,
 }
 
-/// The preset's scenario, or the built-in demo when it has none; `--spin` and `--static` adjust it.
-/// Returns how many frames to render.
-fn scenario(args: &AnimateArgs, config: &mut Config) -> u32 {
+/// The preset's scenario, or the built-in demo when it has none and no clip plays; `--spin` and
+/// `--static` adjust it. Returns the run's natural length in frames, and whether the demo plays.
+fn scenario(
+    args: &AnimateArgs,
+    spec: Option<FrameSpec>,
+    config: &mut Config,
+    clip_seconds: Option<f32>,
+) -> (u32, bool) {
+    let demo =
+        !args.still && config.scenario.events.is_empty() && args.spin.is_none() && clip_seconds.is_none();
     if args.still {
         config.scenario = Scenario::default();
-    } else if config.scenario.events.is_empty() && args.spin.is_none() {
-        eprintln!("note: the preset has no [[scenario.events]]; playing the built-in demo (spin, shake, wind). --static for none.");
+    } else if demo {
         config.scenario = Scenario::demo();
     }
     let scripted = config.scenario.end();
-    let frames =
-        args.frames.unwrap_or(if scripted > 0.0 { ((scripted + 0.5) * args.fps).ceil() as u32 } else { 120 });
+    let natural = match clip_seconds {
+        Some(seconds) => (seconds * args.loops as f32 * args.fps).round().max(1.0) as u32,
+        None if scripted > 0.0 => ((scripted + 0.5) * args.fps).ceil() as u32,
+        None => 120,
+    };
+    let frames = match spec {
+        Some(FrameSpec::Count(n)) => n,
+        Some(FrameSpec::Range(_, last)) => last + 1,
+        None => natural,
+    };
     if let Some(speed) = args.spin.filter(|_| !args.still) {
         let end = frames as f32 / args.fps + 1.0;
         config.scenario.events.push(Event::Spin { start: 0.0, end, speed, ramp: 0.5 });
     }
-    frames.clamp(1, 100_000)
+    (natural.clamp(1, MAX_FRAMES), demo)
+}
+
+/// The clip `animate` plays: the one asked for, else the file's first; its length in scenario
+/// seconds (at the configured speed).
+fn choose_clip(mesh: &pelage::Mesh, config: &mut Config) -> Result<Option<f32>, String> {
+    let Some(rig) = mesh.rig.as_deref() else {
+        return config.animation.clip_index(None).map(|_| None);
+    };
+    if config.animation.clip.is_none() {
+        if let Some(first) = rig.clips.first() {
+            eprintln!(
+                "note: playing clip {:?} ({:.2} s) of {}; --clip NAME picks another, --clip none keeps the rest pose",
+                first.name,
+                first.duration,
+                rig.clips.iter().map(|c| c.name.as_str()).collect::<Vec<_>>().join(", ")
+            );
+            config.animation.clip = Some(first.name.clone());
+        }
+    }
+    let clip = config.animation.clip_index(Some(rig))?;
+    let speed = config.animation.speed.abs().max(1e-3);
+    Ok(clip.map(|c| rig.clips[c].duration / speed))
 }
 
 fn find_on_path(program: &str) -> Option<PathBuf> {
@@ -86,29 +132,27 @@ fn start_ffmpeg(ffmpeg: &Path, config: &Config, fps: f32, temporary: &Path) -> R
         .map_err(|e| format!("cannot start {}: {e}", ffmpeg.display()))
 }
 
-fn check(args: &AnimateArgs) -> Result<Option<PathBuf>, String> {
-    if let Some(frames) = args.frames.filter(|f| !(1..=100_000).contains(f)) {
-        return Err(format!("--frames {frames} is out of range (allowed: 1 to 100000)"));
-    }
+fn check(args: &AnimateArgs, spec: Option<FrameSpec>) -> Result<Option<PathBuf>, String> {
     if !(1.0..=1000.0).contains(&args.fps) {
         return Err(format!("--fps {} is out of range (allowed: 1 to 1000)", args.fps));
     }
+    if !(1..=1000).contains(&args.loops) {
+        return Err(format!("--loops {} is out of range (allowed: 1 to 1000)", args.loops));
+    }
     if args.output_dir.exists() && !args.output_dir.is_dir() {
         return Err(format!("{}: exists and is not a folder", args.output_dir.display()));
-    }
-    let earlier = earlier_frames(&args.output_dir);
-    if !earlier.is_empty() && !args.overwrite {
-        return Err(format!(
-            "{}: holds {} frames of an earlier run; pass --overwrite to replace them (they are removed first) or choose another --output-dir",
-            args.output_dir.display(),
-            earlier.len()
-        ));
     }
     if args.output_dir.is_dir() {
         crate::render::check_writable(&args.output_dir)
             .map_err(|e| format!("{}: cannot write in it: {e}", args.output_dir.display()))?;
     }
     if let Some(video) = &args.video {
+        if matches!(spec, Some(FrameSpec::Range(..))) {
+            return Err(format!(
+                "--video {}: a video is made from a whole run, not from a frame range",
+                video.display()
+            ));
+        }
         crate::render::check_output(video, video.extension().and_then(|e| e.to_str()).unwrap_or("mp4"))?;
     }
     match &args.video {
@@ -119,36 +163,54 @@ fn check(args: &AnimateArgs) -> Result<Option<PathBuf>, String> {
     }
 }
 
-/// The `frame_NNNNN.png` files in `folder` (none when it does not exist).
-fn earlier_frames(folder: &Path) -> Vec<PathBuf> {
-    let Ok(entries) = std::fs::read_dir(folder) else { return Vec::new() };
-    entries
-        .filter_map(|e| e.ok().map(|e| e.path()))
-        .filter(|p| {
-            p.file_name().and_then(|n| n.to_str()).is_some_and(|n| {
-                n.len() == 15
-                    && n.starts_with("frame_")
-                    && n.ends_with(".png")
-                    && n[6..11].bytes().all(|b| b.is_ascii_digit())
-            })
-        })
-        .collect()
+/// Frames of an earlier run in the way: refused unless --overwrite (they are replaced; without a
+/// range all are removed first) or --skip-existing (they stay, and are not rendered again).
+fn earlier_frames(
+    args: &AnimateArgs,
+    spec: Option<FrameSpec>,
+    numbers: &std::ops::RangeInclusive<u32>,
+) -> Result<Vec<u32>, String> {
+    let ranged = matches!(spec, Some(FrameSpec::Range(..)));
+    let existing = existing_frames(&args.output_dir);
+    let in_the_way: Vec<&(u32, PathBuf)> =
+        existing.iter().filter(|(n, _)| !ranged || numbers.contains(n)).collect();
+    if in_the_way.is_empty() || args.skip_existing {
+        return Ok(in_the_way.iter().map(|(n, _)| *n).collect());
+    }
+    if !args.overwrite {
+        return Err(format!(
+            "{}: holds {} frames of an earlier run{}; pass --overwrite to replace them, --skip-existing to keep them, or choose another --output-dir",
+            args.output_dir.display(),
+            in_the_way.len(),
+            if ranged { " in that range" } else { "" }
+        ));
+    }
+    if !ranged {
+        for (_, stale) in &existing {
+            std::fs::remove_file(stale).map_err(|e| format!("{}: cannot remove: {e}", stale.display()))?;
+        }
+    }
+    Ok(Vec::new())
 }
 
 pub fn run(args: AnimateArgs) -> Result<(), String> {
     let mut config = args.scene.config()?;
-    let ffmpeg = check(&args)?;
-    let frames = scenario(&args, &mut config);
-    config.validate().map_err(|e| e.to_string())?;
+    let spec = args.frames.as_deref().map(crate::frames::parse_frames).transpose()?;
+    let ffmpeg = check(&args, spec)?;
     let mesh = crate::scene::load_mesh(args.scene.mesh.as_deref(), &config)?;
+    let clip_seconds = choose_clip(&mesh, &mut config)?;
+    let (natural, demo) = scenario(&args, spec, &mut config, clip_seconds);
+    let numbers = crate::frames::frame_numbers(spec, natural);
+    config.validate().map_err(|e| e.to_string())?;
+    let skip = earlier_frames(&args, spec, &numbers)?;
+    if demo {
+        eprintln!("note: the preset has no [[scenario.events]]; playing the built-in demo (spin, shake, wind). --static for none.");
+    }
     let assets = FurAssets::prepare(mesh, &config).map_err(|e| e.to_string())?;
     let ctx = GpuContext::headless().map_err(|e| e.to_string())?;
     let offscreen = OffscreenRenderer::new(&ctx, &assets, &config)?;
     std::fs::create_dir_all(&args.output_dir)
         .map_err(|e| format!("{}: cannot create: {e}", args.output_dir.display()))?;
-    for stale in earlier_frames(&args.output_dir) {
-        std::fs::remove_file(&stale).map_err(|e| format!("{}: cannot remove: {e}", stale.display()))?;
-    }
     let temporary_video = args.video.as_ref().map(|v| {
         v.with_file_name(format!(
             ".{}.partial.{}",
@@ -163,25 +225,33 @@ pub fn run(args: AnimateArgs) -> Result<(), String> {
 
     let mut simulation = FurSimulation::new(&assets, &config)?;
     simulation.settle(&config);
-    let mut progress = Progress::new("frames", frames as usize);
-    let (mut simulate, mut draw) = (Duration::ZERO, Duration::ZERO);
+    let to_draw = numbers.clone().filter(|n| !skip.contains(n)).count();
+    if !skip.is_empty() {
+        eprintln!("note: {} frames are there already and stay (--skip-existing)", skip.len());
+    }
+    let mut progress = Progress::new("frames", to_draw);
+    let (mut simulate, mut draw, mut drawn) = (Duration::ZERO, Duration::ZERO, 0usize);
     let start = Instant::now();
-    for frame in 0..frames {
+    for frame in 0..=*numbers.end() {
         if frame > 0 {
             let t = Instant::now();
             simulation.advance(&assets, &config, 1.0 / args.fps);
             simulate += t.elapsed();
         }
+        if frame < *numbers.start() || skip.contains(&frame) {
+            continue;
+        }
         let (rgba, timings) = offscreen.render(&ctx, &assets, &config, &mut simulation)?;
         draw += timings.frame;
-        let path = args.output_dir.join(format!("frame_{frame:05}.png"));
-        write_png(&path, config.output.width, config.output.height, &rgba)?;
+        write_png(&frame_path(&args.output_dir, frame), config.output.width, config.output.height, &rgba)?;
         if let Some(child) = encoder.as_mut() {
             let stdin = child.stdin.as_mut().ok_or("ffmpeg has no input pipe")?;
             stdin.write_all(&rgba).map_err(|e| format!("ffmpeg stopped reading frames: {e}"))?;
         }
-        progress.update(frame as usize + 1);
+        drawn += 1;
+        progress.update(drawn);
     }
+    let frames = numbers.end() + 1;
     if let (Some(mut child), Some(temporary), Some(video)) = (encoder, temporary_video, &args.video) {
         drop(child.stdin.take());
         let status = child.wait().map_err(|e| format!("ffmpeg: {e}"))?;
@@ -192,11 +262,12 @@ pub fn run(args: AnimateArgs) -> Result<(), String> {
         std::fs::rename(&temporary, video).map_err(|e| format!("{}: cannot write: {e}", video.display()))?;
         println!("wrote {}", video.display());
     }
-    let n = frames as f64;
+    let n = drawn.max(1) as f64;
     println!(
-        "wrote {} frames ({}×{}) to {} in {:.1} s: {:.1} frames/s; dynamics {:.2} ms/frame, GPU {:.1} ms/frame",
-        frames, config.output.width, config.output.height, args.output_dir.display(), start.elapsed().as_secs_f64(),
-        n / start.elapsed().as_secs_f64(), simulate.as_secs_f64() * 1e3 / (n - 1.0).max(1.0), draw.as_secs_f64() * 1e3 / n
+        "wrote {} frames ({}×{}, numbers {}-{}) to {} in {:.1} s: {:.1} frames/s; dynamics {:.2} ms/frame, GPU {:.1} ms/frame",
+        drawn, config.output.width, config.output.height, numbers.start(), numbers.end(), args.output_dir.display(),
+        start.elapsed().as_secs_f64(), n / start.elapsed().as_secs_f64(),
+        simulate.as_secs_f64() * 1e3 / (frames as f64 - 1.0).max(1.0), draw.as_secs_f64() * 1e3 / n
     );
     Ok(())
 }

@@ -5,6 +5,8 @@ mod animate;
 mod bench;
 #[cfg(feature = "plot")]
 mod figures;
+mod frames;
+mod info;
 mod progress;
 mod render;
 mod scene;
@@ -62,8 +64,9 @@ enum Command {
     /// Give a mesh without UVs a parameterization and save it as OBJ (loading does this
     /// automatically, every time; this does it once).
     Unwrap(unwrap::UnwrapArgs),
-    /// Print the GPU adapter, backend, driver and limits Pelage would use.
-    Info,
+    /// Print what a mesh file holds (triangles, UVs, material, skins, joints, morph targets,
+    /// clips), or without one the GPU adapter, backend, driver and limits Pelage would use.
+    Info(info::InfoArgs),
 }
 
 fn run(cli: Cli) -> Result<(), String> {
@@ -76,11 +79,7 @@ fn run(cli: Cli) -> Result<(), String> {
         Command::Unwrap(args) => unwrap::run(args),
         #[cfg(feature = "viewer")]
         Command::View(args) => view::run(args),
-        Command::Info => {
-            let ctx = pelage::GpuContext::headless().map_err(|e| e.to_string())?;
-            print!("{}", ctx.describe());
-            Ok(())
-        }
+        Command::Info(args) => info::run(args),
     }
 }
 

@@ -28,6 +28,11 @@ pub struct RenderArgs {
     /// Save a picture of the wetness mask: dry black, wet blue, outside the UV charts grey.
     #[arg(long, value_name = "FILE")]
     pub mask_view: Option<PathBuf>,
+    /// Render the pose at this scenario time, seconds: the fur settles at 0, then the clip
+    /// (--clip) and the scenario run on to it in 1/30 s steps, so the fur lags as it would in
+    /// `pelage animate` (the same as its frame 30·T) [default: 0].
+    #[arg(long, value_name = "SECONDS")]
+    pub time: Option<f32>,
     /// Print where the time went (mesh, fur texture, GPU setup, dynamics, frame, read-back).
     #[arg(long)]
     pub timings: bool,
@@ -77,6 +82,9 @@ pub fn run(args: RenderArgs) -> Result<(), String> {
         print!("{}", config.to_toml());
         return Ok(());
     }
+    if let Some(time) = args.time.filter(|t| !(0.0..=3600.0).contains(t)) {
+        return Err(format!("--time {time} is out of range (allowed: 0 to 3600 seconds)"));
+    }
     for path in [Some(&args.output), args.mask_out.as_ref(), args.mask_view.as_ref()].into_iter().flatten() {
         check_output(path, "png")?;
     }
@@ -88,7 +96,8 @@ pub fn run(args: RenderArgs) -> Result<(), String> {
     let prepared = start.elapsed() - loaded;
     let ctx = GpuContext::headless().map_err(|e| e.to_string())?;
     let mut simulation = wet_simulation(&args, &assets, &config)?;
-    let image = pelage::render_still(&ctx, &assets, &config, &mut simulation)?;
+    let time = args.time.unwrap_or(0.0);
+    let image = pelage::render_still_at(&ctx, &assets, &config, &mut simulation, time)?;
     write_png(&args.output, image.width, image.height, &image.rgba)?;
     let mask = simulation.weather().mask();
     if let Some(path) = &args.mask_out {

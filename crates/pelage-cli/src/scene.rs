@@ -160,6 +160,13 @@ pub struct SceneArgs {
     /// Samples per pixel, 1 or 4; 4 falls back to 1 where unsupported [default: 4].
     #[arg(long)]
     pub msaa: Option<u32>,
+    /// The glTF clip to play (`pelage info MESH` lists them; an unknown name lists them too);
+    /// none = the rest pose [default: render and view none, animate the file's first].
+    #[arg(long, value_name = "NAME")]
+    pub clip: Option<String>,
+    /// Clip playback speed: 1 as authored, 0.5 half speed, negative backwards [default: 1].
+    #[arg(long, allow_hyphen_values = true)]
+    pub speed: Option<f32>,
 }
 
 fn parse_vec3(text: &str) -> Result<[f32; 3], String> {
@@ -282,6 +289,10 @@ impl SceneArgs {
         set(&mut c.wetness.clump_contraction, self.clump_contraction);
         c.wetness.round_clumps &= !self.no_round_clumps;
         c.wetness.wet_look &= !self.no_wet_look;
+        if self.clip.is_some() {
+            c.animation.clip = self.clip.clone();
+        }
+        set(&mut c.animation.speed, self.speed);
         c.validate().map_err(|e| self.in_flag_terms(e))?;
         for (what, seconds) in pelage::core::work::estimates(&c) {
             if seconds > 10.0 {
@@ -328,6 +339,7 @@ impl SceneArgs {
             (self.clump_shape.is_some(), "--clump-shape", "wetness.clump_shape"),
             (self.clump_strength.is_some(), "--clump-strength", "wetness.clump_strength"),
             (self.evaporation.is_some(), "--evaporation", "wetness.evaporation"),
+            (self.speed.is_some(), "--speed", "animation.speed"),
         ];
         flags.into_iter().filter(|f| f.0).map(|(_, flag, key)| (flag, key)).collect()
     }

@@ -6,6 +6,7 @@ use std::path::{Path, PathBuf};
 use glam::Vec3;
 use serde::{Deserialize, Serialize};
 
+use crate::animation::AnimationConfig;
 use crate::camera::CameraConfig;
 use crate::dynamics::DynamicsConfig;
 use crate::fur_texture::FurTextureParams;
@@ -32,6 +33,8 @@ pub struct Config {
     pub scenario: Scenario,
     /// How meshes without UVs are unwrapped on load.
     pub unwrap: UnwrapConfig,
+    /// The clip a skinned or morphing glTF plays.
+    pub animation: AnimationConfig,
 }
 
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -287,6 +290,7 @@ impl Config {
         check("unwrap.padding", u.padding, 0, u.page_size / 8)?;
         check("unwrap.max_chart_angle", u.max_chart_angle, 1.0, 89.0)?;
         check("unwrap.max_area_distortion", u.max_area_distortion, 1.0, 1000.0)?;
+        check("animation.speed", self.animation.speed, -10.0, 10.0)?;
         check("output.width", o.width, 1, 8192)?;
         check("output.height", o.height, 1, 8192)?;
         if o.msaa != 1 && o.msaa != 4 {

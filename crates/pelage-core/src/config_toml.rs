@@ -16,6 +16,12 @@ pub const OPTIONAL_KEYS: &[(&str, &str, &str, &str)] = &[
     ("camera", "distance", "4.0", "mesh units from the centre; absent: frame the furry mesh"),
     ("wetness", "image", "\"letters.png\"", "greyscale image painted into the mask, white = wet"),
     ("wetness", "text", "\"CGI10\"", "text written in water across the UV square"),
+    (
+        "animation",
+        "clip",
+        "\"Wuson_Run\"",
+        "glTF clip to play; absent or \"none\": the rest pose (animate plays the first clip)",
+    ),
 ];
 
 /// Shortest text that reads back as the same f64; values that are exact f32s (all of Pelage's

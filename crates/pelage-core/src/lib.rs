@@ -1,6 +1,7 @@
 //! The CPU side of Pelage: everything that needs no GPU (meshes, fur textures, layer offsets, camera,
 //! configuration). The `pelage` crate adds the wgpu passes on top.
 
+pub mod animation;
 pub mod assets;
 pub mod camera;
 pub mod color_texture;

@@ -225,6 +225,9 @@ impl OffscreenRenderer {
         let model = simulation.model_matrix(config);
         self.renderer.update(&ctx.queue, assets, config, &self.camera, model);
         self.renderer.set_strands(&ctx.queue, simulation.tips());
+        if let Some(surface) = simulation.surface() {
+            self.renderer.set_surface(&ctx.queue, surface);
+        }
         if config.output.show_strands {
             self.renderer.set_strand_lines(
                 &ctx.queue,
@@ -286,11 +289,28 @@ pub fn render_still(
     config: &Config,
     simulation: &mut FurSimulation,
 ) -> Result<RenderedImage, RenderError> {
+    render_still_at(ctx, assets, config, simulation, 0.0)
+}
+
+/// The frame rate `render_still_at` steps at: `pelage animate`'s default, so a still at time T is
+/// frame 30·T of the default animation.
+pub const STILL_FPS: f32 = 30.0;
+
+/// Like `render_still`, at scenario time `time`: the fur settled at t = 0, then the scenario and
+/// the clip run on to `time` in frames of 1/`STILL_FPS` s (the fur as the motion left it).
+pub fn render_still_at(
+    ctx: &GpuContext,
+    assets: &FurAssets,
+    config: &Config,
+    simulation: &mut FurSimulation,
+    time: f32,
+) -> Result<RenderedImage, RenderError> {
     let start = Instant::now();
     let offscreen = OffscreenRenderer::new(ctx, assets, config)?;
     let setup = start.elapsed();
     let start = Instant::now();
     simulation.settle(config);
+    simulation.advance_to(assets, config, time, 1.0 / STILL_FPS);
     let simulate = start.elapsed();
     let (rgba, timings) = offscreen.render(ctx, assets, config, simulation)?;
     Ok(RenderedImage {

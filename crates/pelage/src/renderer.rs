@@ -157,6 +157,12 @@ impl FurRenderer {
         queue.write_buffer(&self.resources.strand_buffer, 0, bytemuck::cast_slice(tips));
     }
 
+    /// Uploads this frame's deformed surface (a skinned or morphing mesh's pose,
+    /// `FurSimulation::surface`); without one the rest pose stays.
+    pub fn set_surface(&self, queue: &wgpu::Queue, surface: &pelage_core::animation::Surface) {
+        self.resources.write_surface(queue, surface);
+    }
+
     /// The strand segments `encode` draws when `output.show_strands` is on
     /// (`FurSimulation::strand_lines`).
     pub fn set_strand_lines(&self, queue: &wgpu::Queue, points: &[[f32; 3]]) {

@@ -7,6 +7,8 @@ use crate::uniforms::*;
 
 pub struct FurResources {
     pub vertex_buffer: wgpu::Buffer,
+    /// The rest-pose vertices, kept to rewrite with a deformed surface (`write_surface`).
+    rest_vertices: Vec<MeshVertex>,
     pub strand_buffer: wgpu::Buffer,
     pub index_buffer: wgpu::Buffer,
     pub index_count: u32,
@@ -124,7 +126,9 @@ impl FurResources {
             })
         };
         use wgpu::BufferUsages as U;
-        let vertex_buffer = buffer("pelage mesh", bytemuck::cast_slice(&mesh_vertices(mesh)), U::VERTEX);
+        let rest_vertices = mesh_vertices(mesh);
+        let vertex_buffer =
+            buffer("pelage mesh", bytemuck::cast_slice(&rest_vertices), U::VERTEX | U::COPY_DST);
         let strands = vec![StrandVertex::default(); mesh.positions.len()];
         let strand_buffer = buffer("pelage strands", bytemuck::cast_slice(&strands), U::VERTEX | U::COPY_DST);
         let index_buffer = buffer("pelage indices", bytemuck::cast_slice(&mesh.indices), U::INDEX);
@@ -218,6 +222,7 @@ impl FurResources {
         });
         FurResources {
             vertex_buffer,
+            rest_vertices,
             strand_buffer,
             index_buffer,
             index_count: mesh.indices.len() as u32,
@@ -229,6 +234,25 @@ impl FurResources {
             bind_group,
             layer_count: geo.layers,
         }
+    }
+
+    /// Replaces the mesh's positions and frames with a deformed surface (a clip's pose), in one
+    /// buffer write that the base pass and every shell then read.
+    pub fn write_surface(&self, queue: &wgpu::Queue, surface: &pelage_core::animation::Surface) {
+        assert_eq!(surface.positions.len(), self.vertex_count, "one deformed position per mesh vertex");
+        let vertices: Vec<MeshVertex> = self
+            .rest_vertices
+            .iter()
+            .enumerate()
+            .map(|(i, v)| MeshVertex {
+                position: surface.positions[i].to_array(),
+                normal: surface.normals[i].to_array(),
+                tangent: surface.tangents[i].to_array(),
+                bitangent: surface.bitangents[i].to_array(),
+                ..*v
+            })
+            .collect();
+        queue.write_buffer(&self.vertex_buffer, 0, bytemuck::cast_slice(&vertices));
     }
 
     /// Binds the group and the mesh buffers that every pass draws with.

@@ -6,6 +6,7 @@ mod input;
 mod panel;
 mod scene;
 mod script;
+mod timeline;
 mod widgets;
 mod window;
 

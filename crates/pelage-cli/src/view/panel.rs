@@ -7,9 +7,9 @@ use egui::{Color32, RichText, Ui};
 use pelage::core::wetness::{ClumpTest, Contraction};
 use pelage::Config;
 
-use super::advanced;
 use super::scene::ViewerScene;
 use super::widgets::{slider, slider_u32, vector};
+use super::{advanced, timeline};
 
 /// What the panel asks the window to do, beyond editing the scene.
 #[derive(Default)]
@@ -293,6 +293,7 @@ pub fn show(
             egui::CollapsingHeader::new("Curls")
                 .default_open(true)
                 .show(ui, |ui| curls(ui, &mut scene.config, &mut requests));
+            egui::CollapsingHeader::new("Animation").show(ui, |ui| timeline::show(ui, scene));
             egui::CollapsingHeader::new("Dynamics").show(ui, |ui| dynamics(ui, scene));
             egui::CollapsingHeader::new("Wetness and clumps")
                 .default_open(true)

@@ -120,6 +120,11 @@ impl ViewerScene {
         })
     }
 
+    /// The clips the mesh can play (none for a mesh without a rig).
+    pub fn rig(&self) -> Option<std::sync::Arc<pelage::core::animation::Rig>> {
+        self.assets.mesh.rig.clone()
+    }
+
     pub fn triangles(&self) -> usize {
         self.assets.mesh.triangle_count()
     }
@@ -260,7 +265,7 @@ impl ViewerScene {
         let to_model = self.simulation.model_matrix(&self.config).inverse();
         let (o, d) = (to_model.transform_point3(origin), to_model.transform_vector3(direction));
         let wetness = if dry { -1.0 } else { self.tools.wetness };
-        self.simulation.weather_mut().splash(&self.assets.mesh, o, d, self.tools.radius, wetness).is_some()
+        self.simulation.splash(&self.assets, o, d, self.tools.radius, wetness).is_some()
     }
 
     pub fn soak_all(&mut self) {
@@ -300,6 +305,9 @@ impl ViewerScene {
         if self.tools.raining {
             self.simulation.weather_mut().rain_for(&self.config.wetness, dt);
         }
+        if let Some(motion) = self.simulation.skinned_mut() {
+            motion.speed = self.config.animation.speed;
+        }
         self.simulation.advance(&self.assets, &self.config, dt);
     }
 
@@ -315,6 +323,7 @@ impl ViewerScene {
             || (c.dynamics.enabled && c.dynamics.wind.strength != 0.0)
             || (self.simulation.weather().mask().is_wet() && c.wetness.evaporation > 0.0)
             || !c.scenario.events.is_empty()
+            || self.simulation.skinned().is_some_and(|m| m.playing)
     }
 
     fn needs_new_assets(&self) -> bool {
@@ -328,6 +337,7 @@ impl ViewerScene {
             || a.torus != b.torus
             || a.unwrap != b.unwrap
             || a.output.msaa != b.output.msaa
+            || a.animation.clip != b.animation.clip
     }
 
     /// Renders the scene into the offscreen picture (waits for the GPU).

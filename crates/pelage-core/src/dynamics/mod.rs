@@ -8,10 +8,12 @@
 
 mod carry;
 mod simulation;
+mod skinned;
 mod wind;
 
 pub use carry::VertexCarry;
 pub use simulation::{FurSimulation, ManualMotion};
+pub use skinned::{rest_tips, SkinnedMotion};
 pub use wind::Gusts;
 
 use glam::Vec3;
@@ -173,12 +175,15 @@ struct StateBlock {
     v: Lanes3,
 }
 
-/// The fixed part of a block: face normal n, rest tip x relative to the rotation centre (fur lengths),
-/// and the gust coefficients.
+/// Where a block's strands stand: face normal n, rest tip x relative to the rotation centre (fur
+/// lengths), the gust coefficients, and the acceleration a deforming surface gives them (−p̈0/L0,
+/// fur lengths/s²; zero on a rigid mesh). Fixed for a rigid mesh; a skinned one updates n, x and a
+/// every frame (`StrandSystem::follow`).
 #[derive(Clone, Copy)]
 struct RestBlock {
     n: Lanes3,
     x: Lanes3,
+    a: Lanes3,
     gust: [Lanes; 2 * wind::WAVES],
 }
 
@@ -216,7 +221,8 @@ impl StrandSystem {
         let gusts = Gusts::new(wind, radius);
         let blocks = count.div_ceil(LANES);
         let zero = [[0.0; LANES]; 3];
-        let mut rest = vec![RestBlock { n: zero, x: zero, gust: [[0.0; LANES]; 2 * wind::WAVES] }; blocks];
+        let mut rest =
+            vec![RestBlock { n: zero, x: zero, a: zero, gust: [[0.0; LANES]; 2 * wind::WAVES] }; blocks];
         for (i, (&n, &x)) in normals.iter().zip(&rest_tips).enumerate() {
             let block = &mut rest[i / LANES];
             put(&mut block.n, i % LANES, n);
@@ -264,6 +270,28 @@ impl StrandSystem {
 
     pub fn time(&self) -> f32 {
         self.time
+    }
+
+    /// Per-strand root motion from a deforming surface (a skinned or morphing mesh): each strand's
+    /// rest tip p0 (mesh units), its face normal, and p0's acceleration (mesh units/s²), all in the
+    /// model frame. q stays the offset from the moving p0, so the strand feels −p̈0 as an inertial
+    /// force, and both constraints hold against the new normal from the next substep on. The
+    /// gusts keep the coefficients of the rest positions (wind varies over metres, limbs move less).
+    pub fn follow(
+        &mut self,
+        rest_tips: &[Vec3],
+        normals: &[Vec3],
+        accelerations: &[Vec3],
+        fur_length: f32,
+        centre: Vec3,
+    ) {
+        let l0 = fur_length.max(1e-12);
+        for i in 0..self.count.min(rest_tips.len()).min(normals.len()).min(accelerations.len()) {
+            let block = &mut self.rest[i / LANES];
+            put(&mut block.n, i % LANES, normals[i]);
+            put(&mut block.x, i % LANES, (rest_tips[i] - centre) / l0);
+            put(&mut block.a, i % LANES, -accelerations[i] / l0);
+        }
     }
 
     /// Sets one strand's state (tests and interactive tools); the constraints apply at the next step.
@@ -353,7 +381,8 @@ impl Kernel {
                 [s.q[0][i], s.q[1][i], s.q[2][i]],
                 [r.n[0][i], r.n[1][i], r.n[2][i]],
             );
-            let uniform = self.uniform.to_array();
+            let uniform =
+                [self.uniform.x + r.a[0][i], self.uniform.y + r.a[1][i], self.uniform.z + r.a[2][i]];
             let gust_wind = self.gust_wind.to_array();
             let mut q_next = [0.0; 3];
             let mut vel = [0.0; 3];

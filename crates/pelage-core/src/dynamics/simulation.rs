@@ -3,9 +3,11 @@
 
 use glam::{Mat4, Vec3};
 
-use super::{substeps, Forcing, StrandSystem, VertexCarry};
+use super::{substeps, Forcing, SkinnedMotion, StrandSystem, VertexCarry};
+use crate::animation::Surface;
 use crate::assets::FurAssets;
 use crate::config::Config;
+use crate::mesh::Mesh;
 use crate::scenario::{Motion, Pose};
 use crate::wetness::Weather;
 
@@ -19,6 +21,10 @@ pub struct FurSimulation {
     fur_length: f32,
     time: f32,
     weather: Weather,
+    /// The clip playing on a skinned or morphing mesh, and the mesh in its current pose (what
+    /// droplets hit).
+    skinned: Option<SkinnedMotion>,
+    posed: Option<Mesh>,
     /// Motion the application adds on top of the scenario.
     pub manual: ManualMotion,
 }
@@ -38,13 +44,24 @@ pub struct ManualMotion {
 }
 
 impl FurSimulation {
-    /// Fails only on a wetness image that cannot be read.
+    /// Fails on a wetness image that cannot be read and on a clip the mesh does not have.
     pub fn new(assets: &FurAssets, config: &Config) -> Result<FurSimulation, String> {
         let bounds = assets.bounds;
         let fur_length = assets.fur_length(config);
+        let mut strands = StrandSystem::new(&assets.mesh, fur_length, bounds.center(), &config.dynamics.wind);
+        let skinned = SkinnedMotion::new(&assets.mesh, &config.animation, fur_length)?;
+        if let Some(skinned) = &skinned {
+            skinned.start(&mut strands, bounds.center());
+        }
+        let mut posed = skinned.as_ref().map(|_| assets.mesh.clone());
+        if let (Some(mesh), Some(skinned)) = (&mut posed, &skinned) {
+            mesh.positions.clone_from(&skinned.surface().positions);
+        }
         Ok(FurSimulation {
             weather: Weather::new(assets, config)?,
-            strands: StrandSystem::new(&assets.mesh, fur_length, bounds.center(), &config.dynamics.wind),
+            skinned,
+            posed,
+            strands,
             carry: VertexCarry::new(&assets.mesh),
             tips: vec![[0.0; 3]; assets.mesh.positions.len()],
             centre: bounds.center(),
@@ -102,6 +119,13 @@ impl FurSimulation {
         if !(dt > 0.0) {
             return;
         }
+        if let Some(skinned) = &mut self.skinned {
+            skinned.advance_to(self.time + dt, &mut self.strands, self.centre);
+            if let Some(mesh) = &mut self.posed {
+                mesh.positions.clone_from(&skinned.surface().positions);
+            }
+            self.weather.surface_moved();
+        }
         let (count, h) = substeps(dt, config.dynamics.substep);
         for i in 0..count {
             let t = self.time + (i as f32 + 1.0) * h;
@@ -111,7 +135,8 @@ impl FurSimulation {
             }
         }
         let to_model = self.model_matrix(config).inverse();
-        self.weather.advance(assets, config, self.time, dt, to_model);
+        let mesh = self.posed.as_ref().unwrap_or(&assets.mesh);
+        self.weather.advance(mesh, config, self.time, dt, to_model);
         self.time += dt;
         self.update_tips();
     }
@@ -125,10 +150,53 @@ impl FurSimulation {
         &self.tips
     }
 
+    /// The deformed surface this frame, when a clip plays (the renderer draws it in place of the
+    /// rest pose).
+    pub fn surface(&self) -> Option<&Surface> {
+        self.skinned.as_ref().map(SkinnedMotion::surface)
+    }
+
+    /// The clip playing, if any.
+    pub fn skinned(&self) -> Option<&SkinnedMotion> {
+        self.skinned.as_ref()
+    }
+
+    pub fn skinned_mut(&mut self) -> Option<&mut SkinnedMotion> {
+        self.skinned.as_mut()
+    }
+
+    /// A droplet where the ray (model space) hits the surface as it stands now; the hit UV.
+    pub fn splash(
+        &mut self,
+        assets: &FurAssets,
+        origin: Vec3,
+        direction: Vec3,
+        radius: f32,
+        wetness: f32,
+    ) -> Option<glam::Vec2> {
+        let mesh = self.posed.as_ref().unwrap_or(&assets.mesh);
+        self.weather.splash(mesh, origin, direction, radius, wetness)
+    }
+
+    /// The mesh as it stands now: the posed copy while a clip plays, else the assets' own.
+    pub fn posed_mesh<'a>(&'a self, assets: &'a FurAssets) -> &'a Mesh {
+        self.posed.as_ref().unwrap_or(&assets.mesh)
+    }
+
+    /// Runs the scenario on to time `t` in frames of `frame` seconds: the still of a pose
+    /// (`pelage render --time`), with the fur as the motion up to it left it.
+    pub fn advance_to(&mut self, assets: &FurAssets, config: &Config, t: f32, frame: f32) {
+        while self.time + 1e-6 < t {
+            let dt = frame.min(t - self.time);
+            self.advance(assets, config, dt);
+        }
+    }
+
     /// The virtual strands as line segments in mesh space, (root, tip) for at most `most` evenly
     /// spread triangles: root at the centroid, tip p = p0 + (p − p0) — the white lines of the
     /// paper's Figure 4 (all 9,360 of the torus would paint it white).
     pub fn strand_lines(&self, mesh: &crate::Mesh, most: usize) -> Vec<[f32; 3]> {
+        let mesh = self.posed.as_ref().unwrap_or(mesh);
         let stride = self.strands.len().div_ceil(most.max(1)).max(1);
         let mut lines = Vec::with_capacity(self.strands.len() / stride * 2 + 2);
         let strands = crate::mesh::triangles(&mesh.indices).enumerate().take(self.strands.len());

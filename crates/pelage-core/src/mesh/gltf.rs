@@ -1,13 +1,15 @@
 //! glTF 2.0 (`.gltf` with external or embedded buffers, `.glb`): every triangle primitive of the
-//! default scene with its node transforms applied, UVs (set 0), normals, and the first primitive's
-//! base-colour texture as the fur colour.
+//! default scene in its rest pose (node transforms, skins and default morph weights applied), UVs
+//! (set 0), normals, the first primitive's base-colour texture as the fur colour, and the
+//! animation data as a [`Rig`] that poses the same positions at any clip time.
 
 use std::path::Path;
 
 use base64::Engine as _;
-use glam::{Mat3, Mat4, Vec2, Vec3};
+use glam::{Vec2, Vec3};
 
 use super::{MeshError, RawMesh};
+use crate::animation::{normal_matrix, pose_points, Rig};
 use crate::color_texture::ColorTexture;
 
 fn invalid(message: impl Into<String>) -> MeshError {
@@ -109,11 +111,14 @@ fn base_color(
     Ok(Some(ColorTexture { width: decoded.width(), height: decoded.height(), rgba: decoded.into_raw() }))
 }
 
+/// One triangle primitive as `node` places it: mesh-space positions and normals into the raw
+/// mesh, the rest (skin, morph targets, the node) into the rig, which poses them all at the end.
 fn add_primitive(
     raw: &mut RawMesh,
+    rig: &mut Rig,
+    node: &gltf::Node,
     primitive: &gltf::Primitive,
     buffers: &[Vec<u8>],
-    world: Mat4,
 ) -> Result<(), MeshError> {
     if primitive.mode() != gltf::mesh::Mode::Triangles {
         return Ok(());
@@ -141,11 +146,11 @@ fn add_primitive(
     if let Some(bad) = indices.iter().find(|&&i| i >= count) {
         return Err(invalid(format!("index {bad} is out of range ({count} vertices)")));
     }
+    super::gltf_rig::add_part(rig, node, primitive, buffers, (&positions, normals.as_deref()))?;
     let base = raw.positions.len() as u32;
-    let normal_matrix = Mat3::from_mat4(world).inverse().transpose();
-    raw.positions.extend(positions.iter().map(|&p| world.transform_point3(p)));
+    raw.positions.extend(&positions);
     if let Some(normals) = normals {
-        raw.normals.extend(normals.iter().map(|&n| (normal_matrix * n).normalize_or_zero()));
+        raw.normals.extend(normals);
     }
     let corners: Vec<u32> = indices.chunks_exact(3).flatten().map(|&i| base + i).collect();
     raw.position_indices.extend(&corners);
@@ -159,20 +164,38 @@ fn add_primitive(
     Ok(())
 }
 
-/// The node's meshes and its descendants', with their transforms: walked with a stack, not by
-/// recursion (a hostile file may nest thousands of levels; `check_json` bounds and un-cycles it).
-fn add_node(raw: &mut RawMesh, node: gltf::Node, buffers: &[Vec<u8>]) -> Result<(), MeshError> {
-    let mut stack = vec![(node, Mat4::IDENTITY)];
-    while let Some((node, parent)) = stack.pop() {
-        let world = parent * Mat4::from_cols_array_2d(&node.transform().matrix());
+/// The node's meshes and its descendants': walked with a stack, not by recursion (a hostile file
+/// may nest thousands of levels; `check_json` bounds and un-cycles it).
+fn add_node(
+    raw: &mut RawMesh,
+    rig: &mut Rig,
+    node: gltf::Node,
+    buffers: &[Vec<u8>],
+) -> Result<(), MeshError> {
+    let mut stack = vec![node];
+    while let Some(node) = stack.pop() {
         if let Some(mesh) = node.mesh() {
             for primitive in mesh.primitives() {
-                add_primitive(raw, &primitive, buffers, world)?;
+                add_primitive(raw, rig, &node, &primitive, buffers)?;
             }
         }
-        stack.extend(node.children().map(|child| (child, world)));
+        stack.extend(node.children());
     }
     Ok(())
+}
+
+/// Places every raw position (and normal, where all have one) where the rig's rest pose puts it:
+/// node transforms, skins and the default morph weights applied.
+fn pose_at_rest(raw: &mut RawMesh, rig: &Rig) {
+    let rest = pose_points(rig, &rig.rest_pose());
+    for (p, r) in raw.positions.iter_mut().zip(&rest) {
+        *p = r.position;
+    }
+    if raw.normals.len() == raw.positions.len() {
+        for (n, r) in raw.normals.iter_mut().zip(&rest) {
+            *n = (normal_matrix(r.linear) * (*n + r.normal_delta)).normalize_or_zero();
+        }
+    }
 }
 
 /// Parses a glTF or GLB file's default scene (or its first) into one raw mesh and its texture.
@@ -190,9 +213,11 @@ pub fn parse_gltf(bytes: &[u8], folder: &Path) -> Result<(RawMesh, Option<ColorT
         .or_else(|| document.scenes().next())
         .ok_or_else(|| invalid("glTF: no scene"))?;
     let mut raw = RawMesh::default();
+    let mut rig = super::gltf_rig::start_rig(&document, &buffers);
     for node in scene.nodes() {
-        add_node(&mut raw, node, &buffers)?;
+        add_node(&mut raw, &mut rig, node, &buffers)?;
     }
+    super::gltf_rig::add_clips(&mut rig, &document, &buffers)?;
     if raw.uv_indices.len() != raw.position_indices.len() {
         // Some primitives have no UVs: the whole mesh is unwrapped instead.
         raw.uvs.clear();
@@ -202,6 +227,10 @@ pub fn parse_gltf(bytes: &[u8], folder: &Path) -> Result<(RawMesh, Option<ColorT
         // Some primitives had normals and others not: compute them all instead.
         raw.normals.clear();
         raw.normal_indices.clear();
+    }
+    pose_at_rest(&mut raw, &rig);
+    if rig.is_animated() || !rig.skins.is_empty() || rig.morph_target_count() > 0 {
+        raw.rig = Some(std::sync::Arc::new(rig));
     }
     Ok((raw, base_color(&document, &buffers, folder)?))
 }

@@ -22,6 +22,8 @@ fn allowed(semantic: &str) -> Option<(&'static [Type], &'static [(ComponentType,
     use ComponentType::{F32, U16, U32, U8};
     const FLOAT: &[(ComponentType, bool)] = &[(F32, false)];
     const FLOAT_OR_UNORM: &[(ComponentType, bool)] = &[(F32, false), (U8, true), (U16, true)];
+    const SIGNED_OR_UNORM: &[(ComponentType, bool)] =
+        &[(F32, false), (ComponentType::I8, true), (U8, true), (ComponentType::I16, true), (U16, true)];
     Some(match semantic {
         "POSITION" | "NORMAL" => (&[Type::Vec3], FLOAT),
         "TANGENT" => (&[Type::Vec4], FLOAT),
@@ -34,6 +36,12 @@ fn allowed(semantic: &str) -> Option<(&'static [Type], &'static [(ComponentType,
         "POSITION delta" | "NORMAL delta" | "TANGENT delta" => {
             (&[Type::Vec3], &[(F32, false), (ComponentType::I8, true), (ComponentType::I16, true)])
         }
+        // Skins (§3.8) and animations (§3.11).
+        "inverse bind matrices" => (&[Type::Mat4], FLOAT),
+        "key times" => (&[Type::Scalar], FLOAT),
+        "translation" | "scale" => (&[Type::Vec3], FLOAT),
+        "rotation" => (&[Type::Vec4], SIGNED_OR_UNORM),
+        "weights" => (&[Type::Scalar], SIGNED_OR_UNORM),
         _ => return None,
     })
 }
@@ -192,8 +200,78 @@ fn check_nodes(root: &Root) -> Result<(), MeshError> {
     Ok(())
 }
 
+/// Skins name existing nodes as joints and bring one inverse bind matrix per joint; nodes name
+/// existing skins.
+fn check_skins(root: &Root) -> Result<(), MeshError> {
+    let nodes = root.nodes.len();
+    for (s, skin) in root.skins.iter().enumerate() {
+        if let Some(j) = skin.joints.iter().map(|j| j.value()).find(|&j| j >= nodes) {
+            return Err(invalid(format!("skin {s} lists joint node {j}, but there are {nodes} nodes")));
+        }
+        if skin.joints.is_empty() {
+            return Err(invalid(format!("skin {s} has no joints")));
+        }
+        if let Some(ibm) = skin.inverse_bind_matrices {
+            let user = format!("skin {s}");
+            check_accessor(root, ibm.value(), "inverse bind matrices", &user)?;
+            let count = root.accessors[ibm.value()].count.0;
+            if count as usize != skin.joints.len() {
+                return Err(invalid(format!(
+                    "skin {s}: {count} inverse bind matrices for {} joints (one each, glTF 2.0 §3.8)",
+                    skin.joints.len()
+                )));
+            }
+        }
+    }
+    for (n, node) in root.nodes.iter().enumerate() {
+        if let Some(s) = node.skin.map(|s| s.value()).filter(|&s| s >= root.skins.len()) {
+            return Err(invalid(format!("node {n} uses skin {s}, but there are {}", root.skins.len())));
+        }
+    }
+    Ok(())
+}
+
+/// Channels target existing nodes through existing samplers, whose accessors fit their property.
+fn check_animations(root: &Root) -> Result<(), MeshError> {
+    use gltf::json::animation::Property;
+    for (a, animation) in root.animations.iter().enumerate() {
+        for (c, channel) in animation.channels.iter().enumerate() {
+            let user = format!("animation {a} channel {c}");
+            let node = channel.target.node.value();
+            if node >= root.nodes.len() {
+                return Err(invalid(format!(
+                    "{user} targets node {node}, but there are {}",
+                    root.nodes.len()
+                )));
+            }
+            let s = channel.sampler.value();
+            let sampler = animation.samplers.get(s).ok_or_else(|| {
+                invalid(format!(
+                    "{user} uses sampler {s}, but the animation has {}",
+                    animation.samplers.len()
+                ))
+            })?;
+            let property = match channel.target.path {
+                Checked::Valid(Property::Translation) => "translation",
+                Checked::Valid(Property::Rotation) => "rotation",
+                Checked::Valid(Property::Scale) => "scale",
+                Checked::Valid(Property::MorphTargetWeights) => "weights",
+                Checked::Invalid => return Err(invalid(format!("{user}: unknown target path"))),
+            };
+            if matches!(sampler.interpolation, Checked::Invalid) {
+                return Err(invalid(format!("{user}: unknown interpolation")));
+            }
+            check_accessor(root, sampler.input.value(), "key times", &user)?;
+            check_accessor(root, sampler.output.value(), property, &user)?;
+        }
+    }
+    Ok(())
+}
+
 /// Everything above, on the document's JSON.
 pub fn check_json(root: &Root) -> Result<(), MeshError> {
     check_meshes(root)?;
-    check_nodes(root)
+    check_nodes(root)?;
+    check_skins(root)?;
+    check_animations(root)
 }

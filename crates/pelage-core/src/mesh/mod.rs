@@ -4,6 +4,7 @@
 mod frame;
 mod gltf;
 mod gltf_checks;
+mod gltf_rig;
 mod load;
 mod material;
 mod obj;
@@ -78,6 +79,8 @@ pub struct RawMesh {
     /// OBJ: the `mtllib` file and the first `usemtl` material, for the colour texture (`map_Kd`).
     pub material_library: Option<String>,
     pub material: Option<String>,
+    /// glTF: skins, morph targets and clips; `positions` are its rest pose, one per rig position.
+    pub rig: Option<std::sync::Arc<crate::animation::Rig>>,
 }
 
 /// A render-ready mesh: one vertex per distinct (position, UV) pair, so that UV seams are split,
@@ -102,6 +105,9 @@ pub struct Mesh {
     pub notes: Vec<String>,
     /// Set when the file had no UVs and they were unwrapped on load.
     pub unwrap_report: Option<UnwrapReport>,
+    /// The file's skins, morph targets and clips (glTF), posing `source_position`s; `positions`
+    /// hold its rest pose.
+    pub rig: Option<std::sync::Arc<crate::animation::Rig>>,
 }
 
 /// A material's colour texture: a file to read, or an image the mesh file carried.
@@ -160,6 +166,7 @@ impl Mesh {
             material_texture: None,
             notes: Vec::new(),
             unwrap_report: None,
+            rig: raw.rig.clone(),
         };
         let keep = proper_triangles(&raw);
         mesh.dropped_triangles = keep.iter().filter(|&&k| !k).count();

@@ -86,9 +86,22 @@ impl Weather {
         Some(hit.uv)
     }
 
-    /// The scenario's water events over (t, t + dt], then evaporation. `to_model` maps world points
-    /// at time t into the model frame (the object may have moved).
-    pub fn advance(&mut self, assets: &FurAssets, config: &Config, t: f32, dt: f32, to_model: glam::Mat4) {
+    /// The surface moved (a clip plays): the next splash builds its ray caster on the new pose.
+    pub fn surface_moved(&mut self) {
+        self.raycaster = None;
+    }
+
+    /// The scenario's water events over (t, t + dt], then evaporation; splashes land on `mesh` as
+    /// it stands. `to_model` maps world points at time t into the model frame (the object may have
+    /// moved).
+    pub fn advance(
+        &mut self,
+        mesh: &crate::mesh::Mesh,
+        config: &Config,
+        t: f32,
+        dt: f32,
+        to_model: glam::Mat4,
+    ) {
         let w = &config.wetness;
         let mut drying = w.evaporation;
         for event in &config.scenario.events {
@@ -111,7 +124,7 @@ impl Weather {
                         to_model.transform_point3(Vec3::from_array(origin)),
                         to_model.transform_point3(Vec3::from_array(toward)),
                     );
-                    self.splash(&assets.mesh, o, p - o, radius, wetness);
+                    self.splash(mesh, o, p - o, radius, wetness);
                 }
                 Event::Soak { at, wetness } if at >= t && at < t + dt => {
                     self.mask.soak(w.clump_radius, wetness, w.rain.seed)

@@ -1,0 +1,70 @@
+//! `pelage info`: the GPU adapter Pelage would use, or what a mesh file holds — triangles, UVs,
+//! material, skins, joints, morph targets and clips — read without unwrapping or rendering it.
+
+use std::path::PathBuf;
+
+use clap::Args;
+use pelage::core::mesh::{read_raw, Bounds, MaterialTexture};
+
+#[derive(Args)]
+pub struct InfoArgs {
+    /// A mesh file to describe (.obj, .obj.gz, .ply, .gltf, .glb); without one, the GPU adapter.
+    pub mesh: Option<PathBuf>,
+}
+
+pub fn run(args: InfoArgs) -> Result<(), String> {
+    let Some(path) = args.mesh else {
+        let ctx = pelage::GpuContext::headless().map_err(|e| e.to_string())?;
+        print!("{}", ctx.describe());
+        return Ok(());
+    };
+    let file = read_raw(&path).map_err(|e| e.to_string())?;
+    print!("{}", describe(&path.display().to_string(), &file));
+    Ok(())
+}
+
+fn describe(name: &str, file: &pelage::core::mesh::RawFile) -> String {
+    let raw = &file.raw;
+    let bounds = Bounds::of(&raw.positions);
+    let mut out = format!(
+        "{name}\n  triangles: {}\n  positions: {}\n  UVs: {}\n  normals: {}\n  bounds: {:.4?} .. {:.4?} (R = {:.4})\n",
+        raw.position_indices.len() / 3,
+        raw.positions.len(),
+        if raw.uv_indices.is_empty() { "none (unwrapped on load; `pelage unwrap` saves a copy)" } else { "from the file" },
+        if raw.normal_indices.is_empty() { "computed (angle-weighted)" } else { "from the file" },
+        bounds.min.to_array(),
+        bounds.max.to_array(),
+        bounds.radius(),
+    );
+    out += &format!(
+        "  material texture: {}\n",
+        match &file.texture {
+            None => "none".to_string(),
+            Some(MaterialTexture::File(path)) => path.display().to_string(),
+            Some(MaterialTexture::Image(image)) => format!("embedded {}×{} image", image.width, image.height),
+        }
+    );
+    let Some(rig) = raw.rig.as_deref() else {
+        out += "  skins: none\n  morph targets: none\n  clips: none\n";
+        return out;
+    };
+    let skins: Vec<String> = rig
+        .skins
+        .iter()
+        .enumerate()
+        .map(|(i, s)| {
+            format!("{} ({} joints)", s.name.clone().unwrap_or_else(|| format!("skin {i}")), s.joints.len())
+        })
+        .collect();
+    out += &format!(
+        "  skins: {}\n  joints: {}\n  morph targets: {}\n  clips: {}\n",
+        if skins.is_empty() { "none".into() } else { skins.join(", ") },
+        rig.joint_count(),
+        rig.morph_target_count(),
+        if rig.clips.is_empty() { "none".into() } else { rig.clips.len().to_string() }
+    );
+    for clip in &rig.clips {
+        out += &format!("    {:?}: {:.3} s, {} channels\n", clip.name, clip.duration, clip.channels.len());
+    }
+    out
+}

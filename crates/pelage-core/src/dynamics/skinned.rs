@@ -1,0 +1,158 @@
+//! A clip playing on a skinned or morphing mesh: the surface deformed once per frame (what the
+//! renderer draws), and each strand's root motion taken from it (SPEC "Strand dynamics": every
+//! strand is pushed by the motion of its own root).
+
+use std::sync::Arc;
+
+use glam::Vec3;
+
+use super::StrandSystem;
+use crate::animation::{clip_time, AnimationConfig, Deformer, Rig, Surface};
+use crate::mesh::{triangles, Mesh};
+
+pub struct SkinnedMotion {
+    deformer: Deformer,
+    clip: usize,
+    /// Playback: clip seconds per scenario second, whether the clip moves on, and the clip clock
+    /// (unwrapped; the pose loops it over the clip's duration).
+    pub speed: f32,
+    pub playing: bool,
+    clock: f32,
+    indices: Vec<u32>,
+    surface: Surface,
+    /// Each strand's rest tip p0 = centroid + L0·n (mesh units) at the last two frames, their
+    /// times, and the face normals of the latest.
+    previous: Option<(f32, Vec<Vec3>)>,
+    current: (f32, Vec<Vec3>),
+    normals: Vec<Vec3>,
+    fur_length: f32,
+}
+
+impl SkinnedMotion {
+    /// The motion `config.clip` asks for on `mesh`; none when it asks for no clip.
+    pub fn new(
+        mesh: &Mesh,
+        config: &AnimationConfig,
+        fur_length: f32,
+    ) -> Result<Option<SkinnedMotion>, String> {
+        let rig: Option<&Arc<Rig>> = mesh.rig.as_ref();
+        let (Some(clip), Some(rig)) = (config.clip_index(rig.map(|r| &**r))?, rig.cloned()) else {
+            return Ok(None);
+        };
+        let mut motion = SkinnedMotion {
+            deformer: Deformer::new(rig, mesh),
+            clip,
+            speed: config.speed,
+            playing: true,
+            clock: 0.0,
+            indices: mesh.indices.clone(),
+            surface: Surface::default(),
+            previous: None,
+            current: (0.0, Vec::new()),
+            normals: Vec::new(),
+            fur_length,
+        };
+        motion.pose(0.0, 0.0);
+        Ok(Some(motion))
+    }
+
+    /// The surface at the latest frame.
+    pub fn surface(&self) -> &Surface {
+        &self.surface
+    }
+
+    /// Seconds into the clip now (looped over its duration).
+    pub fn clip_seconds(&self) -> f32 {
+        clip_time(&self.deformer.rig().clips[self.clip], self.clock, 1.0)
+    }
+
+    pub fn duration(&self) -> f32 {
+        self.deformer.rig().clips[self.clip].duration
+    }
+
+    pub fn clip_name(&self) -> &str {
+        &self.deformer.rig().clips[self.clip].name
+    }
+
+    /// Jumps the clip to `seconds` (a scrubbed timeline); the fur feels the jump at the next step.
+    pub fn seek(&mut self, seconds: f32) {
+        self.clock = seconds;
+    }
+
+    /// Deforms the surface to clip clock `clock` at scenario time `t` and measures the strands'
+    /// rest tips there.
+    fn pose(&mut self, t: f32, clock: f32) {
+        let rig = self.deformer.rig();
+        let pose = rig.pose(Some(self.clip), clip_time(&rig.clips[self.clip], clock, 1.0));
+        self.deformer.deform(&pose, &mut self.surface);
+        let (tips, normals) = rest_tips(&self.surface.positions, &self.indices, self.fur_length);
+        self.current = (t, tips);
+        self.normals = normals;
+    }
+
+    /// Rest tips p0 at clip clock `clock` without changing the state.
+    fn tips_at(&self, clock: f32) -> Vec<Vec3> {
+        let rig = self.deformer.rig();
+        let mut surface = Surface::default();
+        self.deformer
+            .deform(&rig.pose(Some(self.clip), clip_time(&rig.clips[self.clip], clock, 1.0)), &mut surface);
+        rest_tips(&surface.positions, &self.indices, self.fur_length).0
+    }
+
+    /// The strands at the first frame: standing on the surface as it is at t = 0.
+    pub fn start(&self, strands: &mut StrandSystem, centre: Vec3) {
+        let still = vec![Vec3::ZERO; self.normals.len()];
+        strands.follow(&self.current.1, &self.normals, &still, self.fur_length, centre);
+    }
+
+    /// Moves the surface on to scenario time `t` and hands every strand its new normal, rest tip and
+    /// root acceleration, measured over the last three frames.
+    pub fn advance_to(&mut self, t: f32, strands: &mut StrandSystem, centre: Vec3) {
+        let t0 = self.current.0;
+        let dt = t - t0;
+        if !(dt > 0.0) {
+            return;
+        }
+        let step = if self.playing { dt * self.speed } else { 0.0 };
+        // The first frame extrapolates one frame back from the first step (zero root acceleration):
+        // the fur settled moving with the skin, and a non-looping clip's end is not its past.
+        let previous = match self.previous.take() {
+            Some(previous) => previous,
+            None => {
+                let ahead = self.tips_at(self.clock + step);
+                (t0 - dt, self.current.1.iter().zip(&ahead).map(|(now, next)| *now * 2.0 - *next).collect())
+            }
+        };
+        let p0 = std::mem::take(&mut self.current.1);
+        self.clock += step;
+        self.pose(t, self.clock);
+        let dt_before = (t0 - previous.0).max(1e-6);
+        let accelerations: Vec<Vec3> = self
+            .current
+            .1
+            .iter()
+            .zip(&p0)
+            .zip(&previous.1)
+            .map(|((next, now), before)| {
+                ((*next - *now) / dt - (*now - *before) / dt_before) * (2.0 / (dt + dt_before))
+            })
+            .collect();
+        strands.follow(&self.current.1, &self.normals, &accelerations, self.fur_length, centre);
+        self.previous = Some((t0, p0));
+    }
+}
+
+/// Per triangle: p0 = centroid + L0·n and the unit face normal n.
+pub fn rest_tips(positions: &[Vec3], indices: &[u32], fur_length: f32) -> (Vec<Vec3>, Vec<Vec3>) {
+    triangles(indices)
+        .map(|tri| {
+            let p = tri.map(|i| positions[i as usize]);
+            let n = (p[1] - p[0]).cross(p[2] - p[0]).try_normalize().unwrap_or(Vec3::Y);
+            ((p[0] + p[1] + p[2]) / 3.0 + n * fur_length, n)
+        })
+        .unzip()
+}
+
+#[cfg(test)]
+#[path = "skinned_tests.rs"]
+mod tests;
