@@ -6,6 +6,7 @@ mod measure;
 #[cfg(feature = "plot")]
 mod plot;
 mod report;
+mod skinned;
 
 use std::path::{Path, PathBuf};
 
@@ -60,6 +61,12 @@ pub struct BenchConfig {
     pub seconds: f32,
     /// Fur preset for every case (the full method's curls, rain and wind are set on top).
     pub preset: Option<PathBuf>,
+    /// Skinned rows: characters with their own clips, large meshes rigged here.
+    pub skinned: Vec<skinned::SkinnedModel>,
+}
+
+fn skinned_model(file: &str, clip: Option<&str>, bones: Option<u32>) -> skinned::SkinnedModel {
+    skinned::SkinnedModel { file: file.into(), clip: clip.map(Into::into), bones }
 }
 
 fn model(paper: &str, paper_triangles: u32, file: Option<&str>, paper_fps: [f32; 4]) -> BenchModel {
@@ -86,6 +93,10 @@ impl Default for BenchConfig {
             max_frames: 30,
             seconds: 3.0,
             preset: None,
+            skinned: vec![
+                skinned_model("wuson_skinned.glb", Some("Wuson_Run"), None),
+                skinned_model("spot_cc3.obj.gz", None, Some(4)),
+            ],
         }
     }
 }
@@ -99,6 +110,10 @@ impl BenchConfig {
             warmup_frames: 1,
             max_frames: 6,
             seconds: 1.0,
+            skinned: vec![
+                skinned_model("wuson_skinned.glb", Some("Wuson_Run"), None),
+                skinned_model("spot_cc1.obj", None, Some(4)),
+            ],
             ..BenchConfig::default()
         }
     }
@@ -169,9 +184,22 @@ pub fn run(args: BenchArgs) -> Result<(), String> {
     let summary = report::Summary::new(&results, &ctx.adapter_summary());
     print!("{}", summary.ratios_table());
     report::write_all(&args.output_dir, &results, &summary)?;
+    let mut rows = Vec::new();
+    for model in &bench.skinned {
+        rows.push(skinned::run_row(&ctx, &base, &bench, model, &args.models)?);
+    }
+    if !rows.is_empty() {
+        let table = skinned::table(&rows, &ctx.adapter_summary());
+        print!("{table}");
+        pelage::core::output::write_atomic(&args.output_dir.join("skinned.md"), table.as_bytes())
+            .map_err(|e| format!("{}: {e}", args.output_dir.display()))?;
+    }
     #[cfg(feature = "plot")]
     plot::write(&args.output_dir.join("fps_vs_triangles.png"), &results)?;
     let plot = if cfg!(feature = "plot") { " and fps_vs_triangles.png" } else { " (built without the plot)" };
-    println!("wrote results.md, results.csv, results.json{plot} to {}", args.output_dir.display());
+    println!(
+        "wrote results.md, results.csv, results.json, skinned.md{plot} to {}",
+        args.output_dir.display()
+    );
     Ok(())
 }

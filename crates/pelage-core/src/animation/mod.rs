@@ -3,10 +3,12 @@
 //! node hierarchy at a clip time ([`Rig::pose`]) and deforms the mesh into that pose
 //! ([`Deformer`]), once per frame — the base pass and every shell then read the same surface.
 
+mod bones;
 mod deform;
 mod player;
 mod sampler;
 
+pub use bones::rig_along_axis;
 pub use deform::{cofactor, normal_matrix, pose_points, Deformer, Posed, Surface};
 pub use player::{clip_time, AnimationConfig, NO_CLIP};
 pub use sampler::{slerp, Curve, Interpolation};

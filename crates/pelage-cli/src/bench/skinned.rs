@@ -1,0 +1,132 @@
+//! The benchmark's skinned rows: a character's own clip (Wuson) and a large shared mesh rigged
+//! here with a few bones. Deformation runs once per frame on the CPU (the reference path); its time
+//! and share of the whole frame — deformation, strand dynamics and drawing — are what is reported.
+
+use std::sync::Arc;
+use std::time::{Duration, Instant};
+
+use pelage::core::animation::{rig_along_axis, Deformer, Surface};
+use pelage::core::dynamics::FurSimulation;
+use pelage::{Config, FurAssets, GpuContext, Mesh, OffscreenRenderer};
+use serde::{Deserialize, Serialize};
+
+use super::BenchConfig;
+
+/// A skinned row: a file with its own clip, or (with `bones`) one rigged here.
+#[derive(Debug, Clone, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct SkinnedModel {
+    pub file: String,
+    /// The file's clip to play; absent with `bones` set.
+    pub clip: Option<String>,
+    /// Rig the mesh with this many bones along its longest axis and play their swing.
+    pub bones: Option<u32>,
+}
+
+pub struct SkinnedRow {
+    pub name: String,
+    pub triangles: usize,
+    pub joints: usize,
+    pub deform_ms: f64,
+    pub step_ms: f64,
+    pub frame_ms: f64,
+}
+
+impl SkinnedRow {
+    /// Deformation's share of the frame: deformation ÷ (strand step, which includes it, + draw).
+    pub fn share(&self) -> f64 {
+        self.deform_ms / (self.step_ms + self.frame_ms).max(1e-9)
+    }
+}
+
+fn median_ms(mut times: Vec<Duration>) -> f64 {
+    times.sort();
+    times.get(times.len() / 2).map_or(0.0, |d| d.as_secs_f64() * 1e3)
+}
+
+/// The mesh with its rig (the file's, or one made here) and the clip to play.
+fn rigged(model: &SkinnedModel, folder: &std::path::Path) -> Result<(Mesh, String), String> {
+    let path = folder.join(&model.file);
+    let mut mesh = Mesh::load(&path).map_err(|e| e.to_string())?;
+    if let Some(bones) = model.bones {
+        mesh.rig = Some(Arc::new(rig_along_axis(&mesh, bones as usize, 0.35)));
+        return Ok((mesh, "swing".into()));
+    }
+    let rig =
+        mesh.rig.as_ref().ok_or_else(|| format!("{}: has no rig; give `bones` to rig it", path.display()))?;
+    let clip = model.clip.clone().or_else(|| rig.clips.first().map(|c| c.name.clone()));
+    Ok((mesh, clip.ok_or_else(|| format!("{}: has no clips", path.display()))?))
+}
+
+pub fn run_row(
+    ctx: &GpuContext,
+    base: &Config,
+    bench: &BenchConfig,
+    model: &SkinnedModel,
+    folder: &std::path::Path,
+) -> Result<SkinnedRow, String> {
+    let (mesh, clip) = rigged(model, folder)?;
+    let mut config = base.clone();
+    config.animation.clip = Some(clip.clone());
+    let [width, height] = bench.resolutions.first().copied().unwrap_or([800, 600]);
+    (config.output.width, config.output.height, config.fur.layers) = (width, height, 16);
+    let assets = FurAssets::prepare(mesh, &config).map_err(|e| e.to_string())?;
+    let rig = assets.mesh.rig.clone().expect("rigged above");
+    let clip_index = rig.clip_index(&clip)?;
+    let deformer = Deformer::new(rig.clone(), &assets.mesh);
+    let offscreen = OffscreenRenderer::new(ctx, &assets, &config)?;
+    let mut simulation = FurSimulation::new(&assets, &config)?;
+    simulation.settle(&config);
+    let (mut deform, mut step, mut frame) = (Vec::new(), Vec::new(), Vec::new());
+    let mut surface = Surface::default();
+    let start = Instant::now();
+    for k in 0..bench.warmup_frames + bench.max_frames {
+        let t = k as f32 / 60.0;
+        let clock = Instant::now();
+        deformer
+            .deform(&rig.pose(Some(clip_index), t % rig.clips[clip_index].duration.max(1e-3)), &mut surface);
+        let deformed = clock.elapsed();
+        let clock = Instant::now();
+        simulation.advance(&assets, &config, 1.0 / 60.0);
+        let stepped = clock.elapsed();
+        let (wall, gpu) = offscreen.draw(ctx, &assets, &config, &mut simulation)?;
+        if k >= bench.warmup_frames {
+            deform.push(deformed);
+            step.push(stepped);
+            frame.push(gpu.unwrap_or(wall));
+        }
+        if k >= bench.warmup_frames + 3 && start.elapsed().as_secs_f32() > bench.seconds {
+            break;
+        }
+    }
+    Ok(SkinnedRow {
+        name: format!("{} ({clip})", model.file),
+        triangles: assets.mesh.triangle_count(),
+        joints: rig.joint_count(),
+        deform_ms: median_ms(deform),
+        step_ms: median_ms(step),
+        frame_ms: median_ms(frame),
+    })
+}
+
+/// The rows as a Markdown table.
+pub fn table(rows: &[SkinnedRow], adapter: &str) -> String {
+    let mut out = format!(
+        "\n## Skinned characters ({adapter}, 16 layers)\n\nDeformation is the CPU reference (skinning, morphing, frames carried), once per frame; \
+         the strand step includes it and the per-strand root motion. Medians over the timed frames.\n\n\
+         | mesh | triangles | joints | deformation ms | strand step ms | draw ms | deformation share |\n|---|---:|---:|---:|---:|---:|---:|\n"
+    );
+    for r in rows {
+        out += &format!(
+            "| {} | {} | {} | {:.2} | {:.2} | {:.1} | {:.1} % |\n",
+            r.name,
+            r.triangles,
+            r.joints,
+            r.deform_ms,
+            r.step_ms,
+            r.frame_ms,
+            100.0 * r.share()
+        );
+    }
+    out
+}
