@@ -181,3 +181,25 @@ fn a_mesh_that_fails_to_load_keeps_the_scene_and_shows_the_error() {
     std::fs::write(dir.join("typo.txt"), "jump 3\n").unwrap();
     assert_refused(&run(&["view", "--script", "typo.txt"]), "line 1", "a bad script");
 }
+
+#[test]
+fn a_clip_plays_in_the_viewer_and_the_rest_pose_holds_still() {
+    let dir = scratch("view-clip");
+    std::fs::write(dir.join("s.txt"), "frames 3\nscreenshot-scene a.png\nframes 9\nscreenshot-scene b.png\n")
+        .unwrap();
+    let x = Xvfb::start();
+    let wuson = shared_model("wuson_skinned.glb").display().to_string();
+    let shots = |clip: &str| {
+        let out = Command::new(env!("CARGO_BIN_EXE_pelage"))
+            .args(["view", &wuson, "--clip", clip, "--script", "s.txt", "--size", "640x400"])
+            .env("DISPLAY", &x.display)
+            .current_dir(&dir)
+            .output()
+            .unwrap();
+        ok(out);
+        mean_difference(rgba(&dir.join("a.png")).as_raw(), rgba(&dir.join("b.png")).as_raw())
+    };
+    let (running, resting) = (shots("Wuson_Run"), shots("none"));
+    assert!(running > 1.0, "the run cycle moves between the shots ({running:.2} levels)");
+    assert!(resting < 0.5 * running, "the rest pose only settles ({resting:.2} against {running:.2})");
+}

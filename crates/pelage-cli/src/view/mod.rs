@@ -47,6 +47,9 @@ pub struct ViewArgs {
     /// Window size in pixels, WIDTHxHEIGHT.
     #[arg(long, default_value = "1280x800", value_parser = parse_size)]
     pub size: [u32; 2],
+    /// The glTF clip to play; none = the rest pose [default: the file's first clip].
+    #[arg(long, value_name = "NAME")]
+    pub clip: Option<String>,
 }
 
 fn parse_size(text: &str) -> Result<[u32; 2], String> {
@@ -101,10 +104,13 @@ struct App {
 }
 
 pub fn run(args: ViewArgs) -> Result<(), String> {
-    let config = match &args.preset {
+    let mut config = match &args.preset {
         Some(path) => Config::load(path).map_err(|e| e.to_string())?,
         None => Config::default(),
     };
+    if args.clip.is_some() {
+        config.animation.clip = args.clip.clone();
+    }
     let player = match &args.script {
         Some(path) => {
             let text = std::fs::read_to_string(path).map_err(|e| format!("{}: {e}", path.display()))?;

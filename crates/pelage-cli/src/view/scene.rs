@@ -91,6 +91,11 @@ impl ViewerScene {
         config: Config,
         size: [u32; 2],
     ) -> Result<ViewerScene, String> {
+        let mut config = config;
+        if config.animation.clip.is_none() {
+            // A character opens moving: its first clip plays (the panel's picker has "none").
+            config.animation.clip = mesh.rig.as_ref().and_then(|r| r.clips.first()).map(|c| c.name.clone());
+        }
         let assets = FurAssets::prepare(mesh, &config).map_err(|e| e.to_string())?;
         let mut scene_config = config.clone();
         (scene_config.output.width, scene_config.output.height) = (size[0].max(1), size[1].max(1));
@@ -132,6 +137,11 @@ impl ViewerScene {
     /// Replaces the scene with a mesh (and configuration); on failure the current one stays and
     /// the error is kept for the window to show.
     pub fn open(&mut self, ctx: &GpuContext, mesh_path: Option<PathBuf>, config: Config) -> bool {
+        // Another mesh has other clips: it plays its own first one.
+        let config = Config {
+            animation: pelage::core::animation::AnimationConfig { clip: None, ..config.animation },
+            ..config
+        };
         let scene = ViewerScene::new(ctx, mesh_path, config, self.size());
         self.replace(scene)
     }

@@ -289,4 +289,31 @@ mod tests {
         let mean_x = sim.tips().iter().map(|t| t[0]).sum::<f32>() / sim.tips().len() as f32;
         assert!(mean_x < -1e-3 * assets.fur_length(&config), "{mean_x}");
     }
+
+    #[test]
+    fn droplets_land_on_the_posed_skin() {
+        let mut config = Config::default();
+        config.fur.texture.size = 16;
+        config.animation.clip = Some("Wuson_Run".into());
+        let path = concat!(env!("CARGO_MANIFEST_DIR"), "/../../../shared/models/wuson_skinned.glb");
+        let assets =
+            FurAssets::prepare(crate::Mesh::load(std::path::Path::new(path)).unwrap(), &config).unwrap();
+        let mut sim = FurSimulation::new(&assets, &config).unwrap();
+        sim.settle(&config);
+        sim.advance_to(&assets, &config, 0.3, 1.0 / 30.0);
+        let surface = sim.surface().expect("a clip plays").clone();
+        // The vertex the run carries farthest from where it rests.
+        let moved = |v: usize| (surface.positions[v] - assets.mesh.positions[v]).length();
+        let v = (0..surface.positions.len()).max_by(|&a, &b| moved(a).total_cmp(&moved(b))).unwrap();
+        let radius = assets.bounds.radius();
+        assert!(moved(v) > 0.1 * radius, "{}", moved(v));
+        let origin = surface.positions[v] + surface.normals[v] * 0.5 * radius;
+        let uv =
+            sim.splash(&assets, origin, -surface.normals[v], 0.02, 1.0).expect("the ray hits the posed foot");
+        assert!((uv - assets.mesh.uvs[v]).length() < 0.05, "hit {uv}, vertex at {}", assets.mesh.uvs[v]);
+        assert!(sim.weather().mask().is_wet());
+        // The rest pose is not where the foot is now: the same ray finds other fur, or none.
+        let rest = crate::mesh::raycast::Raycaster::new(&assets.mesh).cast(origin, -surface.normals[v]);
+        assert!(rest.is_none_or(|hit| (hit.uv - assets.mesh.uvs[v]).length() > 0.05));
+    }
 }
