@@ -27,8 +27,20 @@ paper_fps = [1.0, 1.0, 1.0, 1.0]
 #[test]
 fn a_tiny_benchmark_writes_every_output() {
     let dir = scratch("bench");
-    std::fs::write(dir.join("tiny.toml"), TINY).unwrap();
+    let skinned = format!(
+        "{TINY}\n[[skinned]]\nfile = {:?}\nclip = \"Wuson_Run\"\n\n[[skinned]]\nfile = \"not-there.glb\"\nbones = 2\n",
+        shared_model("wuson_skinned.glb").display().to_string()
+    );
+    std::fs::write(dir.join("tiny.toml"), skinned).unwrap();
     let out = ok(pelage(&["bench", "--config", "tiny.toml", "--output-dir", "r", "--models", "."], &dir));
+    let table = std::fs::read_to_string(dir.join("r/skinned.md")).unwrap();
+    assert!(
+        table.contains("| wuson_skinned.glb (Wuson_Run) | 3732 | 37 |")
+            || table.contains("wuson_skinned.glb (Wuson_Run) | 3732 | 37 |"),
+        "{table}"
+    );
+    assert!(!table.contains("not-there"), "a missing skinned mesh is skipped: {table}");
+    assert!(String::from_utf8_lossy(&out.stderr).contains("not-there.glb: not found"));
     let stdout = String::from_utf8_lossy(&out.stdout);
     assert!(stdout.contains("P1 full/plain") && !stdout.contains("t(64)/t(16)"), "{stdout}");
     for name in ["results.md", "results.csv", "results.json", "fps_vs_triangles.png"] {

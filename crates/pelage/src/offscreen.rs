@@ -8,6 +8,7 @@ use pelage_core::{Camera, Config, FurAssets};
 use crate::context::{supports_msaa4, GpuContext};
 use crate::error::RenderError;
 use crate::gpu_timer::GpuTimer;
+use crate::passes::DeformPass;
 use crate::passes::TargetDesc;
 use crate::readback::Readback;
 use crate::renderer::{FrameTarget, FurRenderer};
@@ -186,8 +187,17 @@ impl OffscreenRenderer {
         let out_of_memory = ctx.device.push_error_scope(wgpu::ErrorFilter::OutOfMemory);
         let invalid = ctx.device.push_error_scope(wgpu::ErrorFilter::Validation);
         let target = OffscreenTarget::new(&ctx.device, width, height, if msaa { 4 } else { 1 });
-        let renderer =
+        let mut renderer =
             FurRenderer::with_shading(&ctx.device, &ctx.queue, assets, target.target_desc(), shading);
+        // PELAGE_CPU_DEFORM=1 keeps the CPU reference (uploaded each frame) where compute exists.
+        if let Some(rig) = assets.mesh.rig.clone().filter(|_| DeformPass::supported(&ctx.adapter)) {
+            if std::env::var_os("PELAGE_CPU_DEFORM").is_none() {
+                renderer.enable_gpu_deformation(
+                    &ctx.device,
+                    &pelage_core::animation::Deformer::new(rig, &assets.mesh),
+                );
+            }
+        }
         if let Some(e) = pollster::block_on(invalid.pop()) {
             return Err(RenderError::Refused(e.to_string()));
         }
@@ -225,8 +235,12 @@ impl OffscreenRenderer {
         let model = simulation.model_matrix(config);
         self.renderer.update(&ctx.queue, assets, config, &self.camera, model);
         self.renderer.set_strands(&ctx.queue, simulation.tips());
-        if let Some(surface) = simulation.surface() {
-            self.renderer.set_surface(&ctx.queue, surface);
+        if let Some(motion) = simulation.skinned() {
+            if self.renderer.deforms_on_gpu() {
+                self.renderer.set_pose(&ctx.queue, motion.rig(), motion.pose());
+            } else {
+                self.renderer.set_surface(&ctx.queue, motion.surface());
+            }
         }
         if config.output.show_strands {
             self.renderer.set_strand_lines(

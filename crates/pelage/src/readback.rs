@@ -57,3 +57,30 @@ impl Readback {
         Ok(out)
     }
 }
+
+/// A whole buffer's contents as f32s (it needs COPY_SRC): copied, waited for, mapped.
+pub fn read_buffer(
+    device: &wgpu::Device,
+    queue: &wgpu::Queue,
+    buffer: &wgpu::Buffer,
+) -> Result<Vec<f32>, crate::error::RenderError> {
+    use crate::error::RenderError;
+    let staging = device.create_buffer(&wgpu::BufferDescriptor {
+        label: Some("pelage buffer read-back"),
+        size: buffer.size(),
+        usage: wgpu::BufferUsages::MAP_READ | wgpu::BufferUsages::COPY_DST,
+        mapped_at_creation: false,
+    });
+    let mut encoder = device.create_command_encoder(&Default::default());
+    encoder.copy_buffer_to_buffer(buffer, 0, &staging, 0, buffer.size());
+    queue.submit([encoder.finish()]);
+    let slice = staging.slice(..);
+    slice.map_async(wgpu::MapMode::Read, |_| {});
+    device
+        .poll(wgpu::PollType::wait_indefinitely())
+        .map_err(|e| RenderError::DeviceLost { doing: "reading back", detail: e.to_string() })?;
+    let out = bytemuck::cast_slice(&slice.get_mapped_range().map_err(|e| RenderError::Map(e.to_string()))?)
+        .to_vec();
+    staging.unmap();
+    Ok(out)
+}

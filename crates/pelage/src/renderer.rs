@@ -5,7 +5,7 @@ use glam::{Mat4, Vec3};
 use pelage_core::wetness::WetnessMask;
 use pelage_core::{Camera, Config, FurAssets};
 
-use crate::passes::{MeshPass, StrandLinesPass, TargetDesc, BASE_PASS, SHELL_PASS};
+use crate::passes::{DeformPass, MeshPass, StrandLinesPass, TargetDesc, BASE_PASS, SHELL_PASS};
 use crate::resources::FurResources;
 use crate::uniforms::{
     clump_test_code, contraction_code, control_point_code, FurUniforms, ShellShading, ViewUniforms,
@@ -16,6 +16,10 @@ pub struct FurRenderer {
     base: MeshPass,
     shells: MeshPass,
     strand_lines: StrandLinesPass,
+    /// Skins and morphs the mesh on the GPU when its rig plays and compute is there
+    /// (`enable_gpu_deformation`); whether a pose was set, so `encode` runs it.
+    deform: Option<DeformPass>,
+    posed: std::sync::atomic::AtomicBool,
     target: TargetDesc,
 }
 
@@ -97,7 +101,7 @@ impl FurRenderer {
         let base = MeshPass::new(device, &resources, target, &BASE_PASS, None);
         let shells = MeshPass::new(device, &resources, target, &SHELL_PASS, Some(shading));
         let strand_lines = StrandLinesPass::new(device, &resources, target);
-        FurRenderer { resources, base, shells, strand_lines, target }
+        FurRenderer { resources, base, shells, strand_lines, deform: None, posed: Default::default(), target }
     }
 
     pub fn target(&self) -> TargetDesc {
@@ -157,6 +161,47 @@ impl FurRenderer {
         queue.write_buffer(&self.resources.strand_buffer, 0, bytemuck::cast_slice(tips));
     }
 
+    /// Deforms the mesh on the GPU from now on (a compute pass before the base pass): `set_pose`
+    /// then replaces `set_surface`. The caller checks `DeformPass::supported` first.
+    pub fn enable_gpu_deformation(
+        &mut self,
+        device: &wgpu::Device,
+        deformer: &pelage_core::animation::Deformer,
+    ) {
+        self.deform = Some(DeformPass::new(device, deformer, &self.resources.vertex_buffer));
+    }
+
+    pub fn deforms_on_gpu(&self) -> bool {
+        self.deform.is_some()
+    }
+
+    /// Records the deformation pass alone (the benchmark times it); false without one.
+    pub fn encode_deformation(&self, encoder: &mut wgpu::CommandEncoder) -> bool {
+        self.deform.as_ref().inspect(|d| d.encode(encoder)).is_some()
+    }
+
+    /// This frame's pose for the GPU deformation (`enable_gpu_deformation` first; ignored without).
+    pub fn set_pose(
+        &self,
+        queue: &wgpu::Queue,
+        rig: &pelage_core::animation::Rig,
+        pose: &pelage_core::animation::Pose,
+    ) {
+        if let Some(deform) = &self.deform {
+            deform.set_pose(queue, rig, pose);
+            self.posed.store(true, std::sync::atomic::Ordering::Relaxed);
+        }
+    }
+
+    /// The mesh vertex buffer as the passes read it (tests hold the GPU deformation to the CPU's).
+    pub fn read_vertices(
+        &self,
+        device: &wgpu::Device,
+        queue: &wgpu::Queue,
+    ) -> Result<Vec<f32>, crate::RenderError> {
+        crate::readback::read_buffer(device, queue, &self.resources.vertex_buffer)
+    }
+
     /// Uploads this frame's deformed surface (a skinned or morphing mesh's pose,
     /// `FurSimulation::surface`); without one the rest pose stays.
     pub fn set_surface(&self, queue: &wgpu::Queue, surface: &pelage_core::animation::Surface) {
@@ -178,6 +223,11 @@ impl FurRenderer {
         config: &Config,
         timestamps: Option<wgpu::RenderPassTimestampWrites>,
     ) {
+        if let Some(deform) =
+            self.deform.as_ref().filter(|_| self.posed.load(std::sync::atomic::Ordering::Relaxed))
+        {
+            deform.encode(encoder);
+        }
         let [r, g, b] = config.shading.background.map(srgb_to_linear);
         let mut pass = encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
             label: Some("pelage fur"),

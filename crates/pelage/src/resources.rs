@@ -127,8 +127,11 @@ impl FurResources {
         };
         use wgpu::BufferUsages as U;
         let rest_vertices = mesh_vertices(mesh);
-        let vertex_buffer =
-            buffer("pelage mesh", bytemuck::cast_slice(&rest_vertices), U::VERTEX | U::COPY_DST);
+        let vertex_buffer = buffer(
+            "pelage mesh",
+            bytemuck::cast_slice(&rest_vertices),
+            U::VERTEX | U::COPY_DST | U::COPY_SRC | U::STORAGE,
+        );
         let strands = vec![StrandVertex::default(); mesh.positions.len()];
         let strand_buffer = buffer("pelage strands", bytemuck::cast_slice(&strands), U::VERTEX | U::COPY_DST);
         let index_buffer = buffer("pelage indices", bytemuck::cast_slice(&mesh.indices), U::INDEX);

@@ -170,6 +170,27 @@ gpu_struct! {
 }
 
 gpu_struct! {
+    /// One raw position of a rig, for the deformation pass (`DeformTables`' `PointEntry`).
+    DeformPoint {
+        position: [f32; 4],
+        joints: [u32; 8],
+        weights: [f32; 8],
+        /// First delta triple, stride between targets, target count, first weight.
+        morph: [u32; 4],
+    }
+}
+
+gpu_struct! {
+    /// The deformation pass' sizes.
+    DeformParams {
+        vertex_count: u32,
+        floats_per_vertex: u32,
+        _pad0: u32,
+        _pad1: u32,
+    }
+}
+
+gpu_struct! {
     /// Per-vertex strand state (vertex buffer 1), rewritten once per frame by the dynamics.
     StrandVertex {
         /// p − p0 in mesh units.

@@ -97,3 +97,19 @@ fn vertex_attributes_match_the_structs() {
         assert_eq!(wgsl, rust, "{name}: WGSL @locations (left) vs the Rust attribute list (right)");
     }
 }
+
+#[test]
+fn the_deformation_pass_validates_and_its_structs_match_rust() {
+    // The compute pass stands alone: it needs none of the constants or common functions.
+    let module = naga::front::wgsl::parse_str(pelage::passes::DEFORM_WGSL)
+        .unwrap_or_else(|e| panic!("deform.wgsl: {}", e.emit_to_string(pelage::passes::DEFORM_WGSL)));
+    naga::valid::Validator::new(naga::valid::ValidationFlags::all(), naga::valid::Capabilities::empty())
+        .validate(&module)
+        .unwrap_or_else(|e| panic!("deform.wgsl does not validate: {e:?}"));
+    assert_same_layout(&module, "DeformPoint", std::mem::size_of::<DeformPoint>(), DeformPoint::FIELDS);
+    assert_same_layout(&module, "DeformParams", std::mem::size_of::<DeformParams>(), DeformParams::FIELDS);
+    // The shader writes 16 floats per vertex, position first, then normal, tangent, bitangent.
+    assert_eq!(std::mem::size_of::<MeshVertex>(), 64);
+    let order: Vec<&str> = MeshVertex::FIELDS.iter().take(4).map(|f| f.0).collect();
+    assert_eq!(order, ["position", "normal", "tangent", "bitangent"]);
+}

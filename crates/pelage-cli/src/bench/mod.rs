@@ -186,6 +186,10 @@ pub fn run(args: BenchArgs) -> Result<(), String> {
     report::write_all(&args.output_dir, &results, &summary)?;
     let mut rows = Vec::new();
     for model in &bench.skinned {
+        if !args.models.join(&model.file).is_file() {
+            eprintln!("note: skinned row {}: not found in {}; skipped", model.file, args.models.display());
+            continue;
+        }
         rows.push(skinned::run_row(&ctx, &base, &bench, model, &args.models)?);
     }
     if !rows.is_empty() {

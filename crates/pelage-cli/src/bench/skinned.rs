@@ -28,12 +28,14 @@ pub struct SkinnedRow {
     pub triangles: usize,
     pub joints: usize,
     pub deform_ms: f64,
+    /// The GPU pass, submitted alone and waited for (none where compute is missing).
+    pub gpu_deform_ms: Option<f64>,
     pub step_ms: f64,
     pub frame_ms: f64,
 }
 
 impl SkinnedRow {
-    /// Deformation's share of the frame: deformation ÷ (strand step, which includes it, + draw).
+    /// The CPU deformation's share of the frame: it ÷ (strand step, which includes it, + draw).
     pub fn share(&self) -> f64 {
         self.deform_ms / (self.step_ms + self.frame_ms).max(1e-9)
     }
@@ -77,7 +79,7 @@ pub fn run_row(
     let offscreen = OffscreenRenderer::new(ctx, &assets, &config)?;
     let mut simulation = FurSimulation::new(&assets, &config)?;
     simulation.settle(&config);
-    let (mut deform, mut step, mut frame) = (Vec::new(), Vec::new(), Vec::new());
+    let (mut deform, mut gpu_deform, mut step, mut frame) = (Vec::new(), Vec::new(), Vec::new(), Vec::new());
     let mut surface = Surface::default();
     let start = Instant::now();
     for k in 0..bench.warmup_frames + bench.max_frames {
@@ -90,6 +92,15 @@ pub fn run_row(
         simulation.advance(&assets, &config, 1.0 / 60.0);
         let stepped = clock.elapsed();
         let (wall, gpu) = offscreen.draw(ctx, &assets, &config, &mut simulation)?;
+        let clock = Instant::now();
+        let mut encoder = ctx.device.create_command_encoder(&Default::default());
+        if offscreen.renderer.encode_deformation(&mut encoder) {
+            ctx.queue.submit([encoder.finish()]);
+            ctx.device.poll(wgpu::PollType::wait_indefinitely()).map_err(|e| e.to_string())?;
+            if k >= bench.warmup_frames {
+                gpu_deform.push(clock.elapsed());
+            }
+        }
         if k >= bench.warmup_frames {
             deform.push(deformed);
             step.push(stepped);
@@ -104,6 +115,7 @@ pub fn run_row(
         triangles: assets.mesh.triangle_count(),
         joints: rig.joint_count(),
         deform_ms: median_ms(deform),
+        gpu_deform_ms: (!gpu_deform.is_empty()).then(|| median_ms(gpu_deform)),
         step_ms: median_ms(step),
         frame_ms: median_ms(frame),
     })
@@ -112,20 +124,24 @@ pub fn run_row(
 /// The rows as a Markdown table.
 pub fn table(rows: &[SkinnedRow], adapter: &str) -> String {
     let mut out = format!(
-        "\n## Skinned characters ({adapter}, 16 layers)\n\nDeformation is the CPU reference (skinning, morphing, frames carried), once per frame; \
-         the strand step includes it and the per-strand root motion. Medians over the timed frames.\n\n\
-         | mesh | triangles | joints | deformation ms | strand step ms | draw ms | deformation share |\n|---|---:|---:|---:|---:|---:|---:|\n"
+        "\n## Skinned characters ({adapter}, 16 layers)\n\nCPU deformation: the reference (skinning, morphing, frames carried), which the strand step \
+         runs once per frame for the strands' roots (it includes it). GPU pass: the compute pass that deforms the vertex buffer, \
+         submitted alone and waited for (its share is of the draw plus it). Medians over the timed frames.\n\n\
+         | mesh | triangles | joints | CPU deformation ms | GPU pass ms | strand step ms | draw ms | CPU share | GPU share |\n|---|---:|---:|---:|---:|---:|---:|---:|---:|\n"
     );
     for r in rows {
         out += &format!(
-            "| {} | {} | {} | {:.2} | {:.2} | {:.1} | {:.1} % |\n",
+            "| {} | {} | {} | {:.2} | {} | {:.2} | {:.1} | {:.1} % | {} |\n",
             r.name,
             r.triangles,
             r.joints,
             r.deform_ms,
+            r.gpu_deform_ms.map_or("none".into(), |ms| format!("{ms:.2}")),
             r.step_ms,
             r.frame_ms,
-            100.0 * r.share()
+            100.0 * r.share(),
+            r.gpu_deform_ms
+                .map_or("—".into(), |ms| format!("{:.1} %", 100.0 * ms / (r.frame_ms + ms).max(1e-9)))
         );
     }
     out

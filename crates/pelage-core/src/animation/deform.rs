@@ -137,6 +137,12 @@ impl Deformer {
         &self.rig
     }
 
+    /// Per render vertex: the rest normal and tangent brought to mesh space (less the rest pose's
+    /// morph deltas), the bitangent's handedness, and the raw position it deforms with.
+    pub fn rest_frames(&self) -> (&[Vec3], &[Vec3], &[f32], &[u32]) {
+        (&self.normals, &self.tangents, &self.handedness, &self.source)
+    }
+
     /// The mesh in `pose`, into `out` (resized to the vertex count).
     pub fn deform(&self, pose: &Pose, out: &mut Surface) {
         let posed = pose_points(&self.rig, pose);

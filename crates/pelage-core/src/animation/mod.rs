@@ -7,11 +7,13 @@ mod bones;
 mod deform;
 mod player;
 mod sampler;
+mod tables;
 
 pub use bones::rig_along_axis;
 pub use deform::{cofactor, normal_matrix, pose_points, Deformer, Posed, Surface};
 pub use player::{clip_time, AnimationConfig, NO_CLIP};
 pub use sampler::{slerp, Curve, Interpolation};
+pub use tables::{evaluate_point, tables_error, DeformTables, PointEntry};
 
 use glam::{Mat4, Quat, Vec3};
 

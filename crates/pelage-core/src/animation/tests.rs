@@ -351,3 +351,19 @@ fn the_deformer_at_the_rest_pose_gives_back_the_loaded_frames_and_keeps_seams_we
     }
     assert!(worst(&surface.positions, &mesh.positions) > 0.1);
 }
+
+#[test]
+fn the_gpu_tables_deform_like_the_reference() {
+    for name in ["wuson_skinned.glb", "gltf/AnimatedMorphCube.gltf", "gltf/simple_skin.gltf"] {
+        let bytes = std::fs::read(model(name)).unwrap();
+        let (raw, _) = parse_gltf(&bytes, &model(name).parent().unwrap().to_path_buf()).unwrap();
+        let rig = raw.rig.unwrap();
+        let mesh = crate::Mesh::load(&model(name)).unwrap();
+        let tables = DeformTables::new(&Deformer::new(rig.clone(), &mesh));
+        assert_eq!(tables.rest_frames.len(), 2 * mesh.positions.len());
+        for t in [0.0, 0.3, 0.77] {
+            let error = tables_error(&rig, &tables, &rig.pose(Some(0), t));
+            assert!(error < 1e-4, "{name} at {t}: {error}");
+        }
+    }
+}

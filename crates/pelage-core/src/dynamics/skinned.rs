@@ -7,7 +7,7 @@ use std::sync::Arc;
 use glam::Vec3;
 
 use super::StrandSystem;
-use crate::animation::{clip_time, AnimationConfig, Deformer, Rig, Surface};
+use crate::animation::{clip_time, AnimationConfig, Deformer, Pose, Rig, Surface};
 use crate::mesh::{triangles, Mesh};
 
 pub struct SkinnedMotion {
@@ -20,6 +20,8 @@ pub struct SkinnedMotion {
     clock: f32,
     indices: Vec<u32>,
     surface: Surface,
+    /// The pose the surface is in (what a GPU deformation pass is given).
+    pose: Pose,
     /// Each strand's rest tip p0 = centroid + L0·n (mesh units) at the last two frames, their
     /// times, and the face normals of the latest.
     previous: Option<(f32, Vec<Vec3>)>,
@@ -39,6 +41,7 @@ impl SkinnedMotion {
         let (Some(clip), Some(rig)) = (config.clip_index(rig.map(|r| &**r))?, rig.cloned()) else {
             return Ok(None);
         };
+        let rest = rig.rest_pose();
         let mut motion = SkinnedMotion {
             deformer: Deformer::new(rig, mesh),
             clip,
@@ -47,18 +50,28 @@ impl SkinnedMotion {
             clock: 0.0,
             indices: mesh.indices.clone(),
             surface: Surface::default(),
+            pose: rest,
             previous: None,
             current: (0.0, Vec::new()),
             normals: Vec::new(),
             fur_length,
         };
-        motion.pose(0.0, 0.0);
+        motion.pose_at(0.0, 0.0);
         Ok(Some(motion))
     }
 
     /// The surface at the latest frame.
     pub fn surface(&self) -> &Surface {
         &self.surface
+    }
+
+    /// The pose of the latest frame, and the rig it poses.
+    pub fn pose(&self) -> &Pose {
+        &self.pose
+    }
+
+    pub fn rig(&self) -> &Rig {
+        self.deformer.rig()
     }
 
     /// Seconds into the clip now (looped over its duration).
@@ -81,10 +94,10 @@ impl SkinnedMotion {
 
     /// Deforms the surface to clip clock `clock` at scenario time `t` and measures the strands'
     /// rest tips there.
-    fn pose(&mut self, t: f32, clock: f32) {
+    fn pose_at(&mut self, t: f32, clock: f32) {
         let rig = self.deformer.rig();
-        let pose = rig.pose(Some(self.clip), clip_time(&rig.clips[self.clip], clock, 1.0));
-        self.deformer.deform(&pose, &mut self.surface);
+        self.pose = rig.pose(Some(self.clip), clip_time(&rig.clips[self.clip], clock, 1.0));
+        self.deformer.deform(&self.pose, &mut self.surface);
         let (tips, normals) = rest_tips(&self.surface.positions, &self.indices, self.fur_length);
         self.current = (t, tips);
         self.normals = normals;
@@ -125,7 +138,7 @@ impl SkinnedMotion {
         };
         let p0 = std::mem::take(&mut self.current.1);
         self.clock += step;
-        self.pose(t, self.clock);
+        self.pose_at(t, self.clock);
         let dt_before = (t0 - previous.0).max(1e-6);
         let accelerations: Vec<Vec3> = self
             .current

@@ -1,10 +1,12 @@
 //! The render passes. Each owns its pipeline; all share `FurResources`' bind group.
 
 mod base;
+mod deform;
 mod shells;
 mod strands;
 
 pub use base::BASE_PASS;
+pub use deform::{DeformPass, DEFORM_WGSL};
 pub use shells::SHELL_PASS;
 pub use strands::{StrandLinesPass, STRANDS_SHOWN, STRAND_LINES_PASS};
 
