@@ -128,7 +128,7 @@ pub struct Pose {
 }
 
 impl Rig {
-    /// Whether anything here moves: a clip, a skin or a morph target.
+    /// Whether the file brings clips to play.
     pub fn is_animated(&self) -> bool {
         !self.clips.is_empty()
     }

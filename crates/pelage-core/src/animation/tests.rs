@@ -268,31 +268,29 @@ fn broken_skins_and_animations_are_refused_with_one_line_naming_the_problem() {
     }
 }
 
-#[test]
-fn a_nan_key_time_is_refused() {
+/// Why simple_skin.gltf is refused once `patch` has changed the bytes of its buffer `buffer`.
+fn refusal_with_patched_buffer(buffer: usize, patch: impl Fn(&mut Vec<u8>)) -> String {
     use base64::Engine as _;
     let text = std::fs::read_to_string(model("gltf/simple_skin.gltf")).unwrap();
     let engine = base64::engine::general_purpose::STANDARD;
-    // Buffer 3 holds the 12 key times, then the rotations.
-    let uri = text.split("data:application/gltf-buffer;base64,").nth(4).unwrap();
+    let uri = text.split("data:application/gltf-buffer;base64,").nth(buffer + 1).unwrap();
     let uri = &uri[..uri.find('"').unwrap()];
     let mut data = engine.decode(uri).unwrap();
-    data[4..8].copy_from_slice(&f32::NAN.to_le_bytes());
-    let message = refusal(&text.replace(uri, &engine.encode(&data)));
+    patch(&mut data);
+    refusal(&text.replace(uri, &engine.encode(&data)))
+}
+
+#[test]
+fn a_nan_key_time_is_refused() {
+    // Buffer 3 holds the 12 key times, then the rotations.
+    let message = refusal_with_patched_buffer(3, |data| data[4..8].copy_from_slice(&f32::NAN.to_le_bytes()));
     assert!(message.contains("key time 1 is not a finite number"), "{message}");
 }
 
 #[test]
 fn all_zero_weights_name_the_mesh() {
-    use base64::Engine as _;
-    let text = std::fs::read_to_string(model("gltf/simple_skin.gltf")).unwrap();
-    let engine = base64::engine::general_purpose::STANDARD;
     // Buffer 1: joints (10 × 8 bytes), then the weights (10 × 16 bytes) from byte 160.
-    let uri = text.split("data:application/gltf-buffer;base64,").nth(2).unwrap();
-    let uri = &uri[..uri.find('"').unwrap()];
-    let mut data = engine.decode(uri).unwrap();
-    data[160 + 3 * 16..160 + 4 * 16].fill(0);
-    let message = refusal(&text.replace(uri, &engine.encode(&data)));
+    let message = refusal_with_patched_buffer(1, |data| data[160 + 3 * 16..160 + 4 * 16].fill(0));
     assert!(message.contains("mesh 0 vertex 3 has all joint weights zero"), "{message}");
 }
 

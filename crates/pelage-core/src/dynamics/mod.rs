@@ -7,11 +7,13 @@
 //! strand): unconditionally stable, and it never adds energy.
 
 mod carry;
+mod forcing;
 mod simulation;
 mod skinned;
 mod wind;
 
 pub use carry::VertexCarry;
+pub use forcing::Forcing;
 pub use simulation::{FurSimulation, ManualMotion};
 pub use skinned::{rest_tips, SkinnedMotion};
 pub use wind::Gusts;
@@ -21,7 +23,6 @@ use rayon::prelude::*;
 use serde::{Deserialize, Serialize};
 
 use crate::mesh::{triangles, Mesh};
-use crate::scenario::Motion;
 
 /// Accelerations are in fur lengths per second², so one setting bends fur alike on any mesh scale.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -97,68 +98,6 @@ pub fn substeps(dt: f32, substep: f32) -> (usize, f32) {
     }
     let count = (dt / substep.max(1e-5)).ceil().clamp(1.0, 240.0) as usize;
     (count, dt / count as f32)
-}
-
-/// What pushes the strands during one step, already in the model frame and in fur lengths.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct Forcing {
-    /// Uniform acceleration: gravity, steady wind / m, minus the frame's linear acceleration.
-    pub uniform: Vec3,
-    /// Wind force direction × strength / m that gusts modulate.
-    pub gust_wind: Vec3,
-    /// Gust amplitude (0 = none).
-    pub gusts: f32,
-    pub angular_velocity: Vec3,
-    pub angular_acceleration: Vec3,
-    /// Seconds, for the gusts' phase.
-    pub time: f32,
-}
-
-impl Forcing {
-    pub const NONE: Forcing = Forcing {
-        uniform: Vec3::ZERO,
-        gust_wind: Vec3::ZERO,
-        gusts: 0.0,
-        angular_velocity: Vec3::ZERO,
-        angular_acceleration: Vec3::ZERO,
-        time: 0.0,
-    };
-
-    /// Every force on — gravity, gusty wind, spin and spin-up: the load the benchmarks time.
-    pub fn benchmark() -> Forcing {
-        Forcing {
-            uniform: Vec3::new(0.0, -9.81, 0.0),
-            gust_wind: Vec3::new(20.0, 0.0, 0.0),
-            gusts: 0.5,
-            angular_velocity: Vec3::new(0.0, 3.0, 0.0),
-            angular_acceleration: Vec3::new(0.0, 1.0, 0.0),
-            time: 0.0,
-        }
-    }
-
-    /// Gravity, wind (world, force) and the motion's inertial terms, brought into the model frame.
-    pub fn new(
-        config: &DynamicsConfig,
-        extra_wind: Vec3,
-        extra_gusts: f32,
-        motion: &Motion,
-        fur_length: f32,
-        time: f32,
-    ) -> Forcing {
-        let to_model = motion.rotation.transpose();
-        let wind =
-            Vec3::from_array(config.wind.direction).normalize_or_zero() * config.wind.strength + extra_wind;
-        let wind_model = to_model * wind / config.mass;
-        let frame = motion.linear_acceleration / fur_length.max(1e-12);
-        Forcing {
-            uniform: to_model * Vec3::from_array(config.gravity) + wind_model - frame,
-            gust_wind: wind_model,
-            gusts: config.wind.gusts.max(extra_gusts),
-            angular_velocity: motion.angular_velocity,
-            angular_acceleration: motion.angular_acceleration,
-            time,
-        }
-    }
 }
 
 /// Strands per block. State is stored as blocks of this many lanes per component (AoSoA), so the

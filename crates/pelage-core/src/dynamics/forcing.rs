@@ -1,0 +1,70 @@
+//! What pushes the strands in one step: gravity, wind and the inertial terms of the object's rigid
+//! motion, brought into the model frame in fur lengths (a deforming surface adds its per-strand
+//! root accelerations through `StrandSystem::follow`).
+
+use glam::Vec3;
+
+use super::DynamicsConfig;
+use crate::scenario::Motion;
+
+/// What pushes the strands during one step, already in the model frame and in fur lengths.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Forcing {
+    /// Uniform acceleration: gravity, steady wind / m, minus the frame's linear acceleration.
+    pub uniform: Vec3,
+    /// Wind force direction × strength / m that gusts modulate.
+    pub gust_wind: Vec3,
+    /// Gust amplitude (0 = none).
+    pub gusts: f32,
+    pub angular_velocity: Vec3,
+    pub angular_acceleration: Vec3,
+    /// Seconds, for the gusts' phase.
+    pub time: f32,
+}
+
+impl Forcing {
+    pub const NONE: Forcing = Forcing {
+        uniform: Vec3::ZERO,
+        gust_wind: Vec3::ZERO,
+        gusts: 0.0,
+        angular_velocity: Vec3::ZERO,
+        angular_acceleration: Vec3::ZERO,
+        time: 0.0,
+    };
+
+    /// Every force on — gravity, gusty wind, spin and spin-up: the load the benchmarks time.
+    pub fn benchmark() -> Forcing {
+        Forcing {
+            uniform: Vec3::new(0.0, -9.81, 0.0),
+            gust_wind: Vec3::new(20.0, 0.0, 0.0),
+            gusts: 0.5,
+            angular_velocity: Vec3::new(0.0, 3.0, 0.0),
+            angular_acceleration: Vec3::new(0.0, 1.0, 0.0),
+            time: 0.0,
+        }
+    }
+
+    /// Gravity, wind (world, force) and the motion's inertial terms, brought into the model frame.
+    pub fn new(
+        config: &DynamicsConfig,
+        extra_wind: Vec3,
+        extra_gusts: f32,
+        motion: &Motion,
+        fur_length: f32,
+        time: f32,
+    ) -> Forcing {
+        let to_model = motion.rotation.transpose();
+        let wind =
+            Vec3::from_array(config.wind.direction).normalize_or_zero() * config.wind.strength + extra_wind;
+        let wind_model = to_model * wind / config.mass;
+        let frame = motion.linear_acceleration / fur_length.max(1e-12);
+        Forcing {
+            uniform: to_model * Vec3::from_array(config.gravity) + wind_model - frame,
+            gust_wind: wind_model,
+            gusts: config.wind.gusts.max(extra_gusts),
+            angular_velocity: motion.angular_velocity,
+            angular_acceleration: motion.angular_acceleration,
+            time,
+        }
+    }
+}
