@@ -146,6 +146,7 @@ mod tests {
         full.camera.distance = Some(2.0);
         full.wetness.image = Some("w.png".into());
         full.wetness.text = Some("HI".into());
+        full.animation.clip = Some("Walk".into());
         let keys = |c: &Config| -> Vec<String> {
             fn walk(prefix: &str, t: &toml::Table, out: &mut Vec<String>) {
                 for (k, v) in t {

@@ -33,7 +33,7 @@ impl AnimationConfig {
             (None | Some(NO_CLIP), _) => Ok(None),
             (Some(name), Some(rig)) => rig.clip_index(name).map(Some),
             (Some(name), None) => {
-                Err(format!("--clip {name}: the mesh has no animations (only glTF files carry clips)"))
+                Err(format!("clip {name:?}: the mesh has no animations (only glTF files carry clips)"))
             }
         }
     }
