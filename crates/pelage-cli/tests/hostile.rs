@@ -85,3 +85,45 @@ fn devices_and_folders_are_refused_fast() {
     );
     assert_refused(&out, "no such file (wetness image)", "a missing wetness image");
 }
+
+#[test]
+fn presets_cannot_reach_outside_their_folder() {
+    let dir = scratch("hostile-presets");
+    std::fs::create_dir_all(dir.join("p")).unwrap();
+    std::fs::write(dir.join("tri.obj"), "v 0 0 0\nv 1 0 0\nv 0 1 0\nvt 0 0\nvt 1 0\nvt 0 1\nf 1/1 2/2 3/3\n")
+        .unwrap();
+    for (name, line) in [
+        ("abs.toml", "[fur]\ncolor_texture = \"/etc/passwd\"\n"),
+        ("climb.toml", "mesh = \"../tri.obj\"\n"),
+        ("image.toml", "[wetness]\nimage = \"../../../../etc/shadow\"\n"),
+    ] {
+        std::fs::write(dir.join("p").join(name), line).unwrap();
+        let preset = format!("p/{name}");
+        let out = pelage(
+            &["render", "--preset", &preset, "-o", "out.png", "--width", "16", "--height", "16"],
+            &dir,
+        );
+        assert_refused(&out, "outside the preset's folder", name);
+    }
+    assert!(!dir.join("out.png").exists(), "no picture from refused presets");
+    // Allowed on purpose: the mesh one folder up renders.
+    let out = pelage(
+        &[
+            "--allow-outside-paths",
+            "render",
+            "--preset",
+            "p/climb.toml",
+            "-o",
+            "out.png",
+            "--width",
+            "16",
+            "--height",
+            "16",
+            "--layers",
+            "1",
+        ],
+        &dir,
+    );
+    ok(out);
+    assert!(dir.join("out.png").is_file());
+}

@@ -184,12 +184,24 @@ impl Config {
         let text = std::fs::read_to_string(path)
             .map_err(|source| ConfigError::Io { path: path.display().to_string(), source })?;
         let mut config = Config::from_toml(&text, &path.display().to_string())?;
+        // Paths are relative to the preset's folder and may not leave it: a shared preset must
+        // not read (and render into a picture) any file the user can read.
         let folder = path.parent().unwrap_or(Path::new(""));
-        for file in
-            [&mut config.mesh, &mut config.fur.color_texture, &mut config.wetness.image].into_iter().flatten()
-        {
-            if file.is_relative() {
-                *file = folder.join(&*file);
+        let keys = [
+            ("mesh", &mut config.mesh),
+            ("fur.color_texture", &mut config.fur.color_texture),
+            ("wetness.image", &mut config.wetness.image),
+        ];
+        for (key, file) in keys {
+            if let Some(file) = file {
+                let what = format!("{}: {key}", path.display());
+                *file = crate::files::resolve_in(
+                    folder,
+                    &file.to_string_lossy(),
+                    &what,
+                    crate::files::Referrer::Preset,
+                )
+                .map_err(ConfigError::Invalid)?;
             }
         }
         Ok(config)

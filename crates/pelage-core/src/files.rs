@@ -72,6 +72,19 @@ pub fn read_regular(path: &Path, cap: u64, what: &str) -> Result<Vec<u8>, FileEr
 /// material path): refused when it is absolute, names a scheme (`file:`, `http:` …) or climbs out
 /// of the folder with `..`, unless `allow_outside_paths` is on.
 pub fn resolve_reference(folder: &Path, reference: &str, what: &str) -> Result<PathBuf, String> {
+    resolve_in(folder, reference, what, Referrer::Model)
+}
+
+/// Who names a file: a model (its buffers, images, materials) or a preset (its mesh, colour
+/// texture and wetness image). Either may only reach its own folder and below.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Referrer {
+    Model,
+    Preset,
+}
+
+/// `resolve_reference` for either kind of file that names another.
+pub fn resolve_in(folder: &Path, reference: &str, what: &str, referrer: Referrer) -> Result<PathBuf, String> {
     let decoded = percent_encoding::percent_decode_str(reference).decode_utf8_lossy().into_owned();
     let scheme = decoded.split_once(':').is_some_and(|(s, _)| {
         s.len() > 1 && s.chars().all(|c| c.is_ascii_alphanumeric() || "+.-".contains(c))
@@ -90,8 +103,12 @@ pub fn resolve_reference(folder: &Path, reference: &str, what: &str) -> Result<P
     }
     let outside = scheme || relative.is_absolute() || climbs_out;
     if outside && !ALLOW_OUTSIDE.load(Ordering::Relaxed) {
+        let (owner, owners) = match referrer {
+            Referrer::Model => ("the model's", "models"),
+            Referrer::Preset => ("the preset's", "presets"),
+        };
         return Err(format!(
-            "{what} '{reference}' lies outside the model's folder {}; models may only refer to files beside them (--allow-outside-paths allows it)",
+            "{what} '{reference}' lies outside {owner} folder {}; {owners} may only refer to files beside them (--allow-outside-paths allows it)",
             if folder.as_os_str().is_empty() { Path::new(".").display() } else { folder.display() }
         ));
     }

@@ -4,6 +4,9 @@ use std::path::PathBuf;
 
 /// Every preset in `presets/FOLDER` (not the figures' index), loaded; a preset that fails panics.
 fn presets_in(folder: &str) -> Vec<(PathBuf, pelage_core::Config)> {
+    // The figures' presets name the shared models beside the repository, as `pelage figures`
+    // allows them to.
+    pelage_core::files::allow_outside_paths(true);
     let folder = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../../presets").join(folder);
     let mut presets: Vec<_> = std::fs::read_dir(&folder)
         .unwrap()

@@ -144,6 +144,9 @@ fn stem(path: &Path) -> String {
 }
 
 pub fn run(args: FiguresArgs) -> Result<(), String> {
+    // The figures' presets name the shared test models beside the repository (../shared/models),
+    // outside their own folder: this command is the one place that trusts them to.
+    pelage::core::files::allow_outside_paths(true);
     let index = index_path(args.index.as_deref())?;
     let folder = index.parent().unwrap_or(Path::new(""));
     let figures = selected(load_index(&index)?, &args.only)?;
