@@ -14,9 +14,9 @@ pub enum RenderError {
     DeviceLost { doing: &'static str, detail: String },
     #[error("cannot map the read-back buffer: {0}")]
     Map(String),
-    /// The scene could not start (a wetness image that cannot be read, …).
-    #[error("{0}")]
-    Scene(String),
+    /// The scene could not start (a wetness image that cannot be read, a clip the mesh lacks).
+    #[error(transparent)]
+    Scene(#[from] pelage_core::dynamics::SimulationError),
 }
 
 /// Command-line glue reports errors as text.

@@ -292,7 +292,7 @@ pub fn render_image(
     assets: &FurAssets,
     config: &Config,
 ) -> Result<RenderedImage, RenderError> {
-    let mut simulation = FurSimulation::new(assets, config).map_err(RenderError::Scene)?;
+    let mut simulation = FurSimulation::new(assets, config)?;
     render_still(ctx, assets, config, &mut simulation)
 }
 

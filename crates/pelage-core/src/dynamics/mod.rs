@@ -14,7 +14,7 @@ mod wind;
 
 pub use carry::VertexCarry;
 pub use forcing::Forcing;
-pub use simulation::{FurSimulation, ManualMotion};
+pub use simulation::{FurSimulation, ManualMotion, SimulationError};
 pub use skinned::{rest_tips, SkinnedMotion};
 pub use wind::Gusts;
 

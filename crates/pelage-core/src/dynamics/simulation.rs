@@ -11,6 +11,24 @@ use crate::mesh::Mesh;
 use crate::scenario::{Motion, Pose};
 use crate::wetness::Weather;
 
+/// Why a simulation could not start; each message names the file or the clip and the fix.
+#[derive(Debug, thiserror::Error)]
+pub enum SimulationError {
+    /// The wetness image or text of `[wetness]` cannot be used.
+    #[error("{0}")]
+    Wetness(String),
+    /// The clip asked for is not in the mesh (the message lists the clips there are).
+    #[error("{0}")]
+    Clip(String),
+}
+
+/// Command-line glue reports errors as text.
+impl From<SimulationError> for String {
+    fn from(e: SimulationError) -> String {
+        e.to_string()
+    }
+}
+
 pub struct FurSimulation {
     strands: StrandSystem,
     carry: VertexCarry,
@@ -45,11 +63,12 @@ pub struct ManualMotion {
 
 impl FurSimulation {
     /// Fails on a wetness image that cannot be read and on a clip the mesh does not have.
-    pub fn new(assets: &FurAssets, config: &Config) -> Result<FurSimulation, String> {
+    pub fn new(assets: &FurAssets, config: &Config) -> Result<FurSimulation, SimulationError> {
         let bounds = assets.bounds;
         let fur_length = assets.fur_length(config);
         let mut strands = StrandSystem::new(&assets.mesh, fur_length, bounds.center(), &config.dynamics.wind);
-        let skinned = SkinnedMotion::new(&assets.mesh, &config.animation, fur_length)?;
+        let skinned =
+            SkinnedMotion::new(&assets.mesh, &config.animation, fur_length).map_err(SimulationError::Clip)?;
         if let Some(skinned) = &skinned {
             skinned.start(&mut strands, bounds.center());
         }
@@ -58,7 +77,7 @@ impl FurSimulation {
             mesh.positions.clone_from(&skinned.surface().positions);
         }
         Ok(FurSimulation {
-            weather: Weather::new(assets, config)?,
+            weather: Weather::new(assets, config).map_err(SimulationError::Wetness)?,
             skinned,
             posed,
             strands,
