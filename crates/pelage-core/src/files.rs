@@ -75,21 +75,14 @@ pub fn resolve_reference(folder: &Path, reference: &str, what: &str) -> Result<P
     resolve_in(folder, reference, what, Referrer::Model)
 }
 
-/// Who names a file: a model (its buffers, images, materials) or a preset (its mesh, colour
-/// texture and wetness image). Either may only reach its own folder and below.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum Referrer {
-    Model,
-    Preset,
-}
-
-/// `resolve_reference` for either kind of file that names another.
-pub fn resolve_in(folder: &Path, reference: &str, what: &str, referrer: Referrer) -> Result<PathBuf, String> {
+/// Whether a reference leaves its folder (absolute, climbing out with `..`, or a URI scheme;
+/// percent-decoded first), whether it names a scheme, and the decoded path.
+fn leaves_folder(reference: &str) -> (bool, bool, PathBuf) {
     let decoded = percent_encoding::percent_decode_str(reference).decode_utf8_lossy().into_owned();
     let scheme = decoded.split_once(':').is_some_and(|(s, _)| {
         s.len() > 1 && s.chars().all(|c| c.is_ascii_alphanumeric() || "+.-".contains(c))
     });
-    let relative = Path::new(&decoded);
+    let relative = PathBuf::from(&decoded);
     let mut depth = 0i32;
     let mut climbs_out = false;
     for component in relative.components() {
@@ -101,7 +94,25 @@ pub fn resolve_in(folder: &Path, reference: &str, what: &str, referrer: Referrer
         }
         climbs_out |= depth < 0;
     }
-    let outside = scheme || relative.is_absolute() || climbs_out;
+    (scheme || relative.is_absolute() || climbs_out, scheme, relative)
+}
+
+/// Whether `reference` would be refused without `--allow-outside-paths`.
+pub fn lies_outside(reference: &str) -> bool {
+    leaves_folder(reference).0
+}
+
+/// Who names a file: a model (its buffers, images, materials) or a preset (its mesh, colour
+/// texture and wetness image). Either may only reach its own folder and below.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Referrer {
+    Model,
+    Preset,
+}
+
+/// `resolve_reference` for either kind of file that names another.
+pub fn resolve_in(folder: &Path, reference: &str, what: &str, referrer: Referrer) -> Result<PathBuf, String> {
+    let (outside, scheme, relative) = leaves_folder(reference);
     if outside && !ALLOW_OUTSIDE.load(Ordering::Relaxed) {
         let (owner, owners) = match referrer {
             Referrer::Model => ("the model's", "models"),

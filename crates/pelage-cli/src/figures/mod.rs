@@ -205,19 +205,32 @@ pub fn run(args: FiguresArgs) -> Result<(), String> {
     Ok(())
 }
 
+/// Whether the preset names a file outside its folder (the shared models), which `pelage render`
+/// then needs `--allow-outside-paths` for.
+fn reaches_outside(preset: &Path) -> bool {
+    let text = std::fs::read_to_string(preset).unwrap_or_default();
+    let Ok(config) = Config::from_toml(&text, &preset.display().to_string()) else { return false };
+    [config.mesh, config.fur.color_texture, config.wetness.image]
+        .iter()
+        .flatten()
+        .any(|p| pelage::core::files::lies_outside(&p.to_string_lossy()))
+}
+
 /// One index.md line: the label and the command that renders that panel on its own.
 fn panel_line(label: &str, preset: &Path, file: &Path, mask: bool, args: &FiguresArgs) -> String {
     let size = format!("--width {} --height {}", args.width, args.height);
+    let render =
+        if reaches_outside(preset) { "pelage --allow-outside-paths render" } else { "pelage render" };
     let command = if mask {
         let picture = file.with_file_name(format!("{}.png", stem(preset)));
         format!(
-            "pelage render --preset {} {size} -o {} --mask-view {}",
+            "{render} --preset {} {size} -o {} --mask-view {}",
             preset.display(),
             picture.display(),
             file.display()
         )
     } else {
-        format!("pelage render --preset {} {size} -o {}", preset.display(), file.display())
+        format!("{render} --preset {} {size} -o {}", preset.display(), file.display())
     };
     format!("- {label}: `{command}`\n")
 }

@@ -33,6 +33,8 @@ pub fn scene_path(name: &str, extension: &str) -> PathBuf {
 }
 
 pub fn scene_config(name: &str) -> Config {
+    // Some scenes name the shared test models beside the repository, outside their folder.
+    pelage::core::files::allow_outside_paths(true);
     Config::load(&scene_path(name, "toml")).unwrap_or_else(|e| panic!("{e}"))
 }
 
