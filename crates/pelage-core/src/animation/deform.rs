@@ -143,6 +143,13 @@ impl Deformer {
         (&self.normals, &self.tangents, &self.handedness, &self.source)
     }
 
+    /// Only the positions of the mesh in `pose` (what the strands' roots need), into `out`.
+    pub fn deform_positions(&self, pose: &Pose, out: &mut Vec<Vec3>) {
+        let posed = pose_points(&self.rig, pose);
+        out.clear();
+        out.extend(self.source.iter().map(|&s| posed[s as usize].position));
+    }
+
     /// The mesh in `pose`, into `out` (resized to the vertex count).
     pub fn deform(&self, pose: &Pose, out: &mut Surface) {
         let posed = pose_points(&self.rig, pose);

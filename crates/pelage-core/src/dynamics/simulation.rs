@@ -74,7 +74,7 @@ impl FurSimulation {
         }
         let mut posed = skinned.as_ref().map(|_| assets.mesh.clone());
         if let (Some(mesh), Some(skinned)) = (&mut posed, &skinned) {
-            mesh.positions.clone_from(&skinned.surface().positions);
+            mesh.positions = skinned.positions().to_vec();
         }
         Ok(FurSimulation {
             weather: Weather::new(assets, config).map_err(SimulationError::Wetness)?,
@@ -141,7 +141,8 @@ impl FurSimulation {
         if let Some(skinned) = &mut self.skinned {
             skinned.advance_to(self.time + dt, &mut self.strands, self.centre);
             if let Some(mesh) = &mut self.posed {
-                mesh.positions.clone_from(&skinned.surface().positions);
+                mesh.positions.clear();
+                mesh.positions.extend_from_slice(skinned.positions());
             }
             self.weather.surface_moved();
         }

@@ -19,7 +19,11 @@ pub struct SkinnedMotion {
     pub playing: bool,
     clock: f32,
     indices: Vec<u32>,
-    surface: Surface,
+    /// Render-vertex positions in the latest pose (the strands' roots and the droplets' target),
+    /// and the whole surface with its frames, made only when asked for: where the GPU deforms, the
+    /// CPU does not carry frames it would throw away.
+    positions: Vec<Vec3>,
+    surface: std::sync::OnceLock<Surface>,
     /// The pose the surface is in (what a GPU deformation pass is given).
     pose: Pose,
     /// Each strand's rest tip p0 = centroid + L0·n (mesh units) at the last two frames, their
@@ -49,7 +53,8 @@ impl SkinnedMotion {
             playing: true,
             clock: 0.0,
             indices: mesh.indices.clone(),
-            surface: Surface::default(),
+            positions: Vec::new(),
+            surface: std::sync::OnceLock::new(),
             pose: rest,
             previous: None,
             current: (0.0, Vec::new()),
@@ -60,9 +65,18 @@ impl SkinnedMotion {
         Ok(Some(motion))
     }
 
-    /// The surface at the latest frame.
+    /// The surface at the latest frame, positions and frames (the CPU reference; made on first use).
     pub fn surface(&self) -> &Surface {
-        &self.surface
+        self.surface.get_or_init(|| {
+            let mut surface = Surface::default();
+            self.deformer.deform(&self.pose, &mut surface);
+            surface
+        })
+    }
+
+    /// The render-vertex positions at the latest frame.
+    pub fn positions(&self) -> &[Vec3] {
+        &self.positions
     }
 
     /// The pose of the latest frame, and the rig it poses.
@@ -97,8 +111,9 @@ impl SkinnedMotion {
     fn pose_at(&mut self, t: f32, clock: f32) {
         let rig = self.deformer.rig();
         self.pose = rig.pose(Some(self.clip), clip_time(&rig.clips[self.clip], clock, 1.0));
-        self.deformer.deform(&self.pose, &mut self.surface);
-        let (tips, normals) = rest_tips(&self.surface.positions, &self.indices, self.fur_length);
+        self.deformer.deform_positions(&self.pose, &mut self.positions);
+        self.surface = std::sync::OnceLock::new();
+        let (tips, normals) = rest_tips(&self.positions, &self.indices, self.fur_length);
         self.current = (t, tips);
         self.normals = normals;
     }
@@ -106,10 +121,12 @@ impl SkinnedMotion {
     /// Rest tips p0 at clip clock `clock` without changing the state.
     fn tips_at(&self, clock: f32) -> Vec<Vec3> {
         let rig = self.deformer.rig();
-        let mut surface = Surface::default();
-        self.deformer
-            .deform(&rig.pose(Some(self.clip), clip_time(&rig.clips[self.clip], clock, 1.0)), &mut surface);
-        rest_tips(&surface.positions, &self.indices, self.fur_length).0
+        let mut positions = Vec::new();
+        self.deformer.deform_positions(
+            &rig.pose(Some(self.clip), clip_time(&rig.clips[self.clip], clock, 1.0)),
+            &mut positions,
+        );
+        rest_tips(&positions, &self.indices, self.fur_length).0
     }
 
     /// The strands at the first frame: standing on the surface as it is at t = 0.

@@ -58,8 +58,7 @@ impl Run {
     fn frame(&mut self, t: f32) -> Vec<Vec3> {
         self.motion.advance_to(t, &mut self.strands, self.centre);
         self.strands.step(&self.config, DT, &Forcing::NONE);
-        let (tips, normals) =
-            rest_tips(&self.motion.surface().positions, &self.mesh.indices, self.fur_length);
+        let (tips, normals) = rest_tips(self.motion.positions(), &self.mesh.indices, self.fur_length);
         for (i, n) in normals.iter().enumerate() {
             let (q, strand_normal) = (self.strands.offset(i), self.strands.normal(i));
             assert!(
