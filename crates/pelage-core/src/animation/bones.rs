@@ -80,7 +80,6 @@ pub fn rig_along_axis(mesh: &Mesh, bones: usize, amplitude: f32) -> Rig {
         clips: vec![Clip { name: "swing".into(), duration: 1.0, channels }],
         parts: vec![Part { node: 0, skin: Some(0), start: 0, count: count as u32, targets: Vec::new() }],
         bind_positions: positions,
-        bind_normals: vec![Vec3::ZERO; count],
         influences,
     }
 }

@@ -114,7 +114,6 @@ pub struct Rig {
     /// Per raw position: where its primitive stores it (mesh space), and its joint influences
     /// (all zero for a position of an unskinned part).
     pub bind_positions: Vec<Vec3>,
-    pub bind_normals: Vec<Vec3>,
     pub influences: Vec<Influences>,
     /// Nodes in an order that puts every parent before its children.
     pub order: Vec<usize>,

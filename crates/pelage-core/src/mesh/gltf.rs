@@ -146,7 +146,7 @@ fn add_primitive(
     if let Some(bad) = indices.iter().find(|&&i| i >= count) {
         return Err(invalid(format!("index {bad} is out of range ({count} vertices)")));
     }
-    super::gltf_rig::add_part(rig, node, primitive, buffers, (&positions, normals.as_deref()))?;
+    super::gltf_rig::add_part(rig, node, primitive, buffers, &positions)?;
     let base = raw.positions.len() as u32;
     raw.positions.extend(&positions);
     if let Some(normals) = normals {

@@ -64,7 +64,6 @@ pub fn start_rig(document: &gltf::Document, buffers: &[Vec<u8>]) -> Rig {
         clips: Vec::new(),
         parts: Vec::new(),
         bind_positions: Vec::new(),
-        bind_normals: Vec::new(),
         influences: Vec::new(),
     }
 }
@@ -77,14 +76,14 @@ fn node_weights(node: &gltf::Node) -> Vec<f32> {
     (0..targets).map(|i| given.get(i).copied().unwrap_or(0.0)).collect()
 }
 
-/// Adds one triangle primitive as placed by `node`; its mesh-space positions and normals are
-/// already in the raw mesh at `start`.
+/// Adds one triangle primitive as placed by `node`; its mesh-space positions are already in the
+/// raw mesh at `start` (its normals are carried from the loaded mesh by the `Deformer`).
 pub fn add_part(
     rig: &mut Rig,
     node: &gltf::Node,
     primitive: &gltf::Primitive,
     buffers: &[Vec<u8>],
-    (positions, normals): (&[Vec3], Option<&[Vec3]>),
+    positions: &[Vec3],
 ) -> Result<(), MeshError> {
     let Some(mesh) = node.mesh() else { return Ok(()) };
     let reader = primitive.reader(|b| buffers.get(b.index()).map(Vec::as_slice));
@@ -131,7 +130,6 @@ pub fn add_part(
         targets,
     });
     rig.bind_positions.extend_from_slice(positions);
-    rig.bind_normals.extend(normals.map_or_else(|| vec![Vec3::ZERO; count], <[Vec3]>::to_vec));
     rig.influences.extend(influences);
     Ok(())
 }
