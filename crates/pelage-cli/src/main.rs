@@ -10,6 +10,7 @@ mod info;
 mod progress;
 mod render;
 mod scene;
+mod tunable_flags;
 mod unwrap;
 #[cfg(feature = "viewer")]
 mod view;
@@ -35,7 +36,7 @@ struct Cli {
     command: Command,
     /// Let mesh files refer to files outside their own folder (glTF buffer and image URIs, OBJ
     /// mtllib and map_Kd that are absolute or climb out with ..). Off: such a model is refused.
-    #[arg(long, global = true)]
+    #[arg(long, global = true, display_order = 1000)]
     allow_outside_paths: bool,
 }
 

@@ -94,7 +94,7 @@ fn bad_input_exits_2_with_one_line() {
         (&["render", "--length", "-1"], "--length -1 is out of range"),
         (&["render", "--shininess", "0"], "--shininess 0 is out of range"),
         (&["render", "--preset", "range.toml"], "shading.specular_exponent = 0 is out of range"),
-        (&["render", "--light", "1e-45,0,0"], "--light [1e-45, 0.0, 0.0] is out of range"),
+        (&["render", "--light", "1e-45,0,0"], "--light 1e-45,0,0 is out of range"),
         (
             &["render", "--preset", "deluge.toml"],
             "the rain (wetness.rain.rate × wetness.initial_rain and rain events) would take about",
@@ -140,46 +140,30 @@ fn help_explains_units_and_defaults() {
 }
 
 #[test]
-fn documented_defaults_match_the_configuration() {
-    // The help texts state defaults by hand; they must be what `--print-config` says.
-    let config = String::from_utf8(ok(pelage(&["render", "--print-config"], Path::new("."))).stdout).unwrap();
-    let config: toml::Value = toml::from_str(&config).unwrap();
+fn help_comes_from_the_declarations_and_agrees_with_print_config() {
+    // Every declared flag is in `--help` with its range and the default `--print-config` prints.
+    use pelage::core::tunables::{Flag, TABLE};
+    let printed =
+        String::from_utf8(ok(pelage(&["render", "--print-config"], Path::new("."))).stdout).unwrap();
+    let printed = pelage::Config::from_toml(&printed, "print-config").unwrap();
     let help = String::from_utf8(pelage(&["render", "--help"], Path::new(".")).stdout).unwrap();
-    let number = |path: &[&str]| {
-        let value = path.iter().fold(&config, |v, k| &v[k]);
-        value
-            .as_float()
-            .map(|f| format!("{}", f as f32))
-            .or_else(|| value.as_integer().map(|i| i.to_string()))
-            .unwrap()
-    };
-    for (flag, path) in [
-        ("--layers", &["fur", "layers"][..]),
-        ("--length", &["fur", "length"]),
-        ("--tiling", &["fur", "tiling"]),
-        ("--density", &["fur", "texture", "density"]),
-        ("--root-radius", &["fur", "texture", "root_radius"]),
-        ("--taper", &["fur", "texture", "taper"]),
-        ("--length-min", &["fur", "texture", "length_min"]),
-        ("--specular", &["shading", "specular_strength"]),
-        ("--shininess", &["shading", "specular_exponent"]),
-        ("--shadow", &["shading", "shadow"]),
-        ("--yaw", &["camera", "yaw"]),
-        ("--pitch", &["camera", "pitch"]),
-        ("--fov", &["camera", "fov"]),
-        ("--stiffness", &["dynamics", "stiffness"]),
-        ("--damping", &["dynamics", "damping"]),
-        ("--clump-shape", &["wetness", "clump_shape"]),
-        ("--evaporation", &["wetness", "evaporation"]),
-        ("--width", &["output", "width"]),
-        ("--msaa", &["output", "msaa"]),
-    ] {
-        let expected = format!("[default: {}]", number(path));
+    let mut flags = 0;
+    for t in TABLE {
+        let name = match t.flag {
+            Flag::Value(name) | Flag::Switch(name, _) => name,
+            Flag::None => continue,
+        };
+        flags += 1;
         let block =
-            help.split(&format!("      {flag} ")).nth(1).unwrap_or_else(|| panic!("{flag} not in help"));
-        let text = block.split("\n      -").next().unwrap();
-        assert!(text.contains(&expected), "{flag}: help says {text:?}, the configuration {expected}");
+            help.split(&format!("      --{name} ")).nth(1).unwrap_or_else(|| panic!("--{name} not in help"));
+        let text = block.split("\n      -").next().unwrap().split_whitespace().collect::<Vec<_>>().join(" ");
+        assert!(text.contains(&t.facts()), "--{name}: help says {text:?}, the declaration {:?}", t.facts());
+        if matches!(t.flag, Flag::Value(_)) && t.example.is_empty() {
+            let expected = format!("[default: {}]", t.value_text(&printed));
+            assert!(text.contains(&expected), "--{name}: help says {text:?}, --print-config {expected}");
+        }
     }
+    assert!(flags >= 40, "only {flags} declared flags");
 }
 
 #[test]

@@ -3,7 +3,6 @@
 
 use std::path::{Path, PathBuf};
 
-use glam::Vec3;
 use serde::{Deserialize, Serialize};
 
 use crate::animation::AnimationConfig;
@@ -12,7 +11,7 @@ use crate::dynamics::DynamicsConfig;
 use crate::fur_texture::FurTextureParams;
 use crate::mesh::{TorusParams, UnwrapConfig};
 use crate::scenario::Scenario;
-use crate::shells::{ControlPoint, CurlUnits, MAX_LAYERS};
+use crate::shells::{ControlPoint, CurlUnits};
 use crate::wetness::WetnessConfig;
 
 #[derive(Debug, Clone, PartialEq, Default, Serialize, Deserialize)]
@@ -147,18 +146,6 @@ pub enum ConfigError {
     OutOfRange { key: &'static str, value: String, allowed: String },
 }
 
-fn check<T: PartialOrd + std::fmt::Display>(
-    key: &'static str,
-    value: T,
-    lo: T,
-    hi: T,
-) -> Result<(), ConfigError> {
-    if value >= lo && value <= hi {
-        return Ok(());
-    }
-    Err(ConfigError::OutOfRange { key, value: value.to_string(), allowed: format!("{lo} to {hi}") })
-}
-
 impl Config {
     /// Parses TOML over the defaults: keys it leaves out keep their default.
     pub fn from_toml(text: &str, origin: &str) -> Result<Config, ConfigError> {
@@ -207,82 +194,22 @@ impl Config {
         Ok(config)
     }
 
-    /// Checks every numeric value against its allowed range.
+    /// Checks every tunable against its declared rule (`tunables::TABLE`), then what spans
+    /// several keys: the padding against the page, the droplets, the text, the scenario and the
+    /// work a preset asks for.
     pub fn validate(&self) -> Result<(), ConfigError> {
-        let (f, t, s, o, c) = (&self.fur, &self.fur.texture, &self.shading, &self.output, &self.camera);
-        check("fur.layers", f.layers, 1, MAX_LAYERS)?;
-        check("fur.length", f.length, 0.0, 2.0)?;
-        check("fur.tiling", f.tiling, 0.01, 1000.0)?;
-        check("fur.curl_radius", f.curl_radius, 0.0, 1.0)?;
-        check("fur.curl_frequency", f.curl_frequency, 0.0, 100.0)?;
-        check("fur.texture.size", t.size, 8, 2048)?;
-        check("fur.texture.density", t.density, 0, 1_000_000)?;
-        check("fur.texture.min_spacing", t.min_spacing, 0.0, 64.0)?;
-        check("fur.texture.length_min", t.length_min, 0.0, 1.0)?;
-        check("fur.texture.root_radius", t.root_radius, 0.1, 64.0)?;
-        check("fur.texture.taper", t.taper, 0.0, 1.0)?;
-        for (key, value) in
-            ["shading.light_direction", "shading.background"].iter().zip([s.light_direction, s.background])
-        {
-            if value.iter().any(|v| !v.is_finite()) {
-                return Err(ConfigError::OutOfRange {
-                    key,
-                    value: format!("{value:?}"),
-                    allowed: "finite numbers".into(),
-                });
-            }
-        }
-        if Vec3::from_array(s.light_direction).length() < 1e-6 {
+        crate::tunables::check_all(self)?;
+        let u = &self.unwrap;
+        if u.padding > u.page_size / 8 {
             return Err(ConfigError::OutOfRange {
-                key: "shading.light_direction",
-                value: format!("{:?}", s.light_direction),
-                allowed: "a vector of length 1e-6 or more (it is normalized)".into(),
+                key: "unwrap.padding",
+                value: u.padding.to_string(),
+                allowed: format!("0 to {} (an eighth of unwrap.page_size)", u.page_size / 8),
             });
-        }
-        for v in s.background {
-            check("shading.background", v, 0.0, 1.0)?;
-        }
-        check("shading.specular_strength", s.specular_strength, 0.0, 10.0)?;
-        check("shading.specular_exponent", s.specular_exponent, 1.0, 1000.0)?;
-        check("shading.shadow", s.shadow, 1.0, 100.0)?;
-        check("shading.skin_brightness", s.skin_brightness, 0.0, 1.0)?;
-        let d = &self.dynamics;
-        check("dynamics.stiffness", d.stiffness, 0.0, 1e6)?;
-        check("dynamics.mass", d.mass, 1e-4, 1e4)?;
-        check("dynamics.damping", d.damping, 0.0, 1e5)?;
-        check("dynamics.substep", d.substep, 1e-4, 0.1)?;
-        check("dynamics.settle", d.settle, 0.0, 60.0)?;
-        check("dynamics.wind.strength", d.wind.strength, -1e5, 1e5)?;
-        check("dynamics.wind.gusts", d.wind.gusts, 0.0, 10.0)?;
-        check("dynamics.wind.gust_frequency", d.wind.gust_frequency, 0.0, 100.0)?;
-        check("dynamics.wind.gust_scale", d.wind.gust_scale, 1e-3, 1e3)?;
-        for (key, value) in [("dynamics.gravity", d.gravity), ("dynamics.wind.direction", d.wind.direction)] {
-            if value.iter().any(|v| !v.is_finite() || v.abs() > 1e5) {
-                return Err(ConfigError::OutOfRange {
-                    key,
-                    value: format!("{value:?}"),
-                    allowed: "finite numbers up to 1e5".into(),
-                });
-            }
         }
         let w = &self.wetness;
         if let Some(text) = &w.text {
             crate::wetness::check_text(text).map_err(ConfigError::Invalid)?;
-        }
-        check("wetness.global", w.global, 0.0, 1.0)?;
-        check("wetness.mask_size", w.mask_size, 16, 4096)?;
-        check("wetness.evaporation", w.evaporation, 0.0, 100.0)?;
-        check("wetness.clump_shape", w.clump_shape, 0.0, 1.0)?;
-        check("wetness.clump_strength", w.clump_strength, 0.0, 10.0)?;
-        check("wetness.clump_radius", w.clump_radius, 1e-3, 0.5)?;
-        check("wetness.initial_rain", w.initial_rain, 0.0, 3600.0)?;
-        check("wetness.initial_soak", w.initial_soak, 0.0, 1.0)?;
-        check("wetness.rain.rate", w.rain.rate, 0.0, 1e6)?;
-        for (key, [lo, hi], max) in
-            [("wetness.rain.radius", w.rain.radius, 1.0), ("wetness.rain.wetness", w.rain.wetness, 1.0)]
-        {
-            check(key, lo, 0.0, max)?;
-            check(key, hi, lo, max)?;
         }
         for (i, d) in w.droplets.iter().enumerate() {
             let ok = d.uv.iter().all(|v| v.is_finite())
@@ -291,34 +218,12 @@ impl Config {
                 && (-1.0..=1.0).contains(&d.wetness);
             if !ok {
                 return Err(ConfigError::Invalid(format!(
-                    "wetness.droplets[{i}]: needs finite uv, 0 < radius ≤ 1 and −1 ≤ wetness ≤ 1"
+                    "wetness.droplets[{i}]: needs finite uv, 0 < radius ≤ 1 (UV units) and −1 ≤ wetness ≤ 1"
                 )));
             }
         }
         self.scenario.validate().map_err(ConfigError::Invalid)?;
-        crate::work::check(self).map_err(ConfigError::Invalid)?;
-        let u = &self.unwrap;
-        check("unwrap.page_size", u.page_size, 64, 8192)?;
-        check("unwrap.padding", u.padding, 0, u.page_size / 8)?;
-        check("unwrap.max_chart_angle", u.max_chart_angle, 1.0, 89.0)?;
-        check("unwrap.max_area_distortion", u.max_area_distortion, 1.0, 1000.0)?;
-        check("animation.speed", self.animation.speed, -10.0, 10.0)?;
-        check("output.width", o.width, 1, 8192)?;
-        check("output.height", o.height, 1, 8192)?;
-        if o.msaa != 1 && o.msaa != 4 {
-            return Err(ConfigError::OutOfRange {
-                key: "output.msaa",
-                value: o.msaa.to_string(),
-                allowed: "1 or 4".into(),
-            });
-        }
-        check("camera.yaw", c.yaw, -3600.0, 3600.0)?;
-        check("camera.pitch", c.pitch, -89.9, 89.9)?;
-        check("camera.fov", c.fov, 1.0, 170.0)?;
-        if let Some(d) = c.distance {
-            check("camera.distance", d, 1e-4, 1e6)?;
-        }
-        Ok(())
+        crate::work::check(self).map_err(ConfigError::Invalid)
     }
 }
 

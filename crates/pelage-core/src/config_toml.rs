@@ -3,26 +3,7 @@
 //! line, and every optional key that is unset shown commented out with what it means.
 
 use crate::config::Config;
-
-/// The keys that may be absent, by table ("" = top level): name, example value, meaning.
-pub const OPTIONAL_KEYS: &[(&str, &str, &str, &str)] = &[
-    ("", "mesh", "\"model.obj\"", "mesh to render when the command line names none (relative to the preset)"),
-    (
-        "fur",
-        "color_texture",
-        "\"coat.png\"",
-        "colour texture, PNG or JPEG; absent: the mesh's own, else a procedural coat",
-    ),
-    ("camera", "distance", "4.0", "mesh units from the centre; absent: frame the furry mesh"),
-    ("wetness", "image", "\"letters.png\"", "greyscale image painted into the mask, white = wet"),
-    ("wetness", "text", "\"CGI10\"", "text written in water across the UV square"),
-    (
-        "animation",
-        "clip",
-        "\"Wuson_Run\"",
-        "glTF clip to play; absent or \"none\": the rest pose (animate plays the first clip)",
-    ),
-];
+use crate::tunables::{self, TABLE};
 
 /// Shortest text that reads back as the same f64; values that are exact f32s (all of Pelage's
 /// floats) print as the f32 they are.
@@ -68,24 +49,43 @@ fn shorten_floats(line: &str) -> String {
     out
 }
 
+/// The dotted key of `key` in `table` ("" = top level).
+fn dotted(table: &str, key: &str) -> String {
+    if table.is_empty() {
+        key.to_string()
+    } else {
+        format!("{table}.{key}")
+    }
+}
+
 impl Config {
-    /// The configuration as TOML: every tunable, arrays inline, floats shortest, unset optional
-    /// keys commented out. Reads back (`from_toml`) as the same configuration.
+    /// The configuration as TOML: every tunable under a comment saying what it is (its unit, range
+    /// and the paper's symbol, from `tunables::TABLE`), arrays inline, floats shortest, unset
+    /// optional keys commented out. Reads back (`from_toml`) as the same configuration.
     pub fn to_toml(&self) -> String {
         let text = toml::to_string(self).expect("the configuration always serializes");
         let value = toml::Table::try_from(self).expect("the configuration is a table");
-        let unset = |table: &str, key: &str| {
+        let unset = |key: &str| {
             let mut at = Some(&value);
-            for part in table.split('.').filter(|p| !p.is_empty()) {
+            let (tables, last) = key.rsplit_once('.').unwrap_or(("", key));
+            for part in tables.split('.').filter(|p| !p.is_empty()) {
                 at = at.and_then(|t| t.get(part)).and_then(toml::Value::as_table);
             }
-            at.is_some_and(|t| !t.contains_key(key))
+            at.is_some_and(|t| !t.contains_key(last))
         };
         let commented = |table: &str| -> String {
-            OPTIONAL_KEYS
+            TABLE
                 .iter()
-                .filter(|(t, key, ..)| *t == table && unset(t, key))
-                .map(|(_, key, example, meaning)| format!("# {key} = {example}   # {meaning}\n"))
+                .filter(|t| !t.example.is_empty() && t.key.rsplit_once('.').map_or("", |(t, _)| t) == table)
+                .filter(|t| unset(t.key))
+                .map(|t| {
+                    format!(
+                        "# {} = {}   # {}\n",
+                        t.key.rsplit('.').next().unwrap_or(t.key),
+                        t.example,
+                        t.describe()
+                    )
+                })
                 .collect()
         };
         let mut out = String::new();
@@ -102,6 +102,10 @@ impl Config {
                     out.push('\n');
                 }
                 table = name.trim_matches(['[', ']']).to_string();
+            } else if let Some(t) =
+                line.split_once(" = ").and_then(|(k, _)| tunables::find(&dotted(&table, k)))
+            {
+                out.push_str(&format!("# {}\n", t.describe()));
             }
             out.push_str(&shorten_floats(line));
             out.push('\n');
@@ -134,41 +138,14 @@ mod tests {
         assert!(!text.contains("0000000") && !text.contains("9999999"), "float noise:\n{text}");
         assert!(text.contains("# color_texture = ") && !text.contains("# distance = "), "{text}");
         assert!(text.starts_with("# mesh = "), "{text}");
-    }
-
-    #[test]
-    fn every_optional_key_is_listed() {
-        // A configuration with every optional key set: the keys the default leaves out are
-        // exactly the listed ones.
-        let mut full = Config::default();
-        full.mesh = Some("m.obj".into());
-        full.fur.color_texture = Some("c.png".into());
-        full.camera.distance = Some(2.0);
-        full.wetness.image = Some("w.png".into());
-        full.wetness.text = Some("HI".into());
-        full.animation.clip = Some("Walk".into());
-        let keys = |c: &Config| -> Vec<String> {
-            fn walk(prefix: &str, t: &toml::Table, out: &mut Vec<String>) {
-                for (k, v) in t {
-                    out.push(format!("{prefix}{k}"));
-                    if let Some(inner) = v.as_table() {
-                        walk(&format!("{prefix}{k}."), inner, out);
-                    }
-                }
-            }
-            let mut out = Vec::new();
-            walk("", &toml::from_str(&toml::to_string(c).unwrap()).unwrap(), &mut out);
-            out
-        };
-        let (all, default) = (keys(&full), keys(&Config::default()));
-        let mut missing: Vec<_> = all.iter().filter(|k| !default.contains(k)).cloned().collect();
-        missing.sort();
-        let mut listed: Vec<String> = OPTIONAL_KEYS
-            .iter()
-            .map(|(t, k, ..)| if t.is_empty() { k.to_string() } else { format!("{t}.{k}") })
-            .collect();
-        listed.sort();
-        assert_eq!(missing, listed);
+        // Each key under its declaration: doc, symbol, unit and range.
+        assert!(
+            text.contains(
+                "# Number of shells (Lengyel 2001; the paper uses 16 to 64) [N; 1 to 256]\nlayers = 16\n"
+            ),
+            "{text}"
+        );
+        assert!(text.contains("[Kα; R; 0 to 1]\ncurl_radius = 0.0\n"), "{text}");
     }
 
     #[test]

@@ -17,6 +17,7 @@ pub mod rng;
 pub mod scenario;
 pub mod shading;
 pub mod shells;
+pub mod tunables;
 pub mod wetness;
 pub mod work;
 

@@ -4,11 +4,10 @@
 use std::path::PathBuf;
 
 use egui::{Color32, RichText, Ui};
-use pelage::core::wetness::{ClumpTest, Contraction};
 use pelage::Config;
 
 use super::scene::ViewerScene;
-use super::widgets::{slider, slider_u32, vector};
+use super::widgets::{mirrored, slider, tunable};
 use super::{advanced, timeline};
 
 /// What the panel asks the window to do, beyond editing the scene.
@@ -70,50 +69,63 @@ impl PanelState {
     }
 }
 
-fn fur(ui: &mut Ui, c: &mut Config) {
-    let f = &mut c.fur;
-    slider_u32(
-        ui,
-        "layers",
-        &mut f.layers,
-        1..=128,
-        "Number of shells N (Lengyel 2001; the paper uses 16–64)",
-    );
-    slider(
-        ui,
-        "length",
-        &mut f.length,
-        0.005..=0.5,
-        "Fur length L0, as a fraction of the mesh's bounding radius",
-    );
-    slider(ui, "tiling", &mut f.tiling, 0.5..=40.0, "Repeats of the fur tile over the UV square");
-    ui.checkbox(&mut f.isotropic_tiling, "isotropic tiling")
-        .on_hover_text("Keep strands round where the UV map stretches");
-    ui.checkbox(&mut f.mipmaps, "mipmaps")
-        .on_hover_text("Filter the geometry texture by distance (softer, no shimmer)");
-    let t = &mut f.texture;
-    slider_u32(ui, "density", &mut t.density, 100..=20_000, "Strands per fur tile");
-    slider(ui, "root radius", &mut t.root_radius, 0.3..=6.0, "Strand radius at the root, texels of the tile");
-    slider(ui, "taper", &mut t.taper, 0.0..=1.0, "Tip thinning: 0 cylinders, 1 pointed");
-    slider(ui, "shortest", &mut t.length_min, 0.0..=1.0, "Shortest strand as a fraction of L0");
-    ui.add(egui::DragValue::new(&mut t.seed).prefix("seed ")).on_hover_text("Seed of the strand scattering");
+/// The tunables of each group, in the order they are shown; their widgets, ranges and tooltips
+/// come from their declarations.
+const FUR: &[&str] = &[
+    "fur.layers",
+    "fur.length",
+    "fur.tiling",
+    "fur.isotropic_tiling",
+    "fur.mipmaps",
+    "fur.texture.density",
+    "fur.texture.root_radius",
+    "fur.texture.taper",
+    "fur.texture.length_min",
+    "fur.texture.seed",
+];
+const CURLS: &[&str] = &["fur.curl_radius", "fur.curl_frequency"];
+const DYNAMICS: &[&str] = &[
+    "dynamics.enabled",
+    "output.show_strands",
+    "dynamics.stiffness",
+    "dynamics.damping",
+    "dynamics.mass",
+    "dynamics.gravity",
+    "dynamics.wind.direction",
+    "dynamics.wind.strength",
+    "dynamics.wind.gusts",
+    "dynamics.wind.gust_frequency",
+];
+const WETNESS: &[&str] = &[
+    "wetness.global",
+    "wetness.evaporation",
+    "wetness.clump_shape",
+    "wetness.clump_strength",
+    "wetness.clump_radius",
+    "wetness.clump_test",
+    "wetness.clump_contraction",
+    "wetness.round_clumps",
+    "wetness.wet_look",
+];
+const SHADING: &[&str] = &[
+    "shading.light_direction",
+    "shading.specular_strength",
+    "shading.specular_exponent",
+    "shading.shadow",
+    "shading.skin_brightness",
+    "shading.background",
+];
+/// The orbit camera mirrors these (it lives outside the configuration while the view runs).
+const CAMERA: &[&str] = &["camera.yaw", "camera.pitch", "camera.fov"];
+
+fn group(ui: &mut Ui, c: &mut Config, keys: &[&str]) {
+    for key in keys {
+        tunable(ui, c, key);
+    }
 }
 
 fn curls(ui: &mut Ui, c: &mut Config, requests: &mut PanelRequests) {
-    slider(
-        ui,
-        "curl radius",
-        &mut c.fur.curl_radius,
-        0.0..=0.15,
-        "Kα of Eq. 3, in units of R (the mesh's bounding radius)",
-    );
-    slider(
-        ui,
-        "curl frequency",
-        &mut c.fur.curl_frequency,
-        0.0..=20.0,
-        "ω of Eq. 3, radians over the strand",
-    );
+    group(ui, c, CURLS);
     ui.horizontal_wrapped(|ui| {
         for (name, _) in FIGURE7 {
             if ui.button(name).on_hover_text("The paper's Figure 7").clicked() {
@@ -124,69 +136,26 @@ fn curls(ui: &mut Ui, c: &mut Config, requests: &mut PanelRequests) {
 }
 
 fn dynamics(ui: &mut Ui, scene: &mut ViewerScene) {
-    let d = &mut scene.config.dynamics;
-    ui.checkbox(&mut d.enabled, "strands move")
-        .on_hover_text("One mass-spring strand per triangle bends the shells (β)");
-    ui.checkbox(&mut scene.config.output.show_strands, "show strands")
-        .on_hover_text("Draw the virtual strands, root to tip, as white lines (the paper's Figure 4)");
-    let d = &mut scene.config.dynamics;
-    slider(ui, "stiffness", &mut d.stiffness, 0.0..=400.0, "Spring constant k, 1/s² per unit mass");
-    slider(ui, "damping", &mut d.damping, 0.0..=60.0, "Damping c, 1/s per unit mass");
-    slider(ui, "mass", &mut d.mass, 0.05..=10.0, "Strand mass m (scales wind, not gravity)");
-    vector(ui, "gravity", &mut d.gravity, "Gravity g, fur lengths/s²");
-    vector(ui, "wind direction", &mut d.wind.direction, "Wind direction (world)");
-    slider(ui, "wind", &mut d.wind.strength, 0.0..=200.0, "Wind force, fur lengths/s² per unit mass");
-    slider(ui, "gusts", &mut d.wind.gusts, 0.0..=2.0, "Gust amplitude, a fraction of the wind");
-    slider(ui, "gust frequency", &mut d.wind.gust_frequency, 0.0..=5.0, "Gusts per second");
+    group(ui, &mut scene.config, DYNAMICS);
     ui.checkbox(&mut scene.turntable, "turntable (T)")
         .on_hover_text("Spin the object about y; the fur feels it");
     slider(ui, "turntable speed", &mut scene.turntable_speed, -360.0..=360.0, "Degrees per second");
 }
 
 fn wetness(ui: &mut Ui, scene: &mut ViewerScene) {
-    let w = &mut scene.config.wetness;
-    slider(
-        ui,
-        "global wetness",
-        &mut w.global,
-        0.0..=1.0,
-        "ρ everywhere: wet fur loses its curl, α = (1 − ρ)Kα·h",
-    );
-    slider(ui, "evaporation", &mut w.evaporation, 0.0..=2.0, "Drying: ρ lost per second");
-    slider(
-        ui,
-        "clump shape",
-        &mut w.clump_shape,
-        0.0..=1.0,
-        "w of Eq. 5: 0 lean straight in, 1 bend in along the strand",
-    );
-    slider(ui, "clump strength", &mut w.clump_strength, 0.0..=3.0, "Scales the clump offset d (Eq. 5)");
-    slider(
-        ui,
-        "clump radius",
-        &mut w.clump_radius,
-        0.002..=0.1,
-        "Clump radius for soaking and images, UV units",
-    );
-    let mut displaced = w.clump_test == ClumpTest::Displaced;
-    ui.checkbox(&mut displaced, "displaced clump test").on_hover_text(
-        "Algorithm 2 step 1 on c_pixel + d (SPEC): bundles with gaps. Off: the first reading, no clumps",
-    );
-    w.clump_test = if displaced { ClumpTest::Displaced } else { ClumpTest::Undisplaced };
-    let mut pointed = w.clump_contraction == Contraction::Linear;
-    ui.checkbox(&mut pointed, "pointed clumps").on_hover_text(
-        "Linear contraction, the exact inverse of Eq. 5's: bundles converge to points. Off: Eq. 5 as printed",
-    );
-    w.clump_contraction = if pointed { Contraction::Linear } else { Contraction::Paper };
-    ui.checkbox(&mut w.round_clumps, "round clumps")
-        .on_hover_text("Clump radii measured on the surface, not in UV (stretched UV maps)");
-    ui.checkbox(&mut w.wet_look, "wet look").on_hover_text("Not in the paper: wet fur darker and glossier");
+    group(ui, &mut scene.config, WETNESS);
     ui.separator();
     let t = &mut scene.tools;
-    slider(ui, "droplet radius", &mut t.radius, 0.01..=0.5, "Click droplets, a fraction of the mesh radius");
+    slider(
+        ui,
+        "droplet radius",
+        &mut t.radius,
+        0.01..=0.5,
+        "Click droplets, a fraction of R (the mesh's bounding radius)",
+    );
     slider(ui, "droplet wetness", &mut t.wetness, 0.05..=1.0, "ρ a droplet brings (Algorithm 1)");
     ui.checkbox(&mut t.raining, "rain (R)").on_hover_text("Seeded rain over the whole surface");
-    slider(ui, "rain rate", &mut scene.config.wetness.rain.rate, 0.0..=3000.0, "Drops per second");
+    tunable(ui, &mut scene.config, "wetness.rain.rate");
     ui.horizontal(|ui| {
         if ui.button("soak all (S)").clicked() {
             scene.soak_all();
@@ -198,24 +167,11 @@ fn wetness(ui: &mut Ui, scene: &mut ViewerScene) {
     ui.label(RichText::new("click: droplet · ctrl+click: dry · right drag: spray").small());
 }
 
-fn shading(ui: &mut Ui, c: &mut Config) {
-    let s = &mut c.shading;
-    vector(ui, "light", &mut s.light_direction, "Direction towards the light (world)");
-    slider(ui, "specular", &mut s.specular_strength, 0.0..=2.0, "Kajiya–Kay specular strength");
-    slider(ui, "shininess", &mut s.specular_exponent, 1.0..=200.0, "Kajiya–Kay specular exponent");
-    slider(ui, "self-shadow", &mut s.shadow, 1.0..=8.0, "γ: fur darkens towards the skin as h^γ");
-    slider(ui, "skin", &mut s.skin_brightness, 0.0..=1.0, "Brightness of the skin under the fur");
-    ui.horizontal(|ui| {
-        ui.color_edit_button_rgb(&mut s.background);
-        ui.label("background");
-    });
-}
-
 fn camera(ui: &mut Ui, scene: &mut ViewerScene) {
     let c = &mut scene.camera;
-    slider(ui, "yaw", &mut c.yaw, 0.0..=360.0, "Degrees about the vertical (left drag)");
-    slider(ui, "pitch", &mut c.pitch, -89.0..=89.0, "Degrees above the horizon (left drag)");
-    slider(ui, "fov", &mut c.fov, 5.0..=120.0, "Vertical field of view, degrees");
+    for (key, value) in CAMERA.iter().zip([&mut c.yaw, &mut c.pitch, &mut c.fov]) {
+        mirrored(ui, key, value);
+    }
     if ui.button("frame all (F)").clicked() {
         scene.frame_all();
     }
@@ -289,7 +245,9 @@ pub fn show(
         ui.label(state.message.as_deref().unwrap_or(" "));
         files(ui, state, &mut requests);
         egui::ScrollArea::vertical().show(ui, |ui| {
-            egui::CollapsingHeader::new("Fur").default_open(true).show(ui, |ui| fur(ui, &mut scene.config));
+            egui::CollapsingHeader::new("Fur")
+                .default_open(true)
+                .show(ui, |ui| group(ui, &mut scene.config, FUR));
             egui::CollapsingHeader::new("Curls")
                 .default_open(true)
                 .show(ui, |ui| curls(ui, &mut scene.config, &mut requests));
@@ -298,7 +256,7 @@ pub fn show(
             egui::CollapsingHeader::new("Wetness and clumps")
                 .default_open(true)
                 .show(ui, |ui| wetness(ui, scene));
-            egui::CollapsingHeader::new("Shading").show(ui, |ui| shading(ui, &mut scene.config));
+            egui::CollapsingHeader::new("Shading").show(ui, |ui| group(ui, &mut scene.config, SHADING));
             egui::CollapsingHeader::new("Camera").show(ui, |ui| camera(ui, scene));
             egui::CollapsingHeader::new("Advanced")
                 .show(ui, |ui| advanced::show(ui, &mut scene.config, &mut state.paths));
@@ -311,4 +269,32 @@ pub fn show(
                 .on_hover_text("Wetness mask: dry black, wet blue");
         });
     requests
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn every_key_the_panel_shows_is_declared() {
+        // The widgets read their ranges and tooltips from the declarations, so a panel key must
+        // be one; the camera's mirrors must be plain numbers.
+        let groups = [
+            FUR,
+            CURLS,
+            DYNAMICS,
+            WETNESS,
+            SHADING,
+            CAMERA,
+            advanced::KEYS,
+            &["wetness.rain.rate", "animation.speed"],
+        ];
+        for key in groups.iter().flat_map(|g| g.iter()) {
+            let t = pelage::core::tunables::find(key).unwrap_or_else(|| panic!("{key} is not declared"));
+            let mut config = Config::default();
+            if CAMERA.contains(key) {
+                assert!(matches!((t.field)(&mut config), pelage::core::tunables::Slot::Float(_)), "{key}");
+            }
+        }
+    }
 }

@@ -5,7 +5,7 @@ use egui::Ui;
 use pelage::core::animation::NO_CLIP;
 
 use super::scene::ViewerScene;
-use super::widgets::slider;
+use super::widgets::tunable;
 
 pub fn show(ui: &mut Ui, scene: &mut ViewerScene) {
     let Some(rig) = scene.rig().filter(|r| !r.clips.is_empty()) else {
@@ -27,13 +27,7 @@ pub fn show(ui: &mut Ui, scene: &mut ViewerScene) {
             scene.config.animation.clip = (choice != NO_CLIP).then_some(choice);
         }
     });
-    slider(
-        ui,
-        "speed",
-        &mut scene.config.animation.speed,
-        -2.0..=2.0,
-        "Clip seconds per second; negative plays backwards",
-    );
+    tunable(ui, &mut scene.config, "animation.speed");
     let Some(motion) = scene.simulation.skinned_mut() else { return };
     ui.horizontal(|ui| {
         let label = if motion.playing { "⏸ pause" } else { "▶ play" };

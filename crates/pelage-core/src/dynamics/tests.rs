@@ -204,7 +204,7 @@ fn carried_tips_are_area_weighted_and_shared_across_seams() {
     }
 }
 
-/// Issue 17: 10⁵ random configurations within the declared ranges (`Config::validate`), each
+/// Issue 17: 10⁵ random configurations within the declared ranges (`tunables::TABLE`), each
 /// advanced through `FurSimulation::advance` with a spin, a shake and gusty wind: no panic, no
 /// NaN in any strand, both constraints hold.
 #[test]
@@ -219,15 +219,21 @@ fn random_configurations_within_their_ranges_stay_finite_and_constrained() {
     let signed = |rng: &mut Rng, m: f32| (rng.next_f32() * 2.0 - 1.0) * m;
     for case in 0..100_000 {
         let mut c = config.clone();
-        let d = &mut c.dynamics;
-        d.stiffness = if rng.next_f32() < 0.05 { 0.0 } else { log(&mut rng, 1e-3, 1e6) };
-        d.mass = log(&mut rng, 1e-4, 1e4);
-        d.damping = if rng.next_f32() < 0.05 { 0.0 } else { log(&mut rng, 1e-3, 1e5) };
-        d.substep = log(&mut rng, 1e-4, 0.1);
-        d.gravity = [signed(&mut rng, 1e5), signed(&mut rng, 1e5), signed(&mut rng, 1e5)];
-        d.wind.direction = [signed(&mut rng, 1.0), signed(&mut rng, 1.0), signed(&mut rng, 1.0)];
-        d.wind.strength = signed(&mut rng, 1e5);
-        d.wind.gusts = rng.next_f32() * 10.0;
+        // Every dynamics tunable, drawn within the range the table declares for it.
+        for t in crate::tunables::TABLE.iter().filter(|t| t.key.starts_with("dynamics.")) {
+            let crate::tunables::Rule::Range { min, max, .. } = t.rule else { continue };
+            let (min, max) = (min as f32, max as f32);
+            let mut draw = || match () {
+                _ if min < 0.0 => signed(&mut rng, max.min(-min)),
+                _ if min == 0.0 && rng.next_f32() < 0.05 => 0.0,
+                _ => log(&mut rng, min.max(max * 1e-9), max),
+            };
+            match (t.field)(&mut c) {
+                crate::tunables::Slot::Float(v) => *v = draw(),
+                crate::tunables::Slot::Vector(v) => *v = [draw(), draw(), draw()],
+                _ => unreachable!("{}: dynamics ranges are numbers", t.key),
+            }
+        }
         c.scenario = Scenario {
             events: vec![
                 Event::Spin { start: 0.0, end: 1.0, speed: signed(&mut rng, 3600.0), ramp: rng.next_f32() },

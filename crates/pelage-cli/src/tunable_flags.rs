@@ -1,0 +1,148 @@
+//! The command-line flags of the tunables, made from their declarations (`tunables::TABLE`): the
+//! flag name, the help (doc, symbol, unit, range and the default read from `Config::default()`),
+//! the value's syntax checked as clap parses, and the key a range error names.
+
+use clap::{Arg, ArgAction, ArgMatches, Command};
+use pelage::core::tunables::{Flag, Slot, Tunable, TABLE};
+use pelage::Config;
+
+/// The tunable flags given on one command line, each with its text.
+#[derive(Clone, Default)]
+pub struct TunableFlags {
+    given: Vec<(&'static Tunable, Option<String>)>,
+}
+
+/// The `--help` text of a tunable's flag.
+pub fn help(t: &Tunable) -> String {
+    let mut defaults = Config::default();
+    let default = match (t.field)(&mut defaults) {
+        Slot::Switch(_) => String::new(),
+        slot if slot.is_optional() => String::new(),
+        slot => format!(" [default: {}]", slot.text()),
+    };
+    match t.flag {
+        // `--no-wet-look`: "Turn off wetness.wet_look: wet fur darker and glossier …".
+        Flag::Switch(_, false) => {
+            let mut doc = t.describe();
+            if let Some(first) = doc.get(..1) {
+                doc.replace_range(..1, &first.to_lowercase());
+            }
+            format!("Turn off {}: {doc}", t.key)
+        }
+        _ => format!("{}{default}", t.describe()),
+    }
+}
+
+fn value_name(t: &Tunable) -> &'static str {
+    match (t.field)(&mut Config::default()) {
+        Slot::Vector(_) => "X,Y,Z",
+        Slot::Span(_) => "LO,HI",
+        Slot::File(_) => "FILE",
+        Slot::Text(_) if t.key.ends_with("clip") => "NAME",
+        Slot::Text(_) => "TEXT",
+        Slot::Choice(_) => "NAME",
+        _ => "VALUE",
+    }
+}
+
+/// The text if it parses into the tunable's field; else the error clap shows.
+fn parse_for(t: &'static Tunable, text: &str) -> Result<String, String> {
+    let mut scratch = Config::default();
+    (t.field)(&mut scratch).parse(text).map_err(|e| match t.rule {
+        pelage::core::tunables::Rule::Named(_) => format!("{e} ({})", t.facts()),
+        _ => e,
+    })?;
+    Ok(text.to_string())
+}
+
+fn arg(t: &'static Tunable) -> Option<Arg> {
+    let arg = Arg::new(t.key).help(help(t));
+    Some(match t.flag {
+        Flag::None => return None,
+        Flag::Switch(name, _) => arg.long(name).action(ArgAction::SetTrue),
+        Flag::Value(name) => arg
+            .long(name)
+            .value_name(value_name(t))
+            .allow_hyphen_values(true)
+            .value_parser(move |text: &str| parse_for(t, text)),
+    })
+}
+
+impl clap::Args for TunableFlags {
+    fn augment_args(command: Command) -> Command {
+        TABLE.iter().filter_map(arg).fold(command, Command::arg)
+    }
+    fn augment_args_for_update(command: Command) -> Command {
+        Self::augment_args(command)
+    }
+}
+
+impl clap::FromArgMatches for TunableFlags {
+    fn from_arg_matches(matches: &ArgMatches) -> Result<Self, clap::Error> {
+        let mut given = Vec::new();
+        for t in TABLE {
+            match t.flag {
+                Flag::Switch(..) if matches.get_flag(t.key) => given.push((t, None)),
+                Flag::Value(_) => {
+                    if let Some(text) = matches.get_one::<String>(t.key) {
+                        given.push((t, Some(text.clone())));
+                    }
+                }
+                _ => {}
+            }
+        }
+        Ok(TunableFlags { given })
+    }
+    fn update_from_arg_matches(&mut self, matches: &ArgMatches) -> Result<(), clap::Error> {
+        *self = Self::from_arg_matches(matches)?;
+        Ok(())
+    }
+}
+
+impl TunableFlags {
+    /// Sets each given flag's field.
+    pub fn apply(&self, config: &mut Config) -> Result<(), String> {
+        for (t, text) in &self.given {
+            match (t.flag, (t.field)(config), text) {
+                (Flag::Switch(_, state), Slot::Switch(v), _) => *v = state,
+                (Flag::Value(name), mut slot, Some(text)) => {
+                    slot.parse(text).map_err(|e| format!("--{name} {text}: {e}"))?
+                }
+                _ => unreachable!("{}: a switch flag sets a switch, a value flag has a value", t.key),
+            }
+        }
+        Ok(())
+    }
+
+    /// The flag given for this preset key ("--shininess" for shading.specular_exponent).
+    pub fn flag_for(&self, key: &str) -> Option<&'static str> {
+        self.given.iter().find(|(t, _)| t.key == key).map(|(t, _)| match t.flag {
+            Flag::Value(name) | Flag::Switch(name, _) => name,
+            Flag::None => unreachable!("only flags are given"),
+        })
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn every_flag_takes_its_default_and_names_its_unit() {
+        // The help's default must parse back into the same value: the flag and the field agree.
+        for t in TABLE.iter().filter(|t| matches!(t.flag, Flag::Value(_))) {
+            let mut defaults = Config::default();
+            let text = (t.field)(&mut defaults).text();
+            if !(t.field)(&mut defaults).is_optional() {
+                let mut config = Config::default();
+                (t.field)(&mut config).parse(&parse_for(t, &text).unwrap()).unwrap();
+                assert_eq!(config, Config::default(), "{}: --{text} changes the configuration", t.key);
+            }
+            let unit = t.unit.name();
+            assert!(help(t).contains(unit), "{}: the help names the unit {unit}", t.key);
+        }
+        assert!(parse_for(pelage::core::tunables::find("fur.control_point").unwrap(), "bent")
+            .unwrap_err()
+            .contains("midpoint, literal or straight"));
+    }
+}
