@@ -26,15 +26,20 @@ pub fn run(args: InfoArgs) -> Result<(), String> {
 fn describe(name: &str, file: &pelage::core::mesh::RawFile) -> String {
     let raw = &file.raw;
     let bounds = Bounds::of(&raw.positions);
+    // In f64 and with exponents where the file's units are extreme (R = 1.7e19, not inf).
+    let radius = pelage::core::mesh::units::bounds_f64(&raw.positions).1;
+    let [lo, hi] = pelage::core::mesh::COMFORTABLE_RADIUS;
+    let number = |v: f64| if (lo..=hi).contains(&radius) { format!("{v:.4}") } else { format!("{v:.4e}") };
+    let corner = |c: pelage::glam::Vec3| c.to_array().map(|v| number(v as f64)).join(", ");
     let mut out = format!(
-        "{name}\n  triangles: {}\n  positions: {}\n  UVs: {}\n  normals: {}\n  bounds: {:.4?} .. {:.4?} (R = {:.4})\n",
+        "{name}\n  triangles: {}\n  positions: {}\n  UVs: {}\n  normals: {}\n  bounds: [{}] .. [{}] (R = {})\n",
         raw.position_indices.len() / 3,
         raw.positions.len(),
         if raw.uv_indices.is_empty() { "none (unwrapped on load; `pelage unwrap` saves a copy)" } else { "from the file" },
         if raw.normal_indices.is_empty() { "computed (angle-weighted)" } else { "from the file" },
-        bounds.min.to_array(),
-        bounds.max.to_array(),
-        bounds.radius(),
+        corner(bounds.min),
+        corner(bounds.max),
+        number(radius),
     );
     out += &format!(
         "  material texture: {}\n",

@@ -127,3 +127,71 @@ fn presets_cannot_reach_outside_their_folder() {
     ok(out);
     assert!(dir.join("out.png").is_file());
 }
+
+/// A UV sphere of radius `scale` as OBJ text, with or without UVs.
+fn sphere_obj(scale: f64, uvs: bool) -> String {
+    let (around, down) = (24, 12);
+    let mut text = String::new();
+    for i in 0..=down {
+        let theta = std::f64::consts::PI * i as f64 / down as f64;
+        for j in 0..=around {
+            let phi = std::f64::consts::TAU * j as f64 / around as f64;
+            let (x, y, z) = (theta.sin() * phi.cos(), theta.cos(), theta.sin() * phi.sin());
+            text += &format!("v {:e} {:e} {:e}\n", x * scale, y * scale, z * scale);
+            if uvs {
+                text += &format!("vt {} {}\n", j as f64 / around as f64, i as f64 / down as f64);
+            }
+        }
+    }
+    let corner = |k: usize| if uvs { format!("{k}/{k}") } else { k.to_string() };
+    for i in 1..down - 1 {
+        for j in 0..around {
+            let a = i * (around + 1) + j + 1;
+            let (b, c, d) = (a + 1, a + around + 1, a + around + 2);
+            text += &format!(
+                "f {} {} {}\nf {} {} {}\n",
+                corner(a),
+                corner(c),
+                corner(b),
+                corner(b),
+                corner(c),
+                corner(d)
+            );
+        }
+    }
+    text
+}
+
+#[test]
+fn meshes_at_extreme_scales_render_like_the_unit_mesh() {
+    // Positions are centred and scaled on load, so a file in huge or tiny units gives the picture
+    // its unit-sized twin gives, not one flat colour.
+    let dir = scratch("hostile-scales");
+    let size = ["--width", "64", "--height", "48", "--layers", "4", "--msaa", "1"];
+    let mut pictures = Vec::new();
+    for (name, scale) in [("unit.obj", 1.0), ("huge.obj", 1e19), ("tiny.obj", 1e-10)] {
+        std::fs::write(dir.join(name), sphere_obj(scale, true)).unwrap();
+        let out = pelage(&[&["render", name, "-o", &format!("{name}.png")][..], &size].concat(), &dir);
+        let stderr = String::from_utf8_lossy(&ok(out).stderr).to_string();
+        assert_eq!(stderr.contains("scaled by 2^"), scale != 1.0, "{name}: {stderr}");
+        pictures.push(pixels(&dir.join(format!("{name}.png"))));
+    }
+    let colours =
+        |p: &[u8]| p.chunks(4).map(|c| [c[0], c[1], c[2]]).collect::<std::collections::HashSet<_>>().len();
+    for (picture, name) in pictures[1..].iter().zip(["huge", "tiny"]) {
+        let difference = mean_difference(&pictures[0], picture);
+        assert!(
+            colours(picture) > 200 && difference < 1.0,
+            "{name}: {} colours, {difference:.3} levels off",
+            colours(picture)
+        );
+    }
+    // The unwrap works at R ≈ 1 too, and the saved copy keeps the file's units.
+    std::fs::write(dir.join("tiny-bare.obj"), sphere_obj(1e-10, false)).unwrap();
+    ok(pelage(&["unwrap", "tiny-bare.obj", "-o", "tiny-uv.obj"], &dir));
+    let saved = std::fs::read_to_string(dir.join("tiny-uv.obj")).unwrap();
+    let first: f64 =
+        saved.lines().find_map(|l| l.strip_prefix("v ")).unwrap().split(' ').nth(1).unwrap().parse().unwrap();
+    assert!(first.abs() > 0.5e-10 && first.abs() < 2e-10, "the saved copy moved to {first}");
+    assert!(saved.lines().filter(|l| l.starts_with("vt ")).count() > 100);
+}

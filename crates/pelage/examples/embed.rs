@@ -35,7 +35,8 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     let camera = Camera::framing(
         &assets.mesh.positions,
         assets.fur_length(&config),
-        &config.camera,
+        // camera.distance is in the file's units; a mesh of extreme scale is rescaled on load.
+        &assets.mesh.units.camera(&config.camera),
         width as f32 / height as f32,
     );
 

@@ -210,8 +210,12 @@ impl OffscreenRenderer {
             });
         }
         let aspect = width as f32 / height as f32;
-        let camera =
-            Camera::framing(&assets.mesh.positions, assets.fur_length(config), &config.camera, aspect);
+        let camera = Camera::framing(
+            &assets.mesh.positions,
+            assets.fur_length(config),
+            &assets.mesh.units.camera(&config.camera),
+            aspect,
+        );
         let timer = GpuTimer::new(&ctx.device, &ctx.queue);
         Ok(OffscreenRenderer { target, renderer, camera, timer })
     }

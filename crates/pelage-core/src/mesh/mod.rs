@@ -11,6 +11,7 @@ mod obj;
 mod ply;
 pub mod raycast;
 mod torus;
+pub mod units;
 mod unwrap;
 
 use std::path::Path;
@@ -23,6 +24,7 @@ pub use load::{read_raw, RawFile};
 pub use obj::{parse_obj, write_obj};
 pub use ply::parse_ply;
 pub use torus::{torus, TorusParams};
+pub use units::{Units, COMFORTABLE_RADIUS};
 pub use unwrap::{unwrap, LoadStep, UnwrapConfig, UnwrapReport};
 
 /// Why a mesh could not be loaded. Every message names the problem and, where there is one, the fix.
@@ -108,6 +110,8 @@ pub struct Mesh {
     /// The file's skins, morph targets and clips (glTF), posing `source_position`s; `positions`
     /// hold its rest pose.
     pub rig: Option<std::sync::Arc<crate::animation::Rig>>,
+    /// How `positions` relate to the file's (`Units::FILE` unless its scale was extreme).
+    pub units: Units,
 }
 
 /// A material's colour texture: a file to read, or an image the mesh file carried.
@@ -147,10 +151,24 @@ fn all_degenerate(count: usize) -> MeshError {
 
 impl Mesh {
     /// Validates the raw geometry, splits seams and builds normals and tangent frames.
-    pub fn from_raw(raw: RawMesh) -> Result<Mesh, MeshError> {
+    pub fn from_raw(mut raw: RawMesh) -> Result<Mesh, MeshError> {
         validate(&raw)?;
         if raw.uv_indices.is_empty() {
             return Err(MeshError::NoUvs);
+        }
+        let units = Units::needed(&raw.positions);
+        let mut notes = Vec::new();
+        if !units.is_file() {
+            let radius = units::bounds_f64(&raw.positions).1;
+            if raw.rig.is_some() {
+                let [lo, hi] = COMFORTABLE_RADIUS;
+                return Err(MeshError::Invalid(format!(
+                    "its bounding radius is {radius:.3e} units; an animated mesh must lie between {lo} and \
+                     {hi}: export it in other units"
+                )));
+            }
+            units.to_internal(&mut raw.positions);
+            notes.push(units.note(radius));
         }
         let normals_per_position = position_normals(&raw);
         let mut key_to_vertex = std::collections::HashMap::new();
@@ -164,11 +182,12 @@ impl Mesh {
             indices: Vec::with_capacity(raw.position_indices.len()),
             dropped_triangles: 0,
             material_texture: None,
-            notes: Vec::new(),
+            notes,
             unwrap_report: None,
             rig: raw.rig.clone(),
+            units,
         };
-        let keep = proper_triangles(&raw);
+        let keep = proper_triangles(&raw.positions, &raw.position_indices);
         mesh.dropped_triangles = keep.iter().filter(|&&k| !k).count();
         if mesh.dropped_triangles == keep.len() {
             return Err(all_degenerate(keep.len()));
@@ -246,11 +265,11 @@ fn validate(raw: &RawMesh) -> Result<(), MeshError> {
 }
 
 /// Which triangles are proper: three distinct corners spanning a non-zero area.
-fn proper_triangles(raw: &RawMesh) -> Vec<bool> {
-    raw.position_indices
+fn proper_triangles(positions: &[Vec3], indices: &[u32]) -> Vec<bool> {
+    indices
         .chunks_exact(3)
         .map(|t| {
-            let p = [t[0], t[1], t[2]].map(|i| raw.positions[i as usize]);
+            let p = [t[0], t[1], t[2]].map(|i| positions[i as usize]);
             t[0] != t[1]
                 && t[1] != t[2]
                 && t[0] != t[2]

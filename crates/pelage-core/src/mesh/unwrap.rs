@@ -87,12 +87,15 @@ pub fn unwrap(
     if raw.position_indices.is_empty() {
         return Err(MeshError::Empty);
     }
-    let keep = super::proper_triangles(raw);
+    // Charts do not depend on the units, but the unwrapper's arithmetic does: work at R ≈ 1.
+    let mut positions = raw.positions.clone();
+    super::Units::needed(&positions).to_internal(&mut positions);
+    let keep = super::proper_triangles(&positions, &raw.position_indices);
     if !keep.contains(&true) {
         return Err(super::all_degenerate(keep.len()));
     }
-    let positions: Vec<[f32; 3]> = raw.positions.iter().map(|p| p.to_array()).collect();
-    let input = uvunwrap::MeshInput::new(&positions, &raw.position_indices);
+    let points: Vec<[f32; 3]> = positions.iter().map(|p| p.to_array()).collect();
+    let input = uvunwrap::MeshInput::new(&points, &raw.position_indices);
     let options = uvunwrap::Options {
         max_chart_angle: config.max_chart_angle,
         max_area_distortion: config.max_area_distortion,
@@ -131,8 +134,7 @@ pub fn unwrap(
     if raw.uvs.iter().any(|t| !(0.0..=1.0).contains(&t.x) || !(0.0..=1.0).contains(&t.y)) {
         return Err(unwrap_failed("it produced UVs outside [0, 1]"));
     }
-    let (stretch, stretched_share) =
-        l2_stretch(&raw.positions, &raw.position_indices, &raw.uvs, &raw.uv_indices);
+    let (stretch, stretched_share) = l2_stretch(&positions, &raw.position_indices, &raw.uvs, &raw.uv_indices);
     Ok(UnwrapReport {
         charts: atlas.chart_count,
         utilization: atlas.utilization,
