@@ -4,7 +4,6 @@
 use std::path::{Path, PathBuf};
 
 use clap::Args;
-use pelage::core::config::ConfigError;
 use pelage::core::mesh::torus;
 use pelage::{Config, Mesh};
 
@@ -56,7 +55,8 @@ impl SceneArgs {
             }
         }
         self.tunables.apply(&mut c)?;
-        c.validate().map_err(|e| self.in_flag_terms(e))?;
+        let wind = self.wind.map(|_| ("wind", "dynamics.wind.strength"));
+        c.validate().map_err(|e| self.tunables.flag_terms(e, wind))?;
         for (what, seconds) in pelage::core::work::estimates(&c) {
             if seconds > 10.0 {
                 eprintln!(
@@ -66,19 +66,6 @@ impl SceneArgs {
             }
         }
         Ok(c)
-    }
-
-    /// A range error names the flag the user typed, when a flag set the key, and the key too.
-    fn in_flag_terms(&self, error: ConfigError) -> String {
-        if let ConfigError::OutOfRange { key, value, allowed } = &error {
-            let wind = (self.wind.is_some() && *key == "dynamics.wind.strength").then_some("wind");
-            if let Some(flag) = self.tunables.flag_for(key).or(wind) {
-                return format!(
-                    "--{flag} {value} is out of range (allowed: {allowed}; the preset key {key})"
-                );
-            }
-        }
-        error.to_string()
     }
 }
 

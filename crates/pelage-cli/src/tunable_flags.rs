@@ -3,13 +3,42 @@
 //! the value's syntax checked as clap parses, and the key a range error names.
 
 use clap::{Arg, ArgAction, ArgMatches, Command};
+use pelage::core::config::ConfigError;
 use pelage::core::tunables::{Flag, Slot, Tunable, TABLE};
 use pelage::Config;
 
+/// Which declared flags a command takes.
+pub trait Keys: Clone + Default + Send + Sync + 'static {
+    fn includes(key: &str) -> bool;
+}
+
+/// The commands that render: every flag but the unwrap's (`--set unwrap.…` still reaches those).
+#[derive(Clone, Default)]
+pub struct SceneKeys;
+impl Keys for SceneKeys {
+    fn includes(key: &str) -> bool {
+        !key.starts_with("unwrap.")
+    }
+}
+
+/// `pelage unwrap`: the unwrap's flags only.
+#[derive(Clone, Default)]
+pub struct UnwrapKeys;
+impl Keys for UnwrapKeys {
+    fn includes(key: &str) -> bool {
+        key.starts_with("unwrap.")
+    }
+}
+
 /// The tunable flags given on one command line, each with its text.
 #[derive(Clone, Default)]
-pub struct TunableFlags {
+pub struct TunableFlags<K: Keys = SceneKeys> {
     given: Vec<(&'static Tunable, Option<String>)>,
+    keys: std::marker::PhantomData<K>,
+}
+
+fn selected<K: Keys>() -> impl Iterator<Item = &'static Tunable> {
+    TABLE.iter().filter(|t| K::includes(t.key))
 }
 
 /// The `--help` text of a tunable's flag.
@@ -68,19 +97,19 @@ fn arg(t: &'static Tunable) -> Option<Arg> {
     })
 }
 
-impl clap::Args for TunableFlags {
+impl<K: Keys> clap::Args for TunableFlags<K> {
     fn augment_args(command: Command) -> Command {
-        TABLE.iter().filter_map(arg).fold(command, Command::arg)
+        selected::<K>().filter_map(arg).fold(command, Command::arg)
     }
     fn augment_args_for_update(command: Command) -> Command {
         Self::augment_args(command)
     }
 }
 
-impl clap::FromArgMatches for TunableFlags {
+impl<K: Keys> clap::FromArgMatches for TunableFlags<K> {
     fn from_arg_matches(matches: &ArgMatches) -> Result<Self, clap::Error> {
         let mut given = Vec::new();
-        for t in TABLE {
+        for t in selected::<K>() {
             match t.flag {
                 Flag::Switch(..) if matches.get_flag(t.key) => given.push((t, None)),
                 Flag::Value(_) => {
@@ -91,7 +120,7 @@ impl clap::FromArgMatches for TunableFlags {
                 _ => {}
             }
         }
-        Ok(TunableFlags { given })
+        Ok(TunableFlags { given, keys: std::marker::PhantomData })
     }
     fn update_from_arg_matches(&mut self, matches: &ArgMatches) -> Result<(), clap::Error> {
         *self = Self::from_arg_matches(matches)?;
@@ -99,7 +128,7 @@ impl clap::FromArgMatches for TunableFlags {
     }
 }
 
-impl TunableFlags {
+impl<K: Keys> TunableFlags<K> {
     /// Sets each given flag's field.
     pub fn apply(&self, config: &mut Config) -> Result<(), String> {
         for (t, text) in &self.given {
@@ -112,6 +141,24 @@ impl TunableFlags {
             }
         }
         Ok(())
+    }
+
+    /// A range error in the terms the user typed: the flag, when one set the key, and the key.
+    pub fn in_flag_terms(&self, error: ConfigError) -> String {
+        self.flag_terms(error, None)
+    }
+
+    /// As `in_flag_terms`, with one more flag that set the key (`--wind` sets the wind strength).
+    pub fn flag_terms(&self, error: ConfigError, extra: Option<(&'static str, &str)>) -> String {
+        if let ConfigError::OutOfRange { key, value, allowed } = &error {
+            let extra = extra.filter(|(_, k)| k == key).map(|(flag, _)| flag);
+            if let Some(flag) = self.flag_for(key).or(extra) {
+                return format!(
+                    "--{flag} {value} is out of range (allowed: {allowed}; the preset key {key})"
+                );
+            }
+        }
+        error.to_string()
     }
 
     /// The flag given for this preset key ("--shininess" for shading.specular_exponent).

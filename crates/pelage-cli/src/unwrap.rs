@@ -12,6 +12,7 @@ use pelage::glam::Vec2;
 use pelage::Config;
 
 use crate::progress::StepBar;
+use crate::tunable_flags::{TunableFlags, UnwrapKeys};
 
 #[derive(Args)]
 #[command(allow_negative_numbers = true)]
@@ -30,16 +31,9 @@ pub struct UnwrapArgs {
     /// Take the [unwrap] settings from this TOML preset; the flags below override it.
     #[arg(long, value_name = "FILE")]
     pub preset: Option<PathBuf>,
-    /// Atlas resolution the charts are packed for, in texels [default: 1024].
-    #[arg(long)]
-    pub page_size: Option<u32>,
-    /// Empty texels around each chart in that atlas [default: 4].
-    #[arg(long)]
-    pub padding: Option<u32>,
-    /// Largest angle in degrees between a face and its chart's mean normal; lower = flatter
-    /// charts, more seams [default: 70].
-    #[arg(long)]
-    pub max_chart_angle: Option<f32>,
+    /// The [unwrap] tunables, from their declarations (`tunables::TABLE`).
+    #[command(flatten)]
+    pub tunables: TunableFlags<UnwrapKeys>,
 }
 
 impl UnwrapArgs {
@@ -48,11 +42,8 @@ impl UnwrapArgs {
             Some(path) => Config::load(path).map_err(|e| e.to_string())?,
             None => Config::default(),
         };
-        let u = &mut config.unwrap;
-        u.page_size = self.page_size.unwrap_or(u.page_size);
-        u.padding = self.padding.unwrap_or(u.padding);
-        u.max_chart_angle = self.max_chart_angle.unwrap_or(u.max_chart_angle);
-        config.validate().map_err(|e| e.to_string())?;
+        self.tunables.apply(&mut config)?;
+        config.validate().map_err(|e| self.tunables.in_flag_terms(e))?;
         Ok(config.unwrap)
     }
 }

@@ -146,7 +146,8 @@ fn help_comes_from_the_declarations_and_agrees_with_print_config() {
     let printed =
         String::from_utf8(ok(pelage(&["render", "--print-config"], Path::new("."))).stdout).unwrap();
     let printed = pelage::Config::from_toml(&printed, "print-config").unwrap();
-    let help = String::from_utf8(pelage(&["render", "--help"], Path::new(".")).stdout).unwrap();
+    let render = String::from_utf8(pelage(&["render", "--help"], Path::new(".")).stdout).unwrap();
+    let unwrap = String::from_utf8(pelage(&["unwrap", "--help"], Path::new(".")).stdout).unwrap();
     let mut flags = 0;
     for t in TABLE {
         let name = match t.flag {
@@ -154,6 +155,10 @@ fn help_comes_from_the_declarations_and_agrees_with_print_config() {
             Flag::None => continue,
         };
         flags += 1;
+        // The unwrap's flags belong to `pelage unwrap`, every other to the commands that render.
+        let (help, other) =
+            if t.key.starts_with("unwrap.") { (&unwrap, &render) } else { (&render, &unwrap) };
+        assert!(!other.contains(&format!("      --{name} ")), "--{name} is on the wrong command");
         let block =
             help.split(&format!("      --{name} ")).nth(1).unwrap_or_else(|| panic!("--{name} not in help"));
         let text = block.split("\n      -").next().unwrap().split_whitespace().collect::<Vec<_>>().join(" ");

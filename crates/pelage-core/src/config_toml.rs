@@ -90,7 +90,16 @@ impl Config {
         };
         let mut out = String::new();
         let mut table = String::new();
+        // Inside a multi-line string (a clip name with a line break) lines are the value's own.
+        let mut in_string = false;
         for line in text.lines() {
+            let was_in_string = in_string;
+            in_string ^= (line.matches("\"\"\"").count() + line.matches("'''").count()) % 2 == 1;
+            if was_in_string {
+                out.push_str(line);
+                out.push('\n');
+                continue;
+            }
             if let Some(name) = line.strip_prefix('[').and_then(|l| l.strip_suffix(']')) {
                 // The unset keys of the table that ends here, right under its last key.
                 out.truncate(out.trim_end().len());
@@ -129,6 +138,8 @@ mod tests {
         });
         config.scenario = crate::scenario::Scenario::demo();
         config.camera.distance = Some(3.3);
+        // A value over several lines keeps them as they are: no declaration's comment inside.
+        config.animation.clip = Some("Walk\nspeed = 2\n".into());
         let text = config.to_toml();
         assert_eq!(Config::from_toml(&text, "printed").unwrap(), config, "{text}");
         assert!(

@@ -44,7 +44,8 @@ pub enum Event {
         #[serde(default)]
         rate: Option<f32>,
     },
-    /// One splash where the ray from `origin` through `toward` (world space) hits the mesh;
+    /// One splash where the ray from `origin` through `toward` (world space, the mesh file's units)
+    /// hits the mesh;
     /// radius in mesh bounding radii, wetness is ρ_drop.
     Splash { at: f32, origin: [f32; 3], toward: [f32; 3], radius: f32, wetness: f32 },
     /// Soak the whole surface at once (clumps of `wetness.clump_radius`).

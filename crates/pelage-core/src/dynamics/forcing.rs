@@ -1,6 +1,11 @@
 //! What pushes the strands in one step: gravity, wind and the inertial terms of the object's rigid
 //! motion, brought into the model frame in fur lengths (a deforming surface adds its per-strand
 //! root accelerations through `StrandSystem::follow`).
+//!
+//! Gravity and the object's own accelerations are the same kind of thing (a strand cannot tell
+//! them apart), so they share a unit: gravity is given in R/s² (bounding radii per second²) and
+//! the motion arrives in mesh units/s²; both become fur lengths/s² by the same division, so a
+//! longer or shorter fur keeps the balance between them. Wind stays a force in mass·L0/s².
 
 use glam::Vec3;
 
@@ -44,22 +49,25 @@ impl Forcing {
         }
     }
 
-    /// Gravity, wind (world, force) and the motion's inertial terms, brought into the model frame.
+    /// Gravity, wind (world, force) and the motion's inertial terms, brought into the model frame;
+    /// `fur_length` L0 and `radius` R in mesh units.
     pub fn new(
         config: &DynamicsConfig,
         extra_wind: Vec3,
         extra_gusts: f32,
         motion: &Motion,
-        fur_length: f32,
+        [fur_length, radius]: [f32; 2],
         time: f32,
     ) -> Forcing {
         let to_model = motion.rotation.transpose();
         let wind =
             Vec3::from_array(config.wind.direction).normalize_or_zero() * config.wind.strength + extra_wind;
         let wind_model = to_model * wind / config.mass;
-        let frame = motion.linear_acceleration / fur_length.max(1e-12);
+        let per_fur_length = 1.0 / fur_length.max(1e-12);
+        let gravity = Vec3::from_array(config.gravity) * radius * per_fur_length;
+        let frame = motion.linear_acceleration * per_fur_length;
         Forcing {
-            uniform: to_model * Vec3::from_array(config.gravity) + wind_model - frame,
+            uniform: to_model * gravity + wind_model - frame,
             gust_wind: wind_model,
             gusts: config.wind.gusts.max(extra_gusts),
             angular_velocity: motion.angular_velocity,

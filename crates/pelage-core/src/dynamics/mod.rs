@@ -24,7 +24,8 @@ use serde::{Deserialize, Serialize};
 
 use crate::mesh::{triangles, Mesh};
 
-/// Accelerations are in fur lengths per second², so one setting bends fur alike on any mesh scale.
+/// Lengths and accelerations are relative to the mesh (R, fur lengths), so one setting bends fur
+/// alike on any mesh scale.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields, default)]
 pub struct DynamicsConfig {
@@ -38,7 +39,8 @@ pub struct DynamicsConfig {
     pub damping: f32,
     /// Largest fixed time step, seconds; longer steps are split into equal substeps.
     pub substep: f32,
-    /// Gravity, world space, fur lengths/s².
+    /// Gravity, world space, in R/s² (bounding radii per second²), as the object's own motion is
+    /// measured: the default is 9.81 fur lengths/s² at the default fur length (0.12 R).
     pub gravity: [f32; 3],
     /// Steady wind.
     pub wind: WindConfig,
@@ -54,7 +56,7 @@ impl Default for DynamicsConfig {
             mass: 1.0,
             damping: 6.0,
             substep: 1.0 / 120.0,
-            gravity: [0.0, -9.81, 0.0],
+            gravity: [0.0, -1.18, 0.0],
             wind: WindConfig::default(),
             settle: 2.0,
         }

@@ -117,7 +117,7 @@ impl FurSimulation {
         motion.angular_velocity += Vec3::Y * m.angular_speed;
         motion.angular_acceleration += Vec3::Y * m.angular_acceleration;
         motion.linear_acceleration += motion.rotation.transpose() * m.acceleration;
-        Forcing::new(&config.dynamics, wind, gusts, &motion, self.fur_length, t)
+        Forcing::new(&config.dynamics, wind, gusts, &motion, [self.fur_length, self.radius], t)
     }
 
     /// Brings the fur to rest under the conditions at t = 0 (`dynamics.settle` seconds, clock held).
@@ -335,5 +335,30 @@ mod tests {
         // The rest pose is not where the foot is now: the same ray finds other fur, or none.
         let rest = crate::mesh::raycast::Raycaster::new(&assets.mesh).cast(origin, -surface.normals[v]);
         assert!(rest.is_none_or(|hit| (hit.uv - assets.mesh.uvs[v]).length() > 0.05));
+    }
+
+    #[test]
+    fn a_scenario_splash_names_its_points_in_the_files_units() {
+        // A torus in units of 1e19: loaded at R ≈ 1, while the splash's origin stays in the file's.
+        let small = assets(&Config::default()).mesh;
+        let scale = 1e19;
+        let raw = crate::mesh::RawMesh {
+            positions: small.positions.iter().map(|p| *p * scale).collect(),
+            uvs: small.uvs.clone(),
+            position_indices: small.indices.clone(),
+            uv_indices: small.indices.clone(),
+            ..Default::default()
+        };
+        let mesh = crate::Mesh::from_raw(raw).unwrap();
+        assert!(mesh.units.is_file() == (scale == 1.0) && mesh.bounds().radius() < 2.0);
+        let mut config = Config::default();
+        config.fur.texture.size = 16;
+        let (origin, toward) = ([scale, 5.0 * scale, 0.02 * scale], [scale, 0.0, 0.02 * scale]);
+        config.scenario =
+            Scenario { events: vec![Event::Splash { at: 0.0, origin, toward, radius: 0.05, wetness: 1.0 }] };
+        let assets = FurAssets::prepare(mesh, &config).unwrap();
+        let mut sim = FurSimulation::new(&assets, &config).unwrap();
+        sim.advance(&assets, &config, 1.0 / 30.0);
+        assert!(sim.weather().mask().is_wet(), "the splash missed the rescaled mesh");
     }
 }

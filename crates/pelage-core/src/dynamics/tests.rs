@@ -13,6 +13,9 @@ fn system(mesh: &Mesh) -> StrandSystem {
     StrandSystem::new(mesh, 0.2, mesh.bounds().center(), &WindConfig::default())
 }
 
+/// Fur length 0.2 and R = 0.2/0.12: the default fur length's ratio.
+const SCALE: [f32; 2] = [0.2, 0.2 / 0.12];
+
 fn still() -> Motion {
     Motion::at(&Scenario::default(), 0.0, 1.0)
 }
@@ -103,12 +106,28 @@ proptest! {
 fn gravity_bends_tips_toward_gravity() {
     let mesh = small_torus();
     let mut s = system(&mesh);
-    let config = DynamicsConfig { gravity: [0.0, 0.0, -9.81], ..Default::default() };
-    let forcing = Forcing::new(&config, Vec3::ZERO, 0.0, &still(), 0.2, 0.0);
+    let config = DynamicsConfig { gravity: [0.0, 0.0, -1.18], ..Default::default() };
+    let forcing = Forcing::new(&config, Vec3::ZERO, 0.0, &still(), SCALE, 0.0);
     s.step(&config, 3.0, &forcing);
     let along: Vec<f32> = s.offsets().iter().map(|q| q.dot(Vec3::NEG_Z)).collect();
     assert!(along.iter().all(|&a| a > -1e-5), "a tip moved against gravity");
     assert!(along.iter().sum::<f32>() / along.len() as f32 > 0.05, "gravity barely bends the fur");
+}
+
+#[test]
+fn gravity_and_the_objects_own_acceleration_share_a_unit() {
+    // An object falling freely carries fur that feels nothing, whatever its length: gravity (R/s²)
+    // and the frame's acceleration (mesh units/s²) become fur lengths/s² by the same division.
+    let config = DynamicsConfig { gravity: [0.3, -1.0, 0.0], ..Default::default() };
+    let radius = 2.5;
+    let falling = Motion { linear_acceleration: Vec3::new(0.3, -1.0, 0.0) * radius, ..still() };
+    for fur_length in [0.05, 0.3, 1.2] {
+        let free_fall = Forcing::new(&config, Vec3::ZERO, 0.0, &falling, [fur_length, radius], 0.0);
+        assert!(free_fall.uniform.length() < 1e-5, "L0 {fur_length}: {}", free_fall.uniform);
+        let resting = Forcing::new(&config, Vec3::ZERO, 0.0, &still(), [fur_length, radius], 0.0);
+        let expected = Vec3::new(0.3, -1.0, 0.0) * radius / fur_length;
+        assert!((resting.uniform - expected).length() < 1e-4 * expected.length());
+    }
 }
 
 #[test]
@@ -126,7 +145,7 @@ fn reversing_the_wind_reverses_the_bend() {
             },
             ..Default::default()
         };
-        s.step(&config, 3.0, &Forcing::new(&config, Vec3::ZERO, 0.0, &still(), 0.2, 0.0));
+        s.step(&config, 3.0, &Forcing::new(&config, Vec3::ZERO, 0.0, &still(), SCALE, 0.0));
         s.offsets().to_vec()
     };
     let (forward, backward) = (bend(1.0), bend(-1.0));
@@ -154,7 +173,7 @@ fn spinning_up_makes_the_fur_lag() {
     let dt = 1.0 / 60.0;
     for frame in 0..30 {
         let motion = Motion::at(&spin, frame as f32 * dt, 1.0);
-        s.step(&config, dt, &Forcing::new(&config, Vec3::ZERO, 0.0, &motion, 0.2, frame as f32 * dt));
+        s.step(&config, dt, &Forcing::new(&config, Vec3::ZERO, 0.0, &motion, SCALE, frame as f32 * dt));
     }
     // Tangential direction of the spin at each rest tip: ω × r. Lag means q points against it.
     let lag: f32 = (0..s.len())
@@ -172,7 +191,7 @@ fn static_motion_settles_and_identical_runs_agree() {
     let config = DynamicsConfig::default();
     let run = || {
         let mut s = system(&mesh);
-        let forcing = Forcing::new(&config, Vec3::ZERO, 0.0, &still(), 0.2, 0.0);
+        let forcing = Forcing::new(&config, Vec3::ZERO, 0.0, &still(), SCALE, 0.0);
         for _ in 0..300 {
             s.step(&config, 1.0 / 60.0, &forcing);
         }

@@ -54,11 +54,16 @@ impl Units {
         *self == Units::FILE
     }
 
-    /// File positions to internal ones, in f64 so huge coordinates do not overflow on the way.
+    /// A point in file units (a splash's origin) in internal ones, in f64 so huge coordinates do
+    /// not overflow on the way.
+    pub fn point(&self, p: Vec3) -> Vec3 {
+        ((p.as_dvec3() - self.centre.as_dvec3()) / self.scale as f64).as_vec3()
+    }
+
+    /// File positions to internal ones.
     pub fn to_internal(&self, positions: &mut [Vec3]) {
-        let (centre, scale) = (self.centre.as_dvec3(), self.scale as f64);
         for p in positions {
-            *p = ((p.as_dvec3() - centre) / scale).as_vec3();
+            *p = self.point(*p);
         }
     }
 
@@ -104,5 +109,7 @@ mod tests {
         let units = Units { centre: Vec3::ZERO, scale: 0.5 };
         let camera = units.camera(&CameraConfig { distance: Some(3.0), ..Default::default() });
         assert_eq!(camera.distance, Some(6.0));
+        let units = Units { centre: Vec3::new(1e19, 0.0, 0.0), scale: 2f32.powi(60) };
+        assert_eq!(units.point(Vec3::new(1e19, 2f32.powi(61), 0.0)), Vec3::new(0.0, 2.0, 0.0));
     }
 }

@@ -39,8 +39,8 @@ pub enum Unit {
     MassPerSecond2,
     /// Damping constant: mass/s (force per fur length per second).
     MassPerSecond,
-    /// Acceleration in fur lengths per second².
-    FurLengthPerSecond2,
+    /// Acceleration in bounding radii per second², like the object's own motion.
+    BoundingRadiusPerSecond2,
     /// Force: mass × fur lengths per second².
     Force,
     /// sRGB components, 0 to 1.
@@ -67,7 +67,7 @@ impl Unit {
             Unit::Mass => "mass",
             Unit::MassPerSecond2 => "mass/s²",
             Unit::MassPerSecond => "mass/s",
-            Unit::FurLengthPerSecond2 => "L0/s²",
+            Unit::BoundingRadiusPerSecond2 => "R/s²",
             Unit::Force => "mass·L0/s²",
             Unit::Srgb => "sRGB",
         }

@@ -200,9 +200,9 @@ pub static TABLE: &[T] = &[
         .doc("Largest fixed simulation step; longer frames are split into equal substeps"),
     T::new("dynamics.gravity", |c| Slot::Vector(&mut c.dynamics.gravity))
         .symbol("g")
-        .unit(Unit::FurLengthPerSecond2)
+        .unit(Unit::BoundingRadiusPerSecond2)
         .range(-1e5, 1e5)
-        .doc("Gravity, world space, X,Y,Z")
+        .doc("Gravity, world space, X,Y,Z, in the unit of the object's own motion (the default: 9.81 L0/s² at L0 = 0.12 R)")
         .flag("gravity"),
     T::new("dynamics.settle", |c| Slot::Float(&mut c.dynamics.settle))
         .unit(Unit::Seconds)
@@ -305,18 +305,22 @@ pub static TABLE: &[T] = &[
     T::new("unwrap.page_size", |c| Slot::Count(&mut c.unwrap.page_size))
         .unit(Unit::Texels)
         .range(64.0, 8192.0)
-        .doc("Atlas the charts of a mesh without UVs are packed for"),
+        .doc("Atlas the charts of a mesh without UVs are packed for")
+        .flag("page-size"),
     T::new("unwrap.padding", |c| Slot::Count(&mut c.unwrap.padding))
         .unit(Unit::Texels)
         .range_viewed(0.0, 1024.0, 0.0, 16.0)
-        .doc("Empty texels around each chart, at most an eighth of the page"),
+        .doc("Empty texels around each chart, at most an eighth of the page")
+        .flag("padding"),
     T::new("unwrap.max_chart_angle", |c| Slot::Float(&mut c.unwrap.max_chart_angle))
         .unit(Unit::Degrees)
         .range_viewed(1.0, 89.0, 5.0, 89.0)
-        .doc("Largest angle between a face and its chart's mean normal: lower, flatter charts"),
+        .doc("Largest angle between a face and its chart's mean normal: lower, flatter charts")
+        .flag("max-chart-angle"),
     T::new("unwrap.max_area_distortion", |c| Slot::Float(&mut c.unwrap.max_area_distortion))
         .range_viewed(1.0, 1000.0, 1.0, 20.0)
-        .doc("Largest ratio of a triangle's UV area share to its surface share before a split"),
+        .doc("Largest ratio of a triangle's UV area share to its surface share before a split")
+        .flag("max-area-distortion"),
     // Animation.
     T::new("animation.speed", |c| Slot::Float(&mut c.animation.speed))
         .range_viewed(-10.0, 10.0, -2.0, 2.0)

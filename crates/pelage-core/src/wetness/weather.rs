@@ -120,9 +120,10 @@ impl Weather {
                     }
                 }
                 Event::Splash { at, origin, toward, radius, wetness } if at >= t && at < t + dt => {
+                    // The points are in the file's units, the mesh in its loaded ones.
                     let (o, p) = (
-                        to_model.transform_point3(Vec3::from_array(origin)),
-                        to_model.transform_point3(Vec3::from_array(toward)),
+                        to_model.transform_point3(mesh.units.point(Vec3::from_array(origin))),
+                        to_model.transform_point3(mesh.units.point(Vec3::from_array(toward))),
                     );
                     self.splash(mesh, o, p - o, radius, wetness);
                 }
