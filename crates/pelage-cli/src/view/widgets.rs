@@ -49,6 +49,7 @@ fn names(ui: &mut Ui, t: &Tunable, choice: &mut dyn tunables::Named, names: &[&s
                 choice.select(name);
             }
         }
+        ui.label(label(t)).on_hover_text(t.describe());
     });
 }
 
