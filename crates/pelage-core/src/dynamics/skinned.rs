@@ -24,6 +24,9 @@ pub struct SkinnedMotion {
     /// CPU does not carry frames it would throw away.
     positions: Vec<Vec3>,
     surface: std::sync::OnceLock<Surface>,
+    /// Set once the whole surface was asked for (the CPU path): from then on each frame deforms it
+    /// once, into the same buffers, and takes the positions from it instead of skinning twice.
+    frames_wanted: std::sync::atomic::AtomicBool,
     /// The pose the surface is in (what a GPU deformation pass is given).
     pose: Pose,
     /// Each strand's rest tip p0 = centroid + L0·n (mesh units) at the last two frames, their
@@ -55,6 +58,7 @@ impl SkinnedMotion {
             indices: mesh.indices.clone(),
             positions: Vec::new(),
             surface: std::sync::OnceLock::new(),
+            frames_wanted: false.into(),
             pose: rest,
             previous: None,
             current: (0.0, Vec::new()),
@@ -67,6 +71,7 @@ impl SkinnedMotion {
 
     /// The surface at the latest frame, positions and frames (the CPU reference; made on first use).
     pub fn surface(&self) -> &Surface {
+        self.frames_wanted.store(true, std::sync::atomic::Ordering::Relaxed);
         self.surface.get_or_init(|| {
             let mut surface = Surface::default();
             self.deformer.deform(&self.pose, &mut surface);
@@ -111,8 +116,14 @@ impl SkinnedMotion {
     fn pose_at(&mut self, t: f32, clock: f32) {
         let rig = self.deformer.rig();
         self.pose = rig.pose(Some(self.clip), clip_time(&rig.clips[self.clip], clock, 1.0));
-        self.deformer.deform_positions(&self.pose, &mut self.positions);
-        self.surface = std::sync::OnceLock::new();
+        match self.surface.take() {
+            Some(mut surface) if *self.frames_wanted.get_mut() => {
+                self.deformer.deform(&self.pose, &mut surface);
+                self.positions.clone_from(&surface.positions);
+                self.surface = surface.into();
+            }
+            _ => self.deformer.deform_positions(&self.pose, &mut self.positions),
+        }
         let (tips, normals) = rest_tips(&self.positions, &self.indices, self.fur_length);
         self.current = (t, tips);
         self.normals = normals;

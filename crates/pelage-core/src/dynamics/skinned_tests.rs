@@ -126,3 +126,23 @@ fn a_fast_swing_never_pushes_fur_through_the_skin() {
     }
     assert!(moved > 0.3, "the swing throws the fur about ({moved} fur lengths)");
 }
+
+#[test]
+fn the_whole_surface_follows_each_frame_once_asked_for() {
+    // Once the CPU path asks for frames, each frame deforms once into the same buffers: the
+    // surface is the current pose's, and its positions are the strands' roots.
+    let mut run = Run::new(swinging_strip(Vec3::Z, 4.0, 1.0));
+    run.frame(DT);
+    let first = run.motion.surface().positions.clone();
+    let mut fresh = crate::animation::Surface::default();
+    for k in 2..30 {
+        run.frame(k as f32 * DT);
+    }
+    let deformer = crate::animation::Deformer::new(run.mesh.rig.clone().unwrap(), &run.mesh);
+    deformer.deform(run.motion.pose(), &mut fresh);
+    let surface = run.motion.surface();
+    assert_ne!(surface.positions, first, "the surface stayed at the first frame");
+    assert_eq!(surface.positions, fresh.positions);
+    assert_eq!(surface.normals, fresh.normals);
+    assert_eq!(run.motion.positions(), &surface.positions[..]);
+}
