@@ -76,11 +76,7 @@ fn value_name(t: &Tunable) -> &'static str {
 
 /// The text if it parses into the tunable's field; else the error clap shows.
 fn parse_for(t: &'static Tunable, text: &str) -> Result<String, String> {
-    let mut scratch = Config::default();
-    (t.field)(&mut scratch).parse(text).map_err(|e| match t.rule {
-        pelage::core::tunables::Rule::Named(_) => format!("{e} ({})", t.facts()),
-        _ => e,
-    })?;
+    t.set(&mut Config::default(), text)?;
     Ok(text.to_string())
 }
 
@@ -134,8 +130,8 @@ impl<K: Keys> TunableFlags<K> {
         for (t, text) in &self.given {
             match (t.flag, (t.field)(config), text) {
                 (Flag::Switch(_, state), Slot::Switch(v), _) => *v = state,
-                (Flag::Value(name), mut slot, Some(text)) => {
-                    slot.parse(text).map_err(|e| format!("--{name} {text}: {e}"))?
+                (Flag::Value(name), _, Some(text)) => {
+                    t.set(config, text).map_err(|e| format!("--{name} {text}: {e}"))?
                 }
                 _ => unreachable!("{}: a switch flag sets a switch, a value flag has a value", t.key),
             }
@@ -182,7 +178,7 @@ mod tests {
             let text = (t.field)(&mut defaults).text();
             if !(t.field)(&mut defaults).is_optional() {
                 let mut config = Config::default();
-                (t.field)(&mut config).parse(&parse_for(t, &text).unwrap()).unwrap();
+                t.set(&mut config, &parse_for(t, &text).unwrap()).unwrap();
                 assert_eq!(config, Config::default(), "{}: --{text} changes the configuration", t.key);
             }
             let unit = t.unit.name();

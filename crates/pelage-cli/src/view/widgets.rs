@@ -11,14 +11,11 @@ fn declared(key: &str) -> &'static Tunable {
     tunables::find(key).unwrap_or_else(|| panic!("the viewer shows an undeclared tunable {key}"))
 }
 
-/// The panel's label: the key's last part, with the wind's or the rain's table before it
-/// ("rain rate"; the fur texture's keys read well alone).
-pub fn label(t: &Tunable) -> String {
-    let parts: Vec<&str> = t.key.split('.').collect();
-    match parts.as_slice() {
-        [_, table, last] if *table != "texture" => format!("{table} {last}").replace('_', " "),
-        _ => t.label(),
-    }
+/// The declaration's doc, symbol, unit and range, made only while the pointer is on the widget.
+fn tip(response: egui::Response, t: &Tunable) -> egui::Response {
+    response.on_hover_ui(|ui| {
+        ui.label(t.describe());
+    })
 }
 
 /// A slider over the declared view span that accepts, typed in, the whole allowed range.
@@ -28,16 +25,16 @@ fn number<N: egui::emath::Numeric>(ui: &mut Ui, t: &Tunable, text: &str, value: 
         .text(text)
         .clamping(egui::SliderClamping::Never)
         .logarithmic(lo > 0.0 && hi / lo >= 100.0);
-    ui.add(slider).on_hover_text(t.describe());
+    tip(ui.add(slider), t);
     *value = N::from_f64(value.to_f64().clamp(min, max));
 }
 
 fn radio_numbers(ui: &mut Ui, t: &Tunable, value: &mut u32, options: &[u32]) {
     ui.horizontal(|ui| {
         for &option in options {
-            ui.radio_value(value, option, option.to_string()).on_hover_text(t.describe());
+            tip(ui.radio_value(value, option, option.to_string()), t);
         }
-        ui.label(label(t));
+        ui.label(t.label());
     });
 }
 
@@ -45,32 +42,32 @@ fn names(ui: &mut Ui, t: &Tunable, choice: &mut dyn tunables::Named, names: &[&s
     ui.horizontal_wrapped(|ui| {
         let current = choice.name();
         for name in names {
-            if ui.radio(current == *name, *name).on_hover_text(t.describe()).clicked() {
+            if tip(ui.radio(current == *name, *name), t).clicked() {
                 choice.select(name);
             }
         }
-        ui.label(label(t)).on_hover_text(t.describe());
+        tip(ui.label(t.label()), t);
     });
 }
 
 /// The widget of one tunable, editing `config` in place.
 pub fn tunable(ui: &mut Ui, config: &mut Config, key: &str) {
     let t = declared(key);
-    let text = label(t);
+    let text = t.label();
     match ((t.field)(config), t.rule) {
         (Slot::Float(v), _) => number(ui, t, &text, v),
         (Slot::Count(v), Rule::OneOf(options)) => radio_numbers(ui, t, v, options),
         (Slot::Count(v), _) => number(ui, t, &text, v),
         (Slot::Switch(v), _) => {
-            ui.checkbox(v, text).on_hover_text(t.describe());
+            tip(ui.checkbox(v, text), t);
         }
         (Slot::Vector(v), _) if t.unit == Unit::Srgb => {
             ui.horizontal(|ui| {
                 ui.color_edit_button_rgb(v);
-                ui.label(text).on_hover_text(t.describe());
+                tip(ui.label(text), t);
             });
         }
-        (Slot::Vector(v), _) => vector(ui, &text, v, &t.describe()),
+        (Slot::Vector(v), _) => vector(ui, t, &text, v),
         (Slot::Span(v), _) => {
             let [mut lo, mut hi] = *v;
             number(ui, t, &format!("{text}: from"), &mut lo);
@@ -80,10 +77,10 @@ pub fn tunable(ui: &mut Ui, config: &mut Config, key: &str) {
         }
         (Slot::Choice(choice), Rule::Named(list)) => names(ui, t, choice, list),
         (Slot::Seed(v), _) => {
-            ui.add(egui::DragValue::new(v).prefix(format!("{text} "))).on_hover_text(t.describe());
+            tip(ui.add(egui::DragValue::new(v).prefix(format!("{text} "))), t);
         }
         (slot, _) => {
-            ui.label(format!("{text}: {}", slot.text())).on_hover_text(t.describe());
+            tip(ui.label(format!("{text}: {}", slot.text())), t);
         }
     }
 }
@@ -92,7 +89,7 @@ pub fn tunable(ui: &mut Ui, config: &mut Config, key: &str) {
 /// orbit camera's yaw mirrors `camera.yaw`): the same span, limits and tooltip.
 pub fn mirrored(ui: &mut Ui, key: &str, value: &mut f32) {
     let t = declared(key);
-    number(ui, t, &label(t), value);
+    number(ui, t, &t.label(), value);
 }
 
 /// A slider for a viewer-only value (the droplet tools, the turntable's speed).
@@ -100,11 +97,12 @@ pub fn slider(ui: &mut Ui, label: &str, value: &mut f32, range: std::ops::RangeI
     ui.add(egui::Slider::new(value, range).text(label)).on_hover_text(tip);
 }
 
-pub fn vector(ui: &mut Ui, label: &str, value: &mut [f32; 3], tip: &str) {
+/// X, Y, Z drag values and the label.
+fn vector(ui: &mut Ui, t: &Tunable, label: &str, value: &mut [f32; 3]) {
     ui.horizontal(|ui| {
         for v in value.iter_mut() {
             ui.add(egui::DragValue::new(v).speed(0.05));
         }
-        ui.label(label).on_hover_text(tip);
+        tip(ui.label(label), t);
     });
 }

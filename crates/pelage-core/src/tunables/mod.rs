@@ -161,9 +161,24 @@ impl Tunable {
         Tunable { example, ..self }
     }
 
-    /// The last part of the key in words, for the viewer's label ("curl radius").
+    /// The key in words, for the viewer's label: its last part ("curl radius"), after the wind's
+    /// or the rain's table ("rain rate"; the fur texture's keys read well alone).
     pub fn label(&self) -> String {
-        self.key.rsplit('.').next().unwrap_or(self.key).replace('_', " ")
+        let parts: Vec<&str> = self.key.split('.').collect();
+        match parts.as_slice() {
+            [_, table, last] if *table != "texture" => format!("{table} {last}"),
+            _ => parts.last().copied().unwrap_or(self.key).to_string(),
+        }
+        .replace('_', " ")
+    }
+
+    /// Sets the field in `config` from a command-line value (`0.12`, `1,0,0`, `midpoint`); the
+    /// error says what was expected, naming the choices where there are some.
+    pub fn set(&self, config: &mut Config, text: &str) -> Result<(), String> {
+        (self.field)(config).parse(text).map_err(|e| match self.rule {
+            Rule::Named(names) => format!("`{text}` is not {}", list(names.iter().map(|n| n.to_string()))),
+            _ => e,
+        })
     }
 
     /// "N; 1 to 256": the symbol, the unit and the range, as far as they exist.

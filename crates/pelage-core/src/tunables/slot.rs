@@ -96,7 +96,7 @@ impl Slot<'_> {
             Slot::Span(v) => **v = numbers::<2>(text)?,
             Slot::Choice(v) => {
                 if !v.select(text.trim()) {
-                    return Err(format!("`{text}` is not a known name"));
+                    return Err(format!("`{text}` is not one of its names"));
                 }
             }
             Slot::MaybeFloat(v) => {

@@ -156,7 +156,7 @@ fn command_line_values_parse_into_their_fields() {
         ("camera.distance", "2.5"),
         ("animation.clip", "Walk"),
     ] {
-        (find(key).unwrap().field)(&mut c).parse(text).unwrap();
+        find(key).unwrap().set(&mut c, text).unwrap();
     }
     assert_eq!((c.fur.layers, c.shading.light_direction), (32, [-1.0, 0.5, 0.0]));
     assert_eq!((c.wetness.rain.radius, c.camera.distance), ([0.1, 0.2], Some(2.5)));
@@ -164,5 +164,9 @@ fn command_line_values_parse_into_their_fields() {
     assert_eq!(find("fur.control_point").unwrap().value_text(&c), "straight");
     let mut slot = (find("shading.light_direction").unwrap().field)(&mut c);
     assert!(slot.parse("1,2").unwrap_err().contains("exactly 3"));
-    assert!((find("fur.layers").unwrap().field)(&mut c).parse("many").is_err());
+    assert!(find("fur.layers").unwrap().set(&mut c, "many").is_err());
+    let names = find("fur.control_point").unwrap().set(&mut c, "bent").unwrap_err();
+    assert_eq!(names, "`bent` is not midpoint, literal or straight");
+    assert_eq!(find("wetness.rain.rate").unwrap().label(), "rain rate");
+    assert_eq!(find("fur.texture.root_radius").unwrap().label(), "root radius");
 }
