@@ -180,6 +180,7 @@ fn meshes_at_extreme_scales_render_like_the_unit_mesh() {
         |p: &[u8]| p.chunks(4).map(|c| [c[0], c[1], c[2]]).collect::<std::collections::HashSet<_>>().len();
     for (picture, name) in pictures[1..].iter().zip(["huge", "tiny"]) {
         let difference = mean_difference(&pictures[0], picture);
+        eprintln!("{name}: {} colours, {difference:.4} levels from the unit sphere", colours(picture));
         assert!(
             colours(picture) > 200 && difference < 1.0,
             "{name}: {} colours, {difference:.3} levels off",

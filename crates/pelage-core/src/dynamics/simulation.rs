@@ -350,7 +350,7 @@ mod tests {
             ..Default::default()
         };
         let mesh = crate::Mesh::from_raw(raw).unwrap();
-        assert!(mesh.units.is_file() == (scale == 1.0) && mesh.bounds().radius() < 2.0);
+        assert!(!mesh.units.is_file() && mesh.bounds().radius() < 2.0);
         let mut config = Config::default();
         config.fur.texture.size = 16;
         let (origin, toward) = ([scale, 5.0 * scale, 0.02 * scale], [scale, 0.0, 0.02 * scale]);

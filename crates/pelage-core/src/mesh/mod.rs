@@ -156,10 +156,9 @@ impl Mesh {
         if raw.uv_indices.is_empty() {
             return Err(MeshError::NoUvs);
         }
-        let units = Units::needed(&raw.positions);
+        let (units, radius) = Units::needed(&raw.positions);
         let mut notes = Vec::new();
         if !units.is_file() {
-            let radius = units::bounds_f64(&raw.positions).1;
             if raw.rig.is_some() {
                 let [lo, hi] = COMFORTABLE_RADIUS;
                 return Err(MeshError::Invalid(format!(

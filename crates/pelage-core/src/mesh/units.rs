@@ -38,16 +38,16 @@ impl Units {
     /// The file's own units.
     pub const FILE: Units = Units { centre: Vec3::ZERO, scale: 1.0 };
 
-    /// What these positions need: the file's units inside `COMFORTABLE_RADIUS`, else the centre
-    /// and the power of two nearest the bounding radius.
-    pub fn needed(positions: &[Vec3]) -> Units {
+    /// What these positions need — the file's units inside `COMFORTABLE_RADIUS`, else the centre
+    /// and the power of two nearest the bounding radius — and that radius, in file units.
+    pub fn needed(positions: &[Vec3]) -> (Units, f64) {
         let (centre, radius) = bounds_f64(positions);
         let [lo, hi] = COMFORTABLE_RADIUS;
         if positions.is_empty() || !(radius > 0.0) || (lo..=hi).contains(&radius) {
-            return Units::FILE;
+            return (Units::FILE, radius);
         }
         let scale = 2f64.powi(radius.log2().round() as i32) as f32;
-        Units { centre: centre.as_vec3(), scale }
+        (Units { centre: centre.as_vec3(), scale }, radius)
     }
 
     pub fn is_file(&self) -> bool {
@@ -93,11 +93,11 @@ mod tests {
                 .map(|i| Vec3::new((i & 1) as f32, ((i >> 1) & 1) as f32, (i >> 2) as f32) * s + at)
                 .collect()
         };
-        assert!(Units::needed(&cube(1.0, 5.0)).is_file());
-        assert!(Units::needed(&cube(1000.0, 0.0)).is_file());
+        assert!(Units::needed(&cube(1.0, 5.0)).0.is_file());
+        assert!(Units::needed(&cube(1000.0, 0.0)).0.is_file());
         for s in [1e19, 1e-10, 1e-30, 3e5] {
             let mut points = cube(s, 2.0 * s);
-            let units = Units::needed(&points);
+            let (units, _) = Units::needed(&points);
             assert_eq!(units.scale.log2().fract(), 0.0, "a power of two");
             units.to_internal(&mut points);
             let (centre, radius) = bounds_f64(&points);

@@ -89,14 +89,14 @@ pub fn unwrap(
     }
     // Charts do not depend on the units, but the unwrapper's arithmetic does: work at R ≈ 1.
     let mut positions = raw.positions.clone();
-    let units = super::Units::needed(&positions);
+    let (units, radius) = super::Units::needed(&positions);
     units.to_internal(&mut positions);
     let keep = super::proper_triangles(&positions, &raw.position_indices);
     if !keep.contains(&true) && !units.is_file() {
         return Err(MeshError::Invalid(format!(
             "nothing to unwrap: at this mesh's scale (a bounding radius of {:.3e}) none of its {} \
              triangles has a measurable area (a stray far vertex?)",
-            super::units::bounds_f64(&raw.positions).1,
+            radius,
             keep.len()
         )));
     }
