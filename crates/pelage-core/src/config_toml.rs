@@ -49,6 +49,11 @@ fn shorten_floats(line: &str) -> String {
     out
 }
 
+/// The table of a dotted key ("" = top level) and its last part.
+fn split(key: &str) -> (&str, &str) {
+    key.rsplit_once('.').unwrap_or(("", key))
+}
+
 /// The dotted key of `key` in `table` ("" = top level).
 fn dotted(table: &str, key: &str) -> String {
     if table.is_empty() {
@@ -67,7 +72,7 @@ impl Config {
         let value = toml::Table::try_from(self).expect("the configuration is a table");
         let unset = |key: &str| {
             let mut at = Some(&value);
-            let (tables, last) = key.rsplit_once('.').unwrap_or(("", key));
+            let (tables, last) = split(key);
             for part in tables.split('.').filter(|p| !p.is_empty()) {
                 at = at.and_then(|t| t.get(part)).and_then(toml::Value::as_table);
             }
@@ -76,16 +81,8 @@ impl Config {
         let commented = |table: &str| -> String {
             TABLE
                 .iter()
-                .filter(|t| !t.example.is_empty() && t.key.rsplit_once('.').map_or("", |(t, _)| t) == table)
-                .filter(|t| unset(t.key))
-                .map(|t| {
-                    format!(
-                        "# {} = {}   # {}\n",
-                        t.key.rsplit('.').next().unwrap_or(t.key),
-                        t.example,
-                        t.describe()
-                    )
-                })
+                .filter(|t| !t.example.is_empty() && split(t.key).0 == table && unset(t.key))
+                .map(|t| format!("# {} = {}   # {}\n", split(t.key).1, t.example, t.describe()))
                 .collect()
         };
         let mut out = String::new();

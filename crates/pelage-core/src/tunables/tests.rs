@@ -70,6 +70,13 @@ fn every_key_of_the_configuration_is_declared() {
         .filter(|k| find(k).is_none() && !structured.contains(&k.as_str()))
         .collect();
     assert!(undeclared.is_empty(), "keys with no declaration: {undeclared:?}");
+    // The keys the defaults leave out are exactly the declared optional ones (those with an example).
+    let default = leaves(&Config::default());
+    let absent: Vec<String> = leaves(&full).into_keys().filter(|k| !default.contains_key(k)).collect();
+    let mut optional: Vec<String> =
+        TABLE.iter().filter(|t| !t.example.is_empty()).map(|t| t.key.to_string()).collect();
+    optional.sort();
+    assert_eq!(absent, optional, "keys the defaults leave out against the declared optional ones");
     let mut keys: Vec<&str> = TABLE.iter().map(|t| t.key).collect();
     keys.sort();
     keys.dedup();
