@@ -5,6 +5,7 @@ use glam::Vec2;
 use crate::color_texture::{ColorTexture, TextureError};
 use crate::config::Config;
 use crate::fur_texture::{generate_fur_texture, FurGeometryTexture};
+use crate::groom::Groom;
 use crate::mesh::{uv_stretch, Bounds, MaterialTexture, Mesh};
 use crate::wetness::{rasterize_charts, WetnessMask};
 
@@ -15,6 +16,8 @@ pub struct FurAssets {
     pub mesh: Mesh,
     pub geometry_texture: FurGeometryTexture,
     pub color_texture: ColorTexture,
+    /// The style maps (`[groom]`); empty = the same fur everywhere.
+    pub groom: Groom,
     /// World length of one UV unit along U and V (see `uv_stretch`).
     pub uv_stretch: Vec2,
     /// Edge of the wetness mask, and which of its texels lie on a UV chart.
@@ -37,7 +40,8 @@ impl FurAssets {
         let mask_size = config.wetness.mask_size;
         let charts = rasterize_charts(&mesh.uvs, &mesh.indices, mask_size);
         let bounds = mesh.bounds();
-        Ok(FurAssets { mesh, geometry_texture, color_texture, uv_stretch, mask_size, charts, bounds })
+        let groom = Groom::load(&config.groom)?;
+        Ok(FurAssets { mesh, geometry_texture, color_texture, groom, uv_stretch, mask_size, charts, bounds })
     }
 
     /// L0 in mesh units: the configured length is a fraction of the bounding radius.

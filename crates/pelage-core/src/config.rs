@@ -34,6 +34,8 @@ pub struct Config {
     pub unwrap: UnwrapConfig,
     /// The clip a skinned or morphing glTF plays.
     pub animation: AnimationConfig,
+    /// Style maps: where the fur is long, thin, combed, curly, clumpy or tipped in another colour.
+    pub groom: crate::groom::GroomConfig,
 }
 
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -174,10 +176,17 @@ impl Config {
         // Paths are relative to the preset's folder and may not leave it: a shared preset must
         // not read (and render into a picture) any file the user can read.
         let folder = path.parent().unwrap_or(Path::new(""));
+        let g = &mut config.groom;
         let keys = [
             ("mesh", &mut config.mesh),
             ("fur.color_texture", &mut config.fur.color_texture),
             ("wetness.image", &mut config.wetness.image),
+            ("groom.length", &mut g.length),
+            ("groom.density", &mut g.density),
+            ("groom.direction", &mut g.direction),
+            ("groom.curl", &mut g.curl),
+            ("groom.clumpiness", &mut g.clumpiness),
+            ("groom.tip_color", &mut g.tip_color),
         ];
         for (key, file) in keys {
             if let Some(file) = file {

@@ -49,13 +49,21 @@ struct StrandSeed {
     radius: f32,
 }
 
-/// Alpha (coverage) of every layer, layer-major: `texels[n * size * size + y * size + x]`.
+/// Alpha (coverage) of every layer, layer-major: `texels[n * size * size + y * size + x]`, and
+/// each texel's strand rank: a random value per strand (0..=254, uniform), written over the strand
+/// and its surroundings (the nearest root's), so a density map keeps the strands whose rank is
+/// below it and thinning removes whole strands instead of fading them.
 #[derive(Debug, Clone, PartialEq)]
 pub struct FurGeometryTexture {
     pub size: u32,
     pub layers: u32,
     pub texels: Vec<u8>,
+    /// `size`² ranks, row-major, the same for every layer (strands are straight in the tile).
+    pub ranks: Vec<u8>,
 }
+
+/// The largest rank byte: ranks are below 255, so density 1 keeps every strand.
+pub const MAX_RANK: u8 = 254;
 
 impl FurGeometryTexture {
     pub fn layer(&self, n: u32) -> &[u8] {
@@ -65,7 +73,33 @@ impl FurGeometryTexture {
 
     /// Fraction of layer n's area covered by strands.
     pub fn coverage(&self, n: u32) -> f32 {
-        self.layer(n).iter().map(|&a| a as f32 / 255.0).sum::<f32>() / (self.size * self.size) as f32
+        self.coverage_kept(n, 1.0)
+    }
+
+    /// Fraction of layer n's area covered by the strands a density of `density` keeps (rank/255
+    /// below it), as the shell shader decides.
+    pub fn coverage_kept(&self, n: u32, density: f32) -> f32 {
+        let kept = self.layer(n).iter().zip(&self.ranks).filter(|(_, &r)| (r as f32 / 255.0) < density);
+        kept.map(|(&a, _)| a as f32 / 255.0).sum::<f32>() / (self.size * self.size) as f32
+    }
+
+    /// What the GPU's two-channel array holds, level by level (level 0 of every layer, then level
+    /// 1, …): alpha and rank per texel. Alpha levels are `mip_levels`; ranks are point-sampled
+    /// (each texel takes its top-left child's), so every level keeps ranks uniform and a density
+    /// thins distant fur by the same share.
+    pub fn alpha_rank_levels(&self) -> Vec<u8> {
+        let alpha_levels = self.mip_levels();
+        let mut out = Vec::with_capacity(self.texels.len() * 3);
+        let (mut size, mut ranks) = (self.size as usize, self.ranks.clone());
+        for alpha in std::iter::once(&self.texels).chain(&alpha_levels) {
+            for layer in alpha.chunks_exact(size * size) {
+                out.extend(layer.iter().zip(&ranks).flat_map(|(&a, &r)| [a, r]));
+            }
+            let half = size / 2;
+            ranks = (0..half * half).map(|i| ranks[(i / half) * 2 * size + (i % half) * 2]).collect();
+            size = half;
+        }
+        out
     }
 }
 
@@ -158,6 +192,30 @@ fn draw_layer(strands: &[StrandSeed], params: &FurTextureParams, h: f32, out: &m
     }
 }
 
+/// Each texel's nearest root's rank, out to a strand's widest reach (texels farther hold no strand,
+/// so their rank does not matter: 0). Ranks hash the strand's index with the seed, so adding them
+/// changed no strand of the tile.
+fn rank_map(strands: &[StrandSeed], params: &FurTextureParams) -> Vec<u8> {
+    let size = params.size as i32;
+    let mut ranks = vec![0u8; (size * size) as usize];
+    let mut nearest = vec![f32::INFINITY; ranks.len()];
+    for (i, s) in strands.iter().enumerate() {
+        let rank = (crate::rng::hash2(i as i32, 0x5241, params.seed) * (MAX_RANK as f32 + 1.0)) as u8;
+        let reach = (s.radius + 2.0).ceil() as i32;
+        let (cx, cy) = (s.x.floor() as i32, s.y.floor() as i32);
+        for py in cy - reach..=cy + reach {
+            for px in cx - reach..=cx + reach {
+                let dist = (px as f32 + 0.5 - s.x).hypot(py as f32 + 0.5 - s.y);
+                let at = (py.rem_euclid(size) * size + px.rem_euclid(size)) as usize;
+                if dist < nearest[at] {
+                    (nearest[at], ranks[at]) = (dist, rank.min(MAX_RANK));
+                }
+            }
+        }
+    }
+    ranks
+}
+
 /// Generates all `layers` layers in parallel; the same parameters always give the same bytes.
 pub fn generate_fur_texture(params: &FurTextureParams, layers: u32) -> FurGeometryTexture {
     let strands = scatter(params);
@@ -167,7 +225,7 @@ pub fn generate_fur_texture(params: &FurTextureParams, layers: u32) -> FurGeomet
         .par_chunks_mut(area.max(1))
         .enumerate()
         .for_each(|(n, layer)| draw_layer(&strands, params, layer_height(n as u32, layers), layer));
-    FurGeometryTexture { size: params.size, layers, texels }
+    FurGeometryTexture { size: params.size, layers, texels, ranks: rank_map(&strands, params) }
 }
 
 #[cfg(test)]
@@ -231,6 +289,37 @@ mod tests {
         }
         let odd = generate_fur_texture(&FurTextureParams { size: 24, ..small() }, 1);
         assert_eq!(odd.mip_levels().len(), 3, "24 → 12 → 6 → 3, then odd");
+    }
+
+    #[test]
+    fn half_the_density_keeps_half_the_strands() {
+        let tex =
+            generate_fur_texture(&FurTextureParams { size: 128, density: 1200, ..Default::default() }, 4);
+        for density in [0.25f32, 0.5, 0.75] {
+            let share = tex.coverage_kept(0, density) / tex.coverage(0);
+            assert!((share - density).abs() < 0.05, "density {density} kept {share} of the coverage");
+        }
+        assert_eq!(tex.coverage_kept(0, 1.0), tex.coverage(0), "density 1 keeps every strand");
+        assert_eq!(tex.coverage_kept(0, 0.0), 0.0);
+        // Whole strands go: a strand's texels share one rank, so no kept strand is cut into.
+        let (root, n) = (tex.layer(0), 128usize);
+        let strand_edges = (0..n * n)
+            .filter(|&i| root[i] == 255 && root[(i + 1) % (n * n)] == 255)
+            .filter(|&i| tex.ranks[i] != tex.ranks[(i + 1) % (n * n)])
+            .count();
+        let solid = root.iter().filter(|&&a| a == 255).count();
+        assert!(strand_edges * 50 < solid, "{strand_edges} rank changes inside {solid} solid texels");
+    }
+
+    #[test]
+    fn alpha_rank_levels_interleave_every_level() {
+        let tex = generate_fur_texture(&small(), 2);
+        let data = tex.alpha_rank_levels();
+        let texels: usize =
+            std::iter::once(tex.texels.len()).chain(tex.mip_levels().iter().map(Vec::len)).sum();
+        assert_eq!(data.len(), 2 * texels);
+        assert_eq!((data[0], data[1]), (tex.texels[0], tex.ranks[0]));
+        assert!(data.iter().skip(1).step_by(2).all(|&r| r <= MAX_RANK));
     }
 
     #[test]

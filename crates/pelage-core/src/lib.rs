@@ -10,6 +10,7 @@ mod config_toml;
 pub mod dynamics;
 pub mod files;
 pub mod fur_texture;
+pub mod groom;
 pub mod mesh;
 pub mod output;
 pub mod raster;

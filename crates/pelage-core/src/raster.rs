@@ -6,8 +6,13 @@ use glam::Vec2;
 /// Calls `visit(x, y)` for every texel of a `size` × `size` grid whose centre lies inside the UV
 /// triangle `uv` (UVs in [0, 1], either winding). Centres exactly on an edge follow the top-left
 /// rule, so a texel on an edge shared by two triangles belongs to exactly one of them.
-pub fn for_each_texel(uv: [Vec2; 3], size: u32, mut visit: impl FnMut(u32, u32)) {
-    let n = size as f32;
+pub fn for_each_texel(uv: [Vec2; 3], size: u32, visit: impl FnMut(u32, u32)) {
+    for_each_texel_in(uv, [size, size], visit)
+}
+
+/// `for_each_texel` on a `width` × `height` grid.
+pub fn for_each_texel_in(uv: [Vec2; 3], [width, height]: [u32; 2], mut visit: impl FnMut(u32, u32)) {
+    let n = Vec2::new(width as f32, height as f32);
     let mut t = uv.map(|p| p * n);
     let area = (t[1] - t[0]).perp_dot(t[2] - t[0]);
     if area == 0.0 || !area.is_finite() {
@@ -24,7 +29,7 @@ pub fn for_each_texel(uv: [Vec2; 3], size: u32, mut visit: impl FnMut(u32, u32))
         d.y > 0.0 || (d.y == 0.0 && d.x < 0.0)
     });
     let lo = t[0].min(t[1]).min(t[2]).floor().max(Vec2::ZERO);
-    let hi = t[0].max(t[1]).max(t[2]).ceil().min(Vec2::splat(n));
+    let hi = t[0].max(t[1]).max(t[2]).ceil().min(n);
     for y in lo.y as u32..hi.y as u32 {
         for x in lo.x as u32..hi.x as u32 {
             let p = Vec2::new(x as f32 + 0.5, y as f32 + 0.5);

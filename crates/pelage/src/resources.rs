@@ -22,13 +22,10 @@ pub struct FurResources {
 }
 
 fn mesh_vertices(mesh: &Mesh) -> Vec<MeshVertex> {
-    let mut first_copy = std::collections::HashMap::new();
-    for (v, &p) in mesh.source_position.iter().enumerate() {
-        first_copy.entry(p).or_insert(v);
-    }
+    let shared = mesh.shared_uvs();
     (0..mesh.positions.len())
         .map(|i| MeshVertex {
-            wet_uv: mesh.uvs[first_copy[&mesh.source_position[i]]].to_array(),
+            wet_uv: shared[i].to_array(),
             position: mesh.positions[i].to_array(),
             normal: mesh.normals[i].to_array(),
             tangent: mesh.tangents[i].to_array(),

@@ -1,5 +1,5 @@
 //! Strand dynamics (SPEC "Strand dynamics (β)"): one mass-spring strand per triangle, its tip p pulled
-//! toward the rest tip p0 = p_root + L0·n, pushed by gravity, wind and the inertial forces of the
+//! toward the rest tip p0 = p_root + L0·n (L0·d where a groom combs the rest direction d), pushed by gravity, wind and the inertial forces of the
 //! object's own motion, and constrained after every step to ‖p − p_root‖ ≤ L0 and (p − p_root)·n ≥ 0.
 //!
 //! State lives in the model frame as q = (p − p0)/L0 (fur lengths) and its velocity, in flat arrays.
@@ -116,13 +116,14 @@ struct StateBlock {
     v: Lanes3,
 }
 
-/// Where a block's strands stand: face normal n, rest tip x relative to the rotation centre (fur
-/// lengths), the gust coefficients, and the acceleration a deforming surface gives them (−p̈0/L0,
+/// Where a block's strands stand: face normal n, rest direction d (n unless a groom combs it), rest
+/// tip x relative to the rotation centre (fur lengths), the gust coefficients, and the acceleration a deforming surface gives them (−p̈0/L0,
 /// fur lengths/s²; zero on a rigid mesh). Fixed for a rigid mesh; a skinned one updates n, x and a
 /// every frame (`StrandSystem::follow`).
 #[derive(Clone, Copy)]
 struct RestBlock {
     n: Lanes3,
+    d: Lanes3,
     x: Lanes3,
     a: Lanes3,
     gust: [Lanes; 2 * wind::WAVES],
@@ -146,27 +147,43 @@ fn put(lanes: &mut Lanes3, i: usize, v: Vec3) {
 }
 
 impl StrandSystem {
-    /// Strands at rest on every triangle; `centre` is where the object rotates about.
+    /// Strands at rest on every triangle, along the normals; `centre` is where the object rotates
+    /// about.
     pub fn new(mesh: &Mesh, fur_length: f32, centre: Vec3, wind: &WindConfig) -> StrandSystem {
+        StrandSystem::combed(mesh, fur_length, centre, wind, &[])
+    }
+
+    /// Strands at rest on every triangle, leaning as `leans` says (per triangle, in its own frame:
+    /// `groom::face_leans`; empty = upright): p0 = p_root + L0·d, d = `groom::rest_direction`.
+    pub fn combed(
+        mesh: &Mesh,
+        fur_length: f32,
+        centre: Vec3,
+        wind: &WindConfig,
+        leans: &[glam::Vec2],
+    ) -> StrandSystem {
         let l0 = fur_length.max(1e-12);
-        let (mut normals, mut rest_tips) = (Vec::new(), Vec::new());
-        for tri in triangles(&mesh.indices) {
+        let mut frames = Vec::new();
+        for (f, tri) in triangles(&mesh.indices).enumerate() {
             let p = tri.map(|i| mesh.positions[i as usize]);
-            let n = (p[1] - p[0]).cross(p[2] - p[0]).try_normalize().unwrap_or(Vec3::Y);
+            let (n, d) = crate::groom::rest_direction(p, leans.get(f).copied().unwrap_or_default());
             let root = (p[0] + p[1] + p[2]) / 3.0;
-            normals.push(n);
-            rest_tips.push((root - centre) / l0 + n);
+            frames.push((n, d, (root - centre) / l0 + d));
         }
-        let count = normals.len();
+        let count = frames.len();
         let radius = mesh.bounds().radius().max(1e-12) / l0;
         let gusts = Gusts::new(wind, radius);
         let blocks = count.div_ceil(LANES);
         let zero = [[0.0; LANES]; 3];
         let mut rest =
-            vec![RestBlock { n: zero, x: zero, a: zero, gust: [[0.0; LANES]; 2 * wind::WAVES] }; blocks];
-        for (i, (&n, &x)) in normals.iter().zip(&rest_tips).enumerate() {
+            vec![
+                RestBlock { n: zero, d: zero, x: zero, a: zero, gust: [[0.0; LANES]; 2 * wind::WAVES] };
+                blocks
+            ];
+        for (i, &(n, d, x)) in frames.iter().enumerate() {
             let block = &mut rest[i / LANES];
             put(&mut block.n, i % LANES, n);
+            put(&mut block.d, i % LANES, d);
             put(&mut block.x, i % LANES, x);
             for (k, c) in gusts.coefficients_at(x).into_iter().enumerate() {
                 block.gust[k][i % LANES] = c;
@@ -175,6 +192,7 @@ impl StrandSystem {
         // Padding lanes get a valid normal so the constraints stay finite there.
         for i in count..blocks * LANES {
             put(&mut rest[i / LANES].n, i % LANES, Vec3::Y);
+            put(&mut rest[i / LANES].d, i % LANES, Vec3::Y);
         }
         StrandSystem { state: vec![StateBlock { q: zero, v: zero }; blocks], rest, count, gusts, time: 0.0 }
     }
@@ -200,6 +218,11 @@ impl StrandSystem {
         get(&self.rest[strand / LANES].n, strand % LANES)
     }
 
+    /// The unit rest direction d: p0 = p_root + L0·d (the normal unless combed).
+    pub fn direction(&self, strand: usize) -> Vec3 {
+        get(&self.rest[strand / LANES].d, strand % LANES)
+    }
+
     /// Rest tip relative to the rotation centre, in fur lengths.
     pub fn rest_tip(&self, strand: usize) -> Vec3 {
         get(&self.rest[strand / LANES].x, strand % LANES)
@@ -214,22 +237,23 @@ impl StrandSystem {
     }
 
     /// Per-strand root motion from a deforming surface (a skinned or morphing mesh): each strand's
-    /// rest tip p0 (mesh units), its face normal, and p0's acceleration (mesh units/s²), all in the
-    /// model frame. q stays the offset from the moving p0, so the strand feels −p̈0 as an inertial
+    /// rest tip p0 (mesh units), its face normal and rest direction, and p0's acceleration (mesh
+    /// units/s²), all in the model frame. q stays the offset from the moving p0, so the strand feels −p̈0 as an inertial
     /// force, and both constraints hold against the new normal from the next substep on. The
     /// gusts keep the coefficients of the rest positions (wind varies over metres, limbs move less).
     pub fn follow(
         &mut self,
         rest_tips: &[Vec3],
-        normals: &[Vec3],
+        frames: &[(Vec3, Vec3)],
         accelerations: &[Vec3],
         fur_length: f32,
         centre: Vec3,
     ) {
         let l0 = fur_length.max(1e-12);
-        for i in 0..self.count.min(rest_tips.len()).min(normals.len()).min(accelerations.len()) {
+        for i in 0..self.count.min(rest_tips.len()).min(frames.len()).min(accelerations.len()) {
             let block = &mut self.rest[i / LANES];
-            put(&mut block.n, i % LANES, normals[i]);
+            put(&mut block.n, i % LANES, frames[i].0);
+            put(&mut block.d, i % LANES, frames[i].1);
             put(&mut block.x, i % LANES, (rest_tips[i] - centre) / l0);
             put(&mut block.a, i % LANES, -accelerations[i] / l0);
         }
@@ -316,11 +340,12 @@ impl Kernel {
                     + r.gust[2 * w + 1][i] * self.gust_phase[2 * w + 1];
             }
             let gust = gust * (1.0 / wind::WAVES as f32);
-            let (x, v, q, n) = (
+            let (x, v, q, n, rest) = (
                 [r.x[0][i], r.x[1][i], r.x[2][i]],
                 [s.v[0][i], s.v[1][i], s.v[2][i]],
                 [s.q[0][i], s.q[1][i], s.q[2][i]],
                 [r.n[0][i], r.n[1][i], r.n[2][i]],
+                [r.d[0][i], r.d[1][i], r.d[2][i]],
             );
             let uniform =
                 [self.uniform.x + r.a[0][i], self.uniform.y + r.a[1][i], self.uniform.z + r.a[2][i]];
@@ -339,23 +364,24 @@ impl Kernel {
                 vel[a] = (v[a] + self.h * (acc - q[a] * self.k_over_m)) * self.denominator;
                 q_next[a] = q[a] + self.h * vel[a];
             }
-            // Constrain d = n + q. Unconstrained, q stays as computed (it keeps its precision:
-            // it is small next to n); constrained, q = d − n exactly — adding the correction to a
-            // huge q_next (forces of 10⁴ fur lengths/s²) cancelled away the precision and let the
-            // strand stretch by 0.1 % (found by the random-configuration test).
-            let before = [n[0] + q_next[0], n[1] + q_next[1], n[2] + q_next[2]];
+            // Constrain d = rest + q (rest = n unless combed). Unconstrained, q stays as computed
+            // (it keeps its precision: it is small next to n); constrained, q = d − rest exactly —
+            // adding the correction to a huge q_next (forces of 10⁴ fur lengths/s²) cancelled away
+            // the precision and let the strand stretch by 0.1 % (found by the random-configuration
+            // test).
+            let before = [rest[0] + q_next[0], rest[1] + q_next[1], rest[2] + q_next[2]];
             let mut d = before;
             constrain(&mut d, &mut vel, n);
             let moved = d != before;
             for a in 0..3 {
-                s.q[a][i] = if moved { d[a] - n[a] } else { q_next[a] };
+                s.q[a][i] = if moved { d[a] - rest[a] } else { q_next[a] };
                 s.v[a][i] = vel[a];
             }
         }
     }
 }
 
-/// SPEC's two constraints on d = p − p_root = n + q (in fur lengths): the tip stays in the upper
+/// SPEC's two constraints on d = p − p_root = rest + q (in fur lengths): the tip stays in the upper
 /// hemisphere, and the strand never stretches. Projection onto this convex set never moves the tip
 /// away from p0, and only outward velocity is removed, so neither adds energy. Branch-free.
 #[inline(always)]

@@ -66,9 +66,11 @@ impl FurSimulation {
     pub fn new(assets: &FurAssets, config: &Config) -> Result<FurSimulation, SimulationError> {
         let bounds = assets.bounds;
         let fur_length = assets.fur_length(config);
-        let mut strands = StrandSystem::new(&assets.mesh, fur_length, bounds.center(), &config.dynamics.wind);
-        let skinned =
-            SkinnedMotion::new(&assets.mesh, &config.animation, fur_length).map_err(SimulationError::Clip)?;
+        let leans = assets.groom.face_leans(&assets.mesh);
+        let wind = &config.dynamics.wind;
+        let mut strands = StrandSystem::combed(&assets.mesh, fur_length, bounds.center(), wind, &leans);
+        let skinned = SkinnedMotion::new(&assets.mesh, &config.animation, fur_length, leans)
+            .map_err(SimulationError::Clip)?;
         if let Some(skinned) = &skinned {
             skinned.start(&mut strands, bounds.center());
         }
@@ -222,7 +224,7 @@ impl FurSimulation {
         let strands = crate::mesh::triangles(&mesh.indices).enumerate().take(self.strands.len());
         for (i, tri) in strands.step_by(stride) {
             let root = tri.map(|v| mesh.positions[v as usize]).iter().sum::<Vec3>() / 3.0;
-            let tip = root + (self.strands.normal(i) + self.strands.offset(i)) * self.fur_length;
+            let tip = root + (self.strands.direction(i) + self.strands.offset(i)) * self.fur_length;
             lines.extend([root.to_array(), tip.to_array()]);
         }
         lines

@@ -29,20 +29,24 @@ pub struct SkinnedMotion {
     frames_wanted: std::sync::atomic::AtomicBool,
     /// The pose the surface is in (what a GPU deformation pass is given).
     pose: Pose,
-    /// Each strand's rest tip p0 = centroid + L0·n (mesh units) at the last two frames, their
-    /// times, and the face normals of the latest.
+    /// Each strand's rest tip p0 = centroid + L0·d (mesh units) at the last two frames, their
+    /// times, and the face normals and rest directions of the latest.
     previous: Option<(f32, Vec<Vec3>)>,
     current: (f32, Vec<Vec3>),
-    normals: Vec<Vec3>,
+    normals: Vec<(Vec3, Vec3)>,
     fur_length: f32,
+    /// The groom's comb per triangle, in the triangle's frame (empty: upright).
+    leans: Vec<glam::Vec2>,
 }
 
 impl SkinnedMotion {
-    /// The motion `config.clip` asks for on `mesh`; none when it asks for no clip.
+    /// The motion `config.clip` asks for on `mesh`, strands combed by `leans`
+    /// (`groom::Groom::face_leans`); none when it asks for no clip.
     pub fn new(
         mesh: &Mesh,
         config: &AnimationConfig,
         fur_length: f32,
+        leans: Vec<glam::Vec2>,
     ) -> Result<Option<SkinnedMotion>, String> {
         let rig: Option<&Arc<Rig>> = mesh.rig.as_ref();
         let (Some(clip), Some(rig)) = (config.clip_index(rig.map(|r| &**r))?, rig.cloned()) else {
@@ -64,6 +68,7 @@ impl SkinnedMotion {
             current: (0.0, Vec::new()),
             normals: Vec::new(),
             fur_length,
+            leans,
         };
         motion.pose_at(0.0, 0.0);
         Ok(Some(motion))
@@ -124,9 +129,9 @@ impl SkinnedMotion {
             }
             _ => self.deformer.deform_positions(&self.pose, &mut self.positions),
         }
-        let (tips, normals) = rest_tips(&self.positions, &self.indices, self.fur_length);
+        let (tips, frames) = rest_tips(&self.positions, &self.indices, self.fur_length, &self.leans);
         self.current = (t, tips);
-        self.normals = normals;
+        self.normals = frames;
     }
 
     /// Rest tips p0 at clip clock `clock` without changing the state.
@@ -137,7 +142,7 @@ impl SkinnedMotion {
             &rig.pose(Some(self.clip), clip_time(&rig.clips[self.clip], clock, 1.0)),
             &mut positions,
         );
-        rest_tips(&positions, &self.indices, self.fur_length).0
+        rest_tips(&positions, &self.indices, self.fur_length, &self.leans).0
     }
 
     /// The strands at the first frame: standing on the surface as it is at t = 0.
@@ -183,13 +188,20 @@ impl SkinnedMotion {
     }
 }
 
-/// Per triangle: p0 = centroid + L0·n and the unit face normal n.
-pub fn rest_tips(positions: &[Vec3], indices: &[u32], fur_length: f32) -> (Vec<Vec3>, Vec<Vec3>) {
+/// Per triangle: p0 = centroid + L0·d, with the unit face normal n and rest direction d (n unless
+/// `leans`, per triangle in its own frame, comb it; the comb follows the triangle's pose).
+pub fn rest_tips(
+    positions: &[Vec3],
+    indices: &[u32],
+    fur_length: f32,
+    leans: &[glam::Vec2],
+) -> (Vec<Vec3>, Vec<(Vec3, Vec3)>) {
     triangles(indices)
-        .map(|tri| {
+        .enumerate()
+        .map(|(f, tri)| {
             let p = tri.map(|i| positions[i as usize]);
-            let n = (p[1] - p[0]).cross(p[2] - p[0]).try_normalize().unwrap_or(Vec3::Y);
-            ((p[0] + p[1] + p[2]) / 3.0 + n * fur_length, n)
+            let (n, d) = crate::groom::rest_direction(p, leans.get(f).copied().unwrap_or_default());
+            ((p[0] + p[1] + p[2]) / 3.0 + d * fur_length, (n, d))
         })
         .unzip()
 }

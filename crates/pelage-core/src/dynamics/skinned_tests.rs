@@ -49,7 +49,7 @@ impl Run {
         let centre = mesh.bounds().center();
         let mut strands = StrandSystem::new(&mesh, fur_length, centre, &config.wind);
         let clip = AnimationConfig { clip: Some("swing".into()), speed: 1.0 };
-        let motion = SkinnedMotion::new(&mesh, &clip, fur_length).unwrap().unwrap();
+        let motion = SkinnedMotion::new(&mesh, &clip, fur_length, Vec::new()).unwrap().unwrap();
         motion.start(&mut strands, centre);
         Run { mesh, strands, motion, config, fur_length, centre }
     }
@@ -58,8 +58,8 @@ impl Run {
     fn frame(&mut self, t: f32) -> Vec<Vec3> {
         self.motion.advance_to(t, &mut self.strands, self.centre);
         self.strands.step(&self.config, DT, &Forcing::NONE);
-        let (tips, normals) = rest_tips(self.motion.positions(), &self.mesh.indices, self.fur_length);
-        for (i, n) in normals.iter().enumerate() {
+        let (tips, frames) = rest_tips(self.motion.positions(), &self.mesh.indices, self.fur_length, &[]);
+        for (i, (n, _)) in frames.iter().enumerate() {
             let (q, strand_normal) = (self.strands.offset(i), self.strands.normal(i));
             assert!(
                 (strand_normal - *n).length() < 1e-5,

@@ -230,6 +230,16 @@ impl Mesh {
     pub fn bounds(&self) -> Bounds {
         Bounds::of(&self.positions)
     }
+
+    /// Per vertex, the UV of its position's first seam copy: what every copy of a position reads
+    /// its wetness and groom at, so the copies keep one shape across a UV seam.
+    pub fn shared_uvs(&self) -> Vec<Vec2> {
+        let mut first_copy = std::collections::HashMap::new();
+        for (v, &p) in self.source_position.iter().enumerate() {
+            first_copy.entry(p).or_insert(v);
+        }
+        self.source_position.iter().map(|p| self.uvs[first_copy[p]]).collect()
+    }
 }
 
 /// The triangles of an index list, as corner triples.

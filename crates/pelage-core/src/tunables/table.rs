@@ -301,6 +301,35 @@ pub static TABLE: &[T] = &[
         .range(0.0, 1.0)
         .doc("Rain: driest and wettest drop"),
     T::new("wetness.rain.seed", |c| Slot::Seed(&mut c.wetness.rain.seed)).doc("Seed of the rain"),
+    // Grooming: style maps over the UV square (README "Grooming").
+    T::new("groom.length", |c| Slot::File(&mut c.groom.length))
+        .doc("Length map, PNG 8/16-bit, linear grey: × the fur length, black = bald, white = full")
+        .flag("groom-length")
+        .example("\"groom/length.png\""),
+    T::new("groom.density", |c| Slot::File(&mut c.groom.density))
+        .doc("Density map, linear grey: the share of strands kept (thinning removes whole strands)")
+        .flag("groom-density")
+        .example("\"groom/density.png\""),
+    T::new("groom.direction", |c| Slot::File(&mut c.groom.direction))
+        .doc("Direction (comb) map, linear RG in tangent space, 0.5 = upright, as normal maps store it")
+        .flag("groom-direction")
+        .example("\"groom/direction.png\""),
+    T::new("groom.curl", |c| Slot::File(&mut c.groom.curl))
+        .doc("Curl map, linear grey: × the curl radius Kα and frequency ω (black = straight)")
+        .flag("groom-curl")
+        .example("\"groom/curl.png\""),
+    T::new("groom.clumpiness", |c| Slot::File(&mut c.groom.clumpiness))
+        .doc("Clumpiness map, linear grey: × the clump strength where the fur is wet")
+        .flag("groom-clumpiness")
+        .example("\"groom/clumpiness.png\""),
+    T::new("groom.tip_color", |c| Slot::File(&mut c.groom.tip_color))
+        .doc("Tip colour map, 8-bit sRGB like the colour texture; blended in by groom.tip_blend")
+        .flag("groom-tip-color")
+        .example("\"groom/tip_color.png\""),
+    T::new("groom.tip_blend", |c| Slot::Float(&mut c.groom.tip_blend))
+        .range(0.0, 1.0)
+        .doc("How much of the tip colour the tips take, rising from the root (0 = none; white tips without a map)")
+        .flag("tip-blend"),
     // Unwrapping meshes without UVs.
     T::new("unwrap.page_size", |c| Slot::Count(&mut c.unwrap.page_size))
         .unit(Unit::Texels)
