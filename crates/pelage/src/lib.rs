@@ -24,6 +24,7 @@ pub struct ReadmeDoctests;
 pub mod context;
 pub mod error;
 pub mod gpu_timer;
+pub mod groom_upload;
 pub mod offscreen;
 pub mod passes;
 pub mod readback;

@@ -63,6 +63,8 @@ pub fn fur_uniforms(assets: &FurAssets, config: &Config) -> FurUniforms {
         mipmaps: u32::from(config.fur.mipmaps),
         clump_metric: assets.clump_metric(config).to_array(),
         clump_contraction: contraction_code(config.wetness.clump_contraction),
+        groom_maps: u32::from(assets.groom.has_fragment_maps()),
+        tip_blend: config.groom.tip_blend,
         ..Default::default()
     }
 }
@@ -153,6 +155,15 @@ impl FurRenderer {
             },
             wgpu::Extent3d { width: rect.x1 - rect.x0, height: rect.y1 - rect.y0, depth_or_array_layers: 1 },
         );
+    }
+
+    /// Uploads the assets' groom and colour texture again after a brush changed them.
+    pub fn upload_groom(&mut self, device: &wgpu::Device, queue: &wgpu::Queue, assets: &FurAssets) {
+        self.resources.write_groom(device, queue, assets);
+    }
+
+    pub fn upload_color_texture(&self, queue: &wgpu::Queue, color: &pelage_core::ColorTexture) {
+        self.resources.write_color(queue, color);
     }
 
     /// Uploads this frame's per-vertex tip offsets p − p0 (mesh units) in one buffer write.

@@ -3,6 +3,7 @@
 use pelage_core::{FurAssets, Mesh};
 use wgpu::util::DeviceExt;
 
+use crate::groom_upload::{write_whole, GroomTextures};
 use crate::uniforms::*;
 
 pub struct FurResources {
@@ -16,6 +17,10 @@ pub struct FurResources {
     pub view_buffer: wgpu::Buffer,
     pub fur_buffer: wgpu::Buffer,
     pub wetness_mask: wgpu::Texture,
+    pub color_texture: wgpu::Texture,
+    geometry: wgpu::Texture,
+    sampler: wgpu::Sampler,
+    pub groom: GroomTextures,
     pub bind_group_layout: wgpu::BindGroupLayout,
     pub bind_group: wgpu::BindGroup,
     pub layer_count: u32,
@@ -82,6 +87,8 @@ pub fn bind_group_layout(device: &wgpu::Device) -> wgpu::BindGroupLayout {
                 count: None,
             },
             texture_entry(BINDING_WETNESS_MASK, S::VERTEX_FRAGMENT, D::D2, false),
+            texture_entry(BINDING_GROOM_TEXTURE, S::FRAGMENT, D::D2, true),
+            texture_entry(BINDING_TIP_TEXTURE, S::FRAGMENT, D::D2, true),
         ],
     })
 }
@@ -138,22 +145,14 @@ impl FurResources {
             buffer("pelage fur", bytemuck::bytes_of(&FurUniforms::default()), U::UNIFORM | U::COPY_DST);
 
         let geo = &assets.geometry_texture;
-        let mips = geo.mip_levels();
+        // R: coverage, G: the strands' ranks (what a density map thins by).
         let geometry = upload_texture(
             device,
             queue,
             "pelage fur geometry",
             wgpu::Extent3d { width: geo.size, height: geo.size, depth_or_array_layers: geo.layers },
-            wgpu::TextureFormat::R8Unorm,
-            (
-                1 + mips.len() as u32,
-                &[geo.texels.as_slice()]
-                    .into_iter()
-                    .chain(mips.iter().map(Vec::as_slice))
-                    .flatten()
-                    .copied()
-                    .collect::<Vec<u8>>(),
-            ),
+            wgpu::TextureFormat::Rg8Unorm,
+            (1 + geo.mip_levels().len() as u32, &geo.alpha_rank_levels()),
         );
         let color = &assets.color_texture;
         let color_texture = upload_texture(
@@ -183,43 +182,15 @@ impl FurResources {
             ..Default::default()
         });
 
-        let layout = bind_group_layout(device);
-        let view_of = |t: &wgpu::Texture, dimension| {
-            t.create_view(&wgpu::TextureViewDescriptor { dimension: Some(dimension), ..Default::default() })
-        };
-        let bind_group = device.create_bind_group(&wgpu::BindGroupDescriptor {
-            label: Some("pelage fur"),
-            layout: &layout,
-            entries: &[
-                wgpu::BindGroupEntry { binding: BINDING_VIEW, resource: view_buffer.as_entire_binding() },
-                wgpu::BindGroupEntry { binding: BINDING_FUR, resource: fur_buffer.as_entire_binding() },
-                wgpu::BindGroupEntry {
-                    binding: BINDING_COLOR_TEXTURE,
-                    resource: wgpu::BindingResource::TextureView(&view_of(
-                        &color_texture,
-                        wgpu::TextureViewDimension::D2,
-                    )),
-                },
-                wgpu::BindGroupEntry {
-                    binding: BINDING_GEOMETRY_TEXTURE,
-                    resource: wgpu::BindingResource::TextureView(&view_of(
-                        &geometry,
-                        wgpu::TextureViewDimension::D2Array,
-                    )),
-                },
-                wgpu::BindGroupEntry {
-                    binding: BINDING_SAMPLER,
-                    resource: wgpu::BindingResource::Sampler(&sampler),
-                },
-                wgpu::BindGroupEntry {
-                    binding: BINDING_WETNESS_MASK,
-                    resource: wgpu::BindingResource::TextureView(&view_of(
-                        &wetness_mask,
-                        wgpu::TextureViewDimension::D2,
-                    )),
-                },
-            ],
-        });
+        let bind_group_layout = bind_group_layout(device);
+        let groom = GroomTextures::new(device, queue, &assets.groom, mesh);
+        let bind_group = create_bind_group(
+            device,
+            &bind_group_layout,
+            &[&view_buffer, &fur_buffer],
+            [&color_texture, &geometry, &wetness_mask, &groom.fragment, &groom.tip],
+            &sampler,
+        );
         FurResources {
             vertex_buffer,
             rest_vertices,
@@ -230,10 +201,39 @@ impl FurResources {
             view_buffer,
             fur_buffer,
             wetness_mask,
-            bind_group_layout: layout,
+            color_texture,
+            geometry,
+            sampler,
+            groom,
+            bind_group_layout,
             bind_group,
             layer_count: geo.layers,
         }
+    }
+
+    /// Uploads a changed groom (a brush stroke); rebuilds the bind group when a map changed size.
+    pub fn write_groom(&mut self, device: &wgpu::Device, queue: &wgpu::Queue, assets: &FurAssets) {
+        if self.groom.write(device, queue, &assets.groom, &assets.mesh) {
+            self.bind_group = create_bind_group(
+                device,
+                &self.bind_group_layout,
+                &[&self.view_buffer, &self.fur_buffer],
+                [
+                    &self.color_texture,
+                    &self.geometry,
+                    &self.wetness_mask,
+                    &self.groom.fragment,
+                    &self.groom.tip,
+                ],
+                &self.sampler,
+            );
+        }
+    }
+
+    /// Uploads a changed colour texture of the same size (a tint stroke).
+    pub fn write_color(&self, queue: &wgpu::Queue, color: &pelage_core::ColorTexture) {
+        assert_eq!((color.width, color.height), (self.color_texture.width(), self.color_texture.height()));
+        write_whole(queue, &self.color_texture, &color.rgba, 4);
     }
 
     /// Replaces the mesh's positions and frames with a deformed surface (a clip's pose), in one
@@ -260,8 +260,45 @@ impl FurResources {
         pass.set_bind_group(0, &self.bind_group, &[]);
         pass.set_vertex_buffer(0, self.vertex_buffer.slice(..));
         pass.set_vertex_buffer(1, self.strand_buffer.slice(..));
+        pass.set_vertex_buffer(2, self.groom.vertex_buffer.slice(..));
         pass.set_index_buffer(self.index_buffer.slice(..), wgpu::IndexFormat::Uint32);
     }
+}
+
+/// The bind group all passes share: the two uniform buffers, then the colour, geometry, wetness,
+/// groom and tip textures, and the sampler.
+fn create_bind_group(
+    device: &wgpu::Device,
+    layout: &wgpu::BindGroupLayout,
+    [view, fur]: &[&wgpu::Buffer; 2],
+    [color, geometry, wetness, groom, tip]: [&wgpu::Texture; 5],
+    sampler: &wgpu::Sampler,
+) -> wgpu::BindGroup {
+    use wgpu::TextureViewDimension as D;
+    let view_of = |t: &wgpu::Texture, dimension| {
+        t.create_view(&wgpu::TextureViewDescriptor { dimension: Some(dimension), ..Default::default() })
+    };
+    let views = [
+        (BINDING_COLOR_TEXTURE, view_of(color, D::D2)),
+        (BINDING_GEOMETRY_TEXTURE, view_of(geometry, D::D2Array)),
+        (BINDING_WETNESS_MASK, view_of(wetness, D::D2)),
+        (BINDING_GROOM_TEXTURE, view_of(groom, D::D2)),
+        (BINDING_TIP_TEXTURE, view_of(tip, D::D2)),
+    ];
+    let mut entries = vec![
+        wgpu::BindGroupEntry { binding: BINDING_VIEW, resource: view.as_entire_binding() },
+        wgpu::BindGroupEntry { binding: BINDING_FUR, resource: fur.as_entire_binding() },
+        wgpu::BindGroupEntry { binding: BINDING_SAMPLER, resource: wgpu::BindingResource::Sampler(sampler) },
+    ];
+    entries.extend(views.iter().map(|(binding, view)| wgpu::BindGroupEntry {
+        binding: *binding,
+        resource: wgpu::BindingResource::TextureView(view),
+    }));
+    device.create_bind_group(&wgpu::BindGroupDescriptor {
+        label: Some("pelage fur"),
+        layout,
+        entries: &entries,
+    })
 }
 
 #[cfg(test)]

@@ -7,6 +7,10 @@ use pelage_core::wetness::{ClumpTest, Contraction};
 
 /// Fragments of a layer whose geometry alpha is below this are discarded (Algorithm 2, step 4).
 pub const ALPHA_DISCARD: f32 = 0.02;
+/// Where the groom's length map is below this, the fur is shaved off (the skin shows).
+pub const GROOM_BALD: f32 = 1.0 / 512.0;
+/// A fragment's length map value within this share of its vertices' keeps the layer drawn.
+pub const GROOM_LENGTH_TOLERANCE: f32 = 1e-3;
 /// Share of the skin colour that does not depend on the light.
 pub const SKIN_AMBIENT: f32 = 0.35;
 pub use pelage_core::shading::{WET_DARKENING, WET_SHINE};
@@ -42,11 +46,15 @@ pub const BINDING_COLOR_TEXTURE: u32 = 2;
 pub const BINDING_GEOMETRY_TEXTURE: u32 = 3;
 pub const BINDING_SAMPLER: u32 = 4;
 pub const BINDING_WETNESS_MASK: u32 = 5;
+pub const BINDING_GROOM_TEXTURE: u32 = 6;
+pub const BINDING_TIP_TEXTURE: u32 = 7;
 
 /// WGSL declarations of the constants above, prepended to every shader.
 pub fn wgsl_constants() -> String {
     format!(
         "const ALPHA_DISCARD: f32 = {ALPHA_DISCARD:?};\n\
+         const GROOM_BALD: f32 = {GROOM_BALD:?};\n\
+         const GROOM_LENGTH_TOLERANCE: f32 = {GROOM_LENGTH_TOLERANCE:?};\n\
          const SKIN_AMBIENT: f32 = {SKIN_AMBIENT:?};\n\
          const WET_DARKENING: f32 = {WET_DARKENING:?};\n\
          const CLUMP_IDENTITY: f32 = {CLUMP_IDENTITY:?};\n\
@@ -67,7 +75,9 @@ pub fn wgsl_constants() -> String {
          const BINDING_COLOR_TEXTURE: u32 = {BINDING_COLOR_TEXTURE}u;\n\
          const BINDING_GEOMETRY_TEXTURE: u32 = {BINDING_GEOMETRY_TEXTURE}u;\n\
          const BINDING_SAMPLER: u32 = {BINDING_SAMPLER}u;\n\
-         const BINDING_WETNESS_MASK: u32 = {BINDING_WETNESS_MASK}u;\n",
+         const BINDING_WETNESS_MASK: u32 = {BINDING_WETNESS_MASK}u;\n\
+         const BINDING_GROOM_TEXTURE: u32 = {BINDING_GROOM_TEXTURE}u;\n\
+         const BINDING_TIP_TEXTURE: u32 = {BINDING_TIP_TEXTURE}u;\n",
         ShellShading::Full as u32,
         ShellShading::Plain as u32,
         ShellShading::Floor as u32
@@ -152,6 +162,10 @@ gpu_struct! {
         clump_contraction: u32,
         /// The wetness mask's metric: clump radii are ‖(p − c)·clump_metric‖ (round clumps).
         clump_metric: [f32; 2],
+        /// 1 = the groom texture holds length, density and clumpiness maps.
+        groom_maps: u32,
+        /// How much of the tip colour the tips take (`groom.tip_blend`).
+        tip_blend: f32,
     }
 }
 
@@ -198,10 +212,24 @@ gpu_struct! {
     }
 }
 
+gpu_struct! {
+    /// Per-vertex groom (vertex buffer 2): the style maps at the vertex's shared UV.
+    GroomVertex {
+        /// × the fur length.
+        length: f32,
+        /// The comb, tangent-space (x, y).
+        lean: [f32; 2],
+        /// × Kα and ω.
+        curl: f32,
+    }
+}
+
 pub const MESH_VERTEX_ATTRIBUTES: [wgpu::VertexAttribute; 6] = wgpu::vertex_attr_array![
     0 => Float32x3, 1 => Float32x3, 2 => Float32x3, 3 => Float32x3, 4 => Float32x2, 5 => Float32x2
 ];
 pub const STRAND_VERTEX_ATTRIBUTES: [wgpu::VertexAttribute; 1] = wgpu::vertex_attr_array![6 => Float32x3];
+pub const GROOM_VERTEX_ATTRIBUTES: [wgpu::VertexAttribute; 3] =
+    wgpu::vertex_attr_array![7 => Float32, 8 => Float32x2, 9 => Float32];
 
 pub fn mesh_vertex_layout() -> wgpu::VertexBufferLayout<'static> {
     wgpu::VertexBufferLayout {
@@ -216,5 +244,13 @@ pub fn strand_vertex_layout() -> wgpu::VertexBufferLayout<'static> {
         array_stride: std::mem::size_of::<StrandVertex>() as u64,
         step_mode: wgpu::VertexStepMode::Vertex,
         attributes: &STRAND_VERTEX_ATTRIBUTES,
+    }
+}
+
+pub fn groom_vertex_layout() -> wgpu::VertexBufferLayout<'static> {
+    wgpu::VertexBufferLayout {
+        array_stride: std::mem::size_of::<GroomVertex>() as u64,
+        step_mode: wgpu::VertexStepMode::Vertex,
+        attributes: &GROOM_VERTEX_ATTRIBUTES,
     }
 }

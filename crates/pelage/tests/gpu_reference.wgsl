@@ -43,10 +43,10 @@ fn evaluate(@builtin(global_invocation_id) id: vec3<u32>) {
         return;
     }
     let c = cases[i];
-    let f = StrandFrame(c.normal.xyz, c.tangent.xyz, c.bitangent.xyz, c.tip_delta.xyz);
+    let f = StrandFrame(c.normal.xyz, c.tangent.xyz, c.bitangent.xyz, c.tip_delta.xyz, 1.0);
     let h = c.normal.w;
     let rho = c.tangent.w;
-    let clump = clump_offset(c.fragment.xy, c.fragment.z);
+    let clump = clump_offset(c.fragment.xy, c.fragment.z, 1.0);
     var e: Evaluation;
     e.beta = vec4<f32>(beta(h, f), 0.0);
     e.curl = vec4<f32>(curl_offset(h, f, rho), 0.0);

@@ -59,6 +59,8 @@ fn bindings_are_the_rust_constants() {
         ("geometry_texture", BINDING_GEOMETRY_TEXTURE),
         ("repeat_sampler", BINDING_SAMPLER),
         ("wetness_mask", BINDING_WETNESS_MASK),
+        ("groom_texture", BINDING_GROOM_TEXTURE),
+        ("tip_texture", BINDING_TIP_TEXTURE),
     ];
     for (name, binding) in expected {
         let global = module
@@ -79,11 +81,15 @@ fn vertex_attributes_match_the_structs() {
     let fields: Vec<u64> = MeshVertex::FIELDS.iter().map(|&(_, o)| o as u64).collect();
     assert_eq!(offsets, fields);
     assert_eq!(STRAND_VERTEX_ATTRIBUTES[0].offset, StrandVertex::FIELDS[0].1 as u64);
+    let groom: Vec<u64> = GROOM_VERTEX_ATTRIBUTES.iter().map(|a| a.offset).collect();
+    assert_eq!(groom, GroomVertex::FIELDS.iter().map(|&(_, o)| o as u64).collect::<Vec<_>>());
     // And their shader locations must be the WGSL structs' @location, member by member.
     let module = module("shells", PASS_SHADERS[1].1);
-    for (name, attributes) in
-        [("MeshVertex", &MESH_VERTEX_ATTRIBUTES[..]), ("StrandVertex", &STRAND_VERTEX_ATTRIBUTES)]
-    {
+    for (name, attributes) in [
+        ("MeshVertex", &MESH_VERTEX_ATTRIBUTES[..]),
+        ("StrandVertex", &STRAND_VERTEX_ATTRIBUTES),
+        ("GroomVertex", &GROOM_VERTEX_ATTRIBUTES),
+    ] {
         let ty = module.types.iter().find(|(_, t)| t.name.as_deref() == Some(name)).unwrap().1;
         let naga::TypeInner::Struct { members, .. } = &ty.inner else { panic!("{name} is not a struct") };
         let wgsl: Vec<u32> = members

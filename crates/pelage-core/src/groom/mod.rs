@@ -194,6 +194,11 @@ impl Groom {
             .max_by_key(|&(w, h)| w as u64 * h as u64)
     }
 
+    /// Whether the fragment stage has maps to read (length, density or clumpiness).
+    pub fn has_fragment_maps(&self) -> bool {
+        self.fragment_size().is_some()
+    }
+
     pub fn map(&self, kind: MapKind) -> Option<&StyleMap> {
         self.maps[kind.index()].as_ref()
     }

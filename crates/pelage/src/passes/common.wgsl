@@ -32,6 +32,9 @@ struct FurUniforms {
     mipmaps: u32,
     clump_contraction: u32,
     clump_metric: vec2<f32>,
+    // 1 = the groom texture holds length, density and clumpiness maps (else it is not read).
+    groom_maps: u32,
+    tip_blend: f32,
 }
 
 struct MeshVertex {
@@ -48,6 +51,13 @@ struct StrandVertex {
     @location(6) tip_delta: vec3<f32>,
 }
 
+// Per-vertex groom (issue 13): × the fur length, the comb (tangent-space x, y), × the curl.
+struct GroomVertex {
+    @location(7) length: f32,
+    @location(8) lean: vec2<f32>,
+    @location(9) curl: f32,
+}
+
 @group(0) @binding(BINDING_VIEW) var<uniform> view: ViewUniforms;
 @group(0) @binding(BINDING_FUR) var<uniform> fur: FurUniforms;
 @group(0) @binding(BINDING_COLOR_TEXTURE) var color_texture: texture_2d<f32>;
@@ -55,6 +65,10 @@ struct StrandVertex {
 @group(0) @binding(BINDING_SAMPLER) var repeat_sampler: sampler;
 // RGBA = clump centre (u, v), clump radius, wetness ρ. Read texel-exact: clump data must not blend.
 @group(0) @binding(BINDING_WETNESS_MASK) var wetness_mask: texture_2d<f32>;
+// RGB = the length, density and clumpiness maps (linear); read only when fur.groom_maps is 1.
+@group(0) @binding(BINDING_GROOM_TEXTURE) var groom_texture: texture_2d<f32>;
+// The tip colour (sRGB), blended in by fur.tip_blend·h.
+@group(0) @binding(BINDING_TIP_TEXTURE) var tip_texture: texture_2d<f32>;
 
 fn mask_at(uv: vec2<f32>) -> vec4<f32> {
     let size = vec2<i32>(textureDimensions(wetness_mask));
@@ -67,11 +81,26 @@ fn vertex_wetness(uv: vec2<f32>) -> f32 {
     return clamp(max(fur.wetness, mask_at(uv).a), 0.0, 1.0);
 }
 
+// `normal` is the strand's rest axis (the surface normal unless a groom combs it); `curl` scales
+// Kα and ω (the groom's curl map, 1 without).
 struct StrandFrame {
     normal: vec3<f32>,
     tangent: vec3<f32>,
     bitangent: vec3<f32>,
     tip_delta: vec3<f32>,
+    curl: f32,
+}
+
+// The frame a groomed vertex's strand grows in: the rest axis x·T + y·B + √(1 − x² − y²)·N for the
+// comb (x, y), the curl's plane turned with it (exactly the mesh frame without a comb).
+fn strand_frame(v: MeshVertex, s: StrandVertex, g: GroomVertex) -> StrandFrame {
+    if all(g.lean == vec2<f32>(0.0)) {
+        return StrandFrame(v.normal, v.tangent, v.bitangent, s.tip_delta, g.curl);
+    }
+    let rest = g.lean.x * v.tangent + g.lean.y * v.bitangent + sqrt(max(1.0 - dot(g.lean, g.lean), 0.0)) * v.normal;
+    let u = normalize(v.tangent - rest * dot(v.tangent, rest));
+    let w = normalize(v.bitangent - rest * dot(v.bitangent, rest) - u * dot(v.bitangent, u));
+    return StrandFrame(rest, u, w, s.tip_delta, g.curl);
 }
 
 // β(h) = h·L0·n + h²(p − p0) (midpoint control), (2h − h²)·L0·n + h²(p − p0) (literal), or
@@ -100,14 +129,14 @@ fn beta_derivative(h: f32, f: StrandFrame) -> vec3<f32> {
 
 // φ(h) = α(h)(cos(ωh)u + sin(ωh)v), α(h) = (1 − ρ)Kα·h; Kα in mesh units (R·Kα by default).
 fn curl_offset(h: f32, f: StrandFrame, rho: f32) -> vec3<f32> {
-    let alpha = (1.0 - rho) * fur.curl_radius * h;
-    let angle = fur.curl_frequency * h;
+    let alpha = (1.0 - rho) * (fur.curl_radius * f.curl) * h;
+    let angle = (fur.curl_frequency * f.curl) * h;
     return (f.tangent * cos(angle) + f.bitangent * sin(angle)) * alpha;
 }
 
 fn curl_derivative(h: f32, f: StrandFrame, rho: f32) -> vec3<f32> {
-    let k = (1.0 - rho) * fur.curl_radius;
-    let w = fur.curl_frequency * h;
+    let k = (1.0 - rho) * (fur.curl_radius * f.curl);
+    let w = (fur.curl_frequency * f.curl) * h;
     return (f.tangent * (cos(w) - w * sin(w)) + f.bitangent * (sin(w) + w * cos(w))) * k;
 }
 
@@ -159,7 +188,8 @@ fn clump_distance(v: vec2<f32>) -> f32 {
 // Algorithm 2, steps 1–3: the texture-coordinate offset d toward the clump centre and whether the
 // fragment survives. Dry fur (ρ = 0) keeps its own coordinates. Step 1 tests the displaced lookup
 // (SPEC, revised): it must stay within r_mask of c_mask, on a texel of the same clump.
-fn clump_offset(c_pixel: vec2<f32>, h: f32) -> Clump {
+// `clumpiness` scales the strength (the groom's map, 1 without).
+fn clump_offset(c_pixel: vec2<f32>, h: f32, clumpiness: f32) -> Clump {
     let mask = mask_at(c_pixel);
     let rho = mask.a;
     if rho == 0.0 {
@@ -167,7 +197,7 @@ fn clump_offset(c_pixel: vec2<f32>, h: f32) -> Clump {
     }
     let c_mask = mask.rg;
     let r_mask = mask.b;
-    let d = contraction_factor(fur.clump_strength * clump_profile(h) * rho) * (c_pixel - c_mask);
+    let d = contraction_factor((fur.clump_strength * clumpiness) * clump_profile(h) * rho) * (c_pixel - c_mask);
     let landing = mask_at(c_pixel + d);
     var outside = clump_distance(c_pixel - c_mask) > r_mask;
     if fur.clump_test == CLUMP_TEST_DISPLACED {

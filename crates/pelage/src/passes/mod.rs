@@ -11,7 +11,9 @@ pub use shells::SHELL_PASS;
 pub use strands::{StrandLinesPass, STRANDS_SHOWN, STRAND_LINES_PASS};
 
 use crate::resources::FurResources;
-use crate::uniforms::{mesh_vertex_layout, strand_vertex_layout, wgsl_constants, ShellShading};
+use crate::uniforms::{
+    groom_vertex_layout, mesh_vertex_layout, strand_vertex_layout, wgsl_constants, ShellShading,
+};
 
 /// Every pass' own WGSL, by name (the shader-interface test parses each).
 pub const PASS_SHADERS: [(&str, &str); 3] =
@@ -64,7 +66,7 @@ impl MeshPass {
         desc: &PipelineDesc,
         shading: Option<ShellShading>,
     ) -> MeshPass {
-        let buffers = [Some(mesh_vertex_layout()), Some(strand_vertex_layout())];
+        let buffers = [Some(mesh_vertex_layout()), Some(strand_vertex_layout()), Some(groom_vertex_layout())];
         let pipeline = create_pipeline(device, &resources.bind_group_layout, target, desc, &buffers, shading);
         MeshPass { pipeline, instances: desc.instances }
     }

@@ -13,12 +13,14 @@ struct ShellVarying {
     @location(2) tangent: vec3<f32>,
     @location(3) height: f32,
     @location(4) @interpolate(flat) layer: u32,
+    // The groom's length at the vertices (× L0), interpolated.
+    @location(5) length: f32,
 }
 
 @vertex
-fn vs_shell(v: MeshVertex, s: StrandVertex, @builtin(instance_index) layer: u32) -> ShellVarying {
+fn vs_shell(v: MeshVertex, s: StrandVertex, g: GroomVertex, @builtin(instance_index) layer: u32) -> ShellVarying {
     let h = f32(layer + 1u) / f32(fur.layer_count);
-    let frame = StrandFrame(v.normal, v.tangent, v.bitangent, s.tip_delta);
+    let frame = strand_frame(v, s, g);
     var offset = beta(h, frame);
     var tangent = normalize(beta_derivative(h, frame));
     if SHADING_MODE == SHADING_FULL {
@@ -26,7 +28,8 @@ fn vs_shell(v: MeshVertex, s: StrandVertex, @builtin(instance_index) layer: u32)
         offset = vertex_offset(h, frame, rho);
         tangent = strand_tangent(h, frame, rho);
     }
-    let world = (view.model * vec4<f32>(v.position + offset, 1.0)).xyz;
+    // The groom's length scales the whole strand, bend and curl alike.
+    let world = (view.model * vec4<f32>(v.position + offset * g.length, 1.0)).xyz;
     var out: ShellVarying;
     out.clip = view.view_proj * vec4<f32>(world, 1.0);
     out.world = world;
@@ -34,6 +37,39 @@ fn vs_shell(v: MeshVertex, s: StrandVertex, @builtin(instance_index) layer: u32)
     out.tangent = (view.model * vec4<f32>(tangent, 0.0)).xyz;
     out.height = h;
     out.layer = layer;
+    out.length = g.length;
+    return out;
+}
+
+// What the groom texture says at a fragment: the layer whose strands reach this height, the
+// density and the clumpiness. A strand of local length ℓ_frag·s (s: its length in the tile)
+// reaches the layer's height h·ℓ_vertex where h·ℓ_vertex/ℓ_frag ≤ s, so where the map has detail
+// the vertices miss, the lookup moves to that layer (or the fragment is above every strand).
+struct Groomed {
+    layer: u32,
+    density: f32,
+    clumpiness: f32,
+    bald: bool,
+}
+
+fn groomed(in: ShellVarying) -> Groomed {
+    var out = Groomed(in.layer, 1.0, 1.0, false);
+    if fur.groom_maps == 0u {
+        return out;
+    }
+    let g = textureSampleLevel(groom_texture, repeat_sampler, in.uv, 0.0);
+    out.density = g.g;
+    out.clumpiness = g.b;
+    let l_frag = g.r;
+    if l_frag < GROOM_BALD {
+        out.bald = true;
+        return out;
+    }
+    if abs(in.length - l_frag) > GROOM_LENGTH_TOLERANCE * l_frag {
+        let h = in.height * in.length / l_frag;
+        out.bald = h > 1.0;
+        out.layer = u32(clamp(ceil(h * f32(fur.layer_count)) - 1.0, 0.0, f32(fur.layer_count - 1u)));
+    }
     return out;
 }
 
@@ -51,21 +87,31 @@ fn fs_shell(in: ShellVarying) -> @location(0) vec4<f32> {
     let scale = select(0.0, minor, fur.mipmaps != 0u);
     let footprint_x = fx * (scale / max(length(fx), 1e-12));
     let footprint_y = fy * (scale / max(length(fy), 1e-12));
+    let groom = groomed(in);
+    if groom.bald {
+        discard;
+    }
     var clump = Clump(vec2<f32>(0.0), true, 0.0);
     if SHADING_MODE == SHADING_FULL {
-        clump = clump_offset(in.uv, h);
+        clump = clump_offset(in.uv, h, groom.clumpiness);
     }
     // Step 3: d moves both lookups; in the geometry texture it is carried through the tiling.
     let uv_color = in.uv + clump.offset;
     let uv_geo = (in.uv + clump.offset) * fur.tiling;
-    let alpha = textureSampleGrad(geometry_texture, repeat_sampler, uv_geo, in.layer, footprint_x, footprint_y).r;
+    // R: the strands' coverage; G: their rank, against the density (whole strands go).
+    let strand = textureSampleGrad(geometry_texture, repeat_sampler, uv_geo, groom.layer, footprint_x, footprint_y).rg;
+    let alpha = select(strand.r, 0.0, strand.g >= groom.density);
     if SHADING_MODE == SHADING_FLOOR {
         if alpha < ALPHA_DISCARD {
             discard;
         }
         return vec4<f32>(0.5, 0.4, 0.3, alpha);
     }
-    let k_color = textureSampleLevel(color_texture, repeat_sampler, uv_color, 0.0).rgb;
+    var k_color = textureSampleLevel(color_texture, repeat_sampler, uv_color, 0.0).rgb;
+    if fur.tip_blend > 0.0 {
+        let tip = textureSampleLevel(tip_texture, repeat_sampler, uv_color, 0.0).rgb;
+        k_color = mix(k_color, tip, fur.tip_blend * h);
+    }
     if !clump.keep || alpha < ALPHA_DISCARD {
         discard;
     }
