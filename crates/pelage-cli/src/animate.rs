@@ -11,7 +11,7 @@ use clap::Args;
 use pelage::core::dynamics::FurSimulation;
 use pelage::core::output::write_png;
 use pelage::core::scenario::{Event, Scenario};
-use pelage::{Config, FurAssets, GpuContext, OffscreenRenderer};
+use pelage::{Config, GpuContext, OffscreenRenderer};
 
 use crate::frames::{existing_frames, frame_path, FrameSpec, MAX_FRAMES};
 use crate::progress::Progress;
@@ -206,7 +206,7 @@ pub fn run(args: AnimateArgs) -> Result<(), String> {
     if demo {
         eprintln!("note: the preset has no [[scenario.events]]; playing the built-in demo (spin, shake, wind). --static for none.");
     }
-    let assets = FurAssets::prepare(mesh, &config).map_err(|e| e.to_string())?;
+    let assets = crate::scene::prepare_assets(mesh, &config)?;
     let ctx = GpuContext::headless().map_err(|e| e.to_string())?;
     let offscreen = OffscreenRenderer::new(&ctx, &assets, &config)?;
     std::fs::create_dir_all(&args.output_dir)

@@ -92,7 +92,7 @@ pub fn run(args: RenderArgs) -> Result<(), String> {
     let mesh = crate::scene::load_mesh(args.scene.mesh.as_deref(), &config)?;
     let loaded = start.elapsed();
     let triangles = mesh.triangle_count();
-    let assets = FurAssets::prepare(mesh, &config).map_err(|e| e.to_string())?;
+    let assets = crate::scene::prepare_assets(mesh, &config)?;
     let prepared = start.elapsed() - loaded;
     let ctx = GpuContext::headless().map_err(|e| e.to_string())?;
     let mut simulation = wet_simulation(&args, &assets, &config)?;

@@ -69,6 +69,15 @@ impl SceneArgs {
     }
 }
 
+/// Prepares what the renderer uploads, saying what the groom's maps needed (resampling).
+pub fn prepare_assets(mesh: Mesh, config: &Config) -> Result<pelage::FurAssets, String> {
+    let assets = pelage::FurAssets::prepare(mesh, config).map_err(|e| e.to_string())?;
+    for note in &assets.groom.notes {
+        eprintln!("note: {note}");
+    }
+    Ok(assets)
+}
+
 /// Loads the mesh named on the command line, else the configuration's (saying what loading worked
 /// around), or builds the default torus.
 pub fn load_mesh(path: Option<&Path>, config: &Config) -> Result<Mesh, String> {

@@ -203,3 +203,64 @@ fn a_clip_plays_in_the_viewer_and_the_rest_pose_holds_still() {
     assert!(running > 1.0, "the run cycle moves between the shots ({running:.2} levels)");
     assert!(resting < 0.5 * running, "the rest pose only settles ({resting:.2} against {running:.2})");
 }
+
+const GROOM_SCRIPT: &str = "\
+frames 3
+screenshot-scene plain.png
+brush cut radius 0.12 strength 1 falloff 0.2 value 0.2
+drag 430 440 530 440
+save-groom cut.toml
+brush comb radius 0.12 strength 1 value 0.8
+drag 430 400 530 400
+brush tint radius 0.1 strength 1 color 0.1 0.3 0.9
+click 480 420
+water
+frames 30
+screenshot-scene painted.png
+save-groom groomed.toml
+undo
+undo
+save-groom undone.toml
+exit
+";
+
+#[test]
+fn a_scripted_groom_paints_saves_reopens_and_undoes() {
+    let dir = scratch("view-groom");
+    std::fs::write(dir.join("groom.txt"), GROOM_SCRIPT).unwrap();
+    std::fs::write(dir.join("reopen.txt"), "frames 33\nscreenshot-scene reopened.png\nexit\n").unwrap();
+    let x = Xvfb::start();
+    let run = |args: &[&str]| {
+        let out = Command::new(env!("CARGO_BIN_EXE_pelage"))
+            .args(args)
+            .env("DISPLAY", &x.display)
+            .current_dir(&dir)
+            .output()
+            .unwrap();
+        ok(out)
+    };
+    run(&["view", "--script", "groom.txt", "--size", "1000x700"]);
+    let shot = |name: &str| rgba(&dir.join(name));
+    let (plain, painted) = (shot("plain.png"), shot("painted.png"));
+    // Cut, combed and tinted under the strokes; the far side of the torus as it was.
+    let (at_strokes, far_away) =
+        (box_difference(&plain, &painted, (480, 420), 30), box_difference(&plain, &painted, (150, 330), 30));
+    eprintln!("groom: difference under the strokes {at_strokes:.2}, elsewhere {far_away:.2}");
+    assert!(at_strokes > 6.0 && far_away < 0.5, "strokes {at_strokes:.2}, elsewhere {far_away:.2}");
+    // The saved preset names its maps; reopened, it looks as painted.
+    let preset = std::fs::read_to_string(dir.join("groomed.toml")).unwrap();
+    for file in ["groomed-groom/length.png", "groomed-groom/direction.png", "groomed-groom/color.png"] {
+        assert!(preset.contains(file) && dir.join(file).exists(), "{file} is not saved and named:\n{preset}");
+    }
+    run(&["view", "--preset", "groomed.toml", "--script", "reopen.txt", "--size", "1000x700"]);
+    let reopened = mean_difference(painted.as_raw(), shot("reopened.png").as_raw());
+    eprintln!("reopened groom against the painted one: {reopened:.3} levels");
+    assert!(reopened < 1.0, "the reopened groom differs by {reopened:.2} levels");
+    // Two undos take back the tint and the comb: the maps are the bytes saved after the cut.
+    let bytes = |path: &str| std::fs::read(dir.join(path)).unwrap();
+    assert_eq!(bytes("undone-groom/length.png"), bytes("cut-groom/length.png"));
+    assert!(!dir.join("undone-groom/direction.png").exists(), "the comb's map went with its stroke");
+    let (undone, tinted) =
+        (pixels(&dir.join("undone-groom/color.png")), pixels(&dir.join("groomed-groom/color.png")));
+    assert!(mean_difference(&undone, &tinted) > 0.0, "undo took the tint back");
+}

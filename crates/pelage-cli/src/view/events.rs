@@ -89,6 +89,22 @@ impl Running {
                 let rgba = self.scene.read(&self.gpu.ctx)?;
                 pelage::core::output::write_png(path, w, h, &rgba)?;
             }
+            Command::Brush(brush) => {
+                self.scene.groom.active = brush.is_some();
+                if let Some(brush) = brush {
+                    self.scene.groom.brush = brush.clone();
+                }
+            }
+            Command::Undo => {
+                self.scene.undo(false);
+            }
+            Command::Redo => {
+                self.scene.undo(true);
+            }
+            Command::SaveGroom(path) => {
+                let said = self.scene.save_groom(path)?;
+                self.panel.message = Some(said);
+            }
             Command::Exit => event_loop.exit(),
         }
         Ok(())
@@ -193,11 +209,19 @@ impl ApplicationHandler for App {
                     && event.state == ElementState::Pressed
                     && !running.egui.egui_wants_keyboard_input() =>
             {
-                let name = match &event.logical_key {
+                let mut name = match &event.logical_key {
                     winit::keyboard::Key::Character(c) => c.to_string(),
                     winit::keyboard::Key::Named(named) => format!("{named:?}"),
                     _ => String::new(),
                 };
+                let mods = running.pointer.mods;
+                if mods.ctrl {
+                    name = format!(
+                        "ctrl+{}{}",
+                        if mods.shift { "shift+" } else { "" },
+                        name.to_ascii_lowercase()
+                    );
+                }
                 if let Some(action) = Action::from_key(&name) {
                     running.action(action, event_loop);
                 }

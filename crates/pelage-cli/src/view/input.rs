@@ -1,6 +1,7 @@
 //! Pointer and keys over the 3D view, from the window or a script alike: left drag orbits (shift:
 //! pan, alt: swing the object), middle drag pans, the wheel zooms, a click drops water where it
-//! hits (ctrl: dries), a right drag sprays.
+//! hits (ctrl: dries), a right drag sprays. With a groom brush on, the left button paints and the
+//! right button orbits.
 
 use pelage::glam::Vec2;
 
@@ -30,6 +31,8 @@ pub enum Action {
     ToggleVsync,
     SoakAll,
     DryAll,
+    Undo,
+    Redo,
     Quit,
 }
 
@@ -44,6 +47,8 @@ impl Action {
             "v" => Action::ToggleVsync,
             "s" => Action::SoakAll,
             "d" => Action::DryAll,
+            "ctrl+z" => Action::Undo,
+            "ctrl+y" | "ctrl+shift+z" => Action::Redo,
             "escape" | "q" => Action::Quit,
             _ => return None,
         })
@@ -75,12 +80,19 @@ impl Pointer {
     pub fn moved(&mut self, position: Vec2, scene: &mut ViewerScene) {
         let delta = position - self.position;
         self.position = position;
+        scene.hover(position);
+        let painting = self.painting(scene);
         let Some(press) = &mut self.press else { return };
         press.dragging |= position.distance(press.start) > CLICK_SLOP;
+        if painting && press.button == Button::Left {
+            scene.paint_at(position);
+            return;
+        }
         if !press.dragging {
             return;
         }
         match (press.button, self.mods) {
+            (Button::Right, _) if scene.groom.active => scene.orbit(delta),
             (Button::Left, Mods { alt: true, .. }) => scene.swing(delta),
             (Button::Left, Mods { shift: true, .. }) | (Button::Middle, _) => scene.pan(delta),
             (Button::Left, _) => scene.orbit(delta),
@@ -93,16 +105,30 @@ impl Pointer {
         }
     }
 
+    /// Whether the left button paints with the groom brush (alt and shift keep their moves).
+    fn painting(&self, scene: &ViewerScene) -> bool {
+        scene.groom.active && !self.mods.alt && !self.mods.shift
+    }
+
     pub fn button(&mut self, button: Button, pressed: bool, scene: &mut ViewerScene) {
+        let painting = self.painting(scene);
         if pressed {
             let position = self.position;
             self.press = Some(Press { button, start: position, dragging: false, last_spray: position });
-            if button == Button::Right {
-                scene.splash_at(position, self.mods.ctrl);
+            match button {
+                Button::Left if painting => scene.paint_at(position),
+                Button::Right if !scene.groom.active => {
+                    scene.splash_at(position, self.mods.ctrl);
+                }
+                _ => {}
             }
             return;
         }
         let Some(press) = self.press.take() else { return };
+        if press.button == Button::Left && painting {
+            scene.end_stroke();
+            return;
+        }
         if press.button == Button::Left && !press.dragging {
             scene.splash_at(self.position, self.mods.ctrl);
         }

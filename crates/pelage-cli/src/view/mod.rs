@@ -2,6 +2,8 @@
 //! water under the mouse, and a script mode that replays input for tests.
 
 mod advanced;
+mod groom;
+mod groom_panel;
 mod input;
 mod panel;
 mod scene;
@@ -41,7 +43,10 @@ pub struct ViewArgs {
     /// (window pixels; prefix `ctrl+` to dry), `drag X0 Y0 X1 Y1` (orbit; `shift+drag` pans,
     /// `alt+drag` swings the object) and `rdrag …` (spray), `scroll LINES`, `key NAME` (f, r, t, s,
     /// d, v, F12, Escape), `set KEY VALUE` (e.g. `set fur.layers 8`), `open MESH`, `resize W H`, `minimize`, `restore`,
-    /// `screenshot FILE.png` (the window), `screenshot-scene FILE.png` (the 3D view), `exit`.
+    /// `screenshot FILE.png` (the window), `screenshot-scene FILE.png` (the 3D view), `exit`;
+    /// grooming: `brush KIND [radius R] [strength S] [falloff F] [value V] [color R G B]
+    /// [mirror off|x|y|z]` (kinds: comb, grow, cut, shave, density, curl, tint, smooth, erase; a
+    /// `drag` then paints), `water` (brush off), `undo`, `redo`, `save-groom PRESET.toml`.
     #[arg(long, value_name = "FILE")]
     pub script: Option<PathBuf>,
     /// Window size in pixels, WIDTHxHEIGHT.
@@ -218,6 +223,12 @@ impl Running {
             }
             Action::SoakAll => self.scene.soak_all(),
             Action::DryAll => self.scene.dry_all(),
+            Action::Undo => {
+                self.scene.undo(false);
+            }
+            Action::Redo => {
+                self.scene.undo(true);
+            }
             Action::Quit => event_loop.exit(),
         }
     }

@@ -256,6 +256,7 @@ pub fn show(
             egui::CollapsingHeader::new("Wetness and clumps")
                 .default_open(true)
                 .show(ui, |ui| wetness(ui, scene));
+            egui::CollapsingHeader::new("Groom").show(ui, |ui| super::groom_panel::show(ui, scene, state));
             egui::CollapsingHeader::new("Shading").show(ui, |ui| group(ui, &mut scene.config, SHADING));
             egui::CollapsingHeader::new("Camera").show(ui, |ui| camera(ui, scene));
             egui::CollapsingHeader::new("Advanced")

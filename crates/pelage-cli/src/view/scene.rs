@@ -5,6 +5,7 @@ use std::path::PathBuf;
 
 use pelage::core::camera::CameraConfig;
 use pelage::core::dynamics::{FurSimulation, ManualMotion};
+use pelage::core::groom::MapKind;
 use pelage::glam::{Vec2, Vec3};
 use pelage::{Camera, Config, FurAssets, GpuContext, Mesh, OffscreenRenderer};
 
@@ -55,15 +56,16 @@ pub struct ViewerScene {
     /// The last configuration that passed validation; an edit that fails it is undone.
     valid: Config,
     pub mesh_path: Option<PathBuf>,
-    assets: FurAssets,
+    pub(super) assets: FurAssets,
     pub simulation: FurSimulation,
-    offscreen: OffscreenRenderer,
+    pub(super) offscreen: OffscreenRenderer,
     /// Camera around the mesh centre; `pan` moves the point looked at.
     pub camera: CameraConfig,
     pan: Vec3,
     /// The user zoomed or panned: a resize keeps their view instead of framing the object.
     zoomed: bool,
     pub tools: WaterTools,
+    pub groom: super::groom::GroomTools,
     pub turntable: bool,
     /// Turntable speed, degrees per second.
     pub turntable_speed: f32,
@@ -96,7 +98,7 @@ impl ViewerScene {
             // A character opens moving: its first clip plays (the panel's picker has "none").
             config.animation.clip = mesh.rig.as_ref().and_then(|r| r.clips.first()).map(|c| c.name.clone());
         }
-        let assets = FurAssets::prepare(mesh, &config).map_err(|e| e.to_string())?;
+        let assets = crate::scene::prepare_assets(mesh, &config)?;
         let mut scene_config = config.clone();
         (scene_config.output.width, scene_config.output.height) = (size[0].max(1), size[1].max(1));
         let offscreen = OffscreenRenderer::new(ctx, &assets, &scene_config)?;
@@ -118,6 +120,7 @@ impl ViewerScene {
             pan: Vec3::ZERO,
             zoomed: false,
             tools: WaterTools { radius: 0.1, wetness: 1.0, raining: false },
+            groom: Default::default(),
             turntable: false,
             turntable_speed: 45.0,
             grab: Grab::default(),
@@ -152,6 +155,7 @@ impl ViewerScene {
         match built {
             Ok(mut scene) => {
                 std::mem::swap(&mut scene.tools, &mut self.tools);
+                scene.keep_brush(&self.groom);
                 (scene.turntable, scene.turntable_speed) = (self.turntable, self.turntable_speed);
                 *self = scene;
                 true
@@ -168,11 +172,21 @@ impl ViewerScene {
     /// mask keeps its size), the swing and the turntable's angle carry over.
     fn rebuild(&mut self, ctx: &GpuContext) {
         let (path, config, size) = (self.mesh_path.clone(), self.config.clone(), self.size());
-        let built = if config.torus != self.built.torus || config.unwrap != self.built.unwrap {
-            ViewerScene::new(ctx, path, config, size)
-        } else {
+        let same_mesh = config.torus == self.built.torus && config.unwrap == self.built.unwrap;
+        let built = if same_mesh {
             ViewerScene::with_mesh(ctx, self.assets.mesh.clone(), path, config, size)
+        } else {
+            ViewerScene::new(ctx, path, config, size)
         };
+        // What the brushes painted stays unless the maps or the colour texture were replaced.
+        let same_groom = same_mesh
+            && self.config.fur.color_texture == self.built.fur.color_texture
+            && MapKind::ALL.iter().all(|&k| self.config.groom.path(k) == self.built.groom.path(k));
+        let painted = same_groom.then(|| {
+            let groom = std::mem::take(&mut self.assets.groom);
+            let color = self.assets.color_texture.clone();
+            (groom, color, std::mem::take(&mut self.groom))
+        });
         let water = self.simulation.weather().mask().texels().to_vec();
         let (manual, camera, pan, zoomed) =
             (self.simulation.manual, self.camera.clone(), self.pan, self.zoomed);
@@ -184,6 +198,9 @@ impl ViewerScene {
             }
             self.simulation.manual = manual;
             (self.camera, self.pan, self.zoomed) = (camera, pan, zoomed);
+            if let Some(painted) = painted {
+                self.carry_groom(painted);
+            }
         }
         self.grab = grab;
     }
@@ -348,10 +365,12 @@ impl ViewerScene {
             || a.unwrap != b.unwrap
             || a.output.msaa != b.output.msaa
             || a.animation.clip != b.animation.clip
+            || MapKind::ALL.iter().any(|&k| a.groom.path(k) != b.groom.path(k))
     }
 
     /// Renders the scene into the offscreen picture (waits for the GPU).
     pub fn draw(&mut self, ctx: &GpuContext) -> Result<(), String> {
+        self.upload_groom(ctx);
         self.offscreen.camera = self.view_camera();
         self.offscreen.draw(ctx, &self.assets, &self.config, &mut self.simulation)?;
         Ok(())

@@ -49,7 +49,57 @@ pub enum Command {
     Minimize(bool),
     Screenshot(PathBuf),
     SceneShot(PathBuf),
+    /// Turns the groom brush on with these settings (`water`: off).
+    Brush(Option<pelage::core::groom::Brush>),
+    Undo,
+    Redo,
+    SaveGroom(PathBuf),
     Exit,
+}
+
+/// `brush KIND [radius R] [strength S] [falloff F] [value V] [color R G B] [mirror off|x|y|z]`.
+fn brush(args: &[&str], line: usize) -> Result<pelage::core::groom::Brush, String> {
+    use pelage::core::groom::{Brush, BrushKind, Mirror};
+    let (&kind, mut rest) = args.split_first().ok_or(format!("line {line}: brush needs a kind"))?;
+    let names: Vec<&str> = BrushKind::ALL.iter().map(|k| k.name()).collect();
+    let kind = BrushKind::from_name(kind)
+        .ok_or(format!("line {line}: no brush `{kind}`; brushes: {}", names.join(", ")))?;
+    let mut brush = Brush { kind, ..Brush::default() };
+    while let Some((&setting, tail)) = rest.split_first() {
+        let count = if setting == "color" { 3 } else { 1 };
+        if tail.len() < count {
+            return Err(format!("line {line}: `{setting}` needs {count} value(s)"));
+        }
+        let (values, after) = tail.split_at(count);
+        rest = after;
+        if setting == "mirror" {
+            brush.mirror = match values[0] {
+                "off" => Mirror::Off,
+                "x" => Mirror::X,
+                "y" => Mirror::Y,
+                "z" => Mirror::Z,
+                other => return Err(format!("line {line}: mirror `{other}`: off, x, y or z")),
+            };
+            continue;
+        }
+        if setting == "color" {
+            brush.color = numbers::<3>(values, line)?;
+            continue;
+        }
+        let [v] = numbers::<1>(values, line)?;
+        match setting {
+            "radius" => brush.radius = v,
+            "strength" => brush.strength = v,
+            "falloff" => brush.falloff = v,
+            "value" => brush.value = v,
+            other => {
+                return Err(format!(
+                    "line {line}: brush setting `{other}`: radius, strength, falloff, value, color or mirror"
+                ))
+            }
+        }
+    }
+    Ok(brush)
 }
 
 /// Splits `ctrl+shift+click` into its modifiers and the verb.
@@ -131,6 +181,11 @@ pub fn parse(text: &str) -> Result<Vec<Command>, String> {
             }
             "screenshot" if args.len() == 1 => Command::Screenshot(args[0].into()),
             "screenshot-scene" if args.len() == 1 => Command::SceneShot(args[0].into()),
+            "brush" => Command::Brush(Some(brush(args, line)?)),
+            "water" => Command::Brush(None),
+            "undo" => Command::Undo,
+            "redo" => Command::Redo,
+            "save-groom" if args.len() == 1 => Command::SaveGroom(args[0].into()),
             "exit" => Command::Exit,
             _ => return Err(format!("line {line}: cannot read `{content}` (see `pelage view --help`)")),
         };

@@ -257,6 +257,12 @@ pub fn layout(
         if let Some(id) = scene_texture {
             ui.put(rect, egui::Image::new((id, rect.size())));
         }
+        // The brush's outline where it meets the fur (view pixels → points).
+        if let Some((centre, radius)) = scene.groom.cursor {
+            let ppp = ui.ctx().pixels_per_point();
+            let at = rect.min + egui::vec2(centre.x, centre.y) / ppp;
+            ui.painter().circle_stroke(at, radius / ppp, egui::Stroke::new(1.5, egui::Color32::WHITE));
+        }
     });
     (requests, rect)
 }

@@ -197,6 +197,19 @@ impl StrandSystem {
         StrandSystem { state: vec![StateBlock { q: zero, v: zero }; blocks], rest, count, gusts, time: 0.0 }
     }
 
+    /// Combs the strands anew (a brush changed the direction map): each keeps its offset q from
+    /// the new rest tip, so the comb takes over smoothly at the next steps.
+    pub fn recomb(&mut self, mesh: &Mesh, fur_length: f32, centre: Vec3, leans: &[glam::Vec2]) {
+        let l0 = fur_length.max(1e-12);
+        for (f, tri) in triangles(&mesh.indices).enumerate().take(self.count) {
+            let p = tri.map(|i| mesh.positions[i as usize]);
+            let (_, d) = crate::groom::rest_direction(p, leans.get(f).copied().unwrap_or_default());
+            let block = &mut self.rest[f / LANES];
+            put(&mut block.d, f % LANES, d);
+            put(&mut block.x, f % LANES, ((p[0] + p[1] + p[2]) / 3.0 - centre) / l0 + d);
+        }
+    }
+
     pub fn len(&self) -> usize {
         self.count
     }

@@ -93,6 +93,16 @@ impl FurSimulation {
         })
     }
 
+    /// Takes up a changed groom's comb (a brush stroke): the strands lean toward the new rest
+    /// directions from the next step on.
+    pub fn regroom(&mut self, assets: &FurAssets) {
+        let leans = assets.groom.face_leans(&assets.mesh);
+        self.strands.recomb(&assets.mesh, self.fur_length, self.centre, &leans);
+        if let Some(skinned) = &mut self.skinned {
+            skinned.set_leans(leans);
+        }
+    }
+
     /// The wetness mask and what changes it.
     pub fn weather(&self) -> &Weather {
         &self.weather

@@ -111,6 +111,11 @@ impl SkinnedMotion {
         &self.deformer.rig().clips[self.clip].name
     }
 
+    /// The comb per triangle from now on (a brush changed the direction map).
+    pub fn set_leans(&mut self, leans: Vec<glam::Vec2>) {
+        self.leans = leans;
+    }
+
     /// Jumps the clip to `seconds` (a scrubbed timeline); the fur feels the jump at the next step.
     pub fn seek(&mut self, seconds: f32) {
         self.clock = seconds;

@@ -318,6 +318,38 @@ impl Groom {
     }
 }
 
+/// Writes a groomed preset `preset` (…/NAME.toml): every map of `groom` as a PNG in the folder
+/// NAME-groom beside it (and `color`, when given, as its colour texture there), then `config` with
+/// `[groom]` (and `fur.color_texture`) naming them relative to the preset, so opening the preset
+/// restores the look. A map the groom does not have is left out of the preset. Atomic per file.
+pub fn save_groomed_preset(
+    preset: &std::path::Path,
+    groom: &Groom,
+    color: Option<&crate::ColorTexture>,
+    config: &crate::Config,
+) -> Result<crate::Config, String> {
+    let stem = preset.file_stem().ok_or_else(|| format!("{}: names no file", preset.display()))?;
+    let folder_name = format!("{}-groom", stem.to_string_lossy());
+    let folder = preset.parent().unwrap_or(std::path::Path::new("")).join(&folder_name);
+    std::fs::create_dir_all(&folder).map_err(|e| format!("{}: cannot create: {e}", folder.display()))?;
+    let mut saved = config.clone();
+    saved.groom = GroomConfig { tip_blend: config.groom.tip_blend, ..Default::default() };
+    for kind in MapKind::ALL {
+        if let Some(map) = groom.map(kind) {
+            let file = format!("{}.png", kind.name());
+            map.save(kind, &folder.join(&file))?;
+            *saved.groom.path_mut(kind) = Some(PathBuf::from(&folder_name).join(file));
+        }
+    }
+    if let Some(color) = color {
+        crate::output::write_png(&folder.join("color.png"), color.width, color.height, &color.rgba)?;
+        saved.fur.color_texture = Some(PathBuf::from(&folder_name).join("color.png"));
+    }
+    crate::output::write_atomic(preset, saved.to_toml().as_bytes())
+        .map_err(|e| format!("{}: cannot write: {e}", preset.display()))?;
+    Ok(saved)
+}
+
 /// A triangle's own frame: its first edge, the in-plane perpendicular, its normal. It follows the
 /// triangle through any pose, so a comb stored in it follows the skin.
 pub fn face_frame(p: [Vec3; 3]) -> (Vec3, Vec3, Vec3) {

@@ -1,0 +1,155 @@
+//! Grooming in the viewer: the brush, painting where the pointer's ray meets the fur (the water's
+//! ray cast), its outline on the surface, undo and redo, and saving the groom beside a preset.
+
+use std::path::Path;
+
+use pelage::core::groom::{rest_point, save_groomed_preset, Brush, Groom, Painter};
+use pelage::core::mesh::raycast::Raycaster;
+use pelage::core::ColorTexture;
+use pelage::glam::{Vec2, Vec3};
+use pelage::GpuContext;
+
+use super::scene::ViewerScene;
+
+/// Pointer pixels between two dabs of a stroke.
+const DAB_STEP: f32 = 3.0;
+
+#[derive(Default)]
+pub struct GroomTools {
+    /// A left drag paints with the brush (the right button orbits meanwhile).
+    pub active: bool,
+    pub brush: Brush,
+    painter: Option<Painter>,
+    /// The rest mesh's ray caster (a posed mesh is cast anew each time).
+    raycaster: Option<Raycaster>,
+    /// What changed since the last upload.
+    maps_changed: bool,
+    color_changed: bool,
+    /// A tint stroke was made: `Save groom` writes the colour texture too.
+    pub tinted: bool,
+    /// The stroke's last dab, view pixels.
+    last_dab: Option<Vec2>,
+    /// The brush outline under the pointer: centre and radius in view pixels.
+    pub cursor: Option<(Vec2, f32)>,
+}
+
+impl GroomTools {
+    pub fn can_undo(&self) -> bool {
+        self.painter.as_ref().is_some_and(Painter::can_undo)
+    }
+
+    pub fn can_redo(&self) -> bool {
+        self.painter.as_ref().is_some_and(Painter::can_redo)
+    }
+}
+
+impl ViewerScene {
+    /// Where the pixel's ray meets the mesh as it stands: the rest-pose point and the distance.
+    fn groom_hit(&mut self, pixel: Vec2) -> Option<(Vec3, f32)> {
+        let [w, h] = self.size();
+        let (origin, direction) = self.view_camera().ray(pixel.x, pixel.y, w as f32, h as f32);
+        let to_model = self.simulation.model_matrix(&self.config).inverse();
+        let (o, d) = (to_model.transform_point3(origin), to_model.transform_vector3(direction).normalize());
+        let posed = self.simulation.posed_mesh(&self.assets);
+        let hit = if self.simulation.skinned().is_some() {
+            Raycaster::new(posed).cast(o, d)?
+        } else {
+            self.groom.raycaster.get_or_insert_with(|| Raycaster::new(&self.assets.mesh)).cast(o, d)?
+        };
+        let point = rest_point(&self.assets.mesh, &posed.positions, hit.triangle, hit.position);
+        Some((point, hit.distance))
+    }
+
+    /// One dab where the pixel's ray hits; spaced `DAB_STEP` pixels apart along a drag.
+    pub fn paint_at(&mut self, pixel: Vec2) {
+        if self.groom.last_dab.is_some_and(|last| last.distance(pixel) < DAB_STEP) {
+            return;
+        }
+        self.groom.last_dab = Some(pixel);
+        let Some((point, _)) = self.groom_hit(pixel) else { return };
+        let assets = &mut self.assets;
+        let painter =
+            self.groom.painter.get_or_insert_with(|| Painter::new(&assets.mesh, &assets.color_texture));
+        let brush = self.groom.brush.clone();
+        let (maps, color) =
+            painter.dab(&assets.mesh, &mut assets.groom, &mut assets.color_texture, &brush, point);
+        self.groom.maps_changed |= maps;
+        self.groom.color_changed |= color;
+        self.groom.tinted |= color;
+    }
+
+    pub fn end_stroke(&mut self) {
+        self.groom.last_dab = None;
+        if let Some(painter) = &mut self.groom.painter {
+            painter.end(&mut self.assets.groom, &mut self.assets.color_texture);
+        }
+    }
+
+    /// Undoes (or with `redo`, redoes) a stroke; false when there is none.
+    pub fn undo(&mut self, redo: bool) -> bool {
+        self.end_stroke();
+        let Some(painter) = &mut self.groom.painter else { return false };
+        let (groom, color) = (&mut self.assets.groom, &mut self.assets.color_texture);
+        let done = if redo { painter.redo(groom, color) } else { painter.undo(groom, color) };
+        self.groom.maps_changed |= done;
+        self.groom.color_changed |= done;
+        done
+    }
+
+    /// Moves the brush outline to the pointer: the brush's radius seen at the distance of the hit.
+    pub fn hover(&mut self, pixel: Vec2) {
+        self.groom.cursor = None;
+        if !self.groom.active {
+            return;
+        }
+        let Some((_, distance)) = self.groom_hit(pixel) else { return };
+        let radius = self.groom.brush.radius * self.assets.bounds.radius();
+        let camera = self.view_camera();
+        let pixels = radius / (distance.max(1e-6) * (camera.fov_y * 0.5).tan()) * self.size()[1] as f32 * 0.5;
+        self.groom.cursor = Some((pixel, pixels));
+    }
+
+    /// Writes the groom beside `preset` and the preset naming it; what to tell the user.
+    pub fn save_groom(&mut self, preset: &Path) -> Result<String, String> {
+        self.end_stroke();
+        let color = self.groom.tinted.then_some(&self.assets.color_texture);
+        let mut config = self.config.clone();
+        config.mesh = None;
+        let saved = save_groomed_preset(preset, &self.assets.groom, color, &config)?;
+        let maps =
+            pelage::core::groom::MapKind::ALL.iter().filter(|&&k| saved.groom.path(k).is_some()).count();
+        let mesh = self.mesh_path.as_ref().map_or(String::new(), |m| {
+            format!("; open it with its mesh: pelage view {} --preset {}", m.display(), preset.display())
+        });
+        Ok(format!("saved {} with {maps} style maps{mesh}", preset.display()))
+    }
+
+    /// Uploads what the brushes changed, and lets the strands lean as the comb says.
+    pub fn upload_groom(&mut self, ctx: &GpuContext) {
+        let renderer = &mut self.offscreen.renderer;
+        if std::mem::take(&mut self.groom.maps_changed) {
+            renderer.upload_groom(&ctx.device, &ctx.queue, &self.assets);
+            self.simulation.regroom(&self.assets);
+        }
+        if std::mem::take(&mut self.groom.color_changed) {
+            renderer.upload_color_texture(&ctx.queue, &self.assets.color_texture);
+        }
+    }
+
+    /// Takes back what the brushes painted before the assets were rebuilt (layers, texture …
+    /// changed), strokes and undo list included.
+    pub fn carry_groom(&mut self, (groom, color, tools): (Groom, ColorTexture, GroomTools)) {
+        let resized = (color.width, color.height)
+            != (self.assets.color_texture.width, self.assets.color_texture.height);
+        if !resized {
+            self.assets.color_texture = color;
+        }
+        self.assets.groom = groom;
+        self.groom = GroomTools { maps_changed: true, color_changed: !resized, raycaster: None, ..tools };
+    }
+
+    /// Starts the groom over on another scene: the brush settings stay, the strokes go.
+    pub fn keep_brush(&mut self, from: &GroomTools) {
+        (self.groom.active, self.groom.brush) = (from.active, from.brush.clone());
+    }
+}
