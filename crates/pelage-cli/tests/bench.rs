@@ -57,7 +57,9 @@ fn a_tiny_benchmark_writes_every_output() {
     );
     let ratios = json["summary"]["ratios"].as_array().unwrap();
     assert!(ratios.iter().all(|r| r["p1_full_over_plain"].as_f64().unwrap() > 0.0
-        && r["p3_substep_over_memcpy"].as_f64().unwrap() > 0.0));
+        && r["p3_substep_over_memcpy"].as_f64().unwrap() > 0.0
+        && r["p4"]["median"].as_f64().unwrap() > 0.0));
+    assert!(stdout.contains("P4 maps on/off"), "the groom's cost is reported: {stdout}");
     let markdown = std::fs::read_to_string(dir.join("r/results.md")).unwrap();
     assert!(markdown.contains("Adapter: ") && markdown.contains("| Torus |"));
     assert_eq!(std::fs::read_to_string(dir.join("r/results.csv")).unwrap().lines().count(), 5);

@@ -215,7 +215,7 @@ drag 430 400 530 400
 brush tint radius 0.1 strength 1 color 0.1 0.3 0.9
 click 480 420
 water
-frames 30
+frames 12
 screenshot-scene painted.png
 save-groom groomed.toml
 undo
@@ -228,7 +228,7 @@ exit
 fn a_scripted_groom_paints_saves_reopens_and_undoes() {
     let dir = scratch("view-groom");
     std::fs::write(dir.join("groom.txt"), GROOM_SCRIPT).unwrap();
-    std::fs::write(dir.join("reopen.txt"), "frames 33\nscreenshot-scene reopened.png\nexit\n").unwrap();
+    std::fs::write(dir.join("reopen.txt"), "frames 3\nscreenshot-scene reopened.png\nexit\n").unwrap();
     let x = Xvfb::start();
     let run = |args: &[&str]| {
         let out = Command::new(env!("CARGO_BIN_EXE_pelage"))

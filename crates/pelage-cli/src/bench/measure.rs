@@ -82,6 +82,9 @@ pub struct CaseResult {
     /// full, plain, floor, full, …) so load that changes between repetitions cancels out.
     pub p1: Interval,
     pub p2: Interval,
+    /// The full method with every style map on (512² each, issue 13), and P4 = groomed ÷ full.
+    pub groomed: Stats,
+    pub p4: Interval,
     /// One frame's strand simulation (1/60 s of dynamics, substeps included).
     pub step: Stats,
     /// One strand substep alone (every force on), and copying the strand state's bytes once: the
@@ -118,6 +121,29 @@ fn plain_shells(full: &Config) -> Config {
     c.dynamics.enabled = false;
     c.scenario = Default::default();
     c
+}
+
+/// Every style map at the viewer's default 512², every lookup done but no fur taken away (full
+/// length and density, so P4 is what the maps cost, not what thinner fur saves): a comb along u,
+/// curls at 0.7, clumpiness 0.8, cream tips blended half in.
+fn bench_groom() -> pelage::core::groom::Groom {
+    use pelage::core::groom::{Groom, MapKind, StyleMap, DEFAULT_MAP_SIDE as SIDE};
+    let mut groom = Groom::default();
+    for kind in MapKind::ALL {
+        let mut map = StyleMap::neutral(kind, SIDE, SIDE);
+        for (i, texel) in map.values.chunks_exact_mut(kind.channels()).enumerate() {
+            let u = (i as u32 % SIDE) as f32 / SIDE as f32;
+            match kind {
+                MapKind::Length | MapKind::Density => texel[0] = 1.0,
+                MapKind::Clumpiness => texel[0] = 0.8,
+                MapKind::Direction => texel[0] = 0.4 * u,
+                MapKind::Curl => texel[0] = 0.7,
+                MapKind::TipColor => texel.copy_from_slice(&[0.95, 0.9, 0.8]),
+            }
+        }
+        groom.replace(kind, Some(map));
+    }
+    groom
 }
 
 /// One variant's renderer and simulation, drawing a frame at a time.
@@ -197,19 +223,26 @@ pub fn run_case(
     let full_config = full_method(base, case);
     full_config.validate().map_err(|e| e.to_string())?;
     let plain_config = plain_shells(&full_config);
-    // The three variants share the mesh and textures; only shading and conditions differ.
+    // The variants share the mesh and textures; only shading, conditions and the groom differ.
     let assets = FurAssets::prepare(case.mesh.clone(), &full_config).map_err(|e| e.to_string())?;
+    let mut groomed_config = full_config.clone();
+    groomed_config.groom.tip_blend = 0.5;
+    let groomed_assets = FurAssets {
+        groom: bench_groom(),
+        ..FurAssets::prepare(case.mesh.clone(), &full_config).map_err(|e| e.to_string())?
+    };
     let mut runners = [
         Runner::new(ctx, &full_config, &assets, ShellShading::Full, true)?,
         Runner::new(ctx, &plain_config, &assets, ShellShading::Plain, false)?,
         Runner::new(ctx, &plain_config, &assets, ShellShading::Floor, false)?,
+        Runner::new(ctx, &groomed_config, &groomed_assets, ShellShading::Full, true)?,
     ];
     let (times, gpu_timed) = {
         let mut frames: Vec<_> = runners.iter_mut().map(|r| move || r.frame()).collect();
         interleave(bench, &mut frames)?
     };
     let steps = std::mem::take(&mut runners[0].steps);
-    let [full, plain, floor]: [Vec<Duration>; 3] = times.try_into().expect("three variants");
+    let [full, plain, floor, groomed]: [Vec<Duration>; 4] = times.try_into().expect("four variants");
     let column = match (case.layers, case.width) {
         (16, 800) => Some(0),
         (16, 1680) => Some(1),
@@ -226,6 +259,8 @@ pub fn run_case(
         height: case.height,
         p1: per_repetition(&full, &plain),
         p2: per_repetition(&full, &floor),
+        p4: per_repetition(&groomed, &full),
+        groomed: Stats::of(groomed),
         full: Stats::of(full),
         plain: Stats::of(plain),
         floor: Stats::of(floor),

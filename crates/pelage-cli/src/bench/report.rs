@@ -20,6 +20,8 @@ pub struct Ratios {
     pub p2_full_over_floor: f64,
     pub p1: Interval,
     pub p2: Interval,
+    /// P4 = the full method with every style map on ÷ without (issue 13's target: ≤ 1.10).
+    pub p4: Interval,
     pub p3_substep_over_memcpy: f64,
     pub step_share_of_frame: f64,
 }
@@ -67,6 +69,7 @@ impl Summary {
                     p2_full_over_floor: r.p2.median,
                     p1: r.p1,
                     p2: r.p2,
+                    p4: r.p4,
                     p3_substep_over_memcpy: r.substep_ms / r.memcpy_ms.max(1e-9),
                     step_share_of_frame: r.step.median_ms / (frame + r.step.median_ms),
                 }
@@ -103,26 +106,27 @@ impl Summary {
             ratios,
             layer_scaling,
             resolution_scaling,
-            targets: "P1 ≤ 1.10, P2 ≤ 1.5, P3 ≤ 2; the paper: 64 layers ≈ 3× the time of 16",
+            targets: "P1 ≤ 1.10, P2 ≤ 1.5, P3 ≤ 2, P4 ≤ 1.10; the paper: 64 layers ≈ 3× the time of 16",
         }
     }
 
     pub fn ratios_table(&self) -> String {
-        let mut out = String::from("\n| case | P1 full/plain (IQR) | P2 full/floor (IQR) | P3 substep/memcpy | step share |\n|---|---:|---:|---:|---:|\n");
+        let mut out = String::from("\n| case | P1 full/plain (IQR) | P2 full/floor (IQR) | P3 substep/memcpy | step share | P4 maps on/off (IQR) |\n|---|---:|---:|---:|---:|---:|\n");
         for r in &self.ratios {
             let _ = writeln!(
                 out,
-                "| {} | {} | {} | {:.2} | {:.1}% |",
+                "| {} | {} | {} | {:.2} | {:.1}% | {} |",
                 r.case,
                 interval(&r.p1),
                 interval(&r.p2),
                 r.p3_substep_over_memcpy,
-                r.step_share_of_frame * 100.0
+                r.step_share_of_frame * 100.0,
+                interval(&r.p4)
             );
         }
         let _ = writeln!(
             out,
-            "\nP1 and P2 are taken per repetition (full, plain and floor drawn in turn), median and interquartile range; \"noisy\": the range is wider than ±10 % of the median."
+            "\nP1, P2 and P4 are taken per repetition (full, plain, floor and groomed drawn in turn; groomed: every style map on at 512²), median and interquartile range; \"noisy\": the range is wider than ±10 % of the median."
         );
         for (title, rows) in
             [("t(64)/t(16)", &self.layer_scaling), ("t(1680×1050)/t(800×600)", &self.resolution_scaling)]
