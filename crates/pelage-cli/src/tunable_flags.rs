@@ -30,6 +30,15 @@ impl Keys for UnwrapKeys {
     }
 }
 
+/// `pelage view`: the groom's flags (`--groom-length FILE`, …); the rest is the panel's.
+#[derive(Clone, Default)]
+pub struct GroomKeys;
+impl Keys for GroomKeys {
+    fn includes(key: &str) -> bool {
+        key.starts_with("groom.")
+    }
+}
+
 /// The tunable flags given on one command line, each with its text.
 #[derive(Clone, Default)]
 pub struct TunableFlags<K: Keys = SceneKeys> {

@@ -178,6 +178,8 @@ fn a_mesh_that_fails_to_load_keeps_the_scene_and_shows_the_error() {
     // At start, a broken mesh or script is a one-line error and exit 2, not a crash.
     assert_refused(&run(&["view", "broken.obj", "--size", "400x300"]), "broken.obj", "a broken mesh");
     assert_refused(&run(&["view", "--script", "missing.txt"]), "missing.txt", "a missing script");
+    assert_refused(&run(&["view", "--groom-length", "bald.png"]), "bald.png: no such file", "a missing map");
+    assert_refused(&run(&["view", "--tip-blend", "-1"]), "--tip-blend -1 is out of range", "a bad tip blend");
     std::fs::write(dir.join("typo.txt"), "jump 3\n").unwrap();
     assert_refused(&run(&["view", "--script", "typo.txt"]), "line 1", "a bad script");
 }

@@ -3,7 +3,7 @@
 
 use pelage_core::groom::Groom;
 use pelage_core::Mesh;
-use wgpu::util::DeviceExt;
+use wgpu::util::DeviceExt as _;
 
 use crate::uniforms::GroomVertex;
 
@@ -61,21 +61,8 @@ fn texture(
     (width, height, data): (u32, u32, Vec<u8>),
     format: wgpu::TextureFormat,
 ) -> wgpu::Texture {
-    device.create_texture_with_data(
-        queue,
-        &wgpu::TextureDescriptor {
-            label: Some(label),
-            size: wgpu::Extent3d { width, height, depth_or_array_layers: 1 },
-            mip_level_count: 1,
-            sample_count: 1,
-            dimension: wgpu::TextureDimension::D2,
-            format,
-            usage: wgpu::TextureUsages::TEXTURE_BINDING | wgpu::TextureUsages::COPY_DST,
-            view_formats: &[],
-        },
-        wgpu::util::TextureDataOrder::LayerMajor,
-        &data,
-    )
+    let size = wgpu::Extent3d { width, height, depth_or_array_layers: 1 };
+    crate::resources::upload_texture(device, queue, label, size, format, (1, &data))
 }
 
 impl GroomTextures {

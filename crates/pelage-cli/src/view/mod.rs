@@ -55,6 +55,9 @@ pub struct ViewArgs {
     /// The glTF clip to play; none = the rest pose [default: the file's first clip].
     #[arg(long, value_name = "NAME")]
     pub clip: Option<String>,
+    /// The style maps to start from (after the preset's), as `pelage render` takes them.
+    #[command(flatten)]
+    pub groom: crate::tunable_flags::TunableFlags<crate::tunable_flags::GroomKeys>,
 }
 
 fn parse_size(text: &str) -> Result<[u32; 2], String> {
@@ -116,6 +119,8 @@ pub fn run(args: ViewArgs) -> Result<(), String> {
     if args.clip.is_some() {
         config.animation.clip = args.clip.clone();
     }
+    args.groom.apply(&mut config)?;
+    config.validate().map_err(|e| args.groom.in_flag_terms(e))?;
     let player = match &args.script {
         Some(path) => {
             let text = std::fs::read_to_string(path).map_err(|e| format!("{}: {e}", path.display()))?;
