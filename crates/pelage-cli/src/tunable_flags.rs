@@ -31,8 +31,10 @@ impl Keys for UnwrapKeys {
 }
 
 /// `pelage view`: the groom's flags (`--groom-length FILE`, …); the rest is the panel's.
+#[cfg(feature = "viewer")]
 #[derive(Clone, Default)]
 pub struct GroomKeys;
+#[cfg(feature = "viewer")]
 impl Keys for GroomKeys {
     fn includes(key: &str) -> bool {
         key.starts_with("groom.")

@@ -22,6 +22,8 @@ pub mod tunables;
 pub mod wetness;
 pub mod work;
 
+pub use glam;
+
 pub use assets::FurAssets;
 pub use camera::{Camera, CameraConfig};
 pub use color_texture::ColorTexture;

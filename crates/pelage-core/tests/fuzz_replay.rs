@@ -48,5 +48,12 @@ fn every_seed_and_crasher_is_a_result_not_a_panic() {
         decode_mask_png(&mut mask, &bytes).unwrap_or_else(|e| panic!("{name}: {e}"));
         count += 1;
     }
-    assert!(count + gltf.len() >= 15, "only {} inputs found", count + gltf.len());
+    for (name, bytes) in inputs("style_map") {
+        let kinds = pelage_core::groom::MapKind::ALL;
+        let decoded =
+            kinds.iter().filter(|&&k| pelage_core::groom::StyleMap::decode(k, &bytes).is_ok()).count();
+        assert!(decoded > 0, "{name}: a seed decodes as some kind of map");
+        count += 1;
+    }
+    assert!(count + gltf.len() >= 17, "only {} inputs found", count + gltf.len());
 }

@@ -48,8 +48,17 @@ impl StyleMap {
     /// `channels` read 0. `a + (b − a)·t` keeps a constant map exactly constant.
     pub fn sample(&self, uv: Vec2) -> [f32; 4] {
         let (w, h) = (self.width as i64, self.height as i64);
-        let x = uv.x * self.width as f32 - 0.5;
-        let y = uv.y * self.height as f32 - 0.5;
+        // Wrapped into [0, 1) first, so any UV (a huge one, an infinite one: NaN → 0) is a texel.
+        let wrap_uv = |t: f32| {
+            let t = t.rem_euclid(1.0);
+            if t.is_finite() {
+                t
+            } else {
+                0.0
+            }
+        };
+        let x = wrap_uv(uv.x) * self.width as f32 - 0.5;
+        let y = wrap_uv(uv.y) * self.height as f32 - 0.5;
         let (x0, y0) = (x.floor(), y.floor());
         let (tx, ty) = (x - x0, y - y0);
         let wrap = |i: i64, n: i64| i.rem_euclid(n) as u32;
