@@ -2,6 +2,7 @@
 //! water under the mouse, and a script mode that replays input for tests.
 
 mod advanced;
+mod grab;
 mod groom;
 mod groom_panel;
 mod input;

@@ -9,6 +9,8 @@ use pelage::core::groom::MapKind;
 use pelage::glam::{Vec2, Vec3};
 use pelage::{Camera, Config, FurAssets, GpuContext, Mesh, OffscreenRenderer};
 
+use super::grab::Grab;
+
 /// The water tools' settings, from the panel.
 pub struct WaterTools {
     /// Droplet radius as a fraction of the mesh's bounding radius.
@@ -16,37 +18,6 @@ pub struct WaterTools {
     /// Droplet wetness ρ (a dry click uses its negative).
     pub wetness: f32,
     pub raining: bool,
-}
-
-/// Spring that pulls a grabbed object towards the pointer and back home when let go: the object
-/// accelerates smoothly, so the fur feels a swing rather than a jump.
-#[derive(Default)]
-struct Grab {
-    target: Vec3,
-    position: Vec3,
-    velocity: Vec3,
-}
-
-impl Grab {
-    /// Angular frequency of the spring: the object follows the pointer within about a quarter
-    /// second, with no overshoot.
-    const OMEGA: f32 = std::f32::consts::TAU * 2.0;
-
-    /// Advances the critically damped spring towards the target in closed form (stable for any
-    /// frame time, even a CPU renderer's half second) and returns the mean acceleration over the
-    /// step, which the strands feel.
-    fn follow(&mut self, dt: f32) -> Vec3 {
-        if dt <= 0.0 {
-            return Vec3::ZERO;
-        }
-        let w = Self::OMEGA;
-        let (e0, v0) = (self.position - self.target, self.velocity);
-        let b = v0 + e0 * w;
-        let decay = (-w * dt).exp();
-        self.position = self.target + (e0 + b * dt) * decay;
-        self.velocity = (v0 - b * w * dt) * decay;
-        (self.velocity - v0) / dt
-    }
 }
 
 pub struct ViewerScene {
@@ -383,24 +354,5 @@ impl ViewerScene {
     /// The last drawn scene as RGBA8.
     pub fn read(&self, ctx: &GpuContext) -> Result<Vec<u8>, String> {
         Ok(self.offscreen.read(ctx)?)
-    }
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    #[test]
-    fn the_grab_spring_returns_home_without_overshoot_at_any_frame_time() {
-        for dt in [1.0 / 60.0, 1.0 / 30.0, 0.5] {
-            let mut grab = Grab { position: Vec3::X, ..Default::default() };
-            let mut closest = f32::MAX;
-            for _ in 0..(3.0 / dt) as usize {
-                grab.follow(dt);
-                assert!(grab.position.x >= -1e-6, "overshoot at dt {dt}: {}", grab.position.x);
-                closest = closest.min(grab.position.x);
-            }
-            assert!(closest < 1e-3, "dt {dt}: still {closest} away after 3 s");
-        }
     }
 }

@@ -8,6 +8,7 @@
 
 mod carry;
 mod forcing;
+mod kernel;
 mod simulation;
 mod skinned;
 mod wind;
@@ -17,6 +18,8 @@ pub use forcing::Forcing;
 pub use simulation::{FurSimulation, ManualMotion, SimulationError};
 pub use skinned::{rest_tips, SkinnedMotion};
 pub use wind::Gusts;
+
+use kernel::Kernel;
 
 use glam::Vec3;
 use rayon::prelude::*;
@@ -307,115 +310,6 @@ impl StrandSystem {
                     + config.stiffness * self.offset(i).length_squared()) as f64
             })
             .sum()
-    }
-}
-
-/// Everything one substep needs, folded into per-substep constants: the acceleration of a strand is
-/// a0 + gust·g + M·x + C·v, with M = −([α]× + [ω]×²) (Euler and centrifugal) and C = −2[ω]× (Coriolis).
-struct Kernel {
-    h: f32,
-    k_over_m: f32,
-    denominator: f32,
-    uniform: Vec3,
-    gust_wind: Vec3,
-    gust_phase: [f32; 2 * wind::WAVES],
-    m: glam::Mat3,
-    c: glam::Mat3,
-}
-
-fn skew(w: Vec3) -> glam::Mat3 {
-    glam::Mat3::from_cols(Vec3::new(0.0, w.z, -w.y), Vec3::new(-w.z, 0.0, w.x), Vec3::new(w.y, -w.x, 0.0))
-}
-
-impl Kernel {
-    fn new(config: &DynamicsConfig, h: f32, f: &Forcing, gusts: &Gusts) -> Kernel {
-        let (k, m, c) = (config.stiffness.max(0.0), config.mass.max(1e-6), config.damping.max(0.0));
-        let (w, a) = (skew(f.angular_velocity), skew(f.angular_acceleration));
-        Kernel {
-            h,
-            k_over_m: k / m,
-            denominator: 1.0 / (1.0 + h * c / m + h * h * k / m),
-            uniform: f.uniform,
-            gust_wind: f.gust_wind * f.gusts,
-            gust_phase: gusts.phase(f.time),
-            m: -(a + w * w),
-            c: w * -2.0,
-        }
-    }
-
-    /// Lane-wise over one block; no branches, so it vectorizes.
-    fn run(&self, s: &mut StateBlock, r: &RestBlock) {
-        let (m, c) = (self.m.to_cols_array(), self.c.to_cols_array());
-        for i in 0..LANES {
-            let mut gust = 0.0;
-            for w in 0..wind::WAVES {
-                gust += r.gust[2 * w][i] * self.gust_phase[2 * w]
-                    + r.gust[2 * w + 1][i] * self.gust_phase[2 * w + 1];
-            }
-            let gust = gust * (1.0 / wind::WAVES as f32);
-            let (x, v, q, n, rest) = (
-                [r.x[0][i], r.x[1][i], r.x[2][i]],
-                [s.v[0][i], s.v[1][i], s.v[2][i]],
-                [s.q[0][i], s.q[1][i], s.q[2][i]],
-                [r.n[0][i], r.n[1][i], r.n[2][i]],
-                [r.d[0][i], r.d[1][i], r.d[2][i]],
-            );
-            let uniform =
-                [self.uniform.x + r.a[0][i], self.uniform.y + r.a[1][i], self.uniform.z + r.a[2][i]];
-            let gust_wind = self.gust_wind.to_array();
-            let mut q_next = [0.0; 3];
-            let mut vel = [0.0; 3];
-            for a in 0..3 {
-                let acc = uniform[a]
-                    + gust_wind[a] * gust
-                    + m[a] * x[0]
-                    + m[3 + a] * x[1]
-                    + m[6 + a] * x[2]
-                    + c[a] * v[0]
-                    + c[3 + a] * v[1]
-                    + c[6 + a] * v[2];
-                vel[a] = (v[a] + self.h * (acc - q[a] * self.k_over_m)) * self.denominator;
-                q_next[a] = q[a] + self.h * vel[a];
-            }
-            // Constrain d = rest + q (rest = n unless combed). Unconstrained, q stays as computed
-            // (it keeps its precision: it is small next to n); constrained, q = d − rest exactly —
-            // adding the correction to a huge q_next (forces of 10⁴ fur lengths/s²) cancelled away
-            // the precision and let the strand stretch by 0.1 % (found by the random-configuration
-            // test).
-            let before = [rest[0] + q_next[0], rest[1] + q_next[1], rest[2] + q_next[2]];
-            let mut d = before;
-            constrain(&mut d, &mut vel, n);
-            let moved = d != before;
-            for a in 0..3 {
-                s.q[a][i] = if moved { d[a] - rest[a] } else { q_next[a] };
-                s.v[a][i] = vel[a];
-            }
-        }
-    }
-}
-
-/// SPEC's two constraints on d = p − p_root = rest + q (in fur lengths): the tip stays in the upper
-/// hemisphere, and the strand never stretches. Projection onto this convex set never moves the tip
-/// away from p0, and only outward velocity is removed, so neither adds energy. Branch-free.
-#[inline(always)]
-fn constrain(d: &mut [f32; 3], v: &mut [f32; 3], n: [f32; 3]) {
-    let dot = |a: &[f32; 3], b: &[f32; 3]| a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
-    let below = dot(d, &n).min(0.0);
-    let sinking = if below < 0.0 { dot(v, &n).min(0.0) } else { 0.0 };
-    for a in 0..3 {
-        d[a] -= n[a] * below;
-        v[a] -= n[a] * sinking;
-    }
-    let length = dot(d, d).sqrt();
-    let scale = if length > 1.0 { 1.0 / length } else { 1.0 };
-    let mut radial = 0.0;
-    for a in 0..3 {
-        d[a] *= scale;
-        radial += v[a] * d[a];
-    }
-    let stretching = if length > 1.0 { radial.max(0.0) } else { 0.0 };
-    for a in 0..3 {
-        v[a] -= d[a] * stretching;
     }
 }
 
