@@ -140,9 +140,16 @@ impl Brush {
 /// edge read painted values too).
 pub struct TexelSurface {
     width: u32,
-    /// (texel index, position, tangent, bitangent).
+    /// (texel index, position, tangent, bitangent), sorted by the grid cell of the position.
     texels: Vec<(usize, Vec3, Vec3, Vec3)>,
+    /// A grid over the mesh (`GRID_CELLS` cells across its bounding radius): each cell's run of
+    /// `texels`, so a dab visits the texels near it only, not the whole map.
+    cells: HashMap<[i32; 3], std::ops::Range<usize>>,
+    cell: f32,
 }
+
+/// Grid cells across the mesh's bounding radius.
+const GRID_CELLS: f32 = 32.0;
 
 impl TexelSurface {
     pub fn new(mesh: &Mesh, width: u32, height: u32) -> TexelSurface {
@@ -185,7 +192,36 @@ impl TexelSurface {
                 texels.push((i, p, t, b));
             }
         }
-        TexelSurface { width, texels }
+        let cell = mesh.bounds().radius().max(1e-30) / GRID_CELLS;
+        let key = |p: Vec3| (p / cell).floor().as_ivec3().to_array();
+        texels.sort_by_key(|t| key(t.1));
+        let mut cells = HashMap::new();
+        let mut start = 0;
+        for end in 1..=texels.len() {
+            if end == texels.len() || key(texels[end].1) != key(texels[start].1) {
+                cells.insert(key(texels[start].1), start..end);
+                start = end;
+            }
+        }
+        TexelSurface { width, texels, cells, cell }
+    }
+
+    /// The texels whose grid cell a ball of `radius` around `centre` may reach.
+    fn near(&self, centre: Vec3, radius: f32) -> impl Iterator<Item = &(usize, Vec3, Vec3, Vec3)> {
+        let lo = ((centre - radius) / self.cell).floor().as_ivec3();
+        let hi = ((centre + radius) / self.cell).floor().as_ivec3();
+        // A ball wider than the grid (or a point far off it) reaches every cell there is.
+        let span = (hi - lo).max_element() as i64 + 1;
+        let every = span.pow(3) > self.cells.len() as i64;
+        let keys: Vec<std::ops::Range<usize>> = if every {
+            self.cells.values().cloned().collect()
+        } else {
+            (lo.x..=hi.x)
+                .flat_map(|x| (lo.y..=hi.y).flat_map(move |y| (lo.z..=hi.z).map(move |z| [x, y, z])))
+                .filter_map(|k| self.cells.get(&k).cloned())
+                .collect()
+        };
+        keys.into_iter().flat_map(|range| self.texels[range].iter())
     }
 }
 
@@ -278,5 +314,29 @@ impl Painter {
     /// The strokes the undo list holds.
     pub fn undo_depth(&self) -> usize {
         self.undo.len()
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_grid_finds_every_texel_a_ball_reaches() {
+        let mesh = crate::mesh::torus(&Default::default()).unwrap();
+        let surface = TexelSurface::new(&mesh, 96, 64);
+        let radius = mesh.bounds().radius();
+        for (centre, r) in
+            [(Vec3::ZERO, 0.3), (mesh.positions[17], 0.05), (mesh.positions[400], 0.2), (Vec3::X * 9.0, 20.0)]
+        {
+            let r = r * radius;
+            let mut near: Vec<usize> =
+                surface.near(centre, r).filter(|t| (t.1 - centre).length() < r).map(|t| t.0).collect();
+            let mut all: Vec<usize> =
+                surface.texels.iter().filter(|t| (t.1 - centre).length() < r).map(|t| t.0).collect();
+            near.sort();
+            all.sort();
+            assert_eq!(near, all, "ball at {centre} of radius {r}");
+        }
     }
 }

@@ -104,7 +104,7 @@ impl Painter {
             let radius = brush.radius * self.radius;
             let mut changed = false;
             for &(centre, direction) in &dabs {
-                for &(i, p, t, b) in &surface.texels {
+                for &(i, p, t, b) in surface.near(centre, radius) {
                     let weight = brush.weight((p - centre).length(), radius);
                     if weight <= 0.0 {
                         continue;
