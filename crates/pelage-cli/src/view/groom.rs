@@ -29,8 +29,9 @@ pub struct GroomTools {
     pub tinted: bool,
     /// The stroke's last dab, view pixels.
     last_dab: Option<Vec2>,
-    /// The brush outline under the pointer: centre and radius in view pixels.
-    pub cursor: Option<(Vec2, f32)>,
+    /// The brush outline under the pointer: a circle of the brush's radius in the surface's plane
+    /// at the hit, as a closed line in view pixels.
+    pub cursor: Vec<Vec2>,
 }
 
 impl GroomTools {
@@ -44,8 +45,9 @@ impl GroomTools {
 }
 
 impl ViewerScene {
-    /// Where the pixel's ray meets the mesh as it stands: the rest-pose point and the distance.
-    fn groom_hit(&mut self, pixel: Vec2) -> Option<(Vec3, f32)> {
+    /// Where the pixel's ray meets the mesh as it stands: the rest-pose point, and the posed point
+    /// and face normal in the world.
+    fn groom_hit(&mut self, pixel: Vec2) -> Option<(Vec3, Vec3, Vec3)> {
         let [w, h] = self.size();
         let (origin, direction) = self.view_camera().ray(pixel.x, pixel.y, w as f32, h as f32);
         let to_model = self.simulation.model_matrix(&self.config).inverse();
@@ -57,7 +59,11 @@ impl ViewerScene {
             self.groom.raycaster.get_or_insert_with(|| Raycaster::new(&self.assets.mesh)).cast(o, d)?
         };
         let point = rest_point(&self.assets.mesh, &posed.positions, hit.triangle, hit.position);
-        Some((point, hit.distance))
+        let corner = |k: usize| posed.positions[posed.indices[3 * hit.triangle + k] as usize];
+        let normal = (corner(1) - corner(0)).cross(corner(2) - corner(0));
+        let to_world = to_model.inverse();
+        let world_normal = to_world.transform_vector3(normal).normalize_or(Vec3::Y);
+        Some((point, to_world.transform_point3(hit.position), world_normal))
     }
 
     /// One dab where the pixel's ray hits; spaced `DAB_STEP` pixels apart along a drag.
@@ -66,7 +72,7 @@ impl ViewerScene {
             return;
         }
         self.groom.last_dab = Some(pixel);
-        let Some((point, _)) = self.groom_hit(pixel) else { return };
+        let Some((point, ..)) = self.groom_hit(pixel) else { return };
         let assets = &mut self.assets;
         let painter =
             self.groom.painter.get_or_insert_with(|| Painter::new(&assets.mesh, &assets.color_texture));
@@ -96,17 +102,24 @@ impl ViewerScene {
         done
     }
 
-    /// Moves the brush outline to the pointer: the brush's radius seen at the distance of the hit.
+    /// Moves the brush outline to the pointer: the brush's circle laid on the surface there.
     pub fn hover(&mut self, pixel: Vec2) {
-        self.groom.cursor = None;
+        self.groom.cursor.clear();
         if !self.groom.active {
             return;
         }
-        let Some((_, distance)) = self.groom_hit(pixel) else { return };
+        let Some((_, at, normal)) = self.groom_hit(pixel) else { return };
         let radius = self.groom.brush.radius * self.assets.bounds.radius();
-        let camera = self.view_camera();
-        let pixels = radius / (distance.max(1e-6) * (camera.fov_y * 0.5).tan()) * self.size()[1] as f32 * 0.5;
-        self.groom.cursor = Some((pixel, pixels));
+        let (u, v) = normal.any_orthonormal_pair();
+        let [w, h] = self.size().map(|s| s as f32);
+        let view_projection = self.view_camera().view_projection();
+        self.groom.cursor = (0..=48)
+            .map(|k| {
+                let angle = k as f32 / 48.0 * std::f32::consts::TAU;
+                let ndc = view_projection.project_point3(at + (u * angle.cos() + v * angle.sin()) * radius);
+                Vec2::new((ndc.x + 1.0) * 0.5 * w, (1.0 - ndc.y) * 0.5 * h)
+            })
+            .collect();
     }
 
     /// Writes the groom beside `preset` and the preset naming it; what to tell the user.

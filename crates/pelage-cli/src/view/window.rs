@@ -257,11 +257,12 @@ pub fn layout(
         if let Some(id) = scene_texture {
             ui.put(rect, egui::Image::new((id, rect.size())));
         }
-        // The brush's outline where it meets the fur (view pixels → points).
-        if let Some((centre, radius)) = scene.groom.cursor {
-            let ppp = ui.ctx().pixels_per_point();
-            let at = rect.min + egui::vec2(centre.x, centre.y) / ppp;
-            ui.painter().circle_stroke(at, radius / ppp, egui::Stroke::new(1.5, egui::Color32::WHITE));
+        // The brush's outline on the fur (view pixels → points).
+        let ppp = ui.ctx().pixels_per_point();
+        let outline: Vec<egui::Pos2> =
+            scene.groom.cursor.iter().map(|p| rect.min + egui::vec2(p.x, p.y) / ppp).collect();
+        if outline.len() > 1 {
+            ui.painter().add(egui::Shape::line(outline, egui::Stroke::new(1.5, egui::Color32::WHITE)));
         }
     });
     (requests, rect)
