@@ -176,29 +176,17 @@ impl Config {
         // Paths are relative to the preset's folder and may not leave it: a shared preset must
         // not read (and render into a picture) any file the user can read.
         let folder = path.parent().unwrap_or(Path::new(""));
-        let g = &mut config.groom;
-        let keys = [
-            ("mesh", &mut config.mesh),
-            ("fur.color_texture", &mut config.fur.color_texture),
-            ("wetness.image", &mut config.wetness.image),
-            ("groom.length", &mut g.length),
-            ("groom.density", &mut g.density),
-            ("groom.direction", &mut g.direction),
-            ("groom.curl", &mut g.curl),
-            ("groom.clumpiness", &mut g.clumpiness),
-            ("groom.tip_color", &mut g.tip_color),
-        ];
-        for (key, file) in keys {
-            if let Some(file) = file {
-                let what = format!("{}: {key}", path.display());
-                *file = crate::files::resolve_in(
-                    folder,
-                    &file.to_string_lossy(),
-                    &what,
-                    crate::files::Referrer::Preset,
-                )
-                .map_err(ConfigError::Invalid)?;
-            }
+        // Every file a preset names is a `Slot::File` tunable: the declarations list them all.
+        for t in crate::tunables::TABLE {
+            let crate::tunables::Slot::File(Some(file)) = (t.field)(&mut config) else { continue };
+            let what = format!("{}: {}", path.display(), t.key);
+            *file = crate::files::resolve_in(
+                folder,
+                &file.to_string_lossy(),
+                &what,
+                crate::files::Referrer::Preset,
+            )
+            .map_err(ConfigError::Invalid)?;
         }
         Ok(config)
     }
