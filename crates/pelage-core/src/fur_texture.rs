@@ -86,8 +86,8 @@ impl FurGeometryTexture {
     /// What the GPU's two-channel array holds, level by level (level 0 of every layer, then level
     /// 1, …): alpha and rank per texel. Alpha levels are `mip_levels`; ranks are point-sampled
     /// (each texel takes its top-left child's), so every level keeps ranks uniform and a density
-    /// thins distant fur by the same share.
-    pub fn alpha_rank_levels(&self) -> Vec<u8> {
+    /// thins distant fur by the same share. Returns the number of levels with them.
+    pub fn alpha_rank_levels(&self) -> (u32, Vec<u8>) {
         let alpha_levels = self.mip_levels();
         let mut out = Vec::with_capacity(self.texels.len() * 3);
         let (mut size, mut ranks) = (self.size as usize, self.ranks.clone());
@@ -99,7 +99,7 @@ impl FurGeometryTexture {
             ranks = (0..half * half).map(|i| ranks[(i / half) * 2 * size + (i % half) * 2]).collect();
             size = half;
         }
-        out
+        (1 + alpha_levels.len() as u32, out)
     }
 }
 
@@ -314,10 +314,10 @@ mod tests {
     #[test]
     fn alpha_rank_levels_interleave_every_level() {
         let tex = generate_fur_texture(&small(), 2);
-        let data = tex.alpha_rank_levels();
+        let (levels, data) = tex.alpha_rank_levels();
         let texels: usize =
             std::iter::once(tex.texels.len()).chain(tex.mip_levels().iter().map(Vec::len)).sum();
-        assert_eq!(data.len(), 2 * texels);
+        assert_eq!((levels, data.len()), (1 + tex.mip_levels().len() as u32, 2 * texels));
         assert_eq!((data[0], data[1]), (tex.texels[0], tex.ranks[0]));
         assert!(data.iter().skip(1).step_by(2).all(|&r| r <= MAX_RANK));
     }

@@ -146,13 +146,14 @@ impl FurResources {
 
         let geo = &assets.geometry_texture;
         // R: coverage, G: the strands' ranks (what a density map thins by).
+        let (levels, alpha_rank) = geo.alpha_rank_levels();
         let geometry = upload_texture(
             device,
             queue,
             "pelage fur geometry",
             wgpu::Extent3d { width: geo.size, height: geo.size, depth_or_array_layers: geo.layers },
             wgpu::TextureFormat::Rg8Unorm,
-            (1 + geo.mip_levels().len() as u32, &geo.alpha_rank_levels()),
+            (levels, &alpha_rank),
         );
         let color = &assets.color_texture;
         let color_texture = upload_texture(

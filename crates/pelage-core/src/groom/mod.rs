@@ -268,21 +268,21 @@ impl Groom {
         if self.map(MapKind::Direction).is_none() {
             return Vec::new();
         }
-        let uvs = mesh.shared_uvs();
+        let leans: Vec<Vec2> = mesh.shared_uvs().into_iter().map(|uv| self.lean(uv)).collect();
         triangles(&mesh.indices)
             .map(|tri| {
-                let corners = tri.map(|i| {
-                    let i = i as usize;
-                    let c = self.lean(uvs[i]);
-                    c.x * mesh.tangents[i]
-                        + c.y * mesh.bitangents[i]
-                        + (1.0 - c.length_squared()).max(0.0).sqrt() * mesh.normals[i]
-                });
-                if tri.iter().all(|&i| self.lean(uvs[i as usize]) == Vec2::ZERO) {
+                let tri = tri.map(|i| i as usize);
+                if tri.iter().all(|&i| leans[i] == Vec2::ZERO) {
                     return Vec2::ZERO;
                 }
-                let (t, b, _) = face_frame(tri.map(|i| mesh.positions[i as usize]));
-                let d = (corners[0] + corners[1] + corners[2]).normalize_or_zero();
+                let d: Vec3 = tri
+                    .iter()
+                    .map(|&i| {
+                        lean_direction(leans[i], [mesh.tangents[i], mesh.bitangents[i], mesh.normals[i]])
+                    })
+                    .sum();
+                let (t, b, _) = face_frame(tri.map(|i| mesh.positions[i]));
+                let d = d.normalize_or_zero();
                 let lean = Vec2::new(d.dot(t), d.dot(b));
                 lean * (MAX_LEAN / lean.length().max(MAX_LEAN))
             })
@@ -358,6 +358,12 @@ pub fn face_frame(p: [Vec3; 3]) -> (Vec3, Vec3, Vec3) {
     (t, n.cross(t), n)
 }
 
+/// The direction a comb `lean` gives in the frame [t, b, n]: x·t + y·b + √(1 − x² − y²)·n (the
+/// shader's `strand_frame` does the same per vertex).
+pub fn lean_direction(lean: Vec2, [t, b, n]: [Vec3; 3]) -> Vec3 {
+    lean.x * t + lean.y * b + (1.0 - lean.length_squared()).max(0.0).sqrt() * n
+}
+
 /// The rest direction of a strand on triangle `p` combed by `lean` (its frame's x, y): the face
 /// normal itself when there is no comb.
 pub fn rest_direction(p: [Vec3; 3], lean: Vec2) -> (Vec3, Vec3) {
@@ -365,5 +371,5 @@ pub fn rest_direction(p: [Vec3; 3], lean: Vec2) -> (Vec3, Vec3) {
     if lean == Vec2::ZERO {
         return (n, n);
     }
-    (n, lean.x * t + lean.y * b + (1.0 - lean.length_squared()).max(0.0).sqrt() * n)
+    (n, lean_direction(lean, [t, b, n]))
 }

@@ -29,10 +29,8 @@ pub struct StyleMap {
 impl StyleMap {
     /// A map of `kind` holding its neutral value everywhere (what no map means).
     pub fn neutral(kind: MapKind, width: u32, height: u32) -> StyleMap {
-        let neutral = kind.neutral();
         let channels = kind.channels();
-        let values =
-            (0..width as usize * height as usize).flat_map(|_| neutral[..channels].to_vec()).collect();
+        let values = kind.neutral()[..channels].repeat(width as usize * height as usize);
         StyleMap { width, height, channels, values }
     }
 

@@ -234,11 +234,12 @@ impl Mesh {
     /// Per vertex, the UV of its position's first seam copy: what every copy of a position reads
     /// its wetness and groom at, so the copies keep one shape across a UV seam.
     pub fn shared_uvs(&self) -> Vec<Vec2> {
-        let mut first_copy = std::collections::HashMap::new();
-        for (v, &p) in self.source_position.iter().enumerate() {
-            first_copy.entry(p).or_insert(v);
+        let positions = self.source_position.iter().map(|&p| p as usize + 1).max().unwrap_or(0);
+        let mut first_copy = vec![u32::MAX; positions];
+        for (v, &p) in self.source_position.iter().enumerate().rev() {
+            first_copy[p as usize] = v as u32;
         }
-        self.source_position.iter().map(|p| self.uvs[first_copy[p]]).collect()
+        self.source_position.iter().map(|&p| self.uvs[first_copy[p as usize] as usize]).collect()
     }
 }
 
