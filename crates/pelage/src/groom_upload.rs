@@ -1,7 +1,7 @@
 //! The groom on the GPU: the per-vertex buffer (length, comb, curl), the fragment texture
 //! (length, density, clumpiness, as half floats) and the tip colour.
 
-use pelage_core::groom::Groom;
+use pelage_core::groom::{Changed, Groom, MapKind};
 use pelage_core::Mesh;
 use wgpu::util::DeviceExt as _;
 
@@ -91,21 +91,34 @@ impl GroomTextures {
         }
     }
 
-    /// Rewrites everything from `groom`; true when a texture had to be remade at another size (the
-    /// bind group must then be rebuilt).
-    pub fn write(&mut self, device: &wgpu::Device, queue: &wgpu::Queue, groom: &Groom, mesh: &Mesh) -> bool {
-        queue.write_buffer(&self.vertex_buffer, 0, bytemuck::cast_slice(&groom_vertices(groom, mesh)));
+    /// Rewrites what `changed` says from `groom`: the vertex buffer for length, comb or curl, the
+    /// fragment texture for length, density or clumpiness, the tip colour for its map. True when
+    /// a texture had to be remade at another size (the bind group must then be rebuilt).
+    pub fn write(
+        &mut self,
+        device: &wgpu::Device,
+        queue: &wgpu::Queue,
+        (groom, mesh): (&Groom, &Mesh),
+        changed: Changed,
+    ) -> bool {
+        use wgpu::TextureFormat as F;
+        if changed.any(&[MapKind::Length, MapKind::Direction, MapKind::Curl]) {
+            queue.write_buffer(&self.vertex_buffer, 0, bytemuck::cast_slice(&groom_vertices(groom, mesh)));
+        }
         let mut remade = false;
-        for (target, texels, format, label, bytes) in [
-            (&mut self.fragment, fragment_texels(groom), wgpu::TextureFormat::Rgba16Float, "pelage groom", 8),
-            (&mut self.tip, groom.tip_texels(), wgpu::TextureFormat::Rgba8UnormSrgb, "pelage tip colour", 4),
-        ] {
+        let mut rewrite = |target: &mut wgpu::Texture, texels: (u32, u32, Vec<u8>), format: F, label| {
             if (target.width(), target.height()) != (texels.0, texels.1) {
                 *target = texture(device, queue, label, texels, format);
                 remade = true;
             } else {
-                write_whole(queue, target, &texels.2, bytes);
+                write_whole(queue, target, &texels.2, format.block_copy_size(None).unwrap_or(4));
             }
+        };
+        if changed.any(&[MapKind::Length, MapKind::Density, MapKind::Clumpiness]) {
+            rewrite(&mut self.fragment, fragment_texels(groom), F::Rgba16Float, "pelage groom");
+        }
+        if changed.map(MapKind::TipColor) {
+            rewrite(&mut self.tip, groom.tip_texels(), F::Rgba8UnormSrgb, "pelage tip colour");
         }
         remade
     }

@@ -157,9 +157,15 @@ impl FurRenderer {
         );
     }
 
-    /// Uploads the assets' groom and colour texture again after a brush changed them.
-    pub fn upload_groom(&mut self, device: &wgpu::Device, queue: &wgpu::Queue, assets: &FurAssets) {
-        self.resources.write_groom(device, queue, assets);
+    /// Uploads what a brush changed of the assets' groom (the colour texture: `upload_color_texture`).
+    pub fn upload_groom(
+        &mut self,
+        device: &wgpu::Device,
+        queue: &wgpu::Queue,
+        assets: &FurAssets,
+        changed: pelage_core::groom::Changed,
+    ) {
+        self.resources.write_groom(device, queue, assets, changed);
     }
 
     pub fn upload_color_texture(&self, queue: &wgpu::Queue, color: &pelage_core::ColorTexture) {

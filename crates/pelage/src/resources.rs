@@ -212,9 +212,16 @@ impl FurResources {
         }
     }
 
-    /// Uploads a changed groom (a brush stroke); rebuilds the bind group when a map changed size.
-    pub fn write_groom(&mut self, device: &wgpu::Device, queue: &wgpu::Queue, assets: &FurAssets) {
-        if self.groom.write(device, queue, &assets.groom, &assets.mesh) {
+    /// Uploads the parts of the groom `changed` names (a brush stroke); rebuilds the bind group when
+    /// a map changed size.
+    pub fn write_groom(
+        &mut self,
+        device: &wgpu::Device,
+        queue: &wgpu::Queue,
+        assets: &FurAssets,
+        changed: pelage_core::groom::Changed,
+    ) {
+        if self.groom.write(device, queue, (&assets.groom, &assets.mesh), changed) {
             self.bind_group = create_bind_group(
                 device,
                 &self.bind_group_layout,

@@ -3,7 +3,7 @@
 
 use std::path::Path;
 
-use pelage::core::groom::{rest_point, save_groomed_preset, Brush, Groom, Painter};
+use pelage::core::groom::{rest_point, save_groomed_preset, Brush, Changed, Groom, MapKind, Painter};
 use pelage::core::mesh::raycast::Raycaster;
 use pelage::core::ColorTexture;
 use pelage::glam::{Vec2, Vec3};
@@ -20,11 +20,11 @@ pub struct GroomTools {
     pub active: bool,
     pub brush: Brush,
     painter: Option<Painter>,
-    /// The rest mesh's ray caster (a posed mesh is cast anew each time).
-    raycaster: Option<Raycaster>,
+    /// The ray caster of the mesh as it stands, and the simulation time of that pose (None: the
+    /// rest pose, which never changes): a playing clip builds one a frame, not one a pointer move.
+    raycaster: Option<(Option<f32>, Raycaster)>,
     /// What changed since the last upload.
-    maps_changed: bool,
-    color_changed: bool,
+    changed: Changed,
     /// A tint stroke was made: `Save groom` writes the colour texture too.
     pub tinted: bool,
     /// The stroke's last dab, view pixels.
@@ -50,18 +50,18 @@ impl ViewerScene {
     fn groom_hit(&mut self, pixel: Vec2) -> Option<(Vec3, Vec3, Vec3)> {
         let [w, h] = self.size();
         let (origin, direction) = self.view_camera().ray(pixel.x, pixel.y, w as f32, h as f32);
-        let to_model = self.simulation.model_matrix(&self.config).inverse();
+        let to_world = self.simulation.model_matrix(&self.config);
+        let to_model = to_world.inverse();
         let (o, d) = (to_model.transform_point3(origin), to_model.transform_vector3(direction).normalize());
         let posed = self.simulation.posed_mesh(&self.assets);
-        let hit = if self.simulation.skinned().is_some() {
-            Raycaster::new(posed).cast(o, d)?
-        } else {
-            self.groom.raycaster.get_or_insert_with(|| Raycaster::new(&self.assets.mesh)).cast(o, d)?
-        };
+        let pose = self.simulation.skinned().map(|_| self.simulation.time());
+        if self.groom.raycaster.as_ref().is_none_or(|(at, _)| *at != pose) {
+            self.groom.raycaster = Some((pose, Raycaster::new(posed)));
+        }
+        let hit = self.groom.raycaster.as_ref().expect("just made").1.cast(o, d)?;
         let point = rest_point(&self.assets.mesh, &posed.positions, hit.triangle, hit.position);
         let corner = |k: usize| posed.positions[posed.indices[3 * hit.triangle + k] as usize];
         let normal = (corner(1) - corner(0)).cross(corner(2) - corner(0));
-        let to_world = to_model.inverse();
         let world_normal = to_world.transform_vector3(normal).normalize_or(Vec3::Y);
         Some((point, to_world.transform_point3(hit.position), world_normal))
     }
@@ -77,11 +77,9 @@ impl ViewerScene {
         let painter =
             self.groom.painter.get_or_insert_with(|| Painter::new(&assets.mesh, &assets.color_texture));
         let brush = self.groom.brush.clone();
-        let (maps, color) =
-            painter.dab(&assets.mesh, &mut assets.groom, &mut assets.color_texture, &brush, point);
-        self.groom.maps_changed |= maps;
-        self.groom.color_changed |= color;
-        self.groom.tinted |= color;
+        let changed = painter.dab(&assets.mesh, &mut assets.groom, &mut assets.color_texture, &brush, point);
+        self.groom.changed.merge(changed);
+        self.groom.tinted |= changed.color;
     }
 
     pub fn end_stroke(&mut self) {
@@ -97,8 +95,9 @@ impl ViewerScene {
         let Some(painter) = &mut self.groom.painter else { return false };
         let (groom, color) = (&mut self.assets.groom, &mut self.assets.color_texture);
         let done = if redo { painter.redo(groom, color) } else { painter.undo(groom, color) };
-        self.groom.maps_changed |= done;
-        self.groom.color_changed |= done;
+        if done {
+            self.groom.changed = Changed::ALL;
+        }
         done
     }
 
@@ -129,36 +128,33 @@ impl ViewerScene {
         let mut config = self.config.clone();
         config.mesh = None;
         let saved = save_groomed_preset(preset, &self.assets.groom, color, &config)?;
-        let maps =
-            pelage::core::groom::MapKind::ALL.iter().filter(|&&k| saved.groom.path(k).is_some()).count();
+        let maps = MapKind::ALL.iter().filter(|&&k| saved.groom.path(k).is_some()).count();
         let mesh = self.mesh_path.as_ref().map_or(String::new(), |m| {
             format!("; open it with its mesh: pelage view {} --preset {}", m.display(), preset.display())
         });
         Ok(format!("saved {} with {maps} style maps{mesh}", preset.display()))
     }
 
-    /// Uploads what the brushes changed, and lets the strands lean as the comb says.
+    /// Uploads what the brushes changed since the last frame, and lets the strands lean anew when
+    /// the comb changed.
     pub fn upload_groom(&mut self, ctx: &GpuContext) {
+        let changed = std::mem::take(&mut self.groom.changed);
         let renderer = &mut self.offscreen.renderer;
-        if std::mem::take(&mut self.groom.maps_changed) {
-            renderer.upload_groom(&ctx.device, &ctx.queue, &self.assets);
+        renderer.upload_groom(&ctx.device, &ctx.queue, &self.assets, changed);
+        if changed.map(MapKind::Direction) {
             self.simulation.regroom(&self.assets);
         }
-        if std::mem::take(&mut self.groom.color_changed) {
+        if changed.color {
             renderer.upload_color_texture(&ctx.queue, &self.assets.color_texture);
         }
     }
 
     /// Takes back what the brushes painted before the assets were rebuilt (layers, texture …
     /// changed), strokes and undo list included.
+    /// The colour texture is the same file's (the caller checks), so it keeps its size.
     pub fn carry_groom(&mut self, (groom, color, tools): (Groom, ColorTexture, GroomTools)) {
-        let resized = (color.width, color.height)
-            != (self.assets.color_texture.width, self.assets.color_texture.height);
-        if !resized {
-            self.assets.color_texture = color;
-        }
-        self.assets.groom = groom;
-        self.groom = GroomTools { maps_changed: true, color_changed: !resized, raycaster: None, ..tools };
+        (self.assets.groom, self.assets.color_texture) = (groom, color);
+        self.groom = GroomTools { changed: Changed::ALL, raycaster: None, ..tools };
     }
 
     /// Starts the groom over on another scene: the brush settings stay, the strokes go.

@@ -237,6 +237,42 @@ struct Patch {
     after: Vec<f32>,
 }
 
+/// What an edit changed: which maps, and whether the colour texture (what to upload again).
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq)]
+pub struct Changed {
+    maps: [bool; 6],
+    pub color: bool,
+}
+
+impl Changed {
+    /// Everything: after an undo, or new assets.
+    pub const ALL: Changed = Changed { maps: [true; 6], color: true };
+
+    pub fn map(&self, kind: MapKind) -> bool {
+        self.maps[kind.index()]
+    }
+
+    /// Whether any of `kinds` changed.
+    pub fn any(&self, kinds: &[MapKind]) -> bool {
+        kinds.iter().any(|&k| self.map(k))
+    }
+
+    /// A map (`Some`) or the colour texture (`None`) changed.
+    fn add(&mut self, layer: Option<MapKind>) {
+        match layer {
+            Some(kind) => self.maps[kind.index()] = true,
+            None => self.color = true,
+        }
+    }
+
+    pub fn merge(&mut self, other: Changed) {
+        for (a, b) in self.maps.iter_mut().zip(other.maps) {
+            *a |= b;
+        }
+        self.color |= other.color;
+    }
+}
+
 /// One stroke, undoable.
 #[derive(Debug, Clone, Default)]
 pub struct GroomEdit {
@@ -290,7 +326,8 @@ impl LayerRef<'_> {
 struct Open {
     before: HashMap<Option<MapKind>, (bool, Vec<f32>)>,
     touched: HashMap<Option<MapKind>, [u32; 4]>,
-    last: Option<(Vec3, Vec3)>,
+    /// The previous dab's point: a comb follows the stroke from it.
+    last: Option<Vec3>,
 }
 
 /// Paints strokes on a groom and the colour texture, and undoes and redoes them.

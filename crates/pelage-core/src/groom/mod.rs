@@ -18,7 +18,7 @@ mod style_map;
 #[cfg(test)]
 mod tests;
 
-pub use brush::{rest_point, Brush, BrushKind, Mirror, Painter, UNDO_DEPTH};
+pub use brush::{rest_point, Brush, BrushKind, Changed, Mirror, Painter, UNDO_DEPTH};
 pub use style_map::{StyleMap, MAX_MAP_SIDE};
 
 use std::path::PathBuf;
@@ -97,7 +97,7 @@ impl MapKind {
         }
     }
 
-    fn index(self) -> usize {
+    pub(crate) fn index(self) -> usize {
         MapKind::ALL.iter().position(|&k| k == self).expect("every kind is listed")
     }
 }

@@ -148,8 +148,9 @@ fn a_stroke_paints_near_the_surface_point_and_undo_restores_the_bytes() {
     let brush =
         Brush { kind: BrushKind::Shave, radius: 0.2, strength: 1.0, falloff: 0.0, ..Default::default() };
     // Bounding radius √2: the brush reaches 0.28 from (0.5, 0, 0.5), i.e. uv (0.75, 0.75).
-    let (maps, colour) = painter.dab(&mesh, &mut groom, &mut color, &brush, Vec3::new(0.5, 0.0, 0.5));
-    assert!(maps && !colour);
+    let changed = painter.dab(&mesh, &mut groom, &mut color, &brush, Vec3::new(0.5, 0.0, 0.5));
+    assert!(changed.map(MapKind::Length) && !changed.color);
+    assert!(!changed.any(&[MapKind::Density, MapKind::Direction, MapKind::Curl]), "only the length map");
     painter.end(&mut groom, &mut color);
     let length = groom.map(MapKind::Length).unwrap();
     assert_eq!(groom.sample(MapKind::Length, Vec2::new(0.75, 0.75))[0], 0.0, "shaved under the brush");
@@ -158,7 +159,8 @@ fn a_stroke_paints_near_the_surface_point_and_undo_restores_the_bytes() {
     // A second stroke tints; undo takes it back, then the shave, which removes the map it made.
     let tint = Brush { kind: BrushKind::Tint, color: [0.0, 0.0, 1.0], ..brush.clone() };
     let before = color.clone();
-    assert_eq!(painter.dab(&mesh, &mut groom, &mut color, &tint, Vec3::new(-0.5, 0.0, -0.5)), (false, true));
+    let tinted = painter.dab(&mesh, &mut groom, &mut color, &tint, Vec3::new(-0.5, 0.0, -0.5));
+    assert!(tinted.color && !tinted.any(&MapKind::ALL), "a tint changes the colour texture only");
     painter.end(&mut groom, &mut color);
     assert_ne!(color, before);
     assert!(painter.undo(&mut groom, &mut color));

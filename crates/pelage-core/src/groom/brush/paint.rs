@@ -5,7 +5,7 @@ use std::collections::HashMap;
 use glam::{Vec2, Vec3};
 
 use super::{
-    layer_values, Brush, BrushKind, GroomEdit, LayerRef, Mirror, Open, Painter, Patch, TexelSurface,
+    layer_values, Brush, BrushKind, Changed, GroomEdit, LayerRef, Mirror, Open, Painter, Patch, TexelSurface,
     UNDO_DEPTH,
 };
 use crate::color_texture::ColorTexture;
@@ -69,7 +69,7 @@ impl Painter {
 
     /// One dab of `brush` at `point` (rest-pose model space; `rest_point` maps a posed hit there),
     /// opening a stroke if none is open. The stroke's direction (what a comb follows) runs from
-    /// the previous dab. Returns whether the maps and whether the colour texture changed.
+    /// the previous dab. Returns which maps, and whether the colour texture, changed.
     pub fn dab(
         &mut self,
         mesh: &Mesh,
@@ -77,21 +77,20 @@ impl Painter {
         color: &mut ColorTexture,
         brush: &Brush,
         point: Vec3,
-    ) -> (bool, bool) {
+    ) -> Changed {
         let open = self.open.get_or_insert_with(|| Open {
             before: HashMap::new(),
             touched: HashMap::new(),
             last: None,
         });
-        let stroke = open.last.map(|(last, _)| point - last).filter(|d| d.length_squared() > 0.0);
-        open.last = Some((point, stroke.unwrap_or(Vec3::ZERO)));
+        let stroke = open.last.replace(point).map(|last| point - last).filter(|d| d.length_squared() > 0.0);
         let mut dabs = vec![(point, stroke)];
         if let Some(p) = mirrored(point, brush.mirror, self.centre, true) {
             dabs.push((p, stroke.and_then(|d| mirrored(d, brush.mirror, self.centre, false))));
         }
         let (kinds, tint) = brush.kind.layers(groom);
         let layers = kinds.into_iter().map(Some).chain(tint.then_some(None));
-        let (mut maps, mut colour) = (false, false);
+        let mut changes = Changed::default();
         for kind in layers {
             let existed = kind.is_none_or(|k| groom.map(k).is_some());
             let mut layer = layer_values(groom, color, kind);
@@ -122,13 +121,11 @@ impl Painter {
                     changed = true;
                 }
             }
-            if kind.is_some() {
-                maps |= changed;
-            } else {
-                colour |= changed;
+            if changed {
+                changes.add(kind);
             }
         }
-        (maps, colour)
+        changes
     }
 
     /// Closes the stroke in progress, keeping what it changed for undo (a stroke that changed
