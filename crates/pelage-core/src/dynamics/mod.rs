@@ -141,6 +141,22 @@ pub struct StrandSystem {
     time: f32,
 }
 
+/// Per triangle of the rest mesh, its strand at rest: the face normal n, the rest direction d
+/// (combed by `leans`, `groom::rest_direction`) and the rest tip x = (root − centre)/L0 + d.
+fn rest_frames<'a>(
+    mesh: &'a Mesh,
+    leans: &'a [glam::Vec2],
+    centre: Vec3,
+    l0: f32,
+) -> impl Iterator<Item = (Vec3, Vec3, Vec3)> + 'a {
+    triangles(&mesh.indices).enumerate().map(move |(f, tri)| {
+        let p = tri.map(|i| mesh.positions[i as usize]);
+        let (n, d) = crate::groom::rest_direction(p, leans.get(f).copied().unwrap_or_default());
+        let root = (p[0] + p[1] + p[2]) / 3.0;
+        (n, d, (root - centre) / l0 + d)
+    })
+}
+
 fn get(lanes: &Lanes3, i: usize) -> Vec3 {
     Vec3::new(lanes[0][i], lanes[1][i], lanes[2][i])
 }
@@ -166,13 +182,7 @@ impl StrandSystem {
         leans: &[glam::Vec2],
     ) -> StrandSystem {
         let l0 = fur_length.max(1e-12);
-        let mut frames = Vec::new();
-        for (f, tri) in triangles(&mesh.indices).enumerate() {
-            let p = tri.map(|i| mesh.positions[i as usize]);
-            let (n, d) = crate::groom::rest_direction(p, leans.get(f).copied().unwrap_or_default());
-            let root = (p[0] + p[1] + p[2]) / 3.0;
-            frames.push((n, d, (root - centre) / l0 + d));
-        }
+        let frames: Vec<(Vec3, Vec3, Vec3)> = rest_frames(mesh, leans, centre, l0).collect();
         let count = frames.len();
         let radius = mesh.bounds().radius().max(1e-12) / l0;
         let gusts = Gusts::new(wind, radius);
@@ -203,13 +213,12 @@ impl StrandSystem {
     /// Combs the strands anew (a brush changed the direction map): each keeps its offset q from
     /// the new rest tip, so the comb takes over smoothly at the next steps.
     pub fn recomb(&mut self, mesh: &Mesh, fur_length: f32, centre: Vec3, leans: &[glam::Vec2]) {
-        let l0 = fur_length.max(1e-12);
-        for (f, tri) in triangles(&mesh.indices).enumerate().take(self.count) {
-            let p = tri.map(|i| mesh.positions[i as usize]);
-            let (_, d) = crate::groom::rest_direction(p, leans.get(f).copied().unwrap_or_default());
+        for (f, (_, d, x)) in
+            rest_frames(mesh, leans, centre, fur_length.max(1e-12)).enumerate().take(self.count)
+        {
             let block = &mut self.rest[f / LANES];
             put(&mut block.d, f % LANES, d);
-            put(&mut block.x, f % LANES, ((p[0] + p[1] + p[2]) / 3.0 - centre) / l0 + d);
+            put(&mut block.x, f % LANES, x);
         }
     }
 

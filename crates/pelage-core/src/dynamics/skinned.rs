@@ -33,7 +33,7 @@ pub struct SkinnedMotion {
     /// times, and the face normals and rest directions of the latest.
     previous: Option<(f32, Vec<Vec3>)>,
     current: (f32, Vec<Vec3>),
-    normals: Vec<(Vec3, Vec3)>,
+    frames: Vec<(Vec3, Vec3)>,
     fur_length: f32,
     /// The groom's comb per triangle, in the triangle's frame (empty: upright).
     leans: Vec<glam::Vec2>,
@@ -66,7 +66,7 @@ impl SkinnedMotion {
             pose: rest,
             previous: None,
             current: (0.0, Vec::new()),
-            normals: Vec::new(),
+            frames: Vec::new(),
             fur_length,
             leans,
         };
@@ -136,7 +136,7 @@ impl SkinnedMotion {
         }
         let (tips, frames) = rest_tips(&self.positions, &self.indices, self.fur_length, &self.leans);
         self.current = (t, tips);
-        self.normals = frames;
+        self.frames = frames;
     }
 
     /// Rest tips p0 at clip clock `clock` without changing the state.
@@ -152,8 +152,8 @@ impl SkinnedMotion {
 
     /// The strands at the first frame: standing on the surface as it is at t = 0.
     pub fn start(&self, strands: &mut StrandSystem, centre: Vec3) {
-        let still = vec![Vec3::ZERO; self.normals.len()];
-        strands.follow(&self.current.1, &self.normals, &still, self.fur_length, centre);
+        let still = vec![Vec3::ZERO; self.frames.len()];
+        strands.follow(&self.current.1, &self.frames, &still, self.fur_length, centre);
     }
 
     /// Moves the surface on to scenario time `t` and hands every strand its new normal, rest tip and
@@ -188,7 +188,7 @@ impl SkinnedMotion {
                 ((*next - *now) / dt - (*now - *before) / dt_before) * (2.0 / (dt + dt_before))
             })
             .collect();
-        strands.follow(&self.current.1, &self.normals, &accelerations, self.fur_length, centre);
+        strands.follow(&self.current.1, &self.frames, &accelerations, self.fur_length, centre);
         self.previous = Some((t0, p0));
     }
 }
