@@ -217,4 +217,12 @@ fn a_groomed_torus_matches_its_golden_image() {
     let difference = mean_difference(&groomed, &render(ctx, &plain));
     eprintln!("groomed torus against the same torus without its groom: {difference:.2} levels");
     assert!(difference > 3.0, "the groom must show ({difference:.2} levels)");
+    // Each map must show on its own: taking it away changes the picture.
+    for kind in MapKind::ALL.into_iter().filter(|&k| config.groom.path(k).is_some()) {
+        let mut without = config.clone();
+        *without.groom.path_mut(kind) = None;
+        let own = mean_difference(&groomed, &render(ctx, &without));
+        eprintln!("groomed torus without its {} map: {own:.2} levels", kind.name());
+        assert!(own > 1.0, "the {} map does not show ({own:.2} levels)", kind.name());
+    }
 }
