@@ -41,8 +41,8 @@ pub fn show(ui: &mut Ui, scene: &mut ViewerScene, state: &mut PanelState) {
     }
     ui.horizontal(|ui| {
         ui.label("mirror");
-        for (mirror, name) in [(Mirror::Off, "off"), (Mirror::X, "x"), (Mirror::Y, "y"), (Mirror::Z, "z")] {
-            ui.radio_value(&mut brush.mirror, mirror, name);
+        for mirror in Mirror::ALL {
+            ui.radio_value(&mut brush.mirror, mirror, mirror.name());
         }
     });
     tunable(ui, &mut scene.config, "groom.tip_blend");

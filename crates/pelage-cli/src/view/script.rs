@@ -73,13 +73,8 @@ fn brush(args: &[&str], line: usize) -> Result<pelage::core::groom::Brush, Strin
         let (values, after) = tail.split_at(count);
         rest = after;
         if setting == "mirror" {
-            brush.mirror = match values[0] {
-                "off" => Mirror::Off,
-                "x" => Mirror::X,
-                "y" => Mirror::Y,
-                "z" => Mirror::Z,
-                other => return Err(format!("line {line}: mirror `{other}`: off, x, y or z")),
-            };
+            brush.mirror = Mirror::from_name(values[0])
+                .ok_or(format!("line {line}: mirror `{}`: off, x, y or z", values[0]))?;
             continue;
         }
         if setting == "color" {
@@ -213,6 +208,40 @@ mod tests {
         assert_eq!(commands[9 + DRAG_STEPS], Command::Move([5.0, 5.0]));
         assert!(commands.contains(&Command::Set { key: "fur.layers".into(), value: "8".into() }));
         assert_eq!(commands.last(), Some(&Command::Exit));
+    }
+
+    #[test]
+    fn brush_commands_parse_their_settings() {
+        use pelage::core::groom::{Brush, BrushKind, Mirror};
+        let text = "brush tint radius 0.2 color 0.1 0.2 0.3 mirror x strength 1\nwater\nundo\nredo\nsave-groom g.toml\n";
+        let commands = parse(text).unwrap();
+        let tint = Brush {
+            kind: BrushKind::Tint,
+            radius: 0.2,
+            strength: 1.0,
+            color: [0.1, 0.2, 0.3],
+            mirror: Mirror::X,
+            ..Brush::default()
+        };
+        assert_eq!(
+            commands,
+            [
+                Command::Brush(Some(tint)),
+                Command::Brush(None),
+                Command::Undo,
+                Command::Redo,
+                Command::SaveGroom("g.toml".into())
+            ]
+        );
+        for (text, expected) in [
+            ("brush paint\n", "line 1: no brush `paint`; brushes: comb, grow"),
+            ("brush comb mirror w\n", "line 1: mirror `w`: off, x, y or z"),
+            ("brush comb color 1 2\n", "line 1: `color` needs 3 value(s)"),
+            ("brush comb size 3\n", "line 1: brush setting `size`"),
+        ] {
+            let message = parse(text).unwrap_err();
+            assert!(message.starts_with(expected), "{message}");
+        }
     }
 
     #[test]

@@ -93,6 +93,33 @@ pub enum Mirror {
     Z,
 }
 
+impl Mirror {
+    pub const ALL: [Mirror; 4] = [Mirror::Off, Mirror::X, Mirror::Y, Mirror::Z];
+
+    pub fn name(self) -> &'static str {
+        match self {
+            Mirror::Off => "off",
+            Mirror::X => "x",
+            Mirror::Y => "y",
+            Mirror::Z => "z",
+        }
+    }
+
+    pub fn from_name(name: &str) -> Option<Mirror> {
+        Mirror::ALL.into_iter().find(|m| m.name() == name)
+    }
+
+    /// The axis the plane is normal to (None: off).
+    pub fn axis(self) -> Option<usize> {
+        match self {
+            Mirror::Off => None,
+            Mirror::X => Some(0),
+            Mirror::Y => Some(1),
+            Mirror::Z => Some(2),
+        }
+    }
+}
+
 #[derive(Debug, Clone, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct Brush {
     pub kind: BrushKind,

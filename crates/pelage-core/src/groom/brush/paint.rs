@@ -28,12 +28,7 @@ pub fn rest_point(rest: &Mesh, posed: &[Vec3], triangle: usize, position: Vec3) 
 }
 
 fn mirrored(v: Vec3, mirror: Mirror, centre: Vec3, is_point: bool) -> Option<Vec3> {
-    let axis = match mirror {
-        Mirror::Off => return None,
-        Mirror::X => 0,
-        Mirror::Y => 1,
-        Mirror::Z => 2,
-    };
+    let axis = mirror.axis()?;
     let mut m = v;
     m[axis] = if is_point { 2.0 * centre[axis] - v[axis] } else { -v[axis] };
     Some(m)
