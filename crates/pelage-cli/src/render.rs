@@ -120,9 +120,9 @@ pub fn run(args: RenderArgs) -> Result<(), String> {
         let t = image.timings;
         let ms = |d: std::time::Duration| d.as_secs_f64() * 1e3;
         println!(
-            "timings: mesh {:.1} ms, fur texture {:.1} ms, GPU setup {:.1} ms, dynamics {:.1} ms, frame {:.1} ms, read-back {:.1} ms, total {:.1} ms",
+            "timings: mesh {:.1} ms, fur texture {:.1} ms, GPU setup {:.1} ms, dynamics {:.1} ms, frame {:.1} ms ({} of {} layers drawn), read-back {:.1} ms, total {:.1} ms",
             ms(loaded), ms(prepared), ms(t.setup),
-            ms(t.simulate), ms(t.frame), ms(t.readback), ms(start.elapsed())
+            ms(t.simulate), ms(t.frame), t.layers, config.fur.layers, ms(t.readback), ms(start.elapsed())
         );
     }
     Ok(())

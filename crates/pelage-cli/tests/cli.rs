@@ -149,7 +149,7 @@ fn help_comes_from_the_declarations_and_agrees_with_print_config() {
     let render = String::from_utf8(pelage(&["render", "--help"], Path::new(".")).stdout).unwrap();
     let unwrap = String::from_utf8(pelage(&["unwrap", "--help"], Path::new(".")).stdout).unwrap();
     let mut flags = 0;
-    for t in TABLE {
+    for t in TABLE.iter() {
         let name = match t.flag {
             Flag::Value(name) | Flag::Switch(name, _) => name,
             Flag::None => continue,

@@ -36,6 +36,8 @@ pub struct Config {
     pub animation: AnimationConfig,
     /// Style maps: where the fur is long, thin, combed, curly, clumpy or tipped in another colour.
     pub groom: crate::groom::GroomConfig,
+    /// Layer LOD: fewer shells where the fur is few pixels tall.
+    pub lod: crate::lod::LodConfig,
 }
 
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -177,7 +179,7 @@ impl Config {
         // not read (and render into a picture) any file the user can read.
         let folder = path.parent().unwrap_or(Path::new(""));
         // Every file a preset names is a `Slot::File` tunable: the declarations list them all.
-        for t in crate::tunables::TABLE {
+        for t in crate::tunables::TABLE.iter() {
             let crate::tunables::Slot::File(Some(file)) = (t.field)(&mut config) else { continue };
             let what = format!("{}: {}", path.display(), t.key);
             *file = crate::files::resolve_in(

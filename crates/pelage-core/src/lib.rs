@@ -11,6 +11,7 @@ pub mod dynamics;
 pub mod files;
 pub mod fur_texture;
 pub mod groom;
+pub mod lod;
 pub mod mesh;
 pub mod output;
 pub mod raster;

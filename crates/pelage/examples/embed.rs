@@ -41,7 +41,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     );
 
     // Each frame: update the uniforms, record into your encoder, submit.
-    renderer.update(&queue, &assets, &config, &camera, pelage::glam::Mat4::IDENTITY);
+    renderer.update(&queue, &assets, &config, &camera, pelage::glam::Mat4::IDENTITY, height);
     let mut encoder = device.create_command_encoder(&Default::default());
     let (color_view, depth_view) =
         (color.create_view(&Default::default()), depth.create_view(&Default::default()));

@@ -39,8 +39,8 @@ pub use pelage_core::{Camera, Config, FurAssets, Mesh};
 pub use context::{GpuContext, GpuError};
 pub use error::RenderError;
 pub use offscreen::{
-    render_image, render_still, render_still_at, OffscreenRenderer, OffscreenTarget, RenderTimings,
-    RenderedImage,
+    render_image, render_still, render_still_at, DrawnFrame, OffscreenRenderer, OffscreenTarget,
+    RenderTimings, RenderedImage,
 };
 pub use passes::TargetDesc;
 pub use renderer::{FrameTarget, FurRenderer};

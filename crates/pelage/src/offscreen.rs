@@ -125,6 +125,17 @@ pub struct RenderTimings {
     pub frame: Duration,
     /// Copying the picture back to memory.
     pub readback: Duration,
+    /// The shells drawn (fewer than the layers where the LOD drops some).
+    pub layers: u32,
+}
+
+/// What drawing one frame took: wall time with the queue drained, the pass' GPU time where the
+/// device has timestamps, and the shells drawn.
+#[derive(Debug, Clone, Copy)]
+pub struct DrawnFrame {
+    pub wall: Duration,
+    pub gpu: Option<Duration>,
+    pub layers: u32,
 }
 
 /// Refuses a frame the adapter cannot hold, instead of failing inside the driver.
@@ -227,17 +238,18 @@ impl OffscreenRenderer {
     }
 
     /// Draws the simulation's current state (object pose, strand tips, wetness) and waits for the
-    /// GPU: wall time with the queue drained, and the pass' GPU time where timestamps exist.
+    /// GPU.
     pub fn draw(
         &self,
         ctx: &GpuContext,
         assets: &FurAssets,
         config: &Config,
         simulation: &mut FurSimulation,
-    ) -> Result<(Duration, Option<Duration>), RenderError> {
+    ) -> Result<DrawnFrame, RenderError> {
         let start = Instant::now();
         let model = simulation.model_matrix(config);
-        self.renderer.update(&ctx.queue, assets, config, &self.camera, model);
+        let layers =
+            self.renderer.update(&ctx.queue, assets, config, &self.camera, model, self.target.height);
         self.renderer.set_strands(&ctx.queue, simulation.tips());
         if let Some(motion) = simulation.skinned() {
             if self.renderer.deforms_on_gpu() {
@@ -263,7 +275,7 @@ impl OffscreenRenderer {
             .poll(wgpu::PollType::wait_indefinitely())
             .map_err(|e| RenderError::DeviceLost { doing: "rendering", detail: e.to_string() })?;
         let wall = start.elapsed();
-        Ok((wall, self.timer.as_ref().and_then(|t| t.read(&ctx.device))))
+        Ok(DrawnFrame { wall, gpu: self.timer.as_ref().and_then(|t| t.read(&ctx.device)), layers })
     }
 
     /// Copies the last frame back to memory: RGBA8, sRGB, top row first.
@@ -282,10 +294,18 @@ impl OffscreenRenderer {
         config: &Config,
         simulation: &mut FurSimulation,
     ) -> Result<(Vec<u8>, RenderTimings), RenderError> {
-        let (frame, _) = self.draw(ctx, assets, config, simulation)?;
+        let frame = self.draw(ctx, assets, config, simulation)?;
         let start = Instant::now();
         let rgba = self.read(ctx)?;
-        Ok((rgba, RenderTimings { frame, readback: start.elapsed(), ..Default::default() }))
+        Ok((
+            rgba,
+            RenderTimings {
+                frame: frame.wall,
+                readback: start.elapsed(),
+                layers: frame.layers,
+                ..Default::default()
+            },
+        ))
     }
 }
 

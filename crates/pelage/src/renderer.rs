@@ -20,6 +20,8 @@ pub struct FurRenderer {
     /// (`enable_gpu_deformation`); whether a pose was set, so `encode` runs it.
     deform: Option<DeformPass>,
     posed: std::sync::atomic::AtomicBool,
+    /// The shells `encode` draws this frame (⌈n⌉ of the LOD's n; every layer without it).
+    layers_drawn: std::sync::atomic::AtomicU32,
     target: TargetDesc,
 }
 
@@ -65,8 +67,29 @@ pub fn fur_uniforms(assets: &FurAssets, config: &Config) -> FurUniforms {
         clump_contraction: contraction_code(config.wetness.clump_contraction),
         groom_maps: u32::from(assets.groom.has_fragment_maps()),
         tip_blend: config.groom.tip_blend,
+        lod_layers: assets.geometry_texture.layers as f32,
         ..Default::default()
     }
+}
+
+/// n, the layers the LOD draws of these assets through `camera` (`pelage_core::lod`) into a
+/// viewport `viewport_height` pixels tall.
+pub fn lod_layers(
+    assets: &FurAssets,
+    config: &Config,
+    camera: &Camera,
+    model: Mat4,
+    viewport_height: u32,
+) -> f32 {
+    let bounds = (assets.bounds.center(), assets.bounds.radius() + assets.fur_length(config));
+    let pixels = pelage_core::lod::projected_fur_pixels(
+        camera,
+        model,
+        bounds,
+        assets.fur_length(config),
+        viewport_height,
+    );
+    config.lod.layers(assets.geometry_texture.layers, pixels)
 }
 
 pub fn view_uniforms(camera: &Camera, model: Mat4, config: &Config) -> ViewUniforms {
@@ -103,15 +126,26 @@ impl FurRenderer {
         let base = MeshPass::new(device, &resources, target, &BASE_PASS, None);
         let shells = MeshPass::new(device, &resources, target, &SHELL_PASS, Some(shading));
         let strand_lines = StrandLinesPass::new(device, &resources, target);
-        FurRenderer { resources, base, shells, strand_lines, deform: None, posed: Default::default(), target }
+        let layers_drawn = resources.layer_count.into();
+        FurRenderer {
+            resources,
+            base,
+            shells,
+            strand_lines,
+            deform: None,
+            posed: Default::default(),
+            layers_drawn,
+            target,
+        }
     }
 
     pub fn target(&self) -> TargetDesc {
         self.target
     }
 
-    /// Writes the uniforms for this frame's configuration and camera.
-    /// `model` places the mesh in the world (identity for a still object).
+    /// Writes the uniforms for this frame's configuration and camera, into a viewport
+    /// `viewport_height` pixels tall (the LOD's measure). `model` places the mesh in the world
+    /// (identity for a still object). Returns the layers the frame draws.
     pub fn update(
         &self,
         queue: &wgpu::Queue,
@@ -119,13 +153,19 @@ impl FurRenderer {
         config: &Config,
         camera: &Camera,
         model: Mat4,
-    ) {
-        queue.write_buffer(&self.resources.fur_buffer, 0, bytemuck::bytes_of(&fur_uniforms(assets, config)));
+        viewport_height: u32,
+    ) -> u32 {
+        let lod_layers = lod_layers(assets, config, camera, model, viewport_height);
+        let fur = FurUniforms { lod_layers, ..fur_uniforms(assets, config) };
+        let drawn = pelage_core::lod::drawn(lod_layers);
+        self.layers_drawn.store(drawn, std::sync::atomic::Ordering::Relaxed);
+        queue.write_buffer(&self.resources.fur_buffer, 0, bytemuck::bytes_of(&fur));
         queue.write_buffer(
             &self.resources.view_buffer,
             0,
             bytemuck::bytes_of(&view_uniforms(camera, model, config)),
         );
+        drawn
     }
 
     /// Re-uploads the part of the wetness mask that changed since the last upload (if any).
@@ -270,7 +310,8 @@ impl FurRenderer {
             multiview_mask: None,
         });
         self.base.draw(&mut pass, &self.resources);
-        self.shells.draw(&mut pass, &self.resources);
+        let layers = self.layers_drawn.load(std::sync::atomic::Ordering::Relaxed);
+        self.shells.draw_instances(&mut pass, &self.resources, layers);
         if config.output.show_strands {
             self.strand_lines.draw(&mut pass, &self.resources);
         }

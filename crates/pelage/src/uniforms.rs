@@ -166,6 +166,10 @@ gpu_struct! {
         groom_maps: u32,
         /// How much of the tip colour the tips take (`groom.tip_blend`).
         tip_blend: f32,
+        /// n, the layers drawn (`lod::layer`): `layer_count` draws every layer as the paper does.
+        lod_layers: f32,
+        /// How much the shells fade where they are seen edge-on (0 = not at all; fins draw there).
+        edge_fade: f32,
     }
 }
 

@@ -178,8 +178,8 @@ impl<'a> Runner<'a> {
             self.simulation.advance(self.assets, self.config, 1.0 / 60.0);
             self.steps.push(start.elapsed());
         }
-        let (wall, gpu) = self.offscreen.draw(self.ctx, self.assets, self.config, &mut self.simulation)?;
-        Ok((gpu.unwrap_or(wall), gpu.is_some()))
+        let drawn = self.offscreen.draw(self.ctx, self.assets, self.config, &mut self.simulation)?;
+        Ok((drawn.gpu.unwrap_or(drawn.wall), drawn.gpu.is_some()))
     }
 }
 

@@ -91,7 +91,7 @@ pub fn run_row(
         let clock = Instant::now();
         simulation.advance(&assets, &config, 1.0 / 60.0);
         let stepped = clock.elapsed();
-        let (wall, gpu) = offscreen.draw(ctx, &assets, &config, &mut simulation)?;
+        let pelage::DrawnFrame { wall, gpu, .. } = offscreen.draw(ctx, &assets, &config, &mut simulation)?;
         let clock = Instant::now();
         let mut encoder = ctx.device.create_command_encoder(&Default::default());
         if offscreen.renderer.encode_deformation(&mut encoder) {

@@ -6,9 +6,13 @@
 
 mod slot;
 mod table;
+mod table_render;
 
 pub use slot::{Named, Slot};
-pub use table::TABLE;
+/// Every tunable, in the order `--print-config` and `--help` show them: the paper's and the tools'
+/// (`table.rs`), then the renderer's own beyond the paper (`table_render.rs`).
+pub static TABLE: std::sync::LazyLock<Vec<Tunable>> =
+    std::sync::LazyLock::new(|| [table::PAPER_AND_TOOLS, table_render::RENDER].concat());
 
 use crate::config::{Config, ConfigError};
 

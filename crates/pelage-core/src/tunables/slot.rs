@@ -56,6 +56,15 @@ fn joined(values: &[f32]) -> String {
     values.iter().map(|&v| float(v)).collect::<Vec<_>>().join(",")
 }
 
+/// A switch's value on the command line: on/off (how `--fins on` reads) or true/false.
+fn parse_switch(text: &str) -> Option<bool> {
+    match text.trim() {
+        "on" | "true" => Some(true),
+        "off" | "false" => Some(false),
+        _ => None,
+    }
+}
+
 /// `count` numbers separated by commas (brackets allowed: `[1, 0, 0]`).
 fn numbers<const N: usize>(text: &str) -> Result<[f32; N], String> {
     let inner = text.trim().trim_start_matches('[').trim_end_matches(']');
@@ -91,7 +100,7 @@ impl Slot<'_> {
             Slot::Float(v) => **v = text.trim().parse().map_err(|_| number("a number"))?,
             Slot::Count(v) => **v = text.trim().parse().map_err(|_| number("a whole number ≥ 0"))?,
             Slot::Seed(v) => **v = text.trim().parse().map_err(|_| number("a whole number ≥ 0"))?,
-            Slot::Switch(v) => **v = text.trim().parse().map_err(|_| number("true or false"))?,
+            Slot::Switch(v) => **v = parse_switch(text).ok_or_else(|| number("on, off, true or false"))?,
             Slot::Vector(v) => **v = numbers::<3>(text)?,
             Slot::Span(v) => **v = numbers::<2>(text)?,
             Slot::Choice(v) => {

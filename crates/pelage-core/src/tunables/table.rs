@@ -11,7 +11,7 @@ const NAMES_CURL_UNITS: &[&str] = &["bounding-radius", "fur-length"];
 const NAMES_CONTRACTION: &[&str] = &["linear", "paper"];
 const NAMES_CLUMP_TEST: &[&str] = &["displaced", "undisplaced"];
 
-pub static TABLE: &[T] = &[
+pub static PAPER_AND_TOOLS: &[T] = &[
     T::new("mesh", |c| Slot::File(&mut c.mesh))
         .doc("Mesh to render when the command line names none, relative to the preset; absent: the torus")
         .example("\"model.obj\""),

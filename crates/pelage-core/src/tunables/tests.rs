@@ -46,7 +46,7 @@ fn each_key_names_its_own_field() {
     // Changing the field a tunable points at changes exactly its key in the TOML, so a key cannot
     // name the wrong field (or a field another key already names).
     let before = leaves(&Config::default());
-    for t in TABLE {
+    for t in TABLE.iter() {
         let mut changed = Config::default();
         nudge((t.field)(&mut changed), t.rule);
         let after = leaves(&changed);
@@ -86,7 +86,7 @@ fn every_key_of_the_configuration_is_declared() {
 #[test]
 fn declarations_are_consistent() {
     let mut flags = Vec::new();
-    for t in TABLE {
+    for t in TABLE.iter() {
         let mut config = Config::default();
         let slot = (t.field)(&mut config);
         assert!(!t.doc.is_empty() && !t.doc.contains('\n'), "{}: one line of doc", t.key);

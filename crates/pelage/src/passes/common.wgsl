@@ -35,6 +35,8 @@ struct FurUniforms {
     // 1 = the groom texture holds length, density and clumpiness maps (else it is not read).
     groom_maps: u32,
     tip_blend: f32,
+    lod_layers: f32,
+    edge_fade: f32,
 }
 
 struct MeshVertex {
@@ -69,6 +71,36 @@ struct GroomVertex {
 @group(0) @binding(BINDING_GROOM_TEXTURE) var groom_texture: texture_2d<f32>;
 // The tip colour (sRGB), blended in by fur.tip_blend·h.
 @group(0) @binding(BINDING_TIP_TEXTURE) var tip_texture: texture_2d<f32>;
+
+// Layer `instance` of the drawn ones (issue 14's LOD, `pelage_core::lod::layer`): its height, the
+// geometry texture's layer at that height, the innermost's fade and the opacity exponent N/n.
+// With n = N it is the paper's layer instance + 1 of N, exactly.
+struct ShellLayer {
+    height: f32,
+    texture_layer: u32,
+    fade: f32,
+    exponent: f32,
+}
+
+fn shell_layer(instance: u32, drawn: f32) -> ShellLayer {
+    let full = f32(fur.layer_count);
+    if drawn >= full {
+        return ShellLayer(f32(instance + 1u) / full, instance, 1.0, 1.0);
+    }
+    let k = ceil(drawn);
+    let h = 1.0 - (k - 1.0 - f32(instance)) / drawn;
+    let fade = select(1.0, drawn - (k - 1.0), instance == 0u);
+    let texture_layer = u32(clamp(ceil(h * full) - 1.0, 0.0, full - 1.0));
+    return ShellLayer(h, texture_layer, fade, full / drawn);
+}
+
+// α' = 1 − (1 − α)^(N/n): n layers stack to the coverage of N (1 when every layer is drawn).
+fn layer_alpha(alpha: f32, layer: ShellLayer) -> f32 {
+    if layer.exponent == 1.0 {
+        return alpha * layer.fade;
+    }
+    return (1.0 - pow(1.0 - alpha, layer.exponent)) * layer.fade;
+}
 
 fn mask_at(uv: vec2<f32>) -> vec4<f32> {
     let size = vec2<i32>(textureDimensions(wetness_mask));

@@ -72,12 +72,22 @@ impl MeshPass {
     }
 
     pub fn draw<'a>(&'a self, pass: &mut wgpu::RenderPass<'a>, resources: &'a FurResources) {
-        pass.set_pipeline(&self.pipeline);
-        resources.bind(pass);
         let instances = match self.instances {
             Instances::One => 1,
             Instances::PerLayer => resources.layer_count,
         };
+        self.draw_instances(pass, resources, instances);
+    }
+
+    /// Draws `instances` of the mesh (the shells: the layers the LOD keeps).
+    pub fn draw_instances<'a>(
+        &'a self,
+        pass: &mut wgpu::RenderPass<'a>,
+        resources: &'a FurResources,
+        instances: u32,
+    ) {
+        pass.set_pipeline(&self.pipeline);
+        resources.bind(pass);
         pass.draw_indexed(0..resources.index_count, 0, 0..instances);
     }
 }

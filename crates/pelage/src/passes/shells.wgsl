@@ -1,5 +1,6 @@
 // All N layers in one instanced draw, innermost first (instance n = layer n), depth test on,
-// depth writes off, alpha blended (SPEC "Rendering", steps 2–3; clumping per Algorithm 2).
+// depth writes off, alpha blended (SPEC "Rendering", steps 2–3; clumping per Algorithm 2). With
+// the LOD on, fewer instances span the same length (`shell_layer`).
 
 // SHADING_FULL: the paper's method. SHADING_PLAIN: plain shells after Lengyel 2001 (no curls, no
 // wetness, no clumps). SHADING_FLOOR: geometry alpha in a constant colour, the fill/blend floor.
@@ -15,11 +16,15 @@ struct ShellVarying {
     @location(4) @interpolate(flat) layer: u32,
     // The groom's length at the vertices (× L0), interpolated.
     @location(5) length: f32,
+    // The LOD's fade of the innermost layer and opacity exponent (`ShellLayer`).
+    @location(6) @interpolate(flat) fade: f32,
+    @location(7) @interpolate(flat) exponent: f32,
 }
 
 @vertex
-fn vs_shell(v: MeshVertex, s: StrandVertex, g: GroomVertex, @builtin(instance_index) layer: u32) -> ShellVarying {
-    let h = f32(layer + 1u) / f32(fur.layer_count);
+fn vs_shell(v: MeshVertex, s: StrandVertex, g: GroomVertex, @builtin(instance_index) instance: u32) -> ShellVarying {
+    let layer = shell_layer(instance, fur.lod_layers);
+    let h = layer.height;
     let frame = strand_frame(v, s, g);
     var offset = beta(h, frame);
     var tangent = normalize(beta_derivative(h, frame));
@@ -36,8 +41,10 @@ fn vs_shell(v: MeshVertex, s: StrandVertex, g: GroomVertex, @builtin(instance_in
     out.uv = v.uv;
     out.tangent = (view.model * vec4<f32>(tangent, 0.0)).xyz;
     out.height = h;
-    out.layer = layer;
+    out.layer = layer.texture_layer;
     out.length = g.length;
+    out.fade = layer.fade;
+    out.exponent = layer.exponent;
     return out;
 }
 
@@ -47,13 +54,15 @@ fn vs_shell(v: MeshVertex, s: StrandVertex, g: GroomVertex, @builtin(instance_in
 // the vertices miss, the lookup moves to that layer (or the fragment is above every strand).
 struct Groomed {
     layer: u32,
+    // The height the strands are looked up at (the layer's, unless the length map moves it).
+    height: f32,
     density: f32,
     clumpiness: f32,
     bald: bool,
 }
 
 fn groomed(in: ShellVarying) -> Groomed {
-    var out = Groomed(in.layer, 1.0, 1.0, false);
+    var out = Groomed(in.layer, in.height, 1.0, 1.0, false);
     if fur.groom_maps == 0u {
         return out;
     }
@@ -67,10 +76,17 @@ fn groomed(in: ShellVarying) -> Groomed {
     }
     if abs(in.length - l_frag) > GROOM_LENGTH_TOLERANCE * l_frag {
         let h = in.height * in.length / l_frag;
+        out.height = h;
         out.bald = h > 1.0;
         out.layer = u32(clamp(ceil(h * f32(fur.layer_count)) - 1.0, 0.0, f32(fur.layer_count - 1u)));
     }
     return out;
+}
+
+// R: the strands' coverage; G: their rank, against the density (whole strands go).
+fn strand_alpha(uv_geo: vec2<f32>, layer: u32, density: f32, footprint_x: vec2<f32>, footprint_y: vec2<f32>) -> f32 {
+    let strand = textureSampleGrad(geometry_texture, repeat_sampler, uv_geo, layer, footprint_x, footprint_y).rg;
+    return select(strand.r, 0.0, strand.g >= density);
 }
 
 @fragment
@@ -98,9 +114,20 @@ fn fs_shell(in: ShellVarying) -> @location(0) vec4<f32> {
     // Step 3: d moves both lookups; in the geometry texture it is carried through the tiling.
     let uv_color = in.uv + clump.offset;
     let uv_geo = (in.uv + clump.offset) * fur.tiling;
-    // R: the strands' coverage; G: their rank, against the density (whole strands go).
-    let strand = textureSampleGrad(geometry_texture, repeat_sampler, uv_geo, groom.layer, footprint_x, footprint_y).rg;
-    let alpha = select(strand.r, 0.0, strand.g >= groom.density);
+    var alpha = strand_alpha(uv_geo, groom.layer, groom.density, footprint_x, footprint_y);
+    if in.exponent != 1.0 {
+        // Fewer layers than N (the LOD): the strands between the two texture layers around the
+        // height, so a layer sliding with the camera changes smoothly.
+        let t = clamp(groom.height * f32(fur.layer_count) - 1.0, 0.0, f32(fur.layer_count - 1u));
+        let below = u32(floor(t));
+        let above = min(below + 1u, fur.layer_count - 1u);
+        alpha = mix(
+            strand_alpha(uv_geo, below, groom.density, footprint_x, footprint_y),
+            strand_alpha(uv_geo, above, groom.density, footprint_x, footprint_y),
+            t - floor(t),
+        );
+    }
+    alpha = layer_alpha(alpha, ShellLayer(h, groom.layer, in.fade, in.exponent));
     if SHADING_MODE == SHADING_FLOOR {
         if alpha < ALPHA_DISCARD {
             discard;
