@@ -25,6 +25,8 @@ pub struct FurAssets {
     pub charts: Vec<bool>,
     /// The mesh's bounds, measured once: fur length, framing and strands derive from them.
     pub bounds: Bounds,
+    /// Edge of the deep opacity map (`shadows.resolution`).
+    pub shadow_resolution: u32,
 }
 
 impl FurAssets {
@@ -41,7 +43,18 @@ impl FurAssets {
         let charts = rasterize_charts(&mesh.uvs, &mesh.indices, mask_size);
         let bounds = mesh.bounds();
         let groom = Groom::load(&config.groom)?;
-        Ok(FurAssets { mesh, geometry_texture, color_texture, groom, uv_stretch, mask_size, charts, bounds })
+        let shadow_resolution = config.shadows.resolution;
+        Ok(FurAssets {
+            mesh,
+            geometry_texture,
+            color_texture,
+            groom,
+            uv_stretch,
+            mask_size,
+            charts,
+            bounds,
+            shadow_resolution,
+        })
     }
 
     /// L0 in mesh units: the configured length is a fraction of the bounding radius.

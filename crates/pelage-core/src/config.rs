@@ -38,6 +38,8 @@ pub struct Config {
     pub groom: crate::groom::GroomConfig,
     /// Layer LOD: fewer shells where the fur is few pixels tall.
     pub lod: crate::lod::LodConfig,
+    /// Self-shadowing through a deep opacity map from the light.
+    pub shadows: crate::shadow::ShadowConfig,
 }
 
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]

@@ -18,6 +18,7 @@ pub mod raster;
 pub mod rng;
 pub mod scenario;
 pub mod shading;
+pub mod shadow;
 pub mod shells;
 pub mod tunables;
 pub mod wetness;

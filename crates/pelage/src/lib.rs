@@ -30,6 +30,7 @@ pub mod passes;
 pub mod readback;
 pub mod renderer;
 pub mod resources;
+pub mod shadow_maps;
 pub mod uniforms;
 
 pub use glam;

@@ -5,10 +5,11 @@ use glam::{Mat4, Vec3};
 use pelage_core::wetness::WetnessMask;
 use pelage_core::{Camera, Config, FurAssets};
 
-use crate::passes::{DeformPass, MeshPass, StrandLinesPass, TargetDesc, BASE_PASS, SHELL_PASS};
+use crate::passes::{DeformPass, MeshPass, ShadowPass, StrandLinesPass, TargetDesc, BASE_PASS, SHELL_PASS};
 use crate::resources::FurResources;
 use crate::uniforms::{
-    clump_test_code, contraction_code, control_point_code, FurUniforms, ShellShading, ViewUniforms,
+    clump_test_code, contraction_code, control_point_code, FurUniforms, ShadowUniforms, ShellShading,
+    ViewUniforms,
 };
 
 pub struct FurRenderer {
@@ -16,6 +17,9 @@ pub struct FurRenderer {
     base: MeshPass,
     shells: MeshPass,
     strand_lines: StrandLinesPass,
+    shadow: ShadowPass,
+    /// The shells the light's opacity pass draws this frame; 0 = shadows off (the pass is skipped).
+    shadow_layers: std::sync::atomic::AtomicU32,
     /// Skins and morphs the mesh on the GPU when its rig plays and compute is there
     /// (`enable_gpu_deformation`); whether a pose was set, so `encode` runs it.
     deform: Option<DeformPass>,
@@ -92,6 +96,31 @@ pub fn lod_layers(
     config.lod.layers(assets.geometry_texture.layers, pixels)
 }
 
+/// The light's view of the furry mesh (placed by `model`) and the map's uniforms for `config`.
+pub fn shadow_uniforms(
+    assets: &FurAssets,
+    config: &Config,
+    model: Mat4,
+) -> (pelage_core::shadow::LightView, ShadowUniforms) {
+    let s = &config.shadows;
+    let fur_length = assets.fur_length(config);
+    // A margin for a pose that leaves the rest bounds.
+    let radius = (assets.bounds.radius() + fur_length) * 1.1;
+    let light = Vec3::from_array(config.shading.light_direction);
+    let view =
+        pelage_core::shadow::LightView::fit(light, model.transform_point3(assets.bounds.center()), radius);
+    let uniforms = ShadowUniforms {
+        light_view_proj: view.view_projection.to_cols_array_2d(),
+        channel_depths: view.channel_depths(fur_length),
+        bias: s.bias * fur_length / view.depth_scale,
+        opacity: s.opacity,
+        strength: s.strength,
+        softness: s.softness,
+        enabled: u32::from(s.enabled),
+    };
+    (view, uniforms)
+}
+
 pub fn view_uniforms(camera: &Camera, model: Mat4, config: &Config) -> ViewUniforms {
     let light = Vec3::from_array(config.shading.light_direction).normalize_or(Vec3::Y);
     ViewUniforms {
@@ -126,12 +155,15 @@ impl FurRenderer {
         let base = MeshPass::new(device, &resources, target, &BASE_PASS, None);
         let shells = MeshPass::new(device, &resources, target, &SHELL_PASS, Some(shading));
         let strand_lines = StrandLinesPass::new(device, &resources, target);
+        let shadow = ShadowPass::new(device, &resources);
         let layers_drawn = resources.layer_count.into();
         FurRenderer {
             resources,
             base,
             shells,
             strand_lines,
+            shadow,
+            shadow_layers: 0.into(),
             deform: None,
             posed: Default::default(),
             layers_drawn,
@@ -160,12 +192,34 @@ impl FurRenderer {
         let drawn = pelage_core::lod::drawn(lod_layers);
         self.layers_drawn.store(drawn, std::sync::atomic::Ordering::Relaxed);
         queue.write_buffer(&self.resources.fur_buffer, 0, bytemuck::bytes_of(&fur));
-        queue.write_buffer(
-            &self.resources.view_buffer,
-            0,
-            bytemuck::bytes_of(&view_uniforms(camera, model, config)),
-        );
+        let view = view_uniforms(camera, model, config);
+        queue.write_buffer(&self.resources.view_buffer, 0, bytemuck::bytes_of(&view));
+        self.update_light(queue, assets, config, (fur, view), model);
         drawn
+    }
+
+    /// The light's uniforms for the shadow pass: its view, its fur (spaced over
+    /// `shadows.layers` layers) and the map's; or no shadow pass at all.
+    fn update_light(
+        &self,
+        queue: &wgpu::Queue,
+        assets: &FurAssets,
+        config: &Config,
+        (fur, view): (FurUniforms, ViewUniforms),
+        model: Mat4,
+    ) {
+        let (light, shadow) = shadow_uniforms(assets, config, model);
+        queue.write_buffer(&self.resources.shadow.uniforms, 0, bytemuck::bytes_of(&shadow));
+        let layers = config.shadows.layers.clamp(1, fur.layer_count);
+        self.shadow_layers
+            .store(if config.shadows.enabled { layers } else { 0 }, std::sync::atomic::Ordering::Relaxed);
+        if !config.shadows.enabled {
+            return;
+        }
+        let light_fur = FurUniforms { lod_layers: layers as f32, ..fur };
+        let light_view = ViewUniforms { view_proj: light.view_projection.to_cols_array_2d(), ..view };
+        queue.write_buffer(&self.resources.light_fur_buffer, 0, bytemuck::bytes_of(&light_fur));
+        queue.write_buffer(&self.resources.light_view_buffer, 0, bytemuck::bytes_of(&light_view));
     }
 
     /// Re-uploads the part of the wetness mask that changed since the last upload (if any).
@@ -285,6 +339,10 @@ impl FurRenderer {
         {
             deform.encode(encoder);
         }
+        let shadow_layers = self.shadow_layers.load(std::sync::atomic::Ordering::Relaxed);
+        if shadow_layers > 0 {
+            self.shadow.encode(encoder, &self.resources, shadow_layers);
+        }
         let [r, g, b] = config.shading.background.map(srgb_to_linear);
         let mut pass = encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
             label: Some("pelage fur"),
@@ -311,7 +369,7 @@ impl FurRenderer {
         });
         self.base.draw(&mut pass, &self.resources);
         let layers = self.layers_drawn.load(std::sync::atomic::Ordering::Relaxed);
-        self.shells.draw_instances(&mut pass, &self.resources, layers);
+        self.shells.draw_range(&mut pass, &self.resources, &self.resources.main_groups(), 0..layers);
         if config.output.show_strands {
             self.strand_lines.draw(&mut pass, &self.resources);
         }

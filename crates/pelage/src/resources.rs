@@ -4,6 +4,7 @@ use pelage_core::{FurAssets, Mesh};
 use wgpu::util::DeviceExt;
 
 use crate::groom_upload::{write_whole, GroomTextures};
+use crate::shadow_maps::ShadowMaps;
 use crate::uniforms::*;
 
 pub struct FurResources {
@@ -23,6 +24,12 @@ pub struct FurResources {
     pub groom: GroomTextures,
     pub bind_group_layout: wgpu::BindGroupLayout,
     pub bind_group: wgpu::BindGroup,
+    /// The light's view and fur uniforms, and group 0 with them: the shadow pass draws the fur
+    /// from the light with the main vertex stages.
+    pub light_view_buffer: wgpu::Buffer,
+    pub light_fur_buffer: wgpu::Buffer,
+    pub light_bind_group: wgpu::BindGroup,
+    pub shadow: ShadowMaps,
     pub layer_count: u32,
 }
 
@@ -143,6 +150,13 @@ impl FurResources {
             buffer("pelage view", bytemuck::bytes_of(&ViewUniforms::default()), U::UNIFORM | U::COPY_DST);
         let fur_buffer =
             buffer("pelage fur", bytemuck::bytes_of(&FurUniforms::default()), U::UNIFORM | U::COPY_DST);
+        let light_view_buffer = buffer(
+            "pelage light view",
+            bytemuck::bytes_of(&ViewUniforms::default()),
+            U::UNIFORM | U::COPY_DST,
+        );
+        let light_fur_buffer =
+            buffer("pelage light fur", bytemuck::bytes_of(&FurUniforms::default()), U::UNIFORM | U::COPY_DST);
 
         let geo = &assets.geometry_texture;
         // R: coverage, G: the strands' ranks (what a density map thins by).
@@ -185,11 +199,14 @@ impl FurResources {
 
         let bind_group_layout = bind_group_layout(device);
         let groom = GroomTextures::new(device, queue, &assets.groom, mesh);
-        let bind_group = create_bind_group(
+        let textures = [&color_texture, &geometry, &wetness_mask, &groom.fragment, &groom.tip];
+        let bind_group =
+            create_bind_group(device, &bind_group_layout, &[&view_buffer, &fur_buffer], textures, &sampler);
+        let light_bind_group = create_bind_group(
             device,
             &bind_group_layout,
-            &[&view_buffer, &fur_buffer],
-            [&color_texture, &geometry, &wetness_mask, &groom.fragment, &groom.tip],
+            &[&light_view_buffer, &light_fur_buffer],
+            textures,
             &sampler,
         );
         FurResources {
@@ -208,6 +225,10 @@ impl FurResources {
             groom,
             bind_group_layout,
             bind_group,
+            light_view_buffer,
+            light_fur_buffer,
+            light_bind_group,
+            shadow: ShadowMaps::new(device, assets.shadow_resolution),
             layer_count: geo.layers,
         }
     }
@@ -222,18 +243,22 @@ impl FurResources {
         changed: pelage_core::groom::Changed,
     ) {
         if self.groom.write(device, queue, (&assets.groom, &assets.mesh), changed) {
-            self.bind_group = create_bind_group(
+            let textures = [
+                &self.color_texture,
+                &self.geometry,
+                &self.wetness_mask,
+                &self.groom.fragment,
+                &self.groom.tip,
+            ];
+            let (layout, sampler) = (&self.bind_group_layout, &self.sampler);
+            self.bind_group =
+                create_bind_group(device, layout, &[&self.view_buffer, &self.fur_buffer], textures, sampler);
+            self.light_bind_group = create_bind_group(
                 device,
-                &self.bind_group_layout,
-                &[&self.view_buffer, &self.fur_buffer],
-                [
-                    &self.color_texture,
-                    &self.geometry,
-                    &self.wetness_mask,
-                    &self.groom.fragment,
-                    &self.groom.tip,
-                ],
-                &self.sampler,
+                layout,
+                &[&self.light_view_buffer, &self.light_fur_buffer],
+                textures,
+                sampler,
             );
         }
     }
@@ -263,9 +288,13 @@ impl FurResources {
         queue.write_buffer(&self.vertex_buffer, 0, bytemuck::cast_slice(&vertices));
     }
 
-    /// Binds the group and the mesh buffers that every pass draws with.
-    pub fn bind<'a>(&'a self, pass: &mut wgpu::RenderPass<'a>) {
-        pass.set_bind_group(0, &self.bind_group, &[]);
+    /// The main view's bind groups: the fur's, then the light's maps to read.
+    pub fn main_groups(&self) -> [&wgpu::BindGroup; 2] {
+        [&self.bind_group, &self.shadow.sample_group]
+    }
+
+    /// Binds the mesh buffers that every pass draws with.
+    pub fn bind_buffers<'a>(&'a self, pass: &mut wgpu::RenderPass<'a>) {
         pass.set_vertex_buffer(0, self.vertex_buffer.slice(..));
         pass.set_vertex_buffer(1, self.strand_buffer.slice(..));
         pass.set_vertex_buffer(2, self.groom.vertex_buffer.slice(..));

@@ -14,6 +14,7 @@ pub const GROOM_LENGTH_TOLERANCE: f32 = 1e-3;
 /// Share of the skin colour that does not depend on the light.
 pub const SKIN_AMBIENT: f32 = 0.35;
 pub use pelage_core::shading::{WET_DARKENING, WET_SHINE};
+pub use pelage_core::shadow::MIN_TRANSMISSION;
 pub use pelage_core::wetness::CLUMP_IDENTITY;
 
 /// The shell pass' `SHADING_MODE` override: the full method, plain shells, or the fill/blend floor.
@@ -49,6 +50,14 @@ pub const BINDING_WETNESS_MASK: u32 = 5;
 pub const BINDING_GROOM_TEXTURE: u32 = 6;
 pub const BINDING_TIP_TEXTURE: u32 = 7;
 
+/// Bind group 1 slots: the light's deep opacity map as the main passes read it
+/// (`shadow_sample.wgsl`); the opacity pass binds the first two only.
+pub const SHADOW_BINDING_UNIFORMS: u32 = 0;
+pub const SHADOW_BINDING_DEPTH: u32 = 1;
+pub const SHADOW_BINDING_OPACITY: u32 = 2;
+pub const SHADOW_BINDING_SAMPLER: u32 = 3;
+pub const SHADOW_BINDING_SKIN_DEPTH: u32 = 4;
+
 /// WGSL declarations of the constants above, prepended to every shader.
 pub fn wgsl_constants() -> String {
     format!(
@@ -77,7 +86,13 @@ pub fn wgsl_constants() -> String {
          const BINDING_SAMPLER: u32 = {BINDING_SAMPLER}u;\n\
          const BINDING_WETNESS_MASK: u32 = {BINDING_WETNESS_MASK}u;\n\
          const BINDING_GROOM_TEXTURE: u32 = {BINDING_GROOM_TEXTURE}u;\n\
-         const BINDING_TIP_TEXTURE: u32 = {BINDING_TIP_TEXTURE}u;\n",
+         const BINDING_TIP_TEXTURE: u32 = {BINDING_TIP_TEXTURE}u;\n\
+         const SHADOW_BINDING_UNIFORMS: u32 = {SHADOW_BINDING_UNIFORMS}u;\n\
+         const SHADOW_BINDING_DEPTH: u32 = {SHADOW_BINDING_DEPTH}u;\n\
+         const SHADOW_BINDING_OPACITY: u32 = {SHADOW_BINDING_OPACITY}u;\n\
+         const SHADOW_BINDING_SAMPLER: u32 = {SHADOW_BINDING_SAMPLER}u;\n\
+         const SHADOW_BINDING_SKIN_DEPTH: u32 = {SHADOW_BINDING_SKIN_DEPTH}u;\n\
+         const MIN_TRANSMISSION: f32 = {MIN_TRANSMISSION:?};\n",
         ShellShading::Full as u32,
         ShellShading::Plain as u32,
         ShellShading::Floor as u32
@@ -170,6 +185,26 @@ gpu_struct! {
         lod_layers: f32,
         /// How much the shells fade where they are seen edge-on (0 = not at all; fins draw there).
         edge_fade: f32,
+    }
+}
+
+gpu_struct! {
+    /// The light's deep opacity map (`pelage_core::shadow`), once per frame.
+    ShadowUniforms {
+        /// World → the light's clip space (orthographic, depth 0 to 1).
+        light_view_proj: [[f32; 4]; 4],
+        /// Upper depths behind z0 of the first three channels, light depth units.
+        channel_depths: [f32; 3],
+        /// Fur in front of a receiver by less than this is skipped, light depth units.
+        bias: f32,
+        /// κ.
+        opacity: f32,
+        /// 0 no shadow, 1 black.
+        strength: f32,
+        /// Filter radius, texels.
+        softness: f32,
+        /// 0 = lit everywhere (the maps are not read).
+        enabled: u32,
     }
 }
 

@@ -331,6 +331,7 @@ impl ViewerScene {
             || a.fur.color_texture != b.fur.color_texture
             || a.fur.mipmaps != b.fur.mipmaps
             || a.wetness.mask_size != b.wetness.mask_size
+            || a.shadows.resolution != b.shadows.resolution
             || a.wetness.round_clumps != b.wetness.round_clumps
             || a.torus != b.torus
             || a.unwrap != b.unwrap

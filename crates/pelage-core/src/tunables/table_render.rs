@@ -16,4 +16,35 @@ pub static RENDER: &[T] = &[
         .range_viewed(0.05, 64.0, 0.25, 8.0)
         .doc("Projected fur length per layer drawn: 1 puts the shells a pixel apart at the silhouette")
         .flag("pixels-per-layer"),
+    T::new("shadows.enabled", |c| Slot::Switch(&mut c.shadows.enabled))
+        .doc("Self-shadowing: fur shadows itself and the skin through a deep opacity map (on or off)")
+        .flag("shadows"),
+    T::new("shadows.strength", |c| Slot::Float(&mut c.shadows.strength))
+        .range(0.0, 1.0)
+        .doc("How dark full shadow is: 0 none, 1 black")
+        .flag("shadow-strength"),
+    T::new("shadows.opacity", |c| Slot::Float(&mut c.shadows.opacity))
+        .symbol("κ")
+        .range_viewed(0.0, 16.0, 0.0, 2.0)
+        .doc("Optical depth per unit of the fur's −ln(1 − α): 1 physical, less lets more light through")
+        .flag("shadow-opacity"),
+    T::new("shadows.resolution", |c| Slot::Count(&mut c.shadows.resolution))
+        .unit(Unit::Texels)
+        .range_viewed(16.0, 4096.0, 64.0, 2048.0)
+        .doc("Edge of the opacity map seen from the light")
+        .flag("shadow-resolution"),
+    T::new("shadows.layers", |c| Slot::Count(&mut c.shadows.layers))
+        .range_viewed(1.0, MAX_LAYERS as f64, 1.0, 32.0)
+        .doc("Fur layers drawn into the opacity map (each stands for N/layers of the shells)")
+        .flag("shadow-layers"),
+    T::new("shadows.bias", |c| Slot::Float(&mut c.shadows.bias))
+        .unit(Unit::FurLength)
+        .range(0.0, 4.0)
+        .doc("Depth of fur in front of a fragment that does not shadow it: no self-shadow acne")
+        .flag("shadow-bias"),
+    T::new("shadows.softness", |c| Slot::Float(&mut c.shadows.softness))
+        .unit(Unit::Texels)
+        .range_viewed(0.0, 16.0, 0.0, 6.0)
+        .doc("Radius of the opacity map's filter: soft shadow edges")
+        .flag("shadow-softness"),
 ];

@@ -2,11 +2,13 @@
 
 mod base;
 mod deform;
+mod shadow;
 mod shells;
 mod strands;
 
 pub use base::BASE_PASS;
 pub use deform::{DeformPass, DEFORM_WGSL};
+pub use shadow::{ShadowPass, SHADOW_WGSL};
 pub use shells::SHELL_PASS;
 pub use strands::{StrandLinesPass, STRANDS_SHOWN, STRAND_LINES_PASS};
 
@@ -16,12 +18,23 @@ use crate::uniforms::{
 };
 
 /// Every pass' own WGSL, by name (the shader-interface test parses each).
-pub const PASS_SHADERS: [(&str, &str); 3] =
-    [("base", BASE_PASS.wgsl), ("shells", SHELL_PASS.wgsl), ("strands", STRAND_LINES_PASS.wgsl)];
+pub const PASS_SHADERS: [(&str, &str); 4] = [
+    ("base", BASE_PASS.wgsl),
+    ("shells", SHELL_PASS.wgsl),
+    ("strands", STRAND_LINES_PASS.wgsl),
+    ("shadow", SHADOW_WGSL),
+];
 
-/// A pass' full shader: the constants from `uniforms`, `common.wgsl`, then the pass itself.
+/// A pass' full shader: the constants from `uniforms`, `common.wgsl` and `shadow_sample.wgsl`
+/// (how a fragment reads the light's opacity map), then the pass itself.
 pub fn shader_source(pass_wgsl: &str) -> String {
-    format!("{}\n{}\n{}", wgsl_constants(), include_str!("common.wgsl"), pass_wgsl)
+    format!(
+        "{}\n{}\n{}\n{}",
+        wgsl_constants(),
+        include_str!("common.wgsl"),
+        include_str!("shadow_sample.wgsl"),
+        pass_wgsl
+    )
 }
 
 /// What a pipeline needs to know about the target it draws into.
@@ -29,6 +42,21 @@ pub fn shader_source(pass_wgsl: &str) -> String {
 pub struct TargetDesc {
     pub format: wgpu::TextureFormat,
     pub sample_count: u32,
+}
+
+/// The attachments a pipeline draws into: a colour target (none for a depth-only pass), a depth
+/// buffer of `DEPTH_FORMAT` or none, and the samples per pixel.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct Attachments {
+    pub color: Option<wgpu::TextureFormat>,
+    pub depth: bool,
+    pub sample_count: u32,
+}
+
+impl From<TargetDesc> for Attachments {
+    fn from(target: TargetDesc) -> Attachments {
+        Attachments { color: Some(target.format), depth: true, sample_count: target.sample_count }
+    }
 }
 
 /// How many instances a pass draws of the mesh.
@@ -66,36 +94,55 @@ impl MeshPass {
         desc: &PipelineDesc,
         shading: Option<ShellShading>,
     ) -> MeshPass {
+        let groups = [&resources.bind_group_layout, &resources.shadow.sample_layout];
+        MeshPass::with_groups(device, &groups, target.into(), desc, shading)
+    }
+
+    /// A pass over the mesh drawing into `attachments` with these bind group layouts (the light's
+    /// passes bind other maps at group 1, or none).
+    pub fn with_groups(
+        device: &wgpu::Device,
+        groups: &[&wgpu::BindGroupLayout],
+        attachments: Attachments,
+        desc: &PipelineDesc,
+        shading: Option<ShellShading>,
+    ) -> MeshPass {
         let buffers = [Some(mesh_vertex_layout()), Some(strand_vertex_layout()), Some(groom_vertex_layout())];
-        let pipeline = create_pipeline(device, &resources.bind_group_layout, target, desc, &buffers, shading);
+        let pipeline = create_pipeline(device, groups, attachments, desc, &buffers, shading);
         MeshPass { pipeline, instances: desc.instances }
     }
 
+    /// Draws every instance (one, or every layer) with the main view's bind groups.
     pub fn draw<'a>(&'a self, pass: &mut wgpu::RenderPass<'a>, resources: &'a FurResources) {
         let instances = match self.instances {
             Instances::One => 1,
             Instances::PerLayer => resources.layer_count,
         };
-        self.draw_instances(pass, resources, instances);
+        self.draw_range(pass, resources, &resources.main_groups(), 0..instances);
     }
 
-    /// Draws `instances` of the mesh (the shells: the layers the LOD keeps).
-    pub fn draw_instances<'a>(
+    /// Draws these instances of the mesh (the shells: the layers the LOD keeps) with these bind
+    /// groups, group 0 first (the light's passes bind the light's).
+    pub fn draw_range<'a>(
         &'a self,
         pass: &mut wgpu::RenderPass<'a>,
         resources: &'a FurResources,
-        instances: u32,
+        groups: &[&'a wgpu::BindGroup],
+        instances: std::ops::Range<u32>,
     ) {
         pass.set_pipeline(&self.pipeline);
-        resources.bind(pass);
-        pass.draw_indexed(0..resources.index_count, 0, 0..instances);
+        for (i, group) in groups.iter().enumerate() {
+            pass.set_bind_group(i as u32, *group, &[]);
+        }
+        resources.bind_buffers(pass);
+        pass.draw_indexed(0..resources.index_count, 0, instances);
     }
 }
 
 fn create_pipeline(
     device: &wgpu::Device,
-    layout: &wgpu::BindGroupLayout,
-    target: TargetDesc,
+    groups: &[&wgpu::BindGroupLayout],
+    target: Attachments,
     desc: &PipelineDesc,
     buffers: &[Option<wgpu::VertexBufferLayout>],
     shading: Option<ShellShading>,
@@ -107,9 +154,13 @@ fn create_pipeline(
         label: Some(desc.label),
         source: wgpu::ShaderSource::Wgsl(shader_source(desc.wgsl).into()),
     });
+    // A depth-only pass has no fragment stage.
+    let color_targets = target.color.map(|format| {
+        [Some(wgpu::ColorTargetState { format, blend: desc.blend, write_mask: wgpu::ColorWrites::ALL })]
+    });
     let pipeline_layout = device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
         label: Some(desc.label),
-        bind_group_layouts: &[Some(layout)],
+        bind_group_layouts: &groups.iter().map(|&g| Some(g)).collect::<Vec<_>>(),
         immediate_size: 0,
     });
     device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
@@ -126,7 +177,7 @@ fn create_pipeline(
             cull_mode: desc.cull_mode,
             ..Default::default()
         },
-        depth_stencil: Some(wgpu::DepthStencilState {
+        depth_stencil: target.depth.then_some(wgpu::DepthStencilState {
             format: crate::DEPTH_FORMAT,
             depth_write_enabled: Some(desc.depth_write),
             depth_compare: Some(wgpu::CompareFunction::LessEqual),
@@ -134,15 +185,11 @@ fn create_pipeline(
             bias: Default::default(),
         }),
         multisample: wgpu::MultisampleState { count: target.sample_count, ..Default::default() },
-        fragment: Some(wgpu::FragmentState {
+        fragment: color_targets.as_ref().map(|targets| wgpu::FragmentState {
             module: &module,
             entry_point: Some(desc.entry.1),
             compilation_options: options(),
-            targets: &[Some(wgpu::ColorTargetState {
-                format: target.format,
-                blend: desc.blend,
-                write_mask: wgpu::ColorWrites::ALL,
-            })],
+            targets,
         }),
         multiview_mask: None,
         cache: None,

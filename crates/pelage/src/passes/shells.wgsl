@@ -89,12 +89,21 @@ fn strand_alpha(uv_geo: vec2<f32>, layer: u32, density: f32, footprint_x: vec2<f
     return select(strand.r, 0.0, strand.g >= density);
 }
 
-@fragment
-fn fs_shell(in: ShellVarying) -> @location(0) vec4<f32> {
+// What one fragment of a layer covers: its alpha (Algorithm 2, steps 1–4), where its colour is
+// looked up, the mask's wetness there, and whether it is drawn at all. The main view and the
+// light's opacity pass both read the fur through it.
+struct Coverage {
+    alpha: f32,
+    uv_color: vec2<f32>,
+    wetness: f32,
+    visible: bool,
+}
+
+fn shell_coverage(in: ShellVarying) -> Coverage {
     let h = in.height;
     // With mipmaps on, the tile's screen-space footprint (taken while control flow is still
-    // uniform) picks the geometry texture's level so distant fur fades instead of shimmering; off,
-    // level 0 keeps every strand crisp. The level follows
+    // uniform: call this first) picks the geometry texture's level so distant fur fades instead
+    // of shimmering; off, level 0 keeps every strand crisp. The level follows
     // the footprint's shorter axis: shells seen edge-on at the silhouette would otherwise blur
     // into bands (anisotropic filtering does this properly, but costs 100× on a CPU rasterizer).
     let fx = dpdx(in.uv * fur.tiling);
@@ -105,7 +114,7 @@ fn fs_shell(in: ShellVarying) -> @location(0) vec4<f32> {
     let footprint_y = fy * (scale / max(length(fy), 1e-12));
     let groom = groomed(in);
     if groom.bald {
-        discard;
+        return Coverage(0.0, in.uv, 0.0, false);
     }
     var clump = Clump(vec2<f32>(0.0), true, 0.0);
     if SHADING_MODE == SHADING_FULL {
@@ -128,21 +137,26 @@ fn fs_shell(in: ShellVarying) -> @location(0) vec4<f32> {
         );
     }
     alpha = layer_alpha(alpha, ShellLayer(h, groom.layer, in.fade, in.exponent));
-    if SHADING_MODE == SHADING_FLOOR {
-        if alpha < ALPHA_DISCARD {
-            discard;
-        }
-        return vec4<f32>(0.5, 0.4, 0.3, alpha);
-    }
-    var k_color = textureSampleLevel(color_texture, repeat_sampler, uv_color, 0.0).rgb;
-    if fur.tip_blend > 0.0 {
-        let tip = textureSampleLevel(tip_texture, repeat_sampler, uv_color, 0.0).rgb;
-        k_color = mix(k_color, tip, fur.tip_blend * h);
-    }
-    if !clump.keep || alpha < ALPHA_DISCARD {
+    return Coverage(alpha, uv_color, clump.wetness, clump.keep && alpha >= ALPHA_DISCARD);
+}
+
+@fragment
+fn fs_shell(in: ShellVarying) -> @location(0) vec4<f32> {
+    let h = in.height;
+    let cover = shell_coverage(in);
+    if !cover.visible {
         discard;
     }
-    let wet = wet_look(max(fur.wetness, clump.wetness));
+    if SHADING_MODE == SHADING_FLOOR {
+        return vec4<f32>(0.5, 0.4, 0.3, cover.alpha);
+    }
+    var k_color = textureSampleLevel(color_texture, repeat_sampler, cover.uv_color, 0.0).rgb;
+    if fur.tip_blend > 0.0 {
+        let tip = textureSampleLevel(tip_texture, repeat_sampler, cover.uv_color, 0.0).rgb;
+        k_color = mix(k_color, tip, fur.tip_blend * h);
+    }
+    let wet = wet_look(max(fur.wetness, cover.wetness));
     let e = normalize(in.world - view.eye_position);
-    return vec4<f32>(kajiya_kay(normalize(in.tangent), k_color * wet.x, e, h, wet.y), alpha);
+    let lit = light_transmission(in.world);
+    return vec4<f32>(kajiya_kay(normalize(in.tangent), k_color * wet.x, e, h, wet.y) * lit, cover.alpha);
 }

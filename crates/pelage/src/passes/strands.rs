@@ -38,8 +38,8 @@ impl StrandLinesPass {
         };
         let pipeline = create_pipeline(
             device,
-            &resources.bind_group_layout,
-            target,
+            &[&resources.bind_group_layout],
+            target.into(),
             &STRAND_LINES_PASS,
             &[Some(layout)],
             None,

@@ -1,0 +1,188 @@
+//! Self-shadowing (issue 14) in pictures: a rim light darkens the fur facing the camera, a ridge of
+//! long fur casts its shadow away from a low light, and a sheet lit at a slant shows no acne.
+
+mod common;
+
+use std::path::{Path, PathBuf};
+
+use common::*;
+use pelage::core::groom::{MapKind, StyleMap};
+use pelage::{Config, FurAssets, RenderedImage};
+
+fn square_path() -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR")).join("../../presets/figures/square.obj")
+}
+
+/// The furry square from above (u = x), still fur, lit from `light`.
+fn sheet(light: [f32; 3]) -> Config {
+    let mut config = Config::default();
+    (config.output.width, config.output.height) = (160, 160);
+    config.fur.length = 0.2;
+    config.fur.tiling = 3.0;
+    config.fur.layers = 16;
+    config.dynamics.enabled = false;
+    config.shading.specular_strength = 0.0;
+    config.shading.background = [0.0; 3];
+    config.shading.light_direction = light;
+    config.camera.pitch = 89.0;
+    config.camera.yaw = 0.0;
+    config.camera.distance = Some(3.4);
+    config.fur.color_texture = Some(plain_coat());
+    config
+}
+
+/// A one-colour coat (the procedural one's patches would hide the shading).
+fn plain_coat() -> PathBuf {
+    let path = std::env::temp_dir().join(format!("pelage-shadow-coat-{}.png", std::process::id()));
+    if !path.exists() {
+        let rgba: Vec<u8> = (0..16 * 16).flat_map(|_| [196, 160, 112, 255]).collect();
+        pelage::core::output::write_png(&path, 16, 16, &rgba).unwrap();
+    }
+    path
+}
+
+fn render_square(config: &Config, name: &str) -> RenderedImage {
+    let ctx = gpu().expect("checked by the caller");
+    let assets = FurAssets::prepare(pelage::Mesh::load(&square_path()).unwrap(), config).unwrap();
+    let image = pelage::render_image(ctx, &assets, config).unwrap();
+    let folder = std::env::temp_dir().join("pelage-shadow-images");
+    std::fs::create_dir_all(&folder).unwrap();
+    pelage::core::output::write_png(
+        &folder.join(format!("{name}.png")),
+        image.width,
+        image.height,
+        &image.rgba,
+    )
+    .unwrap();
+    image
+}
+
+/// Mean brightness of each column (x) over the middle rows.
+fn column_means(image: &RenderedImage) -> Vec<f64> {
+    let (w, h) = (image.width as usize, image.height as usize);
+    (0..w)
+        .map(|x| {
+            let rows = h / 4..3 * h / 4;
+            let n = rows.len() as f64;
+            rows.map(|y| image.rgba[(y * w + x) * 4..][..3].iter().map(|&c| c as f64).sum::<f64>() / 3.0)
+                .sum::<f64>()
+                / n
+        })
+        .collect()
+}
+
+fn band(means: &[f64], range: std::ops::Range<f32>) -> f64 {
+    let n = means.len() as f32;
+    let (a, b) = ((range.start * n) as usize, (range.end * n) as usize);
+    means[a..b].iter().sum::<f64>() / (b - a) as f64
+}
+
+/// Per column and per row (of the middle half), the mean of `shadowed` ÷ `lit`: the shadow's
+/// own factor, without the fur's detail.
+fn shadow_profiles(shadowed: &RenderedImage, lit: &RenderedImage) -> (Vec<f64>, Vec<f64>) {
+    let (w, h) = (shadowed.width as usize, shadowed.height as usize);
+    let grey = |image: &RenderedImage, x: usize, y: usize| {
+        image.rgba[(y * w + x) * 4..][..3].iter().map(|&c| c as f64).sum::<f64>() / 3.0
+    };
+    let ratio = |x, y| grey(shadowed, x, y) / grey(lit, x, y).max(1.0);
+    let (xs, ys) = (w / 4..3 * w / 4, h / 4..3 * h / 4);
+    let columns =
+        xs.clone().map(|x| ys.clone().map(|y| ratio(x, y)).sum::<f64>() / ys.len() as f64).collect();
+    let rows = ys.clone().map(|y| xs.clone().map(|x| ratio(x, y)).sum::<f64>() / xs.len() as f64).collect();
+    (columns, rows)
+}
+
+fn std_dev(values: &[f64]) -> f64 {
+    let mean = values.iter().sum::<f64>() / values.len() as f64;
+    (values.iter().map(|v| (v - mean).powi(2)).sum::<f64>() / values.len() as f64).sqrt()
+}
+
+/// A length map over u: long fur (1) in a ridge u ∈ [0.45, 0.55], short (0.3) elsewhere.
+fn ridge(test: &str) -> PathBuf {
+    let mut map = StyleMap::neutral(MapKind::Length, 64, 4);
+    for y in 0..4 {
+        for x in 0..64 {
+            let u = (x as f32 + 0.5) / 64.0;
+            map.texel_mut(x, y)[0] = if (0.45..0.55).contains(&u) { 1.0 } else { 0.3 };
+        }
+    }
+    let folder = std::env::temp_dir().join(format!("pelage-shadow-{test}-{}", std::process::id()));
+    std::fs::create_dir_all(&folder).unwrap();
+    let path = folder.join("length.png");
+    map.save(MapKind::Length, &path).unwrap();
+    path
+}
+
+#[test]
+fn a_rim_light_darkens_the_fur_facing_the_camera() {
+    let Some(ctx) = gpu() else { return };
+    let mut config = scene_config("torus_default");
+    config.shading.specular_strength = 0.0;
+    let back = config.camera.back();
+    let mut brightness = |light: pelage::glam::Vec3, shadows: bool| {
+        config.shading.light_direction = light.to_array();
+        config.shadows.enabled = shadows;
+        mean_brightness(&render(ctx, &config))
+    };
+    let rim = -back + pelage::glam::Vec3::Y * 0.3;
+    let (front, behind) = (brightness(back, true), brightness(rim, true));
+    let (front_off, behind_off) = (brightness(back, false), brightness(rim, false));
+    // Kajiya-Kay's sin(T, L) is the same for a light in front and behind: unshadowed, the two
+    // pictures are as bright (measured 48.5 and 47.5). Shadowed, the light must pass through the
+    // torus to reach the fur the camera sees (measured 45.6 and 32.3).
+    assert!(
+        (front_off - behind_off).abs() < 0.05 * front_off,
+        "unshadowed: {front_off:.2} vs {behind_off:.2}"
+    );
+    assert!(behind < 0.8 * front, "rim light {behind:.2} vs front light {front:.2}");
+}
+
+#[test]
+fn a_ridge_casts_its_shadow_away_from_a_low_light() {
+    if gpu().is_none() {
+        return;
+    }
+    let length = ridge("ridge");
+    // The ridge is 0.8 R taller than the fur around it; a light 19° above the sheet throws its
+    // shadow about 0.3 of the square's width. Each side's shading as a share of the unshadowed.
+    let sides = |toward_x: f32| {
+        let mut config = sheet([toward_x, 0.35, 0.0]);
+        config.groom.length = Some(length.clone());
+        let on = column_means(&render_square(&config, &format!("ridge_{toward_x}")));
+        config.shadows.enabled = false;
+        let off = column_means(&render_square(&config, "ridge_off"));
+        let share = |r: std::ops::Range<f32>| band(&on, r.clone()) / band(&off, r);
+        (share(0.3..0.43), share(0.57..0.7))
+    };
+    // Light towards +x: the shadow falls on −x, the left (measured 0.82 against 0.87).
+    let (left, right) = sides(1.0);
+    assert!(left < right - 0.03, "light from the right: left {left:.3}, right {right:.3}");
+    let (left, right) = sides(-1.0);
+    assert!(right < left - 0.03, "light from the left: left {left:.3}, right {right:.3}");
+}
+
+#[test]
+fn a_sheet_lit_at_a_slant_shows_no_acne() {
+    if gpu().is_none() {
+        return;
+    }
+    let lit_at_45 = sheet([1.0, 1.0, 0.0]);
+    let lit = render_square(&lit_at_45, "acne_shadowed");
+    let mut off = lit_at_45.clone();
+    off.shadows.enabled = false;
+    let unshadowed = render_square(&off, "acne_off");
+    // Acne is the shadow factor flipping between texels of the map: bands across rows or columns.
+    // Measured, the factor's row and column means vary by 0.0063 and 0.0065 (σ) at the defaults,
+    // by 0.0121 and 0.0255 with no bias, no filter and a 64-texel map — the blotches of acne one
+    // sees. The bound sits between.
+    let banding = |image: &RenderedImage| {
+        let (columns, rows) = shadow_profiles(image, &unshadowed);
+        std_dev(&columns).max(std_dev(&rows))
+    };
+    let clean = banding(&lit);
+    assert!(clean < 0.012, "the default shadow bands the sheet: σ {clean:.4}");
+    let mut hard = lit_at_45.clone();
+    (hard.shadows.bias, hard.shadows.softness, hard.shadows.resolution) = (0.0, 0.0, 64);
+    let acne = banding(&render_square(&hard, "acne_hard"));
+    assert!(acne > 0.012, "the measure must see acne where there is some: σ {acne:.4}");
+}
