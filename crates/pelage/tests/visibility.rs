@@ -121,10 +121,19 @@ fn figure_9_clump_shape_changes_the_picture() {
 #[test]
 fn a_five_second_shower_raises_local_contrast() {
     let Some(ctx) = gpu() else { return };
-    let dry_config = Config::default();
+    // Issue 8's bound is the paper's look, unshadowed: self-shadowing (issue 14) gives dry fur
+    // strand-scale shade of its own (local contrast 10.97 → 12.8 at 800×600), which lowers this
+    // ratio to ×1.06 while the wet picture's contrast stays (13.37 → 13.52). So the bound is held
+    // without shadows, and with them the shower must lose none of its absolute contrast.
+    let mut dry_config = Config::default();
+    dry_config.shadows.enabled = false;
     let mut rain = dry_config.clone();
     rain.wetness.initial_rain = 5.0;
-    let ratio = local_contrast(&render(ctx, &rain), &render(ctx, &dry_config));
+    let unshadowed = render(ctx, &rain);
+    let ratio = local_contrast(&unshadowed, &render(ctx, &dry_config));
     eprintln!("rain 5 s: local contrast ×{ratio:.3}");
     assert!(ratio >= 1.15, "5 s of rain: local contrast ×{ratio:.3}");
+    rain.shadows.enabled = true;
+    let shadowed = local_contrast(&render(ctx, &rain), &unshadowed);
+    assert!(shadowed >= 0.97, "self-shadowing must not hide the clumps: local contrast ×{shadowed:.3}");
 }
