@@ -27,6 +27,9 @@ pub struct FurAssets {
     pub bounds: Bounds,
     /// Edge of the deep opacity map (`shadows.resolution`).
     pub shadow_resolution: u32,
+    /// Every mesh edge once (`fins::fin_edges`) and the strands seen from the side.
+    pub fin_edges: Vec<[u32; 2]>,
+    pub fin_texture: crate::fins::FinTexture,
 }
 
 impl FurAssets {
@@ -44,6 +47,8 @@ impl FurAssets {
         let bounds = mesh.bounds();
         let groom = Groom::load(&config.groom)?;
         let shadow_resolution = config.shadows.resolution;
+        let fin_edges = crate::fins::fin_edges(&mesh);
+        let fin_texture = crate::fins::fin_texture(&config.fur.texture);
         Ok(FurAssets {
             mesh,
             geometry_texture,
@@ -54,6 +59,8 @@ impl FurAssets {
             charts,
             bounds,
             shadow_resolution,
+            fin_edges,
+            fin_texture,
         })
     }
 

@@ -40,6 +40,8 @@ pub struct Config {
     pub lod: crate::lod::LodConfig,
     /// Self-shadowing through a deep opacity map from the light.
     pub shadows: crate::shadow::ShadowConfig,
+    /// Fins at the silhouette (Lengyel 2001).
+    pub fins: crate::fins::FinConfig,
 }
 
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]

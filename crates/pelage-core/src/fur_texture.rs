@@ -42,11 +42,11 @@ impl Default for FurTextureParams {
 
 /// One strand of the tile: root position in texels, length as a fraction of L0, root radius.
 #[derive(Debug, Clone, Copy)]
-struct StrandSeed {
-    x: f32,
-    y: f32,
-    length: f32,
-    radius: f32,
+pub(crate) struct StrandSeed {
+    pub x: f32,
+    pub y: f32,
+    pub length: f32,
+    pub radius: f32,
 }
 
 /// Alpha (coverage) of every layer, layer-major: `texels[n * size * size + y * size + x]`, and
@@ -135,7 +135,8 @@ fn wrapped_delta(a: f32, b: f32, size: f32) -> f32 {
 }
 
 /// Dart throwing with a minimum spacing, on a grid of cells so each dart checks its neighbours only.
-fn scatter(params: &FurTextureParams) -> Vec<StrandSeed> {
+/// The fin texture (`fins`) sees the same strands from the side.
+pub(crate) fn scatter(params: &FurTextureParams) -> Vec<StrandSeed> {
     let size = params.size as f32;
     let spacing = params.min_spacing.max(0.0);
     let cells = ((size / spacing.max(1.0)).floor() as usize).clamp(1, 1024);
@@ -171,11 +172,16 @@ fn scatter(params: &FurTextureParams) -> Vec<StrandSeed> {
     strands
 }
 
+/// A strand's radius at height h (of L0): its taper towards the tip.
+pub(crate) fn strand_radius(s: &StrandSeed, params: &FurTextureParams, h: f32) -> f32 {
+    s.radius * (1.0 - params.taper * h / s.length)
+}
+
 /// Draws every strand still present at height h as an anti-aliased disc, wrapping at the border.
 fn draw_layer(strands: &[StrandSeed], params: &FurTextureParams, h: f32, out: &mut [u8]) {
     let size = params.size as i32;
     for s in strands.iter().filter(|s| h <= s.length) {
-        let radius = s.radius * (1.0 - params.taper * h / s.length);
+        let radius = strand_radius(s, params, h);
         if radius <= 0.0 {
             continue;
         }

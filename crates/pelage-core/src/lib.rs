@@ -9,6 +9,7 @@ pub mod config;
 mod config_toml;
 pub mod dynamics;
 pub mod files;
+pub mod fins;
 pub mod fur_texture;
 pub mod groom;
 pub mod lod;

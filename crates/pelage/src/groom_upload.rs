@@ -70,7 +70,7 @@ impl GroomTextures {
         let vertex_buffer = device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
             label: Some("pelage groom vertices"),
             contents: bytemuck::cast_slice(&groom_vertices(groom, mesh)),
-            usage: wgpu::BufferUsages::VERTEX | wgpu::BufferUsages::COPY_DST,
+            usage: wgpu::BufferUsages::VERTEX | wgpu::BufferUsages::COPY_DST | wgpu::BufferUsages::STORAGE,
         });
         GroomTextures {
             vertex_buffer,

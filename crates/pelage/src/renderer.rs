@@ -5,7 +5,9 @@ use glam::{Mat4, Vec3};
 use pelage_core::wetness::WetnessMask;
 use pelage_core::{Camera, Config, FurAssets};
 
-use crate::passes::{DeformPass, MeshPass, ShadowPass, StrandLinesPass, TargetDesc, BASE_PASS, SHELL_PASS};
+use crate::passes::{
+    DeformPass, FinPass, MeshPass, ShadowPass, StrandLinesPass, TargetDesc, BASE_PASS, SHELL_PASS,
+};
 use crate::resources::FurResources;
 use crate::uniforms::{
     clump_test_code, contraction_code, control_point_code, FurUniforms, ShadowUniforms, ShellShading,
@@ -18,6 +20,10 @@ pub struct FurRenderer {
     shells: MeshPass,
     strand_lines: StrandLinesPass,
     shadow: ShadowPass,
+    /// None where the device cannot read storage buffers in the vertex stage.
+    fins: Option<FinPass>,
+    /// Fin segments drawn this frame; 0 = fins off.
+    fin_segments: std::sync::atomic::AtomicU32,
     /// The shells the light's opacity pass draws this frame; 0 = shadows off (the pass is skipped).
     shadow_layers: std::sync::atomic::AtomicU32,
     /// Skins and morphs the mesh on the GPU when its rig plays and compute is there
@@ -72,7 +78,9 @@ pub fn fur_uniforms(assets: &FurAssets, config: &Config) -> FurUniforms {
         groom_maps: u32::from(assets.groom.has_fragment_maps()),
         tip_blend: config.groom.tip_blend,
         lod_layers: assets.geometry_texture.layers as f32,
-        ..Default::default()
+        edge_fade: if config.fins.enabled { config.fins.shell_fade } else { 0.0 },
+        fin_band: config.fins.band,
+        fin_segments: config.fins.segments.max(1),
     }
 }
 
@@ -156,6 +164,8 @@ impl FurRenderer {
         let shells = MeshPass::new(device, &resources, target, &SHELL_PASS, Some(shading));
         let strand_lines = StrandLinesPass::new(device, &resources, target);
         let shadow = ShadowPass::new(device, &resources);
+        let fins =
+            FinPass::supported(device).then(|| FinPass::new(device, queue, &resources, assets, target));
         let layers_drawn = resources.layer_count.into();
         FurRenderer {
             resources,
@@ -164,6 +174,8 @@ impl FurRenderer {
             strand_lines,
             shadow,
             shadow_layers: 0.into(),
+            fins,
+            fin_segments: 0.into(),
             deform: None,
             posed: Default::default(),
             layers_drawn,
@@ -190,6 +202,9 @@ impl FurRenderer {
         let lod_layers = lod_layers(assets, config, camera, model, viewport_height);
         let fur = FurUniforms { lod_layers, ..fur_uniforms(assets, config) };
         let drawn = pelage_core::lod::drawn(lod_layers);
+        let fins = self.fins.is_some() && config.fins.enabled;
+        self.fin_segments
+            .store(if fins { fur.fin_segments } else { 0 }, std::sync::atomic::Ordering::Relaxed);
         self.layers_drawn.store(drawn, std::sync::atomic::Ordering::Relaxed);
         queue.write_buffer(&self.resources.fur_buffer, 0, bytemuck::bytes_of(&fur));
         let view = view_uniforms(camera, model, config);
@@ -216,7 +231,8 @@ impl FurRenderer {
         if !config.shadows.enabled {
             return;
         }
-        let light_fur = FurUniforms { lod_layers: layers as f32, ..fur };
+        // The shells fade by the camera's view, not the light's.
+        let light_fur = FurUniforms { lod_layers: layers as f32, edge_fade: 0.0, ..fur };
         let light_view = ViewUniforms { view_proj: light.view_projection.to_cols_array_2d(), ..view };
         queue.write_buffer(&self.resources.light_fur_buffer, 0, bytemuck::bytes_of(&light_fur));
         queue.write_buffer(&self.resources.light_view_buffer, 0, bytemuck::bytes_of(&light_view));
@@ -370,6 +386,10 @@ impl FurRenderer {
         self.base.draw(&mut pass, &self.resources);
         let layers = self.layers_drawn.load(std::sync::atomic::Ordering::Relaxed);
         self.shells.draw_range(&mut pass, &self.resources, &self.resources.main_groups(), 0..layers);
+        let segments = self.fin_segments.load(std::sync::atomic::Ordering::Relaxed);
+        if let Some(fins) = self.fins.as_ref().filter(|_| segments > 0) {
+            fins.draw(&mut pass, &self.resources, segments);
+        }
         if config.output.show_strands {
             self.strand_lines.draw(&mut pass, &self.resources);
         }

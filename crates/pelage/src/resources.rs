@@ -144,7 +144,9 @@ impl FurResources {
             U::VERTEX | U::COPY_DST | U::COPY_SRC | U::STORAGE,
         );
         let strands = vec![StrandVertex::default(); mesh.positions.len()];
-        let strand_buffer = buffer("pelage strands", bytemuck::cast_slice(&strands), U::VERTEX | U::COPY_DST);
+        // Storage too: the fins read the strands and the groom from their vertex stage.
+        let strand_buffer =
+            buffer("pelage strands", bytemuck::cast_slice(&strands), U::VERTEX | U::COPY_DST | U::STORAGE);
         let index_buffer = buffer("pelage indices", bytemuck::cast_slice(&mesh.indices), U::INDEX);
         let view_buffer =
             buffer("pelage view", bytemuck::bytes_of(&ViewUniforms::default()), U::UNIFORM | U::COPY_DST);

@@ -58,6 +58,19 @@ pub const SHADOW_BINDING_OPACITY: u32 = 2;
 pub const SHADOW_BINDING_SAMPLER: u32 = 3;
 pub const SHADOW_BINDING_SKIN_DEPTH: u32 = 4;
 
+/// Bind group 2 slots of the fin pass (`fins.wgsl`): the edges and the mesh's vertex buffers read
+/// as storage, and the fin texture.
+pub const FIN_BINDING_EDGES: u32 = 0;
+pub const FIN_BINDING_VERTICES: u32 = 1;
+pub const FIN_BINDING_STRANDS: u32 = 2;
+pub const FIN_BINDING_GROOM: u32 = 3;
+pub const FIN_BINDING_TEXTURE: u32 = 4;
+/// Floats per vertex of the mesh, strand and groom buffers, as the fin pass reads them.
+pub const MESH_VERTEX_FLOATS: u32 = (std::mem::size_of::<MeshVertex>() / 4) as u32;
+pub const STRAND_VERTEX_FLOATS: u32 = (std::mem::size_of::<StrandVertex>() / 4) as u32;
+pub const GROOM_VERTEX_FLOATS: u32 = (std::mem::size_of::<GroomVertex>() / 4) as u32;
+pub use pelage_core::fins::{FIN_ROOT_FADE, FIN_ROWS};
+
 /// WGSL declarations of the constants above, prepended to every shader.
 pub fn wgsl_constants() -> String {
     format!(
@@ -92,6 +105,16 @@ pub fn wgsl_constants() -> String {
          const SHADOW_BINDING_OPACITY: u32 = {SHADOW_BINDING_OPACITY}u;\n\
          const SHADOW_BINDING_SAMPLER: u32 = {SHADOW_BINDING_SAMPLER}u;\n\
          const SHADOW_BINDING_SKIN_DEPTH: u32 = {SHADOW_BINDING_SKIN_DEPTH}u;\n\
+         const FIN_BINDING_EDGES: u32 = {FIN_BINDING_EDGES}u;\n\
+         const FIN_BINDING_VERTICES: u32 = {FIN_BINDING_VERTICES}u;\n\
+         const FIN_BINDING_STRANDS: u32 = {FIN_BINDING_STRANDS}u;\n\
+         const FIN_BINDING_GROOM: u32 = {FIN_BINDING_GROOM}u;\n\
+         const FIN_BINDING_TEXTURE: u32 = {FIN_BINDING_TEXTURE}u;\n\
+         const MESH_VERTEX_FLOATS: u32 = {MESH_VERTEX_FLOATS}u;\n\
+         const STRAND_VERTEX_FLOATS: u32 = {STRAND_VERTEX_FLOATS}u;\n\
+         const GROOM_VERTEX_FLOATS: u32 = {GROOM_VERTEX_FLOATS}u;\n\
+         const FIN_ROWS: u32 = {FIN_ROWS}u;\n\
+         const FIN_ROOT_FADE: f32 = {FIN_ROOT_FADE:?};\n\
          const MIN_TRANSMISSION: f32 = {MIN_TRANSMISSION:?};\n",
         ShellShading::Full as u32,
         ShellShading::Plain as u32,
@@ -185,6 +208,10 @@ gpu_struct! {
         lod_layers: f32,
         /// How much the shells fade where they are seen edge-on (0 = not at all; fins draw there).
         edge_fade: f32,
+        /// Fins (and the shells' fade) show where |n·v| is below this (`fins.band`).
+        fin_band: f32,
+        /// Segments along a fin's height.
+        fin_segments: u32,
     }
 }
 

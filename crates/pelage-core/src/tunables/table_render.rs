@@ -47,4 +47,19 @@ pub static RENDER: &[T] = &[
         .range_viewed(0.0, 16.0, 0.0, 6.0)
         .doc("Radius of the opacity map's filter: soft shadow edges")
         .flag("shadow-softness"),
+    T::new("fins.enabled", |c| Slot::Switch(&mut c.fins.enabled))
+        .doc("Fins: strands seen from the side where the surface is edge-on, so the silhouette is not striped (on or off)")
+        .flag("fins"),
+    T::new("fins.band", |c| Slot::Float(&mut c.fins.band))
+        .range(0.01, 1.0)
+        .doc("Fins show where |n·v| is below this, fully where the surface is exactly edge-on")
+        .flag("fin-band"),
+    T::new("fins.shell_fade", |c| Slot::Float(&mut c.fins.shell_fade))
+        .range(0.0, 1.0)
+        .doc("How much the shells fade where fins show fully (0 not at all, 1 gone)")
+        .flag("fin-shell-fade"),
+    T::new("fins.segments", |c| Slot::Count(&mut c.fins.segments))
+        .range_viewed(1.0, 64.0, 1.0, 16.0)
+        .doc("Segments along a fin's height: how closely it follows a bent or curled strand")
+        .flag("fin-segments"),
 ];

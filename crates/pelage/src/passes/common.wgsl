@@ -37,6 +37,8 @@ struct FurUniforms {
     tip_blend: f32,
     lod_layers: f32,
     edge_fade: f32,
+    fin_band: f32,
+    fin_segments: u32,
 }
 
 struct MeshVertex {
@@ -100,6 +102,12 @@ fn layer_alpha(alpha: f32, layer: ShellLayer) -> f32 {
         return alpha * layer.fade;
     }
     return (1.0 - pow(1.0 - alpha, layer.exponent)) * layer.fade;
+}
+
+// How fully a fin shows (and a shell fades) where the surface is at |n·v| = `facing` to the view:
+// 1 edge-on, 0 from `fur.fin_band` on (`fins::FinConfig::band`).
+fn fin_weight(facing: f32) -> f32 {
+    return clamp(1.0 - facing / fur.fin_band, 0.0, 1.0);
 }
 
 fn mask_at(uv: vec2<f32>) -> vec4<f32> {

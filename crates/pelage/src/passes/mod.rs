@@ -2,12 +2,14 @@
 
 mod base;
 mod deform;
+mod fins;
 mod shadow;
 mod shells;
 mod strands;
 
 pub use base::BASE_PASS;
 pub use deform::{DeformPass, DEFORM_WGSL};
+pub use fins::{FinPass, FIN_PASS};
 pub use shadow::{ShadowPass, SHADOW_WGSL};
 pub use shells::SHELL_PASS;
 pub use strands::{StrandLinesPass, STRANDS_SHOWN, STRAND_LINES_PASS};
@@ -18,11 +20,12 @@ use crate::uniforms::{
 };
 
 /// Every pass' own WGSL, by name (the shader-interface test parses each).
-pub const PASS_SHADERS: [(&str, &str); 4] = [
+pub const PASS_SHADERS: [(&str, &str); 5] = [
     ("base", BASE_PASS.wgsl),
     ("shells", SHELL_PASS.wgsl),
     ("strands", STRAND_LINES_PASS.wgsl),
     ("shadow", SHADOW_WGSL),
+    ("fins", FIN_PASS.wgsl),
 ];
 
 /// A pass' full shader: the constants from `uniforms`, `common.wgsl` and `shadow_sample.wgsl`

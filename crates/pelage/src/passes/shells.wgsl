@@ -19,6 +19,8 @@ struct ShellVarying {
     // The LOD's fade of the innermost layer and opacity exponent (`ShellLayer`).
     @location(6) @interpolate(flat) fade: f32,
     @location(7) @interpolate(flat) exponent: f32,
+    // |n·v| at the vertex: where the shell is seen edge-on, fins take over (issue 14).
+    @location(8) facing: f32,
 }
 
 @vertex
@@ -45,6 +47,8 @@ fn vs_shell(v: MeshVertex, s: StrandVertex, g: GroomVertex, @builtin(instance_in
     out.length = g.length;
     out.fade = layer.fade;
     out.exponent = layer.exponent;
+    let normal = normalize((view.model * vec4<f32>(v.normal, 0.0)).xyz);
+    out.facing = abs(dot(normal, normalize(view.eye_position - world)));
     return out;
 }
 
@@ -137,6 +141,9 @@ fn shell_coverage(in: ShellVarying) -> Coverage {
         );
     }
     alpha = layer_alpha(alpha, ShellLayer(h, groom.layer, in.fade, in.exponent));
+    if fur.edge_fade > 0.0 {
+        alpha *= 1.0 - fur.edge_fade * fin_weight(in.facing);
+    }
     return Coverage(alpha, uv_color, clump.wetness, clump.keep && alpha >= ALPHA_DISCARD);
 }
 

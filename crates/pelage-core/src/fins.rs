@@ -1,0 +1,139 @@
+//! Fins at the silhouette (issue 14, after Lengyel et al. 2001): where shells are seen edge-on
+//! they turn into stripes, so each mesh edge near the silhouette also draws a quad standing out of
+//! the surface, bent along the same β + φ as the shells and textured with the same strands seen
+//! from the side.
+//!
+//! The edges come from a list made once (every edge of the mesh, seam copies merged); the vertex
+//! stage fades each fin in by how edge-on its surface is and collapses the rest.
+
+use serde::{Deserialize, Serialize};
+
+use crate::fur_texture::{scatter, strand_radius, FurTextureParams};
+use crate::mesh::{triangles, Mesh};
+
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct FinConfig {
+    /// Draw fins where the surface is seen edge-on; off: shells alone.
+    pub enabled: bool,
+    /// Fins show where |n·v| (the unit normal against the unit view) is below this, fully at 0.
+    pub band: f32,
+    /// How much the shells fade where the fins show fully (0 not at all, 1 gone).
+    pub shell_fade: f32,
+    /// Segments along a fin's height: how closely it follows a bent or curled strand.
+    pub segments: u32,
+}
+
+impl Default for FinConfig {
+    fn default() -> Self {
+        FinConfig { enabled: true, band: 0.25, shell_fade: 0.3, segments: 8 }
+    }
+}
+
+/// Each edge of the mesh once: its two vertices. Seam copies (vertices at one position with
+/// different UVs) make one edge, drawn from the first triangle that has it.
+pub fn fin_edges(mesh: &Mesh) -> Vec<[u32; 2]> {
+    let mut seen = std::collections::HashSet::new();
+    let mut edges = Vec::new();
+    for t in triangles(&mesh.indices) {
+        for (a, b) in [(t[0], t[1]), (t[1], t[2]), (t[2], t[0])] {
+            let (pa, pb) = (mesh.source_position[a as usize], mesh.source_position[b as usize]);
+            if pa != pb && seen.insert((pa.min(pb), pa.max(pb))) {
+                edges.push([a, b]);
+            }
+        }
+    }
+    edges
+}
+
+/// The height (of L0) a fin fades in over from its root: below it the shells are dense even
+/// edge-on, and a fin's dense root would draw a line across fur not quite at the silhouette.
+pub const FIN_ROOT_FADE: f32 = 0.5;
+
+/// Height rows of the fin texture.
+pub const FIN_ROWS: u32 = 64;
+
+/// The share of the tile's depth (y) a fin shows: the strands whose roots lie within it, seen
+/// along y. A silhouette grazes about this much fur.
+pub const FIN_SLAB: f32 = 1.0 / 64.0;
+
+/// The fin texture: `size` columns (the tile's x, wrapping) by `FIN_ROWS` rows (the height h, root
+/// first), the coverage of the strands in the slab seen from the side, 8-bit.
+#[derive(Debug, Clone, PartialEq)]
+pub struct FinTexture {
+    pub width: u32,
+    pub height: u32,
+    pub texels: Vec<u8>,
+}
+
+/// The strands of the fur texture (same seeds, lengths, radii and taper) in the slab y < FIN_SLAB,
+/// each row the coverage at its height: 1 − Π(1 − c) over the strands in front of one another.
+pub fn fin_texture(params: &FurTextureParams) -> FinTexture {
+    let size = params.size.max(1);
+    let slab = params.size as f32 * FIN_SLAB;
+    let strands: Vec<_> = scatter(params).into_iter().filter(|s| s.y < slab).collect();
+    let mut texels = vec![0u8; (size * FIN_ROWS) as usize];
+    for row in 0..FIN_ROWS {
+        let h = (row as f32 + 0.5) / FIN_ROWS as f32;
+        let mut through = vec![1.0f32; size as usize];
+        for s in strands.iter().filter(|s| h <= s.length) {
+            let radius = strand_radius(s, params, h);
+            let reach = (radius + 1.0).ceil() as i32;
+            let cx = s.x.floor() as i32;
+            for px in cx - reach..=cx + reach {
+                let coverage = (radius + 0.5 - (px as f32 + 0.5 - s.x).abs()).clamp(0.0, 1.0);
+                through[px.rem_euclid(size as i32) as usize] *= 1.0 - coverage;
+            }
+        }
+        for (x, t) in through.iter().enumerate() {
+            texels[(row * size) as usize + x] = ((1.0 - t) * 255.0).round() as u8;
+        }
+    }
+    FinTexture { width: size, height: FIN_ROWS, texels }
+}
+
+impl FinTexture {
+    /// Mean coverage of row `row` (0 = roots).
+    pub fn row_coverage(&self, row: u32) -> f32 {
+        let texels = &self.texels[(row * self.width) as usize..][..self.width as usize];
+        texels.iter().map(|&t| t as f32 / 255.0).sum::<f32>() / self.width as f32
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn every_edge_once_and_seams_merged() {
+        let mesh = crate::mesh::torus(&Default::default()).unwrap();
+        let edges = fin_edges(&mesh);
+        // A closed triangle mesh has 3/2 edges per triangle.
+        assert_eq!(edges.len() * 2, mesh.indices.len(), "{} edges", edges.len());
+        let mut keys: Vec<_> = edges
+            .iter()
+            .map(|&[a, b]| {
+                let (pa, pb) = (mesh.source_position[a as usize], mesh.source_position[b as usize]);
+                (pa.min(pb), pa.max(pb))
+            })
+            .collect();
+        keys.sort();
+        keys.dedup();
+        assert_eq!(keys.len(), edges.len(), "no edge twice");
+    }
+
+    #[test]
+    fn fins_are_dense_at_the_roots_and_thin_out_to_the_tips() {
+        let params = FurTextureParams { size: 128, density: 800, ..Default::default() };
+        let fin = fin_texture(&params);
+        assert_eq!((fin.width, fin.height), (128, FIN_ROWS));
+        let (root, middle, tip) =
+            (fin.row_coverage(0), fin.row_coverage(FIN_ROWS / 2), fin.row_coverage(FIN_ROWS - 1));
+        assert!(root > 0.5 && root > middle && middle > tip, "root {root}, middle {middle}, tip {tip}");
+        // Past the longest strand nothing is left; below the shortest every strand is there.
+        assert!(tip < 0.2 * root, "tips: {tip} of {root}");
+        assert_eq!(fin_texture(&params), fin, "the same seed gives the same fin");
+        let other = fin_texture(&FurTextureParams { seed: 2, ..params });
+        assert_ne!(other, fin, "another seed, other strands");
+    }
+}

@@ -1,0 +1,128 @@
+//! Fins at the silhouette (issue 14): one instanced draw of every mesh edge (instance = edge), a
+//! triangle strip per fin, no vertex buffers — the fin's vertex stage reads the mesh, strand and
+//! groom buffers as storage (`fins.wgsl`), so deformed meshes, moving strands and brush strokes
+//! reach the fins with no copy. Depth tested against the skin, not written; alpha blended after
+//! the shells; both faces drawn.
+//!
+//! Silhouette edges are picked in the vertex stage from the precomputed edge list rather than
+//! compacted by a compute pass: measured on lavapipe (BENCHMARKS.md, "fins"), the test over every
+//! edge is a small share of the frame, and it needs no compute (which WebGL2 lacks) and no
+//! indirect draw.
+
+use super::{create_pipeline, Attachments, Instances, PipelineDesc, TargetDesc};
+use crate::resources::FurResources;
+use crate::uniforms::*;
+use wgpu::util::DeviceExt;
+
+pub const FIN_PASS: PipelineDesc = PipelineDesc {
+    label: "pelage fins",
+    topology: wgpu::PrimitiveTopology::TriangleStrip,
+    wgsl: include_str!("fins.wgsl"),
+    entry: ("vs_fin", "fs_fin"),
+    cull_mode: None,
+    depth_write: false,
+    blend: Some(wgpu::BlendState::ALPHA_BLENDING),
+    instances: Instances::One,
+};
+
+pub struct FinPass {
+    pipeline: wgpu::RenderPipeline,
+    group: wgpu::BindGroup,
+    edges: u32,
+}
+
+fn storage(binding: u32) -> wgpu::BindGroupLayoutEntry {
+    wgpu::BindGroupLayoutEntry {
+        binding,
+        visibility: wgpu::ShaderStages::VERTEX,
+        ty: wgpu::BindingType::Buffer {
+            ty: wgpu::BufferBindingType::Storage { read_only: true },
+            has_dynamic_offset: false,
+            min_binding_size: None,
+        },
+        count: None,
+    }
+}
+
+fn buffer(binding: u32, buffer: &wgpu::Buffer) -> wgpu::BindGroupEntry<'_> {
+    wgpu::BindGroupEntry { binding, resource: buffer.as_entire_binding() }
+}
+
+impl FinPass {
+    /// Whether the device can read storage buffers in the vertex stage (WebGL2 cannot: no fins).
+    pub fn supported(device: &wgpu::Device) -> bool {
+        device.limits().max_storage_buffers_per_shader_stage >= 4
+    }
+
+    pub fn new(
+        device: &wgpu::Device,
+        queue: &wgpu::Queue,
+        resources: &FurResources,
+        assets: &pelage_core::FurAssets,
+        target: TargetDesc,
+    ) -> FinPass {
+        let layout = device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
+            label: Some("pelage fins"),
+            entries: &[
+                storage(FIN_BINDING_EDGES),
+                storage(FIN_BINDING_VERTICES),
+                storage(FIN_BINDING_STRANDS),
+                storage(FIN_BINDING_GROOM),
+                wgpu::BindGroupLayoutEntry {
+                    binding: FIN_BINDING_TEXTURE,
+                    visibility: wgpu::ShaderStages::FRAGMENT,
+                    ty: wgpu::BindingType::Texture {
+                        sample_type: wgpu::TextureSampleType::Float { filterable: true },
+                        view_dimension: wgpu::TextureViewDimension::D2,
+                        multisampled: false,
+                    },
+                    count: None,
+                },
+            ],
+        });
+        // An empty list still binds: one unused edge.
+        let edges: &[[u32; 2]] = if assets.fin_edges.is_empty() { &[[0, 0]] } else { &assets.fin_edges };
+        let edge_buffer = device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
+            label: Some("pelage fin edges"),
+            contents: bytemuck::cast_slice(edges),
+            usage: wgpu::BufferUsages::STORAGE,
+        });
+        let fin = &assets.fin_texture;
+        let texture = crate::resources::upload_texture(
+            device,
+            queue,
+            "pelage fin texture",
+            wgpu::Extent3d { width: fin.width, height: fin.height, depth_or_array_layers: 1 },
+            wgpu::TextureFormat::R8Unorm,
+            (1, &fin.texels),
+        );
+        let view = texture.create_view(&Default::default());
+        let group = device.create_bind_group(&wgpu::BindGroupDescriptor {
+            label: Some("pelage fins"),
+            layout: &layout,
+            entries: &[
+                buffer(FIN_BINDING_EDGES, &edge_buffer),
+                buffer(FIN_BINDING_VERTICES, &resources.vertex_buffer),
+                buffer(FIN_BINDING_STRANDS, &resources.strand_buffer),
+                buffer(FIN_BINDING_GROOM, &resources.groom.vertex_buffer),
+                wgpu::BindGroupEntry {
+                    binding: FIN_BINDING_TEXTURE,
+                    resource: wgpu::BindingResource::TextureView(&view),
+                },
+            ],
+        });
+        let groups = [&resources.bind_group_layout, &resources.shadow.sample_layout, &layout];
+        let pipeline = create_pipeline(device, &groups, Attachments::from(target), &FIN_PASS, &[], None);
+        FinPass { pipeline, group, edges: assets.fin_edges.len() as u32 }
+    }
+
+    /// Every edge's fin, `segments` quads tall (the collapsed ones cost their vertices only).
+    pub fn draw<'a>(&'a self, pass: &mut wgpu::RenderPass<'a>, resources: &'a FurResources, segments: u32) {
+        pass.set_pipeline(&self.pipeline);
+        let [fur, shadow] = resources.main_groups();
+        pass.set_bind_group(0, fur, &[]);
+        pass.set_bind_group(1, shadow, &[]);
+        pass.set_bind_group(2, &self.group, &[]);
+        pass.draw(0..2 * (segments + 1), 0..self.edges);
+    }
+}
