@@ -28,7 +28,7 @@ pub struct FurAssets {
     /// Edge of the deep opacity map (`shadows.resolution`).
     pub shadow_resolution: u32,
     /// Every mesh edge once (`fins::fin_edges`) and the strands seen from the side.
-    pub fin_edges: Vec<[u32; 2]>,
+    pub fin_edges: Vec<[u32; 4]>,
     pub fin_texture: crate::fins::FinTexture,
 }
 

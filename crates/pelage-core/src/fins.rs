@@ -3,8 +3,10 @@
 //! the surface, bent along the same β + φ as the shells and textured with the same strands seen
 //! from the side.
 //!
-//! The edges come from a list made once (every edge of the mesh, seam copies merged); the vertex
-//! stage fades each fin in by how edge-on its surface is and collapses the rest.
+//! The edges come from a list made once (every edge of the mesh, seam copies merged, with the
+//! corners opposite it in its two triangles); the vertex stage keeps the silhouette edges (one face
+//! towards the eye, one away, or an open border), fades each fin in by how edge-on its surface is,
+//! and collapses the rest.
 
 use serde::{Deserialize, Serialize};
 
@@ -26,20 +28,37 @@ pub struct FinConfig {
 
 impl Default for FinConfig {
     fn default() -> Self {
-        FinConfig { enabled: true, band: 0.25, shell_fade: 0.3, segments: 8 }
+        FinConfig { enabled: true, band: 0.35, shell_fade: 0.3, segments: 8 }
     }
 }
 
-/// Each edge of the mesh once: its two vertices. Seam copies (vertices at one position with
-/// different UVs) make one edge, drawn from the first triangle that has it.
-pub fn fin_edges(mesh: &Mesh) -> Vec<[u32; 2]> {
-    let mut seen = std::collections::HashSet::new();
-    let mut edges = Vec::new();
+/// The fourth corner of an edge on an open border: it has one triangle.
+pub const NO_TRIANGLE: u32 = u32::MAX;
+
+/// Each edge of the mesh once: [a, b, c, d], its two vertices and the corner opposite it in the
+/// first triangle that has it (a → b → c wound as the mesh) and in the second (`NO_TRIANGLE` on a
+/// border). Seam copies (vertices at one position with different UVs) make one edge, drawn with
+/// the first triangle's vertices.
+pub fn fin_edges(mesh: &Mesh) -> Vec<[u32; 4]> {
+    let mut seen = std::collections::HashMap::new();
+    let mut edges: Vec<[u32; 4]> = Vec::new();
     for t in triangles(&mesh.indices) {
-        for (a, b) in [(t[0], t[1]), (t[1], t[2]), (t[2], t[0])] {
+        for (a, b, c) in [(t[0], t[1], t[2]), (t[1], t[2], t[0]), (t[2], t[0], t[1])] {
             let (pa, pb) = (mesh.source_position[a as usize], mesh.source_position[b as usize]);
-            if pa != pb && seen.insert((pa.min(pb), pa.max(pb))) {
-                edges.push([a, b]);
+            if pa == pb {
+                continue;
+            }
+            match seen.entry((pa.min(pb), pa.max(pb))) {
+                std::collections::hash_map::Entry::Vacant(e) => {
+                    e.insert(edges.len());
+                    edges.push([a, b, c, NO_TRIANGLE]);
+                }
+                std::collections::hash_map::Entry::Occupied(e) => {
+                    let edge = &mut edges[*e.get()];
+                    if edge[3] == NO_TRIANGLE {
+                        edge[3] = c;
+                    }
+                }
             }
         }
     }
@@ -54,8 +73,9 @@ pub const FIN_ROOT_FADE: f32 = 0.5;
 pub const FIN_ROWS: u32 = 64;
 
 /// The share of the tile's depth (y) a fin shows: the strands whose roots lie within it, seen
-/// along y. A silhouette grazes about this much fur.
-pub const FIN_SLAB: f32 = 1.0 / 64.0;
+/// along y. A silhouette's single fin stands for about this much fur grazed (chosen by eye against
+/// the shells: denser fins read as a rim of fur, thinner ones leave the stripes).
+pub const FIN_SLAB: f32 = 1.0 / 12.0;
 
 /// The fin texture: `size` columns (the tile's x, wrapping) by `FIN_ROWS` rows (the height h, root
 /// first), the coverage of the strands in the slab seen from the side, 8-bit.
@@ -112,7 +132,7 @@ mod tests {
         assert_eq!(edges.len() * 2, mesh.indices.len(), "{} edges", edges.len());
         let mut keys: Vec<_> = edges
             .iter()
-            .map(|&[a, b]| {
+            .map(|&[a, b, _, _]| {
                 let (pa, pb) = (mesh.source_position[a as usize], mesh.source_position[b as usize]);
                 (pa.min(pb), pa.max(pb))
             })
@@ -120,6 +140,18 @@ mod tests {
         keys.sort();
         keys.dedup();
         assert_eq!(keys.len(), edges.len(), "no edge twice");
+        // Closed: every edge has its two triangles, the opposite corners off the edge.
+        for &[a, b, c, d] in &edges {
+            assert_ne!(d, NO_TRIANGLE, "the torus is closed");
+            let p = |i: u32| mesh.source_position[i as usize];
+            assert!(![p(a), p(b)].contains(&p(c)) && ![p(a), p(b)].contains(&p(d)) && p(c) != p(d));
+        }
+        let square = Mesh::load(
+            &std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../../presets/figures/square.obj"),
+        )
+        .unwrap();
+        let border = fin_edges(&square).iter().filter(|e| e[3] == NO_TRIANGLE).count();
+        assert_eq!(border, 32, "an 8 × 8 grid of quads has 32 border edges");
     }
 
     #[test]
@@ -129,7 +161,7 @@ mod tests {
         assert_eq!((fin.width, fin.height), (128, FIN_ROWS));
         let (root, middle, tip) =
             (fin.row_coverage(0), fin.row_coverage(FIN_ROWS / 2), fin.row_coverage(FIN_ROWS - 1));
-        assert!(root > 0.5 && root > middle && middle > tip, "root {root}, middle {middle}, tip {tip}");
+        assert!(root > 0.3 && root > middle && middle > tip, "root {root}, middle {middle}, tip {tip}");
         // Past the longest strand nothing is left; below the shortest every strand is there.
         assert!(tip < 0.2 * root, "tips: {tip} of {root}");
         assert_eq!(fin_texture(&params), fin, "the same seed gives the same fin");

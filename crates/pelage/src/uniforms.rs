@@ -69,7 +69,7 @@ pub const FIN_BINDING_TEXTURE: u32 = 4;
 pub const MESH_VERTEX_FLOATS: u32 = (std::mem::size_of::<MeshVertex>() / 4) as u32;
 pub const STRAND_VERTEX_FLOATS: u32 = (std::mem::size_of::<StrandVertex>() / 4) as u32;
 pub const GROOM_VERTEX_FLOATS: u32 = (std::mem::size_of::<GroomVertex>() / 4) as u32;
-pub use pelage_core::fins::{FIN_ROOT_FADE, FIN_ROWS};
+pub use pelage_core::fins::{FIN_ROOT_FADE, FIN_ROWS, NO_TRIANGLE as FIN_NO_TRIANGLE};
 
 /// WGSL declarations of the constants above, prepended to every shader.
 pub fn wgsl_constants() -> String {
@@ -115,6 +115,7 @@ pub fn wgsl_constants() -> String {
          const GROOM_VERTEX_FLOATS: u32 = {GROOM_VERTEX_FLOATS}u;\n\
          const FIN_ROWS: u32 = {FIN_ROWS}u;\n\
          const FIN_ROOT_FADE: f32 = {FIN_ROOT_FADE:?};\n\
+         const FIN_NO_TRIANGLE: u32 = {FIN_NO_TRIANGLE}u;\n\
          const MIN_TRANSMISSION: f32 = {MIN_TRANSMISSION:?};\n",
         ShellShading::Full as u32,
         ShellShading::Plain as u32,

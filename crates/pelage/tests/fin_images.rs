@@ -57,9 +57,10 @@ fn band_profiles(image: &RenderedImage, tops: &[(u32, u32)], rows: u32) -> Vec<V
         .collect()
 }
 
-/// Power of the profiles (mean removed) at `period` rows, over their whole power: how striped.
+/// The profiles' modulation at `period` rows: the amplitude of that frequency over the mean
+/// brightness, averaged over the columns (how striped the band is, whatever its brightness).
 fn stripe_share(profiles: &[Vec<f64>], period: f64) -> f64 {
-    let (mut at, mut total) = (0.0, 0.0);
+    let mut sum = 0.0;
     for p in profiles {
         let mean = p.iter().sum::<f64>() / p.len() as f64;
         let (mut re, mut im) = (0.0, 0.0);
@@ -68,10 +69,9 @@ fn stripe_share(profiles: &[Vec<f64>], period: f64) -> f64 {
             re += (v - mean) * phase.cos();
             im += (v - mean) * phase.sin();
         }
-        at += (re * re + im * im) / p.len() as f64;
-        total += p.iter().map(|v| (v - mean).powi(2)).sum::<f64>();
+        sum += 2.0 * (re * re + im * im).sqrt() / p.len() as f64 / mean.max(1.0);
     }
-    at / total.max(1e-9)
+    sum / profiles.len() as f64
 }
 
 #[test]
@@ -101,8 +101,8 @@ fn fins_fill_the_silhouette_and_take_away_its_stripes() {
         stripe_share(&band_profiles(&on, &tops, reach), period),
         stripe_share(&band_profiles(&off, &tops, reach), period),
     );
-    // Measured: coverage 0.889 against 0.587, the share of the profile's power at the layer
-    // spacing (6 px) 0.0057 against 0.0090.
+    // Measured: coverage 0.905 against 0.587; the layer spacing's modulation (6 px) 4.1 % of the
+    // band's brightness against 7.4 %.
     assert!(
         coverage_on > coverage_off + 0.05,
         "fins must fill the band: {coverage_on:.3} vs {coverage_off:.3}"

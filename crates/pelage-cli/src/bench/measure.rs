@@ -85,6 +85,8 @@ pub struct CaseResult {
     /// The full method with every style map on (512² each, issue 13), and P4 = groomed ÷ full.
     pub groomed: Stats,
     pub p4: Interval,
+    /// Fins, shadows and the LOD each on ÷ the paper's method (issue 14).
+    pub beyond: super::beyond::Beyond,
     /// One frame's strand simulation (1/60 s of dynamics, substeps included).
     pub step: Stats,
     /// One strand substep alone (every force on), and copying the strand state's bytes once: the
@@ -101,6 +103,8 @@ pub struct CaseResult {
 fn full_method(base: &Config, case: &Case) -> Config {
     let mut c = base.clone();
     (c.fur.layers, c.output.width, c.output.height) = (case.layers, case.width, case.height);
+    // Table 1 is the paper's method: fins, shadows and the LOD are variants of their own.
+    super::beyond::paper_only(&mut c);
     // One sample per pixel, as the paper's numbers are taken.
     c.output.msaa = 1;
     (c.fur.curl_radius, c.fur.curl_frequency) = (0.05, 1.0);
@@ -147,7 +151,7 @@ fn bench_groom() -> pelage::core::groom::Groom {
 }
 
 /// One variant's renderer and simulation, drawing a frame at a time.
-struct Runner<'a> {
+pub struct Runner<'a> {
     ctx: &'a GpuContext,
     config: &'a Config,
     assets: &'a FurAssets,
@@ -155,10 +159,12 @@ struct Runner<'a> {
     simulation: FurSimulation,
     step: bool,
     steps: Vec<Duration>,
+    /// The shells the last frame drew.
+    pub layers: u32,
 }
 
 impl<'a> Runner<'a> {
-    fn new(
+    pub fn new(
         ctx: &'a GpuContext,
         config: &'a Config,
         assets: &'a FurAssets,
@@ -168,17 +174,18 @@ impl<'a> Runner<'a> {
         let offscreen = OffscreenRenderer::with_shading(ctx, assets, config, shading)?;
         let mut simulation = FurSimulation::new(assets, config)?;
         simulation.settle(config);
-        Ok(Runner { ctx, config, assets, offscreen, simulation, step, steps: Vec::new() })
+        Ok(Runner { ctx, config, assets, offscreen, simulation, step, steps: Vec::new(), layers: 0 })
     }
 
     /// One frame (after a strand step when stepping): its time, GPU where timestamps exist.
-    fn frame(&mut self) -> Result<(Duration, bool), String> {
+    pub fn frame(&mut self) -> Result<(Duration, bool), String> {
         if self.step {
             let start = Instant::now();
             self.simulation.advance(self.assets, self.config, 1.0 / 60.0);
             self.steps.push(start.elapsed());
         }
         let drawn = self.offscreen.draw(self.ctx, self.assets, self.config, &mut self.simulation)?;
+        self.layers = drawn.layers;
         Ok((drawn.gpu.unwrap_or(drawn.wall), drawn.gpu.is_some()))
     }
 }
@@ -231,18 +238,25 @@ pub fn run_case(
         groom: bench_groom(),
         ..FurAssets::prepare(case.mesh.clone(), &full_config).map_err(|e| e.to_string())?
     };
+    let [fins, shadows, lod] = super::beyond::variants(&full_config);
     let mut runners = [
         Runner::new(ctx, &full_config, &assets, ShellShading::Full, true)?,
         Runner::new(ctx, &plain_config, &assets, ShellShading::Plain, false)?,
         Runner::new(ctx, &plain_config, &assets, ShellShading::Floor, false)?,
         Runner::new(ctx, &groomed_config, &groomed_assets, ShellShading::Full, true)?,
+        Runner::new(ctx, &fins, &assets, ShellShading::Full, true)?,
+        Runner::new(ctx, &shadows, &assets, ShellShading::Full, true)?,
+        Runner::new(ctx, &lod, &assets, ShellShading::Full, true)?,
     ];
     let (times, gpu_timed) = {
         let mut frames: Vec<_> = runners.iter_mut().map(|r| move || r.frame()).collect();
         interleave(bench, &mut frames)?
     };
     let steps = std::mem::take(&mut runners[0].steps);
-    let [full, plain, floor, groomed]: [Vec<Duration>; 4] = times.try_into().expect("four variants");
+    let lod_layers = runners[6].layers;
+    let [full, plain, floor, groomed, fins, shadows, lod]: [Vec<Duration>; 7] =
+        times.try_into().expect("seven variants");
+    let beyond = super::beyond::Beyond::of(&full, [&fins, &shadows, &lod], lod_layers);
     let column = match (case.layers, case.width) {
         (16, 800) => Some(0),
         (16, 1680) => Some(1),
@@ -261,6 +275,7 @@ pub fn run_case(
         p2: per_repetition(&full, &floor),
         p4: per_repetition(&groomed, &full),
         groomed: Stats::of(groomed),
+        beyond,
         full: Stats::of(full),
         plain: Stats::of(plain),
         floor: Stats::of(floor),

@@ -2,6 +2,7 @@
 //! method on, plus the ratios that say how close we are to the floor. A benchmark: it prints numbers
 //! and never fails on speed.
 
+mod beyond;
 mod measure;
 #[cfg(feature = "plot")]
 mod plot;
@@ -184,6 +185,13 @@ pub fn run(args: BenchArgs) -> Result<(), String> {
     let summary = report::Summary::new(&results, &ctx.adapter_summary());
     print!("{}", summary.ratios_table());
     report::write_all(&args.output_dir, &results, &summary)?;
+    println!("LOD distance sweep (torus, 64 layers)…");
+    let sweep = beyond::lod_sweep(&ctx, &base, &bench)?;
+    let cases: Vec<_> = results.iter().map(|r| (report::label(r), r.beyond)).collect();
+    let table = beyond::table(&cases, &sweep, &ctx.adapter_summary());
+    print!("{table}");
+    pelage::core::output::write_atomic(&args.output_dir.join("beyond.md"), table.as_bytes())
+        .map_err(|e| format!("{}: {e}", args.output_dir.display()))?;
     let mut rows = Vec::new();
     for model in &bench.skinned {
         if !args.models.join(&model.file).is_file() {
@@ -202,7 +210,7 @@ pub fn run(args: BenchArgs) -> Result<(), String> {
     plot::write(&args.output_dir.join("fps_vs_triangles.png"), &results)?;
     let plot = if cfg!(feature = "plot") { " and fps_vs_triangles.png" } else { " (built without the plot)" };
     println!(
-        "wrote results.md, results.csv, results.json, skinned.md{plot} to {}",
+        "wrote results.md, results.csv, results.json, beyond.md, skinned.md{plot} to {}",
         args.output_dir.display()
     );
     Ok(())

@@ -53,7 +53,7 @@ fn interval(i: &Interval) -> String {
     }
 }
 
-fn label(r: &CaseResult) -> String {
+pub fn label(r: &CaseResult) -> String {
     format!("{} {}L {}×{}", r.paper, r.layers, r.width, r.height)
 }
 

@@ -6,6 +6,7 @@ mod grab;
 mod groom;
 mod groom_panel;
 mod input;
+mod light_panel;
 mod panel;
 mod scene;
 mod script;

@@ -258,6 +258,8 @@ pub fn show(
                 .show(ui, |ui| wetness(ui, scene));
             egui::CollapsingHeader::new("Groom").show(ui, |ui| super::groom_panel::show(ui, scene, state));
             egui::CollapsingHeader::new("Shading").show(ui, |ui| group(ui, &mut scene.config, SHADING));
+            egui::CollapsingHeader::new("Light, shadows, fins, LOD")
+                .show(ui, |ui| super::light_panel::show(ui, scene));
             egui::CollapsingHeader::new("Camera").show(ui, |ui| camera(ui, scene));
             egui::CollapsingHeader::new("Advanced")
                 .show(ui, |ui| advanced::show(ui, &mut scene.config, &mut state.paths));
@@ -288,6 +290,7 @@ mod tests {
             SHADING,
             CAMERA,
             advanced::KEYS,
+            super::light_panel::KEYS,
             &["wetness.rain.rate", "animation.speed"],
         ];
         for key in groups.iter().flat_map(|g| g.iter()) {

@@ -43,6 +43,8 @@ pub struct ViewerScene {
     grab: Grab,
     /// The last thing that went wrong (a mesh that did not load, a preset with an error).
     pub error: Option<String>,
+    /// The shells the last frame drew (the LOD's choice); None before the first.
+    pub layers_drawn: Option<u32>,
 }
 
 impl ViewerScene {
@@ -96,6 +98,7 @@ impl ViewerScene {
             turntable_speed: 45.0,
             grab: Grab::default(),
             error: None,
+            layers_drawn: None,
         })
     }
 
@@ -344,7 +347,8 @@ impl ViewerScene {
     pub fn draw(&mut self, ctx: &GpuContext) -> Result<(), String> {
         self.upload_groom(ctx);
         self.offscreen.camera = self.view_camera();
-        self.offscreen.draw(ctx, &self.assets, &self.config, &mut self.simulation)?;
+        let drawn = self.offscreen.draw(ctx, &self.assets, &self.config, &mut self.simulation)?;
+        self.layers_drawn = Some(drawn.layers);
         Ok(())
     }
 

@@ -81,7 +81,7 @@ impl FinPass {
             ],
         });
         // An empty list still binds: one unused edge.
-        let edges: &[[u32; 2]] = if assets.fin_edges.is_empty() { &[[0, 0]] } else { &assets.fin_edges };
+        let edges: &[[u32; 4]] = if assets.fin_edges.is_empty() { &[[0; 4]] } else { &assets.fin_edges };
         let edge_buffer = device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
             label: Some("pelage fin edges"),
             contents: bytemuck::cast_slice(edges),

@@ -1,9 +1,11 @@
 // Fins at the silhouette (issue 14, Lengyel et al. 2001): one instance per mesh edge, a strip of
 // `fur.fin_segments` quads standing on the edge and bent like the shells (β + φ, the groom, the
-// wetness), textured with the strands seen from the side. The vertex stage fades a fin by how
-// edge-on its surface is (`fin_weight`) and collapses the fins that do not show.
+// wetness), textured with the strands seen from the side. The vertex stage keeps silhouette edges
+// (one face towards the eye and one away, or a border), fades each by how edge-on its surface is
+// (`fin_weight`) and collapses the fins that do not show.
 
-@group(2) @binding(FIN_BINDING_EDGES) var<storage, read> fin_edges: array<vec2<u32>>;
+// a, b, the corner opposite in the first triangle and in the second (FIN_NO_TRIANGLE: a border).
+@group(2) @binding(FIN_BINDING_EDGES) var<storage, read> fin_edges: array<vec4<u32>>;
 @group(2) @binding(FIN_BINDING_VERTICES) var<storage, read> mesh_vertices: array<f32>;
 @group(2) @binding(FIN_BINDING_STRANDS) var<storage, read> strand_vertices: array<f32>;
 @group(2) @binding(FIN_BINDING_GROOM) var<storage, read> groom_vertices: array<f32>;
@@ -52,7 +54,16 @@ fn vs_fin(@builtin(vertex_index) corner: u32, @builtin(instance_index) edge: u32
     let b = mesh_vertex(ends.y);
     let mid = (view.model * vec4<f32>((a.position + b.position) * 0.5, 1.0)).xyz;
     let normal = normalize((view.model * vec4<f32>(a.normal + b.normal, 0.0)).xyz);
-    let weight = fin_weight(abs(dot(normal, normalize(view.eye_position - mid))));
+    let eye = view.eye_position - mid;
+    var weight = fin_weight(abs(dot(normal, normalize(eye))));
+    if ends.w != FIN_NO_TRIANGLE {
+        let c = mesh_vertex(ends.z).position;
+        let d = mesh_vertex(ends.w).position;
+        let eye_model = (transpose(view.model) * vec4<f32>(eye, 0.0)).xyz;
+        let first = dot(cross(b.position - a.position, c - a.position), eye_model);
+        let second = dot(cross(a.position - b.position, d - b.position), eye_model);
+        weight = select(0.0, weight, first * second <= 0.0);
+    }
     var out: FinVarying;
     out.weight = weight;
     if weight <= 0.0 {

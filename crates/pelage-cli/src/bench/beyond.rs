@@ -1,0 +1,140 @@
+//! What issue 14 adds beyond the paper, as benchmark variants: fins, self-shadowing and the layer
+//! LOD, each on alone over the paper's method (which the Table 1 rows keep: all three off), and
+//! the LOD's saving over a distance sweep.
+
+use std::fmt::Write as _;
+use std::time::Duration;
+
+use pelage::{Camera, Config, FurAssets, GpuContext};
+use serde::Serialize;
+
+use super::measure::{interleave, per_repetition, Interval, Runner};
+use super::BenchConfig;
+use pelage::uniforms::ShellShading;
+
+/// The paper's method: no fins, no shadows, every layer at every distance.
+pub fn paper_only(c: &mut Config) {
+    (c.fins.enabled, c.shadows.enabled, c.lod.enabled) = (false, false, false);
+}
+
+/// The paper's method with fins, with shadows, with the LOD: one feature on each.
+pub fn variants(paper: &Config) -> [Config; 3] {
+    let with = |set: fn(&mut Config)| {
+        let mut c = paper.clone();
+        set(&mut c);
+        c
+    };
+    [with(|c| c.fins.enabled = true), with(|c| c.shadows.enabled = true), with(|c| c.lod.enabled = true)]
+}
+
+/// Each variant's time ÷ the paper's, per repetition, and the layers the LOD drew.
+#[derive(Debug, Clone, Copy, Serialize)]
+pub struct Beyond {
+    pub fins: Interval,
+    pub shadows: Interval,
+    pub lod: Interval,
+    pub lod_layers: u32,
+}
+
+impl Beyond {
+    pub fn of(paper: &[Duration], [fins, shadows, lod]: [&[Duration]; 3], lod_layers: u32) -> Beyond {
+        Beyond {
+            fins: per_repetition(fins, paper),
+            shadows: per_repetition(shadows, paper),
+            lod: per_repetition(lod, paper),
+            lod_layers,
+        }
+    }
+}
+
+/// One distance of the LOD sweep: the torus at `factor` × its framing distance.
+#[derive(Debug, Clone, Serialize)]
+pub struct SweepRow {
+    pub factor: f32,
+    pub layers_drawn: u32,
+    pub lod_ms: f64,
+    pub all_layers_ms: f64,
+    /// LOD on ÷ off.
+    pub ratio: Interval,
+}
+
+/// The default torus at 64 layers, 800×600, from its framing distance out to 4× (a quarter of the
+/// projected size), LOD on and off interleaved.
+pub fn lod_sweep(ctx: &GpuContext, base: &Config, bench: &BenchConfig) -> Result<Vec<SweepRow>, String> {
+    let mut paper = base.clone();
+    paper_only(&mut paper);
+    (paper.fur.layers, paper.output.width, paper.output.height, paper.output.msaa) = (64, 800, 600, 1);
+    let mesh = pelage::core::mesh::torus(&paper.torus).map_err(|e| e.to_string())?;
+    let assets = FurAssets::prepare(mesh, &paper).map_err(|e| e.to_string())?;
+    let framed =
+        Camera::framing(&assets.mesh.positions, assets.fur_length(&paper), &paper.camera, 800.0 / 600.0);
+    let distance = (framed.eye - framed.target).length();
+    let mut rows = Vec::new();
+    for factor in [1.0f32, 2.0, 4.0] {
+        let mut off = paper.clone();
+        off.camera.distance = Some(distance * factor);
+        let on =
+            Config { lod: pelage::core::lod::LodConfig { enabled: true, ..off.lod.clone() }, ..off.clone() };
+        let mut runners = [
+            Runner::new(ctx, &on, &assets, ShellShading::Full, false)?,
+            Runner::new(ctx, &off, &assets, ShellShading::Full, false)?,
+        ];
+        let (times, _) = {
+            let mut frames: Vec<_> = runners.iter_mut().map(|r| move || r.frame()).collect();
+            interleave(bench, &mut frames)?
+        };
+        let median = |t: &[Duration]| {
+            let mut ms: Vec<f64> = t.iter().map(|d| d.as_secs_f64() * 1e3).collect();
+            ms.sort_by(f64::total_cmp);
+            ms[ms.len() / 2]
+        };
+        rows.push(SweepRow {
+            factor,
+            layers_drawn: runners[0].layers,
+            lod_ms: median(&times[0]),
+            all_layers_ms: median(&times[1]),
+            ratio: per_repetition(&times[0], &times[1]),
+        });
+    }
+    Ok(rows)
+}
+
+/// "1.15 (1.10–1.20)".
+fn interval(i: &Interval) -> String {
+    format!("{:.2} ({:.2}–{:.2}){}", i.median, i.q1, i.q3, if i.noisy() { " noisy" } else { "" })
+}
+
+/// The variants per case and the sweep, as Markdown.
+pub fn table(cases: &[(String, Beyond)], sweep: &[SweepRow], adapter: &str) -> String {
+    let mut out = format!(
+        "\n## Beyond the paper (issue 14)\n\nAdapter: {adapter}. Each on alone ÷ the paper's method, per repetition (median, IQR).\n\n| case | fins on/off | shadows on/off | LOD on/off | layers the LOD draws |\n|---|---:|---:|---:|---:|\n"
+    );
+    for (case, b) in cases {
+        let _ = writeln!(
+            out,
+            "| {case} | {} | {} | {} | {} |",
+            interval(&b.fins),
+            interval(&b.shadows),
+            interval(&b.lod),
+            b.lod_layers
+        );
+    }
+    if !sweep.is_empty() {
+        out.push_str("\nLOD over distance: the torus, 64 layers, 800×600, one sample.\n\n| distance (× framing) | layers drawn | ms LOD | ms all layers | LOD on/off |\n|---:|---:|---:|---:|---:|\n");
+        for r in sweep {
+            let _ = writeln!(
+                out,
+                "| {:.0}× | {} | {:.1} | {:.1} | {} |",
+                r.factor,
+                r.layers_drawn,
+                r.lod_ms,
+                r.all_layers_ms,
+                interval(&r.ratio)
+            );
+        }
+    }
+    out.push_str(
+        "\nTargets (lavapipe): fins ≤ 1.15, shadows ≤ 1.25, the LOD at a quarter of the size (4×) ≤ 0.60.\n",
+    );
+    out
+}
