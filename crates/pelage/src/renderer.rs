@@ -6,7 +6,7 @@ use pelage_core::wetness::WetnessMask;
 use pelage_core::{Camera, Config, FurAssets};
 
 use crate::passes::{
-    DeformPass, FinPass, MeshPass, ShadowPass, StrandLinesPass, TargetDesc, BASE_PASS, SHELL_PASS,
+    DeformPass, Features, FinPass, MeshPass, ShadowPass, StrandLinesPass, TargetDesc, BASE_PASS, SHELL_PASS,
 };
 use crate::resources::FurResources;
 use crate::uniforms::{
@@ -32,6 +32,8 @@ pub struct FurRenderer {
     posed: std::sync::atomic::AtomicBool,
     /// The shells `encode` draws this frame (⌈n⌉ of the LOD's n; every layer without it).
     layers_drawn: std::sync::atomic::AtomicU32,
+    /// Whether this frame draws fewer layers than N (n < N: the LOD's pipelines).
+    lod_active: std::sync::atomic::AtomicBool,
     target: TargetDesc,
 }
 
@@ -179,6 +181,7 @@ impl FurRenderer {
             deform: None,
             posed: Default::default(),
             layers_drawn,
+            lod_active: false.into(),
             target,
         }
     }
@@ -206,6 +209,7 @@ impl FurRenderer {
         self.fin_segments
             .store(if fins { fur.fin_segments } else { 0 }, std::sync::atomic::Ordering::Relaxed);
         self.layers_drawn.store(drawn, std::sync::atomic::Ordering::Relaxed);
+        self.lod_active.store(lod_layers < fur.layer_count as f32, std::sync::atomic::Ordering::Relaxed);
         queue.write_buffer(&self.resources.fur_buffer, 0, bytemuck::bytes_of(&fur));
         let view = view_uniforms(camera, model, config);
         queue.write_buffer(&self.resources.view_buffer, 0, bytemuck::bytes_of(&view));
@@ -383,12 +387,21 @@ impl FurRenderer {
             occlusion_query_set: None,
             multiview_mask: None,
         });
-        self.base.draw(&mut pass, &self.resources);
+        let features = Features {
+            shadows: shadow_layers > 0,
+            lod: self.lod_active.load(std::sync::atomic::Ordering::Relaxed),
+        };
+        self.base.draw(&mut pass, &self.resources, features);
         let layers = self.layers_drawn.load(std::sync::atomic::Ordering::Relaxed);
-        self.shells.draw_range(&mut pass, &self.resources, &self.resources.main_groups(), 0..layers);
+        self.shells.draw_range(
+            &mut pass,
+            &self.resources,
+            (&self.resources.main_groups(), features),
+            0..layers,
+        );
         let segments = self.fin_segments.load(std::sync::atomic::Ordering::Relaxed);
         if let Some(fins) = self.fins.as_ref().filter(|_| segments > 0) {
-            fins.draw(&mut pass, &self.resources, segments);
+            fins.draw(&mut pass, &self.resources, (segments, features));
         }
         if config.output.show_strands {
             self.strand_lines.draw(&mut pass, &self.resources);

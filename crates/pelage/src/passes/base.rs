@@ -1,6 +1,6 @@
 //! The skin: the base mesh once, opaque, back faces culled, depth writes on.
 
-use super::{Instances, PipelineDesc};
+use super::{Features, Instances, PipelineDesc};
 
 pub const BASE_PASS: PipelineDesc = PipelineDesc {
     label: "pelage base",
@@ -11,4 +11,5 @@ pub const BASE_PASS: PipelineDesc = PipelineDesc {
     depth_write: true,
     blend: None,
     instances: Instances::One,
+    variants: &[Features::NONE, Features::SHADOWS],
 };

@@ -74,6 +74,9 @@ struct GroomVertex {
 // The tip colour (sRGB), blended in by fur.tip_blend·h.
 @group(0) @binding(BINDING_TIP_TEXTURE) var tip_texture: texture_2d<f32>;
 
+// Built with the LOD's path (a pipeline of its own: `Features::lod`); without, every layer is drawn.
+override LOD: bool = true;
+
 // Layer `instance` of the drawn ones (issue 14's LOD, `pelage_core::lod::layer`): its height, the
 // geometry texture's layer at that height, the innermost's fade and the opacity exponent N/n.
 // With n = N it is the paper's layer instance + 1 of N, exactly.
@@ -86,7 +89,7 @@ struct ShellLayer {
 
 fn shell_layer(instance: u32, drawn: f32) -> ShellLayer {
     let full = f32(fur.layer_count);
-    if drawn >= full {
+    if !LOD || drawn >= full {
         return ShellLayer(f32(instance + 1u) / full, instance, 1.0, 1.0);
     }
     let k = ceil(drawn);
@@ -96,12 +99,14 @@ fn shell_layer(instance: u32, drawn: f32) -> ShellLayer {
     return ShellLayer(h, texture_layer, fade, full / drawn);
 }
 
-// α' = 1 − (1 − α)^(N/n): n layers stack to the coverage of N (1 when every layer is drawn).
-fn layer_alpha(alpha: f32, layer: ShellLayer) -> f32 {
-    if layer.exponent == 1.0 {
-        return alpha * layer.fade;
+// α' = 1 − (1 − α)^(N/n): n layers stack to the coverage of N (α itself when every layer is
+// drawn), then × `weight` (the innermost layer's fade, and where fins draw, the shells' fade).
+fn layer_alpha(alpha: f32, weight: f32) -> f32 {
+    let full = f32(fur.layer_count);
+    if !LOD || fur.lod_layers >= full {
+        return alpha * weight;
     }
-    return (1.0 - pow(1.0 - alpha, layer.exponent)) * layer.fade;
+    return (1.0 - pow(1.0 - alpha, full / fur.lod_layers)) * weight;
 }
 
 // How fully a fin shows (and a shell fades) where the surface is at |n·v| = `facing` to the view:

@@ -9,7 +9,7 @@
 //! edge is a small share of the frame, and it needs no compute (which WebGL2 lacks) and no
 //! indirect draw.
 
-use super::{create_pipeline, Attachments, Instances, PipelineDesc, TargetDesc};
+use super::{create_pipeline, variant, Attachments, Features, Instances, PipelineDesc, TargetDesc};
 use crate::resources::FurResources;
 use crate::uniforms::*;
 use wgpu::util::DeviceExt;
@@ -23,10 +23,11 @@ pub const FIN_PASS: PipelineDesc = PipelineDesc {
     depth_write: false,
     blend: Some(wgpu::BlendState::ALPHA_BLENDING),
     instances: Instances::One,
+    variants: &[Features::NONE, Features::SHADOWS],
 };
 
 pub struct FinPass {
-    pipeline: wgpu::RenderPipeline,
+    pipelines: Vec<(Features, wgpu::RenderPipeline)>,
     group: wgpu::BindGroup,
     edges: u32,
 }
@@ -112,13 +113,24 @@ impl FinPass {
             ],
         });
         let groups = [&resources.bind_group_layout, &resources.shadow.sample_layout, &layout];
-        let pipeline = create_pipeline(device, &groups, Attachments::from(target), &FIN_PASS, &[], None);
-        FinPass { pipeline, group, edges: assets.fin_edges.len() as u32 }
+        let pipelines = FIN_PASS
+            .variants
+            .iter()
+            .map(|&v| {
+                (v, create_pipeline(device, &groups, Attachments::from(target), &FIN_PASS, &[], (None, v)))
+            })
+            .collect();
+        FinPass { pipelines, group, edges: assets.fin_edges.len() as u32 }
     }
 
     /// Every edge's fin, `segments` quads tall (the collapsed ones cost their vertices only).
-    pub fn draw<'a>(&'a self, pass: &mut wgpu::RenderPass<'a>, resources: &'a FurResources, segments: u32) {
-        pass.set_pipeline(&self.pipeline);
+    pub fn draw<'a>(
+        &'a self,
+        pass: &mut wgpu::RenderPass<'a>,
+        resources: &'a FurResources,
+        (segments, features): (u32, Features),
+    ) {
+        pass.set_pipeline(variant(&self.pipelines, features));
         let [fur, shadow] = resources.main_groups();
         pass.set_bind_group(0, fur, &[]);
         pass.set_bind_group(1, shadow, &[]);

@@ -70,6 +70,29 @@ pub enum Instances {
     PerLayer,
 }
 
+/// The costly paths a pipeline is built with, as pipeline-overridable constants (`SHADOWED`,
+/// `LOD`): a feature switched off costs nothing then. Measured on lavapipe, which runs both sides
+/// of a uniform branch: with the shadow taps behind a uniform alone the paper's frame took 2.8×
+/// as long (1655 against 592 ms, the torus, 16 layers, 800×600).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub struct Features {
+    /// Fragments read the light's opacity map.
+    pub shadows: bool,
+    /// Fewer layers than N: each looks its strands up between two texture layers.
+    pub lod: bool,
+}
+
+impl Features {
+    pub const NONE: Features = Features { shadows: false, lod: false };
+    pub const SHADOWS: Features = Features { shadows: true, lod: false };
+    pub const LOD: Features = Features { shadows: false, lod: true };
+    pub const BOTH: Features = Features { shadows: true, lod: true };
+
+    fn constants(self) -> [(&'static str, f64); 2] {
+        [("SHADOWED", f64::from(u8::from(self.shadows))), ("LOD", f64::from(u8::from(self.lod)))]
+    }
+}
+
 /// What differs between the passes: shader, primitives, culling, depth writes, blending, instances.
 pub struct PipelineDesc {
     pub label: &'static str,
@@ -80,12 +103,21 @@ pub struct PipelineDesc {
     pub depth_write: bool,
     pub blend: Option<wgpu::BlendState>,
     pub instances: Instances,
+    /// The variants built (`Features`); a draw takes the one that matches.
+    pub variants: &'static [Features],
 }
 
-/// A pass over the fur mesh: its pipeline, drawn with the shared resources.
+/// A pass over the fur mesh: its pipelines (one per variant), drawn with the shared resources.
 pub struct MeshPass {
-    pipeline: wgpu::RenderPipeline,
+    pipelines: Vec<(Features, wgpu::RenderPipeline)>,
     instances: Instances,
+}
+
+/// The variant for `features`: the same, else one with the same shadows, else the first.
+fn variant<T>(variants: &[(Features, T)], features: Features) -> &T {
+    let found = variants.iter().find(|(v, _)| *v == features);
+    let close = || variants.iter().find(|(v, _)| v.shadows == features.shadows);
+    &found.or_else(close).unwrap_or(&variants[0]).1
 }
 
 impl MeshPass {
@@ -111,17 +143,26 @@ impl MeshPass {
         shading: Option<ShellShading>,
     ) -> MeshPass {
         let buffers = [Some(mesh_vertex_layout()), Some(strand_vertex_layout()), Some(groom_vertex_layout())];
-        let pipeline = create_pipeline(device, groups, attachments, desc, &buffers, shading);
-        MeshPass { pipeline, instances: desc.instances }
+        let pipelines = desc
+            .variants
+            .iter()
+            .map(|&v| (v, create_pipeline(device, groups, attachments, desc, &buffers, (shading, v))))
+            .collect();
+        MeshPass { pipelines, instances: desc.instances }
     }
 
     /// Draws every instance (one, or every layer) with the main view's bind groups.
-    pub fn draw<'a>(&'a self, pass: &mut wgpu::RenderPass<'a>, resources: &'a FurResources) {
+    pub fn draw<'a>(
+        &'a self,
+        pass: &mut wgpu::RenderPass<'a>,
+        resources: &'a FurResources,
+        features: Features,
+    ) {
         let instances = match self.instances {
             Instances::One => 1,
             Instances::PerLayer => resources.layer_count,
         };
-        self.draw_range(pass, resources, &resources.main_groups(), 0..instances);
+        self.draw_range(pass, resources, (&resources.main_groups(), features), 0..instances);
     }
 
     /// Draws these instances of the mesh (the shells: the layers the LOD keeps) with these bind
@@ -130,10 +171,10 @@ impl MeshPass {
         &'a self,
         pass: &mut wgpu::RenderPass<'a>,
         resources: &'a FurResources,
-        groups: &[&'a wgpu::BindGroup],
+        (groups, features): (&[&'a wgpu::BindGroup], Features),
         instances: std::ops::Range<u32>,
     ) {
-        pass.set_pipeline(&self.pipeline);
+        pass.set_pipeline(variant(&self.pipelines, features));
         for (i, group) in groups.iter().enumerate() {
             pass.set_bind_group(i as u32, *group, &[]);
         }
@@ -148,10 +189,11 @@ fn create_pipeline(
     target: Attachments,
     desc: &PipelineDesc,
     buffers: &[Option<wgpu::VertexBufferLayout>],
-    shading: Option<ShellShading>,
+    (shading, features): (Option<ShellShading>, Features),
 ) -> wgpu::RenderPipeline {
-    let constants: Vec<(&str, f64)> =
+    let mut constants: Vec<(&str, f64)> =
         shading.map(|m| ("SHADING_MODE", m as u32 as f64)).into_iter().collect();
+    constants.extend(features.constants());
     let options = || wgpu::PipelineCompilationOptions { constants: &constants, ..Default::default() };
     let module = device.create_shader_module(wgpu::ShaderModuleDescriptor {
         label: Some(desc.label),

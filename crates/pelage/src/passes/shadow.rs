@@ -3,7 +3,7 @@
 //! then `layers` shells into the four-channel optical depth behind z0 (`shadow.wgsl`). All reuse
 //! the main vertex stages through the light's uniforms (`FurResources::light_bind_group`).
 
-use super::{Attachments, Instances, MeshPass, PipelineDesc};
+use super::{Attachments, Features, Instances, MeshPass, PipelineDesc};
 use crate::resources::FurResources;
 use crate::shadow_maps::OPACITY_FORMAT;
 
@@ -31,6 +31,8 @@ const fn light_pass(
         depth_write,
         blend: if depth_write { None } else { Some(wgpu::BlendState { color: ADD, alpha: ADD }) },
         instances: Instances::One,
+        // The light's fur is drawn in fewer layers than N, and reads no shadow of its own.
+        variants: &[Features::LOD],
     }
 }
 
@@ -88,13 +90,13 @@ impl ShadowPass {
     /// Records the light's passes; `layers` shells go into the opacity map (the light's fur
     /// uniforms space them so, `FurUniforms::lod_layers`).
     pub fn encode(&self, encoder: &mut wgpu::CommandEncoder, resources: &FurResources, layers: u32) {
-        let light = [&resources.light_bind_group];
+        let light = (&[&resources.light_bind_group][..], Features::LOD);
         let mut pass = depth_pass(encoder, "pelage shadow skin depth", &resources.shadow.skin_depth_view);
-        self.depth_skin.draw_range(&mut pass, resources, &light, 0..1);
+        self.depth_skin.draw_range(&mut pass, resources, light, 0..1);
         drop(pass);
         // The outermost layer alone: the envelope of the fur's tips.
         let mut pass = depth_pass(encoder, "pelage shadow depth", &resources.shadow.depth_view);
-        self.depth_envelope.draw_range(&mut pass, resources, &light, layers - 1..layers);
+        self.depth_envelope.draw_range(&mut pass, resources, light, layers - 1..layers);
         drop(pass);
         let mut pass = encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
             label: Some("pelage shadow opacity"),
@@ -110,6 +112,6 @@ impl ShadowPass {
             ..Default::default()
         });
         let with_z0 = [&resources.light_bind_group, &resources.shadow.opacity_group];
-        self.opacity_fur.draw_range(&mut pass, resources, &with_z0, 0..layers);
+        self.opacity_fur.draw_range(&mut pass, resources, (&with_z0, Features::LOD), 0..layers);
     }
 }

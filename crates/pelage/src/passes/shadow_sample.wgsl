@@ -1,6 +1,9 @@
 // How a fragment of the main view reads the light's deep opacity map (issue 14; the CPU reference
 // is `pelage_core::shadow`): bind group 1, written by the shadow pass before the main pass.
 
+// Built with the shadow taps (a pipeline of its own: `Features::shadows`); without, lit everywhere.
+override SHADOWED: bool = true;
+
 struct ShadowUniforms {
     light_view_proj: mat4x4<f32>,
     channel_depths: vec3<f32>,
@@ -54,7 +57,7 @@ fn transmission_tap(p: vec3<f32>, offset: vec2<f32>) -> f32 {
 // The light reaching a world position through the fur and skin in front of it, as a factor on
 // the lit terms: 1 − strength·(1 − T), T filtered over four taps `softness` texels out.
 fn light_transmission(world: vec3<f32>) -> f32 {
-    if shadow.enabled == 0u {
+    if !SHADOWED || shadow.enabled == 0u {
         return 1.0;
     }
     let p = light_space(world);

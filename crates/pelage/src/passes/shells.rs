@@ -3,7 +3,7 @@
 //! default torus (32 layers, 800×600, one sample, lavapipe) culling cut the frame from 510 to
 //! 330 ms while fur coverage fell by 3% (front-facing shells still reach past the silhouette).
 
-use super::{Instances, PipelineDesc};
+use super::{Features, Instances, PipelineDesc};
 
 pub const SHELL_PASS: PipelineDesc = PipelineDesc {
     label: "pelage shells",
@@ -14,4 +14,5 @@ pub const SHELL_PASS: PipelineDesc = PipelineDesc {
     depth_write: false,
     blend: Some(wgpu::BlendState::ALPHA_BLENDING),
     instances: Instances::PerLayer,
+    variants: &[Features::NONE, Features::SHADOWS, Features::LOD, Features::BOTH],
 };

@@ -16,11 +16,9 @@ struct ShellVarying {
     @location(4) @interpolate(flat) layer: u32,
     // The groom's length at the vertices (× L0), interpolated.
     @location(5) length: f32,
-    // The LOD's fade of the innermost layer and opacity exponent (`ShellLayer`).
-    @location(6) @interpolate(flat) fade: f32,
-    @location(7) @interpolate(flat) exponent: f32,
-    // |n·v| at the vertex: where the shell is seen edge-on, fins take over (issue 14).
-    @location(8) facing: f32,
+    // × the layer's alpha: the LOD's fade of the innermost layer, times the shells' fade where
+    // they are seen edge-on and fins take over (issue 14). One varying: each costs every fragment.
+    @location(6) weight: f32,
 }
 
 @vertex
@@ -45,10 +43,11 @@ fn vs_shell(v: MeshVertex, s: StrandVertex, g: GroomVertex, @builtin(instance_in
     out.height = h;
     out.layer = layer.texture_layer;
     out.length = g.length;
-    out.fade = layer.fade;
-    out.exponent = layer.exponent;
-    let normal = normalize((view.model * vec4<f32>(v.normal, 0.0)).xyz);
-    out.facing = abs(dot(normal, normalize(view.eye_position - world)));
+    out.weight = layer.fade;
+    if fur.edge_fade > 0.0 {
+        let normal = normalize((view.model * vec4<f32>(v.normal, 0.0)).xyz);
+        out.weight *= 1.0 - fur.edge_fade * fin_weight(abs(dot(normal, normalize(view.eye_position - world))));
+    }
     return out;
 }
 
@@ -128,7 +127,7 @@ fn shell_coverage(in: ShellVarying) -> Coverage {
     let uv_color = in.uv + clump.offset;
     let uv_geo = (in.uv + clump.offset) * fur.tiling;
     var alpha = strand_alpha(uv_geo, groom.layer, groom.density, footprint_x, footprint_y);
-    if in.exponent != 1.0 {
+    if LOD && fur.lod_layers < f32(fur.layer_count) {
         // Fewer layers than N (the LOD): the strands between the two texture layers around the
         // height, so a layer sliding with the camera changes smoothly.
         let t = clamp(groom.height * f32(fur.layer_count) - 1.0, 0.0, f32(fur.layer_count - 1u));
@@ -140,10 +139,7 @@ fn shell_coverage(in: ShellVarying) -> Coverage {
             t - floor(t),
         );
     }
-    alpha = layer_alpha(alpha, ShellLayer(h, groom.layer, in.fade, in.exponent));
-    if fur.edge_fade > 0.0 {
-        alpha *= 1.0 - fur.edge_fade * fin_weight(in.facing);
-    }
+    alpha = layer_alpha(alpha, in.weight);
     return Coverage(alpha, uv_color, clump.wetness, clump.keep && alpha >= ALPHA_DISCARD);
 }
 

@@ -2,6 +2,7 @@
 //! triangle from its root to its simulated tip, depth tested against the skin, not written.
 
 use super::{create_pipeline, Instances, PipelineDesc, TargetDesc};
+
 use crate::resources::FurResources;
 
 pub const STRAND_LINES_PASS: PipelineDesc = PipelineDesc {
@@ -13,6 +14,7 @@ pub const STRAND_LINES_PASS: PipelineDesc = PipelineDesc {
     depth_write: false,
     blend: None,
     instances: Instances::One,
+    variants: &[super::Features::NONE],
 };
 
 /// How many strands the overlay draws at most, spread evenly over the triangles.
@@ -42,7 +44,7 @@ impl StrandLinesPass {
             target.into(),
             &STRAND_LINES_PASS,
             &[Some(layout)],
-            None,
+            (None, super::Features::NONE),
         );
         let capacity = (resources.index_count / 3).min(STRANDS_SHOWN as u32 + 1) * 2;
         let lines = device.create_buffer(&wgpu::BufferDescriptor {
