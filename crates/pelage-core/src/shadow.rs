@@ -25,21 +25,11 @@ pub struct ShadowConfig {
     pub layers: u32,
     /// Depth a receiver's own fur is skipped by, in fur lengths: no self-shadow acne.
     pub bias: f32,
-    /// Radius of the map's filter, in texels: soft shadows.
-    pub softness: f32,
 }
 
 impl Default for ShadowConfig {
     fn default() -> Self {
-        ShadowConfig {
-            enabled: true,
-            strength: 0.8,
-            opacity: 0.5,
-            resolution: 512,
-            layers: 8,
-            bias: 0.1,
-            softness: 1.5,
-        }
+        ShadowConfig { enabled: true, strength: 0.8, opacity: 0.5, resolution: 256, layers: 8, bias: 0.1 }
     }
 }
 

@@ -125,7 +125,7 @@ pub fn shadow_uniforms(
         bias: s.bias * fur_length / view.depth_scale,
         opacity: s.opacity,
         strength: s.strength,
-        softness: s.softness,
+        _pad: 0.0,
         enabled: u32::from(s.enabled),
     };
     (view, uniforms)

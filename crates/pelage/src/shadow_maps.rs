@@ -73,6 +73,14 @@ impl ShadowMaps {
             multisampled: false,
         };
         let filtering = wgpu::BindingType::Sampler(wgpu::SamplerBindingType::Filtering);
+        let comparison = wgpu::BindingType::Sampler(wgpu::SamplerBindingType::Comparison);
+        let compare = device.create_sampler(&wgpu::SamplerDescriptor {
+            label: Some("pelage shadow compare"),
+            mag_filter: wgpu::FilterMode::Linear,
+            min_filter: wgpu::FilterMode::Linear,
+            compare: Some(wgpu::CompareFunction::LessEqual),
+            ..Default::default()
+        });
         let layout = |label, entries: &[wgpu::BindGroupLayoutEntry]| {
             device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor { label: Some(label), entries })
         };
@@ -84,6 +92,7 @@ impl ShadowMaps {
                 entry(SHADOW_BINDING_OPACITY, opacity),
                 entry(SHADOW_BINDING_SAMPLER, filtering),
                 entry(SHADOW_BINDING_SKIN_DEPTH, depth),
+                entry(SHADOW_BINDING_COMPARE, comparison),
             ],
         );
         let opacity_layout = layout(
@@ -113,6 +122,10 @@ impl ShadowMaps {
                 wgpu::BindGroupEntry {
                     binding: SHADOW_BINDING_SKIN_DEPTH,
                     resource: wgpu::BindingResource::TextureView(&skin_depth_view),
+                },
+                wgpu::BindGroupEntry {
+                    binding: SHADOW_BINDING_COMPARE,
+                    resource: wgpu::BindingResource::Sampler(&compare),
                 },
             ],
         });

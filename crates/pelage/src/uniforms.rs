@@ -57,6 +57,7 @@ pub const SHADOW_BINDING_DEPTH: u32 = 1;
 pub const SHADOW_BINDING_OPACITY: u32 = 2;
 pub const SHADOW_BINDING_SAMPLER: u32 = 3;
 pub const SHADOW_BINDING_SKIN_DEPTH: u32 = 4;
+pub const SHADOW_BINDING_COMPARE: u32 = 5;
 
 /// Bind group 2 slots of the fin pass (`fins.wgsl`): the edges and the mesh's vertex buffers read
 /// as storage, and the fin texture.
@@ -105,6 +106,7 @@ pub fn wgsl_constants() -> String {
          const SHADOW_BINDING_OPACITY: u32 = {SHADOW_BINDING_OPACITY}u;\n\
          const SHADOW_BINDING_SAMPLER: u32 = {SHADOW_BINDING_SAMPLER}u;\n\
          const SHADOW_BINDING_SKIN_DEPTH: u32 = {SHADOW_BINDING_SKIN_DEPTH}u;\n\
+         const SHADOW_BINDING_COMPARE: u32 = {SHADOW_BINDING_COMPARE}u;\n\
          const FIN_BINDING_EDGES: u32 = {FIN_BINDING_EDGES}u;\n\
          const FIN_BINDING_VERTICES: u32 = {FIN_BINDING_VERTICES}u;\n\
          const FIN_BINDING_STRANDS: u32 = {FIN_BINDING_STRANDS}u;\n\
@@ -229,8 +231,7 @@ gpu_struct! {
         opacity: f32,
         /// 0 no shadow, 1 black.
         strength: f32,
-        /// Filter radius, texels.
-        softness: f32,
+        _pad: f32,
         /// 0 = lit everywhere (the maps are not read).
         enabled: u32,
     }

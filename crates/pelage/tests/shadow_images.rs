@@ -182,7 +182,7 @@ fn a_sheet_lit_at_a_slant_shows_no_acne() {
     let clean = banding(&lit);
     assert!(clean < 0.012, "the default shadow bands the sheet: σ {clean:.4}");
     let mut hard = lit_at_45.clone();
-    (hard.shadows.bias, hard.shadows.softness, hard.shadows.resolution) = (0.0, 0.0, 64);
+    (hard.shadows.bias, hard.shadows.resolution) = (0.0, 64);
     let acne = banding(&render_square(&hard, "acne_hard"));
     assert!(acne > 0.012, "the measure must see acne where there is some: σ {acne:.4}");
 }

@@ -15,7 +15,6 @@ pub const KEYS: &[&str] = &[
     "shadows.enabled",
     "shadows.strength",
     "shadows.opacity",
-    "shadows.softness",
     "shadows.bias",
     "lod.enabled",
     "lod.min_layers",

@@ -42,11 +42,6 @@ pub static RENDER: &[T] = &[
         .range(0.0, 4.0)
         .doc("Depth of fur in front of a fragment that does not shadow it: no self-shadow acne")
         .flag("shadow-bias"),
-    T::new("shadows.softness", |c| Slot::Float(&mut c.shadows.softness))
-        .unit(Unit::Texels)
-        .range_viewed(0.0, 16.0, 0.0, 6.0)
-        .doc("Radius of the opacity map's filter: soft shadow edges")
-        .flag("shadow-softness"),
     T::new("fins.enabled", |c| Slot::Switch(&mut c.fins.enabled))
         .doc("Fins: strands seen from the side where the surface is edge-on, so the silhouette is not striped (on or off)")
         .flag("fins"),

@@ -10,7 +10,7 @@ struct ShadowUniforms {
     bias: f32,
     opacity: f32,
     strength: f32,
-    softness: f32,
+    _pad: f32,
     enabled: u32,
 }
 
@@ -20,8 +20,10 @@ struct ShadowUniforms {
 // The optical depth σ gathered in four depth ranges behind z0 (`channel_depths`, then the rest).
 @group(1) @binding(SHADOW_BINDING_OPACITY) var shadow_opacity: texture_2d<f32>;
 @group(1) @binding(SHADOW_BINDING_SAMPLER) var shadow_sampler: sampler;
-// The skin's depth seen from the light: nothing passes behind it.
+// The skin's depth seen from the light: nothing passes behind it. Compared with a filtering
+// comparison sampler, so the skin's shadow edge is soft (2 × 2 texels).
 @group(1) @binding(SHADOW_BINDING_SKIN_DEPTH) var shadow_skin_depth: texture_depth_2d;
+@group(1) @binding(SHADOW_BINDING_COMPARE) var shadow_compare: sampler_comparison;
 
 // The light's map coordinates (x, y in [0, 1], top row first) and depth of a world position.
 fn light_space(world: vec3<f32>) -> vec3<f32> {
@@ -38,31 +40,23 @@ fn opacity_in_front(channels: vec4<f32>, dz: f32) -> f32 {
     return dot(channels, clamp((vec4<f32>(dz) - lo) / (hi - lo), vec4<f32>(0.0), vec4<f32>(1.0)));
 }
 
-// T of one filter tap `offset` texels from the fragment's point in the map (1 outside it).
-fn transmission_tap(p: vec3<f32>, offset: vec2<f32>) -> f32 {
-    let size = vec2<f32>(textureDimensions(shadow_opacity));
-    let uv = p.xy + offset / size;
-    if any(uv < vec2<f32>(0.0)) || any(uv > vec2<f32>(1.0)) {
-        return 1.0;
-    }
-    let texel = clamp(vec2<i32>(uv * size), vec2<i32>(0), vec2<i32>(size) - 1);
-    if p.z - shadow.bias > textureLoad(shadow_skin_depth, texel, 0) {
-        return 0.0;
-    }
-    let z0 = textureLoad(shadow_depth, texel, 0);
-    let channels = textureSampleLevel(shadow_opacity, shadow_sampler, uv, 0.0);
-    return exp(-shadow.opacity * opacity_in_front(channels, p.z - z0 - shadow.bias));
-}
-
 // The light reaching a world position through the fur and skin in front of it, as a factor on
-// the lit terms: 1 − strength·(1 − T), T filtered over four taps `softness` texels out.
+// the lit terms: 1 − strength·(1 − T). One tap, filtered: the optical depth bilinearly, the skin
+// by 2 × 2 comparison (four taps cost twice the frame on a CPU rasterizer, for no visible gain
+// at the default map size).
 fn light_transmission(world: vec3<f32>) -> f32 {
     if !SHADOWED || shadow.enabled == 0u {
         return 1.0;
     }
     let p = light_space(world);
-    let s = shadow.softness * 0.5;
-    let t = (transmission_tap(p, vec2<f32>(-s, -2.0 * s)) + transmission_tap(p, vec2<f32>(2.0 * s, -s))
-        + transmission_tap(p, vec2<f32>(s, 2.0 * s)) + transmission_tap(p, vec2<f32>(-2.0 * s, s))) * 0.25;
+    if any(p.xy < vec2<f32>(0.0)) || any(p.xy > vec2<f32>(1.0)) {
+        return 1.0;
+    }
+    let size = vec2<i32>(textureDimensions(shadow_opacity));
+    let texel = clamp(vec2<i32>(p.xy * vec2<f32>(size)), vec2<i32>(0), size - 1);
+    let before_skin = textureSampleCompareLevel(shadow_skin_depth, shadow_compare, p.xy, p.z - shadow.bias);
+    let z0 = textureLoad(shadow_depth, texel, 0);
+    let channels = textureSampleLevel(shadow_opacity, shadow_sampler, p.xy, 0.0);
+    let t = before_skin * exp(-shadow.opacity * opacity_in_front(channels, p.z - z0 - shadow.bias));
     return 1.0 - shadow.strength * (1.0 - t);
 }
