@@ -41,13 +41,18 @@ fn light_direction_moves_the_highlight() {
     let left = scene_config("torus_light_left");
     let left_image = render(ctx, &left);
     assert_matches_golden("torus_light_left", &left_image);
-    let mut right = left.clone();
+    // The highlight lies on the reflection cone (tests/highlight.rs holds it to the formula): on
+    // this torus, on the far side from the light. It must move when the light does. Measured on
+    // the paper's method: self-shadowing (issue 14) darkens that far side, as the light must pass
+    // through the torus, and fins make the silhouette's rim (strands across the view, lit on their
+    // cone too) the brightest part of the picture whichever side the light is on.
+    let mut unshadowed = left.clone();
+    (unshadowed.shadows.enabled, unshadowed.fins.enabled) = (false, false);
+    let mut right = unshadowed.clone();
     right.shading.light_direction[0] = -left.shading.light_direction[0];
     let right_image = render(ctx, &right);
-    let (lx, _) = highlight_centroid(&left_image, 0.02);
+    let (lx, _) = highlight_centroid(&render(ctx, &unshadowed), 0.02);
     let (rx, _) = highlight_centroid(&right_image, 0.02);
-    // The highlight lies on the reflection cone (tests/highlight.rs holds it to the formula): on
-    // this torus, on the far side from the light. It must move when the light does.
     assert!(
         lx - rx > 0.1 * left_image.width as f64,
         "highlight centroid: light left {lx:.1}, light right {rx:.1}"

@@ -3,6 +3,12 @@
 //! an effect moves the picture, against the floor of merely moving every strand (`tiling` 5 →
 //! 5.02). The first readings of SPEC (Kα in fur lengths, step 1 on the undisplaced lookup) fail
 //! these thresholds; the tests check that too, so they cannot pass on an invisible effect.
+//!
+//! The thresholds are the paper's look: fins, self-shadowing and the LOD (issue 14) are off here
+//! (`paper`). Self-shadowing gives dry fur strand-scale shade of its own and fins add strand detail
+//! at the silhouette, which raises the dry picture's contrast and the noise floor the ratios are
+//! taken against; where that matters the tests also check the effect with them on, in absolute
+//! terms.
 
 mod common;
 
@@ -12,10 +18,16 @@ use pelage::core::shells::CurlUnits;
 use pelage::core::wetness::ClumpTest;
 use pelage::{Config, RenderedImage};
 
+/// The paper's method: no fins, no shadows, every layer.
+fn paper(mut config: Config) -> Config {
+    (config.fins.enabled, config.shadows.enabled, config.lod.enabled) = (false, false, false);
+    config
+}
+
 fn preset(name: &str) -> Config {
     let path =
         std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../../presets").join(format!("{name}.toml"));
-    Config::load(&path).unwrap_or_else(|e| panic!("{e}"))
+    paper(Config::load(&path).unwrap_or_else(|e| panic!("{e}")))
 }
 
 /// b16 between `config` and the same with every strand moved (tiling 5.02): the noise floor.
@@ -51,6 +63,11 @@ fn figure_7_styles_differ_visibly_from_straight_fur_and_from_each_other() {
     first.fur.curl_units = CurlUnits::FurLength;
     let d = b16(&render(ctx, &first), &straight);
     assert!(d < 4.0, "Kα in fur lengths was measured invisible (b16 2.2); now {d:.2}");
+    // With fins and shadows on the smallest curls still show (measured b16 7.6 against straight).
+    let with = |c: Config| Config { fins: Default::default(), shadows: Default::default(), ..c };
+    let small = render(ctx, &with(preset("fig7-small-curls")));
+    let d = b16(&small, &render(ctx, &with(straight_config.clone())));
+    assert!(d >= 4.0, "small curls with fins and shadows: b16 {d:.2} vs straight");
 }
 
 /// Dry, soaked, and skin alone (no strands: the fur texture empty) renders of one configuration.
@@ -70,7 +87,7 @@ fn soaked_set(ctx: &pelage::GpuContext, config: &Config) -> [RenderedImage; 3] {
 #[test]
 fn soaked_fur_parts_into_clumps_with_skin_between_them() {
     let Some(ctx) = gpu() else { return };
-    let config = Config::default();
+    let config = paper(Config::default());
     let [dry, soaked, skin] = soaked_set(ctx, &config);
     let (seen, dry_seen) = (skin_share(&soaked, &skin), skin_share(&dry, &skin));
     let fringe = fringe_background_share(&soaked, &dry, &skin);
@@ -79,6 +96,11 @@ fn soaked_fur_parts_into_clumps_with_skin_between_them() {
     assert!(seen - dry_seen >= 0.08, "skin through soaked fur: {seen:.3}, dry {dry_seen:.3}");
     assert!(fringe >= 0.30, "background through the soaked fringe: {fringe:.3}");
     assert!(contrast >= 1.2, "clump-scale contrast wet/dry: {contrast:.3}");
+    // With the defaults (fins, shadows) soaked fur still parts onto the skin (measured 0.32
+    // against 0.13 dry); the clump contrast ratio falls to 1.13 as shadows texture the dry fur.
+    let [dry_on, soaked_on, skin_on] = soaked_set(ctx, &Config::default());
+    let (seen_on, dry_seen_on) = (skin_share(&soaked_on, &skin_on), skin_share(&dry_on, &skin_on));
+    assert!(seen_on - dry_seen_on >= 0.08, "with fins and shadows: skin {seen_on:.3}, dry {dry_seen_on:.3}");
     // The first reading (step 1 on the undisplaced lookup) uncovered nothing.
     let mut first = config.clone();
     first.wetness.clump_test = ClumpTest::Undisplaced;
@@ -94,7 +116,7 @@ fn soaked_fur_parts_into_clumps_with_skin_between_them() {
 #[test]
 fn wet_fur_looks_darker() {
     let Some(ctx) = gpu() else { return };
-    let mut wet = fur_only(&Config::default());
+    let mut wet = fur_only(&paper(Config::default()));
     wet.wetness.initial_soak = 1.0;
     let mut plain = wet.clone();
     plain.wetness.wet_look = false;
@@ -106,7 +128,7 @@ fn wet_fur_looks_darker() {
 #[test]
 fn figure_9_clump_shape_changes_the_picture() {
     let Some(ctx) = gpu() else { return };
-    let mut bent = Config::default();
+    let mut bent = paper(Config::default());
     bent.wetness.initial_soak = 1.0;
     bent.wetness.clump_shape = 1.0;
     let mut straight = bent.clone();
@@ -125,8 +147,7 @@ fn a_five_second_shower_raises_local_contrast() {
     // strand-scale shade of its own (local contrast 10.97 → 12.8 at 800×600), which lowers this
     // ratio to ×1.06 while the wet picture's contrast stays (13.37 → 13.52). So the bound is held
     // without shadows, and with them the shower must lose none of its absolute contrast.
-    let mut dry_config = Config::default();
-    dry_config.shadows.enabled = false;
+    let dry_config = paper(Config::default());
     let mut rain = dry_config.clone();
     rain.wetness.initial_rain = 5.0;
     let unshadowed = render(ctx, &rain);
