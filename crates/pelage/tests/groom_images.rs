@@ -4,15 +4,9 @@
 
 mod common;
 
-use std::path::{Path, PathBuf};
-
 use common::*;
 use pelage::core::groom::{MapKind, StyleMap};
 use pelage::{Config, FurAssets, RenderedImage};
-
-fn square_path() -> PathBuf {
-    Path::new(env!("CARGO_MANIFEST_DIR")).join("../../presets/figures/square.obj")
-}
 
 /// The square with still fur (no dynamics), only the fur lit, from `pitch` degrees.
 fn square_config(pitch: f32) -> Config {
@@ -48,19 +42,6 @@ fn map_over_u(kind: MapKind, value: impl Fn(f32) -> f32) -> StyleMap {
     map
 }
 
-/// Renders the square, keeping the picture as `NAME.png` in the temporary folder's
-/// `pelage-groom-images` (to look at).
-fn render_square(config: &Config, name: &str) -> RenderedImage {
-    let ctx = gpu().expect("checked by the caller");
-    let assets = FurAssets::prepare(pelage::Mesh::load(&square_path()).unwrap(), config).unwrap();
-    let image = pelage::render_image(ctx, &assets, config).unwrap();
-    let folder = std::env::temp_dir().join("pelage-groom-images");
-    std::fs::create_dir_all(&folder).unwrap();
-    let path = folder.join(format!("{name}.png"));
-    pelage::core::output::write_png(&path, image.width, image.height, &image.rgba).unwrap();
-    image
-}
-
 /// Mean brightness of the columns `columns` (fractions of the width).
 fn brightness_in(image: &RenderedImage, columns: std::ops::Range<f32>) -> f64 {
     let (w, h) = (image.width as usize, image.height as usize);
@@ -78,7 +59,7 @@ fn a_length_map_shaves_where_it_is_black_and_nowhere_else() {
         return;
     }
     let full_config = square_config(89.0);
-    let full = render_square(&full_config, "full-above");
+    let full = render_square(&full_config, "pelage-groom-images", "full-above");
     let mut config = full_config.clone();
     with_map(
         &mut config,
@@ -86,7 +67,7 @@ fn a_length_map_shaves_where_it_is_black_and_nowhere_else() {
         MapKind::Length,
         map_over_u(MapKind::Length, |u| if u < 0.5 { 0.0 } else { 1.0 }),
     );
-    let half = render_square(&config, "half-bald");
+    let half = render_square(&config, "pelage-groom-images", "half-bald");
     // From above, image x runs along u; the middle columns are the square's.
     let (bald, furry) = (brightness_in(&half, 0.25..0.45), brightness_in(&half, 0.55..0.75));
     let (full_left, full_right) = (brightness_in(&full, 0.25..0.45), brightness_in(&full, 0.55..0.75));
@@ -123,7 +104,7 @@ fn a_gradient_length_map_gives_monotone_fur_height() {
     }
     let mut config = square_config_edge();
     with_map(&mut config, "gradient", MapKind::Length, map_over_u(MapKind::Length, |u| u));
-    let heights = fur_heights(&render_square(&config, "gradient-edge-on"), 6);
+    let heights = fur_heights(&render_square(&config, "pelage-groom-images", "gradient-edge-on"), 6);
     eprintln!("fur height along u (pixels, highest lit row from the bottom): {heights:.1?}");
     assert!(heights.windows(2).all(|p| p[1] >= p[0] - 0.5), "not monotone: {heights:.1?}");
     assert!(heights[5] > heights[0] + 4.0, "the long end must stand well above the short: {heights:.1?}");
@@ -135,10 +116,10 @@ fn half_the_density_thins_the_rendered_fur() {
         return;
     }
     let full_config = square_config(89.0);
-    let full = brightness_in(&render_square(&full_config, "full-above"), 0.3..0.7);
+    let full = brightness_in(&render_square(&full_config, "pelage-groom-images", "full-above"), 0.3..0.7);
     let mut config = full_config.clone();
     with_map(&mut config, "density", MapKind::Density, map_over_u(MapKind::Density, |_| 0.5));
-    let thinned = brightness_in(&render_square(&config, "density-half"), 0.3..0.7);
+    let thinned = brightness_in(&render_square(&config, "pelage-groom-images", "density-half"), 0.3..0.7);
     eprintln!("density 0.5: brightness {thinned:.2} against {full:.2} ({:.2})", thinned / full);
     assert!((0.35..0.7).contains(&(thinned / full)), "half the strands should leave about half the fur");
 }
@@ -159,12 +140,12 @@ fn a_comb_along_u_leans_the_tips_along_u() {
     let mut config = square_config_edge();
     // Far enough that both side edges of the square show.
     config.camera.distance = Some(6.0);
-    let upright_image = render_square(&config, "upright-edge-on");
+    let upright_image = render_square(&config, "pelage-groom-images", "upright-edge-on");
     let upright = fur_extent(&upright_image);
     let mut comb = StyleMap::neutral(MapKind::Direction, 8, 8);
     comb.values.chunks_exact_mut(2).for_each(|c| c[0] = 0.7);
     with_map(&mut config, "comb", MapKind::Direction, comb);
-    let combed_image = render_square(&config, "combed-edge-on");
+    let combed_image = render_square(&config, "pelage-groom-images", "combed-edge-on");
     let combed = fur_extent(&combed_image);
     eprintln!(
         "fur from column {} to {} upright, {} to {} combed along +u",

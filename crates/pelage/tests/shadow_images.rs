@@ -3,15 +3,11 @@
 
 mod common;
 
-use std::path::{Path, PathBuf};
+use std::path::PathBuf;
 
 use common::*;
 use pelage::core::groom::{MapKind, StyleMap};
-use pelage::{Config, FurAssets, RenderedImage};
-
-fn square_path() -> PathBuf {
-    Path::new(env!("CARGO_MANIFEST_DIR")).join("../../presets/figures/square.obj")
-}
+use pelage::{Config, RenderedImage};
 
 /// The furry square from above (u = x), still fur, lit from `light`.
 fn sheet(light: [f32; 3]) -> Config {
@@ -39,22 +35,6 @@ fn plain_coat() -> PathBuf {
         pelage::core::output::write_png(&path, 16, 16, &rgba).unwrap();
     }
     path
-}
-
-fn render_square(config: &Config, name: &str) -> RenderedImage {
-    let ctx = gpu().expect("checked by the caller");
-    let assets = FurAssets::prepare(pelage::Mesh::load(&square_path()).unwrap(), config).unwrap();
-    let image = pelage::render_image(ctx, &assets, config).unwrap();
-    let folder = std::env::temp_dir().join("pelage-shadow-images");
-    std::fs::create_dir_all(&folder).unwrap();
-    pelage::core::output::write_png(
-        &folder.join(format!("{name}.png")),
-        image.width,
-        image.height,
-        &image.rgba,
-    )
-    .unwrap();
-    image
 }
 
 /// Mean brightness of each column (x) over the middle rows.
@@ -148,9 +128,9 @@ fn a_ridge_casts_its_shadow_away_from_a_low_light() {
     let sides = |toward_x: f32| {
         let mut config = sheet([toward_x, 0.35, 0.0]);
         config.groom.length = Some(length.clone());
-        let on = column_means(&render_square(&config, &format!("ridge_{toward_x}")));
+        let on = column_means(&render_square(&config, "pelage-shadow-images", &format!("ridge_{toward_x}")));
         config.shadows.enabled = false;
-        let off = column_means(&render_square(&config, "ridge_off"));
+        let off = column_means(&render_square(&config, "pelage-shadow-images", "ridge_off"));
         let share = |r: std::ops::Range<f32>| band(&on, r.clone()) / band(&off, r);
         (share(0.3..0.43), share(0.57..0.7))
     };
@@ -167,10 +147,10 @@ fn a_sheet_lit_at_a_slant_shows_no_acne() {
         return;
     }
     let lit_at_45 = sheet([1.0, 1.0, 0.0]);
-    let lit = render_square(&lit_at_45, "acne_shadowed");
+    let lit = render_square(&lit_at_45, "pelage-shadow-images", "acne_shadowed");
     let mut off = lit_at_45.clone();
     off.shadows.enabled = false;
-    let unshadowed = render_square(&off, "acne_off");
+    let unshadowed = render_square(&off, "pelage-shadow-images", "acne_off");
     // Acne is the shadow factor flipping between texels of the map: bands across rows or columns.
     // Measured, the factor's row and column means vary by 0.0063 and 0.0065 (σ) at the defaults,
     // by 0.0121 and 0.0255 with no bias, no filter and a 64-texel map — the blotches of acne one
@@ -183,6 +163,6 @@ fn a_sheet_lit_at_a_slant_shows_no_acne() {
     assert!(clean < 0.012, "the default shadow bands the sheet: σ {clean:.4}");
     let mut hard = lit_at_45.clone();
     (hard.shadows.bias, hard.shadows.resolution) = (0.0, 64);
-    let acne = banding(&render_square(&hard, "acne_hard"));
+    let acne = banding(&render_square(&hard, "pelage-shadow-images", "acne_hard"));
     assert!(acne > 0.012, "the measure must see acne where there is some: σ {acne:.4}");
 }

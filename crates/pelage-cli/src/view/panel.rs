@@ -290,7 +290,7 @@ mod tests {
             SHADING,
             CAMERA,
             advanced::KEYS,
-            super::light_panel::KEYS,
+            super::super::light_panel::KEYS,
             &["wetness.rain.rate", "animation.speed"],
         ];
         for key in groups.iter().flat_map(|g| g.iter()) {

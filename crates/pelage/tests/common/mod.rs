@@ -77,6 +77,24 @@ pub fn render_mesh(ctx: &GpuContext, config: &Config, mesh: &Path) -> RenderedIm
 
 /// The same scene lit so that only fur shows: black skin and background, no specular. Its mean
 /// brightness measures how much fur covers the frame.
+/// The paper's furry square (u = x, v = −z, 8 × 8 quads), `presets/figures/square.obj`.
+pub fn square_path() -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR")).join("../../presets/figures/square.obj")
+}
+
+/// Renders the square, keeping the picture as `NAME.png` in the temporary folder's `folder` (to
+/// look at).
+pub fn render_square(config: &Config, folder: &str, name: &str) -> RenderedImage {
+    let ctx = gpu().expect("checked by the caller");
+    let assets = FurAssets::prepare(pelage::Mesh::load(&square_path()).unwrap(), config).unwrap();
+    let image = pelage::render_image(ctx, &assets, config).unwrap();
+    let folder = std::env::temp_dir().join(folder);
+    std::fs::create_dir_all(&folder).unwrap();
+    let path = folder.join(format!("{name}.png"));
+    pelage::core::output::write_png(&path, image.width, image.height, &image.rgba).unwrap();
+    image
+}
+
 pub fn fur_only(config: &Config) -> Config {
     let mut c = config.clone();
     c.shading.skin_brightness = 0.0;
