@@ -52,10 +52,21 @@ fn selected<K: Keys>() -> impl Iterator<Item = &'static Tunable> {
     TABLE.iter().filter(|t| K::includes(t.key))
 }
 
+/// How a switch's value reads on the command line.
+pub fn on_off(on: bool) -> &'static str {
+    if on {
+        "on"
+    } else {
+        "off"
+    }
+}
+
 /// The `--help` text of a tunable's flag.
 pub fn help(t: &Tunable) -> String {
     let mut defaults = Config::default();
     let default = match (t.field)(&mut defaults) {
+        // `--fins on|off`: a switch that takes a value says which is the default.
+        Slot::Switch(on) if matches!(t.flag, Flag::Value(_)) => format!(" [default: {}]", on_off(*on)),
         Slot::Switch(_) => String::new(),
         slot if slot.is_optional() => String::new(),
         slot => format!(" [default: {}]", slot.text()),
@@ -195,6 +206,12 @@ mod tests {
             let unit = t.unit.name();
             assert!(help(t).contains(unit), "{}: the help names the unit {unit}", t.key);
         }
+        // A switch with a value takes on and off (`--fins off`).
+        let fins = pelage::core::tunables::find("fins.enabled").unwrap();
+        let mut config = Config::default();
+        fins.set(&mut config, &parse_for(fins, "off").unwrap()).unwrap();
+        assert!(!config.fins.enabled && help(fins).contains("[default: on]"), "{}", help(fins));
+        assert!(parse_for(fins, "maybe").is_err());
         assert!(parse_for(pelage::core::tunables::find("fur.control_point").unwrap(), "bent")
             .unwrap_err()
             .contains("midpoint, literal or straight"));

@@ -164,7 +164,13 @@ fn help_comes_from_the_declarations_and_agrees_with_print_config() {
         let text = block.split("\n      -").next().unwrap().split_whitespace().collect::<Vec<_>>().join(" ");
         assert!(text.contains(&t.facts()), "--{name}: help says {text:?}, the declaration {:?}", t.facts());
         if matches!(t.flag, Flag::Value(_)) && t.example.is_empty() {
-            let expected = format!("[default: {}]", t.value_text(&printed));
+            // A switch with a value (`--fins on|off`) says on or off.
+            let value = match t.value_text(&printed).as_str() {
+                "true" => "on".to_string(),
+                "false" => "off".to_string(),
+                other => other.to_string(),
+            };
+            let expected = format!("[default: {value}]");
             assert!(text.contains(&expected), "--{name}: help says {text:?}, --print-config {expected}");
         }
     }
