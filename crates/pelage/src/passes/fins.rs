@@ -33,16 +33,8 @@ pub struct FinPass {
 }
 
 fn storage(binding: u32) -> wgpu::BindGroupLayoutEntry {
-    wgpu::BindGroupLayoutEntry {
-        binding,
-        visibility: wgpu::ShaderStages::VERTEX,
-        ty: wgpu::BindingType::Buffer {
-            ty: wgpu::BufferBindingType::Storage { read_only: true },
-            has_dynamic_offset: false,
-            min_binding_size: None,
-        },
-        count: None,
-    }
+    let read_only = wgpu::BufferBindingType::Storage { read_only: true };
+    crate::resources::buffer_entry(binding, wgpu::ShaderStages::VERTEX, read_only)
 }
 
 fn buffer(binding: u32, buffer: &wgpu::Buffer) -> wgpu::BindGroupEntry<'_> {
