@@ -1,0 +1,97 @@
+//! The uniforms of one frame, from the configuration, the assets, the camera and the model
+//! matrix: the fur's, the view's, the light's map and the LOD's layer count.
+
+use glam::{Mat4, Vec3};
+use pelage_core::{Camera, Config, FurAssets};
+
+use crate::uniforms::{
+    clump_test_code, contraction_code, control_point_code, FurUniforms, ShadowUniforms, ViewUniforms,
+};
+
+/// The fur uniforms for `config` on these assets. N is the geometry texture's layer count.
+pub fn fur_uniforms(assets: &FurAssets, config: &Config) -> FurUniforms {
+    let fur_length = assets.fur_length(config);
+    let s = &config.shading;
+    FurUniforms {
+        tiling: assets.tiling(config).to_array(),
+        fur_length,
+        layer_count: assets.geometry_texture.layers,
+        curl_radius: config.fur.curl_units.scale(config.fur.curl_radius, assets.bounds.radius(), fur_length),
+        curl_frequency: config.fur.curl_frequency,
+        wetness: config.wetness.global,
+        control_point: control_point_code(config.fur.control_point),
+        specular_strength: s.specular_strength,
+        specular_exponent: s.specular_exponent,
+        shadow: s.shadow,
+        skin_brightness: s.skin_brightness,
+        clump_shape: config.wetness.clump_shape,
+        clump_strength: config.wetness.clump_strength,
+        wet_look: u32::from(config.wetness.wet_look),
+        clump_test: clump_test_code(config.wetness.clump_test),
+        mipmaps: u32::from(config.fur.mipmaps),
+        clump_metric: assets.clump_metric(config).to_array(),
+        clump_contraction: contraction_code(config.wetness.clump_contraction),
+        groom_maps: u32::from(assets.groom.has_fragment_maps()),
+        tip_blend: config.groom.tip_blend,
+        lod_layers: assets.geometry_texture.layers as f32,
+        edge_fade: if config.fins.enabled { config.fins.shell_fade } else { 0.0 },
+        fin_band: config.fins.band,
+        fin_segments: config.fins.segments.max(1),
+    }
+}
+
+/// n, the layers the LOD draws of these assets through `camera` (`pelage_core::lod`) into a
+/// viewport `viewport_height` pixels tall.
+pub fn lod_layers(
+    assets: &FurAssets,
+    config: &Config,
+    camera: &Camera,
+    model: Mat4,
+    viewport_height: u32,
+) -> f32 {
+    let bounds = (assets.bounds.center(), assets.bounds.radius() + assets.fur_length(config));
+    let pixels = pelage_core::lod::projected_fur_pixels(
+        camera,
+        model,
+        bounds,
+        assets.fur_length(config),
+        viewport_height,
+    );
+    config.lod.layers(assets.geometry_texture.layers, pixels)
+}
+
+/// The light's view of the furry mesh (placed by `model`) and the map's uniforms for `config`.
+pub fn shadow_uniforms(
+    assets: &FurAssets,
+    config: &Config,
+    model: Mat4,
+) -> (pelage_core::shadow::LightView, ShadowUniforms) {
+    let s = &config.shadows;
+    let fur_length = assets.fur_length(config);
+    // A margin for a pose that leaves the rest bounds.
+    let radius = (assets.bounds.radius() + fur_length) * 1.1;
+    let light = Vec3::from_array(config.shading.light_direction);
+    let view =
+        pelage_core::shadow::LightView::fit(light, model.transform_point3(assets.bounds.center()), radius);
+    let uniforms = ShadowUniforms {
+        light_view_proj: view.view_projection.to_cols_array_2d(),
+        channel_depths: view.channel_depths(fur_length),
+        bias: s.bias * fur_length / view.depth_scale,
+        opacity: s.opacity,
+        strength: s.strength,
+        _pad: 0.0,
+        enabled: u32::from(s.enabled),
+    };
+    (view, uniforms)
+}
+
+pub fn view_uniforms(camera: &Camera, model: Mat4, config: &Config) -> ViewUniforms {
+    let light = Vec3::from_array(config.shading.light_direction).normalize_or(Vec3::Y);
+    ViewUniforms {
+        view_proj: camera.view_projection().to_cols_array_2d(),
+        model: model.to_cols_array_2d(),
+        eye_position: camera.eye.to_array(),
+        light_direction: light.to_array(),
+        ..Default::default()
+    }
+}
