@@ -155,6 +155,14 @@ pub enum ConfigError {
 }
 
 impl Config {
+    /// This configuration as the paper draws it: no fins, no self-shadowing, every layer at every
+    /// distance (issue 14's additions off). The benchmark's Table 1 rows and the visibility tests
+    /// of the paper's effects use it.
+    pub fn paper_method(mut self) -> Config {
+        (self.fins.enabled, self.shadows.enabled, self.lod.enabled) = (false, false, false);
+        self
+    }
+
     /// Parses TOML over the defaults: keys it leaves out keep their default.
     pub fn from_toml(text: &str, origin: &str) -> Result<Config, ConfigError> {
         let config: Config = toml::from_str(text).map_err(|e| ConfigError::Syntax {

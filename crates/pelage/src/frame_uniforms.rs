@@ -60,6 +60,12 @@ pub fn lod_layers(
     config.lod.layers(assets.geometry_texture.layers, pixels)
 }
 
+/// The shells the light's opacity pass draws (`shadows.layers`, at most N), or none with
+/// shadows off (the light's passes are skipped).
+pub fn shadow_layers(config: &Config, layer_count: u32) -> Option<u32> {
+    config.shadows.enabled.then(|| config.shadows.layers.clamp(1, layer_count))
+}
+
 /// The light's view of the furry mesh (placed by `model`) and the map's uniforms for `config`.
 pub fn shadow_uniforms(
     assets: &FurAssets,

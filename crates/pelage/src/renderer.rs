@@ -5,7 +5,7 @@ use glam::Mat4;
 use pelage_core::wetness::WetnessMask;
 use pelage_core::{Camera, Config, FurAssets};
 
-pub use crate::frame_uniforms::{fur_uniforms, lod_layers, shadow_uniforms, view_uniforms};
+pub use crate::frame_uniforms::{fur_uniforms, lod_layers, shadow_layers, shadow_uniforms, view_uniforms};
 use crate::passes::{
     DeformPass, Features, FinPass, MeshPass, ShadowPass, StrandLinesPass, TargetDesc, BASE_PASS, SHELL_PASS,
 };
@@ -20,18 +20,13 @@ pub struct FurRenderer {
     shadow: ShadowPass,
     /// None where the device cannot read storage buffers in the vertex stage.
     fins: Option<FinPass>,
-    /// Fin segments drawn this frame; 0 = fins off.
-    fin_segments: std::sync::atomic::AtomicU32,
-    /// The shells the light's opacity pass draws this frame; 0 = shadows off (the pass is skipped).
-    shadow_layers: std::sync::atomic::AtomicU32,
     /// Skins and morphs the mesh on the GPU when its rig plays and compute is there
     /// (`enable_gpu_deformation`); whether a pose was set, so `encode` runs it.
     deform: Option<DeformPass>,
     posed: std::sync::atomic::AtomicBool,
-    /// The shells `encode` draws this frame (⌈n⌉ of the LOD's n; every layer without it).
-    layers_drawn: std::sync::atomic::AtomicU32,
-    /// Whether this frame draws fewer layers than N (n < N: the LOD's pipelines).
-    lod_active: std::sync::atomic::AtomicBool,
+    /// n, the layers the LOD asks for this frame (f32 bits; set by `update`, read by `encode`:
+    /// ⌈n⌉ shells are drawn, with the LOD's pipelines where n < N).
+    lod_layers: std::sync::atomic::AtomicU32,
     target: TargetDesc,
 }
 
@@ -78,20 +73,17 @@ impl FurRenderer {
         let shadow = ShadowPass::new(device, &resources);
         let fins =
             FinPass::supported(device).then(|| FinPass::new(device, queue, &resources, assets, target));
-        let layers_drawn = resources.layer_count.into();
+        let lod_layers = (resources.layer_count as f32).to_bits().into();
         FurRenderer {
             resources,
             base,
             shells,
             strand_lines,
             shadow,
-            shadow_layers: 0.into(),
             fins,
-            fin_segments: 0.into(),
             deform: None,
             posed: Default::default(),
-            layers_drawn,
-            lod_active: false.into(),
+            lod_layers,
             target,
         }
     }
@@ -114,17 +106,12 @@ impl FurRenderer {
     ) -> u32 {
         let lod_layers = lod_layers(assets, config, camera, model, viewport_height);
         let fur = FurUniforms { lod_layers, ..fur_uniforms(assets, config) };
-        let drawn = pelage_core::lod::drawn(lod_layers);
-        let fins = self.fins.is_some() && config.fins.enabled;
-        self.fin_segments
-            .store(if fins { fur.fin_segments } else { 0 }, std::sync::atomic::Ordering::Relaxed);
-        self.layers_drawn.store(drawn, std::sync::atomic::Ordering::Relaxed);
-        self.lod_active.store(lod_layers < fur.layer_count as f32, std::sync::atomic::Ordering::Relaxed);
+        self.lod_layers.store(lod_layers.to_bits(), std::sync::atomic::Ordering::Relaxed);
         queue.write_buffer(&self.resources.fur_buffer, 0, bytemuck::bytes_of(&fur));
         let view = view_uniforms(camera, model, config);
         queue.write_buffer(&self.resources.view_buffer, 0, bytemuck::bytes_of(&view));
         self.update_light(queue, assets, config, (fur, view), model);
-        drawn
+        pelage_core::lod::drawn(lod_layers)
     }
 
     /// The light's uniforms for the shadow pass: its view, its fur (spaced over
@@ -139,12 +126,9 @@ impl FurRenderer {
     ) {
         let (light, shadow) = shadow_uniforms(assets, config, model);
         queue.write_buffer(&self.resources.shadow.uniforms, 0, bytemuck::bytes_of(&shadow));
-        let layers = config.shadows.layers.clamp(1, fur.layer_count);
-        self.shadow_layers
-            .store(if config.shadows.enabled { layers } else { 0 }, std::sync::atomic::Ordering::Relaxed);
-        if !config.shadows.enabled {
+        let Some(layers) = shadow_layers(config, fur.layer_count) else {
             return;
-        }
+        };
         // The shells fade by the camera's view, not the light's.
         let light_fur = FurUniforms { lod_layers: layers as f32, edge_fade: 0.0, ..fur };
         let light_view = ViewUniforms { view_proj: light.view_projection.to_cols_array_2d(), ..view };
@@ -269,9 +253,9 @@ impl FurRenderer {
         {
             deform.encode(encoder);
         }
-        let shadow_layers = self.shadow_layers.load(std::sync::atomic::Ordering::Relaxed);
-        if shadow_layers > 0 {
-            self.shadow.encode(encoder, &self.resources, shadow_layers);
+        let shadow_layers = shadow_layers(config, self.resources.layer_count);
+        if let Some(layers) = shadow_layers {
+            self.shadow.encode(encoder, &self.resources, layers);
         }
         let [r, g, b] = config.shading.background.map(srgb_to_linear);
         let mut pass = encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
@@ -297,21 +281,21 @@ impl FurRenderer {
             occlusion_query_set: None,
             multiview_mask: None,
         });
+        let lod_layers = f32::from_bits(self.lod_layers.load(std::sync::atomic::Ordering::Relaxed));
         let features = Features {
-            shadows: shadow_layers > 0,
-            lod: self.lod_active.load(std::sync::atomic::Ordering::Relaxed),
+            shadows: shadow_layers.is_some(),
+            lod: lod_layers < self.resources.layer_count as f32,
         };
         self.base.draw(&mut pass, &self.resources, features);
-        let layers = self.layers_drawn.load(std::sync::atomic::Ordering::Relaxed);
+        let layers = pelage_core::lod::drawn(lod_layers);
         self.shells.draw_range(
             &mut pass,
             &self.resources,
             (&self.resources.main_groups(), features),
             0..layers,
         );
-        let segments = self.fin_segments.load(std::sync::atomic::Ordering::Relaxed);
-        if let Some(fins) = self.fins.as_ref().filter(|_| segments > 0) {
-            fins.draw(&mut pass, &self.resources, (segments, features));
+        if let Some(fins) = self.fins.as_ref().filter(|_| config.fins.enabled) {
+            fins.draw(&mut pass, &self.resources, (config.fins.segments.max(1), features));
         }
         if config.output.show_strands {
             self.strand_lines.draw(&mut pass, &self.resources);

@@ -101,6 +101,9 @@ fn fins_fill_the_silhouette_and_take_away_its_stripes() {
         stripe_share(&band_profiles(&on, &tops, reach), period),
         stripe_share(&band_profiles(&off, &tops, reach), period),
     );
+    eprintln!(
+        "band: coverage {coverage_on:.3} vs {coverage_off:.3}, stripes {stripes_on:.4} vs {stripes_off:.4}"
+    );
     // Measured: coverage 0.905 against 0.587; the layer spacing's modulation (6 px) 4.1 % of the
     // band's brightness against 7.4 %.
     assert!(

@@ -46,8 +46,7 @@ fn light_direction_moves_the_highlight() {
     // the paper's method: self-shadowing (issue 14) darkens that far side, as the light must pass
     // through the torus, and fins make the silhouette's rim (strands across the view, lit on their
     // cone too) the brightest part of the picture whichever side the light is on.
-    let mut unshadowed = left.clone();
-    (unshadowed.shadows.enabled, unshadowed.fins.enabled) = (false, false);
+    let unshadowed = left.clone().paper_method();
     let mut right = unshadowed.clone();
     right.shading.light_direction[0] = -left.shading.light_direction[0];
     let right_image = render(ctx, &right);

@@ -45,8 +45,9 @@ fn zooming_out_draws_fewer_layers_and_adds_no_change_of_its_own() {
         counts.push(on.timings.layers);
         if let Some((prev_on, prev_off)) = &last {
             // From one frame to the next the picture changes as much with the LOD as without it
-            // (measured: within 0.07 of 1.6 to 7.2 levels): dropping layers adds no jump.
+            // (measured: within 0.1 of 1.9 to 12.0 levels): dropping layers adds no jump.
             let (step_on, step_off) = (mean_difference(&on, prev_on), mean_difference(&off, prev_off));
+            eprintln!("distance {d:.2}: {} layers, step {step_on:.3} / {step_off:.3}", on.timings.layers);
             assert!(
                 (step_on - step_off).abs() <= 0.05 * step_off + 0.1,
                 "distance {d:.2}: frame step {step_on:.3} with the LOD, {step_off:.3} without"
@@ -76,8 +77,9 @@ fn a_layer_fades_in_rather_than_pops() {
     assert_eq!(drawn, [12, 13, 13, 13]);
     let step = mean_difference(&twelve, &thirteen);
     let (creep, creep_nearer) = (mean_difference(&twelve, &near), mean_difference(&twelve, &nearer));
-    // Measured: 2.11 levels for a layer, 0.30 at n = 12.02 and 0.04 at 12.002. A pop
+    // Measured: 1.78 levels for a layer, 0.15 at n = 12.02 and 0.02 at 12.002. A pop
     // would not shrink with the distance to the whole count.
+    eprintln!("a layer: {step:.3}; n = 12.02: {creep:.3}; n = 12.002: {creep_nearer:.3}");
     assert!(step > 0.5, "a whole layer more must show: {step:.3}");
     assert!(creep < step * 0.25, "just past a whole count: {creep:.3} vs {step:.3} for a layer");
     assert!(

@@ -108,8 +108,9 @@ fn a_rim_light_darkens_the_fur_facing_the_camera() {
     let (front, behind) = (brightness(back, true), brightness(rim, true));
     let (front_off, behind_off) = (brightness(back, false), brightness(rim, false));
     // Kajiya-Kay's sin(T, L) is the same for a light in front and behind: unshadowed, the two
-    // pictures are as bright (measured 48.5 and 47.5). Shadowed, the light must pass through the
-    // torus to reach the fur the camera sees (measured 45.6 and 32.3).
+    // pictures are as bright (measured 51.5 and 50.4). Shadowed, the light must pass through the
+    // torus to reach the fur the camera sees (measured 48.2 and 34.9).
+    eprintln!("rim: front {front:.2}, behind {behind:.2}; unshadowed {front_off:.2}, {behind_off:.2}");
     assert!(
         (front_off - behind_off).abs() < 0.05 * front_off,
         "unshadowed: {front_off:.2} vs {behind_off:.2}"
@@ -136,6 +137,7 @@ fn a_ridge_casts_its_shadow_away_from_a_low_light() {
     };
     // Light towards +x: the shadow falls on −x, the left (measured 0.82 against 0.87).
     let (left, right) = sides(1.0);
+    eprintln!("ridge, light from the right: left {left:.3}, right {right:.3}");
     assert!(left < right - 0.03, "light from the right: left {left:.3}, right {right:.3}");
     let (left, right) = sides(-1.0);
     assert!(right < left - 0.03, "light from the left: left {left:.3}, right {right:.3}");
@@ -152,17 +154,20 @@ fn a_sheet_lit_at_a_slant_shows_no_acne() {
     off.shadows.enabled = false;
     let unshadowed = render_square(&off, "pelage-shadow-images", "acne_off");
     // Acne is the shadow factor flipping between texels of the map: bands across rows or columns.
-    // Measured, the factor's row and column means vary by 0.0063 and 0.0065 (σ) at the defaults,
-    // by 0.0121 and 0.0255 with no bias, no filter and a 64-texel map — the blotches of acne one
-    // sees. The bound sits between.
+    // Measured (the larger of the rows' and the columns' σ of the factor's means): 0.0111 at the
+    // defaults (256² map, one filtered tap; no banding to the eye), 0.0225 with no bias and a
+    // 64-texel map — the blotches of acne one sees. The bound sits between (it was 0.012 when
+    // the defaults measured 0.0065, with four taps on a 512² map).
     let banding = |image: &RenderedImage| {
         let (columns, rows) = shadow_profiles(image, &unshadowed);
         std_dev(&columns).max(std_dev(&rows))
     };
     let clean = banding(&lit);
-    assert!(clean < 0.012, "the default shadow bands the sheet: σ {clean:.4}");
+    eprintln!("acne: defaults σ {clean:.4}");
+    assert!(clean < 0.015, "the default shadow bands the sheet: σ {clean:.4}");
     let mut hard = lit_at_45.clone();
     (hard.shadows.bias, hard.shadows.resolution) = (0.0, 64);
     let acne = banding(&render_square(&hard, "pelage-shadow-images", "acne_hard"));
-    assert!(acne > 0.012, "the measure must see acne where there is some: σ {acne:.4}");
+    eprintln!("acne: no bias, 64² σ {acne:.4}");
+    assert!(acne > 0.015, "the measure must see acne where there is some: σ {acne:.4}");
 }

@@ -5,7 +5,7 @@
 //! these thresholds; the tests check that too, so they cannot pass on an invisible effect.
 //!
 //! The thresholds are the paper's look: fins, self-shadowing and the LOD (issue 14) are off here
-//! (`paper`). Self-shadowing gives dry fur strand-scale shade of its own and fins add strand detail
+//! (`Config::paper_method`). Self-shadowing gives dry fur strand-scale shade of its own and fins add strand detail
 //! at the silhouette, which raises the dry picture's contrast and the noise floor the ratios are
 //! taken against; where that matters the tests also check the effect with them on, in absolute
 //! terms.
@@ -18,16 +18,10 @@ use pelage::core::shells::CurlUnits;
 use pelage::core::wetness::ClumpTest;
 use pelage::{Config, RenderedImage};
 
-/// The paper's method: no fins, no shadows, every layer.
-fn paper(mut config: Config) -> Config {
-    (config.fins.enabled, config.shadows.enabled, config.lod.enabled) = (false, false, false);
-    config
-}
-
 fn preset(name: &str) -> Config {
     let path =
         std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../../presets").join(format!("{name}.toml"));
-    paper(Config::load(&path).unwrap_or_else(|e| panic!("{e}")))
+    Config::load(&path).unwrap_or_else(|e| panic!("{e}")).paper_method()
 }
 
 /// b16 between `config` and the same with every strand moved (tiling 5.02): the noise floor.
@@ -87,7 +81,7 @@ fn soaked_set(ctx: &pelage::GpuContext, config: &Config) -> [RenderedImage; 3] {
 #[test]
 fn soaked_fur_parts_into_clumps_with_skin_between_them() {
     let Some(ctx) = gpu() else { return };
-    let config = paper(Config::default());
+    let config = Config::default().paper_method();
     let [dry, soaked, skin] = soaked_set(ctx, &config);
     let (seen, dry_seen) = (skin_share(&soaked, &skin), skin_share(&dry, &skin));
     let fringe = fringe_background_share(&soaked, &dry, &skin);
@@ -116,7 +110,7 @@ fn soaked_fur_parts_into_clumps_with_skin_between_them() {
 #[test]
 fn wet_fur_looks_darker() {
     let Some(ctx) = gpu() else { return };
-    let mut wet = fur_only(&paper(Config::default()));
+    let mut wet = fur_only(&Config::default().paper_method());
     wet.wetness.initial_soak = 1.0;
     let mut plain = wet.clone();
     plain.wetness.wet_look = false;
@@ -128,7 +122,7 @@ fn wet_fur_looks_darker() {
 #[test]
 fn figure_9_clump_shape_changes_the_picture() {
     let Some(ctx) = gpu() else { return };
-    let mut bent = paper(Config::default());
+    let mut bent = Config::default().paper_method();
     bent.wetness.initial_soak = 1.0;
     bent.wetness.clump_shape = 1.0;
     let mut straight = bent.clone();
@@ -147,7 +141,7 @@ fn a_five_second_shower_raises_local_contrast() {
     // strand-scale shade of its own (local contrast 10.97 → 12.8 at 800×600), which lowers this
     // ratio to ×1.06 while the wet picture's contrast stays (13.37 → 13.52). So the bound is held
     // without shadows, and with them the shower must lose none of its absolute contrast.
-    let dry_config = paper(Config::default());
+    let dry_config = Config::default().paper_method();
     let mut rain = dry_config.clone();
     rain.wetness.initial_rain = 5.0;
     let unshadowed = render(ctx, &rain);
@@ -156,5 +150,6 @@ fn a_five_second_shower_raises_local_contrast() {
     assert!(ratio >= 1.15, "5 s of rain: local contrast ×{ratio:.3}");
     rain.shadows.enabled = true;
     let shadowed = local_contrast(&render(ctx, &rain), &unshadowed);
+    eprintln!("rain 5 s with fins and shadows: local contrast ×{shadowed:.3} of the unshadowed");
     assert!(shadowed >= 0.97, "self-shadowing must not hide the clumps: local contrast ×{shadowed:.3}");
 }

@@ -12,11 +12,6 @@ use super::measure::{interleave, per_repetition, Interval, Runner};
 use super::BenchConfig;
 use pelage::uniforms::ShellShading;
 
-/// The paper's method: no fins, no shadows, every layer at every distance.
-pub fn paper_only(c: &mut Config) {
-    (c.fins.enabled, c.shadows.enabled, c.lod.enabled) = (false, false, false);
-}
-
 /// The paper's method with fins, with shadows, with the LOD: one feature on each.
 pub fn variants(paper: &Config) -> [Config; 3] {
     let with = |set: fn(&mut Config)| {
@@ -61,8 +56,7 @@ pub struct SweepRow {
 /// The default torus at 64 layers, 800×600, from its framing distance out to 4× (a quarter of the
 /// projected size), LOD on and off interleaved.
 pub fn lod_sweep(ctx: &GpuContext, base: &Config, bench: &BenchConfig) -> Result<Vec<SweepRow>, String> {
-    let mut paper = base.clone();
-    paper_only(&mut paper);
+    let mut paper = base.clone().paper_method();
     (paper.fur.layers, paper.output.width, paper.output.height, paper.output.msaa) = (64, 800, 600, 1);
     let mesh = pelage::core::mesh::torus(&paper.torus).map_err(|e| e.to_string())?;
     let assets = FurAssets::prepare(mesh, &paper).map_err(|e| e.to_string())?;

@@ -101,10 +101,9 @@ pub struct CaseResult {
 /// The full method's conditions on top of the preset: wavy curls, a shower's worth of clumps,
 /// gusty wind and a slow turntable (so the strands really step).
 fn full_method(base: &Config, case: &Case) -> Config {
-    let mut c = base.clone();
-    (c.fur.layers, c.output.width, c.output.height) = (case.layers, case.width, case.height);
     // Table 1 is the paper's method: fins, shadows and the LOD are variants of their own.
-    super::beyond::paper_only(&mut c);
+    let mut c = base.clone().paper_method();
+    (c.fur.layers, c.output.width, c.output.height) = (case.layers, case.width, case.height);
     // One sample per pixel, as the paper's numbers are taken.
     c.output.msaa = 1;
     (c.fur.curl_radius, c.fur.curl_frequency) = (0.05, 1.0);

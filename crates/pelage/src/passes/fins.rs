@@ -5,9 +5,9 @@
 //! the shells; both faces drawn.
 //!
 //! Silhouette edges are picked in the vertex stage from the precomputed edge list rather than
-//! compacted by a compute pass: measured on lavapipe (BENCHMARKS.md, "fins"), the test over every
-//! edge is a small share of the frame, and it needs no compute (which WebGL2 lacks) and no
-//! indirect draw.
+//! compacted by a compute pass: it needs no compute (which WebGL2 lacks) and no indirect draw,
+//! and the fins cost 1.03–1.06× the frame on lavapipe with it (BENCHMARKS.md, "fins"), about half
+//! of that the test over every edge.
 
 use super::{create_pipeline, variant, Attachments, Features, Instances, PipelineDesc, TargetDesc};
 use crate::resources::FurResources;

@@ -57,8 +57,8 @@ fn vs_fin(@builtin(vertex_index) corner: u32, @builtin(instance_index) edge: u32
     let eye = view.eye_position - mid;
     var weight = fin_weight(abs(dot(normal, normalize(eye))));
     if ends.w != FIN_NO_TRIANGLE {
-        let c = mesh_vertex(ends.z).position;
-        let d = mesh_vertex(ends.w).position;
+        let c = vec3_at(ends.z * MESH_VERTEX_FLOATS);
+        let d = vec3_at(ends.w * MESH_VERTEX_FLOATS);
         let eye_model = (transpose(view.model) * vec4<f32>(eye, 0.0)).xyz;
         let first = dot(cross(b.position - a.position, c - a.position), eye_model);
         let second = dot(cross(a.position - b.position, d - b.position), eye_model);
@@ -74,7 +74,10 @@ fn vs_fin(@builtin(vertex_index) corner: u32, @builtin(instance_index) edge: u32
     // A strip: corners 2j and 2j + 1 are the edge's two ends at height j / segments.
     let side = corner & 1u;
     let index = select(ends.x, ends.y, side == 1u);
-    let v = mesh_vertex(index);
+    var v = a;
+    if side == 1u {
+        v = b;
+    }
     let g = groom_vertex(index);
     let h = f32(corner >> 1u) / f32(fur.fin_segments);
     let frame = strand_frame(v, strand_vertex(index), g);
