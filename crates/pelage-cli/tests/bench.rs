@@ -52,7 +52,14 @@ fn a_tiny_benchmark_writes_every_output() {
     assert_eq!(cases.len(), 4, "2 models × 2 layer counts × 1 resolution");
     assert!(cases.iter().all(|c| c["beyond"]["fins"]["median"].as_f64().unwrap() > 0.0));
     let beyond = std::fs::read_to_string(dir.join("r/beyond.md")).unwrap();
-    assert!(beyond.contains("| fins on/off | shadows on/off | LOD on/off |"), "{beyond}");
+    assert!(
+        beyond.contains("| fins on/off | shadows (vertex) on/off | shadows (fragment) on/off | LOD on/off |"),
+        "{beyond}"
+    );
+    assert!(
+        ["vertex", "fragment"].iter().any(|r| beyond.contains(&format!("`auto` picks {r} here"))),
+        "the report says what the adapter's shadows are read by: {beyond}"
+    );
     assert_eq!(beyond.matches("| 4× |").count(), 1, "the LOD sweep reaches a quarter of the size: {beyond}");
     assert!(cases.iter().all(|c| c["full"]["median_ms"].as_f64().unwrap() > 0.0));
     assert!(

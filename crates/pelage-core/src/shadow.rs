@@ -25,11 +25,48 @@ pub struct ShadowConfig {
     pub layers: u32,
     /// Depth a receiver's own fur is skipped by, in fur lengths: no self-shadow acne.
     pub bias: f32,
+    /// Where the shells read the map: per fragment, or per vertex of each layer.
+    pub receivers: ShadowReceivers,
+}
+
+/// Where the shells read the light's map. The skin and the fins always read it per fragment.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum ShadowReceivers {
+    /// `vertex` on a CPU rasterizer (lavapipe, llvmpipe, SwiftShader), `fragment` on a GPU.
+    #[default]
+    Auto,
+    /// Every shell fragment takes its own tap: the map's full detail, strand-scale shade. On
+    /// lavapipe this costs a quarter of the frame whatever the tap (measured: one tap or three,
+    /// filtered or not, half or 8-bit texels all cost +20–25 % at 16 layers).
+    Fragment,
+    /// Each shell vertex takes the tap, its fragments interpolate it: shadow at the mesh's
+    /// resolution (what falls across a triangle is smoothed), for +1–5 % on lavapipe.
+    Vertex,
+}
+
+impl ShadowReceivers {
+    /// Whether the shells read the map per vertex, on an adapter that is (or is not) a CPU.
+    pub fn per_vertex(self, cpu_adapter: bool) -> bool {
+        match self {
+            ShadowReceivers::Auto => cpu_adapter,
+            ShadowReceivers::Fragment => false,
+            ShadowReceivers::Vertex => true,
+        }
+    }
 }
 
 impl Default for ShadowConfig {
     fn default() -> Self {
-        ShadowConfig { enabled: true, strength: 0.8, opacity: 0.5, resolution: 256, layers: 8, bias: 0.1 }
+        ShadowConfig {
+            enabled: true,
+            strength: 0.8,
+            opacity: 0.5,
+            resolution: 256,
+            layers: 8,
+            bias: 0.1,
+            receivers: ShadowReceivers::Auto,
+        }
     }
 }
 
@@ -111,6 +148,17 @@ mod tests {
             let far = view.view_projection.project_point3(center - l.normalize() * 1.0).z;
             assert!(near < far && (far - near - 2.0 / 3.0).abs() < 1e-4, "{near} {far}");
         }
+    }
+
+    #[test]
+    fn auto_reads_the_map_per_vertex_on_a_cpu_only() {
+        assert!(ShadowReceivers::Auto.per_vertex(true));
+        assert!(!ShadowReceivers::Auto.per_vertex(false));
+        for cpu in [false, true] {
+            assert!(ShadowReceivers::Vertex.per_vertex(cpu));
+            assert!(!ShadowReceivers::Fragment.per_vertex(cpu));
+        }
+        assert_eq!(ShadowConfig::default().receivers, ShadowReceivers::Auto);
     }
 
     #[test]

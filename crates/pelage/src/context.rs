@@ -105,7 +105,6 @@ impl GpuContext {
         Ok(GpuContext { instance, adapter, device, queue })
     }
 
-    /// One line naming the adapter, for logs and benchmark reports.
     /// One line: the adapter, backend, device type and driver, each said once
     /// ("llvmpipe (LLVM 15.0.6, 256 bits), Vulkan, CPU, Mesa 22.3.6").
     pub fn adapter_summary(&self) -> String {
@@ -117,6 +116,11 @@ impl GpuContext {
             &info.driver,
             &info.driver_info,
         )
+    }
+
+    /// Whether the adapter is a CPU rasterizer (lavapipe, llvmpipe, SwiftShader).
+    pub fn is_cpu(&self) -> bool {
+        is_cpu_rasterizer(&self.device)
     }
 
     /// What `pelage info` prints: the adapter, its driver and the limits that bound a render.
@@ -176,4 +180,10 @@ mod tests {
         assert_eq!(gpu, "NVIDIA H100, Vulkan, discrete GPU, 570.86");
         assert_eq!(summary_line("GPU", "Gl", "CPU", "", ""), "GPU, Gl, CPU");
     }
+}
+
+/// Whether `device` runs on a CPU rasterizer: there a texture read per fragment costs far more
+/// than per vertex (`ShadowReceivers::Auto`).
+pub fn is_cpu_rasterizer(device: &wgpu::Device) -> bool {
+    device.adapter_info().device_type == wgpu::DeviceType::Cpu
 }

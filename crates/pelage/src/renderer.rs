@@ -28,6 +28,8 @@ pub struct FurRenderer {
     /// ⌈n⌉ shells are drawn, with the LOD's pipelines where n < N).
     lod_layers: std::sync::atomic::AtomicU32,
     target: TargetDesc,
+    /// A CPU rasterizer: `ShadowReceivers::Auto` reads the map per vertex there.
+    cpu_adapter: bool,
 }
 
 /// Where one frame is drawn: the colour view (multisampled when the target is), its resolve
@@ -85,6 +87,7 @@ impl FurRenderer {
             posed: Default::default(),
             lod_layers,
             target,
+            cpu_adapter: crate::context::is_cpu_rasterizer(device),
         }
     }
 
@@ -284,6 +287,7 @@ impl FurRenderer {
         let lod_layers = f32::from_bits(self.lod_layers.load(std::sync::atomic::Ordering::Relaxed));
         let features = Features {
             shadows: shadow_layers.is_some(),
+            vertex_shadows: config.shadows.receivers.per_vertex(self.cpu_adapter),
             lod: lod_layers < self.resources.layer_count as f32,
         };
         self.base.draw(&mut pass, &self.resources, features);

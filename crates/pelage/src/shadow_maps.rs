@@ -34,8 +34,9 @@ fn map(device: &wgpu::Device, label: &str, size: u32, format: wgpu::TextureForma
         .create_view(&Default::default())
 }
 
+// The shells' vertices read the map too (`ShadowReceivers::Vertex`).
 fn entry(binding: u32, ty: wgpu::BindingType) -> wgpu::BindGroupLayoutEntry {
-    wgpu::BindGroupLayoutEntry { binding, visibility: wgpu::ShaderStages::FRAGMENT, ty, count: None }
+    wgpu::BindGroupLayoutEntry { binding, visibility: wgpu::ShaderStages::VERTEX_FRAGMENT, ty, count: None }
 }
 
 impl ShadowMaps {

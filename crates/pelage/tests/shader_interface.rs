@@ -46,6 +46,12 @@ fn every_pass_validates_and_uniforms_match_rust() {
             ViewUniforms::FIELDS,
         );
         assert_same_layout(&module, "FurUniforms", std::mem::size_of::<FurUniforms>(), FurUniforms::FIELDS);
+        assert_same_layout(
+            &module,
+            "ShadowUniforms",
+            std::mem::size_of::<ShadowUniforms>(),
+            ShadowUniforms::FIELDS,
+        );
     }
 }
 

@@ -1,5 +1,6 @@
 //! Self-shadowing (issue 14) in pictures: a rim light darkens the fur facing the camera, a ridge of
-//! long fur casts its shadow away from a low light, and a sheet lit at a slant shows no acne.
+//! long fur casts its shadow away from a low light, and a sheet lit at a slant shows no acne;
+//! the shells' two ways of reading the map (per fragment, per vertex) agree.
 
 mod common;
 
@@ -7,6 +8,7 @@ use std::path::PathBuf;
 
 use common::*;
 use pelage::core::groom::{MapKind, StyleMap};
+use pelage::core::shadow::ShadowReceivers;
 use pelage::{Config, RenderedImage};
 
 /// The furry square from above (u = x), still fur, lit from `light`.
@@ -99,23 +101,37 @@ fn a_rim_light_darkens_the_fur_facing_the_camera() {
     let mut config = scene_config("torus_default");
     config.shading.specular_strength = 0.0;
     let back = config.camera.back();
-    let mut brightness = |light: pelage::glam::Vec3, shadows: bool| {
+    let mut brightness = |light: pelage::glam::Vec3, shadows: Option<ShadowReceivers>| {
         config.shading.light_direction = light.to_array();
-        config.shadows.enabled = shadows;
+        config.shadows.enabled = shadows.is_some();
+        config.shadows.receivers = shadows.unwrap_or_default();
         mean_brightness(&render(ctx, &config))
     };
     let rim = -back + pelage::glam::Vec3::Y * 0.3;
-    let (front, behind) = (brightness(back, true), brightness(rim, true));
-    let (front_off, behind_off) = (brightness(back, false), brightness(rim, false));
+    let (front_off, behind_off) = (brightness(back, None), brightness(rim, None));
     // Kajiya-Kay's sin(T, L) is the same for a light in front and behind: unshadowed, the two
     // pictures are as bright (measured 51.5 and 50.4). Shadowed, the light must pass through the
-    // torus to reach the fur the camera sees (measured 48.2 and 34.9).
-    eprintln!("rim: front {front:.2}, behind {behind:.2}; unshadowed {front_off:.2}, {behind_off:.2}");
+    // torus to reach the fur the camera sees (measured 48.2 and 34.9 per fragment, the same to
+    // 0.1 per vertex).
     assert!(
         (front_off - behind_off).abs() < 0.05 * front_off,
         "unshadowed: {front_off:.2} vs {behind_off:.2}"
     );
-    assert!(behind < 0.8 * front, "rim light {behind:.2} vs front light {front:.2}");
+    let mut fronts = Vec::new();
+    for receivers in [ShadowReceivers::Fragment, ShadowReceivers::Vertex] {
+        let (front, behind) = (brightness(back, Some(receivers)), brightness(rim, Some(receivers)));
+        eprintln!("rim, {receivers:?}: front {front:.2}, behind {behind:.2}; unshadowed {front_off:.2}, {behind_off:.2}");
+        assert!(behind < 0.8 * front, "{receivers:?}: rim light {behind:.2} vs front light {front:.2}");
+        fronts.push(front);
+    }
+    // Read per vertex, the shadow is the per-fragment one smoothed over each triangle: the
+    // picture's brightness stays within 3 %.
+    assert!(
+        (fronts[0] - fronts[1]).abs() < 0.03 * fronts[0],
+        "fragment {:.2} vs vertex {:.2}",
+        fronts[0],
+        fronts[1]
+    );
 }
 
 #[test]
@@ -126,8 +142,11 @@ fn a_ridge_casts_its_shadow_away_from_a_low_light() {
     let length = ridge("ridge");
     // The ridge is 0.8 R taller than the fur around it; a light 19° above the sheet throws its
     // shadow about 0.3 of the square's width. Each side's shading as a share of the unshadowed.
+    // Read per fragment: the ridge is narrower than one of the square's quads, finer than a
+    // shadow read at the vertices can draw.
     let sides = |toward_x: f32| {
         let mut config = sheet([toward_x, 0.35, 0.0]);
+        config.shadows.receivers = ShadowReceivers::Fragment;
         config.groom.length = Some(length.clone());
         let on = column_means(&render_square(&config, "pelage-shadow-images", &format!("ridge_{toward_x}")));
         config.shadows.enabled = false;
@@ -148,26 +167,34 @@ fn a_sheet_lit_at_a_slant_shows_no_acne() {
     if gpu().is_none() {
         return;
     }
-    let lit_at_45 = sheet([1.0, 1.0, 0.0]);
-    let lit = render_square(&lit_at_45, "pelage-shadow-images", "acne_shadowed");
+    for receivers in [ShadowReceivers::Fragment, ShadowReceivers::Vertex] {
+        let mut lit_at_45 = sheet([1.0, 1.0, 0.0]);
+        lit_at_45.shadows.receivers = receivers;
+        no_acne(&lit_at_45, &format!("{receivers:?}"));
+    }
+}
+
+fn no_acne(lit_at_45: &Config, name: &str) {
+    let lit = render_square(lit_at_45, "pelage-shadow-images", &format!("acne_shadowed_{name}"));
     let mut off = lit_at_45.clone();
     off.shadows.enabled = false;
     let unshadowed = render_square(&off, "pelage-shadow-images", "acne_off");
     // Acne is the shadow factor flipping between texels of the map: bands across rows or columns.
-    // Measured (the larger of the rows' and the columns' σ of the factor's means): 0.0111 at the
-    // defaults (256² map, one filtered tap; no banding to the eye), 0.0225 with no bias and a
-    // 64-texel map — the blotches of acne one sees. The bound sits between (it was 0.012 when
-    // the defaults measured 0.0065, with four taps on a 512² map).
+    // Measured (the larger of the rows' and the columns' σ of the factor's means), per fragment
+    // then per vertex: 0.0111 and 0.0099 at the defaults (256² map, one filtered tap; no banding
+    // to the eye), 0.0225 and 0.0206 with no bias and a 64-texel map — the blotches of acne one
+    // sees. The bound sits between (it was 0.012 when the defaults measured 0.0065, with four
+    // taps on a 512² map).
     let banding = |image: &RenderedImage| {
         let (columns, rows) = shadow_profiles(image, &unshadowed);
         std_dev(&columns).max(std_dev(&rows))
     };
     let clean = banding(&lit);
-    eprintln!("acne: defaults σ {clean:.4}");
-    assert!(clean < 0.015, "the default shadow bands the sheet: σ {clean:.4}");
+    eprintln!("acne, {name}: defaults σ {clean:.4}");
+    assert!(clean < 0.015, "{name}: the default shadow bands the sheet: σ {clean:.4}");
     let mut hard = lit_at_45.clone();
     (hard.shadows.bias, hard.shadows.resolution) = (0.0, 64);
-    let acne = banding(&render_square(&hard, "pelage-shadow-images", "acne_hard"));
-    eprintln!("acne: no bias, 64² σ {acne:.4}");
-    assert!(acne > 0.015, "the measure must see acne where there is some: σ {acne:.4}");
+    let acne = banding(&render_square(&hard, "pelage-shadow-images", &format!("acne_hard_{name}")));
+    eprintln!("acne, {name}: no bias, 64² σ {acne:.4}");
+    assert!(acne > 0.015, "{name}: the measure must see acne where there is some: σ {acne:.4}");
 }

@@ -10,32 +10,50 @@ use serde::Serialize;
 
 use super::measure::{interleave, per_repetition, Interval, Runner};
 use super::BenchConfig;
+use pelage::core::shadow::ShadowReceivers;
 use pelage::uniforms::ShellShading;
 
-/// The paper's method with fins, with shadows, with the LOD: one feature on each.
-pub fn variants(paper: &Config) -> [Config; 3] {
+/// The paper's method with fins, with shadows read per vertex of the shells, per fragment, with
+/// the LOD: one feature on each.
+pub fn variants(paper: &Config) -> [Config; 4] {
     let with = |set: fn(&mut Config)| {
         let mut c = paper.clone();
         set(&mut c);
         c
     };
-    [with(|c| c.fins.enabled = true), with(|c| c.shadows.enabled = true), with(|c| c.lod.enabled = true)]
+    let shadows = |receivers| {
+        let mut c = with(|c| c.shadows.enabled = true);
+        c.shadows.receivers = receivers;
+        c
+    };
+    [
+        with(|c| c.fins.enabled = true),
+        shadows(ShadowReceivers::Vertex),
+        shadows(ShadowReceivers::Fragment),
+        with(|c| c.lod.enabled = true),
+    ]
 }
 
 /// Each variant's time ÷ the paper's, per repetition, and the layers the LOD drew.
 #[derive(Debug, Clone, Copy, Serialize)]
 pub struct Beyond {
     pub fins: Interval,
-    pub shadows: Interval,
+    pub shadows_vertex: Interval,
+    pub shadows_fragment: Interval,
     pub lod: Interval,
     pub lod_layers: u32,
 }
 
 impl Beyond {
-    pub fn of(paper: &[Duration], [fins, shadows, lod]: [&[Duration]; 3], lod_layers: u32) -> Beyond {
+    pub fn of(
+        paper: &[Duration],
+        [fins, vertex, fragment, lod]: [&[Duration]; 4],
+        lod_layers: u32,
+    ) -> Beyond {
         Beyond {
             fins: per_repetition(fins, paper),
-            shadows: per_repetition(shadows, paper),
+            shadows_vertex: per_repetition(vertex, paper),
+            shadows_fragment: per_repetition(fragment, paper),
             lod: per_repetition(lod, paper),
             lod_layers,
         }
@@ -99,16 +117,18 @@ fn interval(i: &Interval) -> String {
 }
 
 /// The variants per case and the sweep, as Markdown.
-pub fn table(cases: &[(String, Beyond)], sweep: &[SweepRow], adapter: &str) -> String {
+/// `auto`: which receivers `shadows.receivers = "auto"` picks on this adapter.
+pub fn table(cases: &[(String, Beyond)], sweep: &[SweepRow], (adapter, auto): (&str, &str)) -> String {
     let mut out = format!(
-        "\n## Beyond the paper (issue 14)\n\nAdapter: {adapter}. Each on alone ÷ the paper's method, per repetition (median, IQR).\n\n| case | fins on/off | shadows on/off | LOD on/off | layers the LOD draws |\n|---|---:|---:|---:|---:|\n"
+        "\n## Beyond the paper (issue 14)\n\nAdapter: {adapter}. Each on alone ÷ the paper's method, per repetition (median, IQR). Shadows read by the shells' vertices or by their fragments (`shadows.receivers`; `auto` picks {auto} here).\n\n| case | fins on/off | shadows (vertex) on/off | shadows (fragment) on/off | LOD on/off | layers the LOD draws |\n|---|---:|---:|---:|---:|---:|\n"
     );
     for (case, b) in cases {
         let _ = writeln!(
             out,
-            "| {case} | {} | {} | {} | {} |",
+            "| {case} | {} | {} | {} | {} | {} |",
             interval(&b.fins),
-            interval(&b.shadows),
+            interval(&b.shadows_vertex),
+            interval(&b.shadows_fragment),
             interval(&b.lod),
             b.lod_layers
         );

@@ -237,14 +237,15 @@ pub fn run_case(
         groom: bench_groom(),
         ..FurAssets::prepare(case.mesh.clone(), &full_config).map_err(|e| e.to_string())?
     };
-    let [fins, shadows, lod] = super::beyond::variants(&full_config);
+    let [fins, vertex_shadows, fragment_shadows, lod] = super::beyond::variants(&full_config);
     let mut runners = [
         Runner::new(ctx, &full_config, &assets, ShellShading::Full, true)?,
         Runner::new(ctx, &plain_config, &assets, ShellShading::Plain, false)?,
         Runner::new(ctx, &plain_config, &assets, ShellShading::Floor, false)?,
         Runner::new(ctx, &groomed_config, &groomed_assets, ShellShading::Full, true)?,
         Runner::new(ctx, &fins, &assets, ShellShading::Full, true)?,
-        Runner::new(ctx, &shadows, &assets, ShellShading::Full, true)?,
+        Runner::new(ctx, &vertex_shadows, &assets, ShellShading::Full, true)?,
+        Runner::new(ctx, &fragment_shadows, &assets, ShellShading::Full, true)?,
         Runner::new(ctx, &lod, &assets, ShellShading::Full, true)?,
     ];
     let (times, gpu_timed) = {
@@ -252,10 +253,11 @@ pub fn run_case(
         interleave(bench, &mut frames)?
     };
     let steps = std::mem::take(&mut runners[0].steps);
-    let lod_layers = runners[6].layers;
-    let [full, plain, floor, groomed, fins, shadows, lod]: [Vec<Duration>; 7] =
-        times.try_into().expect("seven variants");
-    let beyond = super::beyond::Beyond::of(&full, [&fins, &shadows, &lod], lod_layers);
+    let lod_layers = runners[7].layers;
+    let [full, plain, floor, groomed, fins, vertex_shadows, fragment_shadows, lod]: [Vec<Duration>; 8] =
+        times.try_into().expect("eight variants");
+    let beyond =
+        super::beyond::Beyond::of(&full, [&fins, &vertex_shadows, &fragment_shadows, &lod], lod_layers);
     let column = match (case.layers, case.width) {
         (16, 800) => Some(0),
         (16, 1680) => Some(1),

@@ -1,6 +1,6 @@
 //! The renderer's tunables beyond the paper (issue 14): layer LOD, self-shadowing and fins.
 
-use super::{Slot, Tunable as T, Unit};
+use super::{Rule, Slot, Tunable as T, Unit};
 use crate::shells::MAX_LAYERS;
 
 pub static RENDER: &[T] = &[
@@ -42,6 +42,10 @@ pub static RENDER: &[T] = &[
         .range(0.0, 4.0)
         .doc("Depth of fur in front of a fragment that does not shadow it: no self-shadow acne")
         .flag("shadow-bias"),
+    T::new("shadows.receivers", |c| Slot::Choice(&mut c.shadows.receivers))
+        .rule(Rule::Named(&["auto", "fragment", "vertex"]))
+        .doc("Where the shells read the light's map: per fragment (full detail), per vertex (+1-5 % on a CPU rasterizer instead of +25 %), or auto: vertex on CPU adapters, fragment on GPUs")
+        .flag("shadow-receivers"),
     T::new("fins.enabled", |c| Slot::Switch(&mut c.fins.enabled))
         .doc("Fins: strands seen from the side where the surface is edge-on, so the silhouette is not striped (on or off)")
         .flag("fins"),

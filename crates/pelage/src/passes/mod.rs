@@ -71,25 +71,35 @@ pub enum Instances {
 }
 
 /// The costly paths a pipeline is built with, as pipeline-overridable constants (`SHADOWED`,
-/// `LOD`): a feature switched off costs nothing then. Measured on lavapipe, which runs both sides
-/// of a uniform branch: with the shadow taps behind a uniform alone the paper's frame took 2.8×
-/// as long (1655 against 592 ms, the torus, 16 layers, 800×600).
+/// `SHADOW_VERTEX`, `LOD`): a feature switched off costs nothing then. Measured on lavapipe,
+/// which runs both sides of a uniform branch: with the shadow taps behind a uniform alone the
+/// paper's frame took 2.8× as long (1655 against 592 ms, the torus, 16 layers, 800×600).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
 pub struct Features {
     /// Fragments read the light's opacity map.
     pub shadows: bool,
+    /// With `shadows`: the shells read it per vertex instead (`ShadowReceivers`); passes that
+    /// have no such variant read it per fragment.
+    pub vertex_shadows: bool,
     /// Fewer layers than N: each looks its strands up between two texture layers.
     pub lod: bool,
 }
 
 impl Features {
-    pub const NONE: Features = Features { shadows: false, lod: false };
-    pub const SHADOWS: Features = Features { shadows: true, lod: false };
-    pub const LOD: Features = Features { shadows: false, lod: true };
-    pub const BOTH: Features = Features { shadows: true, lod: true };
+    pub const NONE: Features = Features { shadows: false, vertex_shadows: false, lod: false };
+    pub const SHADOWS: Features = Features { shadows: true, ..Features::NONE };
+    pub const LOD: Features = Features { lod: true, ..Features::NONE };
+    pub const BOTH: Features = Features { shadows: true, lod: true, ..Features::NONE };
+    pub const VERTEX_SHADOWS: Features = Features { vertex_shadows: true, ..Features::SHADOWS };
+    pub const BOTH_VERTEX_SHADOWS: Features = Features { vertex_shadows: true, ..Features::BOTH };
 
-    fn constants(self) -> [(&'static str, f64); 2] {
-        [("SHADOWED", f64::from(u8::from(self.shadows))), ("LOD", f64::from(u8::from(self.lod)))]
+    fn constants(self) -> [(&'static str, f64); 3] {
+        let flag = |on: bool| f64::from(u8::from(on));
+        [
+            ("SHADOWED", flag(self.shadows)),
+            ("SHADOW_VERTEX", flag(self.shadows && self.vertex_shadows)),
+            ("LOD", flag(self.lod)),
+        ]
     }
 }
 
@@ -113,11 +123,14 @@ pub struct MeshPass {
     instances: Instances,
 }
 
-/// The variant for `features`: the same, else one with the same shadows, else the first.
+/// The variant for `features`: the same, else one with the same shadows and LOD, else the same
+/// shadows (read per fragment), else the first.
 fn variant<T>(variants: &[(Features, T)], features: Features) -> &T {
     let found = variants.iter().find(|(v, _)| *v == features);
+    let per_fragment = Features { vertex_shadows: false, ..features };
+    let same = || variants.iter().find(|(v, _)| *v == per_fragment);
     let close = || variants.iter().find(|(v, _)| v.shadows == features.shadows);
-    &found.or_else(close).unwrap_or(&variants[0]).1
+    &found.or_else(same).or_else(close).unwrap_or(&variants[0]).1
 }
 
 impl MeshPass {

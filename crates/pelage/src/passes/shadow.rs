@@ -77,12 +77,12 @@ impl ShadowPass {
             depth_envelope: pass(
                 &fur,
                 depth_only,
-                &light_pass("pelage shadow depth", ("vs_shell", ""), true),
+                &light_pass("pelage shadow depth", ("vs_shell_light", ""), true),
             ),
             opacity_fur: pass(
                 &with_z0,
                 additive,
-                &light_pass("pelage shadow opacity", ("vs_shell", "fs_shell_opacity"), false),
+                &light_pass("pelage shadow opacity", ("vs_shell_light", "fs_shell_opacity"), false),
             ),
         }
     }

@@ -3,6 +3,8 @@
 
 // Built with the shadow taps (a pipeline of its own: `Features::shadows`); without, lit everywhere.
 override SHADOWED: bool = true;
+// The shells read the map per vertex and interpolate it (`ShadowReceivers::Vertex`).
+override SHADOW_VERTEX: bool = false;
 
 struct ShadowUniforms {
     light_view_proj: mat4x4<f32>,

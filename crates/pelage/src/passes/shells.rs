@@ -14,5 +14,12 @@ pub const SHELL_PASS: PipelineDesc = PipelineDesc {
     depth_write: false,
     blend: Some(wgpu::BlendState::ALPHA_BLENDING),
     instances: Instances::PerLayer,
-    variants: &[Features::NONE, Features::SHADOWS, Features::LOD, Features::BOTH],
+    variants: &[
+        Features::NONE,
+        Features::SHADOWS,
+        Features::LOD,
+        Features::BOTH,
+        Features::VERTEX_SHADOWS,
+        Features::BOTH_VERTEX_SHADOWS,
+    ],
 };

@@ -12,17 +12,36 @@ struct ShellVarying {
     @location(0) world: vec3<f32>,
     @location(1) uv: vec2<f32>,
     @location(2) tangent: vec3<f32>,
-    @location(3) height: f32,
+    // One layer's height: the same at every vertex of an instance.
+    @location(3) @interpolate(flat) height: f32,
     @location(4) @interpolate(flat) layer: u32,
     // The groom's length at the vertices (× L0), interpolated.
     @location(5) length: f32,
     // × the layer's alpha: the LOD's fade of the innermost layer, times the shells' fade where
     // they are seen edge-on and fins take over (issue 14). One varying: each costs every fragment.
     @location(6) weight: f32,
+    // The light's transmission at the vertices with `SHADOW_VERTEX` (else 1).
+    @location(7) lit: f32,
 }
 
+// The main view's shells: with `SHADOW_VERTEX` each vertex reads the light's map, so their
+// fragments take no tap of their own (on a CPU rasterizer a quarter of the frame, whatever the tap).
 @vertex
 fn vs_shell(v: MeshVertex, s: StrandVertex, g: GroomVertex, @builtin(instance_index) instance: u32) -> ShellVarying {
+    var out = shell_vertex(v, s, g, instance);
+    if SHADOW_VERTEX {
+        out.lit = light_transmission(out.world);
+    }
+    return out;
+}
+
+// The light's passes: the same shells, with no map to read.
+@vertex
+fn vs_shell_light(v: MeshVertex, s: StrandVertex, g: GroomVertex, @builtin(instance_index) instance: u32) -> ShellVarying {
+    return shell_vertex(v, s, g, instance);
+}
+
+fn shell_vertex(v: MeshVertex, s: StrandVertex, g: GroomVertex, instance: u32) -> ShellVarying {
     let layer = shell_layer(instance, fur.lod_layers);
     let h = layer.height;
     let frame = strand_frame(v, s, g);
@@ -44,6 +63,7 @@ fn vs_shell(v: MeshVertex, s: StrandVertex, g: GroomVertex, @builtin(instance_in
     out.layer = layer.texture_layer;
     out.length = g.length;
     out.weight = layer.fade;
+    out.lit = 1.0;
     if fur.edge_fade > 0.0 {
         let normal = normalize((view.model * vec4<f32>(v.normal, 0.0)).xyz);
         out.weight *= 1.0 - fur.edge_fade * fin_weight(abs(dot(normal, normalize(view.eye_position - world))));
@@ -160,6 +180,9 @@ fn fs_shell(in: ShellVarying) -> @location(0) vec4<f32> {
     }
     let wet = wet_look(max(fur.wetness, cover.wetness));
     let e = normalize(in.world - view.eye_position);
-    let lit = light_transmission(in.world);
+    var lit = in.lit;
+    if !SHADOW_VERTEX {
+        lit = light_transmission(in.world);
+    }
     return vec4<f32>(kajiya_kay(normalize(in.tangent), k_color * wet.x, e, h, wet.y) * lit, cover.alpha);
 }
