@@ -16,6 +16,7 @@ pub const KEYS: &[&str] = &[
     "shadows.strength",
     "shadows.opacity",
     "shadows.bias",
+    "shadows.receivers",
     "lod.enabled",
     "lod.min_layers",
     "lod.pixels_per_layer",
