@@ -129,7 +129,10 @@ impl Default for ShadingConfig {
 pub struct OutputConfig {
     pub width: u32,
     pub height: u32,
-    /// Samples per pixel: 1 or 4 (4 falls back to 1 where the adapter cannot).
+    /// Samples per pixel: 1 or 4 (4 falls back to 1 where the adapter cannot). 1 by measurement
+    /// (issue 18): on lavapipe 4 costs 1.8–2.0× the frame and changes 0.5–0.8 % of the default
+    /// torus's pixels by more than 6/255, since the fur's own alpha already softens its edges; 4
+    /// smooths the skin's silhouette where the fur is sparse.
     pub msaa: u32,
     /// Draw the virtual mass-spring strands (root → tip, one per triangle) as lines over the fur,
     /// as the paper's Figure 4 does.
@@ -138,7 +141,7 @@ pub struct OutputConfig {
 
 impl Default for OutputConfig {
     fn default() -> Self {
-        OutputConfig { width: 800, height: 600, msaa: 4, show_strands: false }
+        OutputConfig { width: 800, height: 600, msaa: 1, show_strands: false }
     }
 }
 

@@ -104,8 +104,8 @@ fn fins_fill_the_silhouette_and_take_away_its_stripes() {
     eprintln!(
         "band: coverage {coverage_on:.3} vs {coverage_off:.3}, stripes {stripes_on:.4} vs {stripes_off:.4}"
     );
-    // Measured: coverage 0.905 against 0.587; the layer spacing's modulation (6 px) 4.1 % of the
-    // band's brightness against 7.4 %.
+    // Measured (one sample per pixel): coverage 0.897 against 0.582; the layer spacing's
+    // modulation (6 px) 4.1 % of the band's brightness against 7.3 %.
     assert!(
         coverage_on > coverage_off + 0.05,
         "fins must fill the band: {coverage_on:.3} vs {coverage_off:.3}"

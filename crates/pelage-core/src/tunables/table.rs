@@ -152,7 +152,7 @@ pub static PAPER_AND_TOOLS: &[T] = &[
         .flag("height"),
     T::new("output.msaa", |c| Slot::Count(&mut c.output.msaa))
         .rule(Rule::OneOf(&[1, 4]))
-        .doc("Samples per pixel; 4 falls back to 1 where the adapter cannot")
+        .doc("Samples per pixel: 4 smooths the skin's silhouette where fur is sparse, for about twice the frame on a CPU rasterizer; 4 falls back to 1 where the adapter cannot")
         .flag("msaa"),
     T::new("output.show_strands", |c| Slot::Switch(&mut c.output.show_strands))
         .doc("Draw the virtual mass-spring strands, root to tip, as white lines (Figure 4)")
