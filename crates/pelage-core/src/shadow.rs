@@ -37,11 +37,12 @@ pub enum ShadowReceivers {
     #[default]
     Auto,
     /// Every shell fragment takes its own tap: the map's full detail, strand-scale shade. On
-    /// lavapipe this costs a quarter of the frame whatever the tap (measured: one tap or three,
-    /// filtered or not, half or 8-bit texels all cost +20–25 % at 16 layers).
+    /// lavapipe the receivers cost about a quarter of the frame whatever the tap (one or three,
+    /// filtered or not, half or 8-bit texels; 16 layers), the whole feature 1.38× (BENCHMARKS.md).
     Fragment,
     /// Each shell vertex takes the tap, its fragments interpolate it: shadow at the mesh's
-    /// resolution (what falls across a triangle is smoothed), for +1–5 % on lavapipe.
+    /// resolution (what falls across a triangle is smoothed). On lavapipe the receivers cost
+    /// +4–11 % of the frame, the whole feature 1.02× (BENCHMARKS.md).
     Vertex,
 }
 

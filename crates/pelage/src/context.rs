@@ -118,11 +118,6 @@ impl GpuContext {
         )
     }
 
-    /// Whether the adapter is a CPU rasterizer (lavapipe, llvmpipe, SwiftShader).
-    pub fn is_cpu(&self) -> bool {
-        is_cpu_rasterizer(&self.device)
-    }
-
     /// What `pelage info` prints: the adapter, its driver and the limits that bound a render.
     pub fn describe(&self) -> String {
         let info = self.adapter.get_info();
@@ -162,6 +157,12 @@ pub fn supports_msaa4(adapter: &wgpu::Adapter, format: wgpu::TextureFormat) -> b
         .all(|&f| adapter.get_texture_format_features(f).flags.sample_count_supported(4))
 }
 
+/// Whether `device` runs on a CPU rasterizer: there a texture read per fragment costs far more
+/// than per vertex (`ShadowReceivers::Auto`).
+pub fn is_cpu_rasterizer(device: &wgpu::Device) -> bool {
+    device.adapter_info().device_type == wgpu::DeviceType::Cpu
+}
+
 #[cfg(test)]
 mod tests {
     use super::summary_line;
@@ -180,10 +181,4 @@ mod tests {
         assert_eq!(gpu, "NVIDIA H100, Vulkan, discrete GPU, 570.86");
         assert_eq!(summary_line("GPU", "Gl", "CPU", "", ""), "GPU, Gl, CPU");
     }
-}
-
-/// Whether `device` runs on a CPU rasterizer: there a texture read per fragment costs far more
-/// than per vertex (`ShadowReceivers::Auto`).
-pub fn is_cpu_rasterizer(device: &wgpu::Device) -> bool {
-    device.adapter_info().device_type == wgpu::DeviceType::Cpu
 }

@@ -49,14 +49,9 @@ pub fn lod_layers(
     model: Mat4,
     viewport_height: u32,
 ) -> f32 {
-    let bounds = (assets.bounds.center(), assets.bounds.radius() + assets.fur_length(config));
-    let pixels = pelage_core::lod::projected_fur_pixels(
-        camera,
-        model,
-        bounds,
-        assets.fur_length(config),
-        viewport_height,
-    );
+    let fur_length = assets.fur_length(config);
+    let bounds = (assets.bounds.center(), assets.bounds.radius() + fur_length);
+    let pixels = pelage_core::lod::projected_fur_pixels(camera, model, bounds, fur_length, viewport_height);
     config.lod.layers(assets.geometry_texture.layers, pixels)
 }
 

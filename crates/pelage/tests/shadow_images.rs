@@ -135,6 +135,30 @@ fn a_rim_light_darkens_the_fur_facing_the_camera() {
 }
 
 #[test]
+fn auto_reads_the_map_where_the_adapter_reads_it_cheaply() {
+    let Some(ctx) = gpu() else { return };
+    let mut config = scene_config("torus_default");
+    let mut picture = |receivers| {
+        config.shadows.receivers = receivers;
+        render(ctx, &config).rgba
+    };
+    let (auto, vertex, fragment) = (
+        picture(ShadowReceivers::Auto),
+        picture(ShadowReceivers::Vertex),
+        picture(ShadowReceivers::Fragment),
+    );
+    let cpu = pelage::context::is_cpu_rasterizer(&ctx.device);
+    assert!(auto == if cpu { vertex.clone() } else { fragment.clone() }, "auto on a CPU adapter: {cpu}");
+    // The two ways draw the same shadow, one of them smoothed: different pictures, close ones
+    // (measured on lavapipe: a mean difference of 0.605 levels a channel, alpha included).
+    let difference = vertex.iter().zip(&fragment).map(|(&a, &b)| (a as f64 - b as f64).abs()).sum::<f64>()
+        / vertex.len() as f64;
+    eprintln!("receivers: vertex against fragment, mean difference {difference:.3} levels");
+    assert!(difference > 0.02, "per vertex draws what per fragment does, exactly: {difference:.3}");
+    assert!(difference < 3.0, "per vertex is not the per-fragment shadow smoothed: {difference:.3}");
+}
+
+#[test]
 fn a_ridge_casts_its_shadow_away_from_a_low_light() {
     if gpu().is_none() {
         return;

@@ -188,7 +188,8 @@ pub fn run(args: BenchArgs) -> Result<(), String> {
     println!("LOD distance sweep (torus, 64 layers)…");
     let sweep = beyond::lod_sweep(&ctx, &base, &bench)?;
     let cases: Vec<_> = results.iter().map(|r| (report::label(r), r.beyond)).collect();
-    let auto = pelage::core::shadow::ShadowReceivers::Auto.per_vertex(ctx.is_cpu());
+    let auto = pelage::core::shadow::ShadowReceivers::Auto
+        .per_vertex(pelage::context::is_cpu_rasterizer(&ctx.device));
     let auto = if auto { "vertex" } else { "fragment" };
     let table = beyond::table(&cases, &sweep, (&ctx.adapter_summary(), auto));
     print!("{table}");

@@ -6,10 +6,10 @@
 //!
 //! Silhouette edges are picked in the vertex stage from the precomputed edge list rather than
 //! compacted by a compute pass: it needs no compute (which WebGL2 lacks) and no indirect draw,
-//! and the fins cost 1.03–1.06× the frame on lavapipe with it (BENCHMARKS.md, "fins"), about half
+//! and the fins cost 1.02–1.15× the frame on lavapipe with it (BENCHMARKS.md, "fins"), about half
 //! of that the test over every edge.
 
-use super::{create_pipeline, variant, Attachments, Features, Instances, PipelineDesc, TargetDesc};
+use super::{create_pipelines, Attachments, Features, Instances, PipelineDesc, TargetDesc, Variants};
 use crate::resources::FurResources;
 use crate::uniforms::*;
 use wgpu::util::DeviceExt;
@@ -27,7 +27,7 @@ pub const FIN_PASS: PipelineDesc = PipelineDesc {
 };
 
 pub struct FinPass {
-    pipelines: Vec<(Features, wgpu::RenderPipeline)>,
+    pipelines: Variants,
     group: wgpu::BindGroup,
     edges: u32,
 }
@@ -105,13 +105,7 @@ impl FinPass {
             ],
         });
         let groups = [&resources.bind_group_layout, &resources.shadow.sample_layout, &layout];
-        let pipelines = FIN_PASS
-            .variants
-            .iter()
-            .map(|&v| {
-                (v, create_pipeline(device, &groups, Attachments::from(target), &FIN_PASS, &[], (None, v)))
-            })
-            .collect();
+        let pipelines = create_pipelines(device, &groups, Attachments::from(target), &FIN_PASS, &[], None);
         FinPass { pipelines, group, edges: assets.fin_edges.len() as u32 }
     }
 
@@ -122,7 +116,7 @@ impl FinPass {
         resources: &'a FurResources,
         (segments, features): (u32, Features),
     ) {
-        pass.set_pipeline(variant(&self.pipelines, features));
+        pass.set_pipeline(self.pipelines.get(features));
         let [fur, shadow] = resources.main_groups();
         pass.set_bind_group(0, fur, &[]);
         pass.set_bind_group(1, shadow, &[]);

@@ -119,18 +119,29 @@ pub struct PipelineDesc {
 
 /// A pass over the fur mesh: its pipelines (one per variant), drawn with the shared resources.
 pub struct MeshPass {
-    pipelines: Vec<(Features, wgpu::RenderPipeline)>,
+    pipelines: Variants,
     instances: Instances,
 }
 
-/// The variant for `features`: the same, else one with the same shadows and LOD, else the same
-/// shadows (read per fragment), else the first.
-fn variant<T>(variants: &[(Features, T)], features: Features) -> &T {
-    let found = variants.iter().find(|(v, _)| *v == features);
-    let per_fragment = Features { vertex_shadows: false, ..features };
-    let same = || variants.iter().find(|(v, _)| *v == per_fragment);
-    let close = || variants.iter().find(|(v, _)| v.shadows == features.shadows);
-    &found.or_else(same).or_else(close).unwrap_or(&variants[0]).1
+/// A pass' pipelines, one per variant it declares (`PipelineDesc::variants`).
+pub struct Variants(Vec<(Features, wgpu::RenderPipeline)>);
+
+impl Variants {
+    /// The pipeline for `features`, less those the pass has no variant for (the skin has no
+    /// per-vertex shadows, the light's passes no shadows at all).
+    pub fn get(&self, features: Features) -> &wgpu::RenderPipeline {
+        let offered = self.0.iter().fold(Features::NONE, |a, (v, _)| Features {
+            shadows: a.shadows || v.shadows,
+            vertex_shadows: a.vertex_shadows || v.vertex_shadows,
+            lod: a.lod || v.lod,
+        });
+        let wanted = Features {
+            shadows: features.shadows && offered.shadows,
+            vertex_shadows: features.vertex_shadows && features.shadows && offered.vertex_shadows,
+            lod: features.lod && offered.lod,
+        };
+        &self.0.iter().find(|(v, _)| *v == wanted).unwrap_or(&self.0[0]).1
+    }
 }
 
 impl MeshPass {
@@ -156,11 +167,7 @@ impl MeshPass {
         shading: Option<ShellShading>,
     ) -> MeshPass {
         let buffers = [Some(mesh_vertex_layout()), Some(strand_vertex_layout()), Some(groom_vertex_layout())];
-        let pipelines = desc
-            .variants
-            .iter()
-            .map(|&v| (v, create_pipeline(device, groups, attachments, desc, &buffers, (shading, v))))
-            .collect();
+        let pipelines = create_pipelines(device, groups, attachments, desc, &buffers, shading);
         MeshPass { pipelines, instances: desc.instances }
     }
 
@@ -187,7 +194,7 @@ impl MeshPass {
         (groups, features): (&[&'a wgpu::BindGroup], Features),
         instances: std::ops::Range<u32>,
     ) {
-        pass.set_pipeline(variant(&self.pipelines, features));
+        pass.set_pipeline(self.pipelines.get(features));
         for (i, group) in groups.iter().enumerate() {
             pass.set_bind_group(i as u32, *group, &[]);
         }
@@ -196,10 +203,37 @@ impl MeshPass {
     }
 }
 
-fn create_pipeline(
+/// Every variant of `desc` (`PipelineDesc::variants`): one shader module and one layout, one
+/// pipeline per set of pipeline-overridable constants.
+fn create_pipelines(
     device: &wgpu::Device,
     groups: &[&wgpu::BindGroupLayout],
     target: Attachments,
+    desc: &PipelineDesc,
+    buffers: &[Option<wgpu::VertexBufferLayout>],
+    shading: Option<ShellShading>,
+) -> Variants {
+    let module = device.create_shader_module(wgpu::ShaderModuleDescriptor {
+        label: Some(desc.label),
+        source: wgpu::ShaderSource::Wgsl(shader_source(desc.wgsl).into()),
+    });
+    let layout = device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
+        label: Some(desc.label),
+        bind_group_layouts: &groups.iter().map(|&g| Some(g)).collect::<Vec<_>>(),
+        immediate_size: 0,
+    });
+    let shared = (&module, &layout, target);
+    Variants(
+        desc.variants
+            .iter()
+            .map(|&features| (features, create_pipeline(device, shared, desc, buffers, (shading, features))))
+            .collect(),
+    )
+}
+
+fn create_pipeline(
+    device: &wgpu::Device,
+    (module, layout, target): (&wgpu::ShaderModule, &wgpu::PipelineLayout, Attachments),
     desc: &PipelineDesc,
     buffers: &[Option<wgpu::VertexBufferLayout>],
     (shading, features): (Option<ShellShading>, Features),
@@ -208,24 +242,15 @@ fn create_pipeline(
         shading.map(|m| ("SHADING_MODE", m as u32 as f64)).into_iter().collect();
     constants.extend(features.constants());
     let options = || wgpu::PipelineCompilationOptions { constants: &constants, ..Default::default() };
-    let module = device.create_shader_module(wgpu::ShaderModuleDescriptor {
-        label: Some(desc.label),
-        source: wgpu::ShaderSource::Wgsl(shader_source(desc.wgsl).into()),
-    });
     // A depth-only pass has no fragment stage.
     let color_targets = target.color.map(|format| {
         [Some(wgpu::ColorTargetState { format, blend: desc.blend, write_mask: wgpu::ColorWrites::ALL })]
     });
-    let pipeline_layout = device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
-        label: Some(desc.label),
-        bind_group_layouts: &groups.iter().map(|&g| Some(g)).collect::<Vec<_>>(),
-        immediate_size: 0,
-    });
     device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
         label: Some(desc.label),
-        layout: Some(&pipeline_layout),
+        layout: Some(layout),
         vertex: wgpu::VertexState {
-            module: &module,
+            module,
             entry_point: Some(desc.entry.0),
             compilation_options: options(),
             buffers,
@@ -244,7 +269,7 @@ fn create_pipeline(
         }),
         multisample: wgpu::MultisampleState { count: target.sample_count, ..Default::default() },
         fragment: color_targets.as_ref().map(|targets| wgpu::FragmentState {
-            module: &module,
+            module,
             entry_point: Some(desc.entry.1),
             compilation_options: options(),
             targets,

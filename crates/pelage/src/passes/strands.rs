@@ -1,8 +1,7 @@
 //! The virtual strands drawn as lines over the fur (the paper's Figure 4): one segment per
 //! triangle from its root to its simulated tip, depth tested against the skin, not written.
 
-use super::{create_pipeline, Instances, PipelineDesc, TargetDesc};
-
+use super::{create_pipelines, Features, Instances, PipelineDesc, TargetDesc, Variants};
 use crate::resources::FurResources;
 
 pub const STRAND_LINES_PASS: PipelineDesc = PipelineDesc {
@@ -14,7 +13,7 @@ pub const STRAND_LINES_PASS: PipelineDesc = PipelineDesc {
     depth_write: false,
     blend: None,
     instances: Instances::One,
-    variants: &[super::Features::NONE],
+    variants: &[Features::NONE],
 };
 
 /// How many strands the overlay draws at most, spread evenly over the triangles.
@@ -24,7 +23,7 @@ const LINE_POINT: [wgpu::VertexAttribute; 1] = wgpu::vertex_attr_array![0 => Flo
 
 /// Owns the pipeline and the line buffer (two points per shown strand, rewritten each frame).
 pub struct StrandLinesPass {
-    pipeline: wgpu::RenderPipeline,
+    pipeline: Variants,
     lines: wgpu::Buffer,
     capacity: u32,
     /// Points uploaded by the last `set_lines`.
@@ -38,13 +37,13 @@ impl StrandLinesPass {
             step_mode: wgpu::VertexStepMode::Vertex,
             attributes: &LINE_POINT,
         };
-        let pipeline = create_pipeline(
+        let pipeline = create_pipelines(
             device,
             &[&resources.bind_group_layout],
             target.into(),
             &STRAND_LINES_PASS,
             &[Some(layout)],
-            (None, super::Features::NONE),
+            None,
         );
         let capacity = (resources.index_count / 3).min(STRANDS_SHOWN as u32 + 1) * 2;
         let lines = device.create_buffer(&wgpu::BufferDescriptor {
@@ -64,7 +63,7 @@ impl StrandLinesPass {
     }
 
     pub fn draw<'a>(&'a self, pass: &mut wgpu::RenderPass<'a>, resources: &'a FurResources) {
-        pass.set_pipeline(&self.pipeline);
+        pass.set_pipeline(self.pipeline.get(Features::NONE));
         pass.set_bind_group(0, &resources.bind_group, &[]);
         pass.set_vertex_buffer(0, self.lines.slice(..));
         pass.draw(0..self.count.get(), 0..1);
