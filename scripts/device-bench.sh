@@ -3,7 +3,9 @@
 #   cargo build --release -p pelage-cli
 #   mkdir -p .gl .bench && cp target/release/pelage .bench/ && cp -r ../shared/models .bench/models
 #   (and the Vulkan loader .debs into .gl, as the device notes say)
-# then run this with carry [".gl", ".bench"]. Results land in $OUT.
+# then run this with carry [".gl", ".bench"]. Results land in $OUT: Table 1 with P1-P4, and in
+# beyond.md issue 14's variants and issue 18's P6 (front to back ÷ back to front, per case and on a
+# plush coat, with the shells' fragments counted each way).
 set -uo pipefail
 for f in .gl/*.deb; do dpkg -x "$f" /; done
 ldconfig

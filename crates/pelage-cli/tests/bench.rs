@@ -61,6 +61,16 @@ fn a_tiny_benchmark_writes_every_output() {
         "the report says what the adapter's shadows are read by: {beyond}"
     );
     assert_eq!(beyond.matches("| 4× |").count(), 1, "the LOD sweep reaches a quarter of the size: {beyond}");
+    assert!(
+        beyond.contains("| case | P6 front/back |") && beyond.contains("plush coat"),
+        "issue 18's P6: {beyond}"
+    );
+    for case in cases {
+        let e = &case["early_exit"];
+        let (back, front) = (e["fragments_back_to_front"].as_u64(), e["fragments_front_to_back"].as_u64());
+        assert!(e["p6"]["median"].as_f64().unwrap() > 0.0 && e["predicted"].as_f64().is_some(), "{e}");
+        assert!(back.unwrap() > 0 && front.unwrap() <= back.unwrap(), "fragments counted each way: {e}");
+    }
     assert!(cases.iter().all(|c| c["full"]["median_ms"].as_f64().unwrap() > 0.0));
     assert!(
         cases[2]["source"].as_str().unwrap().contains("not-there.obj not found"),

@@ -11,6 +11,7 @@ use crate::dynamics::DynamicsConfig;
 use crate::fur_texture::FurTextureParams;
 use crate::mesh::{TorusParams, UnwrapConfig};
 use crate::scenario::Scenario;
+use crate::shell_order::ShellOrder;
 use crate::shells::{ControlPoint, CurlUnits};
 use crate::wetness::WetnessConfig;
 
@@ -137,11 +138,26 @@ pub struct OutputConfig {
     /// Draw the virtual mass-spring strands (root → tip, one per triangle) as lines over the fur,
     /// as the paper's Figure 4 does.
     pub show_strands: bool,
+    /// The shells' order: back to front (the reference) or front to back with early rejection
+    /// (issue 18, `shell_order`); auto picks by the adapter.
+    pub shell_order: ShellOrder,
+    /// Front to back: a pixel this covered is opaque, and the layers under it are not shaded.
+    pub opaque_alpha: f32,
+    /// Front to back: layers drawn between two marks of the opaque pixels.
+    pub layers_per_batch: u32,
 }
 
 impl Default for OutputConfig {
     fn default() -> Self {
-        OutputConfig { width: 800, height: 600, msaa: 1, show_strands: false }
+        OutputConfig {
+            width: 800,
+            height: 600,
+            msaa: 1,
+            show_strands: false,
+            shell_order: ShellOrder::Auto,
+            opaque_alpha: 0.995,
+            layers_per_batch: 8,
+        }
     }
 }
 
@@ -159,10 +175,11 @@ pub enum ConfigError {
 
 impl Config {
     /// This configuration as the paper draws it: no fins, no self-shadowing, every layer at every
-    /// distance (issue 14's additions off). The benchmark's Table 1 rows and the visibility tests
-    /// of the paper's effects use it.
+    /// distance (issue 14's additions off), the shells back to front (issue 18's order off). The
+    /// benchmark's Table 1 rows and the visibility tests of the paper's effects use it.
     pub fn paper_method(mut self) -> Config {
         (self.fins.enabled, self.shadows.enabled, self.lod.enabled) = (false, false, false);
+        self.output.shell_order = ShellOrder::BackToFront;
         self
     }
 
@@ -213,6 +230,12 @@ impl Config {
     /// work a preset asks for.
     pub fn validate(&self) -> Result<(), ConfigError> {
         crate::tunables::check_all(self)?;
+        if self.output.shell_order == ShellOrder::FrontToBack && self.output.msaa != 1 {
+            return Err(ConfigError::Invalid(format!(
+                "output.shell_order = \"front-to-back\" draws one sample per pixel, and output.msaa is {}: set output.msaa = 1, or output.shell_order = \"auto\" (which draws back to front with more samples)",
+                self.output.msaa
+            )));
+        }
         let u = &self.unwrap;
         if u.padding > u.page_size / 8 {
             return Err(ConfigError::OutOfRange {

@@ -20,6 +20,7 @@ pub mod rng;
 pub mod scenario;
 pub mod shading;
 pub mod shadow;
+pub mod shell_order;
 pub mod shells;
 pub mod tunables;
 pub mod wetness;

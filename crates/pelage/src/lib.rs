@@ -23,6 +23,7 @@ pub struct ReadmeDoctests;
 
 pub mod context;
 pub mod error;
+pub mod fragment_count;
 pub mod frame_uniforms;
 pub mod gpu_timer;
 pub mod groom_upload;

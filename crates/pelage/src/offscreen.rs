@@ -136,6 +136,9 @@ pub struct DrawnFrame {
     pub wall: Duration,
     pub gpu: Option<Duration>,
     pub layers: u32,
+    /// The fragments the shells drew (passed the depth test, not discarded), where counted
+    /// (`count_shell_fragments`).
+    pub shell_fragments: Option<u64>,
 }
 
 /// Refuses a frame the adapter cannot hold, instead of failing inside the driver.
@@ -275,7 +278,28 @@ impl OffscreenRenderer {
             .poll(wgpu::PollType::wait_indefinitely())
             .map_err(|e| RenderError::DeviceLost { doing: "rendering", detail: e.to_string() })?;
         let wall = start.elapsed();
-        Ok(DrawnFrame { wall, gpu: self.timer.as_ref().and_then(|t| t.read(&ctx.device)), layers })
+        Ok(DrawnFrame {
+            wall,
+            gpu: self.timer.as_ref().and_then(|t| t.read(&ctx.device)),
+            layers,
+            shell_fragments: self.renderer.shell_fragments(&ctx.device),
+        })
+    }
+
+    /// Counts the shells' fragments in every frame from now on (`DrawnFrame::shell_fragments`).
+    pub fn count_shell_fragments(&mut self, ctx: &GpuContext) {
+        self.renderer.count_shell_fragments(&ctx.device)
+    }
+
+    /// The share of the shells' fragments front to back is predicted to skip with `config`
+    /// (after a frame; `FurRenderer::predicted_saving`).
+    pub fn predicted_saving(&self, config: &Config) -> Option<f64> {
+        self.renderer.predicted_saving(config)
+    }
+
+    /// Whether the shells are drawn front to back with `config` (`output.shell_order`).
+    pub fn draws_front_to_back(&self, config: &Config) -> bool {
+        self.renderer.draws_front_to_back(config)
     }
 
     /// Copies the last frame back to memory: RGBA8, sRGB, top row first.

@@ -2,12 +2,15 @@
 //! format, and records the base and shell passes into the caller's encoder and views.
 
 use glam::Mat4;
+use pelage_core::shell_order::OpacityProfile;
 use pelage_core::wetness::WetnessMask;
 use pelage_core::{Camera, Config, FurAssets};
 
+use crate::fragment_count::FragmentCounter;
 pub use crate::frame_uniforms::{fur_uniforms, lod_layers, shadow_layers, shadow_uniforms, view_uniforms};
 use crate::passes::{
-    DeformPass, Features, FinPass, MeshPass, ShadowPass, StrandLinesPass, TargetDesc, BASE_PASS, SHELL_PASS,
+    DeformPass, Features, FinPass, FrontToBack, MeshPass, ShadowPass, ShellDraws, StrandLinesPass,
+    TargetDesc, BASE_PASS, SHELL_PASS,
 };
 use crate::resources::FurResources;
 use crate::uniforms::{FurUniforms, ShellShading, ViewUniforms};
@@ -16,6 +19,8 @@ pub struct FurRenderer {
     resources: FurResources,
     base: MeshPass,
     shells: MeshPass,
+    /// The shells front to back (`output.shell_order`); None with more than one sample per pixel.
+    front_to_back: Option<FrontToBack>,
     strand_lines: StrandLinesPass,
     shadow: ShadowPass,
     /// None where the device cannot read storage buffers in the vertex stage.
@@ -30,6 +35,11 @@ pub struct FurRenderer {
     target: TargetDesc,
     /// A CPU rasterizer: `ShadowReceivers::Auto` reads the map per vertex there.
     cpu_adapter: bool,
+    /// Counts the shells' fragments (`count_shell_fragments`); off by default.
+    fragments: Option<FragmentCounter>,
+    /// When this fur turns opaque front to back, at the last `output.opaque_alpha` (`update`):
+    /// what `shell_order = "auto"` decides by.
+    opacity: std::cell::RefCell<Option<OpacityProfile>>,
 }
 
 /// Where one frame is drawn: the colour view (multisampled when the target is), its resolve
@@ -71,6 +81,7 @@ impl FurRenderer {
         let resources = FurResources::new(device, queue, assets);
         let base = MeshPass::new(device, &resources, target, &BASE_PASS, None);
         let shells = MeshPass::new(device, &resources, target, &SHELL_PASS, Some(shading));
+        let front_to_back = (target.sample_count == 1).then(|| FrontToBack::new(device, &resources, target));
         let strand_lines = StrandLinesPass::new(device, &resources, target);
         let shadow = ShadowPass::new(device, &resources);
         let fins =
@@ -80,6 +91,7 @@ impl FurRenderer {
             resources,
             base,
             shells,
+            front_to_back,
             strand_lines,
             shadow,
             fins,
@@ -88,7 +100,20 @@ impl FurRenderer {
             lod_layers,
             target,
             cpu_adapter: crate::context::is_cpu_rasterizer(device),
+            fragments: None,
+            opacity: Default::default(),
         }
+    }
+
+    /// Counts the fragments the shells draw from now on (`shell_fragments`).
+    pub fn count_shell_fragments(&mut self, device: &wgpu::Device) {
+        self.fragments = Some(FragmentCounter::new(device));
+    }
+
+    /// The fragments the shells of the last submitted frame drew (passed the depth test and were
+    /// not discarded), once it has finished; None unless counting.
+    pub fn shell_fragments(&self, device: &wgpu::Device) -> Option<u64> {
+        self.fragments.as_ref()?.read(device)
     }
 
     pub fn target(&self) -> TargetDesc {
@@ -114,6 +139,13 @@ impl FurRenderer {
         let view = view_uniforms(camera, model, config);
         queue.write_buffer(&self.resources.view_buffer, 0, bytemuck::bytes_of(&view));
         self.update_light(queue, assets, config, (fur, view), model);
+        if let Some(front_to_back) = &self.front_to_back {
+            front_to_back.update(queue, config.output.opaque_alpha);
+            let mut opacity = self.opacity.borrow_mut();
+            if opacity.as_ref().is_none_or(|o| o.opaque_alpha != config.output.opaque_alpha) {
+                *opacity = Some(OpacityProfile::of(&assets.geometry_texture, config.output.opaque_alpha));
+            }
+        }
         pelage_core::lod::drawn(lod_layers)
     }
 
@@ -242,8 +274,9 @@ impl FurRenderer {
         self.strand_lines.set_lines(queue, points);
     }
 
-    /// Records one frame: clear, skin, every shell, then the strands if shown; `timestamps` times
-    /// the pass on the GPU.
+    /// Records one frame: clear, skin, every shell (back to front, or front to back through the
+    /// accumulation passes first: `output.shell_order`), the fins, then the strands if shown;
+    /// `timestamps` times the passes on the GPU, the first to the last.
     pub fn encode(
         &self,
         encoder: &mut wgpu::CommandEncoder,
@@ -260,6 +293,26 @@ impl FurRenderer {
         if let Some(layers) = shadow_layers {
             self.shadow.encode(encoder, &self.resources, layers);
         }
+        let lod_layers = f32::from_bits(self.lod_layers.load(std::sync::atomic::Ordering::Relaxed));
+        let features = Features {
+            shadows: shadow_layers.is_some(),
+            vertex_shadows: config.shadows.receivers.per_vertex(self.cpu_adapter),
+            lod: lod_layers < self.resources.layer_count as f32,
+        };
+        let shells = ShellDraws {
+            features,
+            layers: pelage_core::lod::drawn(lod_layers),
+            per_batch: config.output.layers_per_batch,
+            counter: self.fragments.as_ref().inspect(|c| c.start()),
+        };
+        let front_to_back = self.front_to_back.as_ref().filter(|_| self.draws_front_to_back(config));
+        let (first, last) = match front_to_back {
+            Some(_) => split_timestamps(timestamps),
+            None => (None, timestamps),
+        };
+        let accumulated = front_to_back.map(|f| {
+            (f, f.accumulate(encoder, &self.resources, (frame.color.texture().size(), &shells), first))
+        });
         let [r, g, b] = config.shading.background.map(srgb_to_linear);
         let mut pass = encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
             label: Some("pelage fur"),
@@ -280,29 +333,51 @@ impl FurRenderer {
                 }),
                 stencil_ops: None,
             }),
-            timestamp_writes: timestamps,
-            occlusion_query_set: None,
+            timestamp_writes: last,
+            occlusion_query_set: shells.counter.map(FragmentCounter::query_set),
             multiview_mask: None,
         });
-        let lod_layers = f32::from_bits(self.lod_layers.load(std::sync::atomic::Ordering::Relaxed));
-        let features = Features {
-            shadows: shadow_layers.is_some(),
-            vertex_shadows: config.shadows.receivers.per_vertex(self.cpu_adapter),
-            lod: lod_layers < self.resources.layer_count as f32,
-        };
         self.base.draw(&mut pass, &self.resources, features);
-        let layers = pelage_core::lod::drawn(lod_layers);
-        self.shells.draw_range(
-            &mut pass,
-            &self.resources,
-            (&self.resources.main_groups(), features),
-            0..layers,
-        );
+        match &accumulated {
+            Some((front_to_back, a)) => front_to_back.composite(&mut pass, &self.resources, a),
+            None => shells.count(&mut pass, |pass| {
+                let groups = self.resources.main_groups();
+                self.shells.draw_range(pass, &self.resources, (&groups, features), 0..shells.layers)
+            }),
+        }
         if let Some(fins) = self.fins.as_ref().filter(|_| config.fins.enabled) {
             fins.draw(&mut pass, &self.resources, (config.fins.segments.max(1), features));
         }
         if config.output.show_strands {
             self.strand_lines.draw(&mut pass, &self.resources);
         }
+        drop(pass);
+        if let Some(counter) = shells.counter {
+            counter.resolve(encoder);
+        }
     }
+
+    /// Whether `encode` draws the shells front to back with this configuration (after `update`).
+    pub fn draws_front_to_back(&self, config: &Config) -> bool {
+        let saving = self.predicted_saving(config).unwrap_or(0.0);
+        self.front_to_back.is_some()
+            && config.output.shell_order.front_to_back(self.target.sample_count, saving)
+    }
+
+    /// The share of the shells' fragments front to back is predicted to skip with this
+    /// configuration (`OpacityProfile`); None before `update`, or with more than one sample.
+    pub fn predicted_saving(&self, config: &Config) -> Option<f64> {
+        let opacity = self.opacity.borrow();
+        let profile = opacity.as_ref().filter(|o| o.opaque_alpha == config.output.opaque_alpha)?;
+        Some(profile.saving(config.output.layers_per_batch))
+    }
+}
+
+/// The timestamps of the first pass' start and of the last pass' end, apart.
+fn split_timestamps<'a>(
+    t: Option<wgpu::RenderPassTimestampWrites<'a>>,
+) -> (Option<wgpu::RenderPassTimestampWrites<'a>>, Option<wgpu::RenderPassTimestampWrites<'a>>) {
+    let Some(t) = t else { return (None, None) };
+    let first = wgpu::RenderPassTimestampWrites { end_of_pass_write_index: None, ..t.clone() };
+    (Some(first), Some(wgpu::RenderPassTimestampWrites { beginning_of_pass_write_index: None, ..t }))
 }

@@ -13,6 +13,9 @@ pub struct FurResources {
     rest_vertices: Vec<MeshVertex>,
     pub strand_buffer: wgpu::Buffer,
     pub index_buffer: wgpu::Buffer,
+    /// The triangles last first (each keeps its winding): front to back draws every fragment in
+    /// exactly the reverse of the reference's order.
+    reversed_index_buffer: wgpu::Buffer,
     pub index_count: u32,
     pub vertex_count: usize,
     pub view_buffer: wgpu::Buffer,
@@ -153,6 +156,9 @@ impl FurResources {
         let strand_buffer =
             buffer("pelage strands", bytemuck::cast_slice(&strands), U::VERTEX | U::COPY_DST | U::STORAGE);
         let index_buffer = buffer("pelage indices", bytemuck::cast_slice(&mesh.indices), U::INDEX);
+        let reversed: Vec<u32> = mesh.indices.chunks(3).rev().flatten().copied().collect();
+        let reversed_index_buffer =
+            buffer("pelage indices reversed", bytemuck::cast_slice(&reversed), U::INDEX);
         let view_buffer =
             buffer("pelage view", bytemuck::bytes_of(&ViewUniforms::default()), U::UNIFORM | U::COPY_DST);
         let fur_buffer =
@@ -221,6 +227,7 @@ impl FurResources {
             rest_vertices,
             strand_buffer,
             index_buffer,
+            reversed_index_buffer,
             index_count: mesh.indices.len() as u32,
             vertex_count: mesh.positions.len(),
             view_buffer,
@@ -300,12 +307,13 @@ impl FurResources {
         [&self.bind_group, &self.shadow.sample_group]
     }
 
-    /// Binds the mesh buffers that every pass draws with.
-    pub fn bind_buffers<'a>(&'a self, pass: &mut wgpu::RenderPass<'a>) {
+    /// Binds the mesh buffers that every pass draws with, the triangles in order or `reversed`.
+    pub fn bind_buffers(&self, pass: &mut wgpu::RenderPass<'_>, reversed: bool) {
         pass.set_vertex_buffer(0, self.vertex_buffer.slice(..));
         pass.set_vertex_buffer(1, self.strand_buffer.slice(..));
         pass.set_vertex_buffer(2, self.groom.vertex_buffer.slice(..));
-        pass.set_index_buffer(self.index_buffer.slice(..), wgpu::IndexFormat::Uint32);
+        let indices = if reversed { &self.reversed_index_buffer } else { &self.index_buffer };
+        pass.set_index_buffer(indices.slice(..), wgpu::IndexFormat::Uint32);
     }
 }
 

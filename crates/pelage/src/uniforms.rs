@@ -66,6 +66,10 @@ pub const FIN_BINDING_VERTICES: u32 = 1;
 pub const FIN_BINDING_STRANDS: u32 = 2;
 pub const FIN_BINDING_GROOM: u32 = 3;
 pub const FIN_BINDING_TEXTURE: u32 = 4;
+/// Bind group 2 slots of the front-to-back passes (`early_exit.wgsl`): the accumulated fur and
+/// its uniforms.
+pub const EARLY_EXIT_BINDING_ACCUMULATED: u32 = 0;
+pub const EARLY_EXIT_BINDING_UNIFORMS: u32 = 1;
 /// Floats per vertex of the mesh, strand and groom buffers, as the fin pass reads them.
 pub const MESH_VERTEX_FLOATS: u32 = (std::mem::size_of::<MeshVertex>() / 4) as u32;
 pub const STRAND_VERTEX_FLOATS: u32 = (std::mem::size_of::<StrandVertex>() / 4) as u32;
@@ -115,6 +119,8 @@ pub fn wgsl_constants() -> String {
          const MESH_VERTEX_FLOATS: u32 = {MESH_VERTEX_FLOATS}u;\n\
          const STRAND_VERTEX_FLOATS: u32 = {STRAND_VERTEX_FLOATS}u;\n\
          const GROOM_VERTEX_FLOATS: u32 = {GROOM_VERTEX_FLOATS}u;\n\
+         const EARLY_EXIT_BINDING_ACCUMULATED: u32 = {EARLY_EXIT_BINDING_ACCUMULATED}u;\n\
+         const EARLY_EXIT_BINDING_UNIFORMS: u32 = {EARLY_EXIT_BINDING_UNIFORMS}u;\n\
          const FIN_ROWS: u32 = {FIN_ROWS}u;\n\
          const FIN_ROOT_FADE: f32 = {FIN_ROOT_FADE:?};\n\
          const FIN_NO_TRIANGLE: u32 = {FIN_NO_TRIANGLE}u;\n\
@@ -234,6 +240,17 @@ gpu_struct! {
         _pad: f32,
         /// 0 = lit everywhere (the maps are not read).
         enabled: u32,
+    }
+}
+
+gpu_struct! {
+    /// Front to back's early rejection (`pelage_core::shell_order`).
+    EarlyExitUniforms {
+        /// A pixel covered this much is opaque: the layers under it are not shaded.
+        opaque_alpha: f32,
+        _pad0: f32,
+        _pad1: f32,
+        _pad2: f32,
     }
 }
 

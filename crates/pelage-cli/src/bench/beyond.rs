@@ -112,7 +112,7 @@ pub fn lod_sweep(ctx: &GpuContext, base: &Config, bench: &BenchConfig) -> Result
 }
 
 /// "1.15 (1.10–1.20)".
-fn interval(i: &Interval) -> String {
+pub fn interval(i: &Interval) -> String {
     format!("{:.2} ({:.2}–{:.2}){}", i.median, i.q1, i.q3, if i.noisy() { " noisy" } else { "" })
 }
 

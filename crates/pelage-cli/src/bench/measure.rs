@@ -87,6 +87,8 @@ pub struct CaseResult {
     pub p4: Interval,
     /// Fins, shadows and the LOD each on ÷ the paper's method (issue 14).
     pub beyond: super::beyond::Beyond,
+    /// The shells front to back with early rejection ÷ back to front (issue 18).
+    pub early_exit: super::early_exit::EarlyExit,
     /// One frame's strand simulation (1/60 s of dynamics, substeps included).
     pub step: Stats,
     /// One strand substep alone (every force on), and copying the strand state's bytes once: the
@@ -101,7 +103,8 @@ pub struct CaseResult {
 /// The full method's conditions on top of the preset: wavy curls, a shower's worth of clumps,
 /// gusty wind and a slow turntable (so the strands really step).
 fn full_method(base: &Config, case: &Case) -> Config {
-    // Table 1 is the paper's method: fins, shadows and the LOD are variants of their own.
+    // Table 1 is the paper's method (back to front): fins, shadows, the LOD and drawing front to
+    // back are variants of their own.
     let mut c = base.clone().paper_method();
     (c.fur.layers, c.output.width, c.output.height) = (case.layers, case.width, case.height);
     // One sample per pixel, as the paper's numbers are taken.
@@ -187,6 +190,18 @@ impl<'a> Runner<'a> {
         self.layers = drawn.layers;
         Ok((drawn.gpu.unwrap_or(drawn.wall), drawn.gpu.is_some()))
     }
+
+    /// What front to back is predicted to save of this variant's shell fragments (after a frame).
+    pub fn predicted_saving(&self) -> Option<f64> {
+        self.offscreen.predicted_saving(self.config)
+    }
+
+    /// One more frame with the shells' fragments counted.
+    pub fn counted_frame(&mut self) -> Result<Option<u64>, String> {
+        self.offscreen.count_shell_fragments(self.ctx);
+        let drawn = self.offscreen.draw(self.ctx, self.assets, self.config, &mut self.simulation)?;
+        Ok(drawn.shell_fragments)
+    }
 }
 
 /// Draws the variants in turn — a repetition is one frame of each, A B C A B C … — after
@@ -238,6 +253,7 @@ pub fn run_case(
         ..FurAssets::prepare(case.mesh.clone(), &full_config).map_err(|e| e.to_string())?
     };
     let [fins, vertex_shadows, fragment_shadows, lod] = super::beyond::variants(&full_config);
+    let front_to_back = super::early_exit::variant(&full_config);
     let mut runners = [
         Runner::new(ctx, &full_config, &assets, ShellShading::Full, true)?,
         Runner::new(ctx, &plain_config, &assets, ShellShading::Plain, false)?,
@@ -247,6 +263,7 @@ pub fn run_case(
         Runner::new(ctx, &vertex_shadows, &assets, ShellShading::Full, true)?,
         Runner::new(ctx, &fragment_shadows, &assets, ShellShading::Full, true)?,
         Runner::new(ctx, &lod, &assets, ShellShading::Full, true)?,
+        Runner::new(ctx, &front_to_back, &assets, ShellShading::Full, true)?,
     ];
     let (times, gpu_timed) = {
         let mut frames: Vec<_> = runners.iter_mut().map(|r| move || r.frame()).collect();
@@ -254,8 +271,18 @@ pub fn run_case(
     };
     let steps = std::mem::take(&mut runners[0].steps);
     let lod_layers = runners[7].layers;
-    let [full, plain, floor, groomed, fins, vertex_shadows, fragment_shadows, lod]: [Vec<Duration>; 8] =
-        times.try_into().expect("eight variants");
+    let [full, plain, floor, groomed, fins, vertex_shadows, fragment_shadows, lod, front_to_back]: [Vec<
+        Duration,
+    >; 9] = times.try_into().expect("nine variants");
+    let (back, front) = runners.split_at_mut(8);
+    let (fragments_back_to_front, fragments_front_to_back) =
+        super::early_exit::count_fragments(&mut back[0], &mut front[0])?;
+    let early_exit = super::early_exit::EarlyExit {
+        predicted: runners[8].predicted_saving(),
+        p6: per_repetition(&front_to_back, &full),
+        fragments_back_to_front,
+        fragments_front_to_back,
+    };
     let beyond =
         super::beyond::Beyond::of(&full, [&fins, &vertex_shadows, &fragment_shadows, &lod], lod_layers);
     let column = match (case.layers, case.width) {
@@ -277,6 +304,7 @@ pub fn run_case(
         p4: per_repetition(&groomed, &full),
         groomed: Stats::of(groomed),
         beyond,
+        early_exit,
         full: Stats::of(full),
         plain: Stats::of(plain),
         floor: Stats::of(floor),

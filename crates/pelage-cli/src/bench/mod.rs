@@ -3,6 +3,7 @@
 //! and never fails on speed.
 
 mod beyond;
+mod early_exit;
 mod measure;
 #[cfg(feature = "plot")]
 mod plot;
@@ -191,7 +192,12 @@ pub fn run(args: BenchArgs) -> Result<(), String> {
     let auto = pelage::core::shadow::ShadowReceivers::Auto
         .per_vertex(pelage::context::is_cpu_rasterizer(&ctx.device));
     let auto = if auto { "vertex" } else { "fragment" };
-    let table = beyond::table(&cases, &sweep, (&ctx.adapter_summary(), auto));
+    let mut table = beyond::table(&cases, &sweep, (&ctx.adapter_summary(), auto));
+    println!("front to back on a plush coat (torus, 64 layers)…");
+    let (plush, row) = early_exit::plush_row(&ctx, &base, &bench)?;
+    let mut cases: Vec<_> = results.iter().map(|r| (report::label(r), r.early_exit, Some(r.p2))).collect();
+    cases.push((plush, row, None));
+    table.push_str(&early_exit::table(&cases, &ctx.adapter_summary()));
     print!("{table}");
     pelage::core::output::write_atomic(&args.output_dir.join("beyond.md"), table.as_bytes())
         .map_err(|e| format!("{}: {e}", args.output_dir.display()))?;

@@ -154,6 +154,18 @@ pub static PAPER_AND_TOOLS: &[T] = &[
         .rule(Rule::OneOf(&[1, 4]))
         .doc("Samples per pixel: 4 smooths the skin's silhouette where fur is sparse, for about twice the frame on a CPU rasterizer; 4 falls back to 1 where the adapter cannot")
         .flag("msaa"),
+    T::new("output.shell_order", |c| Slot::Choice(&mut c.output.shell_order))
+        .rule(Rule::Named(&["auto", "back-to-front", "front-to-back"]))
+        .doc("The shells' order: back-to-front (innermost first, blended over: the reference), front-to-back (outermost first, under, skipping the layers under opaque fur; one sample per pixel) or auto: front-to-back on CPU adapters with one sample, back-to-front elsewhere")
+        .flag("shell-order"),
+    T::new("output.opaque_alpha", |c| Slot::Float(&mut c.output.opaque_alpha))
+        .range(0.5, 1.0)
+        .doc("Front to back: the coverage at which a pixel counts as opaque and the layers under it are skipped (1 skips none)")
+        .flag("opaque-alpha"),
+    T::new("output.layers_per_batch", |c| Slot::Count(&mut c.output.layers_per_batch))
+        .range_viewed(1.0, crate::shells::MAX_LAYERS as f64, 1.0, 32.0)
+        .doc("Front to back: layers drawn between two marks of the opaque pixels (each mark is a full-screen pass)")
+        .flag("layers-per-batch"),
     T::new("output.show_strands", |c| Slot::Switch(&mut c.output.show_strands))
         .doc("Draw the virtual mass-spring strands, root to tip, as white lines (Figure 4)")
         .switch("show-strands", true),

@@ -11,5 +11,6 @@ pub const BASE_PASS: PipelineDesc = PipelineDesc {
     depth_write: true,
     blend: None,
     instances: Instances::One,
+    reversed: false,
     variants: &[Features::NONE, Features::SHADOWS],
 };

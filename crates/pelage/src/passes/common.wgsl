@@ -87,6 +87,14 @@ struct ShellLayer {
     exponent: f32,
 }
 
+// How many shells the main view draws: ⌈n⌉ with the LOD, N without.
+fn drawn_layers() -> u32 {
+    if LOD && fur.lod_layers < f32(fur.layer_count) {
+        return u32(ceil(fur.lod_layers));
+    }
+    return fur.layer_count;
+}
+
 fn shell_layer(instance: u32, drawn: f32) -> ShellLayer {
     let full = f32(fur.layer_count);
     if !LOD || drawn >= full {

@@ -23,6 +23,7 @@ pub const FIN_PASS: PipelineDesc = PipelineDesc {
     depth_write: false,
     blend: Some(wgpu::BlendState::ALPHA_BLENDING),
     instances: Instances::One,
+    reversed: false,
     variants: &[Features::NONE, Features::SHADOWS],
 };
 
@@ -110,10 +111,10 @@ impl FinPass {
     }
 
     /// Every edge's fin, `segments` quads tall (the collapsed ones cost their vertices only).
-    pub fn draw<'a>(
-        &'a self,
-        pass: &mut wgpu::RenderPass<'a>,
-        resources: &'a FurResources,
+    pub fn draw(
+        &self,
+        pass: &mut wgpu::RenderPass<'_>,
+        resources: &FurResources,
         (segments, features): (u32, Features),
     ) {
         pass.set_pipeline(self.pipelines.get(features));

@@ -2,6 +2,7 @@
 
 mod base;
 mod deform;
+mod early_exit;
 mod fins;
 mod shadow;
 mod shells;
@@ -9,9 +10,10 @@ mod strands;
 
 pub use base::BASE_PASS;
 pub use deform::{DeformPass, DEFORM_WGSL};
+pub use early_exit::{Accumulation, FrontToBack, ShellDraws, ACCUMULATION_FORMAT, EARLY_EXIT_WGSL};
 pub use fins::{FinPass, FIN_PASS};
 pub use shadow::{ShadowPass, SHADOW_WGSL};
-pub use shells::SHELL_PASS;
+pub use shells::{SHELL_FRONT_TO_BACK_PASS, SHELL_PASS};
 pub use strands::{StrandLinesPass, STRANDS_SHOWN, STRAND_LINES_PASS};
 
 use crate::resources::FurResources;
@@ -20,12 +22,13 @@ use crate::uniforms::{
 };
 
 /// Every pass' own WGSL, by name (the shader-interface test parses each).
-pub const PASS_SHADERS: [(&str, &str); 5] = [
+pub const PASS_SHADERS: [(&str, &str); 6] = [
     ("base", BASE_PASS.wgsl),
     ("shells", SHELL_PASS.wgsl),
     ("strands", STRAND_LINES_PASS.wgsl),
     ("shadow", SHADOW_WGSL),
     ("fins", FIN_PASS.wgsl),
+    ("early_exit", EARLY_EXIT_WGSL),
 ];
 
 /// A pass' full shader: the constants from `uniforms`, `common.wgsl` and `shadow_sample.wgsl`
@@ -108,11 +111,16 @@ pub struct PipelineDesc {
     pub label: &'static str,
     pub topology: wgpu::PrimitiveTopology,
     pub wgsl: &'static str,
+    /// Vertex and fragment entry points; no fragment entry ("") writes depth alone.
     pub entry: (&'static str, &'static str),
     pub cull_mode: Option<wgpu::Face>,
     pub depth_write: bool,
     pub blend: Option<wgpu::BlendState>,
     pub instances: Instances,
+    /// Front to back (`pelage_core::shell_order`): instance 0 is the outermost layer
+    /// (`FRONT_TO_BACK` in `shells.wgsl`) and the triangles are drawn last first, so the under
+    /// operator meets exactly the reverse of the reference's fragments.
+    pub reversed: bool,
     /// The variants built (`Features`); a draw takes the one that matches.
     pub variants: &'static [Features],
 }
@@ -121,6 +129,7 @@ pub struct PipelineDesc {
 pub struct MeshPass {
     pipelines: Variants,
     instances: Instances,
+    reversed: bool,
 }
 
 /// A pass' pipelines, one per variant it declares (`PipelineDesc::variants`).
@@ -168,16 +177,11 @@ impl MeshPass {
     ) -> MeshPass {
         let buffers = [Some(mesh_vertex_layout()), Some(strand_vertex_layout()), Some(groom_vertex_layout())];
         let pipelines = create_pipelines(device, groups, attachments, desc, &buffers, shading);
-        MeshPass { pipelines, instances: desc.instances }
+        MeshPass { pipelines, instances: desc.instances, reversed: desc.reversed }
     }
 
     /// Draws every instance (one, or every layer) with the main view's bind groups.
-    pub fn draw<'a>(
-        &'a self,
-        pass: &mut wgpu::RenderPass<'a>,
-        resources: &'a FurResources,
-        features: Features,
-    ) {
+    pub fn draw(&self, pass: &mut wgpu::RenderPass<'_>, resources: &FurResources, features: Features) {
         let instances = match self.instances {
             Instances::One => 1,
             Instances::PerLayer => resources.layer_count,
@@ -187,18 +191,18 @@ impl MeshPass {
 
     /// Draws these instances of the mesh (the shells: the layers the LOD keeps) with these bind
     /// groups, group 0 first (the light's passes bind the light's).
-    pub fn draw_range<'a>(
-        &'a self,
-        pass: &mut wgpu::RenderPass<'a>,
-        resources: &'a FurResources,
-        (groups, features): (&[&'a wgpu::BindGroup], Features),
+    pub fn draw_range(
+        &self,
+        pass: &mut wgpu::RenderPass<'_>,
+        resources: &FurResources,
+        (groups, features): (&[&wgpu::BindGroup], Features),
         instances: std::ops::Range<u32>,
     ) {
         pass.set_pipeline(self.pipelines.get(features));
         for (i, group) in groups.iter().enumerate() {
             pass.set_bind_group(i as u32, *group, &[]);
         }
-        resources.bind_buffers(pass);
+        resources.bind_buffers(pass, self.reversed);
         pass.draw_indexed(0..resources.index_count, 0, instances);
     }
 }
@@ -241,11 +245,21 @@ fn create_pipeline(
     let mut constants: Vec<(&str, f64)> =
         shading.map(|m| ("SHADING_MODE", m as u32 as f64)).into_iter().collect();
     constants.extend(features.constants());
+    if desc.reversed {
+        constants.push(("FRONT_TO_BACK", 1.0));
+    }
     let options = || wgpu::PipelineCompilationOptions { constants: &constants, ..Default::default() };
-    // A depth-only pass has no fragment stage.
-    let color_targets = target.color.map(|format| {
-        [Some(wgpu::ColorTargetState { format, blend: desc.blend, write_mask: wgpu::ColorWrites::ALL })]
-    });
+    // A pass without a fragment entry writes depth alone; one without colour may still discard.
+    let color_targets: Vec<_> = target
+        .color
+        .map(|format| wgpu::ColorTargetState {
+            format,
+            blend: desc.blend,
+            write_mask: wgpu::ColorWrites::ALL,
+        })
+        .into_iter()
+        .map(Some)
+        .collect();
     device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
         label: Some(desc.label),
         layout: Some(layout),
@@ -268,11 +282,11 @@ fn create_pipeline(
             bias: Default::default(),
         }),
         multisample: wgpu::MultisampleState { count: target.sample_count, ..Default::default() },
-        fragment: color_targets.as_ref().map(|targets| wgpu::FragmentState {
+        fragment: (!desc.entry.1.is_empty()).then(|| wgpu::FragmentState {
             module,
             entry_point: Some(desc.entry.1),
             compilation_options: options(),
-            targets,
+            targets: &color_targets,
         }),
         multiview_mask: None,
         cache: None,

@@ -31,6 +31,7 @@ const fn light_pass(
         depth_write,
         blend: if depth_write { None } else { Some(wgpu::BlendState { color: ADD, alpha: ADD }) },
         instances: Instances::One,
+        reversed: false,
         // The light's fur is drawn in fewer layers than N, and reads no shadow of its own.
         variants: &[Features::LOD],
     }

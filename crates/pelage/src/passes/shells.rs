@@ -2,6 +2,8 @@
 //! on, depth writes off, alpha blending. Back faces are culled, decided by measurement: on the
 //! default torus (32 layers, 800×600, one sample, lavapipe) culling cut the frame from 510 to
 //! 330 ms while fur coverage fell by 3% (front-facing shells still reach past the silhouette).
+//! Front to back (issue 18), the same shells go outermost first under what is there, into the
+//! premultiplied accumulation target of `early_exit`.
 
 use super::{Features, Instances, PipelineDesc};
 
@@ -14,6 +16,7 @@ pub const SHELL_PASS: PipelineDesc = PipelineDesc {
     depth_write: false,
     blend: Some(wgpu::BlendState::ALPHA_BLENDING),
     instances: Instances::PerLayer,
+    reversed: false,
     variants: &[
         Features::NONE,
         Features::SHADOWS,
@@ -22,4 +25,20 @@ pub const SHELL_PASS: PipelineDesc = PipelineDesc {
         Features::VERTEX_SHADOWS,
         Features::BOTH_VERTEX_SHADOWS,
     ],
+};
+
+/// The under operator on premultiplied colour: C += (1 − A)·c, A += (1 − A)·α.
+const UNDER: wgpu::BlendComponent = wgpu::BlendComponent {
+    src_factor: wgpu::BlendFactor::OneMinusDstAlpha,
+    dst_factor: wgpu::BlendFactor::One,
+    operation: wgpu::BlendOperation::Add,
+};
+
+/// The shells front to back: outermost layer first, last triangle first, under the accumulated
+/// fur (`FRONT_TO_BACK` premultiplies the fragments' colour).
+pub const SHELL_FRONT_TO_BACK_PASS: PipelineDesc = PipelineDesc {
+    label: "pelage shells front to back",
+    blend: Some(wgpu::BlendState { color: UNDER, alpha: UNDER }),
+    reversed: true,
+    ..SHELL_PASS
 };

@@ -6,6 +6,9 @@
 // wetness, no clumps). SHADING_FLOOR: geometry alpha in a constant colour, the fill/blend floor.
 // The benchmark compares the three; everything else uses the full method.
 override SHADING_MODE: u32 = SHADING_FULL;
+// Front to back (issue 18): instance 0 is the outermost layer, and fragments come out
+// premultiplied for the under operator (`SHELL_FRONT_TO_BACK_PASS`).
+override FRONT_TO_BACK: bool = false;
 
 struct ShellVarying {
     @builtin(position) clip: vec4<f32>,
@@ -28,7 +31,11 @@ struct ShellVarying {
 // fragments take no tap of their own (on a CPU rasterizer a quarter of the frame, whatever the tap).
 @vertex
 fn vs_shell(v: MeshVertex, s: StrandVertex, g: GroomVertex, @builtin(instance_index) instance: u32) -> ShellVarying {
-    var out = shell_vertex(v, s, g, instance);
+    var n = instance;
+    if FRONT_TO_BACK {
+        n = drawn_layers() - 1u - instance;
+    }
+    var out = shell_vertex(v, s, g, n);
     if SHADOW_VERTEX {
         out.lit = light_transmission(out.world);
     }
@@ -171,7 +178,7 @@ fn fs_shell(in: ShellVarying) -> @location(0) vec4<f32> {
         discard;
     }
     if SHADING_MODE == SHADING_FLOOR {
-        return vec4<f32>(0.5, 0.4, 0.3, cover.alpha);
+        return blended(vec3<f32>(0.5, 0.4, 0.3), cover.alpha);
     }
     var k_color = textureSampleLevel(color_texture, repeat_sampler, cover.uv_color, 0.0).rgb;
     if fur.tip_blend > 0.0 {
@@ -184,5 +191,13 @@ fn fs_shell(in: ShellVarying) -> @location(0) vec4<f32> {
     if !SHADOW_VERTEX {
         lit = light_transmission(in.world);
     }
-    return vec4<f32>(kajiya_kay(normalize(in.tangent), k_color * wet.x, e, h, wet.y) * lit, cover.alpha);
+    return blended(kajiya_kay(normalize(in.tangent), k_color * wet.x, e, h, wet.y) * lit, cover.alpha);
+}
+
+// A fragment as the pass blends it: straight alpha over, or premultiplied under.
+fn blended(color: vec3<f32>, alpha: f32) -> vec4<f32> {
+    if FRONT_TO_BACK {
+        return vec4<f32>(color * alpha, alpha);
+    }
+    return vec4<f32>(color, alpha);
 }

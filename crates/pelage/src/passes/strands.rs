@@ -13,6 +13,7 @@ pub const STRAND_LINES_PASS: PipelineDesc = PipelineDesc {
     depth_write: false,
     blend: None,
     instances: Instances::One,
+    reversed: false,
     variants: &[Features::NONE],
 };
 
@@ -62,7 +63,7 @@ impl StrandLinesPass {
         self.count.set(points.len() as u32);
     }
 
-    pub fn draw<'a>(&'a self, pass: &mut wgpu::RenderPass<'a>, resources: &'a FurResources) {
+    pub fn draw(&self, pass: &mut wgpu::RenderPass<'_>, resources: &FurResources) {
         pass.set_pipeline(self.pipeline.get(Features::NONE));
         pass.set_bind_group(0, &resources.bind_group, &[]);
         pass.set_vertex_buffer(0, self.lines.slice(..));

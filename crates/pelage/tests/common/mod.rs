@@ -163,7 +163,7 @@ pub fn highlight_centroid(image: &RenderedImage, share: f64) -> (f64, f64) {
 
 /// Tolerance: at most 0.5% of pixels may differ by more than 6/255 in some channel, and the mean
 /// difference must stay under 1/255. Golden images were made on lavapipe (Mesa 22.3.6, LLVM 15).
-const LEVEL_TOLERANCE: i32 = 6;
+pub const LEVEL_TOLERANCE: i32 = 6;
 const PIXEL_FRACTION: f64 = 0.005;
 const MEAN_TOLERANCE: f64 = 1.0;
 
@@ -185,6 +185,31 @@ fn goldens_apply() -> bool {
     lavapipe
 }
 
+/// The largest difference over R, G and B of two RGBA pixels.
+fn largest_difference(a: &[u8], b: &[u8]) -> i32 {
+    (0..3).map(|c| (a[c] as i32 - b[c] as i32).abs()).max().unwrap()
+}
+
+/// The share of pixels beyond `LEVEL_TOLERANCE` and the mean difference per channel (levels).
+fn difference_of(a: &[u8], b: &[u8]) -> (f64, f64) {
+    let bad =
+        a.chunks(4).zip(b.chunks(4)).filter(|(x, y)| largest_difference(x, y) > LEVEL_TOLERANCE).count();
+    let mean =
+        a.iter().zip(b).map(|(&x, &y)| (x as i32 - y as i32).abs() as f64).sum::<f64>() / b.len() as f64;
+    (bad as f64 / (b.len() / 4) as f64, mean)
+}
+
+/// `difference_of` two pictures of one size.
+pub fn golden_difference(a: &RenderedImage, b: &RenderedImage) -> (f64, f64) {
+    assert_eq!((a.width, a.height), (b.width, b.height), "pictures of one size");
+    difference_of(&a.rgba, &b.rgba)
+}
+
+/// Whether a difference is within what a golden comparison allows.
+pub fn within_golden_tolerance(fraction: f64, mean: f64) -> bool {
+    fraction <= PIXEL_FRACTION && mean <= MEAN_TOLERANCE
+}
+
 /// Compares against `tests/scenes/NAME.png` (on lavapipe only, see `goldens_apply`).
 /// PELAGE_BLESS=1 writes the golden instead.
 pub fn assert_matches_golden(name: &str, image: &RenderedImage) {
@@ -204,18 +229,17 @@ pub fn assert_matches_golden(name: &str, image: &RenderedImage) {
         .to_rgba8();
     assert_eq!((golden.width(), golden.height()), (image.width, image.height), "{name}: golden size");
     let golden = golden.into_raw();
-    let mut difference = Vec::with_capacity(golden.len());
-    let mut bad = 0usize;
-    for (a, b) in image.rgba.chunks(4).zip(golden.chunks(4)) {
-        let d = (0..3).map(|c| (a[c] as i32 - b[c] as i32).abs()).max().unwrap();
-        bad += usize::from(d > LEVEL_TOLERANCE);
-        let shown = (d * 8).min(255) as u8;
-        difference.extend_from_slice(&[shown, shown, shown, 255]);
-    }
-    let fraction = bad as f64 / (image.width * image.height) as f64;
-    let mean = image.rgba.iter().zip(&golden).map(|(&x, &y)| (x as i32 - y as i32).abs() as f64).sum::<f64>()
-        / golden.len() as f64;
-    if fraction > PIXEL_FRACTION || mean > MEAN_TOLERANCE {
+    let (fraction, mean) = difference_of(&image.rgba, &golden);
+    if !within_golden_tolerance(fraction, mean) {
+        let difference: Vec<u8> = image
+            .rgba
+            .chunks(4)
+            .zip(golden.chunks(4))
+            .flat_map(|(a, b)| {
+                let shown = (largest_difference(a, b) * 8).min(255) as u8;
+                [shown, shown, shown, 255]
+            })
+            .collect();
         write(&scene_path(&format!("{name}-actual"), "png"), &image.rgba);
         write(&scene_path(&format!("{name}-difference"), "png"), &difference);
         panic!("{name}: {:.3}% of pixels differ by more than {LEVEL_TOLERANCE}/255 (mean {mean:.2}/255); see {name}-actual.png and {name}-difference.png in tests/scenes", fraction * 100.0);

@@ -1,0 +1,161 @@
+//! The order the shells are drawn in (issue 18). Back to front is the paper's: innermost layer
+//! first, each blended over what is there. Front to back draws the same fragments in exactly the
+//! reverse order with the "under" operator, C += (1 − A)·α·c, A += (1 − A)·α, into a
+//! premultiplied accumulation target that is composited over the skin afterwards: the same
+//! picture up to rounding. Its point is early rejection: between batches of layers, the pixels
+//! whose coverage A has passed `opaque_alpha` are marked in the depth buffer, and the rest of the
+//! layers fail the depth test there before their fragments are shaded.
+
+use serde::{Deserialize, Serialize};
+
+use crate::fur_texture::FurGeometryTexture;
+
+/// `auto` draws front to back where it is predicted to skip at least this share of the shells'
+/// fragments (`OpacityProfile::saving`). Measured on lavapipe (BENCHMARKS.md): a rejected
+/// fragment still costs about a third of a shaded one and the marks and the composite about 5 %
+/// of the frame, so front to back breaks even near a 10 % saving; the default torus is predicted
+/// at about 13 % and measured at 0.95–1.05× the frame, a plush coat at over 50 % and 0.45×.
+pub const AUTO_MIN_SAVING: f64 = 0.2;
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum ShellOrder {
+    /// Front to back on a CPU rasterizer (lavapipe, llvmpipe, SwiftShader), which rejects failed
+    /// depth tests before shading (measured: BENCHMARKS.md); back to front on a GPU until one is
+    /// measured. Always back to front with more than one sample per pixel.
+    #[default]
+    Auto,
+    /// Innermost layer first, each blended over: the reference.
+    BackToFront,
+    /// Outermost layer first, under what is there, with early rejection (one sample per pixel).
+    FrontToBack,
+}
+
+impl ShellOrder {
+    /// Whether the shells are drawn front to back into a target of `samples` per pixel (the
+    /// accumulation target has one), for fur predicted to save `saving` of its fragments so.
+    pub fn front_to_back(self, samples: u32, saving: f64) -> bool {
+        samples == 1
+            && match self {
+                ShellOrder::Auto => saving >= AUTO_MIN_SAVING,
+                ShellOrder::BackToFront => false,
+                ShellOrder::FrontToBack => true,
+            }
+    }
+}
+
+/// When the fur turns opaque, drawn outermost layer first: the geometry texture's texels seen
+/// head-on (straight fur, one texel a pixel), their coverage accumulated as the under operator
+/// does. The prediction `auto` decides by: deterministic, from the fur alone. Oblique views see
+/// more fur per pixel and turn opaque sooner, so it errs towards back to front.
+#[derive(Debug, Clone, PartialEq)]
+pub struct OpacityProfile {
+    pub opaque_alpha: f32,
+    layers: u32,
+    texels: u64,
+    /// `reached[k]`: the texels whose coverage first reaches `opaque_alpha` after k + 1 layers.
+    reached: Vec<u64>,
+}
+
+impl OpacityProfile {
+    pub fn of(texture: &FurGeometryTexture, opaque_alpha: f32) -> OpacityProfile {
+        let area = (texture.size * texture.size) as usize;
+        let mut transmitted = vec![1.0f32; area];
+        let mut opaque = vec![false; area];
+        let mut reached = vec![0u64; texture.layers as usize];
+        for (k, layer) in (0..texture.layers).rev().enumerate() {
+            for ((t, done), &alpha) in transmitted.iter_mut().zip(&mut opaque).zip(texture.layer(layer)) {
+                if *done {
+                    continue;
+                }
+                *t *= 1.0 - f32::from(alpha) / 255.0;
+                if 1.0 - *t >= opaque_alpha {
+                    *done = true;
+                    reached[k] += 1;
+                }
+            }
+        }
+        OpacityProfile { opaque_alpha, layers: texture.layers, texels: area as u64, reached }
+    }
+
+    /// The share of the shells' fragments front to back skips with the opaque pixels marked
+    /// after every `per_batch` layers: a texel opaque after k layers is marked at the next
+    /// multiple of `per_batch` below the layer count, and skips the layers after that mark.
+    pub fn saving(&self, per_batch: u32) -> f64 {
+        let step = per_batch.max(1);
+        let skipped: u64 = (1..=self.layers)
+            .zip(&self.reached)
+            .map(|(k, &texels)| {
+                let mark = k.div_ceil(step) * step;
+                texels * u64::from(self.layers.saturating_sub(mark))
+            })
+            .sum();
+        skipped as f64 / (self.texels * u64::from(self.layers)).max(1) as f64
+    }
+}
+
+/// The instance ranges drawn between two marks of the opaque pixels: `drawn` instances (instance
+/// 0 is the outermost layer front to back) in batches of `per_batch`, the last one shorter.
+pub fn batches(drawn: u32, per_batch: u32) -> impl Iterator<Item = std::ops::Range<u32>> {
+    let step = per_batch.max(1);
+    (0..drawn.div_ceil(step)).map(move |b| b * step..((b + 1) * step).min(drawn))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn batches_cover_every_instance_once_in_order() {
+        for (drawn, per_batch) in [(16, 8), (64, 8), (13, 4), (5, 16), (1, 1), (7, 0)] {
+            let ranges: Vec<_> = batches(drawn, per_batch).collect();
+            let flat: Vec<u32> = ranges.iter().cloned().flatten().collect();
+            assert_eq!(flat, (0..drawn).collect::<Vec<_>>(), "{drawn} in batches of {per_batch}");
+            assert!(ranges.iter().all(|r| r.len() as u32 <= per_batch.max(1) && !r.is_empty()));
+        }
+        assert_eq!(batches(64, 8).count(), 8);
+        assert_eq!(batches(0, 8).count(), 0);
+    }
+
+    #[test]
+    fn auto_is_front_to_back_where_enough_is_saved_with_one_sample() {
+        assert!(ShellOrder::Auto.front_to_back(1, AUTO_MIN_SAVING));
+        assert!(!ShellOrder::Auto.front_to_back(1, AUTO_MIN_SAVING - 0.01));
+        assert!(!ShellOrder::Auto.front_to_back(4, 0.9));
+        for saving in [0.0, 0.9] {
+            assert!(ShellOrder::FrontToBack.front_to_back(1, saving));
+            assert!(!ShellOrder::FrontToBack.front_to_back(4, saving));
+            assert!(!ShellOrder::BackToFront.front_to_back(1, saving));
+        }
+    }
+
+    fn texture(layers: u32, alpha: impl Fn(u32, usize) -> u8) -> FurGeometryTexture {
+        let size = 4;
+        let area = (size * size) as usize;
+        let texels =
+            (0..layers).flat_map(|n| (0..area).map(move |t| (n, t))).map(|(n, t)| alpha(n, t)).collect();
+        FurGeometryTexture { size, layers, texels, ranks: vec![0; area] }
+    }
+
+    #[test]
+    fn opaque_fur_skips_all_but_the_first_batch_and_empty_fur_nothing() {
+        let solid = OpacityProfile::of(&texture(16, |_, _| 255), 0.995);
+        assert_eq!(solid.saving(4), 12.0 / 16.0);
+        assert_eq!(solid.saving(16), 0.0);
+        assert_eq!(OpacityProfile::of(&texture(16, |_, _| 0), 0.995).saving(1), 0.0);
+    }
+
+    #[test]
+    fn the_saving_follows_where_the_fur_turns_opaque() {
+        // Half the texels are opaque from the outermost layer in, half only at the innermost.
+        let half = texture(8, |n, t| if t % 2 == 0 || n == 0 { 255 } else { 0 });
+        let profile = OpacityProfile::of(&half, 0.995);
+        assert_eq!(profile.saving(2), 0.5 * 6.0 / 8.0);
+        // Half-covered layers: 1 − 0.5^k reaches 0.995 after 8 layers, 0.9 after 4.
+        let sheer = texture(16, |_, _| 128);
+        let (strict, loose) = (OpacityProfile::of(&sheer, 0.995), OpacityProfile::of(&sheer, 0.9));
+        assert_eq!(strict.saving(4), 8.0 / 16.0);
+        assert_eq!(loose.saving(4), 12.0 / 16.0);
+        assert!(loose.saving(1) > strict.saving(1));
+    }
+}

@@ -1,0 +1,261 @@
+//! Front to back with early rejection (issue 18, `pelage_core::shell_order`). Before the main
+//! pass: the skin's depth alone, then the shells outermost first under what is there into a
+//! premultiplied half-float accumulation target, in batches; between two batches a full-screen
+//! pass writes depth 0 where the accumulated coverage has passed `output.opaque_alpha`, so the
+//! layers still to come fail the depth test there before they are shaded. The main pass then
+//! draws the skin as before and composites the accumulated fur over it (`composite`).
+
+use std::cell::RefCell;
+
+use super::{
+    create_pipelines, Attachments, Features, Instances, MeshPass, PipelineDesc, Variants, BASE_PASS,
+    SHELL_FRONT_TO_BACK_PASS,
+};
+use crate::fragment_count::FragmentCounter;
+use crate::resources::FurResources;
+use crate::uniforms::{EarlyExitUniforms, EARLY_EXIT_BINDING_ACCUMULATED, EARLY_EXIT_BINDING_UNIFORMS};
+
+/// The fur accumulated front to back: premultiplied, half floats (the under operator adds up many
+/// small terms; 8 bits would drop the ones under 1/510).
+pub const ACCUMULATION_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Rgba16Float;
+
+pub const EARLY_EXIT_WGSL: &str = include_str!("early_exit.wgsl");
+
+/// The skin's depth, for the shells' depth test.
+const SKIN_DEPTH_PASS: PipelineDesc = PipelineDesc {
+    label: "pelage skin depth",
+    entry: ("vs_base", ""),
+    variants: &[Features::NONE],
+    ..BASE_PASS
+};
+
+const fn full_screen(label: &'static str, fragment: &'static str, depth_write: bool) -> PipelineDesc {
+    PipelineDesc {
+        label,
+        topology: wgpu::PrimitiveTopology::TriangleList,
+        wgsl: EARLY_EXIT_WGSL,
+        entry: ("vs_full_screen", fragment),
+        cull_mode: None,
+        depth_write,
+        blend: if depth_write { None } else { Some(wgpu::BlendState::PREMULTIPLIED_ALPHA_BLENDING) },
+        instances: Instances::One,
+        reversed: false,
+        variants: &[Features::NONE],
+    }
+}
+
+/// The shells a frame draws: with which features, how many, in batches of how many front to
+/// back, and what counts their fragments.
+pub struct ShellDraws<'a> {
+    pub features: Features,
+    pub layers: u32,
+    pub per_batch: u32,
+    pub counter: Option<&'a FragmentCounter>,
+}
+
+impl ShellDraws<'_> {
+    /// Runs `draw`, counting its fragments where a counter is on.
+    pub fn count(&self, pass: &mut wgpu::RenderPass<'_>, draw: impl FnOnce(&mut wgpu::RenderPass<'_>)) {
+        match self.counter {
+            Some(counter) => counter.count(pass, draw),
+            None => draw(pass),
+        }
+    }
+}
+
+/// What the passes draw into, made for the target's size on first use.
+#[derive(Clone)]
+pub struct Accumulation {
+    size: wgpu::Extent3d,
+    color: wgpu::TextureView,
+    depth: wgpu::TextureView,
+    /// The colour as the mark and composite passes read it (group 2).
+    group: wgpu::BindGroup,
+}
+
+pub struct FrontToBack {
+    device: wgpu::Device,
+    skin_depth: MeshPass,
+    shells: MeshPass,
+    mark: Variants,
+    composite: Variants,
+    layout: wgpu::BindGroupLayout,
+    uniforms: wgpu::Buffer,
+    accumulation: RefCell<Option<Accumulation>>,
+}
+
+impl FrontToBack {
+    /// The passes; `target` is the main pass' (the composite draws into it), one sample per pixel.
+    pub fn new(device: &wgpu::Device, resources: &FurResources, target: super::TargetDesc) -> FrontToBack {
+        use wgpu::ShaderStages as S;
+        let layout = device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
+            label: Some("pelage front to back"),
+            entries: &[
+                wgpu::BindGroupLayoutEntry {
+                    binding: EARLY_EXIT_BINDING_ACCUMULATED,
+                    visibility: S::FRAGMENT,
+                    ty: wgpu::BindingType::Texture {
+                        sample_type: wgpu::TextureSampleType::Float { filterable: false },
+                        view_dimension: wgpu::TextureViewDimension::D2,
+                        multisampled: false,
+                    },
+                    count: None,
+                },
+                wgpu::BindGroupLayoutEntry {
+                    binding: EARLY_EXIT_BINDING_UNIFORMS,
+                    visibility: S::FRAGMENT,
+                    ty: wgpu::BindingType::Buffer {
+                        ty: wgpu::BufferBindingType::Uniform,
+                        has_dynamic_offset: false,
+                        min_binding_size: None,
+                    },
+                    count: None,
+                },
+            ],
+        });
+        let main = [&resources.bind_group_layout, &resources.shadow.sample_layout];
+        let with_accumulation = [main[0], main[1], &layout];
+        let depth_only = Attachments { color: None, depth: true, sample_count: 1 };
+        let accumulate = Attachments { color: Some(ACCUMULATION_FORMAT), depth: true, sample_count: 1 };
+        let full = |attachments, desc: &PipelineDesc| {
+            create_pipelines(device, &with_accumulation, attachments, desc, &[], None)
+        };
+        let shading = Some(crate::uniforms::ShellShading::Full);
+        FrontToBack {
+            device: device.clone(),
+            skin_depth: MeshPass::with_groups(device, &main, depth_only, &SKIN_DEPTH_PASS, None),
+            shells: MeshPass::with_groups(device, &main, accumulate, &SHELL_FRONT_TO_BACK_PASS, shading),
+            mark: full(depth_only, &full_screen("pelage mark opaque", "fs_mark_opaque", true)),
+            composite: full(target.into(), &full_screen("pelage composite", "fs_composite", false)),
+            uniforms: device.create_buffer(&wgpu::BufferDescriptor {
+                label: Some("pelage front to back"),
+                size: std::mem::size_of::<EarlyExitUniforms>() as u64,
+                usage: wgpu::BufferUsages::UNIFORM | wgpu::BufferUsages::COPY_DST,
+                mapped_at_creation: false,
+            }),
+            layout,
+            accumulation: RefCell::new(None),
+        }
+    }
+
+    /// This frame's threshold (`output.opaque_alpha`).
+    pub fn update(&self, queue: &wgpu::Queue, opaque_alpha: f32) {
+        let uniforms = EarlyExitUniforms { opaque_alpha, ..Default::default() };
+        queue.write_buffer(&self.uniforms, 0, bytemuck::bytes_of(&uniforms));
+    }
+
+    /// The targets for a frame of `size`, kept while the size stays.
+    fn accumulation(&self, size: wgpu::Extent3d) -> Accumulation {
+        let mut kept = self.accumulation.borrow_mut();
+        if let Some(a) = kept.as_ref().filter(|a| a.size == size) {
+            return a.clone();
+        }
+        let texture = |label, format, usage| {
+            self.device
+                .create_texture(&wgpu::TextureDescriptor {
+                    label: Some(label),
+                    size,
+                    mip_level_count: 1,
+                    sample_count: 1,
+                    dimension: wgpu::TextureDimension::D2,
+                    format,
+                    usage: wgpu::TextureUsages::RENDER_ATTACHMENT | usage,
+                    view_formats: &[],
+                })
+                .create_view(&Default::default())
+        };
+        let color =
+            texture("pelage accumulated fur", ACCUMULATION_FORMAT, wgpu::TextureUsages::TEXTURE_BINDING);
+        let group = self.device.create_bind_group(&wgpu::BindGroupDescriptor {
+            label: Some("pelage front to back"),
+            layout: &self.layout,
+            entries: &[
+                wgpu::BindGroupEntry {
+                    binding: EARLY_EXIT_BINDING_ACCUMULATED,
+                    resource: wgpu::BindingResource::TextureView(&color),
+                },
+                wgpu::BindGroupEntry {
+                    binding: EARLY_EXIT_BINDING_UNIFORMS,
+                    resource: self.uniforms.as_entire_binding(),
+                },
+            ],
+        });
+        let depth = texture("pelage front to back depth", crate::DEPTH_FORMAT, wgpu::TextureUsages::empty());
+        *kept = Some(Accumulation { size, color, depth, group });
+        kept.clone().expect("just made")
+    }
+
+    /// Records the skin's depth and the shells, in batches with the opaque pixels marked
+    /// between, for a target of `size`; `timestamps` opens the first pass. Returns what
+    /// `composite` draws.
+    pub fn accumulate(
+        &self,
+        encoder: &mut wgpu::CommandEncoder,
+        resources: &FurResources,
+        (size, shells): (wgpu::Extent3d, &ShellDraws),
+        timestamps: Option<wgpu::RenderPassTimestampWrites>,
+    ) -> Accumulation {
+        let a = self.accumulation(size);
+        let depth = |load| wgpu::RenderPassDepthStencilAttachment {
+            view: &a.depth,
+            depth_ops: Some(wgpu::Operations { load, store: wgpu::StoreOp::Store }),
+            stencil_ops: None,
+        };
+        let mut pass = encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
+            label: Some("pelage skin depth"),
+            depth_stencil_attachment: Some(depth(wgpu::LoadOp::Clear(1.0))),
+            timestamp_writes: timestamps,
+            ..Default::default()
+        });
+        self.skin_depth.draw_range(&mut pass, resources, (&resources.main_groups(), Features::NONE), 0..1);
+        drop(pass);
+        let groups = resources.main_groups();
+        for (i, batch) in pelage_core::shell_order::batches(shells.layers, shells.per_batch).enumerate() {
+            if i > 0 {
+                let mut pass = encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
+                    label: Some("pelage mark opaque"),
+                    depth_stencil_attachment: Some(depth(wgpu::LoadOp::Load)),
+                    ..Default::default()
+                });
+                self.draw_full_screen(&mut pass, resources, (&self.mark, &a));
+            }
+            let load =
+                if i == 0 { wgpu::LoadOp::Clear(wgpu::Color::TRANSPARENT) } else { wgpu::LoadOp::Load };
+            let mut pass = encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
+                label: Some("pelage shells front to back"),
+                color_attachments: &[Some(wgpu::RenderPassColorAttachment {
+                    view: &a.color,
+                    depth_slice: None,
+                    resolve_target: None,
+                    ops: wgpu::Operations { load, store: wgpu::StoreOp::Store },
+                })],
+                depth_stencil_attachment: Some(depth(wgpu::LoadOp::Load)),
+                occlusion_query_set: shells.counter.map(FragmentCounter::query_set),
+                ..Default::default()
+            });
+            shells.count(&mut pass, |pass| {
+                self.shells.draw_range(pass, resources, (&groups, shells.features), batch)
+            });
+        }
+        a
+    }
+
+    /// Draws the accumulated fur over what the main pass holds (the skin and the background).
+    pub fn composite(&self, pass: &mut wgpu::RenderPass<'_>, resources: &FurResources, a: &Accumulation) {
+        self.draw_full_screen(pass, resources, (&self.composite, a));
+    }
+
+    fn draw_full_screen(
+        &self,
+        pass: &mut wgpu::RenderPass<'_>,
+        resources: &FurResources,
+        (pipelines, a): (&Variants, &Accumulation),
+    ) {
+        pass.set_pipeline(pipelines.get(Features::NONE));
+        for (i, group) in resources.main_groups().into_iter().enumerate() {
+            pass.set_bind_group(i as u32, group, &[]);
+        }
+        pass.set_bind_group(2, &a.group, &[]);
+        pass.draw(0..3, 0..1);
+    }
+}
