@@ -159,7 +159,7 @@ pub static PAPER_AND_TOOLS: &[T] = &[
         .doc("The shells' order: back-to-front (innermost first, blended over: the reference), front-to-back (outermost first, under, skipping the layers under opaque fur; one sample per pixel) or auto: front-to-back on CPU adapters with one sample, back-to-front elsewhere")
         .flag("shell-order"),
     T::new("output.opaque_alpha", |c| Slot::Float(&mut c.output.opaque_alpha))
-        .range(0.5, 1.0)
+        .range(0.1, 1.0)
         .doc("Front to back: the coverage at which a pixel counts as opaque and the layers under it are skipped (1 skips none)")
         .flag("opaque-alpha"),
     T::new("output.layers_per_batch", |c| Slot::Count(&mut c.output.layers_per_batch))
