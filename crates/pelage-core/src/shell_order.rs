@@ -78,27 +78,64 @@ impl OpacityProfile {
         OpacityProfile { opaque_alpha, layers: texture.layers, texels: area as u64, reached }
     }
 
-    /// The share of the shells' fragments front to back skips with the opaque pixels marked
-    /// after every `per_batch` layers: a texel opaque after k layers is marked at the next
-    /// multiple of `per_batch` below the layer count, and skips the layers after that mark.
-    pub fn saving(&self, per_batch: u32) -> f64 {
-        let step = per_batch.max(1);
-        let skipped: u64 = (1..=self.layers)
-            .zip(&self.reached)
-            .map(|(k, &texels)| {
-                let mark = k.div_ceil(step) * step;
-                texels * u64::from(self.layers.saturating_sub(mark))
+    /// The share of the texels opaque after the outer `fraction` of the layers.
+    pub fn opaque_after(&self, fraction: f64) -> f64 {
+        let k = ((fraction * f64::from(self.layers)).floor() as usize).min(self.reached.len());
+        self.reached[..k].iter().sum::<u64>() as f64 / self.texels.max(1) as f64
+    }
+
+    /// Where front to back marks the opaque pixels, `drawn` layers in batches of `per_batch`:
+    /// at the candidates where the texels turned opaque since the last mark, times the layers
+    /// still to draw, reach `MARK_PAYS_LAYERS`.
+    pub fn marks(&self, drawn: u32, per_batch: u32) -> Vec<u32> {
+        let mut marks = Vec::new();
+        let mut marked = 0.0;
+        for m in mark_candidates(drawn, per_batch) {
+            let opaque = self.opaque_after(f64::from(m) / f64::from(drawn));
+            if (opaque - marked) * f64::from(drawn - m) >= MARK_PAYS_LAYERS {
+                marks.push(m);
+                marked = opaque;
+            }
+        }
+        marks
+    }
+
+    /// The share of the shells' fragments front to back skips with the opaque pixels marked at
+    /// `marks` of `drawn` layers: a texel opaque after k layers skips the layers after the first
+    /// mark at or past k.
+    pub fn saving(&self, drawn: u32, marks: &[u32]) -> f64 {
+        let skipped: f64 = marks
+            .iter()
+            .enumerate()
+            .map(|(i, &m)| {
+                let before =
+                    if i == 0 { 0.0 } else { self.opaque_after(f64::from(marks[i - 1]) / f64::from(drawn)) };
+                let newly = self.opaque_after(f64::from(m) / f64::from(drawn)) - before;
+                newly * f64::from(drawn - m)
             })
             .sum();
-        skipped as f64 / (self.texels * u64::from(self.layers)).max(1) as f64
+        skipped / f64::from(drawn.max(1))
     }
 }
 
-/// The instance ranges drawn between two marks of the opaque pixels: `drawn` instances (instance
-/// 0 is the outermost layer front to back) in batches of `per_batch`, the last one shorter.
-pub fn batches(drawn: u32, per_batch: u32) -> impl Iterator<Item = std::ops::Range<u32>> {
+/// A mark of the opaque pixels pays where the texels turned opaque since the last mark, times
+/// the layers still to draw, reach this many whole layers. Measured on lavapipe (BENCHMARKS.md):
+/// a mark (a full-screen pass) costs about what shading two thirds of a layer of the torus costs,
+/// and a rejected fragment still a third of a shaded one.
+pub const MARK_PAYS_LAYERS: f64 = 1.0;
+
+/// The instance ranges drawn between marks: `drawn` instances (instance 0 is the outermost
+/// layer front to back), a mark after each instance count in `marks` (ascending, inside).
+pub fn batches(drawn: u32, marks: &[u32]) -> impl Iterator<Item = std::ops::Range<u32>> + '_ {
+    let starts = std::iter::once(0).chain(marks.iter().copied());
+    let ends = marks.iter().copied().chain(std::iter::once(drawn));
+    starts.zip(ends).filter(|(a, b)| a < b).map(|(a, b)| a..b)
+}
+
+/// Every `per_batch`-th instance count below `drawn`: where marks may go.
+pub fn mark_candidates(drawn: u32, per_batch: u32) -> impl Iterator<Item = u32> {
     let step = per_batch.max(1);
-    (0..drawn.div_ceil(step)).map(move |b| b * step..((b + 1) * step).min(drawn))
+    (1..drawn.div_ceil(step)).map(move |b| b * step)
 }
 
 #[cfg(test)]
@@ -108,13 +145,15 @@ mod tests {
     #[test]
     fn batches_cover_every_instance_once_in_order() {
         for (drawn, per_batch) in [(16, 8), (64, 8), (13, 4), (5, 16), (1, 1), (7, 0)] {
-            let ranges: Vec<_> = batches(drawn, per_batch).collect();
+            let marks: Vec<u32> = mark_candidates(drawn, per_batch).collect();
+            let ranges: Vec<_> = batches(drawn, &marks).collect();
             let flat: Vec<u32> = ranges.iter().cloned().flatten().collect();
             assert_eq!(flat, (0..drawn).collect::<Vec<_>>(), "{drawn} in batches of {per_batch}");
             assert!(ranges.iter().all(|r| r.len() as u32 <= per_batch.max(1) && !r.is_empty()));
         }
-        assert_eq!(batches(64, 8).count(), 8);
-        assert_eq!(batches(0, 8).count(), 0);
+        assert_eq!(mark_candidates(64, 8).collect::<Vec<_>>(), [8, 16, 24, 32, 40, 48, 56]);
+        assert_eq!(batches(64, &[40, 56]).collect::<Vec<_>>(), [0..40, 40..56, 56..64]);
+        assert_eq!(batches(0, &[]).count(), 0);
     }
 
     #[test]
@@ -138,24 +177,31 @@ mod tests {
     }
 
     #[test]
-    fn opaque_fur_skips_all_but_the_first_batch_and_empty_fur_nothing() {
+    fn opaque_fur_is_marked_once_and_skips_the_rest_and_empty_fur_is_never_marked() {
         let solid = OpacityProfile::of(&texture(16, |_, _| 255), 0.995);
-        assert_eq!(solid.saving(4), 12.0 / 16.0);
-        assert_eq!(solid.saving(16), 0.0);
-        assert_eq!(OpacityProfile::of(&texture(16, |_, _| 0), 0.995).saving(1), 0.0);
+        assert_eq!(solid.marks(16, 4), [4], "one mark: nothing turns opaque after it");
+        assert_eq!(solid.saving(16, &[4]), 12.0 / 16.0);
+        assert_eq!(solid.saving(16, &[]), 0.0);
+        let empty = OpacityProfile::of(&texture(16, |_, _| 0), 0.995);
+        assert!(empty.marks(16, 1).is_empty());
+        assert_eq!(empty.saving(16, &[4, 8]), 0.0);
     }
 
     #[test]
-    fn the_saving_follows_where_the_fur_turns_opaque() {
-        // Half the texels are opaque from the outermost layer in, half only at the innermost.
-        let half = texture(8, |n, t| if t % 2 == 0 || n == 0 { 255 } else { 0 });
-        let profile = OpacityProfile::of(&half, 0.995);
-        assert_eq!(profile.saving(2), 0.5 * 6.0 / 8.0);
+    fn marks_go_where_the_fur_turns_opaque_and_the_saving_follows() {
         // Half-covered layers: 1 − 0.5^k reaches 0.995 after 8 layers, 0.9 after 4.
         let sheer = texture(16, |_, _| 128);
         let (strict, loose) = (OpacityProfile::of(&sheer, 0.995), OpacityProfile::of(&sheer, 0.9));
-        assert_eq!(strict.saving(4), 8.0 / 16.0);
-        assert_eq!(loose.saving(4), 12.0 / 16.0);
-        assert!(loose.saving(1) > strict.saving(1));
+        assert_eq!(strict.marks(16, 2), [8]);
+        assert_eq!(loose.marks(16, 2), [4]);
+        assert_eq!(strict.saving(16, &strict.marks(16, 2)), 8.0 / 16.0);
+        assert_eq!(loose.saving(16, &[4]), 12.0 / 16.0);
+        // A mark before anything is opaque saves nothing; one late saves less.
+        assert_eq!(strict.saving(16, &[4, 8]), strict.saving(16, &[8]));
+        assert!(strict.saving(16, &[12]) < strict.saving(16, &[8]));
+        // Half the texels opaque from the outermost layer, half never: one early mark.
+        let half = OpacityProfile::of(&texture(8, |_, t| if t % 2 == 0 { 255 } else { 0 }), 0.995);
+        assert_eq!(half.marks(8, 2), [2]);
+        assert_eq!(half.saving(8, &[2]), 0.5 * 6.0 / 8.0);
     }
 }

@@ -299,13 +299,14 @@ impl FurRenderer {
             vertex_shadows: config.shadows.receivers.per_vertex(self.cpu_adapter),
             lod: lod_layers < self.resources.layer_count as f32,
         };
+        let front_to_back_wanted = self.draws_front_to_back(config);
         let shells = ShellDraws {
             features,
             layers: pelage_core::lod::drawn(lod_layers),
-            per_batch: config.output.layers_per_batch,
+            marks: if front_to_back_wanted { self.mark_plan(config).0 } else { Vec::new() },
             counter: self.fragments.as_ref().inspect(|c| c.start()),
         };
-        let front_to_back = self.front_to_back.as_ref().filter(|_| self.draws_front_to_back(config));
+        let front_to_back = self.front_to_back.as_ref().filter(|_| front_to_back_wanted);
         let (first, last) = match front_to_back {
             Some(_) => split_timestamps(timestamps),
             None => (None, timestamps),
@@ -367,9 +368,25 @@ impl FurRenderer {
     /// The share of the shells' fragments front to back is predicted to skip with this
     /// configuration (`OpacityProfile`); None before `update`, or with more than one sample.
     pub fn predicted_saving(&self, config: &Config) -> Option<f64> {
+        self.mark_plan(config).1
+    }
+
+    /// Where front to back marks the opaque pixels this frame (after how many of the drawn
+    /// layers), and the share of the fragments it is predicted to skip so: where the fur's
+    /// profile says marks pay, or at every `layers_per_batch` without one.
+    fn mark_plan(&self, config: &Config) -> (Vec<u32>, Option<f64>) {
+        let lod_layers = f32::from_bits(self.lod_layers.load(std::sync::atomic::Ordering::Relaxed));
+        let drawn = pelage_core::lod::drawn(lod_layers);
+        let per_batch = config.output.layers_per_batch;
         let opacity = self.opacity.borrow();
-        let profile = opacity.as_ref().filter(|o| o.opaque_alpha == config.output.opaque_alpha)?;
-        Some(profile.saving(config.output.layers_per_batch))
+        match opacity.as_ref().filter(|o| o.opaque_alpha == config.output.opaque_alpha) {
+            Some(profile) => {
+                let marks = profile.marks(drawn, per_batch);
+                let saving = profile.saving(drawn, &marks);
+                (marks, Some(saving))
+            }
+            None => (pelage_core::shell_order::mark_candidates(drawn, per_batch).collect(), None),
+        }
     }
 }
 

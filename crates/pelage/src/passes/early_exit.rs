@@ -1,8 +1,9 @@
 //! Front to back with early rejection (issue 18, `pelage_core::shell_order`). Before the main
 //! pass: the skin's depth alone, then the shells outermost first under what is there into a
-//! premultiplied half-float accumulation target, in batches; between two batches a full-screen
-//! pass writes depth 0 where the accumulated coverage has passed `output.opaque_alpha`, so the
-//! layers still to come fail the depth test there before they are shaded. The main pass then
+//! premultiplied half-float accumulation target, in batches; between two batches (where the fur's
+//! opacity profile says it pays) a full-screen pass writes depth 0 where the accumulated coverage
+//! has passed `output.opaque_alpha`, so the layers still to come fail the depth test there
+//! before they are shaded. The main pass then
 //! draws the skin as before and composites the accumulated fur over it (`composite`).
 
 use std::cell::RefCell;
@@ -44,12 +45,12 @@ const fn full_screen(label: &'static str, fragment: &'static str, depth_write: b
     }
 }
 
-/// The shells a frame draws: with which features, how many, in batches of how many front to
-/// back, and what counts their fragments.
+/// The shells a frame draws: with which features, how many, after how many of them front to
+/// back marks the opaque pixels (`OpacityProfile::marks`), and what counts their fragments.
 pub struct ShellDraws<'a> {
     pub features: Features,
     pub layers: u32,
-    pub per_batch: u32,
+    pub marks: Vec<u32>,
     pub counter: Option<&'a FragmentCounter>,
 }
 
@@ -210,7 +211,7 @@ impl FrontToBack {
         self.skin_depth.draw_range(&mut pass, resources, (&resources.main_groups(), Features::NONE), 0..1);
         drop(pass);
         let groups = resources.main_groups();
-        for (i, batch) in pelage_core::shell_order::batches(shells.layers, shells.per_batch).enumerate() {
+        for (i, batch) in pelage_core::shell_order::batches(shells.layers, &shells.marks).enumerate() {
             if i > 0 {
                 let mut pass = encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
                     label: Some("pelage mark opaque"),
