@@ -143,7 +143,8 @@ pub struct OutputConfig {
     pub shell_order: ShellOrder,
     /// Front to back: a pixel this covered is opaque, and the layers under it are not shaded.
     pub opaque_alpha: f32,
-    /// Front to back: layers drawn between two marks of the opaque pixels.
+    /// Front to back: the opaque pixels may be marked after every this many layers, and are
+    /// where the fur's opacity profile says a mark pays (`OpacityProfile::marks`).
     pub layers_per_batch: u32,
 }
 

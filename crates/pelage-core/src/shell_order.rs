@@ -20,9 +20,9 @@ pub const AUTO_MIN_SAVING: f64 = 0.2;
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
 #[serde(rename_all = "kebab-case")]
 pub enum ShellOrder {
-    /// Front to back on a CPU rasterizer (lavapipe, llvmpipe, SwiftShader), which rejects failed
-    /// depth tests before shading (measured: BENCHMARKS.md); back to front on a GPU until one is
-    /// measured. Always back to front with more than one sample per pixel.
+    /// Front to back where the fur's opacity profile predicts at least `AUTO_MIN_SAVING` of the
+    /// shells' fragments skipped, back to front elsewhere and always with more than one sample
+    /// per pixel. Calibrated on lavapipe; no GPU has been measured (BENCHMARKS.md).
     #[default]
     Auto,
     /// Innermost layer first, each blended over: the reference.

@@ -2,7 +2,6 @@
 //! format, and records the base and shell passes into the caller's encoder and views.
 
 use glam::Mat4;
-use pelage_core::shell_order::OpacityProfile;
 use pelage_core::wetness::WetnessMask;
 use pelage_core::{Camera, Config, FurAssets};
 
@@ -37,9 +36,6 @@ pub struct FurRenderer {
     cpu_adapter: bool,
     /// Counts the shells' fragments (`count_shell_fragments`); off by default.
     fragments: Option<FragmentCounter>,
-    /// When this fur turns opaque front to back, at the last `output.opaque_alpha` (`update`):
-    /// what `shell_order = "auto"` decides by.
-    opacity: std::cell::RefCell<Option<OpacityProfile>>,
 }
 
 /// Where one frame is drawn: the colour view (multisampled when the target is), its resolve
@@ -101,7 +97,6 @@ impl FurRenderer {
             target,
             cpu_adapter: crate::context::is_cpu_rasterizer(device),
             fragments: None,
-            opacity: Default::default(),
         }
     }
 
@@ -140,11 +135,7 @@ impl FurRenderer {
         queue.write_buffer(&self.resources.view_buffer, 0, bytemuck::bytes_of(&view));
         self.update_light(queue, assets, config, (fur, view), model);
         if let Some(front_to_back) = &self.front_to_back {
-            front_to_back.update(queue, config.output.opaque_alpha);
-            let mut opacity = self.opacity.borrow_mut();
-            if opacity.as_ref().is_none_or(|o| o.opaque_alpha != config.output.opaque_alpha) {
-                *opacity = Some(OpacityProfile::of(&assets.geometry_texture, config.output.opaque_alpha));
-            }
+            front_to_back.update(queue, assets, config.output.opaque_alpha);
         }
         pelage_core::lod::drawn(lod_layers)
     }
@@ -303,7 +294,10 @@ impl FurRenderer {
         let shells = ShellDraws {
             features,
             layers: pelage_core::lod::drawn(lod_layers),
-            marks: if front_to_back_wanted { self.mark_plan(config).0 } else { Vec::new() },
+            marks: match self.front_to_back.as_ref().filter(|_| front_to_back_wanted) {
+                Some(f) => f.plan(self.drawn_layers(), &config.output).0,
+                None => Vec::new(),
+            },
             counter: self.fragments.as_ref().inspect(|c| c.start()),
         };
         let front_to_back = self.front_to_back.as_ref().filter(|_| front_to_back_wanted);
@@ -368,25 +362,12 @@ impl FurRenderer {
     /// The share of the shells' fragments front to back is predicted to skip with this
     /// configuration (`OpacityProfile`); None before `update`, or with more than one sample.
     pub fn predicted_saving(&self, config: &Config) -> Option<f64> {
-        self.mark_plan(config).1
+        self.front_to_back.as_ref()?.plan(self.drawn_layers(), &config.output).1
     }
 
-    /// Where front to back marks the opaque pixels this frame (after how many of the drawn
-    /// layers), and the share of the fragments it is predicted to skip so: where the fur's
-    /// profile says marks pay, or at every `layers_per_batch` without one.
-    fn mark_plan(&self, config: &Config) -> (Vec<u32>, Option<f64>) {
-        let lod_layers = f32::from_bits(self.lod_layers.load(std::sync::atomic::Ordering::Relaxed));
-        let drawn = pelage_core::lod::drawn(lod_layers);
-        let per_batch = config.output.layers_per_batch;
-        let opacity = self.opacity.borrow();
-        match opacity.as_ref().filter(|o| o.opaque_alpha == config.output.opaque_alpha) {
-            Some(profile) => {
-                let marks = profile.marks(drawn, per_batch);
-                let saving = profile.saving(drawn, &marks);
-                (marks, Some(saving))
-            }
-            None => (pelage_core::shell_order::mark_candidates(drawn, per_batch).collect(), None),
-        }
+    /// The shells this frame draws: ⌈n⌉ of the LOD's n.
+    fn drawn_layers(&self) -> u32 {
+        pelage_core::lod::drawn(f32::from_bits(self.lod_layers.load(std::sync::atomic::Ordering::Relaxed)))
     }
 }
 

@@ -72,27 +72,28 @@ fn assert_same_picture(name: &str, config: &Config, mesh: impl Fn() -> Mesh, min
     Some(saved)
 }
 
-/// Enough layers, marked often enough, that the inner ones meet opaque fur.
+/// Enough layers that the inner ones meet opaque fur and marks pay (the default coat turns
+/// opaque in its innermost quarter), every one drawn (no LOD), at a small size.
 fn dense(mut config: Config) -> Config {
-    config.fur.layers = 32;
-    config.output.layers_per_batch = 4;
+    config.fur.layers = 64;
+    config.lod.enabled = false;
+    (config.output.width, config.output.height) = (192, 144);
+    config.camera.distance = Some(4.6);
     config
 }
 
 #[test]
 fn the_torus_front_to_back_is_the_torus_back_to_front() {
-    let mut config = dense(Config::default());
-    (config.output.width, config.output.height) = (256, 192);
-    config.camera.distance = Some(4.6);
+    let config = dense(Config::default());
     let torus = || torus(&config.torus).unwrap();
-    assert_same_picture("torus", &config, torus, 0.05);
+    assert_same_picture("torus", &config, torus, 0.1);
 }
 
 #[test]
 fn spot_front_to_back_is_spot_back_to_front() {
     let config = dense(scene_config("spot_rain_clumps"));
     let spot = || Mesh::load(&shared_model("spot_cc1.obj")).unwrap();
-    assert_same_picture("Spot", &config, spot, 0.02);
+    assert_same_picture("Spot", &config, spot, 0.1);
 }
 
 #[test]
@@ -100,15 +101,13 @@ fn wet_curly_clumped_fur_front_to_back_is_the_same_fur() {
     let mut config = dense(scene_config("torus_rain_clumps"));
     (config.fur.curl_radius, config.fur.curl_frequency) = (0.039, 2.3);
     let torus = || torus(&config.torus).unwrap();
-    assert_same_picture("wet curly torus", &config, torus, 0.05);
+    assert_same_picture("wet curly torus", &config, torus, 0.1);
 }
 
 #[test]
 fn a_threshold_too_low_shows_and_the_comparison_catches_it() {
     let Some(ctx) = gpu() else { return };
-    let mut config = dense(Config::default());
-    (config.output.width, config.output.height) = (256, 192);
-    config.camera.distance = Some(4.6);
+    let config = dense(Config::default());
     let image = |c: &Config| render_counted(ctx, torus(&c.torus).unwrap(), c);
     let (back, _) = image(&ordered(&config, ShellOrder::BackToFront));
     let mut low = ordered(&config, ShellOrder::FrontToBack);

@@ -93,7 +93,7 @@ pub fn table(cases: &[(String, EarlyExit, Option<Interval>)], adapter: &str) -> 
             count(e.fragments_back_to_front),
             count(e.fragments_front_to_back),
             e.saved().map_or("—".to_string(), |s| format!("{:.1} %", 100.0 * s)),
-            e.predicted.map_or("—".to_string(), |s| format!("{:.1} %", 100.0 * s)),
+            e.predicted.map_or("—".to_string(), |s| format!("{:.1} %", (100.0 * s).abs())),
             if e.predicted.is_some_and(|s| ShellOrder::Auto.front_to_back(1, s)) {
                 "front to back"
             } else {

@@ -156,7 +156,7 @@ pub static PAPER_AND_TOOLS: &[T] = &[
         .flag("msaa"),
     T::new("output.shell_order", |c| Slot::Choice(&mut c.output.shell_order))
         .rule(Rule::Named(&["auto", "back-to-front", "front-to-back"]))
-        .doc("The shells' order: back-to-front (innermost first, blended over: the reference), front-to-back (outermost first, under, skipping the layers under opaque fur; one sample per pixel) or auto: front-to-back on CPU adapters with one sample, back-to-front elsewhere")
+        .doc("The shells' order: back-to-front (innermost first, blended over: the reference), front-to-back (outermost first, under, skipping the layers under opaque fur; one sample per pixel) or auto: front-to-back where the fur's opacity profile predicts a fifth of the fragments skipped, with one sample")
         .flag("shell-order"),
     T::new("output.opaque_alpha", |c| Slot::Float(&mut c.output.opaque_alpha))
         .range(0.1, 1.0)
@@ -164,7 +164,7 @@ pub static PAPER_AND_TOOLS: &[T] = &[
         .flag("opaque-alpha"),
     T::new("output.layers_per_batch", |c| Slot::Count(&mut c.output.layers_per_batch))
         .range_viewed(1.0, crate::shells::MAX_LAYERS as f64, 1.0, 32.0)
-        .doc("Front to back: layers drawn between two marks of the opaque pixels (each mark is a full-screen pass)")
+        .doc("Front to back: the opaque pixels may be marked after every this many layers (a full-screen pass each), where the fur's opacity profile says a mark pays")
         .flag("layers-per-batch"),
     T::new("output.show_strands", |c| Slot::Switch(&mut c.output.show_strands))
         .doc("Draw the virtual mass-spring strands, root to tip, as white lines (Figure 4)")

@@ -8,6 +8,8 @@
 
 use std::cell::RefCell;
 
+use pelage_core::shell_order::{batches, mark_candidates, OpacityProfile};
+
 use super::{
     create_pipelines, Attachments, Features, Instances, MeshPass, PipelineDesc, Variants, BASE_PASS,
     SHELL_FRONT_TO_BACK_PASS,
@@ -83,6 +85,9 @@ pub struct FrontToBack {
     layout: wgpu::BindGroupLayout,
     uniforms: wgpu::Buffer,
     accumulation: RefCell<Option<Accumulation>>,
+    /// When this fur turns opaque front to back, at the last `output.opaque_alpha` (`update`):
+    /// where the marks go, and what `shell_order = "auto"` decides by.
+    opacity: RefCell<Option<OpacityProfile>>,
 }
 
 impl FrontToBack {
@@ -136,13 +141,34 @@ impl FrontToBack {
             }),
             layout,
             accumulation: RefCell::new(None),
+            opacity: RefCell::new(None),
         }
     }
 
-    /// This frame's threshold (`output.opaque_alpha`).
-    pub fn update(&self, queue: &wgpu::Queue, opaque_alpha: f32) {
+    /// This frame's threshold (`output.opaque_alpha`), and the fur's opacity profile at it (made
+    /// again only when the threshold moves: the renderer's geometry texture stays).
+    pub fn update(&self, queue: &wgpu::Queue, assets: &pelage_core::FurAssets, opaque_alpha: f32) {
         let uniforms = EarlyExitUniforms { opaque_alpha, ..Default::default() };
         queue.write_buffer(&self.uniforms, 0, bytemuck::bytes_of(&uniforms));
+        let mut opacity = self.opacity.borrow_mut();
+        if opacity.as_ref().is_none_or(|o| o.opaque_alpha != opaque_alpha) {
+            *opacity = Some(OpacityProfile::of(&assets.geometry_texture, opaque_alpha));
+        }
+    }
+
+    /// Where the opaque pixels are marked, `drawn` layers drawn (after how many of them), and
+    /// the share of the fragments front to back is predicted to skip so: where the profile says
+    /// marks pay, or after every `layers_per_batch` without a profile for this threshold.
+    pub fn plan(&self, drawn: u32, output: &pelage_core::config::OutputConfig) -> (Vec<u32>, Option<f64>) {
+        let opacity = self.opacity.borrow();
+        match opacity.as_ref().filter(|o| o.opaque_alpha == output.opaque_alpha) {
+            Some(profile) => {
+                let marks = profile.marks(drawn, output.layers_per_batch);
+                let saving = profile.saving(drawn, &marks);
+                (marks, Some(saving))
+            }
+            None => (mark_candidates(drawn, output.layers_per_batch).collect(), None),
+        }
     }
 
     /// The targets for a frame of `size`, kept while the size stays.
@@ -211,7 +237,7 @@ impl FrontToBack {
         self.skin_depth.draw_range(&mut pass, resources, (&resources.main_groups(), Features::NONE), 0..1);
         drop(pass);
         let groups = resources.main_groups();
-        for (i, batch) in pelage_core::shell_order::batches(shells.layers, &shells.marks).enumerate() {
+        for (i, batch) in batches(shells.layers, &shells.marks).enumerate() {
             if i > 0 {
                 let mut pass = encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
                     label: Some("pelage mark opaque"),
