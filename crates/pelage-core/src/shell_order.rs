@@ -12,9 +12,9 @@ use crate::fur_texture::FurGeometryTexture;
 
 /// `auto` draws front to back where it is predicted to skip at least this share of the shells'
 /// fragments (`OpacityProfile::saving`). Measured on lavapipe (BENCHMARKS.md): a rejected
-/// fragment still costs about a third of a shaded one and the marks and the composite about 5 %
-/// of the frame, so front to back breaks even near a 10 % saving; the default torus is predicted
-/// at about 13 % and measured at 0.95–1.05× the frame, a plush coat at over 50 % and 0.45×.
+/// fragment still costs a quarter to a third of a shaded one and a mark ~20 ms at 800×600, so
+/// front to back breaks even near a 10 % saving; the default torus at 64 layers is predicted at
+/// 8.8 % and measured within the noise of back to front, a plush coat at 65 % and 0.45–0.57×.
 pub const AUTO_MIN_SAVING: f64 = 0.2;
 
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
@@ -120,8 +120,8 @@ impl OpacityProfile {
 
 /// A mark of the opaque pixels pays where the texels turned opaque since the last mark, times
 /// the layers still to draw, reach this many whole layers. Measured on lavapipe (BENCHMARKS.md):
-/// a mark (a full-screen pass) costs about what shading two thirds of a layer of the torus costs,
-/// and a rejected fragment still a third of a shaded one.
+/// a mark (a full-screen pass, ~20 ms at 800×600) costs about what shading two thirds of a layer
+/// of the torus costs, and a rejected fragment still a quarter to a third of a shaded one.
 pub const MARK_PAYS_LAYERS: f64 = 1.0;
 
 /// The instance ranges drawn between marks: `drawn` instances (instance 0 is the outermost

@@ -125,3 +125,17 @@ fn the_deformation_pass_validates_and_its_structs_match_rust() {
     let order: Vec<&str> = MeshVertex::FIELDS.iter().take(4).map(|f| f.0).collect();
     assert_eq!(order, ["position", "normal", "tangent", "bitangent"]);
 }
+
+#[test]
+fn the_front_to_back_passes_match_rust() {
+    let module = module("early_exit", pelage::passes::EARLY_EXIT_WGSL);
+    let size = std::mem::size_of::<EarlyExitUniforms>();
+    assert_same_layout(&module, "EarlyExitUniforms", size, EarlyExitUniforms::FIELDS);
+    for (name, binding) in
+        [("accumulated", EARLY_EXIT_BINDING_ACCUMULATED), ("early_exit", EARLY_EXIT_BINDING_UNIFORMS)]
+    {
+        let global = module.global_variables.iter().find(|(_, g)| g.name.as_deref() == Some(name)).unwrap().1;
+        let b = global.binding.as_ref().unwrap_or_else(|| panic!("{name} has no binding"));
+        assert_eq!((b.group, b.binding), (2, binding), "{name}");
+    }
+}
