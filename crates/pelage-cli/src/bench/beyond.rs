@@ -8,10 +8,9 @@ use std::time::Duration;
 use pelage::{Camera, Config, FurAssets, GpuContext};
 use serde::Serialize;
 
-use super::measure::{interleave, per_repetition, Interval, Runner};
+use super::measure::{interleave_still, per_repetition, Interval};
 use super::BenchConfig;
 use pelage::core::shadow::ShadowReceivers;
-use pelage::uniforms::ShellShading;
 
 /// The paper's method with fins, with shadows read per vertex of the shells, per fragment, with
 /// the LOD: one feature on each.
@@ -87,14 +86,7 @@ pub fn lod_sweep(ctx: &GpuContext, base: &Config, bench: &BenchConfig) -> Result
         off.camera.distance = Some(distance * factor);
         let on =
             Config { lod: pelage::core::lod::LodConfig { enabled: true, ..off.lod.clone() }, ..off.clone() };
-        let mut runners = [
-            Runner::new(ctx, &on, &assets, ShellShading::Full, false)?,
-            Runner::new(ctx, &off, &assets, ShellShading::Full, false)?,
-        ];
-        let (times, _) = {
-            let mut frames: Vec<_> = runners.iter_mut().map(|r| move || r.frame()).collect();
-            interleave(bench, &mut frames)?
-        };
+        let (runners, times) = interleave_still((ctx, bench), &assets, [&on, &off])?;
         let median = |t: &[Duration]| {
             let mut ms: Vec<f64> = t.iter().map(|d| d.as_secs_f64() * 1e3).collect();
             ms.sort_by(f64::total_cmp);

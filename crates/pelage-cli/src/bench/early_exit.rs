@@ -6,11 +6,10 @@
 use std::fmt::Write as _;
 
 use pelage::core::shell_order::{ShellOrder, AUTO_MIN_SAVING};
-use pelage::uniforms::ShellShading;
 use pelage::{Config, FurAssets, GpuContext};
 use serde::Serialize;
 
-use super::measure::{interleave, per_repetition, Interval, Runner};
+use super::measure::{interleave_still, per_repetition, Interval, Runner};
 use super::BenchConfig;
 
 /// The paper's method (back to front) drawn front to back.
@@ -58,14 +57,7 @@ pub fn plush_row(
     let front = variant(&back);
     let mesh = pelage::core::mesh::torus(&back.torus).map_err(|e| e.to_string())?;
     let assets = FurAssets::prepare(mesh, &back).map_err(|e| e.to_string())?;
-    let mut runners = [
-        Runner::new(ctx, &back, &assets, ShellShading::Full, false)?,
-        Runner::new(ctx, &front, &assets, ShellShading::Full, false)?,
-    ];
-    let (times, _) = {
-        let mut frames: Vec<_> = runners.iter_mut().map(|r| move || r.frame()).collect();
-        interleave(bench, &mut frames)?
-    };
+    let (mut runners, times) = interleave_still((ctx, bench), &assets, [&back, &front])?;
     let [b, f] = &mut runners;
     let (fragments_back_to_front, fragments_front_to_back) = count_fragments(b, f)?;
     let row = EarlyExit {

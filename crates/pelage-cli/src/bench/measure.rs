@@ -230,6 +230,25 @@ where
     Ok((times, gpu_timed))
 }
 
+/// Draws still (unstepped) variants of one fur in turn (`interleave`): each variant's runner
+/// (to read back from) and times.
+pub fn interleave_still<'a, const N: usize>(
+    (ctx, bench): (&'a GpuContext, &BenchConfig),
+    assets: &'a FurAssets,
+    configs: [&'a Config; N],
+) -> Result<([Runner<'a>; N], Vec<Vec<Duration>>), String> {
+    let runners: Vec<Runner> = configs
+        .iter()
+        .map(|c| Runner::new(ctx, c, assets, ShellShading::Full, false))
+        .collect::<Result<_, _>>()?;
+    let mut runners: [Runner; N] = runners.try_into().map_err(|_| "one runner per configuration")?;
+    let (times, _) = {
+        let mut frames: Vec<_> = runners.iter_mut().map(|r| move || r.frame()).collect();
+        interleave(bench, &mut frames)?
+    };
+    Ok((runners, times))
+}
+
 /// a[k] ÷ b[k] for each repetition k.
 pub fn per_repetition(a: &[Duration], b: &[Duration]) -> Interval {
     Interval::of(a.iter().zip(b).map(|(x, y)| x.as_secs_f64() / y.as_secs_f64().max(1e-12)).collect())
