@@ -3,6 +3,7 @@
 
 mod animate;
 mod bench;
+mod export_shaders;
 #[cfg(feature = "plot")]
 mod figures;
 mod frames;
@@ -65,6 +66,9 @@ enum Command {
     /// Give a mesh without UVs a parameterization and save it as OBJ (loading does this
     /// automatically, every time; this does it once).
     Unwrap(unwrap::UnwrapArgs),
+    /// Write the skin and shell shaders as WGSL, GLSL, SPIR-V, HLSL or MSL (naga's back ends) with
+    /// BINDINGS.md: every binding, layout, vertex input and uniform an engine must feed them.
+    ExportShaders(export_shaders::ExportShadersArgs),
     /// Print what a mesh file holds (triangles, UVs, material, skins, joints, morph targets,
     /// clips), or without one the GPU adapter, backend, driver and limits Pelage would use.
     Info(info::InfoArgs),
@@ -81,6 +85,7 @@ fn run(cli: Cli) -> Result<(), String> {
         #[cfg(feature = "viewer")]
         Command::View(args) => view::run(args),
         Command::Info(args) => info::run(args),
+        Command::ExportShaders(args) => export_shaders::run(args),
     }
 }
 

@@ -153,6 +153,18 @@ pub fn control_point_code(control: ControlPoint) -> u32 {
     }
 }
 
+/// A field's doc comment from `DOCS`: the text of its `doc = "…"` lines, joined.
+pub fn field_doc(docs: &[(&str, &str)], field: &str) -> String {
+    let Some((_, attributes)) = docs.iter().find(|(f, _)| *f == field) else { return String::new() };
+    // Doc comments reach a macro as `doc = r" text"` (raw), attributes as `doc = " text"`.
+    let text = |a: &str| {
+        let a = a.trim().strip_prefix("doc =")?.trim().trim_start_matches('r');
+        a.strip_prefix('"')?.strip_suffix('"').map(str::to_string)
+    };
+    let lines = attributes.split('\u{1f}').filter_map(text);
+    lines.map(|l| l.trim().replace("\\\"", "\"")).collect::<Vec<_>>().join(" ")
+}
+
 /// Declares a `#[repr(C)]` Pod struct and `FIELDS`, its (name, byte offset) list for the layout test.
 macro_rules! gpu_struct {
     ($(#[$meta:meta])* $name:ident { $($(#[$field_meta:meta])* $field:ident: $ty:ty,)* }) => {
@@ -163,6 +175,9 @@ macro_rules! gpu_struct {
         impl $name {
             pub const FIELDS: &'static [(&'static str, usize)] =
                 &[$((stringify!($field), std::mem::offset_of!($name, $field)),)*];
+            /// Each field's doc comment as `doc = "…"` attributes (`field_doc` reads them).
+            pub const DOCS: &'static [(&'static str, &'static str)] =
+                &[$((stringify!($field), concat!($(stringify!($field_meta), "\u{1f}"),*)),)*];
         }
     };
 }
@@ -170,13 +185,17 @@ macro_rules! gpu_struct {
 gpu_struct! {
     /// Camera and light, once per frame.
     ViewUniforms {
+        /// World → clip space: the camera's projection × view (column-major, depth 0 to 1).
         view_proj: [[f32; 4]; 4],
         /// Model → world (rigid).
         model: [[f32; 4]; 4],
+        /// The camera's position, world units.
         eye_position: [f32; 3],
+        /// Padding.
         _pad0: f32,
         /// Unit vector towards the light.
         light_direction: [f32; 3],
+        /// Padding.
         _pad1: f32,
     }
 }
@@ -184,20 +203,31 @@ gpu_struct! {
 gpu_struct! {
     /// Fur geometry, curls, clumps and shading parameters.
     FurUniforms {
+        /// Fur texture tiles per UV unit, u and v.
         tiling: [f32; 2],
         /// L0 in mesh units.
         fur_length: f32,
+        /// N, the shell layers (and the geometry texture's layers).
         layer_count: u32,
         /// Kα in mesh units (`CurlUnits::scale`).
         curl_radius: f32,
+        /// Curl frequency ω, radians over the strand length (× the groom's curl).
         curl_frequency: f32,
+        /// Wetness ρ everywhere, 0 to 1; a texel of the mask wetter than this wins.
         wetness: f32,
+        /// The strand's middle control point: `CONTROL_POINT_MIDPOINT`, `_LITERAL` or `_STRAIGHT`.
         control_point: u32,
+        /// K_s, Kajiya-Kay's specular weight.
         specular_strength: f32,
+        /// p, the specular term's Phong exponent.
         specular_exponent: f32,
+        /// K_shadow ≥ 1: γ = (K_shadow − 1 + h)/K_shadow darkens the inner layers.
         shadow: f32,
+        /// The skin is the colour texture × this.
         skin_brightness: f32,
+        /// w of Eq. 5: 0 = strands lean straight toward the clump centre, 1 = they bend in along their length.
         clump_shape: f32,
+        /// Scales the clump offset d.
         clump_strength: f32,
         /// 1 = wet fur darker and glossier.
         wet_look: u32,

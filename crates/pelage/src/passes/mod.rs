@@ -34,13 +34,17 @@ pub const PASS_SHADERS: [(&str, &str); 6] = [
 /// A pass' full shader: the constants from `uniforms`, `common.wgsl` and `shadow_sample.wgsl`
 /// (how a fragment reads the light's opacity map), then the pass itself.
 pub fn shader_source(pass_wgsl: &str) -> String {
-    format!(
-        "{}\n{}\n{}\n{}",
-        wgsl_constants(),
-        include_str!("common.wgsl"),
-        include_str!("shadow_sample.wgsl"),
-        pass_wgsl
-    )
+    source_with_light(pass_wgsl, include_str!("shadow_sample.wgsl"))
+}
+
+/// `shader_source` without the light's opacity map: fully lit, nothing bound at group 1 (what
+/// `pelage export-shaders` writes for other engines).
+pub fn unshadowed_source(pass_wgsl: &str) -> String {
+    source_with_light(pass_wgsl, include_str!("unshadowed.wgsl"))
+}
+
+fn source_with_light(pass_wgsl: &str, light: &str) -> String {
+    format!("{}\n{}\n{}\n{}", wgsl_constants(), include_str!("common.wgsl"), light, pass_wgsl)
 }
 
 /// What a pipeline needs to know about the target it draws into.
