@@ -14,7 +14,8 @@ use crate::fur_texture::FurGeometryTexture;
 /// fragments (`OpacityProfile::saving`). Measured on lavapipe (BENCHMARKS.md): a rejected
 /// fragment still costs a quarter to a third of a shaded one and a mark ~20 ms at 800×600, so
 /// front to back breaks even near a 10 % saving; the default torus at 64 layers is predicted at
-/// 8.8 % and measured within the noise of back to front, a plush coat at 65 % and 0.45–0.57×.
+/// 8.8 % and measured at 0.96× the frame (the default threshold keeps it back to front), a plush
+/// coat at 65 % and 0.44×.
 pub const AUTO_MIN_SAVING: f64 = 0.2;
 
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]

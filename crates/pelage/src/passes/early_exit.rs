@@ -3,8 +3,8 @@
 //! premultiplied half-float accumulation target, in batches; between two batches (where the fur's
 //! opacity profile says it pays) a full-screen pass writes depth 0 where the accumulated coverage
 //! has passed `output.opaque_alpha`, so the layers still to come fail the depth test there
-//! before they are shaded. The main pass then
-//! draws the skin as before and composites the accumulated fur over it (`composite`).
+//! before they are shaded. The main pass then draws the skin as before and composites the
+//! accumulated fur over it (`composite`).
 
 use std::cell::RefCell;
 
