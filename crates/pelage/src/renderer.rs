@@ -77,7 +77,7 @@ impl FurRenderer {
         let resources = FurResources::new(device, queue, assets);
         let base = MeshPass::new(device, &resources, target, &BASE_PASS, None);
         let shells = MeshPass::new(device, &resources, target, &SHELL_PASS, Some(shading));
-        let front_to_back = (target.sample_count == 1).then(|| FrontToBack::new(device, &resources, target));
+        let front_to_back = (target.sample_count == 1).then(|| FrontToBack::new(device, target));
         let strand_lines = StrandLinesPass::new(device, &resources, target);
         let shadow = ShadowPass::new(device, &resources);
         let fins =

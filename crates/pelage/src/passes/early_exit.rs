@@ -11,8 +11,8 @@ use std::cell::RefCell;
 use pelage_core::shell_order::{batches, mark_candidates, OpacityProfile};
 
 use super::{
-    create_pipelines, Attachments, Features, Instances, MeshPass, PipelineDesc, Variants, BASE_PASS,
-    SHELL_FRONT_TO_BACK_PASS,
+    create_pipelines, Attachments, Features, Instances, MeshPass, PipelineDesc, TargetDesc, Variants,
+    BASE_PASS, SHELL_FRONT_TO_BACK_PASS,
 };
 use crate::fragment_count::FragmentCounter;
 use crate::resources::FurResources;
@@ -76,12 +76,44 @@ pub struct Accumulation {
     group: wgpu::BindGroup,
 }
 
-pub struct FrontToBack {
-    device: wgpu::Device,
+/// The passes' pipelines, made on the first frame drawn front to back: on lavapipe they take
+/// ~0.3 s (measured: the GPU setup of `pelage render` 612 against 333 ms), which a renderer that
+/// only draws back to front never pays.
+struct Pipelines {
     skin_depth: MeshPass,
     shells: MeshPass,
     mark: Variants,
     composite: Variants,
+}
+
+impl Pipelines {
+    fn new(
+        device: &wgpu::Device,
+        resources: &FurResources,
+        layout: &wgpu::BindGroupLayout,
+        target: TargetDesc,
+    ) -> Pipelines {
+        let main = [&resources.bind_group_layout, &resources.shadow.sample_layout];
+        let with_accumulation = [main[0], main[1], layout];
+        let depth_only = Attachments { color: None, depth: true, sample_count: 1 };
+        let accumulate = Attachments { color: Some(ACCUMULATION_FORMAT), depth: true, sample_count: 1 };
+        let full = |attachments, desc: &PipelineDesc| {
+            create_pipelines(device, &with_accumulation, attachments, desc, &[], None)
+        };
+        let shading = Some(crate::uniforms::ShellShading::Full);
+        Pipelines {
+            skin_depth: MeshPass::with_groups(device, &main, depth_only, &SKIN_DEPTH_PASS, None),
+            shells: MeshPass::with_groups(device, &main, accumulate, &SHELL_FRONT_TO_BACK_PASS, shading),
+            mark: full(depth_only, &full_screen("pelage mark opaque", "fs_mark_opaque", true)),
+            composite: full(target.into(), &full_screen("pelage composite", "fs_composite", false)),
+        }
+    }
+}
+
+pub struct FrontToBack {
+    device: wgpu::Device,
+    target: TargetDesc,
+    pipelines: std::cell::OnceCell<Pipelines>,
     layout: wgpu::BindGroupLayout,
     uniforms: wgpu::Buffer,
     accumulation: RefCell<Option<Accumulation>>,
@@ -91,8 +123,9 @@ pub struct FrontToBack {
 }
 
 impl FrontToBack {
-    /// The passes; `target` is the main pass' (the composite draws into it), one sample per pixel.
-    pub fn new(device: &wgpu::Device, resources: &FurResources, target: super::TargetDesc) -> FrontToBack {
+    /// The passes (their pipelines made on first use); `target` is the main pass' (the composite
+    /// draws into it), one sample per pixel.
+    pub fn new(device: &wgpu::Device, target: TargetDesc) -> FrontToBack {
         use wgpu::ShaderStages as S;
         let layout = device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
             label: Some("pelage front to back"),
@@ -119,20 +152,10 @@ impl FrontToBack {
                 },
             ],
         });
-        let main = [&resources.bind_group_layout, &resources.shadow.sample_layout];
-        let with_accumulation = [main[0], main[1], &layout];
-        let depth_only = Attachments { color: None, depth: true, sample_count: 1 };
-        let accumulate = Attachments { color: Some(ACCUMULATION_FORMAT), depth: true, sample_count: 1 };
-        let full = |attachments, desc: &PipelineDesc| {
-            create_pipelines(device, &with_accumulation, attachments, desc, &[], None)
-        };
-        let shading = Some(crate::uniforms::ShellShading::Full);
         FrontToBack {
             device: device.clone(),
-            skin_depth: MeshPass::with_groups(device, &main, depth_only, &SKIN_DEPTH_PASS, None),
-            shells: MeshPass::with_groups(device, &main, accumulate, &SHELL_FRONT_TO_BACK_PASS, shading),
-            mark: full(depth_only, &full_screen("pelage mark opaque", "fs_mark_opaque", true)),
-            composite: full(target.into(), &full_screen("pelage composite", "fs_composite", false)),
+            target,
+            pipelines: Default::default(),
             uniforms: device.create_buffer(&wgpu::BufferDescriptor {
                 label: Some("pelage front to back"),
                 size: std::mem::size_of::<EarlyExitUniforms>() as u64,
@@ -169,6 +192,10 @@ impl FrontToBack {
             }
             None => (mark_candidates(drawn, output.layers_per_batch).collect(), None),
         }
+    }
+
+    fn pipelines(&self, resources: &FurResources) -> &Pipelines {
+        self.pipelines.get_or_init(|| Pipelines::new(&self.device, resources, &self.layout, self.target))
     }
 
     /// The targets for a frame of `size`, kept while the size stays.
@@ -222,7 +249,7 @@ impl FrontToBack {
         (size, shells): (wgpu::Extent3d, &ShellDraws),
         timestamps: Option<wgpu::RenderPassTimestampWrites>,
     ) -> Accumulation {
-        let a = self.accumulation(size);
+        let (a, p) = (self.accumulation(size), self.pipelines(resources));
         let depth = |load| wgpu::RenderPassDepthStencilAttachment {
             view: &a.depth,
             depth_ops: Some(wgpu::Operations { load, store: wgpu::StoreOp::Store }),
@@ -234,7 +261,7 @@ impl FrontToBack {
             timestamp_writes: timestamps,
             ..Default::default()
         });
-        self.skin_depth.draw_range(&mut pass, resources, (&resources.main_groups(), Features::NONE), 0..1);
+        p.skin_depth.draw_range(&mut pass, resources, (&resources.main_groups(), Features::NONE), 0..1);
         drop(pass);
         let groups = resources.main_groups();
         for (i, batch) in batches(shells.layers, &shells.marks).enumerate() {
@@ -244,7 +271,7 @@ impl FrontToBack {
                     depth_stencil_attachment: Some(depth(wgpu::LoadOp::Load)),
                     ..Default::default()
                 });
-                self.draw_full_screen(&mut pass, resources, (&self.mark, &a));
+                draw_full_screen(&mut pass, resources, (&p.mark, &a));
             }
             let load =
                 if i == 0 { wgpu::LoadOp::Clear(wgpu::Color::TRANSPARENT) } else { wgpu::LoadOp::Load };
@@ -261,7 +288,7 @@ impl FrontToBack {
                 ..Default::default()
             });
             shells.count(&mut pass, |pass| {
-                self.shells.draw_range(pass, resources, (&groups, shells.features), batch)
+                p.shells.draw_range(pass, resources, (&groups, shells.features), batch)
             });
         }
         a
@@ -269,20 +296,19 @@ impl FrontToBack {
 
     /// Draws the accumulated fur over what the main pass holds (the skin and the background).
     pub fn composite(&self, pass: &mut wgpu::RenderPass<'_>, resources: &FurResources, a: &Accumulation) {
-        self.draw_full_screen(pass, resources, (&self.composite, a));
+        draw_full_screen(pass, resources, (&self.pipelines(resources).composite, a));
     }
+}
 
-    fn draw_full_screen(
-        &self,
-        pass: &mut wgpu::RenderPass<'_>,
-        resources: &FurResources,
-        (pipelines, a): (&Variants, &Accumulation),
-    ) {
-        pass.set_pipeline(pipelines.get(Features::NONE));
-        for (i, group) in resources.main_groups().into_iter().enumerate() {
-            pass.set_bind_group(i as u32, group, &[]);
-        }
-        pass.set_bind_group(2, &a.group, &[]);
-        pass.draw(0..3, 0..1);
+fn draw_full_screen(
+    pass: &mut wgpu::RenderPass<'_>,
+    resources: &FurResources,
+    (pipelines, a): (&Variants, &Accumulation),
+) {
+    pass.set_pipeline(pipelines.get(Features::NONE));
+    for (i, group) in resources.main_groups().into_iter().enumerate() {
+        pass.set_bind_group(i as u32, group, &[]);
     }
+    pass.set_bind_group(2, &a.group, &[]);
+    pass.draw(0..3, 0..1);
 }
