@@ -139,7 +139,7 @@ pub struct OutputConfig {
     /// as the paper's Figure 4 does.
     pub show_strands: bool,
     /// The shells' order: back to front (the reference) or front to back with early rejection
-    /// (issue 18, `shell_order`); auto picks by the adapter.
+    /// (issue 18, `shell_order`); auto picks by the fur's predicted saving.
     pub shell_order: ShellOrder,
     /// Front to back: a pixel this covered is opaque, and the layers under it are not shaded.
     pub opaque_alpha: f32,

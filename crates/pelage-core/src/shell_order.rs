@@ -52,10 +52,9 @@ impl ShellOrder {
 #[derive(Debug, Clone, PartialEq)]
 pub struct OpacityProfile {
     pub opaque_alpha: f32,
-    layers: u32,
-    texels: u64,
-    /// `reached[k]`: the texels whose coverage first reaches `opaque_alpha` after k + 1 layers.
-    reached: Vec<u64>,
+    /// `opaque[k]`: the share of the texels whose coverage has reached `opaque_alpha` after the
+    /// outermost k layers (k = 0 to N).
+    opaque: Vec<f64>,
 }
 
 impl OpacityProfile {
@@ -63,8 +62,8 @@ impl OpacityProfile {
         let area = (texture.size * texture.size) as usize;
         let mut transmitted = vec![1.0f32; area];
         let mut opaque = vec![false; area];
-        let mut reached = vec![0u64; texture.layers as usize];
-        for (k, layer) in (0..texture.layers).rev().enumerate() {
+        let (mut reached, mut shares) = (0u64, vec![0.0]);
+        for layer in (0..texture.layers).rev() {
             for ((t, done), &alpha) in transmitted.iter_mut().zip(&mut opaque).zip(texture.layer(layer)) {
                 if *done {
                     continue;
@@ -72,17 +71,18 @@ impl OpacityProfile {
                 *t *= 1.0 - f32::from(alpha) / 255.0;
                 if 1.0 - *t >= opaque_alpha {
                     *done = true;
-                    reached[k] += 1;
+                    reached += 1;
                 }
             }
+            shares.push(reached as f64 / area.max(1) as f64);
         }
-        OpacityProfile { opaque_alpha, layers: texture.layers, texels: area as u64, reached }
+        OpacityProfile { opaque_alpha, opaque: shares }
     }
 
     /// The share of the texels opaque after the outer `fraction` of the layers.
     pub fn opaque_after(&self, fraction: f64) -> f64 {
-        let k = ((fraction * f64::from(self.layers)).floor() as usize).min(self.reached.len());
-        self.reached[..k].iter().sum::<u64>() as f64 / self.texels.max(1) as f64
+        let layers = self.opaque.len() - 1;
+        self.opaque[((fraction * layers as f64).floor() as usize).min(layers)]
     }
 
     /// Where front to back marks the opaque pixels, `drawn` layers in batches of `per_batch`:
@@ -105,16 +105,10 @@ impl OpacityProfile {
     /// `marks` of `drawn` layers: a texel opaque after k layers skips the layers after the first
     /// mark at or past k.
     pub fn saving(&self, drawn: u32, marks: &[u32]) -> f64 {
-        let skipped: f64 = marks
-            .iter()
-            .enumerate()
-            .map(|(i, &m)| {
-                let before =
-                    if i == 0 { 0.0 } else { self.opaque_after(f64::from(marks[i - 1]) / f64::from(drawn)) };
-                let newly = self.opaque_after(f64::from(m) / f64::from(drawn)) - before;
-                newly * f64::from(drawn - m)
-            })
-            .sum();
+        let (skipped, _) = marks.iter().fold((0.0, 0.0), |(skipped, before), &m| {
+            let opaque = self.opaque_after(f64::from(m) / f64::from(drawn));
+            (skipped + (opaque - before) * f64::from(drawn - m), opaque)
+        });
         skipped / f64::from(drawn.max(1))
     }
 }

@@ -86,3 +86,15 @@ impl FragmentCounter {
         Some(total)
     }
 }
+
+/// Runs `draw`, counting its fragments where a counter is on.
+pub fn counted(
+    counter: Option<&FragmentCounter>,
+    pass: &mut wgpu::RenderPass<'_>,
+    draw: impl FnOnce(&mut wgpu::RenderPass<'_>),
+) {
+    match counter {
+        Some(counter) => counter.count(pass, draw),
+        None => draw(pass),
+    }
+}

@@ -5,7 +5,7 @@ use glam::Mat4;
 use pelage_core::wetness::WetnessMask;
 use pelage_core::{Camera, Config, FurAssets};
 
-use crate::fragment_count::FragmentCounter;
+use crate::fragment_count::{counted, FragmentCounter};
 pub use crate::frame_uniforms::{fur_uniforms, lod_layers, shadow_layers, shadow_uniforms, view_uniforms};
 use crate::passes::{
     DeformPass, Features, FinPass, FrontToBack, MeshPass, ShadowPass, ShellDraws, StrandLinesPass,
@@ -290,22 +290,18 @@ impl FurRenderer {
             vertex_shadows: config.shadows.receivers.per_vertex(self.cpu_adapter),
             lod: lod_layers < self.resources.layer_count as f32,
         };
-        let front_to_back_wanted = self.draws_front_to_back(config);
-        let shells = ShellDraws {
-            features,
-            layers: pelage_core::lod::drawn(lod_layers),
-            marks: match self.front_to_back.as_ref().filter(|_| front_to_back_wanted) {
-                Some(f) => f.plan(self.drawn_layers(), &config.output).0,
-                None => Vec::new(),
-            },
-            counter: self.fragments.as_ref().inspect(|c| c.start()),
-        };
-        let front_to_back = self.front_to_back.as_ref().filter(|_| front_to_back_wanted);
+        let layers = pelage_core::lod::drawn(lod_layers);
+        let front_to_back = self.front_to_back_plan(config, layers);
+        let counter = self.fragments.as_ref();
+        if let Some(counter) = counter {
+            counter.start();
+        }
         let (first, last) = match front_to_back {
             Some(_) => split_timestamps(timestamps),
             None => (None, timestamps),
         };
-        let accumulated = front_to_back.map(|f| {
+        let accumulated = front_to_back.map(|(f, marks)| {
+            let shells = ShellDraws { features, layers, marks, counter };
             (f, f.accumulate(encoder, &self.resources, (frame.color.texture().size(), &shells), first))
         });
         let [r, g, b] = config.shading.background.map(srgb_to_linear);
@@ -329,15 +325,15 @@ impl FurRenderer {
                 stencil_ops: None,
             }),
             timestamp_writes: last,
-            occlusion_query_set: shells.counter.map(FragmentCounter::query_set),
+            occlusion_query_set: counter.map(FragmentCounter::query_set),
             multiview_mask: None,
         });
         self.base.draw(&mut pass, &self.resources, features);
         match &accumulated {
             Some((front_to_back, a)) => front_to_back.composite(&mut pass, &self.resources, a),
-            None => shells.count(&mut pass, |pass| {
+            None => counted(counter, &mut pass, |pass| {
                 let groups = self.resources.main_groups();
-                self.shells.draw_range(pass, &self.resources, (&groups, features), 0..shells.layers)
+                self.shells.draw_range(pass, &self.resources, (&groups, features), 0..layers)
             }),
         }
         if let Some(fins) = self.fins.as_ref().filter(|_| config.fins.enabled) {
@@ -347,22 +343,29 @@ impl FurRenderer {
             self.strand_lines.draw(&mut pass, &self.resources);
         }
         drop(pass);
-        if let Some(counter) = shells.counter {
+        if let Some(counter) = counter {
             counter.resolve(encoder);
         }
     }
 
     /// Whether `encode` draws the shells front to back with this configuration (after `update`).
     pub fn draws_front_to_back(&self, config: &Config) -> bool {
-        let saving = self.predicted_saving(config).unwrap_or(0.0);
-        self.front_to_back.is_some()
-            && config.output.shell_order.front_to_back(self.target.sample_count, saving)
+        self.front_to_back_plan(config, self.drawn_layers()).is_some()
     }
 
     /// The share of the shells' fragments front to back is predicted to skip with this
     /// configuration (`OpacityProfile`); None before `update`, or with more than one sample.
     pub fn predicted_saving(&self, config: &Config) -> Option<f64> {
         self.front_to_back.as_ref()?.plan(self.drawn_layers(), &config.output).1
+    }
+
+    /// The front-to-back pass and where it marks the opaque pixels, `drawn` layers drawn, where
+    /// this configuration draws front to back (`ShellOrder::front_to_back`).
+    fn front_to_back_plan(&self, config: &Config, drawn: u32) -> Option<(&FrontToBack, Vec<u32>)> {
+        let front_to_back = self.front_to_back.as_ref()?;
+        let (marks, saving) = front_to_back.plan(drawn, &config.output);
+        let order = config.output.shell_order;
+        order.front_to_back(self.target.sample_count, saving.unwrap_or(0.0)).then_some((front_to_back, marks))
     }
 
     /// The shells this frame draws: ⌈n⌉ of the LOD's n.

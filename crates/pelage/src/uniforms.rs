@@ -153,31 +153,20 @@ pub fn control_point_code(control: ControlPoint) -> u32 {
     }
 }
 
-/// A field's doc comment from `DOCS`: the text of its `doc = "…"` lines, joined.
-pub fn field_doc(docs: &[(&str, &str)], field: &str) -> String {
-    let Some((_, attributes)) = docs.iter().find(|(f, _)| *f == field) else { return String::new() };
-    // Doc comments reach a macro as `doc = r" text"` (raw), attributes as `doc = " text"`.
-    let text = |a: &str| {
-        let a = a.trim().strip_prefix("doc =")?.trim().trim_start_matches('r');
-        a.strip_prefix('"')?.strip_suffix('"').map(str::to_string)
-    };
-    let lines = attributes.split('\u{1f}').filter_map(text);
-    lines.map(|l| l.trim().replace("\\\"", "\"")).collect::<Vec<_>>().join(" ")
-}
-
-/// Declares a `#[repr(C)]` Pod struct and `FIELDS`, its (name, byte offset) list for the layout test.
+/// Declares a `#[repr(C)]` Pod struct, `FIELDS`, its (name, byte offset) list for the layout
+/// test, and `DOCS`, each field's doc comment (for `pelage export-shaders`' BINDINGS.md).
 macro_rules! gpu_struct {
-    ($(#[$meta:meta])* $name:ident { $($(#[$field_meta:meta])* $field:ident: $ty:ty,)* }) => {
+    ($(#[$meta:meta])* $name:ident { $($(#[doc = $doc:literal])* $field:ident: $ty:ty,)* }) => {
         $(#[$meta])*
         #[repr(C)]
         #[derive(Clone, Copy, Debug, Default, PartialEq, Pod, Zeroable)]
-        pub struct $name { $($(#[$field_meta])* pub $field: $ty,)* }
+        pub struct $name { $($(#[doc = $doc])* pub $field: $ty,)* }
         impl $name {
             pub const FIELDS: &'static [(&'static str, usize)] =
                 &[$((stringify!($field), std::mem::offset_of!($name, $field)),)*];
-            /// Each field's doc comment as `doc = "…"` attributes (`field_doc` reads them).
+            /// Each field's doc comment, its lines joined by newlines.
             pub const DOCS: &'static [(&'static str, &'static str)] =
-                &[$((stringify!($field), concat!($(stringify!($field_meta), "\u{1f}"),*)),)*];
+                &[$((stringify!($field), concat!($($doc, "\n"),*)),)*];
         }
     };
 }

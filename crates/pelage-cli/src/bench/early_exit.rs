@@ -4,6 +4,7 @@
 //! occlusion queries in one frame each; and the saving `auto` predicted (`OpacityProfile`).
 
 use std::fmt::Write as _;
+use std::time::Duration;
 
 use pelage::core::shell_order::{ShellOrder, AUTO_MIN_SAVING};
 use pelage::{Config, FurAssets, GpuContext};
@@ -31,16 +32,25 @@ pub struct EarlyExit {
 }
 
 impl EarlyExit {
+    /// P6 from the two variants' interleaved times, then one more frame of each with its shells'
+    /// fragments counted, and the saving the front-to-back runner predicted.
+    pub fn measure(
+        (back, front): (&mut Runner, &mut Runner),
+        (back_times, front_times): (&[Duration], &[Duration]),
+    ) -> Result<EarlyExit, String> {
+        Ok(EarlyExit {
+            predicted: front.predicted_saving(),
+            p6: per_repetition(front_times, back_times),
+            fragments_back_to_front: back.counted_frame()?,
+            fragments_front_to_back: front.counted_frame()?,
+        })
+    }
+
     /// The share of the shells' fragments front to back does not shade.
     pub fn saved(&self) -> Option<f64> {
         let (back, front) = (self.fragments_back_to_front?, self.fragments_front_to_back?);
         (back > 0).then(|| 1.0 - front as f64 / back as f64)
     }
-}
-
-/// One more frame of each runner with its shells' fragments counted: (back, front).
-pub fn count_fragments(back: &mut Runner, front: &mut Runner) -> Result<(Option<u64>, Option<u64>), String> {
-    Ok((back.counted_frame()?, front.counted_frame()?))
 }
 
 /// A coat that turns opaque well before the skin (thick strands, nearly all full length), where
@@ -59,13 +69,7 @@ pub fn plush_row(
     let assets = FurAssets::prepare(mesh, &back).map_err(|e| e.to_string())?;
     let (mut runners, times) = interleave_still((ctx, bench), &assets, [&back, &front])?;
     let [b, f] = &mut runners;
-    let (fragments_back_to_front, fragments_front_to_back) = count_fragments(b, f)?;
-    let row = EarlyExit {
-        predicted: f.predicted_saving(),
-        p6: per_repetition(&times[1], &times[0]),
-        fragments_back_to_front,
-        fragments_front_to_back,
-    };
+    let row = EarlyExit::measure((b, f), (&times[0], &times[1]))?;
     Ok(("Torus, plush coat (root radius 3, taper 0.2, l_min 0.9), 64L 800×600, dry".to_string(), row))
 }
 
@@ -85,7 +89,7 @@ pub fn table(cases: &[(String, EarlyExit, Option<Interval>)], adapter: &str) -> 
             count(e.fragments_back_to_front),
             count(e.fragments_front_to_back),
             e.saved().map_or("—".to_string(), |s| format!("{:.1} %", 100.0 * s)),
-            e.predicted.map_or("—".to_string(), |s| format!("{:.1} %", (100.0 * s).abs())),
+            e.predicted.map_or("—".to_string(), |s| format!("{:.1} %", 100.0 * s)),
             if e.predicted.is_some_and(|s| ShellOrder::Auto.front_to_back(1, s)) {
                 "front to back"
             } else {

@@ -294,14 +294,8 @@ pub fn run_case(
         Duration,
     >; 9] = times.try_into().expect("nine variants");
     let (back, front) = runners.split_at_mut(8);
-    let (fragments_back_to_front, fragments_front_to_back) =
-        super::early_exit::count_fragments(&mut back[0], &mut front[0])?;
-    let early_exit = super::early_exit::EarlyExit {
-        predicted: runners[8].predicted_saving(),
-        p6: per_repetition(&front_to_back, &full),
-        fragments_back_to_front,
-        fragments_front_to_back,
-    };
+    let early_exit =
+        super::early_exit::EarlyExit::measure((&mut back[0], &mut front[0]), (&full, &front_to_back))?;
     let beyond =
         super::beyond::Beyond::of(&full, [&fins, &vertex_shadows, &fragment_shadows, &lod], lod_layers);
     let column = match (case.layers, case.width) {

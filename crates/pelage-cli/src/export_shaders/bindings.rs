@@ -4,10 +4,11 @@
 
 use std::fmt::Write as _;
 
+use naga::common::wgsl::TypeContext as _;
 use naga::{Module, TypeInner};
 use pelage::core::mesh::torus;
 use pelage::frame_uniforms::{fur_uniforms, view_uniforms};
-use pelage::uniforms::{field_doc, FurUniforms, GroomVertex, MeshVertex, StrandVertex, ViewUniforms};
+use pelage::uniforms::{FurUniforms, GroomVertex, MeshVertex, StrandVertex, ViewUniforms};
 use pelage::{Camera, Config, FurAssets};
 
 use super::{Exported, Lang};
@@ -22,29 +23,9 @@ const RESOURCES: [(&str, &str); 6] = [
     ("tip_texture", "RGBA8 sRGB: the tip colour, blended in by `fur.tip_blend`·h"),
 ];
 
-/// A type as WGSL spells it (enough for bindings and vertex inputs).
+/// A type as WGSL spells it.
 fn type_name(module: &Module, ty: naga::Handle<naga::Type>) -> String {
-    let t = &module.types[ty];
-    if let Some(name) = &t.name {
-        return name.clone();
-    }
-    let scalar = |s: naga::Scalar| match (s.kind, s.width) {
-        (naga::ScalarKind::Float, 4) => "f32",
-        (naga::ScalarKind::Uint, 4) => "u32",
-        (naga::ScalarKind::Sint, 4) => "i32",
-        (naga::ScalarKind::Bool, _) => "bool",
-        _ => "scalar",
-    };
-    match t.inner {
-        TypeInner::Scalar(s) => scalar(s).to_string(),
-        TypeInner::Vector { size, scalar: s } => format!("vec{}<{}>", size as u8, scalar(s)),
-        TypeInner::Matrix { columns, rows, .. } => format!("mat{}x{}<f32>", columns as u8, rows as u8),
-        TypeInner::Image { dim, arrayed, .. } => {
-            format!("texture_{:?}{}<f32>", dim, if arrayed { "_array" } else { "" }).replace("D2", "2d")
-        }
-        TypeInner::Sampler { .. } => "sampler".to_string(),
-        _ => format!("{:?}", t.inner),
-    }
+    module.to_ctx().type_to_string(ty)
 }
 
 fn vertex_inputs(out: &mut String, pass: &Exported) {
@@ -94,6 +75,12 @@ fn resources(out: &mut String, pass: &Exported) {
     out.push('\n');
 }
 
+/// A field's doc comment (`gpu_struct!`'s `DOCS`) on one line.
+fn field_doc(docs: &[(&str, &str)], field: &str) -> String {
+    let doc = docs.iter().find(|(f, _)| *f == field).map_or("", |(_, d)| d);
+    doc.split_whitespace().collect::<Vec<_>>().join(" ")
+}
+
 /// A uniform struct's layout (offsets from naga) with what each field means.
 fn layout(out: &mut String, module: &Module, name: &str, docs: &[(&str, &str)]) {
     let Some((_, ty)) = module.types.iter().find(|(_, t)| t.name.as_deref() == Some(name)) else { return };
@@ -114,14 +101,10 @@ fn layout(out: &mut String, module: &Module, name: &str, docs: &[(&str, &str)]) 
 }
 
 /// One frame's uniforms for the default torus, as `pelage render` writes them.
-fn worked_example(out: &mut String) {
+fn worked_example(out: &mut String) -> Result<(), String> {
     let config = Config::default().paper_method();
-    let Ok(assets) = torus(&config.torus)
-        .map_err(|e| e.to_string())
-        .and_then(|mesh| FurAssets::prepare(mesh, &config).map_err(|e| e.to_string()))
-    else {
-        return;
-    };
+    let mesh = torus(&config.torus).map_err(|e| e.to_string())?;
+    let assets = FurAssets::prepare(mesh, &config).map_err(|e| e.to_string())?;
     let aspect = config.output.width as f32 / config.output.height as f32;
     let camera = Camera::framing(&assets.mesh.positions, assets.fur_length(&config), &config.camera, aspect);
     let view: ViewUniforms = view_uniforms(&camera, pelage::glam::Mat4::IDENTITY, &config);
@@ -129,20 +112,24 @@ fn worked_example(out: &mut String) {
     out.push_str("## A worked example: the default torus, one frame\n\n`pelage render` with the default configuration (800×600, 16 layers, the paper's method) writes these values; bytes are little-endian, in the order and at the offsets above.\n\n```text\n");
     let _ = writeln!(out, "{view:#?}\n{fur:#?}");
     out.push_str("```\n");
+    Ok(())
 }
 
-pub fn document(passes: &[Exported], lang: Lang, constants: &[(&str, f64)]) -> String {
+pub fn document(passes: &[Exported], lang: Lang) -> Result<String, String> {
     let mut out = format!(
-        "# Pelage's shell shaders ({})\n\nWritten by `pelage export-shaders --lang {}` from the WGSL the renderer runs (naga's back ends). Pipeline constants resolved: {}.\n\nHow to draw a frame (the paper's method, SPEC \"Rendering\"):\n\n1. **base** (the skin): the mesh once, opaque, depth test less-or-equal with depth writes, back faces culled.\n2. **shells**: the same mesh drawn N times instanced (N = `fur.layer_count`), depth test less-or-equal *without* depth writes, back faces culled, alpha blended (source alpha, one minus source alpha), after the skin.\n\nBoth passes bind the same resources; each layer's offset, curl, clumps and Kajiya-Kay shading happen in the shaders. The strand buffer (`StrandVertex.tip_delta`, p − p0 per vertex) is the engine's to update each frame from its own strand simulation (or zeros for fur at rest).\n\n",
+        "# Pelage's shell shaders ({})\n\nWritten by `pelage export-shaders --lang {}` from the WGSL the renderer runs (naga's back ends), fully lit (the light's opacity map needs passes of its own), with the pipeline constants below (the others at their defaults).\n\nHow to draw a frame (the paper's method, SPEC \"Rendering\"):\n\n1. **base** (the skin): the mesh once, opaque, depth test less-or-equal with depth writes, back faces culled.\n2. **shells**: the same mesh drawn N times instanced (N = `fur.layer_count`), depth test less-or-equal *without* depth writes, back faces culled, alpha blended (source alpha, one minus source alpha), after the skin.\n\nBoth passes bind the same resources; each layer's offset, curl, clumps and Kajiya-Kay shading happen in the shaders. The strand buffer (`StrandVertex.tip_delta`, p − p0 per vertex) is the engine's to update each frame from its own strand simulation (or zeros for fur at rest).\n\n",
         format!("{lang:?}").to_uppercase(),
         format!("{lang:?}").to_lowercase(),
-        constants.iter().map(|(k, v)| format!("`{k}` = {v}")).collect::<Vec<_>>().join(", ")
     );
     for pass in passes {
+        let constants: Vec<String> = pass.constants.iter().map(|(k, v)| format!("`{k}` = {v}")).collect();
         let _ = writeln!(
             out,
-            "## {} (`{}`, `{}`)\n\n### Vertex inputs\n",
-            pass.name, pass.desc.entry.0, pass.desc.entry.1
+            "## {} (`{}`, `{}`)\n\nPipeline constants: {}.\n\n### Vertex inputs\n",
+            pass.name,
+            pass.desc.entry.0,
+            pass.desc.entry.1,
+            constants.join(", ")
         );
         vertex_inputs(&mut out, pass);
         out.push_str("### Resources\n\n");
@@ -152,6 +139,6 @@ pub fn document(passes: &[Exported], lang: Lang, constants: &[(&str, f64)]) -> S
     let module = &passes[passes.len() - 1].module;
     layout(&mut out, module, "ViewUniforms", ViewUniforms::DOCS);
     layout(&mut out, module, "FurUniforms", FurUniforms::DOCS);
-    worked_example(&mut out);
-    out
+    worked_example(&mut out)?;
+    Ok(out)
 }

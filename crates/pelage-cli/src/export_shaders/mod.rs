@@ -9,7 +9,8 @@ use clap::{Args, ValueEnum};
 use naga::back::PipelineConstants;
 use naga::valid::{Capabilities, ModuleInfo, ValidationFlags, Validator};
 use naga::{Module, ShaderStage};
-use pelage::passes::{unshadowed_source, PipelineDesc, BASE_PASS, SHELL_PASS};
+use pelage::passes::{pipeline_constants, unshadowed_source, Features, PipelineDesc, BASE_PASS, SHELL_PASS};
+use pelage::uniforms::ShellShading;
 
 #[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
 pub enum Lang {
@@ -35,19 +36,17 @@ pub struct ExportShadersArgs {
     pub output_dir: PathBuf,
 }
 
-/// The passes exported: the skin (drawn once, opaque) and the shells (instanced, one per layer).
-const PASSES: [(&str, &PipelineDesc); 2] = [("base", &BASE_PASS), ("shells", &SHELL_PASS)];
-
-/// The pipeline constants the exported shaders are built with: the paper's full method, every
-/// layer drawn, back to front; no self-shadowing (`unshadowed_source`: the light's opacity map
-/// needs passes of its own).
-const CONSTANTS: [(&str, f64); 5] =
-    [("SHADING_MODE", 0.0), ("SHADOWED", 0.0), ("SHADOW_VERTEX", 0.0), ("LOD", 0.0), ("FRONT_TO_BACK", 0.0)];
+/// The passes exported: the skin (drawn once, opaque) and the shells (instanced, one per layer,
+/// the paper's full method).
+const PASSES: [(&str, &PipelineDesc, Option<ShellShading>); 2] =
+    [("base", &BASE_PASS, None), ("shells", &SHELL_PASS, Some(ShellShading::Full))];
 
 /// One pass, parsed, with its constants resolved and validated.
 pub struct Exported {
     pub name: &'static str,
     pub desc: &'static PipelineDesc,
+    /// The pipeline constants it was built with (the rest at their defaults).
+    pub constants: Vec<(&'static str, f64)>,
     pub module: Module,
     pub info: ModuleInfo,
 }
@@ -58,25 +57,25 @@ fn validate(module: &Module) -> Result<ModuleInfo, String> {
         .map_err(|e| format!("{e:?}"))
 }
 
-/// The pass' module as the renderer builds it, its overrides resolved to `CONSTANTS`.
-pub fn export(name: &'static str, desc: &'static PipelineDesc) -> Result<Exported, String> {
+/// The pass' module with the constants of the renderer's plainest variant (`Features::NONE`:
+/// every layer drawn, back to front) and without the light's map (`unshadowed_source`: it needs
+/// passes of its own).
+pub fn export(
+    (name, desc, shading): (&'static str, &'static PipelineDesc, Option<ShellShading>),
+) -> Result<Exported, String> {
     let source = unshadowed_source(desc.wgsl);
     let module = naga::front::wgsl::parse_str(&source)
         .map_err(|e| format!("{name}: {}", e.emit_to_string(&source)))?;
     let info = validate(&module).map_err(|e| format!("{name}: {e}"))?;
-    let declared: Vec<String> = module.overrides.iter().filter_map(|(_, o)| o.name.clone()).collect();
-    let constants: PipelineConstants = CONSTANTS
-        .iter()
-        .filter(|(k, _)| declared.iter().any(|d| d == k))
-        .map(|&(k, v)| (k.to_string(), v))
-        .collect();
-    let (module, _) = naga::back::pipeline_constants::process_overrides(&module, &info, None, &constants)
+    let constants = pipeline_constants(desc, shading, Features::NONE);
+    let resolved: PipelineConstants = constants.iter().map(|&(k, v)| (k.to_string(), v)).collect();
+    let (module, _) = naga::back::pipeline_constants::process_overrides(&module, &info, None, &resolved)
         .map_err(|e| format!("{name}: {e}"))?;
     // What the constants switched off goes, the overrides with it.
     let mut module = module.into_owned();
     naga::compact::compact(&mut module, naga::compact::KeepUnused::No);
     let info = validate(&module).map_err(|e| format!("{name}: {e}"))?;
-    Ok(Exported { name, desc, module, info })
+    Ok(Exported { name, desc, constants, module, info })
 }
 
 /// Each file of one pass in `lang`: (file name, bytes).
@@ -148,14 +147,14 @@ fn write_file(dir: &Path, name: &str, bytes: &[u8]) -> Result<(), String> {
 
 pub fn run(args: ExportShadersArgs) -> Result<(), String> {
     std::fs::create_dir_all(&args.output_dir).map_err(|e| format!("{}: {e}", args.output_dir.display()))?;
-    let passes = PASSES.iter().map(|&(name, desc)| export(name, desc)).collect::<Result<Vec<_>, _>>()?;
+    let passes = PASSES.into_iter().map(export).collect::<Result<Vec<_>, _>>()?;
     for pass in &passes {
         for (file, bytes) in write(pass, args.lang)? {
             write_file(&args.output_dir, &file, &bytes)?;
             println!("wrote {}", args.output_dir.join(&file).display());
         }
     }
-    let doc = bindings::document(&passes, args.lang, &CONSTANTS);
+    let doc = bindings::document(&passes, args.lang)?;
     write_file(&args.output_dir, "BINDINGS.md", doc.as_bytes())?;
     println!("wrote {}", args.output_dir.join("BINDINGS.md").display());
     Ok(())

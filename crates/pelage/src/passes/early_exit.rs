@@ -14,7 +14,7 @@ use super::{
     create_pipelines, Attachments, Features, Instances, MeshPass, PipelineDesc, TargetDesc, Variants,
     BASE_PASS, SHELL_FRONT_TO_BACK_PASS,
 };
-use crate::fragment_count::FragmentCounter;
+use crate::fragment_count::{counted, FragmentCounter};
 use crate::resources::FurResources;
 use crate::uniforms::{EarlyExitUniforms, EARLY_EXIT_BINDING_ACCUMULATED, EARLY_EXIT_BINDING_UNIFORMS};
 
@@ -47,23 +47,13 @@ const fn full_screen(label: &'static str, fragment: &'static str, depth_write: b
     }
 }
 
-/// The shells a frame draws: with which features, how many, after how many of them front to
-/// back marks the opaque pixels (`OpacityProfile::marks`), and what counts their fragments.
+/// The shells a frame draws front to back: with which features, how many, after how many of
+/// them the opaque pixels are marked (`OpacityProfile::marks`), and what counts their fragments.
 pub struct ShellDraws<'a> {
     pub features: Features,
     pub layers: u32,
     pub marks: Vec<u32>,
     pub counter: Option<&'a FragmentCounter>,
-}
-
-impl ShellDraws<'_> {
-    /// Runs `draw`, counting its fragments where a counter is on.
-    pub fn count(&self, pass: &mut wgpu::RenderPass<'_>, draw: impl FnOnce(&mut wgpu::RenderPass<'_>)) {
-        match self.counter {
-            Some(counter) => counter.count(pass, draw),
-            None => draw(pass),
-        }
-    }
 }
 
 /// What the passes draw into, made for the target's size on first use.
@@ -76,9 +66,9 @@ pub struct Accumulation {
     group: wgpu::BindGroup,
 }
 
-/// The passes' pipelines, made on the first frame drawn front to back: on lavapipe they take
-/// ~0.3 s (measured: the GPU setup of `pelage render` 612 against 333 ms), which a renderer that
-/// only draws back to front never pays.
+/// The passes' pipelines, made on the first frame drawn front to back: on lavapipe they took
+/// ~0.2 s of `pelage render`'s GPU setup (612 ms made up front, one run; 374–389 ms made
+/// lazily, three runs), which a renderer that only draws back to front never pays.
 struct Pipelines {
     skin_depth: MeshPass,
     shells: MeshPass,
@@ -287,7 +277,7 @@ impl FrontToBack {
                 occlusion_query_set: shells.counter.map(FragmentCounter::query_set),
                 ..Default::default()
             });
-            shells.count(&mut pass, |pass| {
+            counted(shells.counter, &mut pass, |pass| {
                 p.shells.draw_range(pass, resources, (&groups, shells.features), batch)
             });
         }

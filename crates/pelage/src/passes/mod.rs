@@ -136,24 +136,32 @@ pub struct MeshPass {
     reversed: bool,
 }
 
-/// A pass' pipelines, one per variant it declares (`PipelineDesc::variants`).
-pub struct Variants(Vec<(Features, wgpu::RenderPipeline)>);
+/// A pass' pipelines, one per variant it declares (`PipelineDesc::variants`), and every feature
+/// some variant has.
+pub struct Variants {
+    pipelines: Vec<(Features, wgpu::RenderPipeline)>,
+    offered: Features,
+}
 
 impl Variants {
-    /// The pipeline for `features`, less those the pass has no variant for (the skin has no
-    /// per-vertex shadows, the light's passes no shadows at all).
-    pub fn get(&self, features: Features) -> &wgpu::RenderPipeline {
-        let offered = self.0.iter().fold(Features::NONE, |a, (v, _)| Features {
+    fn new(pipelines: Vec<(Features, wgpu::RenderPipeline)>) -> Variants {
+        let offered = pipelines.iter().fold(Features::NONE, |a, (v, _)| Features {
             shadows: a.shadows || v.shadows,
             vertex_shadows: a.vertex_shadows || v.vertex_shadows,
             lod: a.lod || v.lod,
         });
+        Variants { pipelines, offered }
+    }
+
+    /// The pipeline for `features`, less those the pass has no variant for (the skin has no
+    /// per-vertex shadows, the light's passes no shadows at all).
+    pub fn get(&self, features: Features) -> &wgpu::RenderPipeline {
         let wanted = Features {
-            shadows: features.shadows && offered.shadows,
-            vertex_shadows: features.vertex_shadows && features.shadows && offered.vertex_shadows,
-            lod: features.lod && offered.lod,
+            shadows: features.shadows && self.offered.shadows,
+            vertex_shadows: features.vertex_shadows && features.shadows && self.offered.vertex_shadows,
+            lod: features.lod && self.offered.lod,
         };
-        &self.0.iter().find(|(v, _)| *v == wanted).unwrap_or(&self.0[0]).1
+        &self.pipelines.iter().find(|(v, _)| *v == wanted).unwrap_or(&self.pipelines[0]).1
     }
 }
 
@@ -231,12 +239,28 @@ fn create_pipelines(
         immediate_size: 0,
     });
     let shared = (&module, &layout, target);
-    Variants(
+    Variants::new(
         desc.variants
             .iter()
             .map(|&features| (features, create_pipeline(device, shared, desc, buffers, (shading, features))))
             .collect(),
     )
+}
+
+/// The pipeline-overridable constants of one variant of `desc`: the shells' shading mode (where
+/// the pass has one), the features, and front to back. `pelage export-shaders` resolves the same.
+pub fn pipeline_constants(
+    desc: &PipelineDesc,
+    shading: Option<ShellShading>,
+    features: Features,
+) -> Vec<(&'static str, f64)> {
+    let mut constants: Vec<(&str, f64)> =
+        shading.map(|m| ("SHADING_MODE", m as u32 as f64)).into_iter().collect();
+    constants.extend(features.constants());
+    if desc.reversed {
+        constants.push(("FRONT_TO_BACK", 1.0));
+    }
+    constants
 }
 
 fn create_pipeline(
@@ -246,12 +270,7 @@ fn create_pipeline(
     buffers: &[Option<wgpu::VertexBufferLayout>],
     (shading, features): (Option<ShellShading>, Features),
 ) -> wgpu::RenderPipeline {
-    let mut constants: Vec<(&str, f64)> =
-        shading.map(|m| ("SHADING_MODE", m as u32 as f64)).into_iter().collect();
-    constants.extend(features.constants());
-    if desc.reversed {
-        constants.push(("FRONT_TO_BACK", 1.0));
-    }
+    let constants = pipeline_constants(desc, shading, features);
     let options = || wgpu::PipelineCompilationOptions { constants: &constants, ..Default::default() };
     // A pass without a fragment entry writes depth alone; one without colour may still discard.
     let color_targets: Vec<_> = target
