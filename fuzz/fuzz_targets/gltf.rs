@@ -3,7 +3,7 @@
 #![no_main]
 libfuzzer_sys::fuzz_target!(|data: &[u8]| {
     let folder = std::env::temp_dir().join("pelage-fuzz-empty");
-    if let Ok((raw, _)) = pelage_core::mesh::parse_gltf(data, &folder) {
+    if let Ok((raw, _)) = pelage_core::mesh::parse_gltf(data, Some(&folder)) {
         let _ = pelage_core::Mesh::from_raw(raw);
     }
 });

@@ -83,9 +83,7 @@ pub fn prepare_assets(mesh: Mesh, config: &Config) -> Result<pelage::FurAssets, 
 pub fn load_mesh(path: Option<&Path>, config: &Config) -> Result<Mesh, String> {
     match path.or(config.mesh.as_deref()) {
         Some(path) => {
-            let bar = crate::progress::StepBar::new();
-            let mesh =
-                Mesh::load_with(path, &config.unwrap, &|step| bar.report(step)).map_err(|e| e.to_string())?;
+            let mesh = load_file(path, config)?;
             for note in &mesh.notes {
                 eprintln!("note: {}: {note}", path.display());
             }
@@ -93,4 +91,10 @@ pub fn load_mesh(path: Option<&Path>, config: &Config) -> Result<Mesh, String> {
         }
         None => torus(&config.torus).map_err(|e| format!("torus: {e}")),
     }
+}
+
+/// Reads a mesh file, an unwrap's stages on a progress bar.
+pub fn load_file(path: &Path, config: &Config) -> Result<Mesh, String> {
+    let bar = crate::progress::StepBar::new();
+    Mesh::load_with(path, &config.unwrap, &|step| bar.report(step)).map_err(|e| e.to_string())
 }

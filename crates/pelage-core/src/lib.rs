@@ -23,6 +23,8 @@ pub mod shadow;
 pub mod shell_order;
 pub mod shells;
 pub mod tunables;
+/// A clock that also runs in a browser (`std::time::Instant` panics on wasm32-unknown-unknown).
+pub use web_time::Instant;
 pub mod wetness;
 pub mod work;
 

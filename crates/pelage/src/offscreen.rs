@@ -1,9 +1,9 @@
 //! Rendering to an image with no window: the path the CLI, the tests and the benchmark share.
 
-use std::time::{Duration, Instant};
+use std::time::Duration;
 
 use pelage_core::dynamics::FurSimulation;
-use pelage_core::{Camera, Config, FurAssets};
+use pelage_core::{Camera, Config, FurAssets, Instant};
 
 use crate::context::{supports_msaa4, GpuContext};
 use crate::error::RenderError;
@@ -212,10 +212,10 @@ impl OffscreenRenderer {
                 );
             }
         }
-        if let Some(e) = pollster::block_on(invalid.pop()) {
+        if let Some(e) = ready_now(invalid.pop()).flatten() {
             return Err(RenderError::Refused(e.to_string()));
         }
-        if let Some(e) = pollster::block_on(out_of_memory.pop()) {
+        if let Some(e) = ready_now(out_of_memory.pop()).flatten() {
             return Err(RenderError::OutOfMemory {
                 width,
                 height,
@@ -330,6 +330,17 @@ impl OffscreenRenderer {
                 ..Default::default()
             },
         ))
+    }
+}
+
+/// A future's output if it is ready at once, else None. Native wgpu answers error scopes at
+/// once; a browser's WebGPU answers later, and a page's only thread cannot block for it (its
+/// errors then reach the console through the device's error handler).
+fn ready_now<T>(future: impl std::future::Future<Output = T>) -> Option<T> {
+    let mut context = std::task::Context::from_waker(std::task::Waker::noop());
+    match std::pin::pin!(future).poll(&mut context) {
+        std::task::Poll::Ready(value) => Some(value),
+        std::task::Poll::Pending => None,
     }
 }
 

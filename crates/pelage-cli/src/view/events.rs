@@ -73,7 +73,7 @@ impl Running {
             Command::Set { key, value } => self.scene.config = with_value(&self.scene.config, key, value)?,
             Command::Open(path) => {
                 let config = self.scene.config.clone();
-                self.scene.open(&self.gpu.ctx, Some(path.clone()), config);
+                self.scene.open(&self.gpu.ctx, MeshSource::File(path.clone()), config);
             }
             Command::Minimize(on) => {
                 self.window.set_minimized(*on);
@@ -182,12 +182,12 @@ impl ApplicationHandler for App {
             WindowEvent::DroppedFile(path) => {
                 running.panel.mesh_field = path.display().to_string();
                 let config = running.scene.config.clone();
-                running.scene.open(&running.gpu.ctx, Some(path), config);
+                running.scene.open(&running.gpu.ctx, MeshSource::File(path), config);
             }
             WindowEvent::ModifiersChanged(m) => {
                 let s = m.state();
                 running.pointer.mods =
-                    input::Mods { shift: s.shift_key(), ctrl: s.control_key(), alt: s.alt_key() };
+                    pelage_viewer::Mods { shift: s.shift_key(), ctrl: s.control_key(), alt: s.alt_key() };
             }
             WindowEvent::CursorMoved { position, .. } => {
                 running.pointer_moved(Vec2::new(position.x as f32, position.y as f32))
@@ -209,20 +209,12 @@ impl ApplicationHandler for App {
                     && event.state == ElementState::Pressed
                     && !running.egui.egui_wants_keyboard_input() =>
             {
-                let mut name = match &event.logical_key {
+                let name = match &event.logical_key {
                     winit::keyboard::Key::Character(c) => c.to_string(),
                     winit::keyboard::Key::Named(named) => format!("{named:?}"),
                     _ => String::new(),
                 };
-                let mods = running.pointer.mods;
-                if mods.ctrl {
-                    name = format!(
-                        "ctrl+{}{}",
-                        if mods.shift { "shift+" } else { "" },
-                        name.to_ascii_lowercase()
-                    );
-                }
-                if let Some(action) = Action::from_key(&name) {
+                if let Some(action) = Action::from_key_with(&name, running.pointer.mods) {
                     running.action(action, event_loop);
                 }
             }

@@ -1,17 +1,7 @@
 //! `pelage view`: a window on the same render path as the CLI, with a panel for every setting,
 //! water under the mouse, and a script mode that replays input for tests.
 
-mod advanced;
-mod grab;
-mod groom;
-mod groom_panel;
-mod input;
-mod light_panel;
-mod panel;
-mod scene;
 mod script;
-mod timeline;
-mod widgets;
 mod window;
 
 use std::path::PathBuf;
@@ -26,9 +16,10 @@ use winit::event::{ElementState, MouseButton, MouseScrollDelta, WindowEvent};
 use winit::event_loop::{ActiveEventLoop, EventLoop};
 use winit::window::{Window, WindowId};
 
-use input::{Action, Button, Pointer};
-use panel::{PanelRequests, PanelState, FIGURE7, MASK_SIZE};
-use scene::ViewerScene;
+use pelage_viewer::{
+    Action, Button, Host, MaskThumbnail, MeshSource, PanelRequests, PanelState, Pointer, ViewerScene,
+    PANEL_WIDTH,
+};
 use script::Command;
 
 #[derive(Args)]
@@ -84,7 +75,7 @@ struct Running {
     egui_input: egui_winit::State,
     /// The egui texture showing the scene, and the picture it is bound to.
     scene_texture: Option<(egui::TextureId, wgpu::TextureView)>,
-    mask: window::MaskThumbnail,
+    mask: MaskThumbnail,
     panel: PanelState,
     pointer: Pointer,
     /// The 3D view's rectangle in window pixels.
@@ -95,6 +86,9 @@ struct Running {
     last_activity: Instant,
     screenshot: Option<PathBuf>,
 }
+
+/// A terminal's viewer: files with a progress bar, notes on stderr.
+const HOST: Host = Host { load_file: crate::scene::load_file, note: |note| eprintln!("note: {note}") };
 
 /// Seconds the viewer keeps drawing after the last input, for the fur to settle.
 const SETTLE_SECONDS: f32 = 3.0;
@@ -147,12 +141,13 @@ impl App {
         let window =
             Arc::new(event_loop.create_window(attributes).map_err(|e| format!("cannot open a window: {e}"))?);
         let gpu = window::Gpu::new(window.clone(), event_loop.owned_display_handle())?;
-        let mut panel = PanelState::new(mesh.as_ref());
+        let source = mesh.map_or(MeshSource::Torus, MeshSource::File);
+        let mut panel = PanelState::new(source.name(), true);
         let shown = |p: &Option<PathBuf>| p.as_ref().map(|p| p.display().to_string()).unwrap_or_default();
         (panel.paths.color, panel.paths.image) =
             (shown(&config.fur.color_texture), shown(&config.wetness.image));
-        let view = [w.saturating_sub(panel::PANEL_WIDTH as u32).max(1), h];
-        let scene = ViewerScene::new(&gpu.ctx, mesh, config, view)?;
+        let view = [w.saturating_sub(PANEL_WIDTH as u32).max(1), h];
+        let scene = ViewerScene::new(&gpu.ctx, HOST, source, config, view)?;
         let egui = egui::Context::default();
         let egui_input = egui_winit::State::new(
             egui.clone(),
@@ -169,7 +164,7 @@ impl App {
             egui,
             egui_input,
             scene_texture: None,
-            mask: window::MaskThumbnail::default(),
+            mask: MaskThumbnail::default(),
             panel,
             pointer: Pointer::default(),
             view: egui::Rect::NOTHING,
@@ -198,12 +193,7 @@ impl Running {
     /// Whether the pointer is over the 3D view, and not over the mask thumbnail in its corner.
     fn pointer_over_view(&self) -> bool {
         let p = self.pointer.position / self.pixels_per_point();
-        let point = self.view.min + egui::vec2(p.x, p.y);
-        let mask = egui::Rect::from_min_size(
-            egui::pos2(self.view.left() + 8.0, self.view.bottom() - 8.0 - MASK_SIZE),
-            egui::vec2(MASK_SIZE, MASK_SIZE),
-        );
-        self.view.contains(point) && !mask.contains(point)
+        pelage_viewer::over_view(self.view, self.view.min + egui::vec2(p.x, p.y))
     }
 
     fn pointer_moved(&mut self, pixel: Vec2) {
@@ -244,7 +234,7 @@ impl Running {
         let ctx = &self.gpu.ctx;
         if let Some(path) = requests.open_mesh {
             let mesh = (!path.trim().is_empty()).then(|| PathBuf::from(path.trim()));
-            self.scene.open(ctx, mesh, self.scene.config.clone());
+            self.scene.open(ctx, mesh.map_or(MeshSource::Torus, MeshSource::File), self.scene.config.clone());
         }
         if let Some(path) = requests.load_preset {
             match Config::load(std::path::Path::new(&path)) {
@@ -263,11 +253,7 @@ impl Running {
             });
         }
         if let Some(name) = requests.figure7 {
-            let text = FIGURE7.iter().find(|(n, _)| *n == name).map_or("", |(_, t)| t);
-            if let Ok(preset) = Config::from_toml(text, name) {
-                (self.scene.config.fur.curl_radius, self.scene.config.fur.curl_frequency) =
-                    (preset.fur.curl_radius, preset.fur.curl_frequency);
-            }
+            self.scene.figure7(name);
         }
         if requests.screenshot {
             self.screenshot = Some(format!("pelage-{}.png", chrono_stamp()).into());
@@ -288,8 +274,9 @@ impl Running {
         let mut view = self.view;
         let texture = self.scene_texture.as_ref().map(|(id, _)| *id);
         let (scene, panel, mask) = (&mut self.scene, &mut self.panel, &mut self.mask);
-        let mut output =
-            self.egui.run_ui(input, |ui| (requests, view) = window::layout(ui, scene, panel, mask, texture));
+        let mut output = self
+            .egui
+            .run_ui(input, |ui| (requests, view) = pelage_viewer::layout(ui, scene, panel, mask, texture));
         self.view = view;
         // egui asks for an immediate repaint while it animates (a tooltip, a collapsing header).
         if output.viewport_output.get(&egui::ViewportId::ROOT).is_some_and(|v| v.repaint_delay.is_zero()) {

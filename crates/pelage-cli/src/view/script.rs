@@ -21,7 +21,7 @@
 
 use std::path::PathBuf;
 
-use super::input::{Button, Mods};
+use pelage_viewer::{Button, Mods};
 
 #[derive(Debug, Clone, PartialEq)]
 pub enum Command {

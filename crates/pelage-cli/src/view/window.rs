@@ -4,13 +4,9 @@
 use std::sync::Arc;
 
 use pelage::core::output::write_png;
-use pelage::core::wetness::{mask_visualization, WetnessMask};
 use pelage::readback::Readback;
 use pelage::GpuContext;
 use winit::window::Window;
-
-use super::panel::{self, PanelRequests, PanelState};
-use super::scene::ViewerScene;
 
 pub struct Gpu {
     pub ctx: GpuContext,
@@ -214,56 +210,4 @@ impl Capture {
         }
         write_png(path, self.texture.width(), self.texture.height(), &rgba)
     }
-}
-
-/// The wetness mask as an egui texture, re-made only when the mask has changed.
-#[derive(Default)]
-pub struct MaskThumbnail {
-    handle: Option<egui::TextureHandle>,
-    revision: Option<u64>,
-}
-
-impl MaskThumbnail {
-    fn refresh(&mut self, ctx: &egui::Context, mask: &WetnessMask) -> &egui::TextureHandle {
-        if self.revision != Some(mask.revision()) || self.handle.is_none() {
-            let size = mask.size() as usize;
-            let image = egui::ColorImage::from_rgba_unmultiplied([size, size], &mask_visualization(mask));
-            match &mut self.handle {
-                Some(handle) => handle.set(image, egui::TextureOptions::NEAREST),
-                None => {
-                    self.handle = Some(ctx.load_texture("wetness mask", image, egui::TextureOptions::NEAREST))
-                }
-            }
-            self.revision = Some(mask.revision());
-        }
-        self.handle.as_ref().expect("made above")
-    }
-}
-
-/// Lays out one frame: the panel, the scene picture filling the rest, the mask thumbnail.
-/// Returns the panel's requests and the view's rectangle in points.
-pub fn layout(
-    root: &mut egui::Ui,
-    scene: &mut ViewerScene,
-    state: &mut PanelState,
-    mask: &mut MaskThumbnail,
-    scene_texture: Option<egui::TextureId>,
-) -> (PanelRequests, egui::Rect) {
-    let mask = mask.refresh(root.ctx(), scene.simulation.weather().mask()).clone();
-    let requests = panel::show(root, scene, state, &mask);
-    let mut rect = egui::Rect::NOTHING;
-    egui::CentralPanel::no_frame().show(root, |ui| {
-        rect = ui.max_rect();
-        if let Some(id) = scene_texture {
-            ui.put(rect, egui::Image::new((id, rect.size())));
-        }
-        // The brush's outline on the fur (view pixels → points).
-        let ppp = ui.ctx().pixels_per_point();
-        let outline: Vec<egui::Pos2> =
-            scene.groom.cursor.iter().map(|p| rect.min + egui::vec2(p.x, p.y) / ppp).collect();
-        if outline.len() > 1 {
-            ui.painter().add(egui::Shape::line(outline, egui::Stroke::new(1.5, egui::Color32::WHITE)));
-        }
-    });
-    (requests, rect)
 }

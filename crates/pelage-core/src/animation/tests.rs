@@ -12,7 +12,7 @@ fn model(name: &str) -> std::path::PathBuf {
 }
 
 fn rig_of(bytes: &[u8], folder: &Path) -> Result<Rig, String> {
-    let (raw, _) = parse_gltf(bytes, folder).map_err(|e| e.to_string())?;
+    let (raw, _) = parse_gltf(bytes, Some(folder)).map_err(|e| e.to_string())?;
     Ok((*raw.rig.ok_or("the file has no rig")?).clone())
 }
 
@@ -308,7 +308,7 @@ fn an_unknown_clip_lists_the_clips_there_are() {
 #[test]
 fn wuson_binds_where_it_loads_and_runs_away_from_it() {
     let bytes = std::fs::read(model("wuson_skinned.glb")).unwrap();
-    let (raw, _) = parse_gltf(&bytes, &model("")).unwrap();
+    let (raw, _) = parse_gltf(&bytes, Some(&model(""))).unwrap();
     let rig = raw.rig.unwrap();
     let radius = crate::mesh::Bounds::of(&raw.positions).radius();
     let farthest = |pose: &Pose| {
@@ -354,7 +354,7 @@ fn the_deformer_at_the_rest_pose_gives_back_the_loaded_frames_and_keeps_seams_we
 fn the_gpu_tables_deform_like_the_reference() {
     for name in ["wuson_skinned.glb", "gltf/AnimatedMorphCube.gltf", "gltf/simple_skin.gltf"] {
         let bytes = std::fs::read(model(name)).unwrap();
-        let (raw, _) = parse_gltf(&bytes, &model(name).parent().unwrap().to_path_buf()).unwrap();
+        let (raw, _) = parse_gltf(&bytes, model(name).parent()).unwrap();
         let rig = raw.rig.unwrap();
         let mesh = crate::Mesh::load(&model(name)).unwrap();
         let tables = DeformTables::new(&Deformer::new(rig.clone(), &mesh));

@@ -16,8 +16,9 @@ fn invalid(message: impl Into<String>) -> MeshError {
     MeshError::Invalid(message.into())
 }
 
-/// Bytes behind a URI: a `data:` URI (base64) or a file beside the glTF.
-fn read_uri(uri: &str, folder: &Path, what: &str) -> Result<Vec<u8>, MeshError> {
+/// Bytes behind a URI: a `data:` URI (base64) or a file beside the glTF (in `folder`, when the
+/// glTF came from one).
+fn read_uri(uri: &str, folder: Option<&Path>, what: &str) -> Result<Vec<u8>, MeshError> {
     if let Some(rest) = uri.strip_prefix("data:") {
         let (_, payload) = rest
             .split_once(";base64,")
@@ -26,6 +27,9 @@ fn read_uri(uri: &str, folder: &Path, what: &str) -> Result<Vec<u8>, MeshError> 
             .decode(payload)
             .map_err(|e| invalid(format!("{what}: bad base64 data: {e}")));
     }
+    let folder = folder.ok_or_else(|| {
+        invalid(format!("{what} is a separate file ({uri}), which a browser cannot read: open a .glb, which holds its files"))
+    })?;
     // Invalid, not File: the error is then prefixed with the glTF that refers to the file.
     let path = crate::files::resolve_reference(folder, uri, what).map_err(invalid)?;
     crate::files::read_regular(&path, crate::files::MAX_MESH_BYTES, what).map_err(|e| invalid(e.to_string()))
@@ -34,7 +38,7 @@ fn read_uri(uri: &str, folder: &Path, what: &str) -> Result<Vec<u8>, MeshError> 
 fn buffers(
     document: &gltf::Document,
     blob: Option<Vec<u8>>,
-    folder: &Path,
+    folder: Option<&Path>,
 ) -> Result<Vec<Vec<u8>>, MeshError> {
     let mut blob = blob;
     let mut out = Vec::new();
@@ -87,7 +91,7 @@ fn check_ranges(document: &gltf::Document, buffers: &[Vec<u8>]) -> Result<(), Me
 fn base_color(
     document: &gltf::Document,
     buffers: &[Vec<u8>],
-    folder: &Path,
+    folder: Option<&Path>,
 ) -> Result<Option<ColorTexture>, MeshError> {
     let texture = document
         .meshes()
@@ -199,7 +203,7 @@ fn pose_at_rest(raw: &mut RawMesh, rig: &Rig) {
 }
 
 /// Parses a glTF or GLB file's default scene (or its first) into one raw mesh and its texture.
-pub fn parse_gltf(bytes: &[u8], folder: &Path) -> Result<(RawMesh, Option<ColorTexture>), MeshError> {
+pub fn parse_gltf(bytes: &[u8], folder: Option<&Path>) -> Result<(RawMesh, Option<ColorTexture>), MeshError> {
     let gltf::Gltf { document, blob } =
         gltf::Gltf::from_slice_without_validation(bytes).map_err(|e| invalid(format!("glTF: {e}")))?;
     // Our checks first: the crate's own validation panics on some of what they refuse.

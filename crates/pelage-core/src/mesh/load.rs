@@ -23,32 +23,9 @@ pub struct RawFile {
 /// name the file.
 pub fn read_raw(path: &Path) -> Result<RawFile, MeshError> {
     let name = path.display().to_string();
-    let lower = name.to_ascii_lowercase();
-    let io = |source| MeshError::Io { path: name.clone(), source };
-    let in_file = |e: MeshError| e.in_file(path);
-    let known = [".obj.gz", ".obj", ".ply", ".gltf", ".glb"].iter().any(|e| lower.ends_with(e));
-    if !known {
-        return Err(MeshError::UnknownFormat { path: name });
-    }
+    format_of(&name)?;
     let bytes = read_regular(path, MAX_MESH_BYTES, "mesh").map_err(|e| MeshError::File(e.to_string()))?;
-    let raw = if lower.ends_with(".obj.gz") {
-        // A small file may inflate without end: the text stops at the mesh cap.
-        let mut text = Vec::new();
-        std::io::Read::read_to_end(
-            &mut std::io::Read::take(flate2::read::GzDecoder::new(&bytes[..]), MAX_MESH_BYTES),
-            &mut text,
-        )
-        .map_err(io)?;
-        parse_obj(&String::from_utf8_lossy(&text)).map_err(in_file)?
-    } else if lower.ends_with(".obj") {
-        parse_obj(&String::from_utf8_lossy(&bytes)).map_err(in_file)?
-    } else if lower.ends_with(".ply") {
-        parse_ply(&bytes).map_err(in_file)?
-    } else {
-        let (raw, texture) = parse_gltf(&bytes, path.parent().unwrap_or(Path::new(""))).map_err(in_file)?;
-        return Ok(RawFile { raw, texture: texture.map(MaterialTexture::Image), notes: Vec::new() });
-    };
-    let mut file = RawFile { raw, texture: None, notes: Vec::new() };
+    let mut file = parse_raw(&name, &bytes, Some(path.parent().unwrap_or(Path::new(""))))?;
     if let Some(library) = file.raw.material_library.clone() {
         match material::color_texture(path, &library, file.raw.material.as_deref()) {
             Ok(texture) => file.texture = texture.map(MaterialTexture::File),
@@ -56,6 +33,48 @@ pub fn read_raw(path: &Path) -> Result<RawFile, MeshError> {
         }
     }
     Ok(file)
+}
+
+/// The formats by the name's ending, longest first (`.obj.gz` before `.obj`).
+const FORMATS: [&str; 5] = [".obj.gz", ".obj", ".ply", ".gltf", ".glb"];
+
+fn format_of(name: &str) -> Result<&'static str, MeshError> {
+    let lower = name.to_ascii_lowercase();
+    FORMATS
+        .into_iter()
+        .find(|e| lower.ends_with(e))
+        .ok_or_else(|| MeshError::UnknownFormat { path: name.to_string() })
+}
+
+/// Parses a mesh file's bytes, the format from `name`'s ending. `dir` is where a glTF's external
+/// buffers and images are looked for; without one (bytes from a browser) only embedded ones load.
+fn parse_raw(name: &str, bytes: &[u8], dir: Option<&Path>) -> Result<RawFile, MeshError> {
+    let in_file = |e: MeshError| e.in_file(Path::new(name));
+    if bytes.len() as u64 > MAX_MESH_BYTES {
+        return Err(MeshError::File(format!(
+            "{name}: larger than the {} MB a mesh may be",
+            MAX_MESH_BYTES >> 20
+        )));
+    }
+    let raw = match format_of(name)? {
+        ".obj.gz" => {
+            // A small file may inflate without end: the text stops at the mesh cap.
+            let mut text = Vec::new();
+            std::io::Read::read_to_end(
+                &mut std::io::Read::take(flate2::read::GzDecoder::new(bytes), MAX_MESH_BYTES),
+                &mut text,
+            )
+            .map_err(|source| MeshError::Io { path: name.to_string(), source })?;
+            parse_obj(&String::from_utf8_lossy(&text)).map_err(in_file)?
+        }
+        ".obj" => parse_obj(&String::from_utf8_lossy(bytes)).map_err(in_file)?,
+        ".ply" => parse_ply(bytes).map_err(in_file)?,
+        _ => {
+            let (raw, texture) = parse_gltf(bytes, dir).map_err(in_file)?;
+            return Ok(RawFile { raw, texture: texture.map(MaterialTexture::Image), notes: Vec::new() });
+        }
+    };
+    Ok(RawFile { raw, texture: None, notes: Vec::new() })
 }
 
 impl Mesh {
@@ -71,11 +90,37 @@ impl Mesh {
         unwrap: &UnwrapConfig,
         progress: &(dyn Fn(LoadStep) + Sync),
     ) -> Result<Mesh, MeshError> {
-        let RawFile { mut raw, mut texture, mut notes } = read_raw(path)?;
-        let mut unwrap_report = None;
-        if raw.uv_indices.is_empty() {
-            let report = cached_unwrap(path, &mut raw, unwrap, progress).map_err(|e| e.in_file(path))?;
-            unwrap_report = Some(report);
+        let mut file = read_raw(path)?;
+        let report = if file.raw.uv_indices.is_empty() {
+            Some(cached_unwrap(path, &mut file.raw, unwrap, progress).map_err(|e| e.in_file(path))?)
+        } else {
+            None
+        };
+        Mesh::from_file(file, report).map_err(|e| e.in_file(path))
+    }
+
+    /// Builds a mesh from a file's bytes (a browser's file picker or drop), the format from
+    /// `name`'s ending; as [`Mesh::load_with`], without the unwrap cache or a glTF's external files.
+    pub fn from_bytes(
+        name: &str,
+        bytes: &[u8],
+        unwrap_config: &UnwrapConfig,
+        progress: &(dyn Fn(LoadStep) + Sync),
+    ) -> Result<Mesh, MeshError> {
+        let mut file = parse_raw(name, bytes, None)?;
+        let in_file = |e: MeshError| e.in_file(Path::new(name));
+        let report = if file.raw.uv_indices.is_empty() {
+            Some(unwrap(&mut file.raw, unwrap_config, progress).map_err(in_file)?)
+        } else {
+            None
+        };
+        Mesh::from_file(file, report).map_err(in_file)
+    }
+
+    /// The render mesh of a parsed file whose UVs, if it had none, `unwrapped` made.
+    fn from_file(file: RawFile, unwrapped: Option<UnwrapReport>) -> Result<Mesh, MeshError> {
+        let RawFile { raw, mut texture, mut notes } = file;
+        if let Some(report) = unwrapped {
             notes.push(format!(
                 "the file has no UVs; unwrapped them ({}). `pelage unwrap` saves a copy with them",
                 report.summary()
@@ -84,9 +129,9 @@ impl Mesh {
                 notes.push("its material's texture was ignored: without UVs it cannot be placed".into());
             }
         }
-        let mut mesh = Mesh::from_raw(raw).map_err(|e| e.in_file(path))?;
+        let mut mesh = Mesh::from_raw(raw)?;
         mesh.material_texture = texture;
-        mesh.unwrap_report = unwrap_report;
+        mesh.unwrap_report = unwrapped;
         notes.append(&mut mesh.notes);
         mesh.notes = notes;
         Ok(mesh)

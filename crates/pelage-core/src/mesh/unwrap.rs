@@ -83,7 +83,7 @@ pub fn unwrap(
     config: &UnwrapConfig,
     progress: &(dyn Fn(LoadStep) + Sync),
 ) -> Result<UnwrapReport, MeshError> {
-    let start = std::time::Instant::now();
+    let start = crate::Instant::now();
     if raw.position_indices.is_empty() {
         return Err(MeshError::Empty);
     }

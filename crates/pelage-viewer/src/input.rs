@@ -5,7 +5,7 @@
 
 use pelage::glam::Vec2;
 
-use super::scene::ViewerScene;
+use crate::scene::ViewerScene;
 
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Button {
@@ -52,6 +52,15 @@ impl Action {
             "escape" | "q" => Action::Quit,
             _ => return None,
         })
+    }
+
+    /// The action of the key `name` (as typed or named: "s", "Escape") pressed with `mods`.
+    pub fn from_key_with(name: &str, mods: Mods) -> Option<Action> {
+        if !mods.ctrl {
+            return Action::from_key(name);
+        }
+        let shift = if mods.shift { "shift+" } else { "" };
+        Action::from_key(&format!("ctrl+{shift}{}", name.to_ascii_lowercase()))
     }
 }
 

@@ -1,19 +1,21 @@
 //! The side panel: every configuration value as a control (tooltips give the unit and the paper's
 //! symbol), presets, the water tools, the wetness mask and the frame-time graph.
 
-use std::path::PathBuf;
-
 use egui::{Color32, RichText, Ui};
 use pelage::Config;
 
-use super::scene::ViewerScene;
-use super::widgets::{mirrored, slider, tunable};
-use super::{advanced, timeline};
+use crate::scene::ViewerScene;
+use crate::widgets::{mirrored, slider, tunable};
+use crate::{advanced, timeline};
 
 /// What the panel asks the window to do, beyond editing the scene.
 #[derive(Default)]
 pub struct PanelRequests {
+    /// A path typed in (empty: the torus).
     pub open_mesh: Option<String>,
+    /// Without a file system: ask the host for a file (a browser's picker).
+    pub pick_mesh: bool,
+    pub pick_preset: bool,
     pub load_preset: Option<String>,
     pub save_preset: Option<String>,
     pub figure7: Option<&'static str>,
@@ -31,6 +33,9 @@ pub struct PanelState {
     pub message: Option<String>,
     /// Path fields of the advanced group: the colour texture and the wetness image.
     pub paths: advanced::PathFields,
+    /// Whether the host reads and writes files by path (a terminal's viewer); a browser's has
+    /// pickers and downloads instead, and no screenshot or vsync switch.
+    pub file_system: bool,
 }
 
 /// Colour of the frame-time bars (plain rectangles, so a screenshot shows exactly this colour).
@@ -43,21 +48,22 @@ pub const MASK_SIZE: f32 = 160.0;
 
 /// The Figure 7 curl presets, built in so they are one click away wherever the binary runs.
 pub const FIGURE7: [(&str, &str); 4] = [
-    ("straight", include_str!("../../../../presets/fig7-straight.toml")),
-    ("wavy", include_str!("../../../../presets/fig7-wavy.toml")),
-    ("large curls", include_str!("../../../../presets/fig7-large-curls.toml")),
-    ("small curls", include_str!("../../../../presets/fig7-small-curls.toml")),
+    ("straight", include_str!("../../../presets/fig7-straight.toml")),
+    ("wavy", include_str!("../../../presets/fig7-wavy.toml")),
+    ("large curls", include_str!("../../../presets/fig7-large-curls.toml")),
+    ("small curls", include_str!("../../../presets/fig7-small-curls.toml")),
 ];
 
 impl PanelState {
-    pub fn new(mesh: Option<&PathBuf>) -> PanelState {
+    pub fn new(mesh: String, file_system: bool) -> PanelState {
         PanelState {
-            mesh_field: mesh.map(|p| p.display().to_string()).unwrap_or_default(),
+            mesh_field: mesh,
             preset_field: "preset.toml".into(),
             frame_ms: Default::default(),
             vsync: true,
             message: None,
             paths: advanced::PathFields::default(),
+            file_system,
         }
     }
 
@@ -197,6 +203,9 @@ fn frame_graph(ui: &mut Ui, state: &PanelState) {
 }
 
 fn files(ui: &mut Ui, state: &mut PanelState, requests: &mut PanelRequests) {
+    if !state.file_system {
+        return picked_files(ui, state, requests);
+    }
     ui.horizontal(|ui| {
         ui.add(
             egui::TextEdit::singleline(&mut state.mesh_field)
@@ -222,6 +231,29 @@ fn files(ui: &mut Ui, state: &mut PanelState, requests: &mut PanelRequests) {
         }
         if ui.checkbox(&mut state.vsync, "vsync (V)").changed() {
             requests.vsync = Some(state.vsync);
+        }
+    });
+}
+
+/// Files without paths: the host's picker opens them, a save is a download named by the field.
+fn picked_files(ui: &mut Ui, state: &mut PanelState, requests: &mut PanelRequests) {
+    ui.horizontal(|ui| {
+        if ui.button("open mesh…").on_hover_text("OBJ, PLY, GLB or glTF (or drop one on the page)").clicked()
+        {
+            requests.pick_mesh = true;
+        }
+        if ui.button("torus").clicked() {
+            requests.open_mesh = Some(String::new());
+        }
+        ui.label(if state.mesh_field.is_empty() { "the torus" } else { &state.mesh_field });
+    });
+    ui.horizontal(|ui| {
+        if ui.button("load preset…").clicked() {
+            requests.pick_preset = true;
+        }
+        ui.add(egui::TextEdit::singleline(&mut state.preset_field).desired_width(110.0));
+        if ui.button("save").on_hover_text("Downloads the preset under this name").clicked() {
+            requests.save_preset = Some(state.preset_field.clone());
         }
     });
 }
@@ -256,13 +288,14 @@ pub fn show(
             egui::CollapsingHeader::new("Wetness and clumps")
                 .default_open(true)
                 .show(ui, |ui| wetness(ui, scene));
-            egui::CollapsingHeader::new("Groom").show(ui, |ui| super::groom_panel::show(ui, scene, state));
+            egui::CollapsingHeader::new("Groom").show(ui, |ui| crate::groom_panel::show(ui, scene, state));
             egui::CollapsingHeader::new("Shading").show(ui, |ui| group(ui, &mut scene.config, SHADING));
             egui::CollapsingHeader::new("Light, shadows, fins, LOD")
-                .show(ui, |ui| super::light_panel::show(ui, scene));
+                .show(ui, |ui| crate::light_panel::show(ui, scene));
             egui::CollapsingHeader::new("Camera").show(ui, |ui| camera(ui, scene));
-            egui::CollapsingHeader::new("Advanced")
-                .show(ui, |ui| advanced::show(ui, &mut scene.config, &mut state.paths));
+            egui::CollapsingHeader::new("Advanced").show(ui, |ui| {
+                advanced::show(ui, &mut scene.config, state.file_system.then_some(&mut state.paths))
+            });
         });
     });
     egui::Area::new(egui::Id::unique("wetness-mask"))
@@ -290,7 +323,7 @@ mod tests {
             SHADING,
             CAMERA,
             advanced::KEYS,
-            super::super::light_panel::KEYS,
+            crate::light_panel::KEYS,
             &["wetness.rain.rate", "animation.speed"],
         ];
         for key in groups.iter().flat_map(|g| g.iter()) {

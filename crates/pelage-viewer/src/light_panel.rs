@@ -4,8 +4,8 @@
 use egui::{Color32, Ui};
 use pelage::glam::Vec3;
 
-use super::scene::ViewerScene;
-use super::widgets::tunable;
+use crate::scene::ViewerScene;
+use crate::widgets::tunable;
 
 /// What the group shows, from the declarations.
 pub const KEYS: &[&str] = &[

@@ -4,8 +4,8 @@
 use egui::Ui;
 use pelage::core::animation::NO_CLIP;
 
-use super::scene::ViewerScene;
-use super::widgets::tunable;
+use crate::scene::ViewerScene;
+use crate::widgets::tunable;
 
 pub fn show(ui: &mut Ui, scene: &mut ViewerScene) {
     let Some(rig) = scene.rig().filter(|r| !r.clips.is_empty()) else {

@@ -3,9 +3,9 @@
 use egui::Ui;
 use pelage::core::groom::{BrushKind, Mirror};
 
-use super::panel::PanelState;
-use super::scene::ViewerScene;
-use super::widgets::tunable;
+use crate::panel::PanelState;
+use crate::scene::ViewerScene;
+use crate::widgets::tunable;
 
 /// What the brush's `value` means for each kind (None: it has none).
 fn value_label(kind: BrushKind) -> Option<&'static str> {
@@ -53,9 +53,9 @@ pub fn show(ui: &mut Ui, scene: &mut ViewerScene, state: &mut PanelState) {
         if ui.add_enabled(scene.groom.can_redo(), egui::Button::new("Redo")).on_hover_text("Ctrl+Y").clicked() {
             scene.undo(true);
         }
-        let save = ui.button("Save groom").on_hover_text(
+        let save = ui.add_enabled(state.file_system, egui::Button::new("Save groom")).on_hover_text(
             "Writes every map as a PNG in NAME-groom/ beside the preset named above, and the preset naming them",
-        );
+        ).on_disabled_hover_text("Writes PNG files beside a preset: `pelage view` can, a browser cannot");
         if save.clicked() {
             let path = state.preset_field.trim();
             state.message = Some(if path.is_empty() {

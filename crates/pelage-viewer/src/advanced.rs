@@ -4,7 +4,7 @@
 use egui::Ui;
 use pelage::Config;
 
-use super::widgets::tunable;
+use crate::widgets::tunable;
 
 /// The text of the path fields, kept between frames while the user types.
 #[derive(Default)]
@@ -80,9 +80,11 @@ pub const KEYS: &[&str] = &[
     "unwrap.max_area_distortion",
 ];
 
-/// Numerics, seeds, sizes, the torus, the unwrap and the file paths.
-pub fn show(ui: &mut Ui, c: &mut Config, fields: &mut PathFields) {
-    paths(ui, c, fields);
+/// Numerics, seeds, sizes, the torus, the unwrap and, where the host has files, the file paths.
+pub fn show(ui: &mut Ui, c: &mut Config, fields: Option<&mut PathFields>) {
+    if let Some(fields) = fields {
+        paths(ui, c, fields);
+    }
     for key in KEYS {
         tunable(ui, c, key);
     }

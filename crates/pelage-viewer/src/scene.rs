@@ -1,15 +1,14 @@
 //! What the viewer shows and changes: the configuration, the furry mesh, its simulation and an
 //! offscreen renderer (the CLI's render path), the orbit camera, and the water tools.
 
-use std::path::PathBuf;
-
 use pelage::core::camera::CameraConfig;
 use pelage::core::dynamics::{FurSimulation, ManualMotion};
 use pelage::core::groom::MapKind;
 use pelage::glam::{Vec2, Vec3};
 use pelage::{Camera, Config, FurAssets, GpuContext, Mesh, OffscreenRenderer};
 
-use super::grab::Grab;
+use crate::grab::Grab;
+use crate::source::{Host, MeshSource};
 
 /// The water tools' settings, from the panel.
 pub struct WaterTools {
@@ -26,7 +25,8 @@ pub struct ViewerScene {
     built: Config,
     /// The last configuration that passed validation; an edit that fails it is undone.
     valid: Config,
-    pub mesh_path: Option<PathBuf>,
+    pub source: MeshSource,
+    host: Host,
     pub(super) assets: FurAssets,
     pub simulation: FurSimulation,
     pub(super) offscreen: OffscreenRenderer,
@@ -36,7 +36,7 @@ pub struct ViewerScene {
     /// The user zoomed or panned: a resize keeps their view instead of framing the object.
     zoomed: bool,
     pub tools: WaterTools,
-    pub groom: super::groom::GroomTools,
+    pub groom: crate::groom::GroomTools,
     pub turntable: bool,
     /// Turntable speed, degrees per second.
     pub turntable_speed: f32,
@@ -48,21 +48,23 @@ pub struct ViewerScene {
 }
 
 impl ViewerScene {
-    /// Loads the mesh (the torus when there is no path) and builds a scene of `size` pixels.
+    /// Loads the mesh (the torus by default) through `host` and builds a scene of `size` pixels.
     pub fn new(
         ctx: &GpuContext,
-        mesh_path: Option<PathBuf>,
+        host: Host,
+        source: MeshSource,
         config: Config,
         size: [u32; 2],
     ) -> Result<ViewerScene, String> {
-        let mesh = crate::scene::load_mesh(mesh_path.as_deref(), &config)?;
-        ViewerScene::with_mesh(ctx, mesh, mesh_path, config, size)
+        let mesh = host.load(&source, &config)?;
+        ViewerScene::with_mesh(ctx, host, mesh, source, config, size)
     }
 
     fn with_mesh(
         ctx: &GpuContext,
+        host: Host,
         mesh: Mesh,
-        mesh_path: Option<PathBuf>,
+        source: MeshSource,
         config: Config,
         size: [u32; 2],
     ) -> Result<ViewerScene, String> {
@@ -71,7 +73,7 @@ impl ViewerScene {
             // A character opens moving: its first clip plays (the panel's picker has "none").
             config.animation.clip = mesh.rig.as_ref().and_then(|r| r.clips.first()).map(|c| c.name.clone());
         }
-        let assets = crate::scene::prepare_assets(mesh, &config)?;
+        let assets = host.prepare(mesh, &config)?;
         let mut scene_config = config.clone();
         (scene_config.output.width, scene_config.output.height) = (size[0].max(1), size[1].max(1));
         let offscreen = OffscreenRenderer::new(ctx, &assets, &scene_config)?;
@@ -85,7 +87,8 @@ impl ViewerScene {
             built: config.clone(),
             valid: config.clone(),
             config,
-            mesh_path,
+            source,
+            host,
             assets,
             simulation,
             offscreen,
@@ -113,13 +116,13 @@ impl ViewerScene {
 
     /// Replaces the scene with a mesh (and configuration); on failure the current one stays and
     /// the error is kept for the window to show.
-    pub fn open(&mut self, ctx: &GpuContext, mesh_path: Option<PathBuf>, config: Config) -> bool {
+    pub fn open(&mut self, ctx: &GpuContext, source: MeshSource, config: Config) -> bool {
         // Another mesh has other clips: it plays its own first one.
         let config = Config {
             animation: pelage::core::animation::AnimationConfig { clip: None, ..config.animation },
             ..config
         };
-        let scene = ViewerScene::new(ctx, mesh_path, config, self.size());
+        let scene = ViewerScene::new(ctx, self.host, source, config, self.size());
         self.replace(scene)
     }
 
@@ -145,12 +148,12 @@ impl ViewerScene {
     /// again only when the torus or the unwrap settings changed. The view, the water (when the
     /// mask keeps its size), the swing and the turntable's angle carry over.
     fn rebuild(&mut self, ctx: &GpuContext) {
-        let (path, config, size) = (self.mesh_path.clone(), self.config.clone(), self.size());
+        let (source, config, size) = (self.source.clone(), self.config.clone(), self.size());
         let same_mesh = config.torus == self.built.torus && config.unwrap == self.built.unwrap;
         let built = if same_mesh {
-            ViewerScene::with_mesh(ctx, self.assets.mesh.clone(), path, config, size)
+            ViewerScene::with_mesh(ctx, self.host, self.assets.mesh.clone(), source, config, size)
         } else {
-            ViewerScene::new(ctx, path, config, size)
+            ViewerScene::new(ctx, self.host, source, config, size)
         };
         // What the brushes painted stays unless the maps or the colour texture were replaced.
         let same_groom = same_mesh
@@ -177,6 +180,15 @@ impl ViewerScene {
             }
         }
         self.grab = grab;
+    }
+
+    /// Takes one of the Figure 7 curl presets' curl radius and frequency (the rest stays).
+    pub fn figure7(&mut self, name: &str) {
+        let text = crate::FIGURE7.iter().find(|(n, _)| *n == name).map_or("", |(_, t)| t);
+        if let Ok(preset) = Config::from_toml(text, name) {
+            (self.config.fur.curl_radius, self.config.fur.curl_frequency) =
+                (preset.fur.curl_radius, preset.fur.curl_frequency);
+        }
     }
 
     pub fn size(&self) -> [u32; 2] {

@@ -9,7 +9,7 @@ use pelage::core::ColorTexture;
 use pelage::glam::{Vec2, Vec3};
 use pelage::GpuContext;
 
-use super::scene::ViewerScene;
+use crate::scene::ViewerScene;
 
 /// Pointer pixels between two dabs of a stroke.
 const DAB_STEP: f32 = 3.0;
@@ -129,7 +129,7 @@ impl ViewerScene {
         config.mesh = None;
         let saved = save_groomed_preset(preset, &self.assets.groom, color, &config)?;
         let maps = MapKind::ALL.iter().filter(|&&k| saved.groom.path(k).is_some()).count();
-        let mesh = self.mesh_path.as_ref().map_or(String::new(), |m| {
+        let mesh = self.source.path().map_or(String::new(), |m| {
             format!("; open it with its mesh: pelage view {} --preset {}", m.display(), preset.display())
         });
         Ok(format!("saved {} with {maps} style maps{mesh}", preset.display()))

@@ -1,0 +1,22 @@
+//! The viewer's insides, shared by `pelage view` (a window) and the web page (a canvas): the scene
+//! on the library's render path, the panel with every setting, the water and groom tools, and the
+//! pointer's meaning. The host owns the window, the GPU surface and the files.
+
+mod advanced;
+mod grab;
+mod groom;
+mod groom_panel;
+pub mod input;
+pub mod layout;
+mod light_panel;
+pub mod panel;
+pub mod scene;
+pub mod source;
+mod timeline;
+mod widgets;
+
+pub use input::{Action, Button, Mods, Pointer};
+pub use layout::{layout, over_view, MaskThumbnail};
+pub use panel::{PanelRequests, PanelState, FIGURE7, MASK_SIZE, PANEL_WIDTH};
+pub use scene::ViewerScene;
+pub use source::{Host, MeshSource};
