@@ -157,6 +157,13 @@ pub fn supports_msaa4(adapter: &wgpu::Adapter, format: wgpu::TextureFormat) -> b
         .all(|&f| adapter.get_texture_format_features(f).flags.sample_count_supported(4))
 }
 
+/// Whether `device`'s shaders can read a depth texture texel by texel (the light's maps). naga's
+/// GLSL output cannot (`textureLoad` of a depth texture), so on GL and WebGL2 the fur is drawn
+/// fully lit: no light maps, the shaders without `shadow_sample.wgsl`.
+pub fn reads_depth_textures(device: &wgpu::Device) -> bool {
+    device.adapter_info().backend != wgpu::Backend::Gl
+}
+
 /// Whether `device` runs on a CPU rasterizer: there a texture read per fragment costs far more
 /// than per vertex (`ShadowReceivers::Auto`).
 pub fn is_cpu_rasterizer(device: &wgpu::Device) -> bool {

@@ -37,6 +37,8 @@ pub fn fur_uniforms(assets: &FurAssets, config: &Config) -> FurUniforms {
         edge_fade: if config.fins.enabled { config.fins.shell_fade } else { 0.0 },
         fin_band: config.fins.band,
         fin_segments: config.fins.segments.max(1),
+        _pad0: 0,
+        _pad1: 0,
     }
 }
 

@@ -8,8 +8,8 @@ use pelage_core::{Camera, Config, FurAssets, Instant};
 use crate::context::{supports_msaa4, GpuContext};
 use crate::error::RenderError;
 use crate::gpu_timer::GpuTimer;
-use crate::passes::DeformPass;
 use crate::passes::TargetDesc;
+use crate::passes::{DeformPass, PictureCopy};
 use crate::readback::Readback;
 use crate::renderer::{FrameTarget, FurRenderer};
 use crate::uniforms::ShellShading;
@@ -30,15 +30,17 @@ pub struct OffscreenTarget {
     views: (wgpu::TextureView, Option<wgpu::TextureView>, wgpu::TextureView),
     /// The finished picture viewed as plain `Rgba8Unorm`: its bytes as they are (sRGB-encoded).
     picture: wgpu::TextureView,
+    /// Where the device cannot view a texture in another format (WebGL2): each frame's picture
+    /// re-encoded into a plain `Rgba8Unorm` texture, which `picture` views.
+    picture_copy: Option<PictureCopy>,
 }
 
 fn texture(
     device: &wgpu::Device,
-    width: u32,
-    height: u32,
-    samples: u32,
+    [width, height, samples]: [u32; 3],
     format: wgpu::TextureFormat,
     usage: wgpu::TextureUsages,
+    reinterpret: bool,
 ) -> wgpu::Texture {
     device.create_texture(&wgpu::TextureDescriptor {
         label: Some("pelage offscreen"),
@@ -49,27 +51,63 @@ fn texture(
         format,
         usage,
         // The single-sampled colour can also be viewed without sRGB decoding (see `picture`).
-        view_formats: if samples == 1 && format == OUTPUT_FORMAT { &[PICTURE_FORMAT] } else { &[] },
+        view_formats: if reinterpret && samples == 1 && format == OUTPUT_FORMAT {
+            &[PICTURE_FORMAT]
+        } else {
+            &[]
+        },
     })
+}
+
+/// Whether `adapter` can view a texture in a format other than its own (WebGL2 cannot).
+pub fn supports_view_formats(adapter: &wgpu::Adapter) -> bool {
+    adapter.get_downlevel_capabilities().flags.contains(wgpu::DownlevelFlags::VIEW_FORMATS)
 }
 
 impl OffscreenTarget {
     pub fn new(device: &wgpu::Device, width: u32, height: u32, sample_count: u32) -> OffscreenTarget {
+        OffscreenTarget::with_views(device, width, height, sample_count, true)
+    }
+
+    /// As `new`; without `reinterpret` (a device without `VIEW_FORMATS`), `picture` is a copy.
+    pub fn with_views(
+        device: &wgpu::Device,
+        width: u32,
+        height: u32,
+        sample_count: u32,
+        reinterpret: bool,
+    ) -> OffscreenTarget {
         use wgpu::TextureUsages as U;
         // The single-sampled picture can also be sampled: a viewer shows it in its window.
         let shown = U::RENDER_ATTACHMENT | U::COPY_SRC | U::TEXTURE_BINDING;
         let color_usage = if sample_count > 1 { U::RENDER_ATTACHMENT | U::COPY_SRC } else { shown };
-        let color = texture(device, width, height, sample_count, OUTPUT_FORMAT, color_usage);
-        let resolve = (sample_count > 1).then(|| texture(device, width, height, 1, OUTPUT_FORMAT, shown));
-        let depth = texture(device, width, height, sample_count, DEPTH_FORMAT, U::RENDER_ATTACHMENT);
+        let make =
+            |samples, format, usage| texture(device, [width, height, samples], format, usage, reinterpret);
+        let color = make(sample_count, OUTPUT_FORMAT, color_usage);
+        let resolve = (sample_count > 1).then(|| make(1, OUTPUT_FORMAT, shown));
+        let depth = make(sample_count, DEPTH_FORMAT, U::RENDER_ATTACHMENT);
         let readback = Readback::new(device, width, height);
         let view = |t: &wgpu::Texture| t.create_view(&Default::default());
         let views = (view(&color), resolve.as_ref().map(view), view(&depth));
-        let picture = resolve
-            .as_ref()
-            .unwrap_or(&color)
-            .create_view(&wgpu::TextureViewDescriptor { format: Some(PICTURE_FORMAT), ..Default::default() });
-        OffscreenTarget { width, height, sample_count, color, resolve, readback, views, picture }
+        let finished = resolve.as_ref().unwrap_or(&color);
+        let (picture, picture_copy) = if reinterpret {
+            let desc = wgpu::TextureViewDescriptor { format: Some(PICTURE_FORMAT), ..Default::default() };
+            (finished.create_view(&desc), None)
+        } else {
+            let copy = make(1, PICTURE_FORMAT, U::RENDER_ATTACHMENT | U::TEXTURE_BINDING);
+            (view(&copy), Some(PictureCopy::new(device, finished, &copy)))
+        };
+        OffscreenTarget {
+            width,
+            height,
+            sample_count,
+            color,
+            resolve,
+            readback,
+            views,
+            picture,
+            picture_copy,
+        }
     }
 
     /// The finished (resolved) picture for sampling, as `PICTURE_FORMAT`: texels read back
@@ -93,6 +131,9 @@ impl OffscreenTarget {
         let frame =
             FrameTarget { color: &self.views.0, resolve: self.views.1.as_ref(), depth: &self.views.2 };
         renderer.encode(encoder, &frame, config, timestamps);
+        if let Some(copy) = &self.picture_copy {
+            copy.encode(encoder);
+        }
     }
 
     /// Copies the (resolved) colour into the read-back buffer.
@@ -200,7 +241,14 @@ impl OffscreenRenderer {
         // A frame too big for the device's memory becomes an error here, not a panic later.
         let out_of_memory = ctx.device.push_error_scope(wgpu::ErrorFilter::OutOfMemory);
         let invalid = ctx.device.push_error_scope(wgpu::ErrorFilter::Validation);
-        let target = OffscreenTarget::new(&ctx.device, width, height, if msaa { 4 } else { 1 });
+        let samples = if msaa { 4 } else { 1 };
+        let target = OffscreenTarget::with_views(
+            &ctx.device,
+            width,
+            height,
+            samples,
+            supports_view_formats(&ctx.adapter),
+        );
         let mut renderer =
             FurRenderer::with_shading(&ctx.device, &ctx.queue, assets, target.target_desc(), shading);
         // PELAGE_CPU_DEFORM=1 keeps the CPU reference (uploaded each frame) where compute exists.
@@ -236,8 +284,13 @@ impl OffscreenRenderer {
 
     /// A new target of `width` × `height` (the pipelines stay); the camera is the caller's to set.
     pub fn resize(&mut self, ctx: &GpuContext, width: u32, height: u32) {
-        self.target =
-            OffscreenTarget::new(&ctx.device, width.max(1), height.max(1), self.target.sample_count);
+        self.target = OffscreenTarget::with_views(
+            &ctx.device,
+            width.max(1),
+            height.max(1),
+            self.target.sample_count,
+            supports_view_formats(&ctx.adapter),
+        );
     }
 
     /// Draws the simulation's current state (object pose, strand tips, wetness) and waits for the
@@ -274,9 +327,12 @@ impl OffscreenRenderer {
             timer.resolve(&mut encoder);
         }
         ctx.queue.submit([encoder.finish()]);
-        ctx.device
-            .poll(wgpu::PollType::wait_indefinitely())
-            .map_err(|e| RenderError::DeviceLost { doing: "rendering", detail: e.to_string() })?;
+        // A page cannot block its only thread; its queue puts the frame before the UI showing it.
+        if !cfg!(target_arch = "wasm32") {
+            ctx.device
+                .poll(wgpu::PollType::wait_indefinitely())
+                .map_err(|e| RenderError::DeviceLost { doing: "rendering", detail: e.to_string() })?;
+        }
         let wall = start.elapsed();
         Ok(DrawnFrame {
             wall,

@@ -21,7 +21,8 @@ pub struct FurRenderer {
     /// The shells front to back (`output.shell_order`); None with more than one sample per pixel.
     front_to_back: Option<FrontToBack>,
     strand_lines: StrandLinesPass,
-    shadow: ShadowPass,
+    /// The light's maps; none where shaders cannot read them (`reads_depth_textures`).
+    shadow: Option<ShadowPass>,
     /// None where the device cannot read storage buffers in the vertex stage.
     fins: Option<FinPass>,
     /// Skins and morphs the mesh on the GPU when its rig plays and compute is there
@@ -79,7 +80,8 @@ impl FurRenderer {
         let shells = MeshPass::new(device, &resources, target, &SHELL_PASS, Some(shading));
         let front_to_back = (target.sample_count == 1).then(|| FrontToBack::new(device, target));
         let strand_lines = StrandLinesPass::new(device, &resources, target);
-        let shadow = ShadowPass::new(device, &resources);
+        let shadow =
+            crate::context::reads_depth_textures(device).then(|| ShadowPass::new(device, &resources));
         let fins =
             FinPass::supported(device).then(|| FinPass::new(device, queue, &resources, assets, target));
         let lod_layers = (resources.layer_count as f32).to_bits().into();
@@ -280,9 +282,9 @@ impl FurRenderer {
         {
             deform.encode(encoder);
         }
-        let shadow_layers = shadow_layers(config, self.resources.layer_count);
-        if let Some(layers) = shadow_layers {
-            self.shadow.encode(encoder, &self.resources, layers);
+        let shadow_layers = self.shadow.as_ref().and(shadow_layers(config, self.resources.layer_count));
+        if let (Some(shadow), Some(layers)) = (&self.shadow, shadow_layers) {
+            shadow.encode(encoder, &self.resources, layers);
         }
         let lod_layers = f32::from_bits(self.lod_layers.load(std::sync::atomic::Ordering::Relaxed));
         let features = Features {

@@ -240,6 +240,9 @@ gpu_struct! {
         fin_band: f32,
         /// Segments along a fin's height.
         fin_segments: u32,
+        /// To a multiple of 16 bytes, which WebGL2 requires of a uniform binding.
+        _pad0: u32,
+        _pad1: u32,
     }
 }
 

@@ -139,3 +139,32 @@ fn the_front_to_back_passes_match_rust() {
         assert_eq!((b.group, b.binding), (2, binding), "{name}");
     }
 }
+
+#[test]
+fn every_uniform_is_a_multiple_of_16_bytes_for_webgl2() {
+    // WebGL2 (no `BUFFER_BINDINGS_NOT_16_BYTE_ALIGNED`) refuses a uniform binding of any other
+    // size: the web page's fallback would not start.
+    // (The compute deformation pass is left out: WebGL2 has no compute, the CPU deforms there.)
+    for (name, wgsl) in PASS_SHADERS {
+        let module = module(name, wgsl);
+        let mut layouter = naga::proc::Layouter::default();
+        layouter.update(module.to_ctx()).expect("layout");
+        for (_, global) in module.global_variables.iter() {
+            if global.space == naga::AddressSpace::Uniform {
+                let size = layouter[global.ty].size;
+                let ty = module.types[global.ty].name.clone().unwrap_or_default();
+                assert_eq!(size % 16, 0, "{name}.wgsl: uniform {ty} is {size} bytes, not a multiple of 16");
+            }
+        }
+    }
+}
+
+#[test]
+fn the_picture_copy_validates() {
+    let source = pelage::passes::PICTURE_COPY_WGSL;
+    let module =
+        naga::front::wgsl::parse_str(source).unwrap_or_else(|e| panic!("{}", e.emit_to_string(source)));
+    naga::valid::Validator::new(naga::valid::ValidationFlags::all(), naga::valid::Capabilities::empty())
+        .validate(&module)
+        .expect("picture_copy.wgsl validates");
+}

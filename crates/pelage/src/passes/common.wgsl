@@ -39,6 +39,9 @@ struct FurUniforms {
     edge_fade: f32,
     fin_band: f32,
     fin_segments: u32,
+    // To a multiple of 16 bytes, which WebGL2 requires of a uniform binding.
+    _pad0: u32,
+    _pad1: u32,
 }
 
 struct MeshVertex {

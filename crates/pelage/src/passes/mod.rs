@@ -4,6 +4,7 @@ mod base;
 mod deform;
 mod early_exit;
 mod fins;
+mod picture_copy;
 mod shadow;
 mod shells;
 mod strands;
@@ -12,6 +13,7 @@ pub use base::BASE_PASS;
 pub use deform::{DeformPass, DEFORM_WGSL};
 pub use early_exit::{Accumulation, FrontToBack, ShellDraws, ACCUMULATION_FORMAT, EARLY_EXIT_WGSL};
 pub use fins::{FinPass, FIN_PASS};
+pub use picture_copy::{PictureCopy, PICTURE_COPY_WGSL};
 pub use shadow::{ShadowPass, SHADOW_WGSL};
 pub use shells::{SHELL_FRONT_TO_BACK_PASS, SHELL_PASS};
 pub use strands::{StrandLinesPass, STRANDS_SHOWN, STRAND_LINES_PASS};
@@ -231,7 +233,14 @@ fn create_pipelines(
 ) -> Variants {
     let module = device.create_shader_module(wgpu::ShaderModuleDescriptor {
         label: Some(desc.label),
-        source: wgpu::ShaderSource::Wgsl(shader_source(desc.wgsl).into()),
+        source: wgpu::ShaderSource::Wgsl(
+            if crate::context::reads_depth_textures(device) {
+                shader_source(desc.wgsl)
+            } else {
+                unshadowed_source(desc.wgsl)
+            }
+            .into(),
+        ),
     });
     let layout = device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
         label: Some(desc.label),
