@@ -22,8 +22,10 @@ const HOST: Host = Host {
     note: |note| log::warn!("{note}"),
 };
 
-/// Seconds the page keeps drawing after the last input, for the fur to settle.
+/// Seconds, and at least frames, the page keeps drawing after the last input, for the fur to
+/// settle (a software rasterizer may draw only a few frames a second).
 const SETTLE_SECONDS: f32 = 3.0;
+const SETTLE_FRAMES: u32 = 40;
 /// Frames the strand-step average covers.
 const STEP_FRAMES: usize = 60;
 
@@ -39,6 +41,8 @@ pub struct WebViewer {
     /// The 3D view's rectangle, points.
     view: egui::Rect,
     last_activity: Instant,
+    /// Frames still to draw after the last input (`SETTLE_FRAMES`).
+    settle_frames: u32,
     frames: u64,
     first_frame_ms: Option<f64>,
     /// Recent strand-step (simulation) and draw times, milliseconds.
@@ -78,11 +82,18 @@ impl WebViewer {
             texture: None,
             view: egui::Rect::NOTHING,
             last_activity: Instant::now(),
+            settle_frames: SETTLE_FRAMES,
             frames: 0,
             first_frame_ms: None,
             step_ms: VecDeque::new(),
             draw_ms: VecDeque::new(),
         })
+    }
+
+    /// Something changed: draw on for the fur to settle.
+    fn touch(&mut self) {
+        self.last_activity = Instant::now();
+        self.settle_frames = SETTLE_FRAMES;
     }
 
     /// Files from the page: presets by their `.toml`, anything else as a mesh.
@@ -111,7 +122,7 @@ impl WebViewer {
                     self.scene.error = None;
                 }
             }
-            self.last_activity = Instant::now();
+            self.touch();
         }
     }
 
@@ -120,10 +131,12 @@ impl WebViewer {
         let (events, modifiers, ppp) = ctx.input(|i| (i.events.clone(), i.modifiers, i.pixels_per_point));
         self.pointer.mods =
             Mods { shift: modifiers.shift, ctrl: modifiers.ctrl || modifiers.mac_cmd, alt: modifiers.alt };
+        if !events.is_empty() {
+            self.touch();
+        }
         let to_view = |pos: egui::Pos2| Vec2::new(pos.x - self.view.min.x, pos.y - self.view.min.y) * ppp;
         let over = |pos: egui::Pos2| pelage_viewer::over_view(self.view, pos) && !ctx.egui_is_using_pointer();
         for event in events {
-            self.last_activity = Instant::now();
             match event {
                 egui::Event::PointerMoved(pos) => self.pointer.moved(to_view(pos), &mut self.scene),
                 egui::Event::PointerButton { pos, button, pressed, .. } if !pressed || over(pos) => {
@@ -239,10 +252,17 @@ impl eframe::App for WebViewer {
         let ctx = ui.ctx().clone();
         self.take_files();
         self.input(&ctx);
+        // A still scene is not drawn again; the page looks for files from its script a few times
+        // a second.
+        let active = self.scene.is_moving()
+            || self.settle_frames > 0
+            || self.last_activity.elapsed().as_secs_f32() < SETTLE_SECONDS;
         // The browser's frame interval, capped so a background tab does not jolt the strands.
         let dt = ctx.input(|i| i.unstable_dt).clamp(0.0, 0.1);
         let start = Instant::now();
-        self.scene.step(&self.ctx, dt);
+        if active {
+            self.scene.step(&self.ctx, dt);
+        }
         let step_ms = start.elapsed().as_secs_f64() * 1000.0;
         let texture = self.texture.as_ref().map(|(id, _)| *id);
         let (requests, view) =
@@ -252,7 +272,15 @@ impl eframe::App for WebViewer {
         let ppp = ctx.pixels_per_point();
         let size =
             [(view.width() * ppp).round().max(1.0) as u32, (view.height() * ppp).round().max(1.0) as u32];
+        if size != self.scene.size() {
+            self.touch();
+        }
         self.scene.resize(&self.ctx, size);
+        if !active && self.texture.is_some() {
+            ctx.request_repaint_after(std::time::Duration::from_millis(250));
+            return;
+        }
+        ctx.request_repaint();
         let start = Instant::now();
         if let Err(e) = self.scene.draw(&self.ctx) {
             self.scene.error = Some(e);
@@ -262,8 +290,6 @@ impl eframe::App for WebViewer {
         self.panel.record_frame(dt * 1000.0);
         self.show_picture();
         self.record(step_ms, draw_ms);
-        if self.scene.is_moving() || self.last_activity.elapsed().as_secs_f32() < SETTLE_SECONDS {
-            ctx.request_repaint();
-        }
+        self.settle_frames = self.settle_frames.saturating_sub(1);
     }
 }

@@ -10,8 +10,6 @@ thread_local! {
     static INBOX: RefCell<Vec<(String, Vec<u8>)>> = const { RefCell::new(Vec::new()) };
     /// The viewer's last status, JSON.
     static STATUS: RefCell<String> = RefCell::new(r#"{"state":"starting"}"#.into());
-    /// The running viewer's egui context, to wake it when a file arrives.
-    static EGUI: RefCell<Option<egui::Context>> = const { RefCell::new(None) };
     static RUNNER: RefCell<Option<eframe::WebRunner>> = const { RefCell::new(None) };
 }
 
@@ -52,16 +50,7 @@ pub async fn start(canvas_id: String, backend: String) -> Result<(), JsValue> {
         ..Default::default()
     };
     let runner = eframe::WebRunner::new();
-    runner
-        .start(
-            canvas,
-            options,
-            Box::new(|cc| {
-                EGUI.with(|e| *e.borrow_mut() = Some(cc.egui_ctx.clone()));
-                Ok(Box::new(crate::app::WebViewer::new(cc)?))
-            }),
-        )
-        .await?;
+    runner.start(canvas, options, Box::new(|cc| Ok(Box::new(crate::app::WebViewer::new(cc)?)))).await?;
     RUNNER.with(|r| *r.borrow_mut() = Some(runner));
     Ok(())
 }
@@ -71,7 +60,6 @@ pub async fn start(canvas_id: String, backend: String) -> Result<(), JsValue> {
 #[wasm_bindgen]
 pub fn open_file(name: String, bytes: Vec<u8>) {
     INBOX.with(|i| i.borrow_mut().push((name, bytes)));
-    EGUI.with(|e| e.borrow().as_ref().map(egui::Context::request_repaint));
 }
 
 /// The viewer's state as JSON: backend, frames drawn, time to the first frame, strand-step

@@ -2,8 +2,10 @@
 //! barycentric UV of the hit — the viewer's click and any programmatic "splash here".
 
 use glam::{Vec2, Vec3, Vec3A};
-use obvhs::bvh2::builder::build_bvh2_from_tris;
+use obvhs::bvh2::leaf_collapser::collapse;
+use obvhs::bvh2::reinsertion::ReinsertionOptimizer;
 use obvhs::bvh2::Bvh2;
+use obvhs::ploc::PlocBuilder;
 use obvhs::ray::{Ray, RayHit};
 use obvhs::triangle::Triangle;
 use obvhs::BvhBuildParams;
@@ -25,6 +27,26 @@ pub struct Raycaster {
     uvs: Vec<[Vec2; 3]>,
 }
 
+/// obvhs' `build_bvh2` with its medium settings, without the build timer it keeps
+/// (`std::time::Instant`, which panics in a browser).
+fn build_bvh(tris: &[Triangle]) -> Bvh2 {
+    let p = BvhBuildParams::medium_build();
+    let indices = (0..tris.len() as u32).collect();
+    let mut bvh = PlocBuilder::with_capacity(tris.len()).build(
+        p.ploc_search_distance,
+        tris,
+        indices,
+        p.sort_precision,
+        p.search_depth_threshold,
+    );
+    let mut reinsertion = ReinsertionOptimizer::default();
+    reinsertion.run(&mut bvh, p.reinsertion_batch_ratio, None);
+    collapse(&mut bvh, p.max_prims_per_leaf.clamp(1, 255), p.collapse_traversal_cost);
+    let after_collapse = p.reinsertion_batch_ratio * p.post_collapse_reinsertion_batch_ratio_multiplier;
+    reinsertion.run(&mut bvh, after_collapse, None);
+    bvh
+}
+
 impl Raycaster {
     pub fn new(mesh: &Mesh) -> Raycaster {
         let mut tris = Vec::with_capacity(mesh.triangle_count());
@@ -34,9 +56,7 @@ impl Raycaster {
             tris.push(Triangle { v0: p[0], v1: p[1], v2: p[2] });
             uvs.push(tri.map(|i| mesh.uvs[i as usize]));
         }
-        let mut build_time = std::time::Duration::ZERO;
-        let bvh = build_bvh2_from_tris(&tris, BvhBuildParams::medium_build(), &mut build_time);
-        Raycaster { bvh, triangles: tris, uvs }
+        Raycaster { bvh: build_bvh(&tris), triangles: tris, uvs }
     }
 
     /// The nearest hit of the ray from `origin` along `direction` (model space), if any.
