@@ -1,4 +1,4 @@
-//! `cargo xtask web [--out-dir DIR] [--no-opt]`: builds the viewer's web page — the wasm build of
+//! `cargo xtask web [--out-dir DIR] [--no-opt] [--quick]`: builds the viewer's web page — the wasm build of
 //! `pelage-web`, wasm-bindgen's JS glue, `wasm-opt` when it is installed, and `index.html` — into a
 //! static folder any file server serves (default `target/web/site`).
 
@@ -7,7 +7,7 @@ use std::process::{Command, ExitCode};
 
 mod site;
 
-const USAGE: &str = "usage: cargo xtask web [--out-dir DIR] [--no-opt]
+const USAGE: &str = "usage: cargo xtask web [--out-dir DIR] [--no-opt] [--quick]
 
 Builds the Pelage viewer as a web page: a static folder (index.html, pelage_web.js,
 pelage_web_bg.wasm) that any static file server serves, e.g.
@@ -15,6 +15,7 @@ pelage_web_bg.wasm) that any static file server serves, e.g.
 
   --out-dir DIR   where the page goes (default target/web/site); replaced whole
   --no-opt        skip wasm-opt even when it is installed (Debian: apt-get install binaryen)
+  --quick         build faster and larger (no link-time optimization, no wasm-opt): for tests
 
 Needs the wasm target once: rustup target add wasm32-unknown-unknown";
 
@@ -33,6 +34,7 @@ fn run(args: &[String]) -> Result<(), String> {
     let root = Path::new(env!("CARGO_MANIFEST_DIR")).parent().ok_or("no workspace")?.to_path_buf();
     let mut out_dir = root.join("target/web/site");
     let mut optimize = true;
+    let mut profile = "web";
     let mut rest = args.iter();
     match rest.next().map(String::as_str) {
         Some("web") => {}
@@ -46,6 +48,7 @@ fn run(args: &[String]) -> Result<(), String> {
         match arg.as_str() {
             "--out-dir" => out_dir = rest.next().ok_or("--out-dir needs a folder")?.into(),
             "--no-opt" => optimize = false,
+            "--quick" => (optimize, profile) = (false, "web-quick"),
             "-h" | "--help" => {
                 println!("{USAGE}");
                 return Ok(());
@@ -53,7 +56,7 @@ fn run(args: &[String]) -> Result<(), String> {
             other => return Err(format!("unknown option `{other}`\n\n{USAGE}")),
         }
     }
-    let wasm = build_wasm(&root)?;
+    let wasm = build_wasm(&root, profile)?;
     let report = site::assemble(&root, &wasm, &out_dir, optimize)?;
     println!("{report}");
     Ok(())
@@ -61,7 +64,7 @@ fn run(args: &[String]) -> Result<(), String> {
 
 /// `cargo build` of `pelage-web` for the browser, in its own target folder (so it can run while
 /// another cargo holds the workspace's); returns the `.wasm` it wrote.
-fn build_wasm(root: &Path) -> Result<PathBuf, String> {
+fn build_wasm(root: &Path, profile: &str) -> Result<PathBuf, String> {
     let target_dir = root.join("target/web");
     let cargo = std::env::var("CARGO").unwrap_or_else(|_| "cargo".into());
     let status = Command::new(cargo)
@@ -87,5 +90,5 @@ fn build_wasm(root: &Path) -> Result<PathBuf, String> {
             "the wasm build failed ({status}); if the target is missing: rustup target add wasm32-unknown-unknown"
         ));
     }
-    Ok(target_dir.join("wasm32-unknown-unknown/web/pelage_web.wasm"))
+    Ok(target_dir.join("wasm32-unknown-unknown").join(profile).join("pelage_web.wasm"))
 }

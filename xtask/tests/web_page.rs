@@ -19,7 +19,7 @@ fn the_web_page_draws_wets_and_clumps_in_a_real_browser() {
     let _ = std::fs::remove_dir_all(&out);
     std::fs::create_dir_all(&out).unwrap();
     let built = Command::new(env!("CARGO_BIN_EXE_xtask"))
-        .args(["web", "--no-opt", "--out-dir"])
+        .args(["web", "--quick", "--out-dir"])
         .arg(&site)
         .status()
         .expect("run cargo xtask web");

@@ -113,7 +113,7 @@ def window_change(a, b, cx, cy, r=24):
 
 
 def run(browser, base, out, backend, mesh):
-    context = browser.new_context(viewport={"width": 1000, "height": 640})
+    context = browser.new_context(viewport={"width": 860, "height": 520})
     tab = Page(context.new_page(), out, backend)
     report = {"backend": backend}
     try:
@@ -146,9 +146,15 @@ def run(browser, base, out, backend, mesh):
         rows, cols = np.nonzero(covered)
         cy = int(np.median(rows))
         row = np.nonzero(covered[cy])[0]
-        cx = int(row[len(row) // 12])  # well inside the ring's left side
-        far = int(row[-1 - len(row) // 12])  # the right side, which the click must not wet
-        tab.page.mouse.click(x + cx, y + cy)
+        cx = int(row[len(row) // 7])  # inside the ring's left side, past the fringe of tips and fins
+        far = int(row[-1 - len(row) // 7])  # the right side, which the click must not wet
+        # Held over two frames: at a software rasterizer's frame rate a quick click lands whole
+        # in one frame, which is not what a person does.
+        tab.page.mouse.move(x + cx, y + cy)
+        tab.frames_after(1)
+        tab.page.mouse.down()
+        tab.frames_after(2)
+        tab.page.mouse.up()
         status = tab.frames_after(6)
         clicked = tab.shot("clicked")
         report["wet_after_click"] = round(status["wet_fraction"], 5)

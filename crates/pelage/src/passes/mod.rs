@@ -13,7 +13,7 @@ pub use base::BASE_PASS;
 pub use deform::{DeformPass, DEFORM_WGSL};
 pub use early_exit::{Accumulation, FrontToBack, ShellDraws, ACCUMULATION_FORMAT, EARLY_EXIT_WGSL};
 pub use fins::{FinPass, FIN_PASS};
-pub use picture_copy::{PictureCopy, PICTURE_COPY_WGSL};
+pub use picture_copy::{cleared_colour_pass, PictureCopy, PICTURE_COPY_WGSL};
 pub use shadow::{ShadowPass, SHADOW_WGSL};
 pub use shells::{SHELL_FRONT_TO_BACK_PASS, SHELL_PASS};
 pub use strands::{StrandLinesPass, STRANDS_SHOWN, STRAND_LINES_PASS};
