@@ -77,7 +77,7 @@ fn build_wasm(root: &Path, profile: &str) -> Result<PathBuf, String> {
             "--target",
             "wasm32-unknown-unknown",
             "--profile",
-            "web",
+            profile,
         ])
         .arg("--target-dir")
         .arg(&target_dir)

@@ -28,6 +28,7 @@ pub mod frame_uniforms;
 pub mod gpu_timer;
 pub mod groom_upload;
 pub mod offscreen;
+mod offscreen_target;
 pub mod passes;
 pub mod readback;
 pub mod renderer;

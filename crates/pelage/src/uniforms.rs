@@ -240,8 +240,9 @@ gpu_struct! {
         fin_band: f32,
         /// Segments along a fin's height.
         fin_segments: u32,
-        /// To a multiple of 16 bytes, which WebGL2 requires of a uniform binding.
+        /// Unused: pads the struct to a multiple of 16 bytes, which WebGL2 requires of a uniform.
         _pad0: u32,
+        /// Unused, as `_pad0`.
         _pad1: u32,
     }
 }
