@@ -48,6 +48,8 @@ pub struct WebViewer {
     /// Recent strand-step (simulation) and draw times, milliseconds.
     step_ms: VecDeque<f64>,
     draw_ms: VecDeque<f64>,
+    /// The mask's wet share at a mask revision: recounted only when the mask changed.
+    wet: (Option<u64>, f32),
 }
 
 fn backend_name(backend: wgpu::Backend) -> &'static str {
@@ -87,6 +89,7 @@ impl WebViewer {
             first_frame_ms: None,
             step_ms: VecDeque::new(),
             draw_ms: VecDeque::new(),
+            wet: (None, 0.0),
         })
     }
 
@@ -227,6 +230,10 @@ impl WebViewer {
         self.frames += 1;
         self.first_frame_ms.get_or_insert_with(page::now_ms);
         let mean = |list: &VecDeque<f64>| list.iter().sum::<f64>() / list.len().max(1) as f64;
+        let mask = self.scene.simulation.weather().mask();
+        if self.wet.0 != Some(mask.revision()) {
+            self.wet = (Some(mask.revision()), mask.wet_fraction());
+        }
         let info = self.ctx.adapter.get_info();
         let status = serde_json::json!({
             "state": "running",
@@ -236,7 +243,7 @@ impl WebViewer {
             "first_frame_ms": self.first_frame_ms,
             "step_ms": mean(&self.step_ms),
             "draw_ms": mean(&self.draw_ms),
-            "wet_fraction": self.scene.simulation.weather().mask().wet_fraction(),
+            "wet_fraction": self.wet.1,
             "mesh": self.scene.source.name(),
             "triangles": self.scene.triangles(),
             "layers": self.scene.layers_drawn,
@@ -257,8 +264,10 @@ impl eframe::App for WebViewer {
         let active = self.scene.is_moving()
             || self.settle_frames > 0
             || self.last_activity.elapsed().as_secs_f32() < SETTLE_SECONDS;
-        // The browser's frame interval, capped so a background tab does not jolt the strands.
-        let dt = ctx.input(|i| i.unstable_dt).clamp(0.0, 0.1);
+        // The browser's frame interval; the strands step at most 0.1 s so a background tab does
+        // not jolt them, the graph shows it as it was.
+        let interval = ctx.input(|i| i.unstable_dt).max(0.0);
+        let dt = interval.min(0.1);
         let start = Instant::now();
         if active {
             self.scene.step(&self.ctx, dt);
@@ -287,7 +296,7 @@ impl eframe::App for WebViewer {
         }
         let draw_ms = start.elapsed().as_secs_f64() * 1000.0;
         // The graph shows the browser's frame interval: submitting is all the page can time.
-        self.panel.record_frame(dt * 1000.0);
+        self.panel.record_frame(interval * 1000.0);
         self.show_picture();
         self.record(step_ms, draw_ms);
         self.settle_frames = self.settle_frames.saturating_sub(1);
