@@ -1,21 +1,26 @@
-//! `cargo xtask web [--out-dir DIR] [--no-opt] [--quick]`: builds the viewer's web page — the wasm build of
+//! `cargo xtask web [--out-dir DIR] [--no-opt]`: builds the viewer's web page — the wasm build of
 //! `pelage-web`, wasm-bindgen's JS glue, `wasm-opt` when it is installed, and `index.html` — into a
 //! static folder any file server serves (default `target/web/site`).
 
 use std::path::{Path, PathBuf};
 use std::process::{Command, ExitCode};
 
+mod optimize;
 mod site;
 
-const USAGE: &str = "usage: cargo xtask web [--out-dir DIR] [--no-opt] [--quick]
+/// The Cargo profile the page builds with (the workspace Cargo.toml says why).
+const PROFILE: &str = "web";
+
+const USAGE: &str = "usage: cargo xtask web [--out-dir DIR] [--no-opt]
 
 Builds the Pelage viewer as a web page: a static folder (index.html, pelage_web.js,
 pelage_web_bg.wasm) that any static file server serves, e.g.
     python3 -m http.server -d target/web/site 8000   then open http://127.0.0.1:8000
 
   --out-dir DIR   where the page goes (default target/web/site); replaced whole
-  --no-opt        skip wasm-opt even when it is installed (Debian: apt-get install binaryen)
-  --quick         build faster and larger (no link-time optimization, no wasm-opt): for tests
+  --no-opt        skip wasm-opt even when it is installed
+                  (WASM_OPT=PATH names one; binaryen 132 works, e.g. npm install binaryen;
+                  Debian 12's 108 breaks the module, so the page is then kept unoptimized)
 
 Needs the wasm target once: rustup target add wasm32-unknown-unknown";
 
@@ -34,7 +39,6 @@ fn run(args: &[String]) -> Result<(), String> {
     let root = Path::new(env!("CARGO_MANIFEST_DIR")).parent().ok_or("no workspace")?.to_path_buf();
     let mut out_dir = root.join("target/web/site");
     let mut optimize = true;
-    let mut profile = "web";
     let mut rest = args.iter();
     match rest.next().map(String::as_str) {
         Some("web") => {}
@@ -48,7 +52,6 @@ fn run(args: &[String]) -> Result<(), String> {
         match arg.as_str() {
             "--out-dir" => out_dir = rest.next().ok_or("--out-dir needs a folder")?.into(),
             "--no-opt" => optimize = false,
-            "--quick" => (optimize, profile) = (false, "web-quick"),
             "-h" | "--help" => {
                 println!("{USAGE}");
                 return Ok(());
@@ -56,7 +59,7 @@ fn run(args: &[String]) -> Result<(), String> {
             other => return Err(format!("unknown option `{other}`\n\n{USAGE}")),
         }
     }
-    let wasm = build_wasm(&root, profile)?;
+    let wasm = build_wasm(&root)?;
     let report = site::assemble(&root, &wasm, &out_dir, optimize)?;
     println!("{report}");
     Ok(())
@@ -64,7 +67,7 @@ fn run(args: &[String]) -> Result<(), String> {
 
 /// `cargo build` of `pelage-web` for the browser, in its own target folder (so it can run while
 /// another cargo holds the workspace's); returns the `.wasm` it wrote.
-fn build_wasm(root: &Path, profile: &str) -> Result<PathBuf, String> {
+fn build_wasm(root: &Path) -> Result<PathBuf, String> {
     let target_dir = root.join("target/web");
     let cargo = std::env::var("CARGO").unwrap_or_else(|_| "cargo".into());
     let status = Command::new(cargo)
@@ -77,7 +80,7 @@ fn build_wasm(root: &Path, profile: &str) -> Result<PathBuf, String> {
             "--target",
             "wasm32-unknown-unknown",
             "--profile",
-            profile,
+            PROFILE,
         ])
         .arg("--target-dir")
         .arg(&target_dir)
@@ -90,5 +93,5 @@ fn build_wasm(root: &Path, profile: &str) -> Result<PathBuf, String> {
             "the wasm build failed ({status}); if the target is missing: rustup target add wasm32-unknown-unknown"
         ));
     }
-    Ok(target_dir.join("wasm32-unknown-unknown").join(profile).join("pelage_web.wasm"))
+    Ok(target_dir.join("wasm32-unknown-unknown").join(PROFILE).join("pelage_web.wasm"))
 }

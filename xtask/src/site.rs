@@ -3,7 +3,6 @@
 
 use std::io::Write as _;
 use std::path::Path;
-use std::process::Command;
 
 /// The page's files go here before they replace `out_dir`.
 fn staging(out_dir: &Path) -> std::path::PathBuf {
@@ -26,7 +25,7 @@ pub fn assemble(root: &Path, wasm: &Path, out_dir: &Path, optimize: bool) -> Res
             .map_err(|e| format!("wasm-bindgen: {e:#}"))?;
         let module = stage.join("pelage_web_bg.wasm");
         let unoptimized = size(&module)?;
-        let optimizer = if optimize { wasm_opt(&module)? } else { "skipped".into() };
+        let optimizer = if optimize { crate::optimize::wasm_opt(&module)? } else { "skipped".into() };
         let page = root.join("crates/pelage-web/web/index.html");
         std::fs::copy(&page, stage.join("index.html")).map_err(|e| format!("{}: {e}", page.display()))?;
         let bytes = std::fs::read(&module).map_err(|e| format!("{}: {e}", module.display()))?;
@@ -61,33 +60,4 @@ fn size(path: &Path) -> Result<u64, String> {
 
 fn mb(bytes: u64) -> String {
     format!("{:.2} MB", bytes as f64 / 1e6)
-}
-
-/// Runs binaryen's `wasm-opt -Oz` in place when it is on PATH; says what it did.
-fn wasm_opt(module: &Path) -> Result<String, String> {
-    let optimized = module.with_extension("opt.wasm");
-    // The features rustc enables by default for wasm32 (a binaryen older than them refuses them).
-    let features = [
-        "--enable-bulk-memory",
-        "--enable-nontrapping-float-to-int",
-        "--enable-sign-ext",
-        "--enable-mutable-globals",
-        "--enable-reference-types",
-        "--enable-multivalue",
-    ];
-    let run =
-        Command::new("wasm-opt").arg("-Oz").args(features).arg(module).arg("-o").arg(&optimized).output();
-    match run {
-        Err(e) if e.kind() == std::io::ErrorKind::NotFound => {
-            Ok("not installed (apt-get install binaryen for a smaller module)".into())
-        }
-        Err(e) => Err(format!("cannot run wasm-opt: {e}")),
-        Ok(out) if !out.status.success() => {
-            Err(format!("wasm-opt failed: {}", String::from_utf8_lossy(&out.stderr).trim()))
-        }
-        Ok(_) => {
-            std::fs::rename(&optimized, module).map_err(|e| format!("{}: {e}", module.display()))?;
-            Ok("-Oz".into())
-        }
-    }
 }

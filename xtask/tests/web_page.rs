@@ -18,8 +18,9 @@ fn the_web_page_draws_wets_and_clumps_in_a_real_browser() {
     let out = root.join("target/web-test/artifacts");
     let _ = std::fs::remove_dir_all(&out);
     std::fs::create_dir_all(&out).unwrap();
+    // The page as it ships, less wasm-opt (minutes, and optional).
     let built = Command::new(env!("CARGO_BIN_EXE_xtask"))
-        .args(["web", "--quick", "--out-dir"])
+        .args(["web", "--no-opt", "--out-dir"])
         .arg(&site)
         .status()
         .expect("run cargo xtask web");

@@ -26,7 +26,7 @@ const HOST: Host = Host {
 /// settle (a software rasterizer may draw only a few frames a second).
 const SETTLE_SECONDS: f32 = 3.0;
 const SETTLE_FRAMES: u32 = 40;
-/// Frames the strand-step average covers.
+/// Frames the strand-step average covers (since the mesh was opened).
 const STEP_FRAMES: usize = 60;
 
 pub struct WebViewer {
@@ -119,14 +119,23 @@ impl WebViewer {
                     Err(e) => self.scene.error = Some(e),
                 }
             } else {
-                let source = MeshSource::Bytes { name: name.clone(), bytes: Arc::from(bytes) };
-                if self.scene.open(&self.ctx, source, self.scene.config.clone()) {
+                if self.open_mesh(MeshSource::Bytes { name: name.clone(), bytes: Arc::from(bytes) }) {
                     self.panel.mesh_field = name;
                     self.scene.error = None;
                 }
             }
             self.touch();
         }
+    }
+
+    /// Opens a mesh with the current settings; the frame times restart, so they are the new mesh's.
+    fn open_mesh(&mut self, source: MeshSource) -> bool {
+        let opened = self.scene.open(&self.ctx, source, self.scene.config.clone());
+        if opened {
+            self.step_ms.clear();
+            self.draw_ms.clear();
+        }
+        opened
     }
 
     /// egui's input over the 3D view, to the viewer's pointer and keys.
@@ -180,7 +189,7 @@ impl WebViewer {
     fn apply(&mut self, requests: PanelRequests) {
         if requests.open_mesh.is_some() {
             // Without a file system the only typed-in mesh is the torus.
-            self.scene.open(&self.ctx, MeshSource::Torus, self.scene.config.clone());
+            self.open_mesh(MeshSource::Torus);
             self.panel.mesh_field.clear();
         }
         if requests.pick_mesh {

@@ -25,6 +25,8 @@ CHROMIUM_ARGS = ["--enable-unsafe-webgpu", "--enable-features=Vulkan", "--ignore
                  "--host-resolver-rules=MAP * ~NOTFOUND , EXCLUDE 127.0.0.1"]
 START_SECONDS = 240
 MASK = 160  # the mask thumbnail's edge, points, 8 from the view's bottom-left corner
+# Frames the strand step is timed over, per mesh (SwiftShader draws about one frame in two seconds).
+TIMED_FRAMES = 12
 
 
 class Failure(Exception):
@@ -184,7 +186,8 @@ def run(browser, base, out, backend, mesh):
               f"{backend}: clump-scale contrast {wet_cc:.2f} soaked, {dry_cc:.2f} dry: no clumps to see")
 
         # The strand step on the torus, then on a mesh opened through the page's file picker.
-        report["step_ms_torus"] = round(tab.frames_after(30)["step_ms"], 2)
+        # The page averages the step over the frames since the mesh opened (up to 60).
+        report["step_ms_torus"] = round(tab.frames_after(TIMED_FRAMES)["step_ms"], 2)
         if mesh:
             with tab.page.expect_file_chooser() as chooser:
                 tab.page.evaluate("() => document.getElementById('pick-mesh').click()")
@@ -193,7 +196,7 @@ def run(browser, base, out, backend, mesh):
             while tab.status().get("mesh") != mesh.split("/")[-1] and time.time() < deadline:
                 check(not tab.status().get("error"), f"{backend}: opening {mesh}: {tab.status().get('error')}")
                 tab.page.wait_for_timeout(200)
-            status = tab.frames_after(30)
+            status = tab.frames_after(TIMED_FRAMES)
             check(status["mesh"] == mesh.split("/")[-1], f"{backend}: the picker did not open {mesh}")
             report["mesh"], report["mesh_triangles"] = status["mesh"], status["triangles"]
             report["step_ms_mesh"] = round(status["step_ms"], 2)
