@@ -12,6 +12,11 @@ warmup_frames = 1
 max_frames = 3
 seconds = 0.1
 
+[sweep]
+layers = 4
+width = 64
+height = 48
+
 [[models]]
 paper = "Torus"
 paper_triangles = 600
@@ -96,4 +101,10 @@ fn a_bad_benchmark_configuration_is_one_line() {
     assert_refused(&pelage(&["bench", "--config", "bad.toml"], &dir), "at least one model", "empty lists");
     assert_refused(&pelage(&["bench", "--config", "typo.toml"], &dir), "layres", "unknown key");
     assert_refused(&pelage(&["bench", "--config", "none.toml"], &dir), "none.toml", "missing file");
+    std::fs::write(dir.join("sweep.toml"), "[sweep]\nlayers = 0\n").unwrap();
+    assert_refused(
+        &pelage(&["bench", "--config", "sweep.toml"], &dir),
+        "[sweep] needs 1–256 layers",
+        "no layers",
+    );
 }

@@ -6,7 +6,7 @@ use std::fmt::Write as _;
 use std::time::Duration;
 
 use pelage::{Camera, Config, FurAssets, GpuContext};
-use serde::Serialize;
+use serde::{Deserialize, Serialize};
 
 use super::measure::{interleave_still, per_repetition, Interval};
 use super::BenchConfig;
@@ -70,15 +70,44 @@ pub struct SweepRow {
     pub ratio: Interval,
 }
 
-/// The default torus at 64 layers, 800×600, from its framing distance out to 4× (a quarter of the
+/// The size of the LOD sweep and the plush coat (`[sweep]`): the targets are set at 64 layers,
+/// 800×600; a small configuration (a test) makes them small too.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct SweepSize {
+    pub layers: u32,
+    pub width: u32,
+    pub height: u32,
+}
+
+impl Default for SweepSize {
+    fn default() -> Self {
+        SweepSize { layers: 64, width: 800, height: 600 }
+    }
+}
+
+impl SweepSize {
+    /// `config` at this size, one sample a pixel.
+    pub fn apply(&self, config: &mut Config) {
+        (config.fur.layers, config.output.width, config.output.height, config.output.msaa) =
+            (self.layers, self.width, self.height, 1);
+    }
+
+    /// "64 layers, 800×600".
+    pub fn label(&self) -> String {
+        format!("{} layers, {}×{}", self.layers, self.width, self.height)
+    }
+}
+
+/// The default torus at the sweep's size, from its framing distance out to 4× (a quarter of the
 /// projected size), LOD on and off interleaved.
 pub fn lod_sweep(ctx: &GpuContext, base: &Config, bench: &BenchConfig) -> Result<Vec<SweepRow>, String> {
     let mut paper = base.clone().paper_method();
-    (paper.fur.layers, paper.output.width, paper.output.height, paper.output.msaa) = (64, 800, 600, 1);
+    bench.sweep.apply(&mut paper);
     let mesh = pelage::core::mesh::torus(&paper.torus).map_err(|e| e.to_string())?;
     let assets = FurAssets::prepare(mesh, &paper).map_err(|e| e.to_string())?;
-    let framed =
-        Camera::framing(&assets.mesh.positions, assets.fur_length(&paper), &paper.camera, 800.0 / 600.0);
+    let aspect = bench.sweep.width as f32 / bench.sweep.height as f32;
+    let framed = Camera::framing(&assets.mesh.positions, assets.fur_length(&paper), &paper.camera, aspect);
     let distance = (framed.eye - framed.target).length();
     let mut rows = Vec::new();
     for factor in [1.0f32, 2.0, 4.0] {
@@ -110,7 +139,11 @@ pub fn interval(i: &Interval) -> String {
 
 /// The variants per case and the sweep, as Markdown.
 /// `auto`: which receivers `shadows.receivers = "auto"` picks on this adapter.
-pub fn table(cases: &[(String, Beyond)], sweep: &[SweepRow], (adapter, auto): (&str, &str)) -> String {
+pub fn table(
+    cases: &[(String, Beyond)],
+    (sweep, size): (&[SweepRow], &SweepSize),
+    (adapter, auto): (&str, &str),
+) -> String {
     let mut out = format!(
         "\n## Beyond the paper (issue 14)\n\nAdapter: {adapter}. Each on alone ÷ the paper's method, per repetition (median, IQR). Shadows read by the shells' vertices or by their fragments (`shadows.receivers`; `auto` picks {auto} here).\n\n| case | fins on/off | shadows (vertex) on/off | shadows (fragment) on/off | LOD on/off | layers the LOD draws |\n|---|---:|---:|---:|---:|---:|\n"
     );
@@ -126,7 +159,7 @@ pub fn table(cases: &[(String, Beyond)], sweep: &[SweepRow], (adapter, auto): (&
         );
     }
     if !sweep.is_empty() {
-        out.push_str("\nLOD over distance: the torus, 64 layers, 800×600, one sample.\n\n| distance (× framing) | layers drawn | ms LOD | ms all layers | LOD on/off |\n|---:|---:|---:|---:|---:|\n");
+        let _ = write!(out, "\nLOD over distance: the torus, {}, one sample.\n\n| distance (× framing) | layers drawn | ms LOD | ms all layers | LOD on/off |\n|---:|---:|---:|---:|---:|\n", size.label());
         for r in sweep {
             let _ = writeln!(
                 out,

@@ -54,14 +54,14 @@ impl EarlyExit {
 }
 
 /// A coat that turns opaque well before the skin (thick strands, nearly all full length), where
-/// front to back has the most to skip: the default torus at 64 layers, 800×600, as P6 alone.
+/// front to back has the most to skip: the default torus at the sweep's size, as P6 alone.
 pub fn plush_row(
     ctx: &GpuContext,
     base: &Config,
     bench: &BenchConfig,
 ) -> Result<(String, EarlyExit), String> {
     let mut back = base.clone().paper_method();
-    (back.fur.layers, back.output.width, back.output.height, back.output.msaa) = (64, 800, 600, 1);
+    bench.sweep.apply(&mut back);
     let t = &mut back.fur.texture;
     (t.root_radius, t.taper, t.length_min) = (3.0, 0.2, 0.9);
     let front = variant(&back);
@@ -70,7 +70,12 @@ pub fn plush_row(
     let (mut runners, times) = interleave_still((ctx, bench), &assets, [&back, &front])?;
     let [b, f] = &mut runners;
     let row = EarlyExit::measure((b, f), (&times[0], &times[1]))?;
-    Ok(("Torus, plush coat (root radius 3, taper 0.2, l_min 0.9), 64L 800×600, dry".to_string(), row))
+    let size = bench.sweep;
+    let label = format!(
+        "Torus, plush coat (root radius 3, taper 0.2, l_min 0.9), {}L {}×{}, dry",
+        size.layers, size.width, size.height
+    );
+    Ok((label, row))
 }
 
 /// The cases as Markdown, each with its P2 where measured.

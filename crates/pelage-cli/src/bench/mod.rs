@@ -65,6 +65,8 @@ pub struct BenchConfig {
     pub preset: Option<PathBuf>,
     /// Skinned rows: characters with their own clips, large meshes rigged here.
     pub skinned: Vec<skinned::SkinnedModel>,
+    /// The LOD distance sweep's and the plush coat's size.
+    pub sweep: beyond::SweepSize,
 }
 
 fn skinned_model(file: &str, clip: Option<&str>, bones: Option<u32>) -> skinned::SkinnedModel {
@@ -99,6 +101,7 @@ impl Default for BenchConfig {
                 skinned_model("wuson_skinned.glb", Some("Wuson_Run"), None),
                 skinned_model("spot_cc3.obj.gz", None, Some(4)),
             ],
+            sweep: beyond::SweepSize::default(),
         }
     }
 }
@@ -163,6 +166,16 @@ pub fn run(args: BenchArgs) -> Result<(), String> {
     {
         return Err("the benchmark needs at least one model, layer count, resolution and frame".into());
     }
+    let sweep = bench.sweep;
+    if !(1..=256).contains(&sweep.layers)
+        || !(1..=8192).contains(&sweep.width)
+        || !(1..=8192).contains(&sweep.height)
+    {
+        return Err(format!(
+            "[sweep] needs 1–256 layers and a size of 1–8192 pixels a side, not {}",
+            sweep.label()
+        ));
+    }
     let base = match &bench.preset {
         Some(path) => Config::load(path).map_err(|e| e.to_string())?,
         None => Config::default(),
@@ -186,14 +199,14 @@ pub fn run(args: BenchArgs) -> Result<(), String> {
     let summary = report::Summary::new(&results, &ctx.adapter_summary());
     print!("{}", summary.ratios_table());
     report::write_all(&args.output_dir, &results, &summary)?;
-    println!("LOD distance sweep (torus, 64 layers)…");
+    println!("LOD distance sweep (torus, {})…", bench.sweep.label());
     let sweep = beyond::lod_sweep(&ctx, &base, &bench)?;
     let cases: Vec<_> = results.iter().map(|r| (report::label(r), r.beyond)).collect();
     let auto = pelage::core::shadow::ShadowReceivers::Auto
         .per_vertex(pelage::context::is_cpu_rasterizer(&ctx.device));
     let auto = if auto { "vertex" } else { "fragment" };
-    let mut table = beyond::table(&cases, &sweep, (&ctx.adapter_summary(), auto));
-    println!("front to back on a plush coat (torus, 64 layers)…");
+    let mut table = beyond::table(&cases, (&sweep, &bench.sweep), (&ctx.adapter_summary(), auto));
+    println!("front to back on a plush coat (torus, {})…", bench.sweep.label());
     let (plush, row) = early_exit::plush_row(&ctx, &base, &bench)?;
     let mut cases: Vec<_> = results.iter().map(|r| (report::label(r), r.early_exit, Some(r.p2))).collect();
     cases.push((plush, row, None));
