@@ -8,6 +8,7 @@
 
 mod carry;
 mod forcing;
+mod host_motion;
 mod kernel;
 mod simulation;
 mod skinned;
@@ -15,6 +16,7 @@ mod wind;
 
 pub use carry::VertexCarry;
 pub use forcing::Forcing;
+pub use host_motion::TransformTracker;
 pub use simulation::{FurSimulation, ManualMotion, SimulationError};
 pub use skinned::{rest_tips, SkinnedMotion};
 pub use wind::Gusts;

@@ -45,6 +45,9 @@ pub struct FurSimulation {
     posed: Option<Mesh>,
     /// Motion the application adds on top of the scenario.
     pub manual: ManualMotion,
+    /// Motion a host engine drives in place of the scenario's and the manual one (its own
+    /// transform, through a [`super::TransformTracker`]), held over each `advance`.
+    pub host: Option<Motion>,
 }
 
 /// Motion an application adds on top of the scenario (a viewer's turntable, a grabbed and swung
@@ -90,6 +93,7 @@ impl FurSimulation {
             fur_length,
             time: 0.0,
             manual: ManualMotion::default(),
+            host: None,
         })
     }
 
@@ -123,12 +127,15 @@ impl FurSimulation {
 
     fn forcing(&self, config: &Config, t: f32) -> Forcing {
         let (wind, gusts) = config.scenario.wind(t);
-        let mut motion = Motion::at(&config.scenario, t, self.radius);
-        let m = self.manual;
-        motion.rotation = self.pose(config, t).rotation();
-        motion.angular_velocity += Vec3::Y * m.angular_speed;
-        motion.angular_acceleration += Vec3::Y * m.angular_acceleration;
-        motion.linear_acceleration += motion.rotation.transpose() * m.acceleration;
+        let motion = self.host.unwrap_or_else(|| {
+            let mut motion = Motion::at(&config.scenario, t, self.radius);
+            let m = self.manual;
+            motion.rotation = self.pose(config, t).rotation();
+            motion.angular_velocity += Vec3::Y * m.angular_speed;
+            motion.angular_acceleration += Vec3::Y * m.angular_acceleration;
+            motion.linear_acceleration += motion.rotation.transpose() * m.acceleration;
+            motion
+        });
         Forcing::new(&config.dynamics, wind, gusts, &motion, [self.fur_length, self.radius], t)
     }
 
@@ -166,7 +173,16 @@ impl FurSimulation {
                 self.strands.substep(&config.dynamics, h, &forcing);
             }
         }
-        let to_model = self.model_matrix(config).inverse();
+        // A scenario's splashes are in world space: under a host, its rotation about the centre.
+        let to_model = match self.host {
+            Some(host) => {
+                let about_centre = Mat4::from_translation(self.centre)
+                    * Mat4::from_mat3(host.rotation)
+                    * Mat4::from_translation(-self.centre);
+                about_centre.inverse()
+            }
+            None => self.model_matrix(config).inverse(),
+        };
         let mesh = self.posed.as_ref().unwrap_or(&assets.mesh);
         self.weather.advance(mesh, config, self.time, dt, to_model);
         self.time += dt;
@@ -256,121 +272,5 @@ impl FurSimulation {
 }
 
 #[cfg(test)]
-mod tests {
-    use super::*;
-    use crate::mesh::{torus, TorusParams};
-    use crate::scenario::{Event, Scenario};
-
-    fn assets(config: &Config) -> FurAssets {
-        let mesh =
-            torus(&TorusParams { major_segments: 12, minor_segments: 8, ..Default::default() }).unwrap();
-        FurAssets::prepare(mesh, config).unwrap()
-    }
-
-    #[test]
-    fn gravity_settles_and_a_static_scenario_stays_put() {
-        let mut config = Config::default();
-        config.fur.texture.size = 16;
-        let assets = assets(&config);
-        let mut sim = FurSimulation::new(&assets, &config).unwrap();
-        sim.settle(&config);
-        let settled = sim.tips().to_vec();
-        assert!(settled.iter().any(|t| t[1] < -1e-3), "gravity must pull some tips down");
-        sim.advance(&assets, &config, 0.5);
-        let drift = sim
-            .tips()
-            .iter()
-            .zip(&settled)
-            .map(|(a, b)| (Vec3::from_array(*a) - Vec3::from_array(*b)).length())
-            .fold(0.0, f32::max);
-        assert!(drift < 1e-3 * assets.fur_length(&config), "a settled static scene drifted by {drift}");
-    }
-
-    #[test]
-    fn a_spin_moves_the_model_and_the_fur() {
-        let mut config = Config::default();
-        config.fur.texture.size = 16;
-        config.scenario =
-            Scenario { events: vec![Event::Spin { start: 0.0, end: 2.0, speed: 180.0, ramp: 0.5 }] };
-        let assets = assets(&config);
-        let mut sim = FurSimulation::new(&assets, &config).unwrap();
-        sim.settle(&config);
-        let before = sim.tips().to_vec();
-        assert_eq!(sim.model_matrix(&config), Mat4::IDENTITY);
-        for _ in 0..20 {
-            sim.advance(&assets, &config, 1.0 / 30.0);
-        }
-        assert_ne!(sim.model_matrix(&config), Mat4::IDENTITY);
-        assert_ne!(sim.tips(), &before[..]);
-    }
-
-    #[test]
-    fn a_grabbed_object_pushed_sideways_leaves_its_fur_behind() {
-        let mut config = Config::default();
-        config.fur.texture.size = 16;
-        config.dynamics.gravity = [0.0; 3];
-        let assets = assets(&config);
-        let mut sim = FurSimulation::new(&assets, &config).unwrap();
-        sim.settle(&config);
-        sim.manual = ManualMotion { translation: Vec3::X, acceleration: Vec3::X * 2.0, ..Default::default() };
-        for _ in 0..6 {
-            sim.advance(&assets, &config, 1.0 / 30.0);
-        }
-        // The model moved; the tips lag towards −x (the object accelerates away under them).
-        assert_eq!(sim.model_matrix(&config).transform_point3(Vec3::ZERO), Vec3::X);
-        let mean_x = sim.tips().iter().map(|t| t[0]).sum::<f32>() / sim.tips().len() as f32;
-        assert!(mean_x < -1e-3 * assets.fur_length(&config), "{mean_x}");
-    }
-
-    #[test]
-    fn droplets_land_on_the_posed_skin() {
-        let mut config = Config::default();
-        config.fur.texture.size = 16;
-        config.animation.clip = Some("Wuson_Run".into());
-        let path = concat!(env!("CARGO_MANIFEST_DIR"), "/../../../shared/models/wuson_skinned.glb");
-        let assets =
-            FurAssets::prepare(crate::Mesh::load(std::path::Path::new(path)).unwrap(), &config).unwrap();
-        let mut sim = FurSimulation::new(&assets, &config).unwrap();
-        sim.settle(&config);
-        sim.advance_to(&assets, &config, 0.3, 1.0 / 30.0);
-        let surface = sim.surface().expect("a clip plays").clone();
-        // The vertex the run carries farthest from where it rests.
-        let moved = |v: usize| (surface.positions[v] - assets.mesh.positions[v]).length();
-        let v = (0..surface.positions.len()).max_by(|&a, &b| moved(a).total_cmp(&moved(b))).unwrap();
-        let radius = assets.bounds.radius();
-        assert!(moved(v) > 0.1 * radius, "{}", moved(v));
-        let origin = surface.positions[v] + surface.normals[v] * 0.5 * radius;
-        let uv =
-            sim.splash(&assets, origin, -surface.normals[v], 0.02, 1.0).expect("the ray hits the posed foot");
-        assert!((uv - assets.mesh.uvs[v]).length() < 0.05, "hit {uv}, vertex at {}", assets.mesh.uvs[v]);
-        assert!(sim.weather().mask().is_wet());
-        // The rest pose is not where the foot is now: the same ray finds other fur, or none.
-        let rest = crate::mesh::raycast::Raycaster::new(&assets.mesh).cast(origin, -surface.normals[v]);
-        assert!(rest.is_none_or(|hit| (hit.uv - assets.mesh.uvs[v]).length() > 0.05));
-    }
-
-    #[test]
-    fn a_scenario_splash_names_its_points_in_the_files_units() {
-        // A torus in units of 1e19: loaded at R ≈ 1, while the splash's origin stays in the file's.
-        let small = assets(&Config::default()).mesh;
-        let scale = 1e19;
-        let raw = crate::mesh::RawMesh {
-            positions: small.positions.iter().map(|p| *p * scale).collect(),
-            uvs: small.uvs.clone(),
-            position_indices: small.indices.clone(),
-            uv_indices: small.indices.clone(),
-            ..Default::default()
-        };
-        let mesh = crate::Mesh::from_raw(raw).unwrap();
-        assert!(!mesh.units.is_file() && mesh.bounds().radius() < 2.0);
-        let mut config = Config::default();
-        config.fur.texture.size = 16;
-        let (origin, toward) = ([scale, 5.0 * scale, 0.02 * scale], [scale, 0.0, 0.02 * scale]);
-        config.scenario =
-            Scenario { events: vec![Event::Splash { at: 0.0, origin, toward, radius: 0.05, wetness: 1.0 }] };
-        let assets = FurAssets::prepare(mesh, &config).unwrap();
-        let mut sim = FurSimulation::new(&assets, &config).unwrap();
-        sim.advance(&assets, &config, 1.0 / 30.0);
-        assert!(sim.weather().mask().is_wet(), "the splash missed the rescaled mesh");
-    }
-}
+#[path = "simulation_tests.rs"]
+mod tests;
