@@ -5,6 +5,7 @@ mod frame;
 mod gltf;
 mod gltf_checks;
 mod gltf_rig;
+mod indexed;
 mod load;
 mod material;
 mod obj;
