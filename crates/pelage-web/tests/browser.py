@@ -27,6 +27,7 @@ START_SECONDS = 240
 MASK = 160  # the mask thumbnail's edge, points, 8 from the view's bottom-left corner
 # Frames the strand step is timed over, per mesh (SwiftShader draws about one frame in two seconds).
 TIMED_FRAMES = 12
+SHOT_MS = 180_000
 
 
 class Failure(Exception):
@@ -76,7 +77,9 @@ class Page:
         raise Failure(f"{self.name}: no {extra} new frames in {seconds} s (status {self.status()})")
 
     def shot(self, label):
-        png = self.page.screenshot(path=f"{self.out}/{self.name}-{label}.png")
+        # A screenshot waits for the page's next frame: seconds on SwiftShader, more on a busy
+        # machine (Playwright's 30 s default timed out here beside a compile).
+        png = self.page.screenshot(path=f"{self.out}/{self.name}-{label}.png", timeout=SHOT_MS)
         return np.asarray(Image.open(io.BytesIO(png)).convert("RGB"), dtype=np.float64)
 
 
