@@ -69,8 +69,11 @@ mod tests {
     use super::*;
     use crate::mesh::{torus, Mesh, TorusParams};
 
+    /// Positions, normals, UVs and indices.
+    type Buffers = (Vec<[f32; 3]>, Vec<[f32; 3]>, Vec<[f32; 2]>, Vec<u32>);
+
     /// The torus as an engine holds it: one buffer per attribute, seams split.
-    fn engine_torus() -> (Vec<[f32; 3]>, Vec<[f32; 3]>, Vec<[f32; 2]>, Vec<u32>) {
+    fn engine_torus() -> Buffers {
         let mesh =
             torus(&TorusParams { major_segments: 12, minor_segments: 8, ..Default::default() }).unwrap();
         let p = mesh.positions.iter().map(|p| p.to_array()).collect();
