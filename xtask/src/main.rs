@@ -19,8 +19,11 @@ pelage_web_bg.wasm) that any static file server serves, e.g.
 
   --out-dir DIR   where the page goes (default target/web/site); replaced whole
   --no-opt        skip wasm-opt even when it is installed
-                  (WASM_OPT=PATH names one; binaryen 132 works, e.g. npm install binaryen;
-                  Debian 12's 108 breaks the module, so the page is then kept unoptimized)
+
+binaryen's wasm-opt, when installed, makes the module smaller (7.4 MB against 10.2); WASM_OPT=PATH
+names one. Use binaryen 132 or later (npm install binaryen, then
+WASM_OPT=node_modules/.bin/wasm-opt): Debian 12's 108 breaks the module, which is then kept
+unoptimized, saying so.
 
 Needs the wasm target once: rustup target add wasm32-unknown-unknown";
 
