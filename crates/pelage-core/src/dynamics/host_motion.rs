@@ -30,12 +30,13 @@ impl TransformTracker {
     /// The motion over the `dt` seconds since the last report, for an object now at `rotation`
     /// and `translation` (world, host units) drawn at `scale` host units a mesh unit (a uniform
     /// scale; the mean of a non-uniform one). A `dt` that is not positive changes nothing and
-    /// reads as at rest.
+    /// reads as at rest; a report with a non-finite rotation or translation is ignored.
     pub fn observe(&mut self, rotation: Quat, translation: Vec3, scale: f32, dt: f32) -> Motion {
-        let rotation = if rotation.is_finite() && rotation.length_squared() > 0.0 {
-            rotation.normalize()
-        } else {
-            Quat::IDENTITY
+        let good = rotation.is_finite() && rotation.length_squared() > 0.0 && translation.is_finite();
+        let rotation = match self.last {
+            _ if good => rotation.normalize(),
+            Some(last) => last.rotation,
+            None => Quat::IDENTITY,
         };
         let at_rest = Motion {
             rotation: Mat3::from_quat(rotation),
@@ -43,16 +44,15 @@ impl TransformTracker {
             angular_acceleration: Vec3::ZERO,
             linear_acceleration: Vec3::ZERO,
         };
-        let Some(last) = self.last.filter(|_| dt > 0.0 && dt.is_finite() && translation.is_finite()) else {
-            if self.last.is_none() {
-                self.last = Some(Sample {
-                    rotation,
-                    translation,
-                    angular_velocity: Vec3::ZERO,
-                    velocity: Vec3::ZERO,
-                });
+        let last = match self.last {
+            _ if !good => return at_rest,
+            None => {
+                let (angular_velocity, velocity) = (Vec3::ZERO, Vec3::ZERO);
+                self.last = Some(Sample { rotation, translation, angular_velocity, velocity });
+                return at_rest;
             }
-            return at_rest;
+            Some(_) if !(dt > 0.0 && dt.is_finite()) => return at_rest,
+            Some(last) => last,
         };
         // q_last⁻¹·q_now is the step's rotation in the model frame; the shorter way round.
         let mut delta = last.rotation.inverse() * rotation;
@@ -89,10 +89,8 @@ mod tests {
     #[test]
     fn a_steady_spin_reads_as_its_angular_velocity_and_no_acceleration() {
         let mut tracker = TransformTracker::default();
-        let mut last = Motion::at(&Default::default(), 0.0, 1.0);
-        for i in 0..5 {
-            last = tracker.observe(Quat::from_rotation_z(2.0 * DT * i as f32), Vec3::ZERO, 1.0, DT);
-        }
+        let spin = |i: i32| Quat::from_rotation_z(2.0 * DT * i as f32);
+        let last = (0..5).map(|i| tracker.observe(spin(i), Vec3::ZERO, 1.0, DT)).last().unwrap();
         assert!((last.angular_velocity - Vec3::new(0.0, 0.0, 2.0)).length() < 1e-3, "{last:?}");
         assert!(last.angular_acceleration.length() < 1e-2, "{last:?}");
         assert!(last.linear_acceleration.length() < 1e-4, "{last:?}");
@@ -114,11 +112,8 @@ mod tests {
         // drawn twice its mesh size: 3 mesh units/s² along the model's z.
         let turn = Quat::from_rotation_y(std::f32::consts::FRAC_PI_2);
         let mut tracker = TransformTracker::default();
-        let mut m = Motion::at(&Default::default(), 0.0, 1.0);
-        for i in 0..4 {
-            let t = DT * i as f32;
-            m = tracker.observe(turn, Vec3::new(3.0 * t * t, 0.0, 0.0), 2.0, DT);
-        }
+        let at = |i: i32| Vec3::new(3.0 * (DT * i as f32).powi(2), 0.0, 0.0);
+        let m = (0..4).map(|i| tracker.observe(turn, at(i), 2.0, DT)).last().unwrap();
         assert!((m.linear_acceleration - Vec3::new(0.0, 0.0, 3.0)).length() < 1e-2, "{m:?}");
         assert!(m.angular_velocity.length() < 1e-5);
     }
@@ -139,5 +134,10 @@ mod tests {
         }
         let nan = tracker.observe(Quat::from_xyzw(f32::NAN, 0.0, 0.0, 1.0), Vec3::X * 500.0, f32::NAN, DT);
         assert!(nan.rotation.is_finite() && nan.linear_acceleration.is_finite(), "{nan:?}");
+        // A bad first report is not remembered: the good ones after it read finite, from rest.
+        let mut fresh = TransformTracker::default();
+        fresh.observe(Quat::IDENTITY, Vec3::NAN, 1.0, DT);
+        let after = (0..3).map(|_| fresh.observe(Quat::IDENTITY, Vec3::X, 1.0, DT)).last().unwrap();
+        assert_eq!(after.linear_acceleration, Vec3::ZERO, "{after:?}");
     }
 }

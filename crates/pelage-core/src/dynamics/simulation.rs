@@ -173,16 +173,7 @@ impl FurSimulation {
                 self.strands.substep(&config.dynamics, h, &forcing);
             }
         }
-        // A scenario's splashes are in world space: under a host, its rotation about the centre.
-        let to_model = match self.host {
-            Some(host) => {
-                let about_centre = Mat4::from_translation(self.centre)
-                    * Mat4::from_mat3(host.rotation)
-                    * Mat4::from_translation(-self.centre);
-                about_centre.inverse()
-            }
-            None => self.model_matrix(config).inverse(),
-        };
+        let to_model = self.world_to_model(config);
         let mesh = self.posed.as_ref().unwrap_or(&assets.mesh);
         self.weather.advance(mesh, config, self.time, dt, to_model);
         self.time += dt;
@@ -265,9 +256,23 @@ impl FurSimulation {
         }
     }
 
-    /// Model → world at the current time.
+    /// Model → world at the current time: the scenario's pose (under a host, the host draws
+    /// with its own transform).
     pub fn model_matrix(&self, config: &Config) -> Mat4 {
         self.pose(config, self.time).matrix(self.centre)
+    }
+
+    /// World → model, for a scenario's splashes (world points): under a host, its rotation
+    /// about the centre undone (the transpose of a rotation is its inverse).
+    fn world_to_model(&self, config: &Config) -> Mat4 {
+        match self.host {
+            Some(host) => {
+                Mat4::from_translation(self.centre)
+                    * Mat4::from_mat3(host.rotation.transpose())
+                    * Mat4::from_translation(-self.centre)
+            }
+            None => self.model_matrix(config).inverse(),
+        }
     }
 }
 
