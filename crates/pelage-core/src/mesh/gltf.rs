@@ -141,15 +141,8 @@ fn add_primitive(
         Some(i) => i.into_u32().collect(),
         None => (0..count).collect(),
     };
-    let same_length = |len: usize| len == positions.len();
-    if !uvs.as_ref().is_none_or(|t| same_length(t.len()))
-        || !normals.as_ref().is_none_or(|n| same_length(n.len()))
-    {
-        return Err(invalid("a primitive's attributes have different lengths"));
-    }
-    if let Some(bad) = indices.iter().find(|&&i| i >= count) {
-        return Err(invalid(format!("index {bad} is out of range ({count} vertices)")));
-    }
+    let lengths = [normals.as_ref().map(Vec::len), uvs.as_ref().map(Vec::len)];
+    super::indexed::check_indexed(positions.len(), lengths, &indices)?;
     super::gltf_rig::add_part(rig, node, primitive, buffers, &positions)?;
     let base = raw.positions.len() as u32;
     raw.positions.extend(&positions);

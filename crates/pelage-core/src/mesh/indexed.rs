@@ -9,6 +9,27 @@ use glam::{Vec2, Vec3};
 
 use super::{MeshError, RawMesh};
 
+/// One index buffer over `count` vertices and their per-vertex normals and UVs (the lengths,
+/// where present): every attribute one per vertex, every index in range. glTF primitives are
+/// checked by this too.
+pub(super) fn check_indexed(
+    count: usize,
+    [normals, uvs]: [Option<usize>; 2],
+    indices: &[u32],
+) -> Result<(), MeshError> {
+    for (len, what) in [(normals, "normals"), (uvs, "UVs")] {
+        if let Some(len) = len.filter(|&len| len != count) {
+            return Err(MeshError::Invalid(format!(
+                "{len} {what} for {count} vertices: give one per vertex"
+            )));
+        }
+    }
+    match indices.iter().find(|&&i| i as usize >= count) {
+        Some(i) => Err(MeshError::Invalid(format!("vertex index {i} is out of range ({count} vertices)"))),
+        None => Ok(()),
+    }
+}
+
 impl RawMesh {
     /// `positions` with, per vertex, optional `normals` and `uvs` (each as long as `positions`),
     /// and triangles as `indices` into all three. Positions equal to the bit are welded.
@@ -18,24 +39,11 @@ impl RawMesh {
         uvs: Option<&[[f32; 2]]>,
         indices: &[u32],
     ) -> Result<RawMesh, MeshError> {
-        for (len, what) in [(normals.map(<[_]>::len), "normals"), (uvs.map(<[_]>::len), "UVs")] {
-            if let Some(len) = len.filter(|&len| len != positions.len()) {
-                return Err(MeshError::Invalid(format!(
-                    "{len} {what} for {} vertices: give one per vertex",
-                    positions.len()
-                )));
-            }
-        }
+        check_indexed(positions.len(), [normals.map(<[_]>::len), uvs.map(<[_]>::len)], indices)?;
         if indices.len() % 3 != 0 {
             return Err(MeshError::Invalid(format!(
                 "{} indices is not a whole number of triangles (a triangle list needs a multiple of 3)",
                 indices.len()
-            )));
-        }
-        if let Some(i) = indices.iter().find(|&&i| i as usize >= positions.len()) {
-            return Err(MeshError::Invalid(format!(
-                "vertex index {i} is out of range ({} vertices)",
-                positions.len()
             )));
         }
         // -0.0 and 0.0 are one place; NaNs are refused later, by `Mesh::from_raw`.
