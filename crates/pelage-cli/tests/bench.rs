@@ -104,7 +104,7 @@ fn a_bad_benchmark_configuration_is_one_line() {
     std::fs::write(dir.join("sweep.toml"), "[sweep]\nlayers = 0\n").unwrap();
     assert_refused(
         &pelage(&["bench", "--config", "sweep.toml"], &dir),
-        "[sweep] needs 1–256 layers",
+        "[sweep] (0L 800×600): fur.layers = 0 is out of range",
         "no layers",
     );
 }

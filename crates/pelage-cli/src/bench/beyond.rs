@@ -93,9 +93,16 @@ impl SweepSize {
             (self.layers, self.width, self.height, 1);
     }
 
-    /// "64 layers, 800×600".
+    /// "64L 800×600", as the cases are named.
     pub fn label(&self) -> String {
-        format!("{} layers, {}×{}", self.layers, self.width, self.height)
+        format!("{}L {}×{}", self.layers, self.width, self.height)
+    }
+
+    /// Refuses a size the renderer would (`Config::validate`'s ranges), naming `[sweep]`.
+    pub fn check(&self, base: &Config) -> Result<(), String> {
+        let mut config = base.clone().paper_method();
+        self.apply(&mut config);
+        config.validate().map_err(|e| format!("[sweep] ({}): {e}", self.label()))
     }
 }
 

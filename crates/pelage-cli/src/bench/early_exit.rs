@@ -70,12 +70,8 @@ pub fn plush_row(
     let (mut runners, times) = interleave_still((ctx, bench), &assets, [&back, &front])?;
     let [b, f] = &mut runners;
     let row = EarlyExit::measure((b, f), (&times[0], &times[1]))?;
-    let size = bench.sweep;
-    let label = format!(
-        "Torus, plush coat (root radius 3, taper 0.2, l_min 0.9), {}L {}×{}, dry",
-        size.layers, size.width, size.height
-    );
-    Ok((label, row))
+    let size = bench.sweep.label();
+    Ok((format!("Torus, plush coat (root radius 3, taper 0.2, l_min 0.9), {size}, dry"), row))
 }
 
 /// The cases as Markdown, each with its P2 where measured.

@@ -166,20 +166,11 @@ pub fn run(args: BenchArgs) -> Result<(), String> {
     {
         return Err("the benchmark needs at least one model, layer count, resolution and frame".into());
     }
-    let sweep = bench.sweep;
-    if !(1..=256).contains(&sweep.layers)
-        || !(1..=8192).contains(&sweep.width)
-        || !(1..=8192).contains(&sweep.height)
-    {
-        return Err(format!(
-            "[sweep] needs 1–256 layers and a size of 1–8192 pixels a side, not {}",
-            sweep.label()
-        ));
-    }
     let base = match &bench.preset {
         Some(path) => Config::load(path).map_err(|e| e.to_string())?,
         None => Config::default(),
     };
+    bench.sweep.check(&base)?;
     std::fs::create_dir_all(&args.output_dir).map_err(|e| format!("{}: {e}", args.output_dir.display()))?;
     let ctx = GpuContext::headless().map_err(|e| e.to_string())?;
     let total = bench.models.len() * bench.layers.len() * bench.resolutions.len();
