@@ -50,6 +50,9 @@ pub struct WebViewer {
     draw_ms: VecDeque<f64>,
     /// The mask's wet share at a mask revision: recounted only when the mask changed.
     wet: (Option<u64>, f32),
+    /// The backend's and the adapter's names, asked once (on WebGPU the adapter's info is a call
+    /// into the browser).
+    adapter: (&'static str, String),
 }
 
 fn backend_name(backend: wgpu::Backend) -> &'static str {
@@ -73,7 +76,8 @@ impl WebViewer {
         let scene = ViewerScene::new(&ctx, HOST, MeshSource::Torus, Config::default(), [640, 480])?;
         let mut panel = PanelState::new(String::new(), false);
         let info = ctx.adapter.get_info();
-        panel.message = Some(format!("{} · {}", backend_name(info.backend), info.name));
+        let adapter = (backend_name(info.backend), info.name);
+        panel.message = Some(format!("{} · {}", adapter.0, adapter.1));
         Ok(WebViewer {
             render,
             ctx,
@@ -90,6 +94,7 @@ impl WebViewer {
             step_ms: VecDeque::new(),
             draw_ms: VecDeque::new(),
             wet: (None, 0.0),
+            adapter,
         })
     }
 
@@ -243,11 +248,10 @@ impl WebViewer {
         if self.wet.0 != Some(mask.revision()) {
             self.wet = (Some(mask.revision()), mask.wet_fraction());
         }
-        let info = self.ctx.adapter.get_info();
         let status = serde_json::json!({
             "state": "running",
-            "backend": backend_name(info.backend),
-            "adapter": info.name,
+            "backend": self.adapter.0,
+            "adapter": self.adapter.1,
             "frames": self.frames,
             "first_frame_ms": self.first_frame_ms,
             "step_ms": mean(&self.step_ms),
