@@ -19,23 +19,25 @@ struct Xvfb {
 
 impl Xvfb {
     fn start() -> Xvfb {
-        // One display per test of this process (tests run in parallel).
-        static NEXT: std::sync::atomic::AtomicU32 = std::sync::atomic::AtomicU32::new(0);
-        let number =
-            100 + (std::process::id() % 400) * 4 + NEXT.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
-        let display = format!(":{number}");
-        let child = Command::new("Xvfb")
-            .args([display.as_str(), "-screen", "0", "1280x1024x24", "-nolisten", "tcp"])
+        use std::io::BufRead;
+        // `-displayfd 1`: Xvfb takes the first free display itself and writes its number to stdout
+        // once it accepts connections. A number chosen here can belong to another X server or to a
+        // stale lock file (CI saw "Server is already active for display 1556").
+        let mut child = Command::new("Xvfb")
+            .args(["-displayfd", "1", "-screen", "0", "1280x1024x24", "-nolisten", "tcp"])
+            .stdout(std::process::Stdio::piped())
             .spawn()
             .expect("Xvfb runs (apt-get install xvfb); the viewer tests need a display");
-        let socket = format!("/tmp/.X11-unix/X{number}");
-        for _ in 0..100 {
-            if Path::new(&socket).exists() {
-                break;
-            }
-            std::thread::sleep(std::time::Duration::from_millis(50));
-        }
-        Xvfb { child, display }
+        let mut line = String::new();
+        let stdout = child.stdout.take().expect("Xvfb's stdout is piped");
+        // Xvfb closes stdout when it exits, so a server that fails to start ends this read.
+        let _ = std::io::BufReader::new(stdout).read_line(&mut line);
+        let number = line.trim();
+        assert!(
+            !number.is_empty() && number.bytes().all(|b| b.is_ascii_digit()),
+            "Xvfb did not report a display (it printed {line:?}; its stderr is above)"
+        );
+        Xvfb { display: format!(":{number}"), child }
     }
 }
 
