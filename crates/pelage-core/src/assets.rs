@@ -10,7 +10,7 @@ use crate::mesh::{uv_stretch, Bounds, MaterialTexture, Mesh};
 use crate::wetness::{rasterize_charts, WetnessMask};
 
 /// Size of the procedural colour texture.
-const PROCEDURAL_COLOR_SIZE: u32 = 256;
+pub const PROCEDURAL_COLOR_SIZE: u32 = 256;
 
 pub struct FurAssets {
     pub mesh: Mesh,

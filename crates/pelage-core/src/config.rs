@@ -15,6 +15,14 @@ use crate::shell_order::ShellOrder;
 use crate::shells::{ControlPoint, CurlUnits};
 use crate::wetness::WetnessConfig;
 
+/// A preset opened from bytes (`Config::from_preset_bytes`): the configuration, and the keys
+/// that named files, cleared.
+#[derive(Debug)]
+pub struct OpenedPreset {
+    pub config: Config,
+    pub dropped_files: Vec<&'static str>,
+}
+
 #[derive(Debug, Clone, PartialEq, Default, Serialize, Deserialize)]
 #[serde(deny_unknown_fields, default)]
 pub struct Config {
@@ -224,6 +232,24 @@ impl Config {
             .map_err(ConfigError::Invalid)?;
         }
         Ok(config)
+    }
+
+    /// A preset handed over as bytes (a browser's file picker, a game engine's asset), parsed and
+    /// checked as `load` does; keys that name files are cleared and listed instead of read, since
+    /// such a host hands over only the files it chooses. Errors read as the CLI's, with `name` for
+    /// the path.
+    pub fn from_preset_bytes(name: &str, bytes: &[u8]) -> Result<OpenedPreset, String> {
+        let text = std::str::from_utf8(bytes).map_err(|e| format!("{name}: not UTF-8 text: {e}"))?;
+        let mut config = Config::from_toml(text, name).map_err(|e| e.to_string())?;
+        let mut dropped_files = Vec::new();
+        for t in crate::tunables::TABLE.iter() {
+            if let crate::tunables::Slot::File(file @ Some(_)) = (t.field)(&mut config) {
+                *file = None;
+                dropped_files.push(t.key);
+            }
+        }
+        config.validate().map_err(|e| format!("{name}: {e}"))?;
+        Ok(OpenedPreset { config, dropped_files })
     }
 
     /// Checks every tunable against its declared rule (`tunables::TABLE`), then what spans

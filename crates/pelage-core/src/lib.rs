@@ -18,6 +18,7 @@ pub mod output;
 pub mod raster;
 pub mod rng;
 pub mod scenario;
+pub mod shader_interface;
 pub mod shading;
 pub mod shadow;
 pub mod shell_order;

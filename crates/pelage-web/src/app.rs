@@ -108,7 +108,7 @@ impl WebViewer {
     fn take_files(&mut self) {
         for (name, bytes) in page::take_files() {
             if name.to_ascii_lowercase().ends_with(".toml") {
-                match crate::preset::open(&name, &bytes) {
+                match pelage::Config::from_preset_bytes(&name, &bytes) {
                     Ok(opened) => {
                         self.scene.config = opened.config;
                         self.panel.preset_field = name.clone();

@@ -1,32 +1,7 @@
-//! Presets as the page has them: files the user picks (bytes and a name) and downloads, instead of
-//! paths. Parsed and checked by the same code as `pelage --preset`, so a preset means the same.
+//! Presets as the page has them: files the user picks (bytes and a name, opened by
+//! `Config::from_preset_bytes`, the CLI's parser and checks) and downloads, instead of paths.
 
-use pelage::core::tunables::{Slot, TABLE};
 use pelage::Config;
-
-/// A preset the user opened: the configuration, and what of it a browser cannot use.
-#[derive(Debug)]
-pub struct Opened {
-    pub config: Config,
-    /// Keys that named files (a mesh, textures, style maps), cleared: a page reads only the files
-    /// the user hands it.
-    pub dropped_files: Vec<&'static str>,
-}
-
-/// Parses and checks a preset file's bytes; errors read as the CLI's, `name` for the path.
-pub fn open(name: &str, bytes: &[u8]) -> Result<Opened, String> {
-    let text = std::str::from_utf8(bytes).map_err(|e| format!("{name}: not UTF-8 text: {e}"))?;
-    let mut config = Config::from_toml(text, name).map_err(|e| e.to_string())?;
-    let mut dropped_files = Vec::new();
-    for t in TABLE.iter() {
-        if let Slot::File(file @ Some(_)) = (t.field)(&mut config) {
-            *file = None;
-            dropped_files.push(t.key);
-        }
-    }
-    config.validate().map_err(|e| format!("{name}: {e}"))?;
-    Ok(Opened { config, dropped_files })
-}
 
 /// The text of a preset download: what `pelage view` saves.
 pub fn save(config: &Config) -> String {
@@ -47,7 +22,12 @@ pub fn download_name(field: &str) -> String {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use pelage::core::tunables::Slot;
     use std::path::Path;
+
+    fn open(name: &str, bytes: &[u8]) -> Result<pelage::core::config::OpenedPreset, String> {
+        Config::from_preset_bytes(name, bytes)
+    }
 
     fn presets() -> Vec<std::path::PathBuf> {
         let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../presets");

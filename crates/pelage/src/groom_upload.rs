@@ -1,51 +1,12 @@
 //! The groom on the GPU: the per-vertex buffer (length, comb, curl), the fragment texture
-//! (length, density, clumpiness, as half floats) and the tip colour.
+//! (length, density, clumpiness, as half floats) and the tip colour (their texels from
+//! `pelage_core::shader_interface`).
 
 use pelage_core::groom::{Changed, Groom, MapKind};
 use pelage_core::Mesh;
 use wgpu::util::DeviceExt as _;
 
-use crate::uniforms::GroomVertex;
-
-/// An f32 as IEEE half-float bits, rounded to nearest even (what Rgba16Float textures hold).
-pub fn f16_bits(v: f32) -> u16 {
-    let bits = v.to_bits();
-    let sign = ((bits >> 16) & 0x8000) as u16;
-    let a = v.abs();
-    if a.is_nan() {
-        return sign | 0x7e00;
-    }
-    if a >= 65520.0 {
-        return sign | 0x7c00;
-    }
-    if a < 6.103_515_6e-5 {
-        // Subnormal halves: multiples of 2⁻²⁴.
-        return sign | (a * 16_777_216.0).round() as u16;
-    }
-    let a_bits = a.to_bits();
-    let exponent = ((a_bits >> 23) as i32 - 127 + 15) as u32;
-    let mantissa = a_bits & 0x7f_ffff;
-    let mut half = (exponent << 10) | (mantissa >> 13);
-    let rest = mantissa & 0x1fff;
-    if rest > 0x1000 || (rest == 0x1000 && half & 1 == 1) {
-        half += 1;
-    }
-    sign | half as u16
-}
-
-pub fn groom_vertices(groom: &Groom, mesh: &Mesh) -> Vec<GroomVertex> {
-    groom
-        .vertex_values(mesh)
-        .into_iter()
-        .map(|[length, x, y, curl]| GroomVertex { length, lean: [x, y], curl })
-        .collect()
-}
-
-/// The fragment maps as Rgba16Float texels and their size; a 1×1 neutral texel without maps.
-fn fragment_texels(groom: &Groom) -> (u32, u32, Vec<u8>) {
-    let (w, h, texels) = groom.fragment_texels().unwrap_or((1, 1, vec![[1.0; 4]]));
-    (w, h, texels.iter().flatten().flat_map(|&v| f16_bits(v).to_le_bytes()).collect())
-}
+use crate::uniforms::{groom_fragment_texels as fragment_texels, groom_vertices};
 
 /// The groom's GPU copies, rebuilt or rewritten when a brush changes it.
 pub struct GroomTextures {
@@ -136,21 +97,4 @@ pub fn write_whole(queue: &wgpu::Queue, texture: &wgpu::Texture, data: &[u8], te
         },
         texture.size(),
     );
-}
-
-#[cfg(test)]
-mod tests {
-    use super::f16_bits;
-
-    #[test]
-    fn half_floats_round_to_nearest() {
-        assert_eq!(f16_bits(1.0), 0x3c00);
-        assert_eq!(f16_bits(0.5), 0x3800);
-        assert_eq!(f16_bits(0.0), 0);
-        assert_eq!(f16_bits(-2.0), 0xc000);
-        assert_eq!(f16_bits(65504.0), 0x7bff);
-        assert_eq!(f16_bits(1e6), 0x7c00);
-        assert_eq!(f16_bits(1.0 / 3.0), 0x3555);
-        assert_eq!(f16_bits(2f32.powi(-24)), 1, "the smallest subnormal");
-    }
 }

@@ -24,7 +24,8 @@ pub struct ReadmeDoctests;
 pub mod context;
 pub mod error;
 pub mod fragment_count;
-pub mod frame_uniforms;
+/// The uniforms of one frame (from `pelage_core`, which every host shares).
+pub use pelage_core::shader_interface as frame_uniforms;
 pub mod gpu_timer;
 pub mod groom_upload;
 pub mod offscreen;

@@ -6,12 +6,12 @@ use pelage_core::wetness::WetnessMask;
 use pelage_core::{Camera, Config, FurAssets};
 
 use crate::fragment_count::{counted, FragmentCounter};
-pub use crate::frame_uniforms::{fur_uniforms, lod_layers, shadow_layers, shadow_uniforms, view_uniforms};
 use crate::passes::{
     DeformPass, Features, FinPass, FrontToBack, MeshPass, ShadowPass, ShellDraws, StrandLinesPass,
     TargetDesc, BASE_PASS, SHELL_PASS,
 };
 use crate::resources::FurResources;
+pub use crate::uniforms::{fur_uniforms, lod_layers, shadow_layers, shadow_uniforms, view_uniforms};
 use crate::uniforms::{FurUniforms, ShellShading, ViewUniforms};
 
 pub struct FurRenderer {

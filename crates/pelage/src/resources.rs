@@ -1,6 +1,6 @@
 //! GPU copies of the fur assets: mesh buffers, textures, uniforms and the bind group all passes share.
 
-use pelage_core::{FurAssets, Mesh};
+use pelage_core::FurAssets;
 use wgpu::util::DeviceExt;
 
 use crate::groom_upload::{write_whole, GroomTextures};
@@ -34,20 +34,6 @@ pub struct FurResources {
     pub light_bind_group: wgpu::BindGroup,
     pub shadow: ShadowMaps,
     pub layer_count: u32,
-}
-
-fn mesh_vertices(mesh: &Mesh) -> Vec<MeshVertex> {
-    let shared = mesh.shared_uvs();
-    (0..mesh.positions.len())
-        .map(|i| MeshVertex {
-            wet_uv: shared[i].to_array(),
-            position: mesh.positions[i].to_array(),
-            normal: mesh.normals[i].to_array(),
-            tangent: mesh.tangents[i].to_array(),
-            bitangent: mesh.bitangents[i].to_array(),
-            uv: mesh.uvs[i].to_array(),
-        })
-        .collect()
 }
 
 fn texture_entry(
@@ -351,23 +337,4 @@ fn create_bind_group(
         layout,
         entries: &entries,
     })
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    #[test]
-    fn seam_copies_read_wetness_at_one_uv() {
-        let mesh = pelage_core::mesh::torus(&Default::default()).unwrap();
-        let vertices = mesh_vertices(&mesh);
-        let mut seen = std::collections::HashMap::new();
-        let mut seam_copies = 0;
-        for (v, &p) in vertices.iter().zip(&mesh.source_position) {
-            let first = *seen.entry(p).or_insert(v);
-            assert_eq!(first.wet_uv, v.wet_uv, "copies of position {p} read wetness at different UVs");
-            seam_copies += usize::from(first.uv != v.uv);
-        }
-        assert!(seam_copies > 0, "the torus has seam copies with their own UVs");
-    }
 }

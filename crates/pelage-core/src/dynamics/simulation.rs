@@ -217,6 +217,13 @@ impl FurSimulation {
         self.weather.splash(mesh, origin, direction, radius, wetness)
     }
 
+    /// Where the ray (model space) meets the surface as it stands now: which of several furry
+    /// objects a splash lands on.
+    pub fn ray_hit(&mut self, assets: &FurAssets, origin: Vec3, direction: Vec3) -> Option<Vec3> {
+        let mesh = self.posed.as_ref().unwrap_or(&assets.mesh);
+        self.weather.ray_hit(mesh, origin, direction)
+    }
+
     /// The mesh as it stands now: the posed copy while a clip plays, else the assets' own.
     pub fn posed_mesh<'a>(&'a self, assets: &'a FurAssets) -> &'a Mesh {
         self.posed.as_ref().unwrap_or(&assets.mesh)

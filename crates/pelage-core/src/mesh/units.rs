@@ -60,6 +60,11 @@ impl Units {
         ((p.as_dvec3() - self.centre.as_dvec3()) / self.scale as f64).as_vec3()
     }
 
+    /// An internal point back in file units (what a host engine draws the mesh in).
+    pub fn file_point(&self, p: Vec3) -> Vec3 {
+        self.centre + p * self.scale
+    }
+
     /// File positions to internal ones.
     pub fn to_internal(&self, positions: &mut [Vec3]) {
         for p in positions {

@@ -66,8 +66,22 @@ impl Weather {
 
     /// Rain for `seconds` with the configured rate and drop sizes (`pelage render --rain-seconds`).
     pub fn rain_for(&mut self, config: &WetnessConfig, seconds: f32) {
+        self.rain_at(config, config.rain.rate, seconds);
+    }
+
+    /// Rain for `seconds` at `rate` drops a second, with the configured drop sizes (a host's
+    /// weather).
+    pub fn rain_at(&mut self, config: &WetnessConfig, rate: f32, seconds: f32) {
         let ranges = drop_ranges(config, self.radius);
-        self.rain.fall(&mut self.mask, &self.sampler, config.rain.rate, seconds, ranges);
+        self.rain.fall(&mut self.mask, &self.sampler, rate, seconds, ranges);
+    }
+
+    /// Where the ray (model space) first meets `mesh`.
+    pub fn ray_hit(&mut self, mesh: &crate::mesh::Mesh, origin: Vec3, direction: Vec3) -> Option<Vec3> {
+        self.raycaster
+            .get_or_insert_with(|| Raycaster::new(mesh))
+            .cast(origin, direction)
+            .map(|hit| hit.position)
     }
 
     /// A droplet where the ray (model space) hits the mesh; returns the hit UV.
@@ -79,8 +93,7 @@ impl Weather {
         radius: f32,
         wetness: f32,
     ) -> Option<Vec2> {
-        let caster = self.raycaster.get_or_insert_with(|| Raycaster::new(mesh));
-        let hit = caster.cast(origin, direction)?;
+        let hit = self.raycaster.get_or_insert_with(|| Raycaster::new(mesh)).cast(origin, direction)?;
         let uv_radius = self.sampler.uv_radius(hit.triangle, radius * self.radius);
         self.mask.blend_droplet(Droplet { center: hit.uv, radius: uv_radius, wetness });
         Some(hit.uv)

@@ -19,9 +19,7 @@ pub use shells::{SHELL_FRONT_TO_BACK_PASS, SHELL_PASS};
 pub use strands::{StrandLinesPass, STRANDS_SHOWN, STRAND_LINES_PASS};
 
 use crate::resources::FurResources;
-use crate::uniforms::{
-    groom_vertex_layout, mesh_vertex_layout, strand_vertex_layout, wgsl_constants, ShellShading,
-};
+use crate::uniforms::{groom_vertex_layout, mesh_vertex_layout, strand_vertex_layout, ShellShading};
 
 /// Every pass' own WGSL, by name (the shader-interface test parses each).
 pub const PASS_SHADERS: [(&str, &str); 6] = [
@@ -46,7 +44,7 @@ pub fn unshadowed_source(pass_wgsl: &str) -> String {
 }
 
 fn source_with_light(pass_wgsl: &str, light: &str) -> String {
-    format!("{}\n{}\n{}\n{}", wgsl_constants(), include_str!("common.wgsl"), light, pass_wgsl)
+    crate::uniforms::shader_source(include_str!("common.wgsl"), light, pass_wgsl)
 }
 
 /// What a pipeline needs to know about the target it draws into.

@@ -1,10 +1,10 @@
 //! The uniforms of one frame, from the configuration, the assets, the camera and the model
 //! matrix: the fur's, the view's, the light's map and the LOD's layer count.
 
+use crate::{Camera, Config, FurAssets};
 use glam::{Mat4, Vec3};
-use pelage_core::{Camera, Config, FurAssets};
 
-use crate::uniforms::{
+use super::{
     clump_test_code, contraction_code, control_point_code, FurUniforms, ShadowUniforms, ViewUniforms,
 };
 
@@ -42,7 +42,7 @@ pub fn fur_uniforms(assets: &FurAssets, config: &Config) -> FurUniforms {
     }
 }
 
-/// n, the layers the LOD draws of these assets through `camera` (`pelage_core::lod`) into a
+/// n, the layers the LOD draws of these assets through `camera` (`crate::lod`) into a
 /// viewport `viewport_height` pixels tall.
 pub fn lod_layers(
     assets: &FurAssets,
@@ -53,7 +53,7 @@ pub fn lod_layers(
 ) -> f32 {
     let fur_length = assets.fur_length(config);
     let bounds = (assets.bounds.center(), assets.bounds.radius() + fur_length);
-    let pixels = pelage_core::lod::projected_fur_pixels(camera, model, bounds, fur_length, viewport_height);
+    let pixels = crate::lod::projected_fur_pixels(camera, model, bounds, fur_length, viewport_height);
     config.lod.layers(assets.geometry_texture.layers, pixels)
 }
 
@@ -68,14 +68,13 @@ pub fn shadow_uniforms(
     assets: &FurAssets,
     config: &Config,
     model: Mat4,
-) -> (pelage_core::shadow::LightView, ShadowUniforms) {
+) -> (crate::shadow::LightView, ShadowUniforms) {
     let s = &config.shadows;
     let fur_length = assets.fur_length(config);
     // A margin for a pose that leaves the rest bounds.
     let radius = (assets.bounds.radius() + fur_length) * 1.1;
     let light = Vec3::from_array(config.shading.light_direction);
-    let view =
-        pelage_core::shadow::LightView::fit(light, model.transform_point3(assets.bounds.center()), radius);
+    let view = crate::shadow::LightView::fit(light, model.transform_point3(assets.bounds.center()), radius);
     let uniforms = ShadowUniforms {
         light_view_proj: view.view_projection.to_cols_array_2d(),
         channel_depths: view.channel_depths(fur_length),

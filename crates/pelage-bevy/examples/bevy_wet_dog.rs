@@ -1,0 +1,115 @@
+//! A furry mesh on a turntable: click to splash it, `R` for rain (again to stop), `S` to soak it
+//! through, `D` to dry it; the window title says how wet it is. The strands swing with the turn.
+//!
+//! `cargo run -p pelage-bevy --release --example bevy_wet_dog [MESH] [PRESET]`
+//!
+//! MESH is any mesh Pelage reads with UVs (OBJ, OBJ.GZ, PLY, glTF; without UVs Pelage unwraps
+//! it) — the default torus without one; PRESET a `.toml` under `assets/` (hot-reloads with
+//! Bevy's `file_watcher` feature).
+
+use bevy::camera::primitives::MeshAabb;
+use bevy::prelude::*;
+use bevy::window::PrimaryWindow;
+use pelage_bevy::{Dry, Fur, PelagePlugin, Rain, Soak, Splash, Wetness};
+
+#[derive(Component)]
+struct Turntable;
+
+#[derive(Resource, Default)]
+struct Raining(bool);
+
+fn main() {
+    App::new()
+        .add_plugins((DefaultPlugins, PelagePlugin))
+        .init_resource::<Raining>()
+        .add_systems(Startup, setup)
+        .add_systems(Update, (turn, water, show_wetness))
+        .run();
+}
+
+/// The default torus, or a mesh file through Pelage's own readers (UVs unwrapped where it has
+/// none); a file that cannot be read ends the example with its message.
+fn load_mesh(path: Option<&String>) -> Mesh {
+    let Some(path) = path else {
+        return pelage_bevy::torus();
+    };
+    pelage_bevy::load_mesh(std::path::Path::new(path)).unwrap_or_else(|e| {
+        eprintln!("error: {e}");
+        std::process::exit(2);
+    })
+}
+
+fn setup(
+    mut commands: Commands,
+    mut meshes: ResMut<Assets<Mesh>>,
+    mut materials: ResMut<Assets<StandardMaterial>>,
+    assets: Res<AssetServer>,
+) {
+    let args: Vec<String> = std::env::args().skip(1).collect();
+    let mesh = load_mesh(args.first());
+    let radius = mesh.compute_aabb().map_or(1.0, |b| b.half_extents.length());
+    let fur = match args.get(1) {
+        Some(preset) => Fur::from_preset(assets.load(preset.clone())),
+        None => Fur::default(),
+    };
+    commands.spawn((
+        Mesh3d(meshes.add(mesh)),
+        MeshMaterial3d(
+            materials.add(StandardMaterial { base_color: Color::srgb(0.3, 0.2, 0.12), ..default() }),
+        ),
+        Transform::from_scale(Vec3::splat(1.0 / radius)),
+        fur,
+        Turntable,
+    ));
+    commands.spawn((Camera3d::default(), Transform::from_xyz(0.0, 1.2, 3.0).looking_at(Vec3::ZERO, Vec3::Y)));
+    commands.spawn((
+        DirectionalLight { illuminance: 8000.0, ..default() },
+        Transform::from_xyz(1.0, 2.0, 1.5).looking_at(Vec3::ZERO, Vec3::Y),
+    ));
+    info!("click: splash · R: rain on/off · S: soak · D: dry");
+}
+
+fn turn(time: Res<Time>, mut turntables: Query<&mut Transform, With<Turntable>>) {
+    for mut transform in &mut turntables {
+        transform.rotate_y(0.6 * time.delta_secs());
+    }
+}
+
+fn water(
+    mouse: Res<ButtonInput<MouseButton>>,
+    keys: Res<ButtonInput<KeyCode>>,
+    window: Query<&Window, With<PrimaryWindow>>,
+    camera: Query<(&Camera, &GlobalTransform)>,
+    mut raining: ResMut<Raining>,
+    (mut splash, mut rain, mut soak, mut dry): (
+        MessageWriter<Splash>,
+        MessageWriter<Rain>,
+        MessageWriter<Soak>,
+        MessageWriter<Dry>,
+    ),
+) {
+    if mouse.just_pressed(MouseButton::Left) {
+        let cursor = window.single().ok().and_then(Window::cursor_position);
+        if let (Some(cursor), Ok((camera, at))) = (cursor, camera.single()) {
+            if let Ok(ray) = camera.viewport_to_world(at, cursor) {
+                splash.write(Splash { ray, radius: 0.15, wetness: 1.0 });
+            }
+        }
+    }
+    if keys.just_pressed(KeyCode::KeyR) {
+        raining.0 = !raining.0;
+        rain.write(Rain { target: None, rate: if raining.0 { 60.0 } else { 0.0 } });
+    }
+    if keys.just_pressed(KeyCode::KeyS) {
+        soak.write(Soak { target: None, wetness: 1.0 });
+    }
+    if keys.just_pressed(KeyCode::KeyD) {
+        dry.write(Dry { target: None });
+    }
+}
+
+fn show_wetness(wetness: Query<&Wetness>, mut window: Query<&mut Window, With<PrimaryWindow>>) {
+    if let (Ok(w), Ok(mut window)) = (wetness.single(), window.single_mut()) {
+        window.title = format!("Pelage wet dog — {:.0} % wet, mean ρ {:.2}", w.wet_fraction * 100.0, w.mean);
+    }
+}

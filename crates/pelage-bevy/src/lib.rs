@@ -1,0 +1,96 @@
+//! Pelage's fur in Bevy: wet, curly, clumping shells (Silva et al., *Curling and Clumping Fur
+//! Represented by Texture Layers*) on any `Mesh3d` with UVs.
+//!
+//! ```no_run
+//! use bevy::prelude::*;
+//! use pelage_bevy::{Fur, PelagePlugin};
+//!
+//! fn main() {
+//!     App::new().add_plugins((DefaultPlugins, PelagePlugin)).add_systems(Startup, setup).run();
+//! }
+//!
+//! fn setup(mut commands: Commands, mut meshes: ResMut<Assets<Mesh>>) {
+//!     commands.spawn((Mesh3d(meshes.add(pelage_bevy::torus())), Fur::default()));
+//!     commands.spawn((Camera3d::default(), Transform::from_xyz(0.0, 1.0, 3.0).looking_at(Vec3::ZERO, Vec3::Y)));
+//! }
+//! ```
+//!
+//! The method is `pelage-core`'s (mesh processing, fur textures, strands, wetness mask, droplets)
+//! and `pelage`'s WGSL, drawn through Bevy's renderer (Bevy 0.19 is on wgpu 29, Pelage's own
+//! renderer on wgpu 30: their GPU types do not mix, so the plugin does its own uploads and draw).
+
+mod convert;
+mod fur;
+mod render;
+mod simulate;
+mod water;
+
+use bevy::app::{App, Plugin, PostUpdate};
+use bevy::asset::{AssetApp, Assets};
+use bevy::core_pipeline::core_3d::Transparent3d;
+use bevy::ecs::prelude::*;
+use bevy::render::render_phase::AddRenderCommand;
+use bevy::render::render_resource::SpecializedRenderPipelines;
+use bevy::render::{ExtractSchedule, Render, RenderApp, RenderSystems};
+use bevy::shader::Shader;
+use bevy::transform::TransformSystems;
+
+pub use convert::{bevy_mesh, coat_texture, fur_mesh, load_mesh, torus};
+pub use fur::{Fur, FurPreset, FurPresetLoader, PresetError};
+pub use pelage_core::Config;
+pub use simulate::FurState;
+pub use water::{Dry, Rain, Soak, Splash, Wetness};
+
+/// Adds fur to Bevy: the `Fur` component, `.toml` presets as `FurPreset` assets, the water
+/// messages, the strand and drying systems and the shell pass. Add it after `DefaultPlugins` (or
+/// after the asset, mesh and transform plugins, to simulate without drawing).
+pub struct PelagePlugin;
+
+/// The systems that build and step the fur, in `PostUpdate` after transforms propagate: put
+/// systems that read `Wetness` after this set to see the frame's water.
+#[derive(SystemSet, Debug, Clone, PartialEq, Eq, Hash)]
+pub struct FurSystems;
+
+impl Plugin for PelagePlugin {
+    fn build(&self, app: &mut App) {
+        app.init_asset::<FurPreset>()
+            .init_asset_loader::<FurPresetLoader>()
+            .add_message::<Splash>()
+            .add_message::<Rain>()
+            .add_message::<Soak>()
+            .add_message::<Dry>()
+            .configure_sets(PostUpdate, FurSystems.after(TransformSystems::Propagate))
+            .add_systems(
+                PostUpdate,
+                (
+                    simulate::drop_removed_fur,
+                    simulate::build_fur,
+                    simulate::read_water.pipe(simulate::step_fur),
+                )
+                    .chain()
+                    .in_set(FurSystems),
+            );
+    }
+
+    /// Without Bevy's renderer (a server, a headless simulation) the fur still builds, steps and
+    /// gets wet; it is drawn only where a render app is.
+    fn finish(&self, app: &mut App) {
+        if app.get_sub_app(RenderApp).is_none() {
+            return;
+        }
+        let shader = app
+            .world_mut()
+            .resource_mut::<Assets<Shader>>()
+            .add(Shader::from_wgsl(render::shell_source(), "pelage/shells.wgsl"));
+        let render_app = app.sub_app_mut(RenderApp);
+        render_app
+            .insert_resource(render::FurPipeline { shader, layout: render::pipeline_layout() })
+            .init_resource::<SpecializedRenderPipelines<render::FurPipeline>>()
+            .init_resource::<render::ExtractedFurs>()
+            .init_resource::<render::FurGpu>()
+            .add_render_command::<Transparent3d, render::DrawFurCommands>()
+            .add_systems(ExtractSchedule, render::extract_fur)
+            .add_systems(Render, render::queue_fur.in_set(RenderSystems::Queue))
+            .add_systems(Render, render::prepare_fur.in_set(RenderSystems::PrepareResources));
+    }
+}

@@ -1,0 +1,197 @@
+//! One furry entity's GPU copies in Bevy's render world: the mesh, strand and groom buffers, the
+//! fur, colour, mask and groom textures, and its fur uniforms — built from the same
+//! `pelage_core` data `pelage`'s renderer uploads.
+
+use bevy::render::render_resource::*;
+use bevy::render::renderer::{RenderDevice, RenderQueue};
+use pelage_core::shader_interface as si;
+use pelage_core::wetness::WetnessMask;
+use pelage_core::FurAssets;
+
+pub struct GpuFur {
+    pub generation: u64,
+    pub vertices: Buffer,
+    pub strands: Buffer,
+    pub groom: Buffer,
+    pub indices: Buffer,
+    pub index_count: u32,
+    pub layer_count: u32,
+    pub fur_uniforms: Buffer,
+    mask: Texture,
+    mask_revision: u64,
+    pub views: [TextureView; 5],
+    pub sampler: Sampler,
+}
+
+fn texture(
+    (device, queue): (&RenderDevice, &RenderQueue),
+    label: &'static str,
+    (width, height, layers, levels): (u32, u32, u32, u32),
+    format: TextureFormat,
+    data: &[u8],
+) -> Texture {
+    device.create_texture_with_data(
+        queue,
+        &TextureDescriptor {
+            label: Some(label),
+            size: Extent3d { width, height, depth_or_array_layers: layers },
+            mip_level_count: levels,
+            sample_count: 1,
+            dimension: TextureDimension::D2,
+            format,
+            usage: TextureUsages::TEXTURE_BINDING | TextureUsages::COPY_DST,
+            view_formats: &[],
+        },
+        // Every layer's level 0, then every layer's level 1, …: how the fur texture stores its mips.
+        TextureDataOrder::MipMajor,
+        data,
+    )
+}
+
+fn view(texture: &Texture, dimension: TextureViewDimension) -> TextureView {
+    texture.create_view(&TextureViewDescriptor { dimension: Some(dimension), ..Default::default() })
+}
+
+impl GpuFur {
+    pub fn new(gpu: (&RenderDevice, &RenderQueue), assets: &FurAssets, generation: u64) -> GpuFur {
+        let (device, _) = gpu;
+        let buffer = |label, contents: &[u8], usage| {
+            device.create_buffer_with_data(&BufferInitDescriptor { label: Some(label), contents, usage })
+        };
+        let mesh = &assets.mesh;
+        let vertices =
+            buffer("pelage mesh", bytemuck::cast_slice(&si::mesh_vertices(mesh)), BufferUsages::VERTEX);
+        let rest = vec![si::StrandVertex::default(); mesh.positions.len()];
+        let strands = buffer(
+            "pelage strands",
+            bytemuck::cast_slice(&rest),
+            BufferUsages::VERTEX | BufferUsages::COPY_DST,
+        );
+        let groom_vertices = si::groom_vertices(&assets.groom, mesh);
+        let groom = buffer("pelage groom", bytemuck::cast_slice(&groom_vertices), BufferUsages::VERTEX);
+        let indices = buffer("pelage indices", bytemuck::cast_slice(&mesh.indices), BufferUsages::INDEX);
+        let fur_uniforms = buffer(
+            "pelage fur uniforms",
+            bytemuck::bytes_of(&si::FurUniforms::default()),
+            BufferUsages::UNIFORM | BufferUsages::COPY_DST,
+        );
+        let geo = &assets.geometry_texture;
+        let (levels, alpha_rank) = geo.alpha_rank_levels();
+        let geometry = texture(
+            gpu,
+            "pelage fur geometry",
+            (geo.size, geo.size, geo.layers, levels),
+            TextureFormat::Rg8Unorm,
+            &alpha_rank,
+        );
+        let c = &assets.color_texture;
+        let color = texture(
+            gpu,
+            "pelage fur colour",
+            (c.width, c.height, 1, 1),
+            TextureFormat::Rgba8UnormSrgb,
+            &c.rgba,
+        );
+        let n = assets.mask_size;
+        let dry = vec![0u8; (n * n * 16) as usize];
+        let mask = texture(gpu, "pelage wetness mask", (n, n, 1, 1), TextureFormat::Rgba32Float, &dry);
+        let (w, h, texels) = si::groom_fragment_texels(&assets.groom);
+        let fragment = texture(gpu, "pelage groom maps", (w, h, 1, 1), TextureFormat::Rgba16Float, &texels);
+        let (w, h, tip_texels) = assets.groom.tip_texels();
+        let tip = texture(gpu, "pelage tip colour", (w, h, 1, 1), TextureFormat::Rgba8UnormSrgb, &tip_texels);
+        let sampler = device.create_sampler(&SamplerDescriptor {
+            label: Some("pelage repeat"),
+            address_mode_u: AddressMode::Repeat,
+            address_mode_v: AddressMode::Repeat,
+            mag_filter: FilterMode::Linear,
+            min_filter: FilterMode::Linear,
+            mipmap_filter: MipmapFilterMode::Linear,
+            ..Default::default()
+        });
+        let d2 = TextureViewDimension::D2;
+        GpuFur {
+            generation,
+            vertices,
+            strands,
+            groom,
+            indices,
+            index_count: mesh.indices.len() as u32,
+            layer_count: geo.layers,
+            fur_uniforms,
+            views: [
+                view(&color, d2),
+                view(&geometry, TextureViewDimension::D2Array),
+                view(&mask, d2),
+                view(&fragment, d2),
+                view(&tip, d2),
+            ],
+            mask,
+            mask_revision: u64::MAX,
+            sampler,
+        }
+    }
+
+    /// This frame's strands and fur uniforms, and the mask when it changed.
+    pub fn write(
+        &mut self,
+        queue: &RenderQueue,
+        tips: &[[f32; 3]],
+        uniforms: &si::FurUniforms,
+        mask: &WetnessMask,
+    ) {
+        queue.write_buffer(&self.strands, 0, bytemuck::cast_slice(tips));
+        queue.write_buffer(&self.fur_uniforms, 0, bytemuck::bytes_of(uniforms));
+        if mask.revision() != self.mask_revision {
+            self.mask_revision = mask.revision();
+            let n = mask.size();
+            queue.write_texture(
+                self.mask.as_image_copy(),
+                bytemuck::cast_slice(mask.texels()),
+                TexelCopyBufferLayout { offset: 0, bytes_per_row: Some(n * 16), rows_per_image: None },
+                Extent3d { width: n, height: n, depth_or_array_layers: 1 },
+            );
+        }
+    }
+
+    /// Bind group 0 for one view: its uniforms, then this fur's uniforms and textures.
+    pub fn bind_group(
+        &self,
+        device: &RenderDevice,
+        layout: &BindGroupLayout,
+        view_uniforms: &Buffer,
+    ) -> BindGroup {
+        let [color, geometry, mask, groom, tip] = &self.views;
+        device.create_bind_group(
+            "pelage fur",
+            layout,
+            &[
+                BindGroupEntry { binding: si::BINDING_VIEW, resource: view_uniforms.as_entire_binding() },
+                BindGroupEntry { binding: si::BINDING_FUR, resource: self.fur_uniforms.as_entire_binding() },
+                BindGroupEntry {
+                    binding: si::BINDING_COLOR_TEXTURE,
+                    resource: BindingResource::TextureView(color),
+                },
+                BindGroupEntry {
+                    binding: si::BINDING_GEOMETRY_TEXTURE,
+                    resource: BindingResource::TextureView(geometry),
+                },
+                BindGroupEntry {
+                    binding: si::BINDING_SAMPLER,
+                    resource: BindingResource::Sampler(&self.sampler),
+                },
+                BindGroupEntry {
+                    binding: si::BINDING_WETNESS_MASK,
+                    resource: BindingResource::TextureView(mask),
+                },
+                BindGroupEntry {
+                    binding: si::BINDING_GROOM_TEXTURE,
+                    resource: BindingResource::TextureView(groom),
+                },
+                BindGroupEntry {
+                    binding: si::BINDING_TIP_TEXTURE,
+                    resource: BindingResource::TextureView(tip),
+                },
+            ],
+        )
+    }
+}

@@ -1,0 +1,283 @@
+//! The main world's side: fur is built once its mesh and preset are there, its strands step from
+//! the entity's `GlobalTransform`, water messages land, and `Wetness` follows the mask.
+
+use std::collections::HashSet;
+use std::sync::Arc;
+
+use bevy::asset::{AssetEvent, AssetId, Assets};
+use bevy::ecs::prelude::*;
+use bevy::log::error;
+use bevy::math::{Mat4, Vec3};
+use bevy::mesh::{Mesh, Mesh3d};
+use bevy::time::Time;
+use bevy::transform::components::GlobalTransform;
+use pelage_core::dynamics::{FurSimulation, TransformTracker};
+use pelage_core::wetness::WetnessMask;
+use pelage_core::{Config, FurAssets};
+
+use crate::fur::{Fur, FurPreset};
+use crate::water::{aims_at, Dry, Rain, Soak, Splash, Wetness};
+
+/// An entity's fur as it stands, added by the plugin once its mesh and settings are there: what
+/// was built from them, and the strands and water since.
+#[derive(Component)]
+pub struct FurState {
+    pub(crate) mesh: AssetId<Mesh>,
+    pub(crate) config: Config,
+    pub(crate) assets: Arc<FurAssets>,
+    pub(crate) simulation: FurSimulation,
+    tracker: TransformTracker,
+    pub(crate) generation: u64,
+    /// Drops a second from `Rain` messages.
+    rain: f32,
+    /// The mask as last handed out (to `Wetness` and the render world).
+    pub(crate) mask: Arc<WetnessMask>,
+}
+
+impl FurState {
+    /// The settings in use (a preset's once it loaded).
+    pub fn config(&self) -> &Config {
+        &self.config
+    }
+
+    /// What the fur was built from the mesh: textures, strands' rest frames, bounds.
+    pub fn assets(&self) -> &FurAssets {
+        &self.assets
+    }
+
+    /// The strands and the weather.
+    pub fn simulation(&self) -> &FurSimulation {
+        &self.simulation
+    }
+
+    /// Counts rebuilds (a new mesh, or settings that change the textures or strands).
+    pub fn generation(&self) -> u64 {
+        self.generation
+    }
+
+    /// Pelage's mesh (internal units) → the entity's local space (the Bevy mesh's units).
+    pub fn units_matrix(&self) -> Mat4 {
+        let units = self.assets.mesh.units;
+        Mat4::from_translation(Vec3::from_array(units.centre.to_array()))
+            * Mat4::from_scale(Vec3::splat(units.scale))
+    }
+
+    /// Pelage's mesh → world.
+    pub fn world_from_model(&self, transform: &GlobalTransform) -> Mat4 {
+        transform.to_matrix() * self.units_matrix()
+    }
+}
+
+/// The fur could not be built; logged once, tried again when `Fur` or the mesh changes.
+#[derive(Component)]
+pub(crate) struct FurFailed;
+
+/// What the assets are made from: change one and the textures and strands are built again.
+fn same_assets(a: &Config, b: &Config) -> bool {
+    (
+        a.fur.layers,
+        &a.fur.texture,
+        &a.fur.color_texture,
+        &a.groom,
+        a.wetness.mask_size,
+        a.fur.length,
+        &a.dynamics.wind,
+    ) == (
+        b.fur.layers,
+        &b.fur.texture,
+        &b.fur.color_texture,
+        &b.groom,
+        b.wetness.mask_size,
+        b.fur.length,
+        &b.dynamics.wind,
+    )
+}
+
+fn build(mesh: &Mesh, config: &Config) -> Result<(Arc<FurAssets>, FurSimulation), String> {
+    config.validate().map_err(|e| e.to_string())?;
+    let fur_mesh = crate::convert::fur_mesh(mesh).map_err(|e| format!("its mesh cannot grow fur: {e}"))?;
+    let assets = FurAssets::prepare(fur_mesh, config).map_err(|e| e.to_string())?;
+    let mut simulation = FurSimulation::new(&assets, config)?;
+    simulation.settle(config);
+    Ok((Arc::new(assets), simulation))
+}
+
+/// The settings `fur` stands for now: its preset's once loaded, else its own (None while the
+/// preset is still loading).
+fn settings<'a>(fur: &'a Fur, presets: &'a Assets<FurPreset>) -> Option<&'a Config> {
+    match &fur.preset {
+        Some(handle) => presets.get(handle).map(|p| &p.config),
+        None => Some(&fur.config),
+    }
+}
+
+/// Builds fur that is new or whose mesh or settings changed (a preset edited on disk included).
+#[allow(clippy::type_complexity)]
+pub(crate) fn build_fur(
+    mut commands: Commands,
+    meshes: Res<Assets<Mesh>>,
+    presets: Res<Assets<FurPreset>>,
+    mut preset_events: MessageReader<AssetEvent<FurPreset>>,
+    mut mesh_events: MessageReader<AssetEvent<Mesh>>,
+    mut furs: Query<(Entity, Ref<Fur>, &Mesh3d, Option<&mut FurState>, Has<FurFailed>)>,
+    mut generation: Local<u64>,
+) {
+    let changed_presets: HashSet<AssetId<FurPreset>> = preset_events
+        .read()
+        .filter_map(|e| match *e {
+            AssetEvent::Added { id }
+            | AssetEvent::Modified { id }
+            | AssetEvent::LoadedWithDependencies { id } => Some(id),
+            _ => None,
+        })
+        .collect();
+    let changed_meshes: HashSet<AssetId<Mesh>> = mesh_events
+        .read()
+        .filter_map(|e| match *e {
+            AssetEvent::Modified { id } | AssetEvent::LoadedWithDependencies { id } => Some(id),
+            _ => None,
+        })
+        .collect();
+    for (entity, fur, mesh3d, state, failed) in &mut furs {
+        let preset_changed = fur.preset.as_ref().is_some_and(|h| changed_presets.contains(&h.id()));
+        let stale = state.as_ref().is_none_or(|s| s.mesh != mesh3d.id()) && !failed;
+        if !(stale || fur.is_changed() || preset_changed || changed_meshes.contains(&mesh3d.id())) {
+            continue;
+        }
+        let (Some(config), Some(mesh)) = (settings(&fur, &presets), meshes.get(mesh3d.id())) else {
+            continue;
+        };
+        if let Some(mut state) = state.filter(|s| s.mesh == mesh3d.id() && same_assets(&s.config, config)) {
+            // Shading, curls, clumping, drying: the same textures and strands take the new values.
+            state.config = config.clone();
+            continue;
+        }
+        match build(mesh, config) {
+            Ok((assets, simulation)) => {
+                *generation += 1;
+                let mask = Arc::new(simulation.weather().mask().clone());
+                commands.entity(entity).remove::<FurFailed>().insert((
+                    FurState {
+                        mesh: mesh3d.id(),
+                        config: config.clone(),
+                        assets,
+                        simulation,
+                        tracker: TransformTracker::default(),
+                        generation: *generation,
+                        rain: 0.0,
+                        mask: mask.clone(),
+                    },
+                    Wetness::measure(&mask),
+                ));
+            }
+            Err(reason) => {
+                error!("no fur on {entity}: {reason}");
+                commands.entity(entity).remove::<FurState>().insert(FurFailed);
+            }
+        }
+    }
+}
+
+/// Fur taken off an entity (its `Fur` removed) lets go of what it built.
+pub(crate) fn drop_removed_fur(mut commands: Commands, bare: Query<Entity, (With<FurState>, Without<Fur>)>) {
+    for entity in &bare {
+        commands.entity(entity).remove::<(FurState, FurFailed)>();
+    }
+}
+
+/// The water messages of this frame, read once and handed to every fur.
+#[derive(Default)]
+pub(crate) struct Water {
+    splashes: Vec<Splash>,
+    rains: Vec<Rain>,
+    soaks: Vec<Soak>,
+    dries: Vec<Dry>,
+}
+
+pub(crate) fn read_water(
+    mut splashes: MessageReader<Splash>,
+    mut rains: MessageReader<Rain>,
+    mut soaks: MessageReader<Soak>,
+    mut dries: MessageReader<Dry>,
+) -> Water {
+    Water {
+        splashes: splashes.read().copied().collect(),
+        rains: rains.read().copied().collect(),
+        soaks: soaks.read().copied().collect(),
+        dries: dries.read().copied().collect(),
+    }
+}
+
+/// Each splash lands on the furry mesh its ray meets first.
+fn land_splashes(splashes: &[Splash], furs: &mut [(Entity, &GlobalTransform, Mut<FurState>)]) {
+    for splash in splashes {
+        let mut nearest: Option<(f32, usize, Vec3, Vec3)> = None;
+        for (i, (_, transform, state)) in furs.iter_mut().enumerate() {
+            let world_from_model = state.world_from_model(transform);
+            let model_from_world = world_from_model.inverse();
+            let origin = model_from_world.transform_point3(splash.ray.origin);
+            let direction = model_from_world.transform_vector3(*splash.ray.direction);
+            let state = &mut **state;
+            let Some(hit) = state.simulation.ray_hit(&state.assets, to_core(origin), to_core(direction))
+            else {
+                continue;
+            };
+            let hit = world_from_model.transform_point3(Vec3::from_array(hit.to_array()));
+            let distance = hit.distance(splash.ray.origin);
+            if nearest.is_none_or(|(d, ..)| distance < d) {
+                nearest = Some((distance, i, origin, direction));
+            }
+        }
+        if let Some((_, i, origin, direction)) = nearest {
+            let state = &mut *furs[i].2;
+            let (o, d) = (to_core(origin), to_core(direction));
+            state.simulation.splash(&state.assets, o, d, splash.radius, splash.wetness);
+        }
+    }
+}
+
+fn to_core(v: Vec3) -> pelage_core::glam::Vec3 {
+    pelage_core::glam::Vec3::from_array(v.to_array())
+}
+
+/// Water first, then the strands and drying over the frame's time, moved as the entity moved.
+pub(crate) fn step_fur(
+    In(water): In<Water>,
+    time: Res<Time>,
+    mut furs: Query<(Entity, &GlobalTransform, &mut FurState, &mut Wetness), With<Fur>>,
+) {
+    let dt = time.delta_secs();
+    let (mut states, mut wetness): (Vec<_>, Vec<_>) =
+        furs.iter_mut().map(|(e, t, s, w)| ((e, t, s), w)).unzip();
+    land_splashes(&water.splashes, &mut states);
+    for ((entity, transform, state), wetness) in states.iter_mut().zip(wetness.iter_mut()) {
+        let state = &mut **state;
+        for rain in water.rains.iter().filter(|r| aims_at(r.target, *entity)) {
+            state.rain = rain.rate.max(0.0);
+        }
+        let w = &state.config.wetness;
+        let weather = state.simulation.weather_mut();
+        for soak in water.soaks.iter().filter(|s| aims_at(s.target, *entity)) {
+            weather.mask_mut().soak(w.clump_radius, soak.wetness.clamp(0.0, 1.0), w.rain.seed);
+        }
+        if water.dries.iter().any(|d| aims_at(d.target, *entity)) {
+            weather.mask_mut().dry_all();
+        }
+        if state.rain > 0.0 {
+            weather.rain_at(w, state.rain, dt);
+        }
+        let world_from_model = state.world_from_model(transform);
+        let (scale, rotation, _) = world_from_model.to_scale_rotation_translation();
+        let centre =
+            world_from_model.transform_point3(Vec3::from_array(state.assets.bounds.center().to_array()));
+        let rotation = pelage_core::glam::Quat::from_array(rotation.to_array());
+        let mean_scale = (scale.x + scale.y + scale.z) / 3.0;
+        state.simulation.host = Some(state.tracker.observe(rotation, to_core(centre), mean_scale, dt));
+        state.simulation.advance(&state.assets, &state.config, dt);
+        let mask = state.simulation.weather().mask();
+        if mask.revision() != state.mask.revision() {
+            state.mask = Arc::new(mask.clone());
+            **wetness = Wetness::measure(&state.mask);
+        }
+    }
+}

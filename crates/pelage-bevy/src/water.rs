@@ -1,0 +1,75 @@
+//! Water as messages (splash, rain, soak, dry) and the `Wetness` a game reads back.
+
+use std::sync::Arc;
+
+use bevy::ecs::component::Component;
+use bevy::ecs::entity::Entity;
+use bevy::ecs::message::Message;
+use bevy::math::{Ray3d, Vec2};
+use pelage_core::wetness::WetnessMask;
+
+/// A droplet where `ray` (world space) first meets a furry mesh: the paper's `blend_droplet` at
+/// the hit, `radius` a fraction of that mesh's bounding radius (as `pelage render --splash`).
+#[derive(Message, Clone, Copy, Debug)]
+pub struct Splash {
+    pub ray: Ray3d,
+    pub radius: f32,
+    /// ρ of the droplet, 0 to 1.
+    pub wetness: f32,
+}
+
+/// Rain on `target` (every furry entity when None) at `rate` drops a second, with the drop sizes
+/// of its `[wetness.rain]`, until a `Rain` with rate 0.
+#[derive(Message, Clone, Copy, Debug)]
+pub struct Rain {
+    pub target: Option<Entity>,
+    pub rate: f32,
+}
+
+/// Soaks `target` (every furry entity when None) through: the whole coat wet to `wetness`,
+/// clumped at `wetness.clump_radius`.
+#[derive(Message, Clone, Copy, Debug)]
+pub struct Soak {
+    pub target: Option<Entity>,
+    pub wetness: f32,
+}
+
+/// Dries `target` (every furry entity when None) at once. Fur also dries by itself, at
+/// `wetness.evaporation` a second.
+#[derive(Message, Clone, Copy, Debug)]
+pub struct Dry {
+    pub target: Option<Entity>,
+}
+
+/// How wet an entity's fur is, updated every frame from its wetness mask.
+#[derive(Component, Clone, Debug, Default)]
+pub struct Wetness {
+    /// Share of the coat that is wet at all, 0 to 1.
+    pub wet_fraction: f32,
+    /// Mean ρ over the coat, 0 to 1 (a soaked coat is 1, one splash a few hundredths).
+    pub mean: f32,
+    /// The mask itself (clump centre, radius and ρ per texel), for a lookup at a UV.
+    pub mask: Option<Arc<WetnessMask>>,
+}
+
+impl Wetness {
+    /// ρ at a UV point of the mesh (0 where the mask is dry or not built yet).
+    pub fn at(&self, uv: Vec2) -> f32 {
+        self.mask.as_ref().map_or(0.0, |m| m.at(pelage_core::glam::Vec2::new(uv.x, uv.y))[3])
+    }
+
+    pub(crate) fn measure(mask: &Arc<WetnessMask>) -> Wetness {
+        let on_charts = mask.texels().iter().zip(mask.charts()).filter(|(_, &c)| c);
+        let (sum, count) = on_charts.fold((0.0f64, 0usize), |(s, n), (t, _)| (s + t[3] as f64, n + 1));
+        Wetness {
+            wet_fraction: mask.wet_fraction(),
+            mean: (sum / count.max(1) as f64) as f32,
+            mask: Some(mask.clone()),
+        }
+    }
+}
+
+/// Whether a message aimed at `target` reaches `entity`.
+pub(crate) fn aims_at(target: Option<Entity>, entity: Entity) -> bool {
+    target.is_none_or(|t| t == entity)
+}

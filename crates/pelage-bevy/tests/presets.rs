@@ -1,0 +1,159 @@
+//! Presets as Bevy assets and the fur's life without a renderer (a headless simulation): every
+//! preset loads as the CLI reads it, a bad one fails with the CLI's message, an edited preset
+//! rebuilds the fur, and the water messages wet and dry it.
+
+use std::path::Path;
+use std::time::Duration;
+
+use bevy::asset::LoadState;
+use bevy::prelude::*;
+use bevy::time::TimeUpdateStrategy;
+use pelage_bevy::{Config, Dry, Fur, FurPreset, FurState, PelagePlugin, Rain, Soak, Wetness};
+
+fn app(assets: &Path) -> App {
+    let mut app = App::new();
+    app.add_plugins((
+        MinimalPlugins,
+        AssetPlugin { file_path: assets.display().to_string(), ..default() },
+        TransformPlugin,
+        PelagePlugin,
+    ))
+    .init_asset::<Mesh>()
+    .insert_resource(TimeUpdateStrategy::ManualDuration(Duration::from_secs_f32(1.0 / 30.0)));
+    app.finish();
+    app.cleanup();
+    app
+}
+
+fn presets_dir() -> std::path::PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR")).join("../../presets").canonicalize().unwrap()
+}
+
+/// Loads `name` and runs the app until it loaded or failed (the failure's message).
+fn load(app: &mut App, name: &str) -> Result<Handle<FurPreset>, String> {
+    let handle: Handle<FurPreset> = app.world().resource::<AssetServer>().load(name.to_string());
+    for _ in 0..2000 {
+        app.update();
+        match app.world().resource::<AssetServer>().load_state(&handle) {
+            LoadState::Loaded => return Ok(handle),
+            LoadState::Failed(e) => return Err(e.to_string()),
+            _ => std::thread::sleep(Duration::from_millis(2)),
+        }
+    }
+    panic!("{name} neither loaded nor failed in 2000 frames");
+}
+
+#[test]
+fn every_preset_loads_as_the_cli_reads_it() {
+    let dir = presets_dir();
+    let mut app = app(&dir);
+    let mut names: Vec<_> = std::fs::read_dir(&dir)
+        .unwrap()
+        .map(|e| e.unwrap().file_name().into_string().unwrap())
+        .filter(|n| n.ends_with(".toml"))
+        .collect();
+    names.sort();
+    assert!(names.len() >= 5, "{names:?}");
+    for name in names {
+        let handle = load(&mut app, &name).unwrap_or_else(|e| panic!("{name}: {e}"));
+        let preset = app.world().resource::<Assets<FurPreset>>().get(&handle).unwrap().clone();
+        let mut cli = Config::load(&dir.join(&name)).unwrap();
+        for key in &preset.dropped_files {
+            if let pelage_core::tunables::Slot::File(file) =
+                (pelage_core::tunables::find(key).unwrap().field)(&mut cli)
+            {
+                *file = None;
+            }
+        }
+        assert_eq!(preset.config, cli, "{name}: the asset and `pelage --preset` disagree");
+    }
+}
+
+#[test]
+fn a_bad_preset_fails_with_the_clis_message() {
+    let dir = std::env::temp_dir().join(format!("pelage-bevy-presets-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    for (name, text) in [
+        ("zero.toml", "[fur]\nlayers = 0\n"),
+        ("syntax.toml", "[fur\nlayers = 3\n"),
+        ("unknown.toml", "[fur]\nlayer = 3\n"),
+    ] {
+        std::fs::write(dir.join(name), text).unwrap();
+        let cli = Config::load(&dir.join(name))
+            .unwrap_err()
+            .to_string()
+            .replace(&dir.join(name).display().to_string(), name);
+        let mut app = app(&dir);
+        let asset = load(&mut app, name).unwrap_err();
+        assert!(asset.contains(&cli), "{name}: the asset failed with {asset:?}, the CLI with {cli:?}");
+    }
+    std::fs::remove_dir_all(&dir).unwrap();
+}
+
+/// A torus with fur from `fur`, run until the fur is built.
+fn furry(app: &mut App, fur: Fur) -> Entity {
+    let mesh = app.world_mut().resource_mut::<Assets<Mesh>>().add(pelage_bevy::torus());
+    let entity = app.world_mut().spawn((Mesh3d(mesh), fur)).id();
+    for _ in 0..50 {
+        app.update();
+        if app.world().get::<FurState>(entity).is_some() {
+            return entity;
+        }
+    }
+    panic!("the fur was not built in 50 frames");
+}
+
+#[test]
+fn an_edited_preset_rebuilds_the_fur_and_a_shading_change_does_not() {
+    let mut app = app(&presets_dir());
+    let handle = load(&mut app, "short-velvet.toml").unwrap();
+    let torus = furry(&mut app, Fur::from_preset(handle.clone()));
+    let state = |app: &App| {
+        let s = app.world().get::<FurState>(torus).unwrap();
+        (s.generation(), s.config().fur.length, s.config().shading.specular_strength)
+    };
+    let (first, length, _) = state(&app);
+    let preset_length = app.world().resource::<Assets<FurPreset>>().get(&handle).unwrap().config.fur.length;
+    assert_eq!(length, preset_length, "the preset's settings replaced the defaults");
+    // What a file watcher does on save: the asset changes.
+    app.world_mut().resource_mut::<Assets<FurPreset>>().get_mut(&handle).unwrap().config.fur.length = 0.3;
+    app.update();
+    let (second, length, _) = state(&app);
+    assert_eq!((length, second > first), (0.3, true), "a longer coat needs new strands");
+    app.world_mut()
+        .resource_mut::<Assets<FurPreset>>()
+        .get_mut(&handle)
+        .unwrap()
+        .config
+        .shading
+        .specular_strength = 0.9;
+    app.update();
+    assert_eq!(state(&app), (second, 0.3, 0.9), "shading changes in place");
+}
+
+#[test]
+fn water_messages_soak_rain_and_dry_the_fur_and_wetness_reports_it() {
+    let mut app = app(&presets_dir());
+    let torus = furry(&mut app, Fur::new(Config::default()));
+    let wetness = |app: &App| app.world().get::<Wetness>(torus).unwrap().clone();
+    assert_eq!(wetness(&app).wet_fraction, 0.0, "dry to start with");
+    app.world_mut().write_message(Soak { target: Some(torus), wetness: 1.0 });
+    app.update();
+    let soaked = wetness(&app);
+    assert!(soaked.wet_fraction > 0.9 && soaked.mean > 0.8, "{:?} {:?}", soaked.wet_fraction, soaked.mean);
+    app.world_mut().write_message(Dry { target: None });
+    app.update();
+    assert_eq!(wetness(&app).wet_fraction, 0.0);
+    app.world_mut().write_message(Rain { target: None, rate: 200.0 });
+    app.update();
+    let first = wetness(&app).wet_fraction;
+    for _ in 0..10 {
+        app.update();
+    }
+    let later = wetness(&app).wet_fraction;
+    assert!(first > 0.0 && later > first, "rain keeps falling: {first} then {later}");
+    app.world_mut().write_message(Rain { target: None, rate: 0.0 });
+    app.world_mut().write_message(Soak { target: Some(Entity::PLACEHOLDER), wetness: 1.0 });
+    app.update();
+    assert!(wetness(&app).wet_fraction <= later + 1e-6, "a soak aimed elsewhere leaves this fur be");
+}

@@ -1,0 +1,171 @@
+//! The plugin in a headless Bevy app on lavapipe: the default torus with fur, framed as
+//! `pelage render` frames it. One app, one test (Bevy's shaders compile once): the fur reaches
+//! past the skin's silhouette, a `Splash` changes the picture where it hit and not elsewhere, a
+//! cube in front hides the fur behind it, and the picture matches `pelage render`'s.
+
+mod common;
+
+use bevy::prelude::*;
+use common::*;
+use pelage_bevy::{Config, Fur, FurState, Splash, Wetness};
+
+const BACKGROUND: [f32; 3] = [0.10, 0.11, 0.13];
+
+fn v(p: pelage_core::glam::Vec3) -> Vec3 {
+    Vec3::from_array(p.to_array())
+}
+
+/// The paper's method as both renderers draw it (no fins, light maps or LOD in the plugin).
+fn config() -> Config {
+    Config::default().paper_method()
+}
+
+/// `pelage render`'s camera for the default torus at the tests' size.
+fn pelage_camera(config: &Config) -> pelage_core::Camera {
+    let mesh = pelage_core::mesh::torus(&config.torus).unwrap();
+    let fur_length = config.fur.length * mesh.bounds().radius();
+    pelage_core::Camera::framing(&mesh.positions, fur_length, &config.camera, WIDTH as f32 / HEIGHT as f32)
+}
+
+/// The skin as `pelage render` shades it, roughly: the coat × skin brightness, half lit.
+fn skin(config: &Config, images: &mut Assets<Image>) -> StandardMaterial {
+    let k = config.shading.skin_brightness * (0.35 + 0.65 * 0.5);
+    StandardMaterial {
+        base_color: Color::linear_rgb(k, k, k),
+        base_color_texture: Some(images.add(pelage_bevy::coat_texture(config).unwrap())),
+        unlit: true,
+        ..default()
+    }
+}
+
+fn pelage_render(config: &Config) -> image::RgbaImage {
+    let mut config = config.clone();
+    (config.output.width, config.output.height) = (WIDTH, HEIGHT);
+    let ctx = pelage::GpuContext::headless().expect("an adapter for `pelage render`");
+    let assets =
+        pelage::FurAssets::prepare(pelage_core::mesh::torus(&config.torus).unwrap(), &config).unwrap();
+    let picture = pelage::render_image(&ctx, &assets, &config).unwrap();
+    image::RgbaImage::from_raw(picture.width, picture.height, picture.rgba).unwrap()
+}
+
+fn background_u8() -> [u8; 3] {
+    BACKGROUND.map(|c| (c * 255.0).round() as u8)
+}
+
+/// The screen position of a world point.
+fn project(camera: &pelage_core::Camera, p: Vec3) -> (u32, u32) {
+    let clip = camera.view_projection() * pelage_core::glam::Vec4::new(p.x, p.y, p.z, 1.0);
+    let (x, y) = (clip.x / clip.w, clip.y / clip.w);
+    (((x * 0.5 + 0.5) * WIDTH as f32) as u32, ((0.5 - y * 0.5) * HEIGHT as f32) as u32)
+}
+
+#[test]
+fn fur_in_a_bevy_scene_grows_past_the_skin_gets_wet_where_splashed_hides_behind_a_cube_and_matches_pelage() {
+    if skip() {
+        return;
+    }
+    let config = config();
+    let camera = pelage_camera(&config);
+    let projection = PerspectiveProjection {
+        fov: camera.fov_y,
+        aspect_ratio: camera.aspect,
+        near: camera.near,
+        ..default()
+    };
+    let eye = Transform::from_translation(v(camera.eye)).looking_at(v(camera.target), Vec3::Y);
+    let mut scene = scene(eye, projection, Color::srgb(BACKGROUND[0], BACKGROUND[1], BACKGROUND[2]));
+    let world = scene.app.world_mut();
+    let mesh = world.resource_mut::<Assets<Mesh>>().add(pelage_bevy::torus());
+    let material = skin(&config, &mut world.resource_mut::<Assets<Image>>());
+    let material = world.resource_mut::<Assets<StandardMaterial>>().add(material);
+    let torus = world.spawn((Mesh3d(mesh), MeshMaterial3d(material), Fur::new(config.clone()))).id();
+    scene.frames(3);
+    assert!(scene.app.world().get::<FurState>(torus).is_some(), "the fur was built");
+    let furry = scene.capture();
+    save(&furry, "furry.png");
+
+    // One method, two hosts: the plugin's torus against `pelage render`'s.
+    let reference = pelage_render(&config);
+    save(&reference, "pelage-render.png");
+    let everywhere = mean_difference(&furry, &reference, |_, _| true);
+    let bg = background_u8();
+    let (ours, theirs) = (covered(&furry, bg), covered(&reference, bg));
+    let overlap = ours.iter().zip(&theirs).filter(|(a, b)| **a && **b).count() as f64;
+    let union = ours.iter().zip(&theirs).filter(|(a, b)| **a || **b).count() as f64;
+    eprintln!(
+        "against pelage render: mean difference {everywhere:.2} levels, coverage IoU {:.3}",
+        overlap / union
+    );
+    assert!(
+        overlap / union > 0.97,
+        "the fur covers another region than `pelage render`'s: IoU {:.3}",
+        overlap / union
+    );
+    assert!(
+        everywhere < 6.0,
+        "mean difference {everywhere:.2} levels from `pelage render` (see target/bevy-test)"
+    );
+
+    // The fur reaches past the skin: the same view with the fur taken off.
+    scene.app.world_mut().entity_mut(torus).remove::<Fur>();
+    scene.frames(2);
+    let bare = scene.capture();
+    save(&bare, "bare.png");
+    let skin_only = covered(&bare, bg);
+    let beyond = ours.iter().zip(&skin_only).filter(|(f, s)| **f && !**s).count();
+    let skin_pixels = skin_only.iter().filter(|&&s| s).count();
+    eprintln!("fur beyond the skin's silhouette: {beyond} pixels (skin {skin_pixels})");
+    assert!(beyond as f64 > 0.08 * skin_pixels as f64, "{beyond} pixels of fur past a skin of {skin_pixels}");
+
+    // A splash where the ray from the eye meets the tube nearest the camera, right of centre.
+    scene.app.world_mut().entity_mut(torus).insert(Fur::new(config.clone()));
+    scene.frames(3);
+    let before = scene.capture();
+    let aim = Vec3::new(0.8, 0.0, 0.55).normalize() * 1.0;
+    let (hx, hy) = project(&camera, aim);
+    let ray = Ray3d::new(eye.translation, Dir3::new(aim - eye.translation).unwrap());
+    scene.app.world_mut().write_message(Splash { ray, radius: 0.12, wetness: 1.0 });
+    scene.frames(4);
+    let wet = scene.capture();
+    save(&wet, "splashed.png");
+    let wetness = scene.app.world().get::<Wetness>(torus).unwrap().clone();
+    assert!(wetness.wet_fraction > 0.002 && wetness.wet_fraction < 0.2, "{:?}", wetness.wet_fraction);
+    let near = |x: u32, y: u32| x.abs_diff(hx) < 20 && y.abs_diff(hy) < 20;
+    let (at_hit, far) = (
+        mean_difference(&before, &wet, near),
+        mean_difference(&before, &wet, |x, y| x.abs_diff(hx) > 60 || y.abs_diff(hy) > 60),
+    );
+    eprintln!("splash at ({hx}, {hy}): {at_hit:.2} levels there, {far:.2} elsewhere");
+    assert!(
+        at_hit > 4.0 && at_hit > 8.0 * far,
+        "the splash changed {at_hit:.2} levels at the hit, {far:.2} elsewhere"
+    );
+
+    // Depth against the scene: a cube between the camera and the left of the ring.
+    let world = scene.app.world_mut();
+    let cube = world.resource_mut::<Assets<Mesh>>().add(Cuboid::new(0.5, 0.5, 0.5));
+    let grey = world.resource_mut::<Assets<StandardMaterial>>().add(StandardMaterial {
+        base_color: Color::srgb(0.2, 0.6, 0.3),
+        unlit: true,
+        ..default()
+    });
+    let in_front = eye.translation.lerp(Vec3::new(-0.9, 0.0, 0.3), 0.55);
+    world.spawn((Mesh3d(cube), MeshMaterial3d(grey), Transform::from_translation(in_front)));
+    scene.frames(3);
+    let hidden = scene.capture();
+    save(&hidden, "cube.png");
+    let (cx, cy) = project(&camera, in_front);
+    let green = |p: &image::Rgba<u8>| p.0[1] > p.0[0] + 40 && p.0[1] > p.0[2] + 40;
+    let square = |x: u32, y: u32| x.abs_diff(cx) < 10 && y.abs_diff(cy) < 10;
+    let cube_pixels: Vec<_> = hidden.enumerate_pixels().filter(|(x, y, _)| square(*x, *y)).collect();
+    assert!(cube_pixels.iter().all(|(_, _, p)| green(p)), "fur drew over the cube in front of it");
+    assert!(ours[(cy * WIDTH + cx) as usize], "the cube's centre hides fur (the test's premise)");
+    let right_half = |cover: &[bool]| {
+        cover.iter().enumerate().filter(|(i, c)| **c && *i as u32 % WIDTH > WIDTH / 2).count()
+    };
+    let (with_cube, without) = (right_half(&covered(&hidden, bg)), right_half(&ours));
+    assert!(
+        with_cube * 10 > without * 9,
+        "fur away from the cube went missing: {with_cube} pixels of {without}"
+    );
+}
