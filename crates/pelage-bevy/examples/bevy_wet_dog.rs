@@ -3,9 +3,9 @@
 //!
 //! `cargo run -p pelage-bevy --release --example bevy_wet_dog [MESH] [PRESET]`
 //!
-//! MESH is any mesh Pelage reads with UVs (OBJ, OBJ.GZ, PLY, glTF; without UVs Pelage unwraps
-//! it) — the default torus without one; PRESET a `.toml` under `assets/` (hot-reloads with
-//! Bevy's `file_watcher` feature).
+//! MESH is any mesh Pelage reads (OBJ, OBJ.GZ, PLY, glTF; without UVs Pelage unwraps it) — the
+//! default torus without one; PRESET a file of the repository's `presets/` (`fig7-wavy.toml`),
+//! which hot-reloads with `--features bevy/file_watcher`.
 
 use bevy::camera::primitives::MeshAabb;
 use bevy::prelude::*;
@@ -20,7 +20,11 @@ struct Raining(bool);
 
 fn main() {
     App::new()
-        .add_plugins((DefaultPlugins, PelagePlugin))
+        // The repository's presets are the example's assets (`cargo run` sets the manifest's folder).
+        .add_plugins((
+            DefaultPlugins.set(AssetPlugin { file_path: "../../presets".into(), ..default() }),
+            PelagePlugin,
+        ))
         .init_resource::<Raining>()
         .add_systems(Startup, setup)
         .add_systems(Update, (turn, water, show_wetness))

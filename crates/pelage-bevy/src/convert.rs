@@ -7,8 +7,18 @@ use bevy::mesh::{Indices, Mesh, PrimitiveTopology, VertexAttributeValues};
 use bevy::render::render_resource::{Extent3d, TextureDimension, TextureFormat};
 use pelage_core::mesh::RawMesh;
 
-/// Why a Bevy mesh cannot grow fur; each message says what the mesh needs.
+/// A Bevy mesh as Pelage's (split at UV seams, given a tangent frame), or why it cannot grow fur:
+/// each message says what the mesh needs.
 pub fn fur_mesh(mesh: &Mesh) -> Result<pelage_core::Mesh, String> {
+    skinned_fur_mesh(mesh, None)
+}
+
+/// As `fur_mesh`, for a mesh Bevy skins with these inverse bind matrices: the result has the rig
+/// (`skin::rig`) its fur is posed by.
+pub fn skinned_fur_mesh(
+    mesh: &Mesh,
+    inverse_bindposes: Option<&[bevy::math::Mat4]>,
+) -> Result<pelage_core::Mesh, String> {
     if mesh.primitive_topology() != PrimitiveTopology::TriangleList {
         return Err(format!("its topology is {:?}: fur grows on a triangle list", mesh.primitive_topology()));
     }
@@ -37,7 +47,11 @@ pub fn fur_mesh(mesh: &Mesh) -> Result<pelage_core::Mesh, String> {
         Ok(indices) => indices.iter().map(|i| i as u32).collect(),
         Err(_) => (0..positions.len() as u32).collect(),
     };
-    let raw = RawMesh::from_indexed(positions, normals, Some(uvs), &indices).map_err(|e| e.to_string())?;
+    let mut raw =
+        RawMesh::from_indexed(positions, normals, Some(uvs), &indices).map_err(|e| e.to_string())?;
+    if let Some(inverse_bindposes) = inverse_bindposes {
+        raw = crate::skin::with_rig(mesh, raw, &indices, inverse_bindposes)?;
+    }
     pelage_core::Mesh::from_raw(raw).map_err(|e| e.to_string())
 }
 

@@ -23,6 +23,7 @@ mod convert;
 mod fur;
 mod render;
 mod simulate;
+mod skin;
 mod water;
 
 use bevy::app::{App, Plugin, PostUpdate};

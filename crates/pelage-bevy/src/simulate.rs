@@ -6,8 +6,9 @@ use std::sync::Arc;
 
 use bevy::asset::{AssetEvent, AssetId, Assets};
 use bevy::ecs::prelude::*;
-use bevy::log::error;
+use bevy::log::{error, warn_once};
 use bevy::math::{Mat4, Vec3};
+use bevy::mesh::skinning::{SkinnedMesh, SkinnedMeshInverseBindposes};
 use bevy::mesh::{Mesh, Mesh3d};
 use bevy::time::Time;
 use bevy::transform::components::GlobalTransform;
@@ -32,6 +33,8 @@ pub struct FurState {
     rain: f32,
     /// The mask as last handed out (to `Wetness` and the render world).
     pub(crate) mask: Arc<WetnessMask>,
+    /// A Bevy-skinned mesh's joints: their transforms pose the fur's surface each frame.
+    joints: Option<Vec<Entity>>,
 }
 
 impl FurState {
@@ -62,9 +65,13 @@ impl FurState {
             * Mat4::from_scale(Vec3::splat(units.scale))
     }
 
-    /// Pelage's mesh → world.
+    /// Pelage's mesh → world: the entity's transform, or none for a skinned mesh (Bevy skins it
+    /// straight into world space, and so does the fur's pose).
     pub fn world_from_model(&self, transform: &GlobalTransform) -> Mat4 {
-        transform.to_matrix() * self.units_matrix()
+        match self.joints {
+            Some(_) => Mat4::IDENTITY,
+            None => transform.to_matrix() * self.units_matrix(),
+        }
     }
 }
 
@@ -93,9 +100,14 @@ fn same_assets(a: &Config, b: &Config) -> bool {
     )
 }
 
-fn build(mesh: &Mesh, config: &Config) -> Result<(Arc<FurAssets>, FurSimulation), String> {
+fn build(
+    mesh: &Mesh,
+    skin: Option<&[Mat4]>,
+    config: &Config,
+) -> Result<(Arc<FurAssets>, FurSimulation), String> {
     config.validate().map_err(|e| e.to_string())?;
-    let fur_mesh = crate::convert::fur_mesh(mesh).map_err(|e| format!("its mesh cannot grow fur: {e}"))?;
+    let fur_mesh =
+        crate::convert::skinned_fur_mesh(mesh, skin).map_err(|e| format!("its mesh cannot grow fur: {e}"))?;
     let assets = FurAssets::prepare(fur_mesh, config).map_err(|e| e.to_string())?;
     let mut simulation = FurSimulation::new(&assets, config)?;
     simulation.settle(config);
@@ -119,7 +131,9 @@ pub(crate) fn build_fur(
     presets: Res<Assets<FurPreset>>,
     mut preset_events: MessageReader<AssetEvent<FurPreset>>,
     mut mesh_events: MessageReader<AssetEvent<Mesh>>,
-    mut furs: Query<(Entity, Ref<Fur>, &Mesh3d, Option<&mut FurState>, Has<FurFailed>)>,
+    mut furs: Query<(Entity, Ref<Fur>, &Mesh3d, Option<&SkinnedMesh>, Option<&mut FurState>, Has<FurFailed>)>,
+    // Bevy's mesh plugin registers these; a headless app without it has no skinned meshes.
+    bindposes: Option<Res<Assets<SkinnedMeshInverseBindposes>>>,
     mut generation: Local<u64>,
 ) {
     let changed_presets: HashSet<AssetId<FurPreset>> = preset_events
@@ -138,21 +152,29 @@ pub(crate) fn build_fur(
             _ => None,
         })
         .collect();
-    for (entity, fur, mesh3d, state, failed) in &mut furs {
+    for (entity, fur, mesh3d, skinned, state, failed) in &mut furs {
         let preset_changed = fur.preset.as_ref().is_some_and(|h| changed_presets.contains(&h.id()));
-        let stale = state.as_ref().is_none_or(|s| s.mesh != mesh3d.id()) && !failed;
+        let joints = skinned.map(|s| s.joints.clone());
+        let stale = state.as_ref().is_none_or(|s| s.mesh != mesh3d.id() || s.joints != joints) && !failed;
         if !(stale || fur.is_changed() || preset_changed || changed_meshes.contains(&mesh3d.id())) {
             continue;
         }
         let (Some(config), Some(mesh)) = (settings(&fur, &presets), meshes.get(mesh3d.id())) else {
             continue;
         };
-        if let Some(mut state) = state.filter(|s| s.mesh == mesh3d.id() && same_assets(&s.config, config)) {
+        let skin = match skinned.map(|s| bindposes.as_ref().and_then(|b| b.get(&s.inverse_bindposes))) {
+            Some(None) => continue,
+            Some(Some(bindposes)) => Some(&bindposes[..]),
+            None => None,
+        };
+        if let Some(mut state) =
+            state.filter(|s| s.mesh == mesh3d.id() && s.joints == joints && same_assets(&s.config, config))
+        {
             // Shading, curls, clumping, drying: the same textures and strands take the new values.
             state.config = config.clone();
             continue;
         }
-        match build(mesh, config) {
+        match build(mesh, skin, config) {
             Ok((assets, simulation)) => {
                 *generation += 1;
                 let mask = Arc::new(simulation.weather().mask().clone());
@@ -166,6 +188,7 @@ pub(crate) fn build_fur(
                         generation: *generation,
                         rain: 0.0,
                         mask: mask.clone(),
+                        joints,
                     },
                     Wetness::measure(&mask),
                 ));
@@ -245,6 +268,7 @@ pub(crate) fn step_fur(
     In(water): In<Water>,
     time: Res<Time>,
     mut furs: Query<(Entity, &GlobalTransform, &mut FurState, &mut Wetness), With<Fur>>,
+    joints: Query<&GlobalTransform>,
 ) {
     let dt = time.delta_secs();
     let (mut states, mut wetness): (Vec<_>, Vec<_>) =
@@ -265,6 +289,14 @@ pub(crate) fn step_fur(
         }
         if state.rain > 0.0 {
             weather.rain_at(w, state.rain, dt);
+        }
+        if let Some(skeleton) = &state.joints {
+            let matrices =
+                skeleton.iter().map(|&j| joints.get(j).map_or(Mat4::IDENTITY, GlobalTransform::to_matrix));
+            let pose = crate::skin::pose(matrices, skeleton.len() + 1);
+            if let Err(e) = state.simulation.pose_skin(&state.assets, pose) {
+                warn_once!("the fur on {entity} does not follow its skin: {e}");
+            }
         }
         let world_from_model = state.world_from_model(transform);
         let (scale, rotation, _) = world_from_model.to_scale_rotation_translation();

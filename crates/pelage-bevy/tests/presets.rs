@@ -157,3 +157,54 @@ fn water_messages_soak_rain_and_dry_the_fur_and_wetness_reports_it() {
     app.update();
     assert!(wetness(&app).wet_fraction <= later + 1e-6, "a soak aimed elsewhere leaves this fur be");
 }
+
+#[test]
+fn fur_on_a_skinned_mesh_follows_its_joint_and_trails_behind_it() {
+    use bevy::mesh::skinning::{SkinnedMesh, SkinnedMeshInverseBindposes};
+    use bevy::mesh::VertexAttributeValues;
+    let mut app = app(&presets_dir());
+    app.init_asset::<SkinnedMeshInverseBindposes>();
+    let mut torus = pelage_bevy::torus();
+    let count = torus.count_vertices();
+    torus.insert_attribute(Mesh::ATTRIBUTE_JOINT_INDEX, VertexAttributeValues::Uint16x4(vec![[0; 4]; count]));
+    torus.insert_attribute(Mesh::ATTRIBUTE_JOINT_WEIGHT, vec![[1.0f32, 0.0, 0.0, 0.0]; count]);
+    let world = app.world_mut();
+    let mesh = world.resource_mut::<Assets<Mesh>>().add(torus);
+    let bindposes = world
+        .resource_mut::<Assets<SkinnedMeshInverseBindposes>>()
+        .add(SkinnedMeshInverseBindposes::from(vec![Mat4::IDENTITY]));
+    let joint = world.spawn(Transform::default()).id();
+    let skinned = SkinnedMesh { inverse_bindposes: bindposes, joints: vec![joint] };
+    let furry = world.spawn((Mesh3d(mesh), skinned, Fur::new(Config::default()))).id();
+    for _ in 0..5 {
+        app.update();
+    }
+    let mean = |app: &App, f: &dyn Fn(&FurState) -> Vec<[f32; 3]>| {
+        let points = f(app.world().get::<FurState>(furry).expect("the fur was built"));
+        points.iter().fold(Vec3::ZERO, |a, p| a + Vec3::from_array(*p)) / points.len() as f32
+    };
+    let surface = |s: &FurState| {
+        s.simulation().surface().expect("a skinned surface").positions.iter().map(|p| p.to_array()).collect()
+    };
+    let tips = |s: &FurState| s.simulation().tips().to_vec();
+    let rest = |s: &FurState| s.assets().mesh.positions.iter().map(|p| p.to_array()).collect();
+    let at_rest = mean(&app, &rest);
+    assert!((mean(&app, &surface) - at_rest).length() < 1e-4, "the skin stands in its bind pose");
+    // The joint moves off along +x (1.5 units in 0.3 s): the surface goes with it, the tips trail.
+    for k in 1..=9 {
+        app.world_mut().get_mut::<Transform>(joint).unwrap().translation.x = 1.5 * (k as f32 / 9.0).powi(2);
+        app.update();
+    }
+    let moved = mean(&app, &surface) - at_rest;
+    assert!((moved - Vec3::X * 1.5).length() < 1e-3, "the fur's surface follows the joint: {moved}");
+    let trailing = mean(&app, &tips);
+    assert!(trailing.x < -1e-3, "the tips lag behind an accelerating skin: {trailing}");
+    for _ in 0..150 {
+        app.update();
+    }
+    let settled = mean(&app, &tips);
+    assert!(
+        settled.x.abs() < 0.2 * trailing.x.abs(),
+        "held still, the fur settles: {settled} after {trailing}"
+    );
+}

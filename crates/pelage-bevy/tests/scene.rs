@@ -1,7 +1,8 @@
 //! The plugin in a headless Bevy app on lavapipe: the default torus with fur, framed as
 //! `pelage render` frames it. One app, one test (Bevy's shaders compile once): the fur reaches
 //! past the skin's silhouette, a `Splash` changes the picture where it hit and not elsewhere, a
-//! cube in front hides the fur behind it, and the picture matches `pelage render`'s.
+//! cube in front hides the fur behind it, the picture matches `pelage render`'s, and on a skinned
+//! torus the fur goes where its joint takes the skin.
 
 mod common;
 
@@ -168,4 +169,76 @@ fn fur_in_a_bevy_scene_grows_past_the_skin_gets_wet_where_splashed_hides_behind_
         with_cube * 10 > without * 9,
         "fur away from the cube went missing: {with_cube} pixels of {without}"
     );
+
+    // A skinned torus: its one joint moves it right, and the fur is drawn where the skin went.
+    let world = scene.app.world_mut();
+    let cube_entities: Vec<Entity> = world.query_filtered::<Entity, With<Mesh3d>>().iter(world).collect();
+    for entity in cube_entities {
+        world.despawn(entity);
+    }
+    let (joint, skinned) = skinned_torus(world, &config);
+    scene.frames(3);
+    assert!(scene.app.world().get::<FurState>(skinned).is_some(), "the skinned fur was built");
+    let left = scene.capture();
+    scene.app.world_mut().get_mut::<Transform>(joint).unwrap().translation.x = 0.4;
+    // The jump whips the fur flat; a second and a half later it stands again.
+    scene.frames(45);
+    let right = scene.capture();
+    save(&right, "skinned.png");
+    // The same torus placed there rigidly, for comparison.
+    scene.app.world_mut().despawn(skinned);
+    let rigid = rigid_torus(scene.app.world_mut(), &config, Vec3::X * 0.4);
+    scene.frames(3);
+    assert!(scene.app.world().get::<FurState>(rigid).is_some());
+    let placed = scene.capture();
+    let centroid = |picture: &image::RgbaImage| {
+        let cover = covered(picture, bg);
+        let xs: Vec<f64> =
+            cover.iter().enumerate().filter(|(_, c)| **c).map(|(i, _)| (i as u32 % WIDTH) as f64).collect();
+        (xs.iter().sum::<f64>() / xs.len() as f64, xs.len() as f64)
+    };
+    let ((x0, _), (x1, n1), (x2, n2)) = (centroid(&left), centroid(&right), centroid(&placed));
+    let apart = mean_difference(&right, &placed, |_, _| true);
+    eprintln!(
+        "skinned: coverage centroid {x0:.1} → {x1:.1} px, placed rigidly {x2:.1}; {n1} against {n2} pixels, mean difference {apart:.2}"
+    );
+    assert!(x1 - x0 > 20.0, "the fur did not move with its joint: {x0:.1} → {x1:.1}");
+    assert!(
+        (x1 - x2).abs() < 2.0 && (n1 - n2).abs() < 0.05 * n2,
+        "the skinned fur is not where the skin went"
+    );
+}
+
+fn rigid_torus(world: &mut World, config: &Config, at: Vec3) -> Entity {
+    let mesh = world.resource_mut::<Assets<Mesh>>().add(pelage_bevy::torus());
+    let material = skin(config, &mut world.resource_mut::<Assets<Image>>());
+    let material = world.resource_mut::<Assets<StandardMaterial>>().add(material);
+    world
+        .spawn((
+            Mesh3d(mesh),
+            MeshMaterial3d(material),
+            Transform::from_translation(at),
+            Fur::new(config.clone()),
+        ))
+        .id()
+}
+
+/// The default torus bound wholly to one joint at the origin, with fur.
+fn skinned_torus(world: &mut World, config: &Config) -> (Entity, Entity) {
+    use bevy::mesh::skinning::{SkinnedMesh, SkinnedMeshInverseBindposes};
+    use bevy::mesh::VertexAttributeValues;
+    let mut torus = pelage_bevy::torus();
+    let count = torus.count_vertices();
+    torus.insert_attribute(Mesh::ATTRIBUTE_JOINT_INDEX, VertexAttributeValues::Uint16x4(vec![[0; 4]; count]));
+    torus.insert_attribute(Mesh::ATTRIBUTE_JOINT_WEIGHT, vec![[1.0f32, 0.0, 0.0, 0.0]; count]);
+    let mesh = world.resource_mut::<Assets<Mesh>>().add(torus);
+    let bindposes = world
+        .resource_mut::<Assets<SkinnedMeshInverseBindposes>>()
+        .add(SkinnedMeshInverseBindposes::from(vec![Mat4::IDENTITY]));
+    let material = skin(config, &mut world.resource_mut::<Assets<Image>>());
+    let material = world.resource_mut::<Assets<StandardMaterial>>().add(material);
+    let joint = world.spawn(Transform::default()).id();
+    let skinned = SkinnedMesh { inverse_bindposes: bindposes, joints: vec![joint] };
+    let torus = world.spawn((Mesh3d(mesh), MeshMaterial3d(material), skinned, Fur::new(config.clone()))).id();
+    (joint, torus)
 }

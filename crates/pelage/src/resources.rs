@@ -272,19 +272,7 @@ impl FurResources {
     /// Replaces the mesh's positions and frames with a deformed surface (a clip's pose), in one
     /// buffer write that the base pass and every shell then read.
     pub fn write_surface(&self, queue: &wgpu::Queue, surface: &pelage_core::animation::Surface) {
-        assert_eq!(surface.positions.len(), self.vertex_count, "one deformed position per mesh vertex");
-        let vertices: Vec<MeshVertex> = self
-            .rest_vertices
-            .iter()
-            .enumerate()
-            .map(|(i, v)| MeshVertex {
-                position: surface.positions[i].to_array(),
-                normal: surface.normals[i].to_array(),
-                tangent: surface.tangents[i].to_array(),
-                bitangent: surface.bitangents[i].to_array(),
-                ..*v
-            })
-            .collect();
+        let vertices = posed_vertices(&self.rest_vertices, surface);
         queue.write_buffer(&self.vertex_buffer, 0, bytemuck::cast_slice(&vertices));
     }
 

@@ -4,13 +4,25 @@
 
 use bevy::render::render_resource::*;
 use bevy::render::renderer::{RenderDevice, RenderQueue};
+use pelage_core::animation::Surface;
 use pelage_core::shader_interface as si;
 use pelage_core::wetness::WetnessMask;
 use pelage_core::FurAssets;
 
+/// What changes every frame.
+#[derive(Clone, Copy)]
+pub struct Frame<'a> {
+    pub tips: &'a [[f32; 3]],
+    pub uniforms: &'a si::FurUniforms,
+    pub mask: &'a WetnessMask,
+    pub surface: Option<&'a Surface>,
+}
+
 pub struct GpuFur {
     pub generation: u64,
     pub vertices: Buffer,
+    /// The rest vertices, to rewrite in a skinned mesh's pose.
+    rest: Vec<si::MeshVertex>,
     pub strands: Buffer,
     pub groom: Buffer,
     pub indices: Buffer,
@@ -59,12 +71,13 @@ impl GpuFur {
             device.create_buffer_with_data(&BufferInitDescriptor { label: Some(label), contents, usage })
         };
         let mesh = &assets.mesh;
+        let rest = si::mesh_vertices(mesh);
         let vertices =
-            buffer("pelage mesh", bytemuck::cast_slice(&si::mesh_vertices(mesh)), BufferUsages::VERTEX);
-        let rest = vec![si::StrandVertex::default(); mesh.positions.len()];
+            buffer("pelage mesh", bytemuck::cast_slice(&rest), BufferUsages::VERTEX | BufferUsages::COPY_DST);
+        let still = vec![si::StrandVertex::default(); mesh.positions.len()];
         let strands = buffer(
             "pelage strands",
-            bytemuck::cast_slice(&rest),
+            bytemuck::cast_slice(&still),
             BufferUsages::VERTEX | BufferUsages::COPY_DST,
         );
         let groom_vertices = si::groom_vertices(&assets.groom, mesh);
@@ -112,6 +125,7 @@ impl GpuFur {
         GpuFur {
             generation,
             vertices,
+            rest,
             strands,
             groom,
             indices,
@@ -131,15 +145,18 @@ impl GpuFur {
         }
     }
 
-    /// This frame's strands and fur uniforms, and the mask when it changed.
-    pub fn write(
-        &mut self,
-        queue: &RenderQueue,
-        tips: &[[f32; 3]],
-        uniforms: &si::FurUniforms,
-        mask: &WetnessMask,
-    ) {
+    /// This frame's strands and fur uniforms, the posed surface of a skinned mesh, and the mask
+    /// when it changed.
+    pub fn write(&mut self, queue: &RenderQueue, frame: &Frame<'_>) {
+        let Frame { tips, uniforms, mask, surface } = *frame;
         queue.write_buffer(&self.strands, 0, bytemuck::cast_slice(tips));
+        if let Some(surface) = surface {
+            queue.write_buffer(
+                &self.vertices,
+                0,
+                bytemuck::cast_slice(&si::posed_vertices(&self.rest, surface)),
+            );
+        }
         queue.write_buffer(&self.fur_uniforms, 0, bytemuck::bytes_of(uniforms));
         if mask.revision() != self.mask_revision {
             self.mask_revision = mask.revision();

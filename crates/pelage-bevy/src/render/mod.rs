@@ -26,6 +26,7 @@ use bevy::render::sync_world::{MainEntity, RenderEntity};
 use bevy::render::view::{ExtractedView, Msaa};
 use bevy::render::Extract;
 use bevy::transform::components::GlobalTransform;
+use pelage_core::animation::Surface;
 use pelage_core::shader_interface as si;
 use pelage_core::wetness::WetnessMask;
 use pelage_core::FurAssets;
@@ -41,6 +42,8 @@ pub struct ExtractedFur {
     assets: Arc<FurAssets>,
     generation: u64,
     tips: Vec<[f32; 3]>,
+    /// A skinned mesh's surface in this frame's pose.
+    surface: Option<Surface>,
     mask: Arc<WetnessMask>,
     uniforms: si::FurUniforms,
     world_from_model: Mat4,
@@ -88,6 +91,7 @@ pub fn extract_fur(
                 assets: state.assets.clone(),
                 generation: state.generation,
                 tips: state.simulation.tips().to_vec(),
+                surface: state.simulation.surface().cloned(),
                 mask: state.mask.clone(),
                 uniforms,
                 world_from_model,
@@ -119,7 +123,13 @@ pub fn prepare_fur(
         if stale {
             gpu.furs.insert(entity, GpuFur::new((&device, &queue), &fur.assets, fur.generation));
         }
-        gpu.furs.get_mut(&entity).expect("just made").write(&queue, &fur.tips, &fur.uniforms, &fur.mask);
+        let frame = gpu::Frame {
+            tips: &fur.tips,
+            uniforms: &fur.uniforms,
+            mask: &fur.mask,
+            surface: fur.surface.as_ref(),
+        };
+        gpu.furs.get_mut(&entity).expect("just made").write(&queue, &frame);
     }
     let layout = cache.get_bind_group_layout(&pipeline.layout);
     let mut live = Vec::new();

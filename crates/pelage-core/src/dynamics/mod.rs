@@ -9,7 +9,9 @@
 mod carry;
 mod forcing;
 mod host_motion;
+mod host_skin;
 mod kernel;
+mod root_motion;
 mod simulation;
 mod skinned;
 mod wind;
@@ -17,8 +19,10 @@ mod wind;
 pub use carry::VertexCarry;
 pub use forcing::Forcing;
 pub use host_motion::TransformTracker;
+pub use host_skin::HostSkin;
+pub use root_motion::rest_tips;
 pub use simulation::{FurSimulation, ManualMotion, SimulationError};
-pub use skinned::{rest_tips, SkinnedMotion};
+pub use skinned::SkinnedMotion;
 pub use wind::Gusts;
 
 use kernel::Kernel;

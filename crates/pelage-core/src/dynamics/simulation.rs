@@ -3,7 +3,7 @@
 
 use glam::{Mat4, Vec3};
 
-use super::{substeps, Forcing, SkinnedMotion, StrandSystem, VertexCarry};
+use super::{substeps, Forcing, HostSkin, SkinnedMotion, StrandSystem, VertexCarry};
 use crate::animation::Surface;
 use crate::assets::FurAssets;
 use crate::config::Config;
@@ -43,6 +43,10 @@ pub struct FurSimulation {
     /// droplets hit).
     skinned: Option<SkinnedMotion>,
     posed: Option<Mesh>,
+    /// A skeleton the host engine poses in place of a clip (`pose_skin`), and the pose it gave
+    /// for the next `advance`.
+    host_skin: Option<HostSkin>,
+    host_pose: Option<crate::animation::Pose>,
     /// Motion the application adds on top of the scenario.
     pub manual: ManualMotion,
     /// Motion a host engine drives in place of the scenario's and the manual one (its own
@@ -85,6 +89,8 @@ impl FurSimulation {
             weather: Weather::new(assets, config).map_err(SimulationError::Wetness)?,
             skinned,
             posed,
+            host_skin: None,
+            host_pose: None,
             strands,
             carry: VertexCarry::new(&assets.mesh),
             tips: vec![[0.0; 3]; assets.mesh.positions.len()],
@@ -102,6 +108,9 @@ impl FurSimulation {
     pub fn regroom(&mut self, assets: &FurAssets) {
         let leans = assets.groom.face_leans(&assets.mesh);
         self.strands.recomb(&assets.mesh, self.fur_length, self.centre, &leans);
+        if let Some(skin) = &mut self.host_skin {
+            skin.set_leans(leans.clone());
+        }
         if let Some(skinned) = &mut self.skinned {
             skinned.set_leans(leans);
         }
@@ -157,7 +166,14 @@ impl FurSimulation {
         if !(dt > 0.0) {
             return;
         }
-        if let Some(skinned) = &mut self.skinned {
+        if let (Some(skin), Some(pose)) = (&mut self.host_skin, self.host_pose.take()) {
+            // Checked when it was given: it fits the rig.
+            let _ = skin.follow(self.time + dt, &pose, &mut self.strands, self.centre);
+            if let Some(mesh) = &mut self.posed {
+                mesh.positions.clone_from(&skin.surface().positions);
+            }
+            self.weather.surface_moved();
+        } else if let Some(skinned) = &mut self.skinned {
             skinned.advance_to(self.time + dt, &mut self.strands, self.centre);
             if let Some(mesh) = &mut self.posed {
                 mesh.positions.clear();
@@ -189,10 +205,35 @@ impl FurSimulation {
         &self.tips
     }
 
-    /// The deformed surface this frame, when a clip plays (the renderer draws it in place of the
-    /// rest pose).
+    /// The deformed surface this frame, when a clip plays or the host poses the skeleton (the
+    /// renderer draws it in place of the rest pose).
     pub fn surface(&self) -> Option<&Surface> {
-        self.skinned.as_ref().map(SkinnedMotion::surface)
+        match &self.host_skin {
+            Some(skin) => Some(skin.surface()),
+            None => self.skinned.as_ref().map(SkinnedMotion::surface),
+        }
+    }
+
+    /// The skeleton as the host engine poses it now (its nodes' global matrices, model space; the
+    /// mesh's `rig` says which node is which), in place of a clip: the surface takes the pose at
+    /// the next `advance`, and every strand feels its own root's motion. The first pose places
+    /// the fur at rest on it. Refused for a mesh without a rig or a pose that does not fit it.
+    pub fn pose_skin(&mut self, assets: &FurAssets, pose: crate::animation::Pose) -> Result<(), String> {
+        if let Some(skin) = &self.host_skin {
+            skin.fits(&pose)?;
+            self.host_pose = Some(pose);
+            return Ok(());
+        }
+        let leans = assets.groom.face_leans(&assets.mesh);
+        let skin = HostSkin::new(&assets.mesh, self.fur_length, leans, self.time, &pose)?;
+        skin.start(&mut self.strands, self.centre);
+        let mut posed = assets.mesh.clone();
+        posed.positions.clone_from(&skin.surface().positions);
+        self.posed = Some(posed);
+        self.weather.surface_moved();
+        self.host_skin = Some(skin);
+        self.update_tips();
+        Ok(())
     }
 
     /// The clip playing, if any.

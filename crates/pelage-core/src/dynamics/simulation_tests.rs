@@ -176,3 +176,47 @@ fn a_host_shaking_the_object_swings_the_fur_against_the_push() {
     let swing = mean_tip(&sim) - rest;
     assert!(swing.x < -1e-3, "the fur trails the push (mean tip moved {swing})");
 }
+
+#[test]
+fn a_host_posing_the_skeleton_moves_the_fur_as_the_clip_does() {
+    // The same run twice: Wuson's clip played by Pelage, and its poses handed over by a host.
+    let mut config = Config::default();
+    config.fur.texture.size = 16;
+    let path = concat!(env!("CARGO_MANIFEST_DIR"), "/../../../shared/models/wuson_skinned.glb");
+    let assets = FurAssets::prepare(crate::Mesh::load(std::path::Path::new(path)).unwrap(), &config).unwrap();
+    let rig = assets.mesh.rig.clone().unwrap();
+    let clip = rig.clip_index("Wuson_Run").unwrap();
+    let mut played_config = config.clone();
+    played_config.animation.clip = Some("Wuson_Run".into());
+    let mut played = FurSimulation::new(&assets, &played_config).unwrap();
+    let mut hosted = FurSimulation::new(&assets, &config).unwrap();
+    let pose = |t: f32| rig.pose(Some(clip), crate::animation::clip_time(&rig.clips[clip], t, 1.0));
+    hosted.pose_skin(&assets, pose(0.0)).unwrap();
+    let frame = 1.0 / 30.0;
+    for k in 1..=60 {
+        hosted.pose_skin(&assets, pose(k as f32 * frame)).unwrap();
+        hosted.advance(&assets, &config, frame);
+        played.advance(&assets, &played_config, frame);
+    }
+    let (a, b) = (played.surface().unwrap(), hosted.surface().unwrap());
+    let apart = a.positions.iter().zip(&b.positions).map(|(p, q)| (*p - *q).length()).fold(0.0, f32::max);
+    assert!(apart < 1e-5 * assets.bounds.radius(), "the host's pose deforms as the clip's: {apart}");
+    // Only the first step differs (the clip knows where it goes next); two seconds damp it out.
+    let lag = played
+        .tips()
+        .iter()
+        .zip(hosted.tips())
+        .map(|(p, q)| (Vec3::from(*p) - Vec3::from(*q)).length())
+        .sum::<f32>()
+        / played.tips().len() as f32;
+    let swing =
+        played.tips().iter().map(|p| Vec3::from(*p).length()).sum::<f32>() / played.tips().len() as f32;
+    assert!(swing > 0.05 * assets.fur_length(&config), "the run swings the fur: {swing}");
+    assert!(lag < 0.1 * swing, "the hosted fur follows the clip's: {lag} against a swing of {swing}");
+    // A pose that does not fit is refused and changes nothing.
+    let bad = crate::animation::Pose { globals: vec![], weights: vec![] };
+    assert!(hosted.pose_skin(&assets, bad).unwrap_err().contains("nodes"));
+    let plain = FurAssets::prepare(torus(&TorusParams::default()).unwrap(), &config).unwrap();
+    let mut rigid = FurSimulation::new(&plain, &config).unwrap();
+    assert!(rigid.pose_skin(&plain, pose(0.0)).unwrap_err().contains("no skeleton"));
+}

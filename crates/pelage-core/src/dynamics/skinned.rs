@@ -1,14 +1,14 @@
 //! A clip playing on a skinned or morphing mesh: the surface deformed once per frame (what the
-//! renderer draws), and each strand's root motion taken from it (SPEC "Strand dynamics": every
-//! strand is pushed by the motion of its own root).
+//! renderer draws), and each strand's root motion taken from it (`RootMotion`).
 
 use std::sync::Arc;
 
 use glam::Vec3;
 
+use super::root_motion::RootMotion;
 use super::StrandSystem;
 use crate::animation::{clip_time, AnimationConfig, Deformer, Pose, Rig, Surface};
-use crate::mesh::{triangles, Mesh};
+use crate::mesh::Mesh;
 
 pub struct SkinnedMotion {
     deformer: Deformer,
@@ -18,7 +18,6 @@ pub struct SkinnedMotion {
     pub speed: f32,
     pub playing: bool,
     clock: f32,
-    indices: Vec<u32>,
     /// Render-vertex positions in the latest pose (the strands' roots and the droplets' target),
     /// and the whole surface with its frames, made only when asked for: where the GPU deforms, the
     /// CPU does not carry frames it would throw away.
@@ -29,14 +28,8 @@ pub struct SkinnedMotion {
     frames_wanted: std::sync::atomic::AtomicBool,
     /// The pose the surface is in (what a GPU deformation pass is given).
     pose: Pose,
-    /// Each strand's rest tip p0 = centroid + L0·d (mesh units) at the last two frames, their
-    /// times, and the face normals and rest directions of the latest.
-    previous: Option<(f32, Vec<Vec3>)>,
-    current: (f32, Vec<Vec3>),
-    frames: Vec<(Vec3, Vec3)>,
-    fur_length: f32,
-    /// The groom's comb per triangle, in the triangle's frame (empty: upright).
-    leans: Vec<glam::Vec2>,
+    /// The strands' roots on the surface, frame by frame.
+    root: RootMotion,
 }
 
 impl SkinnedMotion {
@@ -52,26 +45,22 @@ impl SkinnedMotion {
         let (Some(clip), Some(rig)) = (config.clip_index(rig.map(|r| &**r))?, rig.cloned()) else {
             return Ok(None);
         };
-        let rest = rig.rest_pose();
-        let mut motion = SkinnedMotion {
-            deformer: Deformer::new(rig, mesh),
+        let pose = rig.pose(Some(clip), clip_time(&rig.clips[clip], 0.0, 1.0));
+        let deformer = Deformer::new(rig, mesh);
+        let mut positions = Vec::new();
+        deformer.deform_positions(&pose, &mut positions);
+        Ok(Some(SkinnedMotion {
+            root: RootMotion::new(mesh, fur_length, leans, 0.0, &positions),
+            deformer,
             clip,
             speed: config.speed,
             playing: true,
             clock: 0.0,
-            indices: mesh.indices.clone(),
-            positions: Vec::new(),
+            positions,
             surface: std::sync::OnceLock::new(),
             frames_wanted: false.into(),
-            pose: rest,
-            previous: None,
-            current: (0.0, Vec::new()),
-            frames: Vec::new(),
-            fur_length,
-            leans,
-        };
-        motion.pose_at(0.0, 0.0);
-        Ok(Some(motion))
+            pose,
+        }))
     }
 
     /// The surface at the latest frame, positions and frames (the CPU reference; made on first use).
@@ -113,7 +102,7 @@ impl SkinnedMotion {
 
     /// The comb per triangle from now on (a brush changed the direction map).
     pub fn set_leans(&mut self, leans: Vec<glam::Vec2>) {
-        self.leans = leans;
+        self.root.set_leans(leans);
     }
 
     /// Jumps the clip to `seconds` (a scrubbed timeline); the fur feels the jump at the next step.
@@ -121,9 +110,8 @@ impl SkinnedMotion {
         self.clock = seconds;
     }
 
-    /// Deforms the surface to clip clock `clock` at scenario time `t` and measures the strands'
-    /// rest tips there.
-    fn pose_at(&mut self, t: f32, clock: f32) {
+    /// Deforms the surface to clip clock `clock`.
+    fn pose_at(&mut self, clock: f32) {
         let rig = self.deformer.rig();
         self.pose = rig.pose(Some(self.clip), clip_time(&rig.clips[self.clip], clock, 1.0));
         match self.surface.take() {
@@ -134,9 +122,6 @@ impl SkinnedMotion {
             }
             _ => self.deformer.deform_positions(&self.pose, &mut self.positions),
         }
-        let (tips, frames) = rest_tips(&self.positions, &self.indices, self.fur_length, &self.leans);
-        self.current = (t, tips);
-        self.frames = frames;
     }
 
     /// Rest tips p0 at clip clock `clock` without changing the state.
@@ -147,68 +132,32 @@ impl SkinnedMotion {
             &rig.pose(Some(self.clip), clip_time(&rig.clips[self.clip], clock, 1.0)),
             &mut positions,
         );
-        rest_tips(&positions, &self.indices, self.fur_length, &self.leans).0
+        self.root.tips(&positions)
     }
 
     /// The strands at the first frame: standing on the surface as it is at t = 0.
     pub fn start(&self, strands: &mut StrandSystem, centre: Vec3) {
-        let still = vec![Vec3::ZERO; self.frames.len()];
-        strands.follow(&self.current.1, &self.frames, &still, self.fur_length, centre);
+        self.root.start(strands, centre);
     }
 
     /// Moves the surface on to scenario time `t` and hands every strand its new normal, rest tip and
     /// root acceleration, measured over the last three frames.
     pub fn advance_to(&mut self, t: f32, strands: &mut StrandSystem, centre: Vec3) {
-        let t0 = self.current.0;
-        let dt = t - t0;
+        let dt = t - self.root.time();
         if !(dt > 0.0) {
             return;
         }
         let step = if self.playing { dt * self.speed } else { 0.0 };
         // The first frame extrapolates one frame back from the first step (zero root acceleration):
         // the fur settled moving with the skin, and a non-looping clip's end is not its past.
-        let previous = match self.previous.take() {
-            Some(previous) => previous,
-            None => {
-                let ahead = self.tips_at(self.clock + step);
-                (t0 - dt, self.current.1.iter().zip(&ahead).map(|(now, next)| *now * 2.0 - *next).collect())
-            }
-        };
-        let p0 = std::mem::take(&mut self.current.1);
+        if self.root.first_step() {
+            let ahead = self.tips_at(self.clock + step);
+            self.root.extrapolate_back(dt, &ahead);
+        }
         self.clock += step;
-        self.pose_at(t, self.clock);
-        let dt_before = (t0 - previous.0).max(1e-6);
-        let accelerations: Vec<Vec3> = self
-            .current
-            .1
-            .iter()
-            .zip(&p0)
-            .zip(&previous.1)
-            .map(|((next, now), before)| {
-                ((*next - *now) / dt - (*now - *before) / dt_before) * (2.0 / (dt + dt_before))
-            })
-            .collect();
-        strands.follow(&self.current.1, &self.frames, &accelerations, self.fur_length, centre);
-        self.previous = Some((t0, p0));
+        self.pose_at(self.clock);
+        self.root.follow(t, &self.positions, strands, centre);
     }
-}
-
-/// Per triangle: p0 = centroid + L0·d, with the unit face normal n and rest direction d (n unless
-/// `leans`, per triangle in its own frame, comb it; the comb follows the triangle's pose).
-pub fn rest_tips(
-    positions: &[Vec3],
-    indices: &[u32],
-    fur_length: f32,
-    leans: &[glam::Vec2],
-) -> (Vec<Vec3>, Vec<(Vec3, Vec3)>) {
-    triangles(indices)
-        .enumerate()
-        .map(|(f, tri)| {
-            let p = tri.map(|i| positions[i as usize]);
-            let (n, d) = crate::groom::rest_direction(p, leans.get(f).copied().unwrap_or_default());
-            ((p[0] + p[1] + p[2]) / 3.0 + d * fur_length, (n, d))
-        })
-        .unzip()
 }
 
 #[cfg(test)]

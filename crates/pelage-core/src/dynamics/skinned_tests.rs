@@ -7,6 +7,7 @@ use glam::{Quat, Vec3};
 
 use super::*;
 use crate::animation::{AnimationConfig, Channel, Clip, Curve, Interpolation, Property};
+use crate::dynamics::rest_tips;
 use crate::dynamics::{DynamicsConfig, Forcing};
 
 const STRIP: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/../../../shared/models/gltf/simple_skin.gltf");

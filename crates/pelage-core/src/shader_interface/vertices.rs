@@ -1,6 +1,7 @@
 //! The per-vertex buffers and the groom's texels as the shaders read them, from the CPU meshes.
 
 use super::{GroomVertex, MeshVertex};
+use crate::animation::Surface;
 use crate::groom::Groom;
 use crate::Mesh;
 
@@ -15,6 +16,22 @@ pub fn mesh_vertices(mesh: &Mesh) -> Vec<MeshVertex> {
             tangent: mesh.tangents[i].to_array(),
             bitangent: mesh.bitangents[i].to_array(),
             uv: mesh.uvs[i].to_array(),
+        })
+        .collect()
+}
+
+/// The rest vertices in a deformed pose (a clip's or a host's skeleton's): the surface's positions
+/// and frames, the rest UVs.
+pub fn posed_vertices(rest: &[MeshVertex], surface: &Surface) -> Vec<MeshVertex> {
+    assert_eq!(surface.positions.len(), rest.len(), "one deformed position per mesh vertex");
+    rest.iter()
+        .enumerate()
+        .map(|(i, v)| MeshVertex {
+            position: surface.positions[i].to_array(),
+            normal: surface.normals[i].to_array(),
+            tangent: surface.tangents[i].to_array(),
+            bitangent: surface.bitangents[i].to_array(),
+            ..*v
         })
         .collect()
 }
