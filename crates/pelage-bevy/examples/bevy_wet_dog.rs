@@ -8,6 +8,7 @@
 //! which hot-reloads with `--features bevy/file_watcher`.
 
 use bevy::camera::primitives::MeshAabb;
+use bevy::core_pipeline::tonemapping::Tonemapping;
 use bevy::prelude::*;
 use bevy::window::PrimaryWindow;
 use pelage_bevy::{Dry, Fur, PelagePlugin, Rain, Soak, Splash, Wetness};
@@ -65,7 +66,13 @@ fn setup(
         fur,
         Turntable,
     ));
-    commands.spawn((Camera3d::default(), Transform::from_xyz(0.0, 1.2, 3.0).looking_at(Vec3::ZERO, Vec3::Y)));
+    commands.spawn((
+        Camera3d::default(),
+        // The fur is lit as `pelage render` lights it; Bevy's default tonemapper also needs its
+        // `tonemapping_luts` feature.
+        Tonemapping::None,
+        Transform::from_xyz(0.0, 1.2, 3.0).looking_at(Vec3::ZERO, Vec3::Y),
+    ));
     commands.spawn((
         DirectionalLight { illuminance: 8000.0, ..default() },
         Transform::from_xyz(1.0, 2.0, 1.5).looking_at(Vec3::ZERO, Vec3::Y),
