@@ -18,6 +18,9 @@ use crate::water::Wetness;
 /// read, the light is the scene's first `DirectionalLight` (`shading.light_direction` without one),
 /// and this renderer draws the paper's method — the shells — without the fins, the light's
 /// opacity maps or the layer LOD of Pelage's own renderer.
+///
+/// The strands feel the entity's motion (its `GlobalTransform`); on a `SkinnedMesh` the fur is
+/// posed by the joints and each strand feels its own root's motion.
 #[derive(Component, Clone, Debug, Default)]
 #[require(Wetness, SyncToRenderWorld)]
 pub struct Fur {

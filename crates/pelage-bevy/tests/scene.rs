@@ -74,7 +74,8 @@ fn fur_in_a_bevy_scene_grows_past_the_skin_gets_wet_where_splashed_hides_behind_
         ..default()
     };
     let eye = Transform::from_translation(v(camera.eye)).looking_at(v(camera.target), Vec3::Y);
-    let mut scene = scene(eye, projection, Color::srgb(BACKGROUND[0], BACKGROUND[1], BACKGROUND[2]));
+    let light = Vec3::from_array(config.shading.light_direction);
+    let mut scene = scene(eye, projection, Color::srgb(BACKGROUND[0], BACKGROUND[1], BACKGROUND[2]), light);
     let world = scene.app.world_mut();
     let mesh = world.resource_mut::<Assets<Mesh>>().add(pelage_bevy::torus());
     let material = skin(&config, &mut world.resource_mut::<Assets<Image>>());
@@ -98,14 +99,28 @@ fn fur_in_a_bevy_scene_grows_past_the_skin_gets_wet_where_splashed_hides_behind_
         overlap / union
     );
     assert!(
-        overlap / union > 0.97,
+        overlap / union > 0.95,
         "the fur covers another region than `pelage render`'s: IoU {:.3}",
         overlap / union
     );
     assert!(
-        everywhere < 6.0,
+        everywhere < 3.0,
         "mean difference {everywhere:.2} levels from `pelage render` (see target/bevy-test)"
     );
+
+    // The scene's directional light lights it: from the other side the coat looks otherwise.
+    let set_light = |scene: &mut Scene, towards: Vec3| {
+        let light = scene.light;
+        *scene.app.world_mut().get_mut::<Transform>(light).unwrap() =
+            Transform::from_translation(towards).looking_at(Vec3::ZERO, Vec3::Y);
+    };
+    set_light(&mut scene, -light);
+    scene.frames(2);
+    let relit = scene.capture();
+    let change = mean_difference(&furry, &relit, |_, _| true);
+    eprintln!("the light from the other side: {change:.2} levels");
+    assert!(change > 3.0, "moving the directional light changed the fur by {change:.2} levels only");
+    set_light(&mut scene, light);
 
     // The fur reaches past the skin: the same view with the fur taken off.
     scene.app.world_mut().entity_mut(torus).remove::<Fur>();

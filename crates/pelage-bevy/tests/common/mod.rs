@@ -56,9 +56,11 @@ pub fn app(assets: &Path) -> App {
 pub struct Scene {
     pub app: App,
     pub target: Handle<Image>,
+    pub light: Entity,
 }
 
-pub fn scene(camera: Transform, projection: PerspectiveProjection, background: Color) -> Scene {
+/// `light`: towards the directional light (its forward axis points the other way).
+pub fn scene(camera: Transform, projection: PerspectiveProjection, background: Color, light: Vec3) -> Scene {
     let mut app = app(&repository().join("presets"));
     let world = app.world_mut();
     let mut image = Image::new_fill(
@@ -79,11 +81,13 @@ pub fn scene(camera: Transform, projection: PerspectiveProjection, background: C
         Tonemapping::None,
         camera,
     ));
-    world.spawn((
-        DirectionalLight::default(),
-        Transform::from_xyz(1.0, 2.0, 1.5).looking_at(Vec3::ZERO, Vec3::Y),
-    ));
-    Scene { app, target }
+    let light = world
+        .spawn((
+            DirectionalLight::default(),
+            Transform::from_translation(light).looking_at(Vec3::ZERO, Vec3::Y),
+        ))
+        .id();
+    Scene { app, target, light }
 }
 
 impl Scene {
