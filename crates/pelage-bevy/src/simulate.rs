@@ -129,8 +129,10 @@ pub(crate) fn build_fur(
     mut commands: Commands,
     meshes: Res<Assets<Mesh>>,
     presets: Res<Assets<FurPreset>>,
-    mut preset_events: MessageReader<AssetEvent<FurPreset>>,
-    mut mesh_events: MessageReader<AssetEvent<Mesh>>,
+    (mut preset_events, mut mesh_events): (
+        MessageReader<AssetEvent<FurPreset>>,
+        MessageReader<AssetEvent<Mesh>>,
+    ),
     mut furs: Query<(Entity, Ref<Fur>, &Mesh3d, Option<&SkinnedMesh>, Option<&mut FurState>, Has<FurFailed>)>,
     // Bevy's mesh plugin registers these; a headless app without it has no skinned meshes.
     bindposes: Option<Res<Assets<SkinnedMeshInverseBindposes>>>,

@@ -15,7 +15,9 @@ fn core(m: &Mat4) -> glam::Mat4 {
 }
 
 /// Per Bevy vertex: its joints and weights (`ATTRIBUTE_JOINT_INDEX`, `ATTRIBUTE_JOINT_WEIGHT`).
-fn influences(mesh: &Mesh) -> Result<(&[[u16; 4]], &[[f32; 4]]), String> {
+type JointsAndWeights<'a> = (&'a [[u16; 4]], &'a [[f32; 4]]);
+
+fn influences(mesh: &Mesh) -> Result<JointsAndWeights<'_>, String> {
     let joints = match mesh.try_attribute_option(Mesh::ATTRIBUTE_JOINT_INDEX).map_err(|e| e.to_string())? {
         Some(VertexAttributeValues::Uint16x4(j)) => j.as_slice(),
         _ => return Err("it is skinned but has no Uint16x4 joint indices (ATTRIBUTE_JOINT_INDEX)".into()),

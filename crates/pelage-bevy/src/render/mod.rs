@@ -65,6 +65,7 @@ fn light_towards(lights: &[Vec3], state: &FurState) -> Vec3 {
     })
 }
 
+#[allow(clippy::type_complexity)]
 pub fn extract_fur(
     mut extracted: ResMut<ExtractedFurs>,
     furs: Extract<
