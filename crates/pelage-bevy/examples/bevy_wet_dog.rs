@@ -21,9 +21,12 @@ struct Raining(bool);
 
 fn main() {
     App::new()
-        // The repository's presets are the example's assets (`cargo run` sets the manifest's folder).
+        // The repository's presets are the example's assets, wherever it is started from.
         .add_plugins((
-            DefaultPlugins.set(AssetPlugin { file_path: "../../presets".into(), ..default() }),
+            DefaultPlugins.set(AssetPlugin {
+                file_path: concat!(env!("CARGO_MANIFEST_DIR"), "/../../presets").into(),
+                ..default()
+            }),
             PelagePlugin,
         ))
         .init_resource::<Raining>()
