@@ -1,4 +1,4 @@
-//! Presets as Bevy assets and the fur's life without a renderer (a headless simulation): every
+//! Presets as Bevy assets (every file of `presets/` and `presets/figures/`) and the fur's life without a renderer (a headless simulation): every
 //! preset loads as the CLI reads it, a bad one fails with the CLI's message, an edited preset
 //! rebuilds the fur, and the water messages wet and dry it.
 
@@ -47,17 +47,28 @@ fn load(app: &mut App, name: &str) -> Result<Handle<FurPreset>, String> {
 fn every_preset_loads_as_the_cli_reads_it() {
     let dir = presets_dir();
     let mut app = app(&dir);
-    let mut names: Vec<_> = std::fs::read_dir(&dir)
-        .unwrap()
-        .map(|e| e.unwrap().file_name().into_string().unwrap())
-        .filter(|n| n.ends_with(".toml"))
+    // `presets/` and its `figures/`, as asset paths.
+    let mut names: Vec<String> = ["", "figures/"]
+        .iter()
+        .flat_map(|sub| {
+            std::fs::read_dir(dir.join(sub))
+                .unwrap()
+                .map(move |e| format!("{sub}{}", e.unwrap().file_name().into_string().unwrap()))
+        })
+        // `figures/index.toml` lists the figures for `pelage figures`; it is not a preset.
+        .filter(|n| n.ends_with(".toml") && n != "figures/index.toml")
         .collect();
     names.sort();
-    assert!(names.len() >= 5, "{names:?}");
+    assert!(names.len() >= 30, "{names:?}");
     for name in names {
         let handle = load(&mut app, &name).unwrap_or_else(|e| panic!("{name}: {e}"));
         let preset = app.world().resource::<Assets<FurPreset>>().get(&handle).unwrap().clone();
-        let mut cli = Config::load(&dir.join(&name)).unwrap();
+        // The figures' presets name meshes outside their folder, which the CLI reads only with
+        // --allow-outside-paths: those are compared as parsed.
+        let path = dir.join(&name);
+        let mut cli = Config::load(&path)
+            .or_else(|_| Config::from_toml(&std::fs::read_to_string(&path).unwrap(), &name))
+            .unwrap();
         for key in &preset.dropped_files {
             if let pelage_core::tunables::Slot::File(file) =
                 (pelage_core::tunables::find(key).unwrap().field)(&mut cli)
