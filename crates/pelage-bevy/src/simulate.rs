@@ -7,13 +7,13 @@ use std::sync::Arc;
 use bevy::asset::{AssetEvent, AssetId, Assets};
 use bevy::ecs::prelude::*;
 use bevy::log::{error, warn_once};
-use bevy::math::{Mat4, Vec3};
+use bevy::math::{Mat4, Vec2, Vec3};
 use bevy::mesh::skinning::{SkinnedMesh, SkinnedMeshInverseBindposes};
 use bevy::mesh::{Mesh, Mesh3d};
 use bevy::time::Time;
 use bevy::transform::components::GlobalTransform;
 use pelage_core::dynamics::{FurSimulation, TransformTracker};
-use pelage_core::wetness::WetnessMask;
+use pelage_core::wetness::Rect;
 use pelage_core::{Config, FurAssets};
 
 use crate::fur::{Fur, FurPreset};
@@ -31,8 +31,8 @@ pub struct FurState {
     pub(crate) generation: u64,
     /// Drops a second from `Rain` messages.
     rain: f32,
-    /// The mask as last handed out (to `Wetness` and the render world).
-    pub(crate) mask: Arc<WetnessMask>,
+    /// The texels of the wetness mask that changed this frame (what the render world uploads).
+    pub(crate) mask_changed: Option<Rect>,
     /// A Bevy-skinned mesh's joints: their transforms pose the fur's surface each frame.
     joints: Option<Vec<Entity>>,
 }
@@ -51,6 +51,11 @@ impl FurState {
     /// The strands and the weather.
     pub fn simulation(&self) -> &FurSimulation {
         &self.simulation
+    }
+
+    /// ρ at a UV point of the mesh, from the wetness mask (0 where it is dry).
+    pub fn wetness_at(&self, uv: Vec2) -> f32 {
+        self.simulation.weather().mask().at(pelage_core::glam::Vec2::new(uv.x, uv.y))[3]
     }
 
     /// Counts rebuilds (a new mesh, or settings that change the textures or strands).
@@ -179,7 +184,7 @@ pub(crate) fn build_fur(
         match build(mesh, skin, config) {
             Ok((assets, simulation)) => {
                 *generation += 1;
-                let mask = Arc::new(simulation.weather().mask().clone());
+                let wetness = Wetness::measure(simulation.weather().mask());
                 commands.entity(entity).remove::<FurFailed>().insert((
                     FurState {
                         mesh: mesh3d.id(),
@@ -189,10 +194,10 @@ pub(crate) fn build_fur(
                         tracker: TransformTracker::default(),
                         generation: *generation,
                         rain: 0.0,
-                        mask: mask.clone(),
+                        mask_changed: None,
                         joints,
                     },
-                    Wetness::measure(&mask),
+                    wetness,
                 ));
             }
             Err(reason) => {
@@ -308,10 +313,9 @@ pub(crate) fn step_fur(
         let mean_scale = (scale.x + scale.y + scale.z) / 3.0;
         state.simulation.host = Some(state.tracker.observe(rotation, to_core(centre), mean_scale, dt));
         state.simulation.advance(&state.assets, &state.config, dt);
-        let mask = state.simulation.weather().mask();
-        if mask.revision() != state.mask.revision() {
-            state.mask = Arc::new(mask.clone());
-            **wetness = Wetness::measure(&state.mask);
+        state.mask_changed = state.simulation.weather_mut().mask_mut().take_dirty();
+        if state.mask_changed.is_some() {
+            **wetness = Wetness::measure(state.simulation.weather().mask());
         }
     }
 }

@@ -1,11 +1,9 @@
 //! Water as messages (splash, rain, soak, dry) and the `Wetness` a game reads back.
 
-use std::sync::Arc;
-
 use bevy::ecs::component::Component;
 use bevy::ecs::entity::Entity;
 use bevy::ecs::message::Message;
-use bevy::math::{Ray3d, Vec2};
+use bevy::math::Ray3d;
 use pelage_core::wetness::WetnessMask;
 
 /// A droplet where `ray` (world space) first meets a furry mesh: the paper's `blend_droplet` at
@@ -41,31 +39,21 @@ pub struct Dry {
     pub target: Option<Entity>,
 }
 
-/// How wet an entity's fur is, updated every frame from its wetness mask.
-#[derive(Component, Clone, Debug, Default)]
+/// How wet an entity's fur is, updated whenever its wetness mask changes (for a lookup at a UV
+/// point: `FurState::wetness_at`).
+#[derive(Component, Clone, Copy, Debug, Default, PartialEq)]
 pub struct Wetness {
     /// Share of the coat that is wet at all, 0 to 1.
     pub wet_fraction: f32,
     /// Mean ρ over the coat, 0 to 1 (a soaked coat is 1, one splash a few hundredths).
     pub mean: f32,
-    /// The mask itself (clump centre, radius and ρ per texel), for a lookup at a UV.
-    pub mask: Option<Arc<WetnessMask>>,
 }
 
 impl Wetness {
-    /// ρ at a UV point of the mesh (0 where the mask is dry or not built yet).
-    pub fn at(&self, uv: Vec2) -> f32 {
-        self.mask.as_ref().map_or(0.0, |m| m.at(pelage_core::glam::Vec2::new(uv.x, uv.y))[3])
-    }
-
-    pub(crate) fn measure(mask: &Arc<WetnessMask>) -> Wetness {
+    pub(crate) fn measure(mask: &WetnessMask) -> Wetness {
         let on_charts = mask.texels().iter().zip(mask.charts()).filter(|(_, &c)| c);
         let (sum, count) = on_charts.fold((0.0f64, 0usize), |(s, n), (t, _)| (s + t[3] as f64, n + 1));
-        Wetness {
-            wet_fraction: mask.wet_fraction(),
-            mean: (sum / count.max(1) as f64) as f32,
-            mask: Some(mask.clone()),
-        }
+        Wetness { wet_fraction: mask.wet_fraction(), mean: (sum / count.max(1) as f64) as f32 }
     }
 }
 

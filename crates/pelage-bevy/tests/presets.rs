@@ -146,15 +146,23 @@ fn an_edited_preset_rebuilds_the_fur_and_a_shading_change_does_not() {
 fn water_messages_soak_rain_and_dry_the_fur_and_wetness_reports_it() {
     let mut app = app(&presets_dir());
     let torus = furry(&mut app, Fur::new(Config::default()));
-    let wetness = |app: &App| app.world().get::<Wetness>(torus).unwrap().clone();
+    let wetness = |app: &App| *app.world().get::<Wetness>(torus).unwrap();
     assert_eq!(wetness(&app).wet_fraction, 0.0, "dry to start with");
     app.world_mut().write_message(Soak { target: Some(torus), wetness: 1.0 });
     app.update();
     let soaked = wetness(&app);
     assert!(soaked.wet_fraction > 0.9 && soaked.mean > 0.8, "{:?} {:?}", soaked.wet_fraction, soaked.mean);
+    // ρ at a point of the coat, for gameplay: the UV of a vertex.
+    let at_vertex = |app: &App| {
+        let state = app.world().get::<FurState>(torus).unwrap();
+        let uv = state.assets().mesh.uvs[100];
+        state.wetness_at(Vec2::new(uv.x, uv.y))
+    };
+    assert!(at_vertex(&app) > 0.8, "soaked there: {}", at_vertex(&app));
     app.world_mut().write_message(Dry { target: None });
     app.update();
     assert_eq!(wetness(&app).wet_fraction, 0.0);
+    assert_eq!(at_vertex(&app), 0.0, "dry there");
     app.world_mut().write_message(Rain { target: None, rate: 200.0 });
     app.update();
     let first = wetness(&app).wet_fraction;

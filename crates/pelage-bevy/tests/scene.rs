@@ -144,7 +144,7 @@ fn fur_in_a_bevy_scene_grows_past_the_skin_gets_wet_where_splashed_hides_behind_
     scene.frames(4);
     let wet = scene.capture();
     save(&wet, "splashed.png");
-    let wetness = scene.app.world().get::<Wetness>(torus).unwrap().clone();
+    let wetness = *scene.app.world().get::<Wetness>(torus).unwrap();
     assert!(wetness.wet_fraction > 0.002 && wetness.wet_fraction < 0.2, "{:?}", wetness.wet_fraction);
     let near = |x: u32, y: u32| x.abs_diff(hx) < 20 && y.abs_diff(hy) < 20;
     let (at_hit, far) = (

@@ -272,7 +272,8 @@ impl FurResources {
     /// Replaces the mesh's positions and frames with a deformed surface (a clip's pose), in one
     /// buffer write that the base pass and every shell then read.
     pub fn write_surface(&self, queue: &wgpu::Queue, surface: &pelage_core::animation::Surface) {
-        let vertices = posed_vertices(&self.rest_vertices, surface);
+        let mut vertices = Vec::new();
+        pose_vertices(&self.rest_vertices, surface, &mut vertices);
         queue.write_buffer(&self.vertex_buffer, 0, bytemuck::cast_slice(&vertices));
     }
 

@@ -6,23 +6,26 @@ use bevy::render::render_resource::*;
 use bevy::render::renderer::{RenderDevice, RenderQueue};
 use pelage_core::animation::Surface;
 use pelage_core::shader_interface as si;
-use pelage_core::wetness::WetnessMask;
 use pelage_core::FurAssets;
+
+use super::MaskPatch;
 
 /// What changes every frame.
 #[derive(Clone, Copy)]
 pub struct Frame<'a> {
     pub tips: &'a [[f32; 3]],
     pub uniforms: &'a si::FurUniforms,
-    pub mask: &'a WetnessMask,
+    pub mask: Option<&'a MaskPatch>,
     pub surface: Option<&'a Surface>,
 }
 
 pub struct GpuFur {
     pub generation: u64,
     pub vertices: Buffer,
-    /// The rest vertices, to rewrite in a skinned mesh's pose.
+    /// The rest vertices, to rewrite in a skinned mesh's pose, and the posed ones (kept, so a
+    /// frame allocates nothing).
     rest: Vec<si::MeshVertex>,
+    posed: Vec<si::MeshVertex>,
     pub strands: Buffer,
     pub groom: Buffer,
     pub indices: Buffer,
@@ -30,7 +33,6 @@ pub struct GpuFur {
     pub layer_count: u32,
     pub fur_uniforms: Buffer,
     mask: Texture,
-    mask_revision: u64,
     pub views: [TextureView; 5],
     pub sampler: Sampler,
 }
@@ -126,6 +128,7 @@ impl GpuFur {
             generation,
             vertices,
             rest,
+            posed: Vec::new(),
             strands,
             groom,
             indices,
@@ -140,32 +143,32 @@ impl GpuFur {
                 view(&tip, d2),
             ],
             mask,
-            mask_revision: u64::MAX,
             sampler,
         }
     }
 
-    /// This frame's strands and fur uniforms, the posed surface of a skinned mesh, and the mask
-    /// when it changed.
+    /// This frame's strands and fur uniforms, the posed surface of a skinned mesh, and the part
+    /// of the mask that changed.
     pub fn write(&mut self, queue: &RenderQueue, frame: &Frame<'_>) {
         let Frame { tips, uniforms, mask, surface } = *frame;
         queue.write_buffer(&self.strands, 0, bytemuck::cast_slice(tips));
         if let Some(surface) = surface {
-            queue.write_buffer(
-                &self.vertices,
-                0,
-                bytemuck::cast_slice(&si::posed_vertices(&self.rest, surface)),
-            );
+            si::pose_vertices(&self.rest, surface, &mut self.posed);
+            queue.write_buffer(&self.vertices, 0, bytemuck::cast_slice(&self.posed));
         }
         queue.write_buffer(&self.fur_uniforms, 0, bytemuck::bytes_of(uniforms));
-        if mask.revision() != self.mask_revision {
-            self.mask_revision = mask.revision();
-            let n = mask.size();
+        if let Some(MaskPatch { rect, texels }) = mask {
+            let width = rect.x1 - rect.x0;
             queue.write_texture(
-                self.mask.as_image_copy(),
-                bytemuck::cast_slice(mask.texels()),
-                TexelCopyBufferLayout { offset: 0, bytes_per_row: Some(n * 16), rows_per_image: None },
-                Extent3d { width: n, height: n, depth_or_array_layers: 1 },
+                TexelCopyTextureInfo {
+                    texture: &self.mask,
+                    mip_level: 0,
+                    origin: Origin3d { x: rect.x0, y: rect.y0, z: 0 },
+                    aspect: TextureAspect::All,
+                },
+                bytemuck::cast_slice(texels),
+                TexelCopyBufferLayout { offset: 0, bytes_per_row: Some(width * 16), rows_per_image: None },
+                Extent3d { width, height: rect.y1 - rect.y0, depth_or_array_layers: 1 },
             );
         }
     }

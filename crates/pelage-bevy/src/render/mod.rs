@@ -5,7 +5,7 @@
 mod gpu;
 mod pipeline;
 
-use std::collections::HashMap;
+use std::collections::{HashMap, HashSet};
 use std::sync::Arc;
 
 use bevy::camera::visibility::InheritedVisibility;
@@ -28,7 +28,7 @@ use bevy::render::Extract;
 use bevy::transform::components::GlobalTransform;
 use pelage_core::animation::Surface;
 use pelage_core::shader_interface as si;
-use pelage_core::wetness::WetnessMask;
+use pelage_core::wetness::Rect;
 use pelage_core::FurAssets;
 
 pub use gpu::GpuFur;
@@ -36,7 +36,8 @@ pub use pipeline::{bind_group_layout as pipeline_layout, shell_source, FurPipeli
 
 use crate::simulate::FurState;
 
-/// What one furry entity hands the render world each frame.
+/// What one furry entity hands the render world each frame. Kept from frame to frame, so the
+/// per-frame copies (strands, a skinned surface) reuse their allocations.
 pub struct ExtractedFur {
     render_entity: Entity,
     assets: Arc<FurAssets>,
@@ -44,7 +45,8 @@ pub struct ExtractedFur {
     tips: Vec<[f32; 3]>,
     /// A skinned mesh's surface in this frame's pose.
     surface: Option<Surface>,
-    mask: Arc<WetnessMask>,
+    /// The mask's texels that changed, or all of them for a fur the GPU does not hold yet.
+    mask: Option<MaskPatch>,
     uniforms: si::FurUniforms,
     world_from_model: Mat4,
     /// World space: where the transparent phase sorts it from.
@@ -53,54 +55,100 @@ pub struct ExtractedFur {
     light_direction: Vec3,
 }
 
+/// A rectangle of the wetness mask and its texels (`WetnessMask::region`).
+pub struct MaskPatch {
+    pub rect: Rect,
+    pub texels: Vec<[f32; 4]>,
+}
+
 #[derive(Resource, Default)]
 pub struct ExtractedFurs(HashMap<MainEntity, ExtractedFur>);
 
 /// The light: the scene's first directional light (it shines along its forward axis), else the
 /// fur's own `shading.light_direction`.
-fn light_towards(lights: &[Vec3], state: &FurState) -> Vec3 {
-    lights.first().copied().unwrap_or_else(|| {
-        let [x, y, z] = state.config.shading.light_direction;
-        Vec3::new(x, y, z).normalize_or(Vec3::Y)
-    })
+fn light_towards(light: Option<Vec3>, state: &FurState) -> Vec3 {
+    light.unwrap_or_else(|| Vec3::from_array(state.config.shading.light_direction).normalize_or(Vec3::Y))
+}
+
+/// `dst` becomes a copy of `src`, in the allocations it has.
+fn copy_surface(dst: &mut Option<Surface>, src: Option<&Surface>) {
+    match (dst.as_mut(), src) {
+        (Some(d), Some(s)) => {
+            d.positions.clone_from(&s.positions);
+            d.normals.clone_from(&s.normals);
+            d.tangents.clone_from(&s.tangents);
+            d.bitangents.clone_from(&s.bitangents);
+        }
+        (_, src) => *dst = src.cloned(),
+    }
+}
+
+impl ExtractedFur {
+    fn new(render_entity: Entity, state: &FurState) -> ExtractedFur {
+        ExtractedFur {
+            render_entity,
+            assets: state.assets.clone(),
+            generation: state.generation,
+            tips: Vec::new(),
+            surface: None,
+            mask: None,
+            uniforms: si::FurUniforms::default(),
+            world_from_model: Mat4::IDENTITY,
+            centre: Vec3::ZERO,
+            light_direction: Vec3::Y,
+        }
+    }
+
+    /// This frame's state of `state`; `uploaded`: the GPU holds this generation of it already.
+    fn refresh(
+        &mut self,
+        state: &FurState,
+        transform: &GlobalTransform,
+        light: Option<Vec3>,
+        uploaded: bool,
+    ) {
+        if self.generation != state.generation {
+            (self.assets, self.generation) = (state.assets.clone(), state.generation);
+        }
+        self.tips.clear();
+        self.tips.extend_from_slice(state.simulation.tips());
+        copy_surface(&mut self.surface, state.simulation.surface());
+        let mask = state.simulation.weather().mask();
+        let changed = if uploaded { state.mask_changed } else { Some(mask.whole()) };
+        self.mask = changed.map(|rect| MaskPatch { rect, texels: mask.region(rect) });
+        self.uniforms = si::fur_uniforms(&state.assets, &state.config);
+        // No fins are drawn here, so the shells must not fade where they would have taken over.
+        self.uniforms.edge_fade = 0.0;
+        self.world_from_model = state.world_from_model(transform);
+        self.centre =
+            self.world_from_model.transform_point3(Vec3::from_array(state.assets.bounds.center().to_array()));
+        self.light_direction = light_towards(light, state);
+    }
 }
 
 #[allow(clippy::type_complexity)]
 pub fn extract_fur(
     mut extracted: ResMut<ExtractedFurs>,
+    gpu: Res<FurGpu>,
     furs: Extract<
         Query<(Entity, &RenderEntity, &FurState, &GlobalTransform, &InheritedVisibility), With<crate::Fur>>,
     >,
     lights: Extract<Query<&GlobalTransform, With<DirectionalLight>>>,
 ) {
-    extracted.0.clear();
-    let lights: Vec<Vec3> = lights.iter().map(|t| t.back().as_vec3()).collect();
+    let light = lights.iter().next().map(|t| t.back().as_vec3());
+    let mut live = HashSet::new();
     for (entity, render_entity, state, transform, visibility) in &furs {
         if !visibility.get() {
             continue;
         }
-        let mut uniforms = pelage_core::shader_interface::fur_uniforms(&state.assets, &state.config);
-        // No fins are drawn here, so the shells must not fade where they would have taken over.
-        uniforms.edge_fade = 0.0;
-        let world_from_model = state.world_from_model(transform);
-        let centre =
-            world_from_model.transform_point3(Vec3::from_array(state.assets.bounds.center().to_array()));
-        extracted.0.insert(
-            MainEntity::from(entity),
-            ExtractedFur {
-                render_entity: render_entity.id(),
-                assets: state.assets.clone(),
-                generation: state.generation,
-                tips: state.simulation.tips().to_vec(),
-                surface: state.simulation.surface().cloned(),
-                mask: state.mask.clone(),
-                uniforms,
-                world_from_model,
-                centre,
-                light_direction: light_towards(&lights, state),
-            },
-        );
+        let entity = MainEntity::from(entity);
+        live.insert(entity);
+        let uploaded = gpu.furs.get(&entity).is_some_and(|g| g.generation == state.generation);
+        let fur = extracted.0.entry(entity).or_insert_with(|| ExtractedFur::new(render_entity.id(), state));
+        fur.render_entity = render_entity.id();
+        fur.refresh(state, transform, light, uploaded);
     }
+    extracted.0.retain(|entity, _| live.contains(entity));
 }
 
 /// Each fur's GPU copies, and per (view, fur) the view's uniforms and bind group 0.
@@ -127,13 +175,13 @@ pub fn prepare_fur(
         let frame = gpu::Frame {
             tips: &fur.tips,
             uniforms: &fur.uniforms,
-            mask: &fur.mask,
+            mask: fur.mask.as_ref(),
             surface: fur.surface.as_ref(),
         };
         gpu.furs.get_mut(&entity).expect("just made").write(&queue, &frame);
     }
     let layout = cache.get_bind_group_layout(&pipeline.layout);
-    let mut live = Vec::new();
+    let mut live = HashSet::new();
     for (view_entity, view) in &views {
         let world_from_view = view.world_from_view.to_matrix();
         let view_proj = view.clip_from_world.unwrap_or(view.clip_from_view * world_from_view.inverse());
@@ -146,7 +194,7 @@ pub fn prepare_fur(
                 ..Default::default()
             };
             let key = (view_entity, entity);
-            live.push(key);
+            live.insert(key);
             match gpu.views.get(&key) {
                 Some((generation, buffer, _)) if *generation == fur.generation => {
                     queue.write_buffer(buffer, 0, bytemuck::bytes_of(&uniforms));

@@ -8,7 +8,7 @@ mod frame;
 mod vertices;
 
 pub use frame::{fur_uniforms, lod_layers, shadow_layers, shadow_uniforms, view_uniforms};
-pub use vertices::{f16_bits, groom_fragment_texels, groom_vertices, mesh_vertices, posed_vertices};
+pub use vertices::{f16_bits, groom_fragment_texels, groom_vertices, mesh_vertices, pose_vertices};
 
 use crate::shells::ControlPoint;
 use crate::wetness::{ClumpTest, Contraction};

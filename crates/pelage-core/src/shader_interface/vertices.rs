@@ -20,20 +20,18 @@ pub fn mesh_vertices(mesh: &Mesh) -> Vec<MeshVertex> {
         .collect()
 }
 
-/// The rest vertices in a deformed pose (a clip's or a host's skeleton's): the surface's positions
-/// and frames, the rest UVs.
-pub fn posed_vertices(rest: &[MeshVertex], surface: &Surface) -> Vec<MeshVertex> {
+/// The rest vertices in a deformed pose (a clip's or a host's skeleton's), into `out`: the
+/// surface's positions and frames, the rest UVs. `out` keeps its allocation from frame to frame.
+pub fn pose_vertices(rest: &[MeshVertex], surface: &Surface, out: &mut Vec<MeshVertex>) {
     assert_eq!(surface.positions.len(), rest.len(), "one deformed position per mesh vertex");
-    rest.iter()
-        .enumerate()
-        .map(|(i, v)| MeshVertex {
-            position: surface.positions[i].to_array(),
-            normal: surface.normals[i].to_array(),
-            tangent: surface.tangents[i].to_array(),
-            bitangent: surface.bitangents[i].to_array(),
-            ..*v
-        })
-        .collect()
+    out.clear();
+    out.extend(rest.iter().enumerate().map(|(i, v)| MeshVertex {
+        position: surface.positions[i].to_array(),
+        normal: surface.normals[i].to_array(),
+        tangent: surface.tangents[i].to_array(),
+        bitangent: surface.bitangents[i].to_array(),
+        ..*v
+    }));
 }
 
 pub fn groom_vertices(groom: &Groom, mesh: &Mesh) -> Vec<GroomVertex> {

@@ -155,6 +155,21 @@ impl WetnessMask {
         self.dirty.take()
     }
 
+    /// The whole mask as a rectangle.
+    pub fn whole(&self) -> Rect {
+        Rect { x0: 0, y0: 0, x1: self.size, y1: self.size }
+    }
+
+    /// The texels of `rect`, row by row (what a renderer that cannot read the mask in place
+    /// uploads of a change).
+    pub fn region(&self, rect: Rect) -> Vec<[f32; 4]> {
+        let size = self.size as usize;
+        (rect.y0 as usize..rect.y1 as usize)
+            .flat_map(|y| &self.texels[y * size + rect.x0 as usize..y * size + rect.x1 as usize])
+            .copied()
+            .collect()
+    }
+
     /// Algorithm 1, as SPEC reads it: every chart texel within r_drop of c_drop either starts a clump
     /// (dry texel) or merges into its clump with weight a = ρ_drop/ρ_total. **[choice]** A negative
     /// droplet only lowers ρ: extrapolating centre and radius with a negative weight has no meaning.
@@ -241,7 +256,7 @@ impl WetnessMask {
                 any |= t[3] > 0.0;
             }
         }
-        let all = Rect { x0: 0, y0: 0, x1: self.size, y1: self.size };
+        let all = self.whole();
         self.mark(all);
         self.wet = any.then_some(all);
     }
@@ -249,7 +264,7 @@ impl WetnessMask {
     /// Dries every texel at once.
     pub fn dry_all(&mut self) {
         self.texels.iter_mut().for_each(|t| *t = [0.0; 4]);
-        self.mark(Rect { x0: 0, y0: 0, x1: self.size, y1: self.size });
+        self.mark(self.whole());
         self.wet = None;
     }
 
@@ -274,7 +289,7 @@ impl WetnessMask {
             .zip(&self.charts)
             .map(|(t, &c)| if c && t[3] > 0.0 { t } else { [0.0; 4] })
             .collect();
-        let all = Rect { x0: 0, y0: 0, x1: self.size, y1: self.size };
+        let all = self.whole();
         self.mark(all);
         self.wet = Some(all);
         Ok(())

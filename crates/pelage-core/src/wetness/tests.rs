@@ -23,6 +23,21 @@ fn a_first_droplet_starts_a_clump_on_dry_texels_only_within_its_radius() {
 }
 
 #[test]
+fn a_region_holds_the_rectangle_s_texels_row_by_row() {
+    let mut mask = open_mask(32);
+    mask.blend_droplet(drop(0.5, 0.5, 0.1, 0.6));
+    let rect = mask.take_dirty().unwrap();
+    let region = mask.region(rect);
+    assert_eq!(region.len(), ((rect.x1 - rect.x0) * (rect.y1 - rect.y0)) as usize);
+    for (i, texel) in region.iter().enumerate() {
+        let (x, y) = (rect.x0 + i as u32 % (rect.x1 - rect.x0), rect.y0 + i as u32 / (rect.x1 - rect.x0));
+        assert_eq!(*texel, mask.texel(x, y), "texel ({x}, {y})");
+    }
+    assert!(region.iter().any(|t| t[3] > 0.0) && region.iter().any(|t| t[3] == 0.0));
+    assert_eq!(mask.region(mask.whole()), mask.texels());
+}
+
+#[test]
 fn overlapping_droplets_merge_with_weight_rho_drop_over_rho_total() {
     let mut mask = open_mask(32);
     mask.blend_droplet(drop(0.5, 0.5, 0.1, 0.3));
