@@ -79,13 +79,7 @@ pub fn load_mesh(path: &std::path::Path) -> Result<Mesh, pelage_core::MeshError>
 /// `fur.texture.seed`, or `fur.color_texture`), for the skin's material so that skin seen between
 /// clumps matches the fur.
 pub fn coat_texture(config: &pelage_core::Config) -> Result<Image, String> {
-    let coat = match &config.fur.color_texture {
-        Some(path) => pelage_core::ColorTexture::load(path).map_err(|e| e.to_string())?,
-        None => pelage_core::ColorTexture::procedural(
-            pelage_core::assets::PROCEDURAL_COLOR_SIZE,
-            config.fur.texture.seed,
-        ),
-    };
+    let coat = pelage_core::assets::coat_colour(config, None).map_err(|e| e.to_string())?;
     Ok(Image::new(
         Extent3d { width: coat.width, height: coat.height, depth_or_array_layers: 1 },
         TextureDimension::D2,

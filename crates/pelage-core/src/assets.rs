@@ -10,7 +10,20 @@ use crate::mesh::{uv_stretch, Bounds, MaterialTexture, Mesh};
 use crate::wetness::{rasterize_charts, WetnessMask};
 
 /// Size of the procedural colour texture.
-pub const PROCEDURAL_COLOR_SIZE: u32 = 256;
+const PROCEDURAL_COLOR_SIZE: u32 = 256;
+
+/// The strands' colour texture: the configured one first, then the one the mesh's material
+/// brings, then the procedural coat of `fur.texture.seed`.
+pub fn coat_colour(
+    config: &Config,
+    material: Option<&MaterialTexture>,
+) -> Result<ColorTexture, TextureError> {
+    match (&config.fur.color_texture, material) {
+        (Some(path), _) | (None, Some(MaterialTexture::File(path))) => ColorTexture::load(path),
+        (None, Some(MaterialTexture::Image(image))) => Ok(image.clone()),
+        (None, None) => Ok(ColorTexture::procedural(PROCEDURAL_COLOR_SIZE, config.fur.texture.seed)),
+    }
+}
 
 pub struct FurAssets {
     pub mesh: Mesh,
@@ -34,12 +47,7 @@ pub struct FurAssets {
 
 impl FurAssets {
     pub fn prepare(mesh: Mesh, config: &Config) -> Result<FurAssets, TextureError> {
-        // The configured texture first, then the one the mesh's material brings, then the coat.
-        let color_texture = match (&config.fur.color_texture, &mesh.material_texture) {
-            (Some(path), _) | (None, Some(MaterialTexture::File(path))) => ColorTexture::load(path)?,
-            (None, Some(MaterialTexture::Image(image))) => image.clone(),
-            (None, None) => ColorTexture::procedural(PROCEDURAL_COLOR_SIZE, config.fur.texture.seed),
-        };
+        let color_texture = coat_colour(config, mesh.material_texture.as_ref())?;
         let geometry_texture = generate_fur_texture(&config.fur.texture, config.fur.layers);
         let uv_stretch = uv_stretch(&mesh.positions, &mesh.uvs, &mesh.indices);
         let mask_size = config.wetness.mask_size;
