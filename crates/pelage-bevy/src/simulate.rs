@@ -2,6 +2,7 @@
 //! the entity's `GlobalTransform`, water messages land, and `Wetness` follows the mask.
 
 use std::collections::HashSet;
+use std::path::PathBuf;
 use std::sync::Arc;
 
 use bevy::asset::{AssetEvent, AssetId, Assets};
@@ -12,8 +13,10 @@ use bevy::mesh::skinning::{SkinnedMesh, SkinnedMeshInverseBindposes};
 use bevy::mesh::{Mesh, Mesh3d};
 use bevy::time::Time;
 use bevy::transform::components::GlobalTransform;
-use pelage_core::dynamics::{FurSimulation, TransformTracker};
+use pelage_core::dynamics::{FurSimulation, TransformTracker, WindConfig};
+use pelage_core::groom::GroomConfig;
 use pelage_core::wetness::Rect;
+use pelage_core::FurTextureParams;
 use pelage_core::{Config, FurAssets};
 
 use crate::fur::{Fur, FurPreset};
@@ -84,25 +87,24 @@ impl FurState {
 #[derive(Component)]
 pub(crate) struct FurFailed;
 
-/// What the assets are made from: change one and the textures and strands are built again.
-fn same_assets(a: &Config, b: &Config) -> bool {
+/// What the assets and strands are made from: when one changes they are built again.
+#[allow(clippy::type_complexity)]
+fn asset_inputs(
+    c: &Config,
+) -> (u32, &FurTextureParams, &Option<PathBuf>, &GroomConfig, u32, f32, &WindConfig) {
     (
-        a.fur.layers,
-        &a.fur.texture,
-        &a.fur.color_texture,
-        &a.groom,
-        a.wetness.mask_size,
-        a.fur.length,
-        &a.dynamics.wind,
-    ) == (
-        b.fur.layers,
-        &b.fur.texture,
-        &b.fur.color_texture,
-        &b.groom,
-        b.wetness.mask_size,
-        b.fur.length,
-        &b.dynamics.wind,
+        c.fur.layers,
+        &c.fur.texture,
+        &c.fur.color_texture,
+        &c.groom,
+        c.wetness.mask_size,
+        c.fur.length,
+        &c.dynamics.wind,
     )
+}
+
+fn same_assets(a: &Config, b: &Config) -> bool {
+    asset_inputs(a) == asset_inputs(b)
 }
 
 fn build(
@@ -300,7 +302,7 @@ pub(crate) fn step_fur(
         if let Some(skeleton) = &state.joints {
             let matrices =
                 skeleton.iter().map(|&j| joints.get(j).map_or(Mat4::IDENTITY, GlobalTransform::to_matrix));
-            let pose = crate::skin::pose(matrices, skeleton.len() + 1);
+            let pose = crate::skin::pose(matrices);
             if let Err(e) = state.simulation.pose_skin(&state.assets, pose) {
                 warn_once!("the fur on {entity} does not follow its skin: {e}");
             }

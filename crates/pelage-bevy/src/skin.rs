@@ -87,11 +87,12 @@ pub fn rig(mesh: &Mesh, raw: &RawMesh, indices: &[u32], inverse_bindposes: &[Mat
 }
 
 /// The skeleton's pose now: each joint's world matrix (Bevy skins straight to world space), the
-/// mesh node at the origin.
-pub fn pose(joints: impl Iterator<Item = Mat4>, nodes: usize) -> Pose {
+/// mesh node (the rig's last, `rig`) at the origin.
+pub fn pose(joints: impl Iterator<Item = Mat4>) -> Pose {
     let mut globals: Vec<glam::Mat4> = joints.map(|m| core(&m)).collect();
     globals.push(glam::Mat4::IDENTITY);
-    Pose { globals, weights: vec![Vec::new(); nodes] }
+    let weights = vec![Vec::new(); globals.len()];
+    Pose { globals, weights }
 }
 
 /// `raw` with the rig Bevy's skinning implies.

@@ -174,6 +174,7 @@ fn fur_in_a_bevy_scene_grows_past_the_skin_gets_wet_where_splashed_hides_behind_
     let green = |p: &image::Rgba<u8>| p.0[1] > p.0[0] + 40 && p.0[1] > p.0[2] + 40;
     let square = |x: u32, y: u32| x.abs_diff(cx) < 10 && y.abs_diff(cy) < 10;
     let cube_pixels: Vec<_> = hidden.enumerate_pixels().filter(|(x, y, _)| square(*x, *y)).collect();
+    assert_eq!(cube_pixels.len(), 19 * 19, "the cube's square lies in the picture");
     assert!(cube_pixels.iter().all(|(_, _, p)| green(p)), "fur drew over the cube in front of it");
     assert!(ours[(cy * WIDTH + cx) as usize], "the cube's centre hides fur (the test's premise)");
     let right_half = |cover: &[bool]| {
