@@ -170,6 +170,8 @@ fn fur_in_a_bevy_scene_grows_past_the_skin_gets_wet_where_splashed_hides_behind_
     scene.frames(3);
     let hidden = scene.capture();
     save(&hidden, "cube.png");
+    // The README's picture: dry, then splashed with the cube in front.
+    save(&side_by_side(&before, &hidden), "readme.png");
     let (cx, cy) = project(&camera, in_front);
     let green = |p: &image::Rgba<u8>| p.0[1] > p.0[0] + 40 && p.0[1] > p.0[2] + 40;
     let square = |x: u32, y: u32| x.abs_diff(cx) < 10 && y.abs_diff(cy) < 10;

@@ -155,3 +155,11 @@ pub fn mean_difference(a: &image::RgbaImage, b: &image::RgbaImage, inside: impl 
     }
     sum / count.max(1.0)
 }
+
+/// `a` and `b` next to each other (the README's before-and-after picture).
+pub fn side_by_side(a: &image::RgbaImage, b: &image::RgbaImage) -> image::RgbaImage {
+    let mut out = image::RgbaImage::new(a.width() + b.width(), a.height().max(b.height()));
+    image::imageops::replace(&mut out, a, 0, 0);
+    image::imageops::replace(&mut out, b, a.width() as i64, 0);
+    out
+}
