@@ -3,12 +3,14 @@
 
 mod animate;
 mod bench;
+mod compare;
 mod export_shaders;
 #[cfg(feature = "plot")]
 mod figures;
 mod frames;
 mod info;
 mod progress;
+mod reference;
 mod render;
 mod scene;
 mod tunable_flags;
@@ -69,6 +71,14 @@ enum Command {
     /// Write the skin and shell shaders as WGSL, GLSL, SPIR-V, HLSL or MSL (naga's back ends) with
     /// BINDINGS.md: every binding, layout, vertex input and uniform an engine must feed them.
     ExportShaders(export_shaders::ExportShadersArgs),
+    /// How far a picture is from its reference: FLIP and the fur-scale structure kept.
+    ///
+    /// Make the reference with `pelage render --reference` and the same flags as the picture:
+    /// the same fur sampled finely. FLIP is NVIDIA's perceptual difference (0 = identical; below
+    /// about 0.05 a difference is hard to see side by side); structure is the fur-scale detail the
+    /// picture keeps (1 = all of it; below 1 strands merged into felt, above 1 noise or dotted
+    /// slices the reference does not have).
+    Compare(compare::CompareArgs),
     /// Print what a mesh file holds (triangles, UVs, material, skins, joints, morph targets,
     /// clips), or without one the GPU adapter, backend, driver and limits Pelage would use.
     Info(info::InfoArgs),
@@ -85,6 +95,7 @@ fn run(cli: Cli) -> Result<(), String> {
         #[cfg(feature = "viewer")]
         Command::View(args) => view::run(args),
         Command::Info(args) => info::run(args),
+        Command::Compare(args) => compare::run(args),
         Command::ExportShaders(args) => export_shaders::run(args),
     }
 }

@@ -39,6 +39,17 @@ pub struct RenderArgs {
     /// Print the effective configuration as TOML (a starting point for a preset) and exit.
     #[arg(long)]
     pub print_config: bool,
+    /// Draw the reference of this picture instead: the same fur sampled finely (shells doubled
+    /// from 256 until the picture changes by less than FLIP 0.02, every one drawn at its own
+    /// height, no fins, no LOD), supersampled. Judge a picture with `pelage compare`.
+    #[arg(long)]
+    pub reference: bool,
+    /// With --reference: exactly this many shells (no doubling).
+    #[arg(long, value_name = "N", requires = "reference", value_parser = clap::value_parser!(u32).range(1..=pelage::core::shells::MAX_LAYERS as i64))]
+    pub reference_layers: Option<u32>,
+    /// With --reference: render at this many times the size and average down.
+    #[arg(long, value_name = "K", default_value_t = pelage::core::reference::REFERENCE_SUPERSAMPLE, requires = "reference", value_parser = clap::value_parser!(u32).range(1..=4))]
+    pub supersample: u32,
 }
 
 /// Refuses an output path that cannot be written as asked — another extension than `extension`,
@@ -65,6 +76,55 @@ pub fn check_writable(folder: &Path) -> std::io::Result<()> {
     let probe = folder.join(format!(".pelage-probe.{}", std::process::id()));
     std::fs::File::create(&probe)?;
     std::fs::remove_file(&probe)
+}
+
+/// The picture and the mask outputs asked for.
+fn write_outputs(
+    args: &RenderArgs,
+    image: &pelage::RenderedImage,
+    simulation: &FurSimulation,
+) -> Result<(), String> {
+    write_png(&args.output, image.width, image.height, &image.rgba)?;
+    let mask = simulation.weather().mask();
+    if let Some(path) = &args.mask_out {
+        write_mask_png(mask, path)?;
+    }
+    if let Some(path) = &args.mask_view {
+        write_png(path, mask.size(), mask.size(), &mask_visualization(mask))?;
+    }
+    Ok(())
+}
+
+/// `--reference`: the picture's continuum limit, and how converged it is.
+fn run_reference(
+    args: &RenderArgs,
+    scene: (&pelage::Mesh, &Config),
+    ctx: &GpuContext,
+    time: f32,
+) -> Result<(), String> {
+    let options =
+        crate::reference::ReferenceArgs { layers: args.reference_layers, supersample: args.supersample };
+    let simulate = |assets: &FurAssets, config: &Config| wet_simulation(args, assets, config);
+    let reference = crate::reference::render_reference(ctx, scene, &options, &simulate, time)?;
+    write_outputs(args, &reference.image, &reference.simulation)?;
+    let converged = match reference.change {
+        Some(change) if change < pelage::core::reference::CONVERGED_FLIP => {
+            format!("FLIP {change:.4} against half the shells: converged")
+        }
+        Some(change) => format!(
+            "FLIP {change:.4} against half the shells: not converged at the most shells a reference takes"
+        ),
+        None => "a fixed count: convergence not checked".into(),
+    };
+    let (w, h) = (reference.image.width, reference.image.height);
+    println!(
+        "wrote {} (the reference: {w}×{h}, {} shells, {}× supersampled; {converged}) on {}",
+        args.output.display(),
+        reference.layers,
+        args.supersample,
+        ctx.adapter_summary()
+    );
+    Ok(())
 }
 
 /// The simulation with this frame's water; an imported mask replaces the configured start.
@@ -95,17 +155,13 @@ pub fn run(args: RenderArgs) -> Result<(), String> {
     let assets = crate::scene::prepare_assets(mesh, &config)?;
     let prepared = start.elapsed() - loaded;
     let ctx = GpuContext::headless().map_err(|e| e.to_string())?;
-    let mut simulation = wet_simulation(&args, &assets, &config)?;
     let time = args.time.unwrap_or(0.0);
+    if args.reference {
+        return run_reference(&args, (&assets.mesh, &config), &ctx, time);
+    }
+    let mut simulation = wet_simulation(&args, &assets, &config)?;
     let image = pelage::render_still_at(&ctx, &assets, &config, &mut simulation, time)?;
-    write_png(&args.output, image.width, image.height, &image.rgba)?;
-    let mask = simulation.weather().mask();
-    if let Some(path) = &args.mask_out {
-        write_mask_png(mask, path)?;
-    }
-    if let Some(path) = &args.mask_view {
-        write_png(path, mask.size(), mask.size(), &mask_visualization(mask))?;
-    }
+    write_outputs(&args, &image, &simulation)?;
     println!(
         "wrote {} ({}×{}, {} layers, {} triangles, {}× MSAA) on {}",
         args.output.display(),

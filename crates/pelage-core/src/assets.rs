@@ -48,7 +48,10 @@ pub struct FurAssets {
 impl FurAssets {
     pub fn prepare(mesh: Mesh, config: &Config) -> Result<FurAssets, TextureError> {
         let color_texture = coat_colour(config, mesh.material_texture.as_ref())?;
-        let geometry_texture = generate_fur_texture(&config.fur.texture, config.fur.layers);
+        let geometry_texture = generate_fur_texture(
+            &config.fur.texture,
+            crate::shells::texture_layers(config.fur.layers, config.fur.texture.size),
+        );
         let uv_stretch = uv_stretch(&mesh.positions, &mesh.uvs, &mesh.indices);
         let mask_size = config.wetness.mask_size;
         let charts = rasterize_charts(&mesh.uvs, &mesh.indices, mask_size);

@@ -16,6 +16,7 @@ pub mod lod;
 pub mod mesh;
 pub mod output;
 pub mod raster;
+pub mod reference;
 pub mod rng;
 pub mod scenario;
 pub mod shader_interface;

@@ -21,11 +21,26 @@ pub struct LodConfig {
     /// Pixels of projected fur length per layer drawn: 1 puts the shells one pixel apart at the
     /// silhouette, where closer layers cannot be told apart.
     pub pixels_per_layer: f32,
+    /// The most samples one shell's fragment takes through its slab of the fur, where its strands
+    /// move sideways there (1: the shell's own height alone, as the paper draws it).
+    pub sub_samples: u32,
+    /// Texels of the fur tile a strand's lookup may move between two samples.
+    pub sub_texels: f32,
+    /// The least |n·v| at which a view ray's run through a slab is measured: grazing rays at the
+    /// silhouette are capped there.
+    pub grazing: f32,
 }
 
 impl Default for LodConfig {
     fn default() -> Self {
-        LodConfig { enabled: true, min_layers: 4, pixels_per_layer: 1.0 }
+        LodConfig {
+            enabled: true,
+            min_layers: 4,
+            pixels_per_layer: 1.0,
+            sub_samples: 8,
+            sub_texels: 1.0,
+            grazing: 0.3,
+        }
     }
 }
 
@@ -46,6 +61,15 @@ pub fn projected_fur_pixels(
 }
 
 impl LodConfig {
+    /// The most samples per shell fragment: `sub_samples`, or 1 with the LOD off.
+    pub fn sub_samples(&self) -> u32 {
+        if self.enabled {
+            self.sub_samples.max(1)
+        } else {
+            1
+        }
+    }
+
     /// n, the layers wanted for fur `pixels` long on screen, out of `layers` (N).
     pub fn layers(&self, layers: u32, pixels: f32) -> f32 {
         let full = layers as f32;

@@ -3,8 +3,37 @@
 
 use glam::Vec3;
 
-/// The most layers a render may use (the geometry texture is a 2D array of this many layers at most).
-pub const MAX_LAYERS: u32 = 256;
+/// The most shells a render may draw (a reference takes up to this many; `reference`).
+pub const MAX_LAYERS: u32 = 1024;
+
+/// The fur's own layer count **[choice]**: the volume every sampling draws is the paper's N = 16
+/// layer fur made continuous. Eq. 5's clump profile f(h) takes ln N with this N (the bend starts at
+/// h = 1/16 whatever is drawn), and a slab 1/16 of the fur deep has the geometry texture's opacity
+/// (s samples each take α' = 1 − (1 − α)^(16/s)). With N tied to the shells drawn, as the paper
+/// writes it, 128 shells would draw other clumps and a denser coat than 16 — not the same fur
+/// sampled finely, so no count could be judged against a finer one.
+pub const VOLUME_LAYERS: u32 = 16;
+
+/// The fewest and most layers of the geometry texture (`texture_layers`).
+pub const TEXTURE_LAYERS: (u32, u32) = (64, 256);
+
+/// The geometry texture's budget, bytes (two bytes a texel, a third more for the mip levels).
+pub const TEXTURE_BUDGET: u64 = 256 << 20;
+
+/// The geometry texture's layers for `layers` shells on a `tile`-texel tile: the height resolution
+/// the strands are stored at (their tips and taper), apart from how many shells are drawn. The
+/// power of two at or above the shells, from 64 (every layer of a 16-, 32- or 64-shell draw at its
+/// exact height, 8 MB at the default 256² tile) to 256, then halved until it fits
+/// `TEXTURE_BUDGET` (a large tile keeps fewer), never below 16.
+pub fn texture_layers(layers: u32, tile: u32) -> u32 {
+    let (fewest, most) = TEXTURE_LAYERS;
+    let mut count = layers.max(1).checked_next_power_of_two().unwrap_or(most).clamp(fewest, most);
+    let per_layer = (tile as u64).pow(2) * 2 * 4 / 3;
+    while count > 16 && per_layer * count as u64 > TEXTURE_BUDGET {
+        count /= 2;
+    }
+    count
+}
 
 /// Normalized height of layer n of N: h = (1+n)/N, so h ∈ (0, 1] and never 0.
 pub fn layer_height(n: u32, layer_count: u32) -> f32 {
@@ -128,6 +157,21 @@ mod tests {
         assert_eq!(layer_height(0, 16), 1.0 / 16.0);
         assert_eq!(layer_height(15, 16), 1.0);
         assert_eq!(layer_height(0, 1), 1.0);
+    }
+
+    #[test]
+    fn the_texture_keeps_every_drawn_height_within_its_budget() {
+        assert_eq!(texture_layers(16, 256), 64, "16 shells: each at its exact texture layer");
+        assert_eq!(texture_layers(1, 256), 64);
+        assert_eq!(texture_layers(100, 256), 128);
+        assert_eq!(texture_layers(1024, 256), 256, "a reference is capped at 256");
+        // A 2048² tile is 10.7 MB a layer with its mips: 16 layers fit the budget, 32 do not.
+        assert_eq!(texture_layers(64, 2048), 16);
+        assert!(texture_layers(u32::MAX, 1024) <= 64, "no overflow, within the budget");
+        for tile in [8, 256, 1024, 2048] {
+            let layers = texture_layers(1024, tile) as u64;
+            assert!((tile as u64).pow(2) * 2 * 4 / 3 * layers <= TEXTURE_BUDGET || layers == 16);
+        }
     }
 
     #[test]

@@ -135,7 +135,7 @@ impl OffscreenRenderer {
             return Err(RenderError::OutOfMemory {
                 width,
                 height,
-                layers: assets.geometry_texture.layers,
+                layers: config.fur.layers,
                 detail: e.to_string(),
             });
         }

@@ -84,7 +84,7 @@ impl FurRenderer {
             crate::context::reads_depth_textures(device).then(|| ShadowPass::new(device, &resources));
         let fins =
             FinPass::supported(device).then(|| FinPass::new(device, queue, &resources, assets, target));
-        let lod_layers = (resources.layer_count as f32).to_bits().into();
+        let lod_layers = 0f32.to_bits().into();
         FurRenderer {
             resources,
             base,
@@ -133,7 +133,7 @@ impl FurRenderer {
         let fur = FurUniforms { lod_layers, ..fur_uniforms(assets, config) };
         self.lod_layers.store(lod_layers.to_bits(), std::sync::atomic::Ordering::Relaxed);
         queue.write_buffer(&self.resources.fur_buffer, 0, bytemuck::bytes_of(&fur));
-        let view = view_uniforms(camera, model, config);
+        let view = view_uniforms(camera, model, config, viewport_height);
         queue.write_buffer(&self.resources.view_buffer, 0, bytemuck::bytes_of(&view));
         self.update_light(queue, assets, config, (fur, view), model);
         if let Some(front_to_back) = &self.front_to_back {
@@ -282,7 +282,7 @@ impl FurRenderer {
         {
             deform.encode(encoder);
         }
-        let shadow_layers = self.shadow.as_ref().and(shadow_layers(config, self.resources.layer_count));
+        let shadow_layers = self.shadow.as_ref().and(shadow_layers(config, config.fur.layers));
         if let (Some(shadow), Some(layers)) = (&self.shadow, shadow_layers) {
             shadow.encode(encoder, &self.resources, layers);
         }
@@ -290,7 +290,6 @@ impl FurRenderer {
         let features = Features {
             shadows: shadow_layers.is_some(),
             vertex_shadows: config.shadows.receivers.per_vertex(self.cpu_adapter),
-            lod: lod_layers < self.resources.layer_count as f32,
         };
         let layers = pelage_core::lod::drawn(lod_layers);
         let front_to_back = self.front_to_back_plan(config, layers);

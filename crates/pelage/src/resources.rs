@@ -33,7 +33,6 @@ pub struct FurResources {
     pub light_fur_buffer: wgpu::Buffer,
     pub light_bind_group: wgpu::BindGroup,
     pub shadow: ShadowMaps,
-    pub layer_count: u32,
 }
 
 fn texture_entry(
@@ -229,7 +228,6 @@ impl FurResources {
             light_fur_buffer,
             light_bind_group,
             shadow: ShadowMaps::new(device, assets.shadow_resolution),
-            layer_count: geo.layers,
         }
     }
 

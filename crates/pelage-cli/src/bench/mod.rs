@@ -7,6 +7,7 @@ mod early_exit;
 mod measure;
 #[cfg(feature = "plot")]
 mod plot;
+mod quality;
 mod report;
 mod skinned;
 
@@ -35,6 +36,14 @@ pub struct BenchArgs {
     /// Folder of the test meshes (falls back to procedural tori of the same size where absent).
     #[arg(long, default_value = "../shared/models")]
     pub models: PathBuf,
+    /// Only the sampling table: dry, soaked and curly fur from the default camera and close up,
+    /// against fixed shell counts and the default sampler — FLIP, structure and ms against each
+    /// scene's reference (kept in OUTPUT_DIR/references/ for the next run) → quality.md.
+    #[arg(long)]
+    pub quality: bool,
+    /// With --quality: the shells of each reference.
+    #[arg(long, value_name = "N", default_value_t = 512, requires = "quality")]
+    pub reference_layers: u32,
 }
 
 /// One row of the paper's Table 1 and the mesh that stands in for it here.
@@ -149,7 +158,30 @@ pub fn load_model(model: &BenchModel, folder: &Path, base: &Config) -> Result<(M
     Ok((mesh, source))
 }
 
+/// `--quality`: the sampling table alone.
+fn run_quality(args: &BenchArgs) -> Result<(), String> {
+    let base = Config::default();
+    std::fs::create_dir_all(&args.output_dir).map_err(|e| format!("{}: {e}", args.output_dir.display()))?;
+    let ctx = GpuContext::headless().map_err(|e| e.to_string())?;
+    let frames = if args.quick { 3 } else { 7 };
+    let cells =
+        quality::table(&ctx, &base, (args.reference_layers, frames), &args.output_dir.join("references"))?;
+    let table = quality::markdown(&cells, &ctx.adapter_summary(), args.reference_layers);
+    print!("{table}");
+    let json = serde_json::to_string_pretty(&cells).map_err(|e| e.to_string())?;
+    pelage::core::output::write_atomic(&args.output_dir.join("quality.json"), json.as_bytes())
+        .and_then(|_| {
+            pelage::core::output::write_atomic(&args.output_dir.join("quality.md"), table.as_bytes())
+        })
+        .map_err(|e| format!("{}: {e}", args.output_dir.display()))?;
+    println!("wrote quality.md and quality.json to {}", args.output_dir.display());
+    Ok(())
+}
+
 pub fn run(args: BenchArgs) -> Result<(), String> {
+    if args.quality {
+        return run_quality(&args);
+    }
     let bench = match (&args.config, args.quick) {
         (Some(path), _) => {
             let text = std::fs::read_to_string(path).map_err(|e| format!("{}: {e}", path.display()))?;

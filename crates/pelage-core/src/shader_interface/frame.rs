@@ -15,7 +15,7 @@ pub fn fur_uniforms(assets: &FurAssets, config: &Config) -> FurUniforms {
     FurUniforms {
         tiling: assets.tiling(config).to_array(),
         fur_length,
-        layer_count: assets.geometry_texture.layers,
+        layer_count: config.fur.layers,
         curl_radius: config.fur.curl_units.scale(config.fur.curl_radius, assets.bounds.radius(), fur_length),
         curl_frequency: config.fur.curl_frequency,
         wetness: config.wetness.global,
@@ -33,10 +33,14 @@ pub fn fur_uniforms(assets: &FurAssets, config: &Config) -> FurUniforms {
         clump_contraction: contraction_code(config.wetness.clump_contraction),
         groom_maps: u32::from(assets.groom.has_fragment_maps()),
         tip_blend: config.groom.tip_blend,
-        lod_layers: assets.geometry_texture.layers as f32,
+        lod_layers: config.fur.layers as f32,
         edge_fade: if config.fins.enabled { config.fins.shell_fade } else { 0.0 },
         fin_band: config.fins.band,
         fin_segments: config.fins.segments.max(1),
+        texture_layers: assets.geometry_texture.layers,
+        sub_samples: config.lod.sub_samples(),
+        sub_texels: config.lod.sub_texels,
+        grazing: config.lod.grazing,
         _pad0: 0,
         _pad1: 0,
     }
@@ -54,7 +58,7 @@ pub fn lod_layers(
     let fur_length = assets.fur_length(config);
     let bounds = (assets.bounds.center(), assets.bounds.radius() + fur_length);
     let pixels = crate::lod::projected_fur_pixels(camera, model, bounds, fur_length, viewport_height);
-    config.lod.layers(assets.geometry_texture.layers, pixels)
+    config.lod.layers(config.fur.layers, pixels)
 }
 
 /// The shells the light's opacity pass draws (`shadows.layers`, at most N), or none with
@@ -87,13 +91,16 @@ pub fn shadow_uniforms(
     (view, uniforms)
 }
 
-pub fn view_uniforms(camera: &Camera, model: Mat4, config: &Config) -> ViewUniforms {
+/// The view's uniforms for `camera` into a viewport `viewport_height` pixels tall (its width by
+/// the camera's aspect).
+pub fn view_uniforms(camera: &Camera, model: Mat4, config: &Config, viewport_height: u32) -> ViewUniforms {
     let light = Vec3::from_array(config.shading.light_direction).normalize_or(Vec3::Y);
     ViewUniforms {
         view_proj: camera.view_projection().to_cols_array_2d(),
         model: model.to_cols_array_2d(),
         eye_position: camera.eye.to_array(),
+        viewport_width: viewport_height as f32 * camera.aspect,
         light_direction: light.to_array(),
-        ..Default::default()
+        viewport_height: viewport_height as f32,
     }
 }

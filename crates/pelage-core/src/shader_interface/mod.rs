@@ -84,6 +84,7 @@ pub const MESH_VERTEX_FLOATS: u32 = (std::mem::size_of::<MeshVertex>() / 4) as u
 pub const STRAND_VERTEX_FLOATS: u32 = (std::mem::size_of::<StrandVertex>() / 4) as u32;
 pub const GROOM_VERTEX_FLOATS: u32 = (std::mem::size_of::<GroomVertex>() / 4) as u32;
 pub use crate::fins::{FIN_ROOT_FADE, FIN_ROWS, NO_TRIANGLE as FIN_NO_TRIANGLE};
+pub use crate::shells::VOLUME_LAYERS;
 
 /// WGSL declarations of the constants above, prepended to every shader.
 pub fn wgsl_constants() -> String {
@@ -133,7 +134,8 @@ pub fn wgsl_constants() -> String {
          const FIN_ROWS: u32 = {FIN_ROWS}u;\n\
          const FIN_ROOT_FADE: f32 = {FIN_ROOT_FADE:?};\n\
          const FIN_NO_TRIANGLE: u32 = {FIN_NO_TRIANGLE}u;\n\
-         const MIN_TRANSMISSION: f32 = {MIN_TRANSMISSION:?};\n",
+         const MIN_TRANSMISSION: f32 = {MIN_TRANSMISSION:?};\n\
+         const VOLUME_LAYERS: u32 = {VOLUME_LAYERS}u;\n",
         ShellShading::Full as u32,
         ShellShading::Plain as u32,
         ShellShading::Floor as u32
@@ -195,12 +197,12 @@ gpu_struct! {
         model: [[f32; 4]; 4],
         /// The camera's position, world units.
         eye_position: [f32; 3],
-        /// Padding.
-        _pad0: f32,
+        /// The target's width in pixels (clip space → pixels).
+        viewport_width: f32,
         /// Unit vector towards the light.
         light_direction: [f32; 3],
-        /// Padding.
-        _pad1: f32,
+        /// The target's height in pixels.
+        viewport_height: f32,
     }
 }
 
@@ -211,7 +213,7 @@ gpu_struct! {
         tiling: [f32; 2],
         /// L0 in mesh units.
         fur_length: f32,
-        /// N, the shell layers (and the geometry texture's layers).
+        /// N, the shell layers (`fur.layers`): the most the main view draws.
         layer_count: u32,
         /// Kα in mesh units (`CurlUnits::scale`).
         curl_radius: f32,
@@ -255,6 +257,14 @@ gpu_struct! {
         fin_band: f32,
         /// Segments along a fin's height.
         fin_segments: u32,
+        /// The geometry texture's layers: the fur's height resolution, apart from the shells drawn.
+        texture_layers: u32,
+        /// The most samples a shell's fragment takes through its slab of the fur (1: its height alone).
+        sub_samples: u32,
+        /// How far, in texels of the fur tile, a strand's lookup may move between two samples.
+        sub_texels: f32,
+        /// The least |n·e| a view ray's run through a slab is measured at (grazing rays capped).
+        grazing: f32,
         /// Unused: pads the struct to a multiple of 16 bytes, which WebGL2 requires of a uniform.
         _pad0: u32,
         /// Unused, as `_pad0`.

@@ -9,6 +9,10 @@ mod table;
 mod table_render;
 
 pub use slot::{Named, Slot};
+
+/// The widest and tallest picture a render may ask for, pixels.
+pub const MAX_PICTURE_EDGE: u32 = 8192;
+
 /// Every tunable, in the order `--print-config` and `--help` show them: the paper's and the tools'
 /// (`table.rs`), then the renderer's own beyond the paper (`table_render.rs`).
 pub static TABLE: std::sync::LazyLock<Vec<Tunable>> =

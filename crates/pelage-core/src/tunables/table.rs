@@ -142,12 +142,12 @@ pub static PAPER_AND_TOOLS: &[T] = &[
     // Output.
     T::new("output.width", |c| Slot::Count(&mut c.output.width))
         .unit(Unit::Pixels)
-        .range(1.0, 8192.0)
+        .range(1.0, super::MAX_PICTURE_EDGE as f64)
         .doc("Image width")
         .flag("width"),
     T::new("output.height", |c| Slot::Count(&mut c.output.height))
         .unit(Unit::Pixels)
-        .range(1.0, 8192.0)
+        .range(1.0, super::MAX_PICTURE_EDGE as f64)
         .doc("Image height")
         .flag("height"),
     T::new("output.msaa", |c| Slot::Count(&mut c.output.msaa))

@@ -16,6 +16,18 @@ pub static RENDER: &[T] = &[
         .range_viewed(0.05, 64.0, 0.25, 8.0)
         .doc("Projected fur length per layer drawn: 1 puts the shells a pixel apart at the silhouette")
         .flag("pixels-per-layer"),
+    T::new("lod.sub_samples", |c| Slot::Count(&mut c.lod.sub_samples))
+        .range_viewed(1.0, 64.0, 1.0, 16.0)
+        .doc("Most samples a shell takes through its slab of the fur where strands move sideways (curls, clumps, the view's parallax); 1: the shell's height alone")
+        .flag("sub-samples"),
+    T::new("lod.sub_texels", |c| Slot::Float(&mut c.lod.sub_texels))
+        .unit(Unit::Texels)
+        .range_viewed(0.05, 64.0, 0.25, 8.0)
+        .doc("How far a strand's lookup may move between two samples, in texels of the fur tile: lower, more samples")
+        .flag("sub-texels"),
+    T::new("lod.grazing", |c| Slot::Float(&mut c.lod.grazing))
+        .range(0.01, 1.0)
+        .doc("The least |n·v| at which the view ray's run through the fur is followed: grazing rays at the silhouette are capped there"),
     T::new("shadows.enabled", |c| Slot::Switch(&mut c.shadows.enabled))
         .doc("Self-shadowing: fur shadows itself and the skin through a deep opacity map (on or off)")
         .flag("shadows"),

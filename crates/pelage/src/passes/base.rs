@@ -1,6 +1,6 @@
 //! The skin: the base mesh once, opaque, back faces culled, depth writes on.
 
-use super::{Features, Instances, PipelineDesc};
+use super::{Features, PipelineDesc};
 
 pub const BASE_PASS: PipelineDesc = PipelineDesc {
     label: "pelage base",
@@ -10,7 +10,6 @@ pub const BASE_PASS: PipelineDesc = PipelineDesc {
     cull_mode: Some(wgpu::Face::Back),
     depth_write: true,
     blend: None,
-    instances: Instances::One,
     reversed: false,
     variants: &[Features::NONE, Features::SHADOWS],
 };

@@ -7,10 +7,11 @@ struct ViewUniforms {
     // Model → world, rigid: it moves normals and tangents too.
     model: mat4x4<f32>,
     eye_position: vec3<f32>,
-    _pad0: f32,
+    // The target's size in pixels (clip space → pixels).
+    viewport_width: f32,
     // Unit vector towards the light.
     light_direction: vec3<f32>,
-    _pad1: f32,
+    viewport_height: f32,
 }
 
 struct FurUniforms {
@@ -39,6 +40,14 @@ struct FurUniforms {
     edge_fade: f32,
     fin_band: f32,
     fin_segments: u32,
+    // The geometry texture's layers: the fur's height resolution, apart from the shells drawn.
+    texture_layers: u32,
+    // The most samples a shell takes through its slab of the fur (1: the shell's height alone).
+    sub_samples: u32,
+    // How far (texels of the fur tile) a strand's lookup may move between two samples.
+    sub_texels: f32,
+    // The least |n·e| the view ray's run through a slab is measured at (grazing rays are capped).
+    grazing: f32,
     // To a multiple of 16 bytes, which WebGL2 requires of a uniform binding.
     _pad0: u32,
     _pad1: u32,
@@ -77,47 +86,41 @@ struct GroomVertex {
 // The tip colour (sRGB), blended in by fur.tip_blend·h.
 @group(0) @binding(BINDING_TIP_TEXTURE) var tip_texture: texture_2d<f32>;
 
-// Built with the LOD's path (a pipeline of its own: `Features::lod`); without, every layer is drawn.
-override LOD: bool = true;
-
-// Layer `instance` of the drawn ones (issue 14's LOD, `pelage_core::lod::layer`): its height, the
-// geometry texture's layer at that height, the innermost's fade and the opacity exponent N/n.
-// With n = N it is the paper's layer instance + 1 of N, exactly.
+// Layer `instance` of the drawn ones (`pelage_core::lod::layer`): its height and the innermost's
+// fade. With n = N it is the paper's layer instance + 1 of N, exactly.
 struct ShellLayer {
     height: f32,
-    texture_layer: u32,
     fade: f32,
-    exponent: f32,
 }
 
-// How many shells the main view draws: ⌈n⌉ with the LOD, N without.
+// How many shells the main view draws: ⌈n⌉.
 fn drawn_layers() -> u32 {
-    if LOD && fur.lod_layers < f32(fur.layer_count) {
-        return u32(ceil(fur.lod_layers));
-    }
-    return fur.layer_count;
+    return u32(ceil(fur.lod_layers));
 }
 
 fn shell_layer(instance: u32, drawn: f32) -> ShellLayer {
-    let full = f32(fur.layer_count);
-    if !LOD || drawn >= full {
-        return ShellLayer(f32(instance + 1u) / full, instance, 1.0, 1.0);
-    }
     let k = ceil(drawn);
     let h = 1.0 - (k - 1.0 - f32(instance)) / drawn;
     let fade = select(1.0, drawn - (k - 1.0), instance == 0u);
-    let texture_layer = u32(clamp(ceil(h * full) - 1.0, 0.0, full - 1.0));
-    return ShellLayer(h, texture_layer, fade, full / drawn);
+    return ShellLayer(h, fade);
 }
 
-// α' = 1 − (1 − α)^(N/n): n layers stack to the coverage of N (α itself when every layer is
-// drawn), then × `weight` (the innermost layer's fade, and where fins draw, the shells' fade).
-fn layer_alpha(alpha: f32, weight: f32) -> f32 {
-    let full = f32(fur.layer_count);
-    if !LOD || fur.lod_layers >= full {
-        return alpha * weight;
+// The geometry texture's layer holding the strands at height h: the first at or above it
+// (texture layer m is the height (m + 1)/T, `pelage_core::shells::layer_height`).
+fn texture_layer(h: f32) -> u32 {
+    let t = f32(fur.texture_layers);
+    return u32(clamp(ceil(h * t - 1e-3) - 1.0, 0.0, t - 1.0));
+}
+
+// α' = 1 − (1 − α)^(V/s): one of s samples through the fur's height stands for 1/s of it, and the
+// volume is defined by V = VOLUME_LAYERS layers of the texture's own opacity (so any sample count
+// stacks to the coverage the paper's 16 layers give; α itself at s = V).
+fn sample_alpha(alpha: f32, samples: f32) -> f32 {
+    let exponent = f32(VOLUME_LAYERS) / samples;
+    if exponent == 1.0 || alpha >= 1.0 {
+        return alpha;
     }
-    return (1.0 - pow(1.0 - alpha, full / fur.lod_layers)) * weight;
+    return 1.0 - pow(1.0 - alpha, exponent);
 }
 
 // How fully a fin shows (and a shell fades) where the surface is at |n·v| = `facing` to the view:
@@ -200,22 +203,28 @@ fn vertex_offset(h: f32, f: StrandFrame, rho: f32) -> vec3<f32> {
     return beta(h, f) + curl_offset(h, f, rho);
 }
 
-// T: the derivative of the whole offset along h, normalized (the normal where it vanishes).
-fn strand_tangent(h: f32, f: StrandFrame, rho: f32) -> vec3<f32> {
-    let d = beta_derivative(h, f) + curl_derivative(h, f, rho);
+// The derivative of the whole offset along h: where the strand runs, mesh units per unit of h.
+fn strand_derivative(h: f32, f: StrandFrame, rho: f32) -> vec3<f32> {
+    return beta_derivative(h, f) + curl_derivative(h, f, rho);
+}
+
+// T: `strand_derivative` normalized (`normal` where it vanishes).
+fn unit_tangent(d: vec3<f32>, normal: vec3<f32>) -> vec3<f32> {
     if dot(d, d) < 1e-20 {
-        return f.normal;
+        return normal;
     }
     return normalize(d);
 }
 
-// Eq. 5 with SPEC's reading: f(h) = (1 − w)·h + w·(1 + ln h / ln N), rising from 0 to 1.
+fn strand_tangent(h: f32, f: StrandFrame, rho: f32) -> vec3<f32> {
+    return unit_tangent(strand_derivative(h, f, rho), f.normal);
+}
+
+// Eq. 5 with SPEC's reading: f(h) = (1 − w)·h + w·(1 + ln h / ln N), rising from 0 at h = 1/N to
+// 1, with N the volume's VOLUME_LAYERS (not the shells drawn: more samples draw the same clumps)
+// and f = 0 below 1/N.
 fn clump_profile(h: f32) -> f32 {
-    let n = f32(fur.layer_count);
-    var bent = 1.0;
-    if fur.layer_count > 1u {
-        bent = 1.0 + log(h) / log(n);
-    }
+    let bent = max(1.0 + log(h) / log(f32(VOLUME_LAYERS)), 0.0);
     return (1.0 - fur.clump_shape) * h + fur.clump_shape * bent;
 }
 
@@ -224,6 +233,9 @@ struct Clump {
     keep: bool,
     // ρ_mask at this fragment.
     wetness: f32,
+    // How much denser the strands pack here than dry: the lookup spreads the pattern by 1 + F,
+    // so strands that keep their width cover (1 + F)² as much of the bundle's cross-section.
+    packing: f32,
 }
 
 // d = factor·(c_pixel − c_mask) for a = strength·f(h)·ρ: Eq. 5 as printed, or the exact inverse
@@ -241,26 +253,49 @@ fn clump_distance(v: vec2<f32>) -> f32 {
     return length(v * fur.clump_metric);
 }
 
+// The mask at a fragment (Algorithm 2's c_mask, r_mask, ρ_mask), read once and shared by the
+// samples a fragment takes through its slab.
+struct ClumpSite {
+    centre: vec2<f32>,
+    radius: f32,
+    wetness: f32,
+}
+
+fn clump_site(c_pixel: vec2<f32>) -> ClumpSite {
+    let mask = mask_at(c_pixel);
+    return ClumpSite(mask.rg, mask.b, mask.a);
+}
+
+// Eq. 5's d at height h for the lookup at c_pixel in the clump `site`.
+fn clump_d(site: ClumpSite, c_pixel: vec2<f32>, h: f32, clumpiness: f32) -> vec2<f32> {
+    let a = (fur.clump_strength * clumpiness) * clump_profile(h) * site.wetness;
+    return contraction_factor(a) * (c_pixel - site.centre);
+}
+
 // Algorithm 2, steps 1–3: the texture-coordinate offset d toward the clump centre and whether the
 // fragment survives. Dry fur (ρ = 0) keeps its own coordinates. Step 1 tests the displaced lookup
 // (SPEC, revised): it must stay within r_mask of c_mask, on a texel of the same clump.
 // `clumpiness` scales the strength (the groom's map, 1 without).
-fn clump_offset(c_pixel: vec2<f32>, h: f32, clumpiness: f32) -> Clump {
-    let mask = mask_at(c_pixel);
-    let rho = mask.a;
-    if rho == 0.0 {
-        return Clump(vec2<f32>(0.0), true, 0.0);
+fn clump_in(site: ClumpSite, c_pixel: vec2<f32>, h: f32, clumpiness: f32) -> Clump {
+    if site.wetness == 0.0 {
+        return Clump(vec2<f32>(0.0), true, 0.0, 1.0);
     }
-    let c_mask = mask.rg;
-    let r_mask = mask.b;
-    let d = contraction_factor((fur.clump_strength * clumpiness) * clump_profile(h) * rho) * (c_pixel - c_mask);
+    let a = (fur.clump_strength * clumpiness) * clump_profile(h) * site.wetness;
+    let factor = contraction_factor(a);
+    let d = factor * (c_pixel - site.centre);
     let landing = mask_at(c_pixel + d);
-    var outside = clump_distance(c_pixel - c_mask) > r_mask;
+    var outside = clump_distance(c_pixel - site.centre) > site.radius;
     if fur.clump_test == CLUMP_TEST_DISPLACED {
-        outside = clump_distance(c_pixel + d - c_mask) > r_mask || distance(landing.rg, c_mask) > CLUMP_IDENTITY;
+        outside = clump_distance(c_pixel + d - site.centre) > site.radius
+            || distance(landing.rg, site.centre) > CLUMP_IDENTITY;
     }
     // Step 2: the displaced lookup left the wet area.
-    return Clump(d, !outside && landing.a != 0.0, rho);
+    let spread = 1.0 + factor;
+    return Clump(d, !outside && landing.a != 0.0, site.wetness, spread * spread);
+}
+
+fn clump_offset(c_pixel: vec2<f32>, h: f32, clumpiness: f32) -> Clump {
+    return clump_in(clump_site(c_pixel), c_pixel, h, clumpiness);
 }
 
 // Kajiya-Kay with the shadow factor γ (SPEC "Rendering", the paper's Eq. 6). L is the unit vector

@@ -11,8 +11,8 @@ use std::cell::RefCell;
 use pelage_core::shell_order::{batches, mark_candidates, OpacityProfile};
 
 use super::{
-    create_pipelines, Attachments, Features, Instances, MeshPass, PipelineDesc, TargetDesc, Variants,
-    BASE_PASS, SHELL_FRONT_TO_BACK_PASS,
+    create_pipelines, Attachments, Features, MeshPass, PipelineDesc, TargetDesc, Variants, BASE_PASS,
+    SHELL_FRONT_TO_BACK_PASS,
 };
 use crate::fragment_count::{counted, FragmentCounter};
 use crate::resources::FurResources;
@@ -41,7 +41,6 @@ const fn full_screen(label: &'static str, fragment: &'static str, depth_write: b
         cull_mode: None,
         depth_write,
         blend: if depth_write { None } else { Some(wgpu::BlendState::PREMULTIPLIED_ALPHA_BLENDING) },
-        instances: Instances::One,
         reversed: false,
         variants: &[Features::NONE],
     }

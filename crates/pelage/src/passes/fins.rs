@@ -9,7 +9,7 @@
 //! and the fins cost 1.02–1.15× the frame on lavapipe with it (BENCHMARKS.md, "fins"), about half
 //! of that the test over every edge.
 
-use super::{create_pipelines, Attachments, Features, Instances, PipelineDesc, TargetDesc, Variants};
+use super::{create_pipelines, Attachments, Features, PipelineDesc, TargetDesc, Variants};
 use crate::resources::FurResources;
 use crate::uniforms::*;
 use wgpu::util::DeviceExt;
@@ -22,7 +22,6 @@ pub const FIN_PASS: PipelineDesc = PipelineDesc {
     cull_mode: None,
     depth_write: false,
     blend: Some(wgpu::BlendState::ALPHA_BLENDING),
-    instances: Instances::One,
     reversed: false,
     variants: &[Features::NONE, Features::SHADOWS],
 };

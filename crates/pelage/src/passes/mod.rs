@@ -69,16 +69,8 @@ impl From<TargetDesc> for Attachments {
     }
 }
 
-/// How many instances a pass draws of the mesh.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum Instances {
-    One,
-    /// One per layer: instance n is layer n.
-    PerLayer,
-}
-
 /// The costly paths a pipeline is built with, as pipeline-overridable constants (`SHADOWED`,
-/// `SHADOW_VERTEX`, `LOD`): a feature switched off costs nothing then. Measured on lavapipe,
+/// `SHADOW_VERTEX`): a feature switched off costs nothing then. Measured on lavapipe,
 /// which runs both sides of a uniform branch: with the shadow taps behind a uniform alone the
 /// paper's frame took 2.8× as long (1655 against 592 ms, the torus, 16 layers, 800×600).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
@@ -88,29 +80,20 @@ pub struct Features {
     /// With `shadows`: the shells read it per vertex instead (`ShadowReceivers`); passes that
     /// have no such variant read it per fragment.
     pub vertex_shadows: bool,
-    /// Fewer layers than N: each looks its strands up between two texture layers.
-    pub lod: bool,
 }
 
 impl Features {
-    pub const NONE: Features = Features { shadows: false, vertex_shadows: false, lod: false };
+    pub const NONE: Features = Features { shadows: false, vertex_shadows: false };
     pub const SHADOWS: Features = Features { shadows: true, ..Features::NONE };
-    pub const LOD: Features = Features { lod: true, ..Features::NONE };
-    pub const BOTH: Features = Features { shadows: true, lod: true, ..Features::NONE };
     pub const VERTEX_SHADOWS: Features = Features { vertex_shadows: true, ..Features::SHADOWS };
-    pub const BOTH_VERTEX_SHADOWS: Features = Features { vertex_shadows: true, ..Features::BOTH };
 
-    fn constants(self) -> [(&'static str, f64); 3] {
+    fn constants(self) -> [(&'static str, f64); 2] {
         let flag = |on: bool| f64::from(u8::from(on));
-        [
-            ("SHADOWED", flag(self.shadows)),
-            ("SHADOW_VERTEX", flag(self.shadows && self.vertex_shadows)),
-            ("LOD", flag(self.lod)),
-        ]
+        [("SHADOWED", flag(self.shadows)), ("SHADOW_VERTEX", flag(self.shadows && self.vertex_shadows))]
     }
 }
 
-/// What differs between the passes: shader, primitives, culling, depth writes, blending, instances.
+/// What differs between the passes: shader, primitives, culling, depth writes, blending.
 pub struct PipelineDesc {
     pub label: &'static str,
     pub topology: wgpu::PrimitiveTopology,
@@ -120,7 +103,6 @@ pub struct PipelineDesc {
     pub cull_mode: Option<wgpu::Face>,
     pub depth_write: bool,
     pub blend: Option<wgpu::BlendState>,
-    pub instances: Instances,
     /// Front to back (`pelage_core::shell_order`): instance 0 is the outermost layer
     /// (`FRONT_TO_BACK` in `shells.wgsl`) and the triangles are drawn last first, so the under
     /// operator meets exactly the reverse of the reference's fragments.
@@ -132,7 +114,6 @@ pub struct PipelineDesc {
 /// A pass over the fur mesh: its pipelines (one per variant), drawn with the shared resources.
 pub struct MeshPass {
     pipelines: Variants,
-    instances: Instances,
     reversed: bool,
 }
 
@@ -148,7 +129,6 @@ impl Variants {
         let offered = pipelines.iter().fold(Features::NONE, |a, (v, _)| Features {
             shadows: a.shadows || v.shadows,
             vertex_shadows: a.vertex_shadows || v.vertex_shadows,
-            lod: a.lod || v.lod,
         });
         Variants { pipelines, offered }
     }
@@ -159,7 +139,6 @@ impl Variants {
         let wanted = Features {
             shadows: features.shadows && self.offered.shadows,
             vertex_shadows: features.vertex_shadows && features.shadows && self.offered.vertex_shadows,
-            lod: features.lod && self.offered.lod,
         };
         &self.pipelines.iter().find(|(v, _)| *v == wanted).unwrap_or(&self.pipelines[0]).1
     }
@@ -189,16 +168,12 @@ impl MeshPass {
     ) -> MeshPass {
         let buffers = [Some(mesh_vertex_layout()), Some(strand_vertex_layout()), Some(groom_vertex_layout())];
         let pipelines = create_pipelines(device, groups, attachments, desc, &buffers, shading);
-        MeshPass { pipelines, instances: desc.instances, reversed: desc.reversed }
+        MeshPass { pipelines, reversed: desc.reversed }
     }
 
-    /// Draws every instance (one, or every layer) with the main view's bind groups.
+    /// Draws the mesh once (the skin) with the main view's bind groups.
     pub fn draw(&self, pass: &mut wgpu::RenderPass<'_>, resources: &FurResources, features: Features) {
-        let instances = match self.instances {
-            Instances::One => 1,
-            Instances::PerLayer => resources.layer_count,
-        };
-        self.draw_range(pass, resources, (&resources.main_groups(), features), 0..instances);
+        self.draw_range(pass, resources, (&resources.main_groups(), features), 0..1);
     }
 
     /// Draws these instances of the mesh (the shells: the layers the LOD keeps) with these bind

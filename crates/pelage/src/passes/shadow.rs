@@ -3,7 +3,7 @@
 //! then `layers` shells into the four-channel optical depth behind z0 (`shadow.wgsl`). All reuse
 //! the main vertex stages through the light's uniforms (`FurResources::light_bind_group`).
 
-use super::{Attachments, Features, Instances, MeshPass, PipelineDesc};
+use super::{Attachments, Features, MeshPass, PipelineDesc};
 use crate::resources::FurResources;
 use crate::shadow_maps::OPACITY_FORMAT;
 
@@ -30,10 +30,9 @@ const fn light_pass(
         cull_mode: Some(wgpu::Face::Back),
         depth_write,
         blend: if depth_write { None } else { Some(wgpu::BlendState { color: ADD, alpha: ADD }) },
-        instances: Instances::One,
         reversed: false,
-        // The light's fur is drawn in fewer layers than N, and reads no shadow of its own.
-        variants: &[Features::LOD],
+        // The light's fur reads no shadow of its own.
+        variants: &[Features::NONE],
     }
 }
 
@@ -91,7 +90,7 @@ impl ShadowPass {
     /// Records the light's passes; `layers` shells go into the opacity map (the light's fur
     /// uniforms space them so, `FurUniforms::lod_layers`).
     pub fn encode(&self, encoder: &mut wgpu::CommandEncoder, resources: &FurResources, layers: u32) {
-        let light = (&[&resources.light_bind_group][..], Features::LOD);
+        let light = (&[&resources.light_bind_group][..], Features::NONE);
         let mut pass = depth_pass(encoder, "pelage shadow skin depth", &resources.shadow.skin_depth_view);
         self.depth_skin.draw_range(&mut pass, resources, light, 0..1);
         drop(pass);
@@ -113,6 +112,6 @@ impl ShadowPass {
             ..Default::default()
         });
         let with_z0 = [&resources.light_bind_group, &resources.shadow.opacity_group];
-        self.opacity_fur.draw_range(&mut pass, resources, (&with_z0, Features::LOD), 0..layers);
+        self.opacity_fur.draw_range(&mut pass, resources, (&with_z0, Features::NONE), 0..layers);
     }
 }

@@ -24,7 +24,7 @@ fn optical_depth(alpha: f32) -> f32 {
 
 @fragment
 fn fs_shell_opacity(in: ShellVarying) -> @location(0) vec4<f32> {
-    let cover = shell_coverage(in);
+    let cover = shell_coverage(in, 1u);
     if !cover.visible {
         discard;
     }

@@ -5,7 +5,7 @@
 //! Front to back (issue 18), the same shells go outermost first under what is there, into the
 //! premultiplied accumulation target of `early_exit`.
 
-use super::{Features, Instances, PipelineDesc};
+use super::{Features, PipelineDesc};
 
 pub const SHELL_PASS: PipelineDesc = PipelineDesc {
     label: "pelage shells",
@@ -15,16 +15,8 @@ pub const SHELL_PASS: PipelineDesc = PipelineDesc {
     cull_mode: Some(wgpu::Face::Back),
     depth_write: false,
     blend: Some(wgpu::BlendState::ALPHA_BLENDING),
-    instances: Instances::PerLayer,
     reversed: false,
-    variants: &[
-        Features::NONE,
-        Features::SHADOWS,
-        Features::LOD,
-        Features::BOTH,
-        Features::VERTEX_SHADOWS,
-        Features::BOTH_VERTEX_SHADOWS,
-    ],
+    variants: &[Features::NONE, Features::SHADOWS, Features::VERTEX_SHADOWS],
 };
 
 /// The under operator on premultiplied colour: C += (1 − A)·c, A += (1 − A)·α.

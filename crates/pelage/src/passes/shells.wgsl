@@ -1,6 +1,7 @@
 // All N layers in one instanced draw, innermost first (instance n = layer n), depth test on,
 // depth writes off, alpha blended (SPEC "Rendering", steps 2–3; clumping per Algorithm 2). With
-// the LOD on, fewer instances span the same length (`shell_layer`).
+// the LOD on, fewer instances span the same length (`shell_layer`); each fragment samples the fur
+// through its layer's slab, as often as its strands move there (`shell_coverage`).
 
 // SHADING_FULL: the paper's method. SHADING_PLAIN: plain shells after Lengyel 2001 (no curls, no
 // wetness, no clumps). SHADING_FLOOR: geometry alpha in a constant colour, the fill/blend floor.
@@ -14,14 +15,17 @@ struct ShellVarying {
     @builtin(position) clip: vec4<f32>,
     @location(0) world: vec3<f32>,
     @location(1) uv: vec2<f32>,
+    // The strand tangent T at this height, world space (not normalized).
     @location(2) tangent: vec3<f32>,
     // One layer's height: the same at every vertex of an instance.
     @location(3) @interpolate(flat) height: f32,
-    @location(4) @interpolate(flat) layer: u32,
+    // The same strand one slab down (the next layer in), in clip space: how far, on screen, the
+    // fur below this layer lies from it (parallax, bend and curl at once).
+    @location(4) below: vec4<f32>,
     // The groom's length at the vertices (× L0), interpolated.
     @location(5) length: f32,
     // × the layer's alpha: the LOD's fade of the innermost layer, times the shells' fade where
-    // they are seen edge-on and fins take over (issue 14). One varying: each costs every fragment.
+    // they are seen edge-on and fins take over. One varying: each costs every fragment.
     @location(6) weight: f32,
     // The light's transmission at the vertices with `SHADOW_VERTEX` (else 1).
     @location(7) lit: f32,
@@ -52,47 +56,51 @@ fn shell_vertex(v: MeshVertex, s: StrandVertex, g: GroomVertex, instance: u32) -
     let layer = shell_layer(instance, fur.lod_layers);
     let h = layer.height;
     let frame = strand_frame(v, s, g);
+    let lower = max(h - 1.0 / fur.lod_layers, 0.0);
     var offset = beta(h, frame);
-    var tangent = normalize(beta_derivative(h, frame));
+    var offset_below = beta(lower, frame);
+    var tangent = beta_derivative(h, frame);
     if SHADING_MODE == SHADING_FULL {
         let rho = vertex_wetness(v.wet_uv);
         offset = vertex_offset(h, frame, rho);
-        tangent = strand_tangent(h, frame, rho);
+        offset_below = vertex_offset(lower, frame, rho);
+        tangent = strand_derivative(h, frame, rho);
     }
     // The groom's length scales the whole strand, bend and curl alike.
     let world = (view.model * vec4<f32>(v.position + offset * g.length, 1.0)).xyz;
+    let world_below = (view.model * vec4<f32>(v.position + offset_below * g.length, 1.0)).xyz;
     var out: ShellVarying;
     out.clip = view.view_proj * vec4<f32>(world, 1.0);
     out.world = world;
     out.uv = v.uv;
-    out.tangent = (view.model * vec4<f32>(tangent, 0.0)).xyz;
+    out.tangent = (view.model * vec4<f32>(unit_tangent(tangent, frame.normal), 0.0)).xyz;
     out.height = h;
-    out.layer = layer.texture_layer;
+    out.below = view.view_proj * vec4<f32>(world_below, 1.0);
     out.length = g.length;
     out.weight = layer.fade;
     out.lit = 1.0;
     if fur.edge_fade > 0.0 {
-        let normal = normalize((view.model * vec4<f32>(v.normal, 0.0)).xyz);
-        out.weight *= 1.0 - fur.edge_fade * fin_weight(abs(dot(normal, normalize(view.eye_position - world))));
+        let normal = (view.model * vec4<f32>(v.normal, 0.0)).xyz;
+        let facing = abs(dot(normalize(normal), normalize(view.eye_position - world)));
+        out.weight *= 1.0 - fur.edge_fade * fin_weight(facing);
     }
     return out;
 }
 
-// What the groom texture says at a fragment: the layer whose strands reach this height, the
-// density and the clumpiness. A strand of local length ℓ_frag·s (s: its length in the tile)
-// reaches the layer's height h·ℓ_vertex where h·ℓ_vertex/ℓ_frag ≤ s, so where the map has detail
-// the vertices miss, the lookup moves to that layer (or the fragment is above every strand).
+// What the groom texture says at a fragment: how the strands' heights scale there, the density
+// and the clumpiness. A strand of local length ℓ_frag·s (s: its length in the tile) reaches the
+// layer's height h·ℓ_vertex where h·ℓ_vertex/ℓ_frag ≤ s, so where the map has detail the vertices
+// miss, the lookup moves to that height (or the fragment is above every strand).
 struct Groomed {
-    layer: u32,
-    // The height the strands are looked up at (the layer's, unless the length map moves it).
-    height: f32,
+    // × a sample's height before its strands are looked up.
+    height_scale: f32,
     density: f32,
     clumpiness: f32,
     bald: bool,
 }
 
 fn groomed(in: ShellVarying) -> Groomed {
-    var out = Groomed(in.layer, in.height, 1.0, 1.0, false);
+    var out = Groomed(1.0, 1.0, 1.0, false);
     if fur.groom_maps == 0u {
         return out;
     }
@@ -105,10 +113,7 @@ fn groomed(in: ShellVarying) -> Groomed {
         return out;
     }
     if abs(in.length - l_frag) > GROOM_LENGTH_TOLERANCE * l_frag {
-        let h = in.height * in.length / l_frag;
-        out.height = h;
-        out.bald = h > 1.0;
-        out.layer = u32(clamp(ceil(h * f32(fur.layer_count)) - 1.0, 0.0, f32(fur.layer_count - 1u)));
+        out.height_scale = in.length / l_frag;
     }
     return out;
 }
@@ -119,67 +124,147 @@ fn strand_alpha(uv_geo: vec2<f32>, layer: u32, density: f32, footprint_x: vec2<f
     return select(strand.r, 0.0, strand.g >= density);
 }
 
-// What one fragment of a layer covers: its alpha (Algorithm 2, steps 1–4), where its colour is
-// looked up, the mask's wetness there, and whether it is drawn at all. The main view and the
-// light's opacity pass both read the fur through it.
+// What one fragment of a layer covers: its alpha (Algorithm 2, steps 1–4, at each of its
+// samples), where its colour is looked up, the height it is shaded at, the mask's wetness there,
+// and whether it is drawn at all. The main view and the light's opacity pass both read the fur
+// through it.
 struct Coverage {
     alpha: f32,
     uv_color: vec2<f32>,
+    height: f32,
     wetness: f32,
     visible: bool,
 }
 
-fn shell_coverage(in: ShellVarying) -> Coverage {
+// How far in UV the fur one slab down lies from this fragment's lookup: the same strand one layer
+// in is `below` on screen, so the pixel there sees what this layer has one shift back. From the
+// UV's screen derivatives `uv_x`, `uv_y` (any mesh's UV scale and stretch are in them).
+fn slab_across(in: ShellVarying, uv_x: vec2<f32>, uv_y: vec2<f32>) -> vec2<f32> {
+    let ndc = in.below.xy / in.below.w;
+    let pixel = vec2<f32>((ndc.x * 0.5 + 0.5) * view.viewport_width, (0.5 - ndc.y * 0.5) * view.viewport_height);
+    let shift = pixel - in.clip.xy;
+    return -(uv_x * shift.x + uv_y * shift.y);
+}
+
+// What a fragment's samples have gathered: the light they let through, the colour lookup and
+// height weighted by what each covers, and the strongest strand alpha met (Algorithm 2, step 4).
+struct Samples {
+    transmit: f32,
+    uv_color: vec2<f32>,
+    height: f32,
+    strongest: f32,
+}
+
+// The ray through a layer's slab, `count` samples: sample j is j/count of the way down its depth
+// (in h) and across (in UV), and one of `samples` through the fur's whole height.
+struct Slab {
+    uv: vec2<f32>,
+    height: f32,
+    across: vec2<f32>,
+    depth: f32,
+    count: f32,
+    samples: f32,
+}
+
+// Where a fragment looks its strands up: the groom there, its clump, the mip footprint.
+struct StrandLookup {
+    groom: Groomed,
+    site: ClumpSite,
+    footprint_x: vec2<f32>,
+    footprint_y: vec2<f32>,
+}
+
+// Sample j of the slab: Algorithm 2 at that height and place, composited under the ones above.
+fn add_sample(taken: ptr<function, Samples>, slab: Slab, look: StrandLookup, j: u32) {
+    let t = f32(j) / slab.count;
+    let hj = slab.height - slab.depth * t;
+    let strands_at = hj * look.groom.height_scale;
+    if hj <= 0.0 || strands_at > 1.0 {
+        return;
+    }
+    let c_pixel = slab.uv + slab.across * t;
+    let clump = clump_in(look.site, c_pixel, hj, look.groom.clumpiness);
+    if !clump.keep {
+        return;
+    }
+    // Step 3: d moves both lookups; in the geometry texture it is carried through the tiling.
+    let lookup = c_pixel + clump.offset;
+    let layer = texture_layer(strands_at);
+    let a = strand_alpha(lookup * fur.tiling, layer, look.groom.density, look.footprint_x, look.footprint_y);
+    let covered = (*taken).transmit * sample_alpha(a, slab.samples / clump.packing);
+    (*taken).strongest = max((*taken).strongest, a);
+    (*taken).uv_color += covered * lookup;
+    (*taken).height += covered * hj;
+    (*taken).transmit -= covered;
+}
+
+fn shell_coverage(in: ShellVarying, most_samples: u32) -> Coverage {
     let h = in.height;
     // With mipmaps on, the tile's screen-space footprint (taken while control flow is still
     // uniform: call this first) picks the geometry texture's level so distant fur fades instead
     // of shimmering; off, level 0 keeps every strand crisp. The level follows
     // the footprint's shorter axis: shells seen edge-on at the silhouette would otherwise blur
     // into bands (anisotropic filtering does this properly, but costs 100× on a CPU rasterizer).
-    let fx = dpdx(in.uv * fur.tiling);
-    let fy = dpdy(in.uv * fur.tiling);
+    let uv_x = dpdx(in.uv);
+    let uv_y = dpdy(in.uv);
+    let fx = uv_x * fur.tiling;
+    let fy = uv_y * fur.tiling;
     let minor = min(length(fx), length(fy));
     let scale = select(0.0, minor, fur.mipmaps != 0u);
     let footprint_x = fx * (scale / max(length(fx), 1e-12));
     let footprint_y = fy * (scale / max(length(fy), 1e-12));
     let groom = groomed(in);
     if groom.bald {
-        return Coverage(0.0, in.uv, 0.0, false);
+        return Coverage(0.0, in.uv, h, 0.0, false);
     }
-    var clump = Clump(vec2<f32>(0.0), true, 0.0);
+    var site = ClumpSite(in.uv, 0.0, 0.0);
     if SHADING_MODE == SHADING_FULL {
-        clump = clump_offset(in.uv, h, groom.clumpiness);
+        site = clump_site(in.uv);
     }
-    // Step 3: d moves both lookups; in the geometry texture it is carried through the tiling.
-    let uv_color = in.uv + clump.offset;
-    let uv_geo = (in.uv + clump.offset) * fur.tiling;
-    var alpha = strand_alpha(uv_geo, groom.layer, groom.density, footprint_x, footprint_y);
-    if LOD && fur.lod_layers < f32(fur.layer_count) {
-        // Fewer layers than N (the LOD): the strands between the two texture layers around the
-        // height, so a layer sliding with the camera changes smoothly.
-        let t = clamp(groom.height * f32(fur.layer_count) - 1.0, 0.0, f32(fur.layer_count - 1u));
-        let below = u32(floor(t));
-        let above = min(below + 1u, fur.layer_count - 1u);
-        alpha = mix(
-            strand_alpha(uv_geo, below, groom.density, footprint_x, footprint_y),
-            strand_alpha(uv_geo, above, groom.density, footprint_x, footprint_y),
-            t - floor(t),
-        );
+    // How many samples the slab needs: its lookups sweep this far (the ray's run, and the clump
+    // offset's change over the slab's depth), `fur.sub_texels` of the tile apart at most.
+    let depth = 1.0 / fur.lod_layers;
+    let across = slab_across(in, uv_x, uv_y);
+    var sweep = abs(across);
+    if site.wetness > 0.0 {
+        let bottom = max(h - depth, 0.0);
+        sweep += abs(clump_d(site, in.uv, h, groom.clumpiness) - clump_d(site, in.uv, bottom, groom.clumpiness));
     }
-    alpha = layer_alpha(alpha, in.weight);
-    return Coverage(alpha, uv_color, clump.wetness, clump.keep && alpha >= ALPHA_DISCARD);
+    let texels = length(sweep * fur.tiling) * f32(textureDimensions(geometry_texture).x);
+    let count = u32(clamp(ceil(texels / fur.sub_texels), 1.0, f32(most_samples)));
+    // The samples, outermost first, composited within the fragment; shaded once, where they
+    // cover. The shell's own height first, outside the loop: most fragments need no other.
+    var taken = Samples(1.0, vec2<f32>(0.0), 0.0, 0.0);
+    let slab = Slab(in.uv, h, across, depth, f32(count), fur.lod_layers * f32(count));
+    let strands = StrandLookup(groom, site, footprint_x, footprint_y);
+    add_sample(&taken, slab, strands, 0u);
+    for (var j = 1u; j < count; j++) {
+        add_sample(&taken, slab, strands, j);
+    }
+    let transmit = taken.transmit;
+    let uv_color = taken.uv_color;
+    let height = taken.height;
+    let strongest = taken.strongest;
+    // Step 4 on the geometry texture's own alpha: a sample's share of the height thins it, but a
+    // strand's soft edge is there however finely the height is sampled.
+    let alpha = (1.0 - transmit) * in.weight;
+    if !(strongest >= ALPHA_DISCARD) || alpha <= 0.0 {
+        return Coverage(alpha, in.uv, h, site.wetness, false);
+    }
+    let kept = 1.0 - transmit;
+    return Coverage(alpha, uv_color / kept, height / kept, site.wetness, true);
 }
 
 @fragment
 fn fs_shell(in: ShellVarying) -> @location(0) vec4<f32> {
-    let h = in.height;
-    let cover = shell_coverage(in);
+    let cover = shell_coverage(in, fur.sub_samples);
     if !cover.visible {
         discard;
     }
     if SHADING_MODE == SHADING_FLOOR {
         return blended(vec3<f32>(0.5, 0.4, 0.3), cover.alpha);
     }
+    let h = cover.height;
     var k_color = textureSampleLevel(color_texture, repeat_sampler, cover.uv_color, 0.0).rgb;
     if fur.tip_blend > 0.0 {
         let tip = textureSampleLevel(tip_texture, repeat_sampler, cover.uv_color, 0.0).rgb;
@@ -191,7 +276,8 @@ fn fs_shell(in: ShellVarying) -> @location(0) vec4<f32> {
     if !SHADOW_VERTEX {
         lit = light_transmission(in.world);
     }
-    return blended(kajiya_kay(normalize(in.tangent), k_color * wet.x, e, h, wet.y) * lit, cover.alpha);
+    let t = normalize(in.tangent);
+    return blended(kajiya_kay(t, k_color * wet.x, e, h, wet.y) * lit, cover.alpha);
 }
 
 // A fragment as the pass blends it: straight alpha over, or premultiplied under.

@@ -1,7 +1,7 @@
 //! The virtual strands drawn as lines over the fur (the paper's Figure 4): one segment per
 //! triangle from its root to its simulated tip, depth tested against the skin, not written.
 
-use super::{create_pipelines, Features, Instances, PipelineDesc, TargetDesc, Variants};
+use super::{create_pipelines, Features, PipelineDesc, TargetDesc, Variants};
 use crate::resources::FurResources;
 
 pub const STRAND_LINES_PASS: PipelineDesc = PipelineDesc {
@@ -12,7 +12,6 @@ pub const STRAND_LINES_PASS: PipelineDesc = PipelineDesc {
     cull_mode: None,
     depth_write: false,
     blend: None,
-    instances: Instances::One,
     reversed: false,
     variants: &[Features::NONE],
 };
