@@ -154,6 +154,10 @@ pub struct OutputConfig {
     /// Front to back: the opaque pixels may be marked after every this many layers, and are
     /// where the fur's opacity profile says a mark pays (`OpacityProfile::marks`).
     pub layers_per_batch: u32,
+    /// Blend the fur in 16-bit floats and encode the picture to 8-bit sRGB once at the end: exact
+    /// where many thin layers each add a little (a reference draws hundreds, and an 8-bit target
+    /// drops the smallest of their increments and shifts the colour).
+    pub float_blending: bool,
 }
 
 impl Default for OutputConfig {
@@ -166,6 +170,7 @@ impl Default for OutputConfig {
             shell_order: ShellOrder::Auto,
             opaque_alpha: 0.995,
             layers_per_batch: 8,
+            float_blending: false,
         }
     }
 }

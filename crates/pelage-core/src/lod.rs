@@ -26,9 +26,9 @@ pub struct LodConfig {
     pub sub_samples: u32,
     /// Texels of the fur tile a strand's lookup may move between two samples.
     pub sub_texels: f32,
-    /// The least |n·v| at which a view ray's run through a slab is measured: grazing rays at the
-    /// silhouette are capped there.
-    pub grazing: f32,
+    /// Pixels on screen a strand's lookup may move between two samples, where a texel of the
+    /// tile is smaller than a pixel (far fur needs no more samples than the screen shows).
+    pub sub_pixels: f32,
 }
 
 impl Default for LodConfig {
@@ -39,7 +39,7 @@ impl Default for LodConfig {
             pixels_per_layer: 1.0,
             sub_samples: 8,
             sub_texels: 1.0,
-            grazing: 0.3,
+            sub_pixels: 0.5,
         }
     }
 }

@@ -26,6 +26,7 @@ pub fn reference_config(config: &Config, layers: u32, supersample: u32) -> Resul
     c.fins.enabled = false;
     c.output.shell_order = ShellOrder::BackToFront;
     c.output.msaa = 1;
+    c.output.float_blending = true;
     let (width, height) = (config.output.width, config.output.height);
     let most = crate::tunables::MAX_PICTURE_EDGE;
     match (width.checked_mul(supersample), height.checked_mul(supersample)) {
@@ -95,7 +96,7 @@ mod tests {
         (config.wetness.initial_soak, config.fur.curl_radius) = (0.7, 0.03);
         let reference = reference_config(&config, 512, 2).unwrap();
         assert_eq!(reference.fur.layers, 512);
-        assert!(!reference.lod.enabled && !reference.fins.enabled);
+        assert!(!reference.lod.enabled && !reference.fins.enabled && reference.output.float_blending);
         assert_eq!((reference.output.width, reference.output.height), (1600, 1200));
         // The fur itself is untouched: the same wetness, curls, texture and camera.
         assert_eq!(reference.wetness, config.wetness);

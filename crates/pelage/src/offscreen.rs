@@ -13,7 +13,7 @@ use crate::renderer::FurRenderer;
 use crate::uniforms::ShellShading;
 use crate::OUTPUT_FORMAT;
 
-pub use crate::offscreen_target::{supports_view_formats, OffscreenTarget, PICTURE_FORMAT};
+pub use crate::offscreen_target::{supports_view_formats, OffscreenTarget, FLOAT_FORMAT, PICTURE_FORMAT};
 
 /// A rendered picture and where the time went.
 pub struct RenderedImage {
@@ -105,16 +105,16 @@ impl OffscreenRenderer {
     ) -> Result<OffscreenRenderer, RenderError> {
         check_limits(&ctx.adapter, assets, config)?;
         let (width, height) = (config.output.width, config.output.height);
-        let msaa = config.output.msaa == 4 && supports_msaa4(&ctx.adapter, OUTPUT_FORMAT);
+        let format = if config.output.float_blending { FLOAT_FORMAT } else { OUTPUT_FORMAT };
+        let msaa = config.output.msaa == 4 && supports_msaa4(&ctx.adapter, format);
         // A frame too big for the device's memory becomes an error here, not a panic later.
         let out_of_memory = ctx.device.push_error_scope(wgpu::ErrorFilter::OutOfMemory);
         let invalid = ctx.device.push_error_scope(wgpu::ErrorFilter::Validation);
         let samples = if msaa { 4 } else { 1 };
-        let target = OffscreenTarget::with_views(
+        let target = OffscreenTarget::with_format(
             &ctx.device,
-            width,
-            height,
-            samples,
+            [width, height, samples],
+            format,
             supports_view_formats(&ctx.adapter),
         );
         let mut renderer =

@@ -17,6 +17,8 @@ pub struct OffscreenTarget {
     pub width: u32,
     pub height: u32,
     pub sample_count: u32,
+    /// The colour format the fur is blended in: `OUTPUT_FORMAT`, or `FLOAT_FORMAT`.
+    pub format: wgpu::TextureFormat,
     color: wgpu::Texture,
     resolve: Option<wgpu::Texture>,
     readback: Readback,
@@ -24,10 +26,15 @@ pub struct OffscreenTarget {
     views: (wgpu::TextureView, Option<wgpu::TextureView>, wgpu::TextureView),
     /// The finished picture viewed as plain `Rgba8Unorm`: its bytes as they are (sRGB-encoded).
     picture: wgpu::TextureView,
-    /// Where the device cannot view a texture in another format (WebGL2): each frame's picture
-    /// re-encoded into a plain `Rgba8Unorm` texture, which `picture` views.
-    picture_copy: Option<PictureCopy>,
+    /// Where the device cannot view a texture in another format (WebGL2), or the fur is blended
+    /// in floats: each frame's picture re-encoded into a plain `Rgba8Unorm` texture (the second),
+    /// which `picture` views and a read-back copies.
+    picture_copy: Option<(PictureCopy, wgpu::Texture)>,
 }
+
+/// The float colour format (`output.float_blending`): thin layers blend exactly, and the picture
+/// is encoded to 8-bit sRGB once at the end.
+pub const FLOAT_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Rgba16Float;
 
 fn texture(
     device: &wgpu::Device,
@@ -71,30 +78,42 @@ impl OffscreenTarget {
         sample_count: u32,
         reinterpret: bool,
     ) -> OffscreenTarget {
+        OffscreenTarget::with_format(device, [width, height, sample_count], OUTPUT_FORMAT, reinterpret)
+    }
+
+    /// As `with_views`, blending in `format` (`OUTPUT_FORMAT` or `FLOAT_FORMAT`; the picture and
+    /// the read-back are 8-bit sRGB either way).
+    pub fn with_format(
+        device: &wgpu::Device,
+        [width, height, sample_count]: [u32; 3],
+        format: wgpu::TextureFormat,
+        reinterpret: bool,
+    ) -> OffscreenTarget {
         use wgpu::TextureUsages as U;
         // The single-sampled picture can also be sampled: a viewer shows it in its window.
         let shown = U::RENDER_ATTACHMENT | U::COPY_SRC | U::TEXTURE_BINDING;
         let color_usage = if sample_count > 1 { U::RENDER_ATTACHMENT | U::COPY_SRC } else { shown };
         let make =
             |samples, format, usage| texture(device, [width, height, samples], format, usage, reinterpret);
-        let color = make(sample_count, OUTPUT_FORMAT, color_usage);
-        let resolve = (sample_count > 1).then(|| make(1, OUTPUT_FORMAT, shown));
+        let color = make(sample_count, format, color_usage);
+        let resolve = (sample_count > 1).then(|| make(1, format, shown));
         let depth = make(sample_count, DEPTH_FORMAT, U::RENDER_ATTACHMENT);
         let readback = Readback::new(device, width, height);
         let view = |t: &wgpu::Texture| t.create_view(&Default::default());
         let views = (view(&color), resolve.as_ref().map(view), view(&depth));
         let finished = resolve.as_ref().unwrap_or(&color);
-        let (picture, picture_copy) = if reinterpret {
+        let (picture, picture_copy) = if reinterpret && format == OUTPUT_FORMAT {
             let desc = wgpu::TextureViewDescriptor { format: Some(PICTURE_FORMAT), ..Default::default() };
             (finished.create_view(&desc), None)
         } else {
-            let copy = make(1, PICTURE_FORMAT, U::RENDER_ATTACHMENT | U::TEXTURE_BINDING);
-            (view(&copy), Some(PictureCopy::new(device, finished, &copy)))
+            let copy = make(1, PICTURE_FORMAT, U::RENDER_ATTACHMENT | U::TEXTURE_BINDING | U::COPY_SRC);
+            (view(&copy), Some((PictureCopy::new(device, finished, &copy), copy)))
         };
         OffscreenTarget {
             width,
             height,
             sample_count,
+            format,
             color,
             resolve,
             readback,
@@ -111,7 +130,7 @@ impl OffscreenTarget {
     }
 
     pub fn target_desc(&self) -> TargetDesc {
-        TargetDesc { format: OUTPUT_FORMAT, sample_count: self.sample_count }
+        TargetDesc { format: self.format, sample_count: self.sample_count }
     }
 
     /// Records a frame of `renderer` into this target.
@@ -125,14 +144,16 @@ impl OffscreenTarget {
         let frame =
             FrameTarget { color: &self.views.0, resolve: self.views.1.as_ref(), depth: &self.views.2 };
         renderer.encode(encoder, &frame, config, timestamps);
-        if let Some(copy) = &self.picture_copy {
+        if let Some((copy, _)) = &self.picture_copy {
             copy.encode(encoder);
         }
     }
 
-    /// Copies the (resolved) colour into the read-back buffer.
+    /// Copies the (resolved) colour into the read-back buffer: the 8-bit picture itself, or its
+    /// re-encoded copy where the fur blends in floats.
     pub fn copy_out(&self, encoder: &mut wgpu::CommandEncoder) {
-        self.readback.copy_from(encoder, self.resolve.as_ref().unwrap_or(&self.color));
+        let encoded = self.picture_copy.as_ref().filter(|_| self.format != OUTPUT_FORMAT).map(|(_, t)| t);
+        self.readback.copy_from(encoder, encoded.or(self.resolve.as_ref()).unwrap_or(&self.color));
     }
 
     /// Maps the read-back buffer and returns tightly packed RGBA8 (sRGB), top row first.

@@ -127,13 +127,15 @@ fn render_timed(ctx: &GpuContext, config: &Config, frames: u32) -> Result<(Vec<u
 
 /// The scene's reference at `layers` shells, kept in `cache` (a file per scene and configuration,
 /// so a rerun with the same fur reuses it).
-fn reference(ctx: &GpuContext, config: &Config, layers: u32, cache: &Path) -> Result<Vec<u8>, String> {
+fn reference(ctx: &GpuContext, (name, config): (&str, &Config), layers: u32, cache: &Path) -> Result<Vec<u8>, String> {
     let fine = reference_config(config, layers, REFERENCE_SUPERSAMPLE)?;
+    // FNV-1a of the reference's whole configuration: any change to the fur makes a new file.
     let key = fine
         .to_toml()
         .bytes()
         .fold(0xcbf2_9ce4_8422_2325u64, |h, b| (h ^ b as u64).wrapping_mul(0x1000_0000_01b3));
-    let path = cache.join(format!("reference-{key:016x}.png"));
+    let slug = name.replace(", ", "-").replace(' ', "-");
+    let path = cache.join(format!("{slug}-{key:016x}.png"));
     if let Ok(image) = image::open(&path) {
         return Ok(image.to_rgba8().into_raw());
     }
@@ -157,7 +159,7 @@ pub fn table(
     let mut cells = Vec::new();
     for scene in &SCENES {
         let config = scene.config(base);
-        let truth = reference(ctx, &config, layers, cache)?;
+        let truth = reference(ctx, (scene.name, &config), layers, cache)?;
         let truth = pelage_compare::Picture::new(SIZE.0, SIZE.1, &truth)?;
         for setting in SETTINGS {
             let (rgba, median_ms, drawn) = render_timed(ctx, &setting.apply(&config), frames)?;

@@ -40,7 +40,7 @@ pub fn fur_uniforms(assets: &FurAssets, config: &Config) -> FurUniforms {
         texture_layers: assets.geometry_texture.layers,
         sub_samples: config.lod.sub_samples(),
         sub_texels: config.lod.sub_texels,
-        grazing: config.lod.grazing,
+        sub_pixels: config.lod.sub_pixels,
         _pad0: 0,
         _pad1: 0,
     }

@@ -263,8 +263,9 @@ gpu_struct! {
         sub_samples: u32,
         /// How far, in texels of the fur tile, a strand's lookup may move between two samples.
         sub_texels: f32,
-        /// The least |n·e| a view ray's run through a slab is measured at (grazing rays capped).
-        grazing: f32,
+        /// How far on screen, in pixels, a strand's lookup may move between two samples (where a texel
+        /// of the tile is smaller than a pixel).
+        sub_pixels: f32,
         /// Unused: pads the struct to a multiple of 16 bytes, which WebGL2 requires of a uniform.
         _pad0: u32,
         /// Unused, as `_pad0`.

@@ -166,6 +166,9 @@ pub static PAPER_AND_TOOLS: &[T] = &[
         .range_viewed(1.0, crate::shells::MAX_LAYERS as f64, 1.0, 32.0)
         .doc("Front to back: the opaque pixels may be marked after every this many layers (a full-screen pass each), where the fur's opacity profile says a mark pays")
         .flag("layers-per-batch"),
+    T::new("output.float_blending", |c| Slot::Switch(&mut c.output.float_blending))
+        .doc("Blend the fur in 16-bit floats, encoded to 8-bit sRGB once at the end: exact where many thin layers each add a little (references, hundreds of shells)")
+        .switch("float-blending", true),
     T::new("output.show_strands", |c| Slot::Switch(&mut c.output.show_strands))
         .doc("Draw the virtual mass-spring strands, root to tip, as white lines (Figure 4)")
         .switch("show-strands", true),

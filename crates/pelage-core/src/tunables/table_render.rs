@@ -25,9 +25,11 @@ pub static RENDER: &[T] = &[
         .range_viewed(0.05, 64.0, 0.25, 8.0)
         .doc("How far a strand's lookup may move between two samples, in texels of the fur tile: lower, more samples")
         .flag("sub-texels"),
-    T::new("lod.grazing", |c| Slot::Float(&mut c.lod.grazing))
-        .range(0.01, 1.0)
-        .doc("The least |n·v| at which the view ray's run through the fur is followed: grazing rays at the silhouette are capped there"),
+    T::new("lod.sub_pixels", |c| Slot::Float(&mut c.lod.sub_pixels))
+        .unit(Unit::Pixels)
+        .range_viewed(0.05, 64.0, 0.1, 8.0)
+        .doc("How far on screen a strand's lookup may move between two samples where a texel is smaller than a pixel: lower, more samples far away")
+        .flag("sub-pixels"),
     T::new("shadows.enabled", |c| Slot::Switch(&mut c.shadows.enabled))
         .doc("Self-shadowing: fur shadows itself and the skin through a deep opacity map (on or off)")
         .flag("shadows"),

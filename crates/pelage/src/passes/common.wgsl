@@ -46,8 +46,9 @@ struct FurUniforms {
     sub_samples: u32,
     // How far (texels of the fur tile) a strand's lookup may move between two samples.
     sub_texels: f32,
-    // The least |n·e| the view ray's run through a slab is measured at (grazing rays are capped).
-    grazing: f32,
+    // How far on screen (pixels) a strand's lookup may move between two samples, where a
+    // texel of the tile is smaller than a pixel.
+    sub_pixels: f32,
     // To a multiple of 16 bytes, which WebGL2 requires of a uniform binding.
     _pad0: u32,
     _pad1: u32,
@@ -248,9 +249,11 @@ fn contraction_factor(a: f32) -> f32 {
     return a;
 }
 
-// A UV vector's length on the surface, in the mask's radius units (round clumps on stretched UVs).
-fn clump_distance(v: vec2<f32>) -> f32 {
-    return length(v * fur.clump_metric);
+// A UV vector's squared length on the surface, in the mask's radius units (round clumps on
+// stretched UVs).
+fn clump_distance_squared(v: vec2<f32>) -> f32 {
+    let m = v * fur.clump_metric;
+    return dot(m, m);
 }
 
 // The mask at a fragment (Algorithm 2's c_mask, r_mask, ρ_mask), read once and shared by the
@@ -266,28 +269,33 @@ fn clump_site(c_pixel: vec2<f32>) -> ClumpSite {
     return ClumpSite(mask.rg, mask.b, mask.a);
 }
 
-// Eq. 5's d at height h for the lookup at c_pixel in the clump `site`.
-fn clump_d(site: ClumpSite, c_pixel: vec2<f32>, h: f32, clumpiness: f32) -> vec2<f32> {
-    let a = (fur.clump_strength * clumpiness) * clump_profile(h) * site.wetness;
+// Eq. 5's d for the lookup at c_pixel in the clump `site`, where the profile f(h) is `profile`.
+fn clump_d(site: ClumpSite, c_pixel: vec2<f32>, profile: f32, clumpiness: f32) -> vec2<f32> {
+    let a = (fur.clump_strength * clumpiness) * profile * site.wetness;
     return contraction_factor(a) * (c_pixel - site.centre);
 }
 
 // Algorithm 2, steps 1–3: the texture-coordinate offset d toward the clump centre and whether the
 // fragment survives. Dry fur (ρ = 0) keeps its own coordinates. Step 1 tests the displaced lookup
 // (SPEC, revised): it must stay within r_mask of c_mask, on a texel of the same clump.
-// `clumpiness` scales the strength (the groom's map, 1 without).
-fn clump_in(site: ClumpSite, c_pixel: vec2<f32>, h: f32, clumpiness: f32) -> Clump {
+// `clumpiness` scales the strength (the groom's map, 1 without); `profile` is f(h) at the height.
+fn clump_in(site: ClumpSite, c_pixel: vec2<f32>, profile: f32, clumpiness: f32) -> Clump {
     if site.wetness == 0.0 {
         return Clump(vec2<f32>(0.0), true, 0.0, 1.0);
     }
-    let a = (fur.clump_strength * clumpiness) * clump_profile(h) * site.wetness;
+    let a = (fur.clump_strength * clumpiness) * profile * site.wetness;
     let factor = contraction_factor(a);
     let d = factor * (c_pixel - site.centre);
     let landing = mask_at(c_pixel + d);
-    var outside = clump_distance(c_pixel - site.centre) > site.radius;
+    var tested = c_pixel - site.centre;
     if fur.clump_test == CLUMP_TEST_DISPLACED {
-        outside = clump_distance(c_pixel + d - site.centre) > site.radius
-            || distance(landing.rg, site.centre) > CLUMP_IDENTITY;
+        tested += d;
+    }
+    // Squared: no square roots per sample.
+    let other = landing.rg - site.centre;
+    var outside = clump_distance_squared(tested) > site.radius * site.radius;
+    if fur.clump_test == CLUMP_TEST_DISPLACED {
+        outside = outside || dot(other, other) > CLUMP_IDENTITY * CLUMP_IDENTITY;
     }
     // Step 2: the displaced lookup left the wet area.
     let spread = 1.0 + factor;
@@ -295,7 +303,7 @@ fn clump_in(site: ClumpSite, c_pixel: vec2<f32>, h: f32, clumpiness: f32) -> Clu
 }
 
 fn clump_offset(c_pixel: vec2<f32>, h: f32, clumpiness: f32) -> Clump {
-    return clump_in(clump_site(c_pixel), c_pixel, h, clumpiness);
+    return clump_in(clump_site(c_pixel), c_pixel, clump_profile(h), clumpiness);
 }
 
 // Kajiya-Kay with the shadow factor γ (SPEC "Rendering", the paper's Eq. 6). L is the unit vector

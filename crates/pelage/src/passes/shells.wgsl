@@ -119,8 +119,8 @@ fn groomed(in: ShellVarying) -> Groomed {
 }
 
 // R: the strands' coverage; G: their rank, against the density (whole strands go).
-fn strand_alpha(uv_geo: vec2<f32>, layer: u32, density: f32, footprint_x: vec2<f32>, footprint_y: vec2<f32>) -> f32 {
-    let strand = textureSampleGrad(geometry_texture, repeat_sampler, uv_geo, layer, footprint_x, footprint_y).rg;
+fn strand_alpha(uv_geo: vec2<f32>, layer: u32, density: f32, level: f32) -> f32 {
+    let strand = textureSampleLevel(geometry_texture, repeat_sampler, uv_geo, layer, level).rg;
     return select(strand.r, 0.0, strand.g >= density);
 }
 
@@ -156,7 +156,8 @@ struct Samples {
 }
 
 // The ray through a layer's slab, `count` samples: sample j is j/count of the way down its depth
-// (in h) and across (in UV), and one of `samples` through the fur's whole height.
+// (in h) and across (in UV), and one of `samples` through the fur's whole height. Eq. 5's f(h) at
+// the slab's top and bottom: within one slab it is taken as linear (no logarithm per sample).
 struct Slab {
     uv: vec2<f32>,
     height: f32,
@@ -164,14 +165,14 @@ struct Slab {
     depth: f32,
     count: f32,
     samples: f32,
+    profile: vec2<f32>,
 }
 
-// Where a fragment looks its strands up: the groom there, its clump, the mip footprint.
+// Where a fragment looks its strands up: the groom there, its clump, the mip level.
 struct StrandLookup {
     groom: Groomed,
     site: ClumpSite,
-    footprint_x: vec2<f32>,
-    footprint_y: vec2<f32>,
+    level: f32,
 }
 
 // Sample j of the slab: Algorithm 2 at that height and place, composited under the ones above.
@@ -183,14 +184,14 @@ fn add_sample(taken: ptr<function, Samples>, slab: Slab, look: StrandLookup, j: 
         return;
     }
     let c_pixel = slab.uv + slab.across * t;
-    let clump = clump_in(look.site, c_pixel, hj, look.groom.clumpiness);
+    let clump = clump_in(look.site, c_pixel, mix(slab.profile.x, slab.profile.y, t), look.groom.clumpiness);
     if !clump.keep {
         return;
     }
     // Step 3: d moves both lookups; in the geometry texture it is carried through the tiling.
     let lookup = c_pixel + clump.offset;
     let layer = texture_layer(strands_at);
-    let a = strand_alpha(lookup * fur.tiling, layer, look.groom.density, look.footprint_x, look.footprint_y);
+    let a = strand_alpha(lookup * fur.tiling, layer, look.groom.density, look.level);
     let covered = (*taken).transmit * sample_alpha(a, slab.samples / clump.packing);
     (*taken).strongest = max((*taken).strongest, a);
     (*taken).uv_color += covered * lookup;
@@ -202,17 +203,15 @@ fn shell_coverage(in: ShellVarying, most_samples: u32) -> Coverage {
     let h = in.height;
     // With mipmaps on, the tile's screen-space footprint (taken while control flow is still
     // uniform: call this first) picks the geometry texture's level so distant fur fades instead
-    // of shimmering; off, level 0 keeps every strand crisp. The level follows
-    // the footprint's shorter axis: shells seen edge-on at the silhouette would otherwise blur
-    // into bands (anisotropic filtering does this properly, but costs 100× on a CPU rasterizer).
+    // of shimmering; off, level 0 keeps every strand crisp. The level follows the footprint's
+    // shorter axis: shells seen edge-on at the silhouette would otherwise blur into bands
+    // (anisotropic filtering does this properly, but costs 100× on a CPU rasterizer). One level
+    // for all the fragment's samples: explicit gradients cost every sample their own.
     let uv_x = dpdx(in.uv);
     let uv_y = dpdy(in.uv);
-    let fx = uv_x * fur.tiling;
-    let fy = uv_y * fur.tiling;
-    let minor = min(length(fx), length(fy));
-    let scale = select(0.0, minor, fur.mipmaps != 0u);
-    let footprint_x = fx * (scale / max(length(fx), 1e-12));
-    let footprint_y = fy * (scale / max(length(fy), 1e-12));
+    let minor = min(length(uv_x * fur.tiling), length(uv_y * fur.tiling));
+    let tile = f32(textureDimensions(geometry_texture).x);
+    let level = select(0.0, max(log2(minor * tile), 0.0), fur.mipmaps != 0u);
     let groom = groomed(in);
     if groom.bald {
         return Coverage(0.0, in.uv, h, 0.0, false);
@@ -222,21 +221,25 @@ fn shell_coverage(in: ShellVarying, most_samples: u32) -> Coverage {
         site = clump_site(in.uv);
     }
     // How many samples the slab needs: its lookups sweep this far (the ray's run, and the clump
-    // offset's change over the slab's depth), `fur.sub_texels` of the tile apart at most.
+    // offset's change over the slab's depth), `fur.sub_texels` of the tile apart at most, or
+    // `fur.sub_pixels` on screen where a texel is smaller than a pixel.
     let depth = 1.0 / fur.lod_layers;
     let across = slab_across(in, uv_x, uv_y);
     var sweep = abs(across);
+    var profile = vec2<f32>(0.0);
     if site.wetness > 0.0 {
-        let bottom = max(h - depth, 0.0);
-        sweep += abs(clump_d(site, in.uv, h, groom.clumpiness) - clump_d(site, in.uv, bottom, groom.clumpiness));
+        profile = vec2<f32>(clump_profile(h), clump_profile(max(h - depth, 1e-6)));
+        sweep += abs(clump_d(site, in.uv, profile.x, groom.clumpiness) - clump_d(site, in.uv, profile.y, groom.clumpiness));
     }
-    let texels = length(sweep * fur.tiling) * f32(textureDimensions(geometry_texture).x);
-    let count = u32(clamp(ceil(texels / fur.sub_texels), 1.0, f32(most_samples)));
+    let texels = length(sweep * fur.tiling) * tile;
+    let pixels = texels / max(minor * tile, 1e-6);
+    let wanted = min(texels / fur.sub_texels, pixels / fur.sub_pixels);
+    let count = u32(clamp(ceil(wanted), 1.0, f32(most_samples)));
     // The samples, outermost first, composited within the fragment; shaded once, where they
     // cover. The shell's own height first, outside the loop: most fragments need no other.
     var taken = Samples(1.0, vec2<f32>(0.0), 0.0, 0.0);
-    let slab = Slab(in.uv, h, across, depth, f32(count), fur.lod_layers * f32(count));
-    let strands = StrandLookup(groom, site, footprint_x, footprint_y);
+    let slab = Slab(in.uv, h, across, depth, f32(count), fur.lod_layers * f32(count), profile);
+    let strands = StrandLookup(groom, site, level);
     add_sample(&taken, slab, strands, 0u);
     for (var j = 1u; j < count; j++) {
         add_sample(&taken, slab, strands, j);
