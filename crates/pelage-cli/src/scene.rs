@@ -72,7 +72,7 @@ impl SceneArgs {
 /// Prepares what the renderer uploads, saying what the groom's maps needed (resampling).
 pub fn prepare_assets(mesh: Mesh, config: &Config) -> Result<pelage::FurAssets, String> {
     let assets = pelage::FurAssets::prepare(mesh, config).map_err(|e| e.to_string())?;
-    for note in &assets.groom.notes {
+    for note in assets.groom.notes.iter().cloned().chain(assets.length_note(config)) {
         eprintln!("note: {note}");
     }
     Ok(assets)

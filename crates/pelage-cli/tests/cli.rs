@@ -88,7 +88,7 @@ fn bad_input_exits_2_with_one_line() {
         // A range error names the flag the user typed (and the preset key); a preset's, its key.
         (
             &["render", "--layers", "0"],
-            "--layers 0 is out of range (allowed: 1 to 256; the preset key fur.layers)",
+            "--layers 0 is out of range (allowed: 1 to 1024; the preset key fur.layers)",
         ),
         (&["render", "--layers", "257"], "--layers 257 is out of range"),
         (&["render", "--length", "-1"], "--length -1 is out of range"),

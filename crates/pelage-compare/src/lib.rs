@@ -12,7 +12,7 @@
 
 mod planes;
 
-pub use planes::{foreground, gaussian, luminance, Plane};
+pub use planes::{convolve, foreground, gaussian, luminance, Plane};
 
 /// One picture: its size and `width × height × 4` bytes of sRGB RGBA.
 #[derive(Debug, Clone, Copy)]

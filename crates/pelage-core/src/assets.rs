@@ -43,6 +43,9 @@ pub struct FurAssets {
     /// Every mesh edge once (`fins::fin_edges`) and the strands seen from the side.
     pub fin_edges: Vec<[u32; 4]>,
     pub fin_texture: crate::fins::FinTexture,
+    /// How thick the mesh is where it is thin (`mesh::thin_thickness`, mesh units): the fur's
+    /// length is held under `fur.thickness_share` of it.
+    pub thin_thickness: Option<f32>,
 }
 
 impl FurAssets {
@@ -60,6 +63,7 @@ impl FurAssets {
         let shadow_resolution = config.shadows.resolution;
         let fin_edges = crate::fins::fin_edges(&mesh);
         let fin_texture = crate::fins::fin_texture(&config.fur.texture);
+        let thin_thickness = crate::mesh::thin_thickness(&mesh);
         Ok(FurAssets {
             mesh,
             geometry_texture,
@@ -72,12 +76,38 @@ impl FurAssets {
             shadow_resolution,
             fin_edges,
             fin_texture,
+            thin_thickness,
         })
     }
 
-    /// L0 in mesh units: the configured length is a fraction of the bounding radius.
+    /// L0 in mesh units: the configured length, a fraction of the bounding radius, at most
+    /// `fur.thickness_share` of the mesh's thin parts (0: no such limit).
     pub fn fur_length(&self, config: &Config) -> f32 {
-        config.fur.length * self.bounds.radius()
+        let asked = config.fur.length * self.bounds.radius();
+        match self.thickness_limit(config) {
+            Some(limit) => asked.min(limit),
+            None => asked,
+        }
+    }
+
+    fn thickness_limit(&self, config: &Config) -> Option<f32> {
+        let share = config.fur.thickness_share;
+        self.thin_thickness.filter(|_| share > 0.0).map(|t| share * t)
+    }
+
+    /// A line for the user when the thickness limit shortened the fur, saying how to undo it.
+    pub fn length_note(&self, config: &Config) -> Option<String> {
+        let limit = self.thickness_limit(config)?;
+        let radius = self.bounds.radius();
+        (config.fur.length * radius > limit).then(|| {
+            format!(
+                "fur length {:.3} R shortened to {:.3} R: {} of the mesh's thin parts ({:.3} R thick), so they keep their shape; set fur.thickness_share = 0 to keep the length asked",
+                config.fur.length,
+                limit / radius,
+                config.fur.thickness_share,
+                self.thin_thickness.unwrap_or(0.0) / radius
+            )
+        })
     }
 
     /// The UV map's aspect: surface length per UV unit along U and V, scaled to a geometric mean

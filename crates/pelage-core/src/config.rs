@@ -82,6 +82,9 @@ pub struct FurConfig {
     pub curl_frequency: f32,
     /// Middle control point of the strand Bézier (SPEC "Strand dynamics").
     pub control_point: ControlPoint,
+    /// The fur at most this share of the mesh's thin parts' thickness (`mesh::thin_thickness`):
+    /// limbs, ears and tails stay themselves under default-length fur. 0: no limit.
+    pub thickness_share: f32,
 }
 
 impl Default for FurConfig {
@@ -98,6 +101,7 @@ impl Default for FurConfig {
             curl_units: CurlUnits::BoundingRadius,
             curl_frequency: 0.0,
             control_point: ControlPoint::Midpoint,
+            thickness_share: 0.35,
         }
     }
 }
@@ -320,7 +324,7 @@ mod tests {
         let unknown = Config::from_toml("[fur]\nlayres = 3\n", "p.toml").unwrap_err().to_string();
         assert!(unknown.starts_with("p.toml: line 2:") && unknown.contains("layres"), "{unknown}");
         let range = Config::from_toml("[fur]\nlayers = 0\n", "p.toml").unwrap_err().to_string();
-        assert_eq!(range, "fur.layers = 0 is out of range (allowed: 1 to 256)");
+        assert_eq!(range, "fur.layers = 0 is out of range (allowed: 1 to 1024)");
         let msaa = Config::from_toml("[output]\nmsaa = 2\n", "p.toml").unwrap_err().to_string();
         assert!(msaa.contains("output.msaa"), "{msaa}");
         let nan = Config::from_toml("[fur]\nlength = nan\n", "p.toml").unwrap_err().to_string();

@@ -149,7 +149,7 @@ mod tests {
         // Each key under its declaration: doc, symbol, unit and range.
         assert!(
             text.contains(
-                "# Number of shells (Lengyel 2001; the paper uses 16 to 64) [N; 1 to 256]\nlayers = 16\n"
+                "# Shells (Lengyel 2001; the paper uses 16 to 64): the most drawn, each sampling its slab of the fur as its strands need [N; 1 to 1024]\nlayers = 16\n"
             ),
             "{text}"
         );

@@ -27,8 +27,13 @@ pub struct FinConfig {
 }
 
 impl Default for FinConfig {
+    /// Off **[measured]**: against the fur's continuum (`pelage render --reference`) fins raised
+    /// FLIP at every sampling tried — 8, 16 and 64 fixed shells and the default sampler, dry and
+    /// soaked, from the default camera and close up (the dry torus: 0.025 without, 0.084 with) —
+    /// because the shells' samples already follow a grazing ray through each slab, and a fin's
+    /// strands seen from the side draw a rim and wedges the fur does not have.
     fn default() -> Self {
-        FinConfig { enabled: true, band: 0.35, shell_fade: 0.3, segments: 8 }
+        FinConfig { enabled: false, band: 0.35, shell_fade: 0.3, segments: 8 }
     }
 }
 
@@ -44,7 +49,7 @@ pub fn fin_edges(mesh: &Mesh) -> Vec<[u32; 4]> {
     let mut edges: Vec<[u32; 4]> = Vec::new();
     for t in triangles(&mesh.indices) {
         for (a, b, c) in [(t[0], t[1], t[2]), (t[1], t[2], t[0]), (t[2], t[0], t[1])] {
-            let (pa, pb) = (mesh.source_position[a as usize], mesh.source_position[b as usize]);
+            let (pa, pb) = (mesh.weld[a as usize], mesh.weld[b as usize]);
             if pa == pb {
                 continue;
             }

@@ -37,9 +37,9 @@ impl Default for LodConfig {
             enabled: true,
             min_layers: 4,
             pixels_per_layer: 1.0,
-            sub_samples: 8,
+            sub_samples: 12,
             sub_texels: 1.0,
-            sub_pixels: 0.5,
+            sub_pixels: 0.25,
         }
     }
 }
@@ -79,6 +79,17 @@ impl LodConfig {
         let floor = (self.min_layers.max(1) as f32).min(full);
         (pixels / self.pixels_per_layer).clamp(floor, full)
     }
+}
+
+/// How many samples one shell's fragment takes through its slab of the fur (`slab_samples` in
+/// common.wgsl computes the same): its lookups sweep `texels` of the fur tile there (the view
+/// ray's parallax, the bend and curl, the clump's contraction), and a pixel spans
+/// `texels_per_pixel` of the tile. One sample each `sub_texels` of the tile, or each `sub_pixels`
+/// on screen where that takes fewer (far fur), at least 1 and at most `sub_samples()`.
+pub fn slab_samples(texels: f32, texels_per_pixel: f32, lod: &LodConfig) -> u32 {
+    let pixels = texels / texels_per_pixel.max(1e-6);
+    let wanted = (texels / lod.sub_texels).min(pixels / lod.sub_pixels);
+    wanted.ceil().clamp(1.0, lod.sub_samples() as f32) as u32
 }
 
 /// How many instances draw n layers: ⌈n⌉.
@@ -125,6 +136,26 @@ mod tests {
             assert!((a - b).abs() < 1e-3, "layer {i}: {a} vs {b}");
         }
         assert_eq!(layer(6, above).0, 1.0, "the outermost stays at the tips");
+    }
+
+    #[test]
+    fn a_slab_takes_no_fewer_samples_closer_up() {
+        let lod = LodConfig::default();
+        assert_eq!(slab_samples(0.0, 2.0, &lod), 1, "a slab the lookups do not cross: one sample");
+        assert_eq!(slab_samples(100.0, 0.5, &lod), 12, "capped at sub_samples");
+        assert_eq!(slab_samples(100.0, 0.5, &LodConfig { enabled: false, ..lod.clone() }), 1, "the LOD off: the paper's one");
+        // The same sweep seen closer (fewer texels a pixel): never fewer samples.
+        for texels in [0.5f32, 1.5, 3.0, 6.0, 20.0] {
+            let mut last = 0;
+            for texels_per_pixel in [8.0f32, 4.0, 2.0, 1.0, 0.5, 0.25] {
+                let n = slab_samples(texels, texels_per_pixel, &lod);
+                assert!(n >= last, "{texels} texels at {texels_per_pixel} a pixel: {n} after {last}");
+                last = n;
+            }
+        }
+        // Close up the texels decide (one each), far away the pixels (one each quarter pixel).
+        assert_eq!(slab_samples(3.0, 0.5, &lod), 3);
+        assert_eq!(slab_samples(3.0, 8.0, &lod), 2);
     }
 
     #[test]

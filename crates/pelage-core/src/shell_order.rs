@@ -63,12 +63,14 @@ impl OpacityProfile {
         let mut transmitted = vec![1.0f32; area];
         let mut opaque = vec![false; area];
         let (mut reached, mut shares) = (0u64, vec![0.0]);
+        // Each of the texture's layers stands for VOLUME_LAYERS / layers of the fur's opacity.
+        let exponent = crate::shells::VOLUME_LAYERS as f32 / texture.layers.max(1) as f32;
         for layer in (0..texture.layers).rev() {
             for ((t, done), &alpha) in transmitted.iter_mut().zip(&mut opaque).zip(texture.layer(layer)) {
                 if *done {
                     continue;
                 }
-                *t *= 1.0 - f32::from(alpha) / 255.0;
+                *t *= (1.0 - f32::from(alpha) / 255.0).powf(exponent);
                 if 1.0 - *t >= opaque_alpha {
                     *done = true;
                     reached += 1;

@@ -72,8 +72,9 @@ fn assert_same_picture(name: &str, config: &Config, mesh: impl Fn() -> Mesh, min
     Some(saved)
 }
 
-/// Enough layers that the inner ones meet opaque fur and marks pay (the default coat turns
-/// opaque in its innermost quarter), every one drawn (no LOD), at a small size.
+/// 64 layers, every one drawn (no LOD), at a small size. The default coat seldom turns opaque
+/// (its layers stack to the opacity of the fur's own 16, `shells::VOLUME_LAYERS`): the pictures
+/// are compared on it, the savings on a plush coat, which does.
 fn dense(mut config: Config) -> Config {
     config.fur.layers = 64;
     config.lod.enabled = false;
@@ -86,19 +87,21 @@ fn dense(mut config: Config) -> Config {
 fn the_torus_front_to_back_is_the_torus_back_to_front() {
     let config = dense(Config::default());
     let torus = || torus(&config.torus).unwrap();
-    assert_same_picture("torus", &config, torus, 0.1);
+    assert_same_picture("torus", &config, torus, 0.0);
+    let config = plush(config);
+    assert_same_picture("plush torus", &config, torus, 0.1);
 }
 
 #[test]
 fn spot_front_to_back_is_spot_back_to_front() {
-    let config = dense(scene_config("spot_rain_clumps"));
+    let config = plush(dense(scene_config("spot_rain_clumps")));
     let spot = || Mesh::load(&shared_model("spot_cc1.obj")).unwrap();
     assert_same_picture("Spot", &config, spot, 0.1);
 }
 
 #[test]
 fn wet_curly_clumped_fur_front_to_back_is_the_same_fur() {
-    let mut config = dense(scene_config("torus_rain_clumps"));
+    let mut config = plush(dense(scene_config("torus_rain_clumps")));
     (config.fur.curl_radius, config.fur.curl_frequency) = (0.039, 2.3);
     let torus = || torus(&config.torus).unwrap();
     assert_same_picture("wet curly torus", &config, torus, 0.1);

@@ -1,5 +1,6 @@
-//! Fins (issue 14): on the torus seen edge-on, fins fill the silhouette band and take away the
-//! stripes of shells seen edge-on; where the surface faces the camera they draw nothing.
+//! Fins (off by default, `FinConfig`): on the torus seen edge-on, fins fill the silhouette band and
+//! take away the stripes of shells each drawn at its own height (the paper's); where the surface
+//! faces the camera they draw nothing.
 
 mod common;
 
@@ -15,6 +16,9 @@ fn edge_on(fins: bool) -> Config {
     config.camera.distance = Some(4.0);
     config.dynamics.enabled = false;
     config.shadows.enabled = false;
+    // The paper's shells, each at its height alone: the sampler's own samples through a slab
+    // would take most of the stripes away by themselves.
+    config.lod.enabled = false;
     config.fins.enabled = fins;
     config
 }
@@ -123,6 +127,7 @@ fn no_fin_where_the_surface_faces_the_camera() {
     let mut config = scene_config("torus_default");
     config.camera.pitch = 89.0;
     config.dynamics.enabled = false;
+    config.fins.enabled = true;
     let on = render(ctx, &config);
     config.fins.enabled = false;
     let off = render(ctx, &config);

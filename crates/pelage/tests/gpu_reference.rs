@@ -1,7 +1,7 @@
 //! The GPU computes what the CPU reference says (issue 11): a compute shader built from the shell
 //! shader's own `common.wgsl` evaluates β, φ, the strand tangent, the clump offset (with both
-//! step-1 tests), Kajiya-Kay and the wet look for a grid of inputs on the test adapter, and every
-//! value is compared with `pelage-core`'s functions.
+//! step-1 tests), Kajiya-Kay, the wet look and the samples a slab takes for a grid of inputs on the
+//! test adapter, and every value is compared with `pelage-core`'s functions.
 
 mod common;
 
@@ -85,8 +85,8 @@ fn cases() -> Vec<Case> {
                 bitangent: v4(bitangent, rng.range(0.5, 3.0)),
                 tip_delta: v4(unit(&mut rng) * rng.range(0.0, 0.2), 0.0),
                 fragment: [fragment.x, fragment.y, h, 0.0],
-                shade_t: v4(unit(&mut rng), 0.0),
-                shade_e: v4(unit(&mut rng), 0.0),
+                shade_t: v4(unit(&mut rng), rng.range(0.0, 12.0)),
+                shade_e: v4(unit(&mut rng), rng.range(0.1, 6.0)),
                 k_color: [rng.range(0.0, 1.0), rng.range(0.0, 1.0), rng.range(0.0, 1.0), 0.0],
             }
         })
@@ -111,6 +111,9 @@ fn uniforms(test: ClumpTest, contraction: Contraction) -> (FurUniforms, ViewUnif
         clump_test: clump_test_code(test),
         clump_contraction: contraction_code(contraction),
         clump_metric: [1.6, 0.625],
+        sub_samples: 8,
+        sub_texels: 1.0,
+        sub_pixels: 0.5,
         ..Default::default()
     };
     let view = ViewUniforms {
@@ -316,7 +319,14 @@ fn the_gpu_computes_what_the_cpu_reference_says() {
             );
             close(&e.shade, shade, "Kajiya-Kay", i);
             let (colour, specular) = wet_look(rho, true);
-            close(&e.wet, Vec3::new(colour, specular, 0.0), "wet look", i);
+            let lod = pelage::core::lod::LodConfig {
+                sub_samples: fur.sub_samples,
+                sub_texels: fur.sub_texels,
+                sub_pixels: fur.sub_pixels,
+                ..Default::default()
+            };
+            let samples = pelage::core::lod::slab_samples(c.shade_t[3], c.shade_e[3], &lod) as f32;
+            close(&e.wet, Vec3::new(colour, specular, samples), "wet look, samples a slab takes", i);
             let fragment = Vec2::new(c.fragment[0], c.fragment[1]);
             let mask_rho = mask.at(fragment)[3];
             assert!((e.tangent[3] - mask_rho.max(fur.wetness)).abs() < 1e-6, "case {i}: vertex wetness");

@@ -90,11 +90,11 @@ fn soaked_fur_parts_into_clumps_with_skin_between_them() {
     assert!(seen - dry_seen >= 0.08, "skin through soaked fur: {seen:.3}, dry {dry_seen:.3}");
     assert!(fringe >= 0.30, "background through the soaked fringe: {fringe:.3}");
     assert!(contrast >= 1.2, "clump-scale contrast wet/dry: {contrast:.3}");
-    // With the defaults (fins, shadows) soaked fur still parts onto the skin (measured 0.32
-    // against 0.13 dry); the clump contrast ratio falls to 1.13 as shadows texture the dry fur.
-    let [dry_on, soaked_on, skin_on] = soaked_set(ctx, &Config::default());
-    let (seen_on, dry_seen_on) = (skin_share(&soaked_on, &skin_on), skin_share(&dry_on, &skin_on));
-    assert!(seen_on - dry_seen_on >= 0.08, "with fins and shadows: skin {seen_on:.3}, dry {dry_seen_on:.3}");
+    // Sampled finely, the soaked coat shows no more skin than the dry one from this camera: the
+    // fur's continuum (`pelage render --reference`, 512 shells) sees 0.125 of the skin soaked and
+    // 0.136 dry, the default sampler 0.158 and 0.122 — the skin the paper's 16 layers show between
+    // the clumps here (above) is where their samples miss the strands. `sampling.rs` holds the
+    // defaults to the continuum and the clumps' visibility close up, where they part.
     // The first reading (step 1 on the undisplaced lookup) uncovered nothing.
     let mut first = config.clone();
     first.wetness.clump_test = ClumpTest::Undisplaced;

@@ -1,5 +1,6 @@
 //! Carries per-triangle tips to vertices by area weighting over the faces around each position
-//! (SPEC's choice): the shells stay watertight, and seam copies of one position move as one.
+//! (SPEC's choice): the shells stay watertight, and the copies of one position (UV seams, hard
+//! edges) move as one.
 
 use glam::Vec3;
 use rayon::prelude::*;
@@ -7,30 +8,30 @@ use rayon::prelude::*;
 use crate::mesh::{triangles, Mesh};
 
 pub struct VertexCarry {
-    /// Per original position: the range of its faces in `faces` / `weights` (CSR).
+    /// Per weld (`Mesh::weld`): the range of its faces in `faces` / `weights` (CSR).
     starts: Vec<u32>,
     faces: Vec<u32>,
     weights: Vec<f32>,
-    /// Per render vertex: its original position.
+    /// Per render vertex: its weld.
     source: Vec<u32>,
 }
 
 impl VertexCarry {
     pub fn new(mesh: &Mesh) -> VertexCarry {
-        let positions = mesh.source_position.iter().map(|&p| p as usize + 1).max().unwrap_or(0);
+        let positions = mesh.weld.iter().map(|&p| p as usize + 1).max().unwrap_or(0);
         let mut around: Vec<Vec<(u32, f32)>> = vec![Vec::new(); positions];
         for (face, tri) in triangles(&mesh.indices).enumerate() {
             let p = tri.map(|i| mesh.positions[i as usize]);
             let area = 0.5 * (p[1] - p[0]).cross(p[2] - p[0]).length();
             for i in tri {
-                around[mesh.source_position[i as usize] as usize].push((face as u32, area));
+                around[mesh.weld[i as usize] as usize].push((face as u32, area));
             }
         }
         let mut carry = VertexCarry {
             starts: vec![0],
             faces: Vec::new(),
             weights: Vec::new(),
-            source: mesh.source_position.clone(),
+            source: mesh.weld.clone(),
         };
         for faces in around {
             let total: f32 = faces.iter().map(|f| f.1).sum();

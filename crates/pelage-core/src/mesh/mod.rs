@@ -11,6 +11,7 @@ mod material;
 mod obj;
 mod ply;
 pub mod raycast;
+mod thickness;
 mod torus;
 pub mod units;
 mod unwrap;
@@ -24,6 +25,7 @@ pub use frame::{angle_weighted_normals, tangent_frames, uv_stretch};
 pub use load::{read_raw, RawFile};
 pub use obj::{parse_obj, write_obj};
 pub use ply::parse_ply;
+pub use thickness::{thin_thickness, THIN_QUANTILE};
 pub use torus::{torus, TorusParams};
 pub use units::{Units, COMFORTABLE_RADIUS};
 pub use unwrap::{unwrap, LoadStep, UnwrapConfig, UnwrapReport};
@@ -87,7 +89,8 @@ pub struct RawMesh {
 }
 
 /// A render-ready mesh: one vertex per distinct (position, UV) pair, so that UV seams are split,
-/// while `source_position` remembers which copies share a position (their fur must move together).
+/// while `source_position` remembers which raw position each came from and `weld` which lie at one
+/// point (their fur must move together).
 #[derive(Debug, Clone)]
 pub struct Mesh {
     pub positions: Vec<Vec3>,
@@ -97,8 +100,12 @@ pub struct Mesh {
     pub tangents: Vec<Vec3>,
     /// Unit bitangent v, orthogonal to n and u, oriented like increasing V.
     pub bitangents: Vec<Vec3>,
-    /// Index of the original position each vertex was split from.
+    /// Index of the original position each vertex was split from (what a rig poses).
     pub source_position: Vec<u32>,
+    /// Per vertex, its weld: the vertices at one point of space, whatever the file made of them
+    /// (seam copies, and the copies a flat-shaded file splits at every hard edge). The fur grows,
+    /// moves and is lit as one there (`weld_positions`), so its shells stay closed.
+    pub weld: Vec<u32>,
     pub indices: Vec<u32>,
     /// Degenerate triangles (repeated corners or zero area) dropped on load.
     pub dropped_triangles: usize,
@@ -170,7 +177,8 @@ impl Mesh {
             units.to_internal(&mut raw.positions);
             notes.push(units.note(radius));
         }
-        let normals_per_position = position_normals(&raw);
+        let welded = weld_positions(&raw.positions);
+        let normals_per_weld = welded_normals(&raw, &welded);
         let mut key_to_vertex = std::collections::HashMap::new();
         let mut mesh = Mesh {
             positions: Vec::new(),
@@ -179,6 +187,7 @@ impl Mesh {
             tangents: Vec::new(),
             bitangents: Vec::new(),
             source_position: Vec::new(),
+            weld: Vec::new(),
             indices: Vec::with_capacity(raw.position_indices.len()),
             dropped_triangles: 0,
             material_texture: None,
@@ -210,15 +219,16 @@ impl Mesh {
         for (_, (&p, &t)) in corners.filter(|(i, _)| keep[i / 3]) {
             let vertex = *key_to_vertex.entry((p, t)).or_insert_with(|| {
                 mesh.positions.push(raw.positions[p as usize]);
-                mesh.normals.push(normals_per_position[p as usize]);
+                mesh.normals.push(normals_per_weld[welded[p as usize] as usize]);
                 mesh.uvs.push(raw.uvs[t as usize]);
                 mesh.source_position.push(p);
+                mesh.weld.push(welded[p as usize]);
                 mesh.positions.len() as u32 - 1
             });
             mesh.indices.push(vertex);
         }
         let (tangents, bitangents) =
-            tangent_frames(&mesh.positions, &mesh.normals, &mesh.uvs, &mesh.indices, &mesh.source_position);
+            tangent_frames(&mesh.positions, &mesh.normals, &mesh.uvs, &mesh.indices, &mesh.weld);
         mesh.tangents = tangents;
         mesh.bitangents = bitangents;
         Ok(mesh)
@@ -232,15 +242,15 @@ impl Mesh {
         Bounds::of(&self.positions)
     }
 
-    /// Per vertex, the UV of its position's first seam copy: what every copy of a position reads
-    /// its wetness and groom at, so the copies keep one shape across a UV seam.
+    /// Per vertex, the UV of its weld's first copy: what every copy of a position reads its
+    /// wetness and groom at, so the copies keep one shape across a UV seam or a hard edge.
     pub fn shared_uvs(&self) -> Vec<Vec2> {
-        let positions = self.source_position.iter().map(|&p| p as usize + 1).max().unwrap_or(0);
-        let mut first_copy = vec![u32::MAX; positions];
-        for (v, &p) in self.source_position.iter().enumerate().rev() {
-            first_copy[p as usize] = v as u32;
+        let welds = self.weld.iter().map(|&w| w as usize + 1).max().unwrap_or(0);
+        let mut first_copy = vec![u32::MAX; welds];
+        for (v, &w) in self.weld.iter().enumerate().rev() {
+            first_copy[w as usize] = v as u32;
         }
-        self.source_position.iter().map(|&p| self.uvs[first_copy[p as usize] as usize]).collect()
+        self.weld.iter().map(|&w| self.uvs[first_copy[w as usize] as usize]).collect()
     }
 }
 
@@ -289,16 +299,38 @@ fn proper_triangles(positions: &[Vec3], indices: &[u32]) -> Vec<bool> {
         .collect()
 }
 
-/// One normal per original position, shared by all its seam copies so that shells stay watertight:
-/// the file's normals averaged when it has them, angle-weighted face normals otherwise.
-fn position_normals(raw: &RawMesh) -> Vec<Vec3> {
-    let computed = angle_weighted_normals(&raw.positions, &raw.position_indices);
+/// Per raw position, its weld: a dense index shared by every position at the same point (the same
+/// coordinates to the bit; -0 and +0 alike).
+pub fn weld_positions(positions: &[Vec3]) -> Vec<u32> {
+    let mut first = std::collections::HashMap::with_capacity(positions.len());
+    let key = |p: Vec3| (p + Vec3::ZERO).to_array().map(f32::to_bits);
+    positions
+        .iter()
+        .map(|&p| {
+            let next = first.len() as u32;
+            *first.entry(key(p)).or_insert(next)
+        })
+        .collect()
+}
+
+/// One normal per weld, shared by every vertex there so that shells stay watertight, across UV
+/// seams and across the hard edges of a flat-shaded file alike: the file's normals averaged when
+/// it has them (a hard edge's faces then lean the fur between them), angle-weighted face normals
+/// otherwise.
+fn welded_normals(raw: &RawMesh, welded: &[u32]) -> Vec<Vec3> {
+    let welds = welded.iter().map(|&w| w as usize + 1).max().unwrap_or(0);
+    let corners: Vec<u32> = raw.position_indices.iter().map(|&p| welded[p as usize]).collect();
+    let mut points = vec![Vec3::ZERO; welds];
+    for (p, &w) in raw.positions.iter().zip(welded) {
+        points[w as usize] = *p;
+    }
+    let computed = angle_weighted_normals(&points, &corners);
     if raw.normal_indices.is_empty() {
         return computed;
     }
-    let mut sum = vec![Vec3::ZERO; raw.positions.len()];
-    for (&p, &n) in raw.position_indices.iter().zip(&raw.normal_indices) {
-        sum[p as usize] += raw.normals[n as usize];
+    let mut sum = vec![Vec3::ZERO; welds];
+    for (&w, &n) in corners.iter().zip(&raw.normal_indices) {
+        sum[w as usize] += raw.normals[n as usize];
     }
     sum.iter().zip(computed).map(|(s, c)| s.try_normalize().unwrap_or(c)).collect()
 }

@@ -189,7 +189,7 @@ impl Tunable {
         })
     }
 
-    /// "N; 1 to 256": the symbol, the unit and the range, as far as they exist.
+    /// "N; 1 to 1024": the symbol, the unit and the range, as far as they exist.
     pub fn facts(&self) -> String {
         let mut parts: Vec<String> = Vec::new();
         if !self.symbol.is_empty() {

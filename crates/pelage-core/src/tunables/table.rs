@@ -19,7 +19,7 @@ pub static PAPER_AND_TOOLS: &[T] = &[
     T::new("fur.layers", |c| Slot::Count(&mut c.fur.layers))
         .symbol("N")
         .range_viewed(1.0, MAX_LAYERS as f64, 1.0, 128.0)
-        .doc("Number of shells (Lengyel 2001; the paper uses 16 to 64)")
+        .doc("Shells (Lengyel 2001; the paper uses 16 to 64): the most drawn, each sampling its slab of the fur as its strands need")
         .flag("layers"),
     T::new("fur.length", |c| Slot::Float(&mut c.fur.length))
         .symbol("L0")
@@ -27,6 +27,10 @@ pub static PAPER_AND_TOOLS: &[T] = &[
         .range_viewed(0.0, 2.0, 0.005, 0.5)
         .doc("Fur length, as a fraction of the mesh's bounding radius (half its bounding box's diagonal)")
         .flag("length"),
+    T::new("fur.thickness_share", |c| Slot::Float(&mut c.fur.thickness_share))
+        .range_viewed(0.0, 10.0, 0.0, 2.0)
+        .doc("Fur at most this share of the mesh's thickness where it is thin (its 10th percentile, measured inward), so limbs stay limbs; 0: the length as asked")
+        .flag("thickness-share"),
     T::new("fur.tiling", |c| Slot::Float(&mut c.fur.tiling))
         .range_viewed(0.01, 1000.0, 0.5, 40.0)
         .doc("Repeats of the fur tile over the UV square")

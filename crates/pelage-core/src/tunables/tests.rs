@@ -137,7 +137,7 @@ fn the_defaults_pass_and_errors_name_the_key() {
     c.wetness.rain.radius = [0.3, 0.3];
     check_all(&c).unwrap();
     c.fur.layers = 0;
-    assert_eq!(check_all(&c).unwrap_err().to_string(), "fur.layers = 0 is out of range (allowed: 1 to 256)");
+    assert_eq!(check_all(&c).unwrap_err().to_string(), "fur.layers = 0 is out of range (allowed: 1 to 1024)");
     let mut c = Config::default();
     c.wetness.rain.radius = [0.3, 0.2];
     assert!(check_all(&c).unwrap_err().to_string().contains("wetness.rain.radius = 0.3,0.2"));

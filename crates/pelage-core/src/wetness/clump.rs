@@ -5,9 +5,10 @@ use glam::Vec2;
 use super::WetnessMask;
 
 /// f(h) = (1 − w)·h + w·(1 + ln h / ln N) **[choice, SPEC]**: rises from 0 at h = 1/N to 1 at the tip
-/// (the paper's printed k = −ln N would fall from 2 to 1, against its Figure 9). One layer: f = 1.
+/// (the paper's printed k = −ln N would fall from 2 to 1, against its Figure 9), 0 below 1/N. N is
+/// the fur's own `shells::VOLUME_LAYERS`, not the shells drawn. One layer: f = 1.
 pub fn clump_profile(h: f32, layers: u32, w: f32) -> f32 {
-    let bent = if layers > 1 { 1.0 + h.ln() / (layers as f32).ln() } else { 1.0 };
+    let bent = if layers > 1 { (1.0 + h.ln() / (layers as f32).ln()).max(0.0) } else { 1.0 };
     (1.0 - w) * h + w * bent
 }
 

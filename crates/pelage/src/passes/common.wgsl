@@ -113,6 +113,15 @@ fn texture_layer(h: f32) -> u32 {
     return u32(clamp(ceil(h * t - 1e-3) - 1.0, 0.0, t - 1.0));
 }
 
+// How many samples a slab takes (`pelage_core::lod::slab_samples`): its lookups sweep `texels` of
+// the tile, a pixel spans `texels_per_pixel`; one sample each `fur.sub_texels`, or each
+// `fur.sub_pixels` on screen where that is fewer, 1 to `most`.
+fn slab_samples(texels: f32, texels_per_pixel: f32, most: u32) -> u32 {
+    let pixels = texels / max(texels_per_pixel, 1e-6);
+    let wanted = min(texels / fur.sub_texels, pixels / fur.sub_pixels);
+    return u32(clamp(ceil(wanted), 1.0, f32(most)));
+}
+
 // α' = 1 − (1 − α)^(V/s): one of s samples through the fur's height stands for 1/s of it, and the
 // volume is defined by V = VOLUME_LAYERS layers of the texture's own opacity (so any sample count
 // stacks to the coverage the paper's 16 layers give; α itself at s = V).

@@ -231,10 +231,7 @@ fn shell_coverage(in: ShellVarying, most_samples: u32) -> Coverage {
         profile = vec2<f32>(clump_profile(h), clump_profile(max(h - depth, 1e-6)));
         sweep += abs(clump_d(site, in.uv, profile.x, groom.clumpiness) - clump_d(site, in.uv, profile.y, groom.clumpiness));
     }
-    let texels = length(sweep * fur.tiling) * tile;
-    let pixels = texels / max(minor * tile, 1e-6);
-    let wanted = min(texels / fur.sub_texels, pixels / fur.sub_pixels);
-    let count = u32(clamp(ceil(wanted), 1.0, f32(most_samples)));
+    let count = slab_samples(length(sweep * fur.tiling) * tile, minor * tile, most_samples);
     // The samples, outermost first, composited within the fragment; shaded once, where they
     // cover. The shell's own height first, outside the loop: most fragments need no other.
     var taken = Samples(1.0, vec2<f32>(0.0), 0.0, 0.0);

@@ -3,11 +3,10 @@
 
 use pelage::RenderedImage;
 
-/// A single-channel image, row-major.
-struct Plane {
-    width: usize,
-    height: usize,
-    values: Vec<f64>,
+use pelage_compare::{convolve, gaussian, Picture, Plane};
+
+fn picture(image: &RenderedImage) -> Picture<'_> {
+    Picture { width: image.width, height: image.height, rgba: &image.rgba }
 }
 
 fn channel(image: &RenderedImage, c: usize) -> Plane {
@@ -16,48 +15,7 @@ fn channel(image: &RenderedImage, c: usize) -> Plane {
 }
 
 fn luminance(image: &RenderedImage) -> Plane {
-    let values = image
-        .rgba
-        .chunks(4)
-        .map(|p| 0.2126 * p[0] as f64 + 0.7152 * p[1] as f64 + 0.0722 * p[2] as f64)
-        .collect();
-    Plane { width: image.width as usize, height: image.height as usize, values }
-}
-
-/// Index reflected into 0..n the way scipy.ndimage's default mode ("reflect") does.
-fn reflect(i: isize, n: usize) -> usize {
-    let n = n as isize;
-    let period = 2 * n;
-    let m = i.rem_euclid(period);
-    (if m < n { m } else { period - 1 - m }) as usize
-}
-
-/// Separable filter with `weights` centred at `origin`, along rows then columns.
-fn convolve(plane: &Plane, weights: &[f64], origin: isize) -> Plane {
-    let (w, h) = (plane.width, plane.height);
-    let pass = |src: &[f64], along_rows: bool| -> Vec<f64> {
-        let mut out = vec![0.0; w * h];
-        for y in 0..h {
-            for x in 0..w {
-                out[y * w + x] = weights
-                    .iter()
-                    .enumerate()
-                    .map(|(k, &wt)| {
-                        let o = k as isize - origin;
-                        let (sx, sy) = if along_rows {
-                            (reflect(x as isize + o, w), y)
-                        } else {
-                            (x, reflect(y as isize + o, h))
-                        };
-                        wt * src[sy * w + sx]
-                    })
-                    .sum();
-            }
-        }
-        out
-    };
-    let rows = pass(&plane.values, true);
-    Plane { width: w, height: h, values: pass(&rows, false) }
+    pelage_compare::luminance(picture(image))
 }
 
 /// scipy.ndimage.uniform_filter(size): a box of `size` pixels, its origin at size/2.
@@ -65,20 +23,19 @@ fn box_blur(plane: &Plane, size: usize) -> Plane {
     convolve(plane, &vec![1.0 / size as f64; size], (size / 2) as isize)
 }
 
-/// scipy.ndimage.gaussian_filter(sigma), truncated at 4σ.
-fn gaussian(plane: &Plane, sigma: f64) -> Plane {
-    let radius = (4.0 * sigma + 0.5) as isize;
-    let mut weights: Vec<f64> =
-        (-radius..=radius).map(|i| (-(i * i) as f64 / (2.0 * sigma * sigma)).exp()).collect();
-    let sum: f64 = weights.iter().sum();
-    weights.iter_mut().for_each(|w| *w /= sum);
-    convolve(plane, &weights, radius)
-}
-
 /// Pixels that differ from the corner (background) colour by more than `tolerance` in some channel.
 pub fn foreground(image: &RenderedImage, tolerance: i32) -> Vec<bool> {
-    let bg = &image.rgba[..3];
-    image.rgba.chunks(4).map(|p| (0..3).any(|c| (p[c] as i32 - bg[c] as i32).abs() > tolerance)).collect()
+    pelage_compare::foreground(picture(image), tolerance)
+}
+
+/// FLIP of `test` against `reference` (`pelage_compare`).
+pub fn flip(test: &RenderedImage, reference: &RenderedImage) -> f64 {
+    pelage_compare::flip(picture(test), picture(reference)).unwrap()
+}
+
+/// The fur-scale structure `test` keeps of `reference`'s (`pelage_compare::structure`).
+pub fn structure(test: &RenderedImage, reference: &RenderedImage) -> f64 {
+    pelage_compare::structure(picture(test), picture(reference)).unwrap()
 }
 
 fn same_size(a: &RenderedImage, b: &RenderedImage) {

@@ -5,6 +5,8 @@
 
 pub mod metrics;
 
+pub use metrics::{flip, structure};
+
 use std::path::{Path, PathBuf};
 use std::sync::OnceLock;
 
@@ -82,16 +84,21 @@ pub fn square_path() -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR")).join("../../presets/figures/square.obj")
 }
 
+/// Keeps `image` as `NAME.png` in the temporary folder's `folder`, to look at.
+pub fn write_picture(folder: &str, name: &str, image: &RenderedImage) {
+    let folder = std::env::temp_dir().join(folder);
+    std::fs::create_dir_all(&folder).unwrap();
+    let path = folder.join(format!("{name}.png"));
+    pelage::core::output::write_png(&path, image.width, image.height, &image.rgba).unwrap();
+}
+
 /// Renders the square, keeping the picture as `NAME.png` in the temporary folder's `folder` (to
 /// look at).
 pub fn render_square(config: &Config, folder: &str, name: &str) -> RenderedImage {
     let ctx = gpu().expect("checked by the caller");
     let assets = FurAssets::prepare(pelage::Mesh::load(&square_path()).unwrap(), config).unwrap();
     let image = pelage::render_image(ctx, &assets, config).unwrap();
-    let folder = std::env::temp_dir().join(folder);
-    std::fs::create_dir_all(&folder).unwrap();
-    let path = folder.join(format!("{name}.png"));
-    pelage::core::output::write_png(&path, image.width, image.height, &image.rgba).unwrap();
+    write_picture(folder, name, &image);
     image
 }
 
@@ -112,6 +119,17 @@ pub fn mean_brightness(image: &RenderedImage) -> f64 {
 pub fn render(ctx: &GpuContext, config: &Config) -> RenderedImage {
     let assets = FurAssets::prepare(torus(&config.torus).unwrap(), config).unwrap();
     pelage::render_image(ctx, &assets, config).unwrap()
+}
+
+/// The torus' reference as `config` describes it (`pelage render --reference`): `layers` shells,
+/// twice the size, averaged down.
+pub fn reference(ctx: &GpuContext, config: &Config, layers: u32) -> RenderedImage {
+    use pelage::core::reference::{downsample, reference_config, REFERENCE_SUPERSAMPLE as SS};
+    let fine = reference_config(config, layers, SS).unwrap();
+    let mut image = render(ctx, &fine);
+    image.rgba = downsample(image.width, image.height, &image.rgba, SS);
+    (image.width, image.height) = (image.width / SS, image.height / SS);
+    image
 }
 
 /// Fraction of pixels that differ from the background by more than a few levels.
