@@ -6,6 +6,7 @@
 # then run this with carry [".gl", ".bench"]. Results land in $OUT: Table 1 with P1-P4, and in
 # beyond.md issue 14's variants and issue 18's P6 (front to back ÷ back to front, per case and on a
 # plush coat, with the shells' fragments counted each way).
+# quality/ holds the sampling table (quality.md, quality_pareto.png).
 set -uo pipefail
 for f in .gl/*.deb; do dpkg -x "$f" /; done
 ldconfig
@@ -15,3 +16,5 @@ fi
 export XDG_RUNTIME_DIR=/tmp/xdg && mkdir -p "$XDG_RUNTIME_DIR"
 .bench/pelage info 2>&1 | tee "$OUT/info.txt"
 .bench/pelage bench --models .bench/models --output-dir "$OUT" 2>&1 | tee "$OUT/bench.log"
+# The sampling table (issue 29): FLIP, structure and ms against each scene's continuum.
+.bench/pelage bench --quality --output-dir "$OUT/quality" 2>&1 | tee "$OUT/quality.log"

@@ -91,14 +91,14 @@ pub(crate) struct FurFailed;
 #[allow(clippy::type_complexity)]
 fn asset_inputs(
     c: &Config,
-) -> (u32, &FurTextureParams, &Option<PathBuf>, &GroomConfig, u32, f32, &WindConfig) {
+) -> (u32, &FurTextureParams, &Option<PathBuf>, &GroomConfig, u32, (Option<f32>, f32), &WindConfig) {
     (
         c.fur.layers,
         &c.fur.texture,
         &c.fur.color_texture,
         &c.groom,
         c.wetness.mask_size,
-        c.fur.length,
+        (c.fur.length, c.fur.thickness_share),
         &c.dynamics.wind,
     )
 }

@@ -127,10 +127,11 @@ fn an_edited_preset_rebuilds_the_fur_and_a_shading_change_does_not() {
     let preset_length = app.world().resource::<Assets<FurPreset>>().get(&handle).unwrap().config.fur.length;
     assert_eq!(length, preset_length, "the preset's settings replaced the defaults");
     // What a file watcher does on save: the asset changes.
-    app.world_mut().resource_mut::<Assets<FurPreset>>().get_mut(&handle).unwrap().config.fur.length = 0.3;
+    app.world_mut().resource_mut::<Assets<FurPreset>>().get_mut(&handle).unwrap().config.fur.length =
+        Some(0.3);
     app.update();
     let (second, length, _) = state(&app);
-    assert_eq!((length, second > first), (0.3, true), "a longer coat needs new strands");
+    assert_eq!((length, second > first), (Some(0.3), true), "a longer coat needs new strands");
     app.world_mut()
         .resource_mut::<Assets<FurPreset>>()
         .get_mut(&handle)
@@ -139,7 +140,7 @@ fn an_edited_preset_rebuilds_the_fur_and_a_shading_change_does_not() {
         .shading
         .specular_strength = 0.9;
     app.update();
-    assert_eq!(state(&app), (second, 0.3, 0.9), "shading changes in place");
+    assert_eq!(state(&app), (second, Some(0.3), 0.9), "shading changes in place");
 }
 
 #[test]

@@ -23,8 +23,9 @@ fn config() -> Config {
 
 /// `pelage render`'s camera for the default torus at the tests' size.
 fn pelage_camera(config: &Config) -> pelage_core::Camera {
-    let mesh = pelage_core::mesh::torus(&config.torus).unwrap();
-    let fur_length = config.fur.length * mesh.bounds().radius();
+    let assets =
+        pelage_core::FurAssets::prepare(pelage_core::mesh::torus(&config.torus).unwrap(), config).unwrap();
+    let (mesh, fur_length) = (&assets.mesh, assets.fur_length(config));
     pelage_core::Camera::framing(&mesh.positions, fur_length, &config.camera, WIDTH as f32 / HEIGHT as f32)
 }
 

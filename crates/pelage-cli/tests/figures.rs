@@ -35,12 +35,12 @@ fn figures_render_panels_sheets_and_an_index_whose_commands_reproduce_them() {
     assert_eq!(commands.len(), 11, "one command per panel:\n{index}");
     assert!(index.contains("--mask-view") && index.contains("(b) wavy"), "{index}");
     // The wavy panel again, by its own command, into another folder: the same pixels.
-    let wavy = commands.iter().find(|c| c.contains("fig7-wavy")).unwrap();
+    let wavy = commands.iter().find(|c| c.contains("fig07b-wavy")).unwrap();
     let own = wavy.replace("out/fig07", "again");
     std::fs::create_dir_all(dir.join("again")).unwrap();
     let args: Vec<&str> = own.split_whitespace().skip(1).collect();
     ok(pelage(&args, &dir));
-    assert_eq!(pixels(&dir.join("again/fig7-wavy.png")), pixels(&out_dir.join("fig07/fig7-wavy.png")));
+    assert_eq!(pixels(&dir.join("again/fig07b-wavy.png")), pixels(&out_dir.join("fig07/fig07b-wavy.png")));
     // The CGI10 mask panel shows five separate wet letters: blue columns with gaps.
     let mask = image::open(out_dir.join("fig12/fig12c-cgi10-mask.png")).unwrap().to_rgba8();
     let wet_columns: Vec<bool> =

@@ -3,7 +3,7 @@
 use glam::Vec2;
 
 use crate::color_texture::{ColorTexture, TextureError};
-use crate::config::Config;
+use crate::config::{Config, DEFAULT_LENGTH};
 use crate::fur_texture::{generate_fur_texture, FurGeometryTexture};
 use crate::groom::Groom;
 use crate::mesh::{uv_stretch, Bounds, MaterialTexture, Mesh};
@@ -80,13 +80,14 @@ impl FurAssets {
         })
     }
 
-    /// L0 in mesh units: the configured length, a fraction of the bounding radius, at most
-    /// `fur.thickness_share` of the mesh's thin parts (0: no such limit).
+    /// L0 in mesh units: the configured length, a fraction of the bounding radius; without one
+    /// `DEFAULT_LENGTH`, at most `fur.thickness_share` of the mesh's thin parts.
     pub fn fur_length(&self, config: &Config) -> f32 {
-        let asked = config.fur.length * self.bounds.radius();
-        match self.thickness_limit(config) {
-            Some(limit) => asked.min(limit),
-            None => asked,
+        let radius = self.bounds.radius();
+        match (config.fur.length, self.thickness_limit(config)) {
+            (Some(length), _) => length * radius,
+            (None, Some(limit)) => (DEFAULT_LENGTH * radius).min(limit),
+            (None, None) => DEFAULT_LENGTH * radius,
         }
     }
 
@@ -95,14 +96,14 @@ impl FurAssets {
         self.thin_thickness.filter(|_| share > 0.0).map(|t| share * t)
     }
 
-    /// A line for the user when the thickness limit shortened the fur, saying how to undo it.
+    /// A line for the user where the default length was shortened to suit the mesh, saying how to
+    /// choose another.
     pub fn length_note(&self, config: &Config) -> Option<String> {
-        let limit = self.thickness_limit(config)?;
+        let limit = self.thickness_limit(config).filter(|_| config.fur.length.is_none())?;
         let radius = self.bounds.radius();
-        (config.fur.length * radius > limit).then(|| {
+        (DEFAULT_LENGTH * radius > limit).then(|| {
             format!(
-                "fur length {:.3} R shortened to {:.3} R: {} of the mesh's thin parts ({:.3} R thick), so they keep their shape; set fur.thickness_share = 0 to keep the length asked",
-                config.fur.length,
+                "fur length {:.3} R: the default {DEFAULT_LENGTH} R shortened to {} of the mesh's thin parts ({:.3} R thick), so they keep their shape; --length (fur.length) sets it",
                 limit / radius,
                 config.fur.thickness_share,
                 self.thin_thickness.unwrap_or(0.0) / radius

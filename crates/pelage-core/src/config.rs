@@ -59,8 +59,10 @@ pub struct FurConfig {
     /// Number of shells N.
     pub layers: u32,
     /// Fur length L0 as a fraction of R, the mesh's bounding radius (half its bounding box's
-    /// diagonal), so one value suits any mesh scale.
-    pub length: f32,
+    /// diagonal), so one value suits any mesh scale; absent: `DEFAULT_LENGTH`, shortened to
+    /// `thickness_share` of the mesh's thin parts where they are thinner (`FurAssets::fur_length`),
+    /// so a new mesh looks like fur on its first render.
+    pub length: Option<f32>,
     /// How many times the geometry tile repeats over the UV square.
     pub tiling: f32,
     /// Stretch the tile along U or V so strands stay round where the UV map is anisotropic.
@@ -82,16 +84,19 @@ pub struct FurConfig {
     pub curl_frequency: f32,
     /// Middle control point of the strand Bézier (SPEC "Strand dynamics").
     pub control_point: ControlPoint,
-    /// The fur at most this share of the mesh's thin parts' thickness (`mesh::thin_thickness`):
-    /// limbs, ears and tails stay themselves under default-length fur. 0: no limit.
+    /// Without a `length`: the fur at most this share of the mesh's thin parts' thickness
+    /// (`mesh::thin_thickness`), so limbs, ears and tails stay themselves. 0: no limit.
     pub thickness_share: f32,
 }
+
+/// The fur length a configuration without one starts from, in R (`FurConfig::length`).
+pub const DEFAULT_LENGTH: f32 = 0.12;
 
 impl Default for FurConfig {
     fn default() -> Self {
         FurConfig {
             layers: 16,
-            length: 0.12,
+            length: None,
             tiling: 5.0,
             isotropic_tiling: true,
             mipmaps: false,

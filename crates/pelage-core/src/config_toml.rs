@@ -140,7 +140,8 @@ mod tests {
         let text = config.to_toml();
         assert_eq!(Config::from_toml(&text, "printed").unwrap(), config, "{text}");
         assert!(
-            text.contains("length = 0.12\n") && text.contains("light_direction = [0.4, 0.8, 0.45]"),
+            text.contains("# length = 0.12   # Fur length")
+                && text.contains("light_direction = [0.4, 0.8, 0.45]"),
             "{text}"
         );
         assert!(!text.contains("0000000") && !text.contains("9999999"), "float noise:\n{text}");

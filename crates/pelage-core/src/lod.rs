@@ -143,7 +143,11 @@ mod tests {
         let lod = LodConfig::default();
         assert_eq!(slab_samples(0.0, 2.0, &lod), 1, "a slab the lookups do not cross: one sample");
         assert_eq!(slab_samples(100.0, 0.5, &lod), 12, "capped at sub_samples");
-        assert_eq!(slab_samples(100.0, 0.5, &LodConfig { enabled: false, ..lod.clone() }), 1, "the LOD off: the paper's one");
+        assert_eq!(
+            slab_samples(100.0, 0.5, &LodConfig { enabled: false, ..lod.clone() }),
+            1,
+            "the LOD off: the paper's one"
+        );
         // The same sweep seen closer (fewer texels a pixel): never fewer samples.
         for texels in [0.5f32, 1.5, 3.0, 6.0, 20.0] {
             let mut last = 0;

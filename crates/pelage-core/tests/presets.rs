@@ -25,7 +25,8 @@ fn presets_in(folder: &str) -> Vec<(PathBuf, pelage_core::Config)> {
 fn shipped_presets_are_valid() {
     let presets = presets_in("");
     for (path, config) in &presets {
-        if !path.ends_with("paper-torus.toml") {
+        // The paper's torus and Figure 7 (a)'s straight fur are the defaults, named.
+        if !path.ends_with("paper-torus.toml") && !path.ends_with("fig7-straight.toml") {
             assert_ne!(*config, pelage_core::Config::default(), "{} changes nothing", path.display());
         }
     }

@@ -55,6 +55,7 @@ pub const KEYS: &[&str] = &[
     "output.shell_order",
     "output.opaque_alpha",
     "output.layers_per_batch",
+    "output.float_blending",
     "fur.texture.size",
     "fur.texture.min_spacing",
     "dynamics.substep",

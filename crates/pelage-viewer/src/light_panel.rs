@@ -1,4 +1,4 @@
-//! The panel's fins, shadows and LOD group (issue 14), and the light pad: a disc to drag the light
+//! The panel's fins, shadows and LOD group (with the samples each shell takes), and the light pad: a disc to drag the light
 //! over, so the self-shadow can be seen to move.
 
 use egui::{Color32, Ui};
@@ -20,6 +20,9 @@ pub const KEYS: &[&str] = &[
     "lod.enabled",
     "lod.min_layers",
     "lod.pixels_per_layer",
+    "lod.sub_samples",
+    "lod.sub_texels",
+    "lod.sub_pixels",
 ];
 
 /// Size of the light pad.

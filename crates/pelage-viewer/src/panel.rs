@@ -80,6 +80,7 @@ impl PanelState {
 const FUR: &[&str] = &[
     "fur.layers",
     "fur.length",
+    "fur.thickness_share",
     "fur.tiling",
     "fur.isotropic_tiling",
     "fur.mipmaps",
@@ -111,6 +112,7 @@ const WETNESS: &[&str] = &[
     "wetness.clump_test",
     "wetness.clump_contraction",
     "wetness.round_clumps",
+    "wetness.clump_packing",
     "wetness.wet_look",
 ];
 const SHADING: &[&str] = &[

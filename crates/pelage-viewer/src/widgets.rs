@@ -76,6 +76,7 @@ pub fn tunable(ui: &mut Ui, config: &mut Config, key: &str) {
             *v = if lo != v[0] { [lo, hi.max(lo)] } else { [lo.min(hi), hi] };
         }
         (Slot::Choice(choice), Rule::Named(list)) => names(ui, t, choice, list),
+        (Slot::MaybeFloat(v), _) => optional_number(ui, t, &text, v),
         (Slot::Seed(v), _) => {
             tip(ui.add(egui::DragValue::new(v).prefix(format!("{text} "))), t);
         }
@@ -83,6 +84,23 @@ pub fn tunable(ui: &mut Ui, config: &mut Config, key: &str) {
             tip(ui.label(format!("{text}: {}", slot.text())), t);
         }
     }
+}
+
+/// An optional number: "auto" (absent: the program chooses) or a slider, which starts from the
+/// declaration's example when "auto" is unticked.
+fn optional_number(ui: &mut Ui, t: &Tunable, text: &str, value: &mut Option<f32>) {
+    ui.horizontal(|ui| {
+        let mut auto = value.is_none();
+        if tip(ui.checkbox(&mut auto, "auto"), t).changed() {
+            *value = (!auto).then(|| t.example.parse().unwrap_or(0.0));
+        }
+        match value {
+            Some(v) => number(ui, t, text, v),
+            None => {
+                tip(ui.label(format!("{text}: auto")), t);
+            }
+        }
+    });
 }
 
 /// A slider for a value the viewer keeps outside the configuration that mirrors a tunable (the

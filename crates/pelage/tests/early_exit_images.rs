@@ -88,8 +88,7 @@ fn the_torus_front_to_back_is_the_torus_back_to_front() {
     let config = dense(Config::default());
     let torus = || torus(&config.torus).unwrap();
     assert_same_picture("torus", &config, torus, 0.0);
-    let config = plush(config);
-    assert_same_picture("plush torus", &config, torus, 0.1);
+    assert_same_picture("plush torus", &plush(config.clone()), torus, 0.1);
 }
 
 #[test]

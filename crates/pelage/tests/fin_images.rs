@@ -11,7 +11,7 @@ use pelage::{Config, RenderedImage};
 fn edge_on(fins: bool) -> Config {
     let mut config = scene_config("torus_default");
     (config.output.width, config.output.height) = (320, 240);
-    config.fur.length = 0.3;
+    config.fur.length = Some(0.3);
     config.camera.pitch = 0.0;
     config.camera.distance = Some(4.0);
     config.dynamics.enabled = false;
@@ -32,7 +32,7 @@ fn is_background(image: &RenderedImage, config: &Config, x: u32, y: u32) -> bool
 /// For each of the middle columns, the first row (from the top) the bare skin covers.
 fn skin_tops(ctx: &pelage::GpuContext, config: &Config) -> Vec<(u32, u32)> {
     let mut bare = config.clone();
-    bare.fur.length = 0.0;
+    bare.fur.length = Some(0.0);
     let skin = render(ctx, &bare);
     let (w, h) = (skin.width, skin.height);
     (w * 3 / 8..w * 5 / 8)

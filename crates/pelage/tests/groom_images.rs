@@ -12,7 +12,7 @@ use pelage::{Config, FurAssets, RenderedImage};
 fn square_config(pitch: f32) -> Config {
     let mut config = fur_only(&Config::default());
     (config.output.width, config.output.height) = (192, 192);
-    config.fur.length = 0.2;
+    config.fur.length = Some(0.2);
     config.fur.tiling = 3.0;
     config.fur.layers = 16;
     config.dynamics.enabled = false;

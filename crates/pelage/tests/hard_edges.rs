@@ -14,16 +14,42 @@ use pelage::{Config, FurAssets, Mesh};
 fn icosphere() -> (Vec<Vec3>, Vec<[u32; 3]>) {
     let t = (1.0 + 5f32.sqrt()) / 2.0;
     let mut points: Vec<Vec3> = [
-        [-1.0, t, 0.0], [1.0, t, 0.0], [-1.0, -t, 0.0], [1.0, -t, 0.0],
-        [0.0, -1.0, t], [0.0, 1.0, t], [0.0, -1.0, -t], [0.0, 1.0, -t],
-        [t, 0.0, -1.0], [t, 0.0, 1.0], [-t, 0.0, -1.0], [-t, 0.0, 1.0],
+        [-1.0, t, 0.0],
+        [1.0, t, 0.0],
+        [-1.0, -t, 0.0],
+        [1.0, -t, 0.0],
+        [0.0, -1.0, t],
+        [0.0, 1.0, t],
+        [0.0, -1.0, -t],
+        [0.0, 1.0, -t],
+        [t, 0.0, -1.0],
+        [t, 0.0, 1.0],
+        [-t, 0.0, -1.0],
+        [-t, 0.0, 1.0],
     ]
     .map(|p| Vec3::from_array(p).normalize())
     .to_vec();
     let mut faces: Vec<[u32; 3]> = vec![
-        [0, 11, 5], [0, 5, 1], [0, 1, 7], [0, 7, 10], [0, 10, 11], [1, 5, 9], [5, 11, 4],
-        [11, 10, 2], [10, 7, 6], [7, 1, 8], [3, 9, 4], [3, 4, 2], [3, 2, 6], [3, 6, 8],
-        [3, 8, 9], [4, 9, 5], [2, 4, 11], [6, 2, 10], [8, 6, 7], [9, 8, 1],
+        [0, 11, 5],
+        [0, 5, 1],
+        [0, 1, 7],
+        [0, 7, 10],
+        [0, 10, 11],
+        [1, 5, 9],
+        [5, 11, 4],
+        [11, 10, 2],
+        [10, 7, 6],
+        [7, 1, 8],
+        [3, 9, 4],
+        [3, 4, 2],
+        [3, 2, 6],
+        [3, 6, 8],
+        [3, 8, 9],
+        [4, 9, 5],
+        [2, 4, 11],
+        [6, 2, 10],
+        [8, 6, 7],
+        [9, 8, 1],
     ];
     for _ in 0..2 {
         let mut middle = std::collections::HashMap::new();
@@ -36,7 +62,8 @@ fn icosphere() -> (Vec<Vec3>, Vec<[u32; 3]>) {
         faces = faces
             .iter()
             .flat_map(|&[a, b, c]| {
-                let (ab, bc, ca) = (split(a, b, &mut points), split(b, c, &mut points), split(c, a, &mut points));
+                let (ab, bc, ca) =
+                    (split(a, b, &mut points), split(b, c, &mut points), split(c, a, &mut points));
                 [[a, ab, ca], [b, bc, ab], [c, ca, bc], [ab, bc, ca]]
             })
             .collect();
@@ -80,9 +107,10 @@ fn sphere(flat: bool) -> Mesh {
 fn a_flat_shaded_mesh_grows_the_fur_of_its_smooth_twin() {
     let Some(ctx) = gpu() else { return };
     let (smooth, flat) = (sphere(false), sphere(true));
-    assert!(flat.positions.len() > smooth.positions.len() * 5, "the flat sphere splits every corner");
-    let welds = flat.weld.iter().collect::<std::collections::HashSet<_>>().len();
-    assert_eq!(welds, 162, "its 960 corners weld back to the sphere's 162 points");
+    let distinct = |v: &[u32]| v.iter().collect::<std::collections::HashSet<_>>().len();
+    assert_eq!(distinct(&smooth.source_position), 162, "the smooth sphere shares its corners");
+    assert_eq!(distinct(&flat.source_position), 960, "the flat sphere splits every corner");
+    assert_eq!(distinct(&flat.weld), 162, "its 960 corners weld back to the sphere's 162 points");
     let mut config = Config::default();
     (config.output.width, config.output.height, config.shadows.enabled) = (200, 150, false);
     let render = |mesh: Mesh| {
@@ -109,17 +137,24 @@ fn thin_parts_keep_their_shape_under_default_fur() {
         ..Default::default()
     })
     .unwrap();
+    use pelage::core::config::DEFAULT_LENGTH;
     let config = Config::default();
     let assets = FurAssets::prepare(bar, &config).unwrap();
     let radius = assets.bounds.radius();
     let length = assets.fur_length(&config);
-    assert!(length < config.fur.length * radius * 0.5, "{length} of {}", config.fur.length * radius);
+    assert!(length < DEFAULT_LENGTH * radius * 0.5, "{length} of {}", DEFAULT_LENGTH * radius);
     assert!((length - 0.35 * 0.1).abs() < 0.005, "0.35 of the tube's 0.1: {length}");
-    assert!(assets.length_note(&config).unwrap().contains("fur.thickness_share = 0"));
-    let asked = Config { fur: pelage::core::config::FurConfig { thickness_share: 0.0, ..config.fur.clone() }, ..config };
-    assert_eq!(assets.fur_length(&asked), asked.fur.length * radius, "share 0: the length as asked");
+    assert!(assets.length_note(&config).unwrap().contains("--length (fur.length) sets it"));
+    // A length asked for is the length drawn, and says nothing.
+    let mut asked = config.clone();
+    asked.fur.length = Some(DEFAULT_LENGTH);
+    assert_eq!(assets.fur_length(&asked), DEFAULT_LENGTH * radius, "the length asked");
     assert!(assets.length_note(&asked).is_none());
+    let mut unlimited = config.clone();
+    unlimited.fur.thickness_share = 0.0;
+    assert_eq!(assets.fur_length(&unlimited), DEFAULT_LENGTH * radius, "share 0: no limit");
     // The default torus keeps its length: its tube is 0.7 thick, 0.35 of it above 0.12 R.
-    let torus = FurAssets::prepare(pelage::core::mesh::torus(&Default::default()).unwrap(), &asked).unwrap();
-    assert_eq!(torus.fur_length(&Config::default()), Config::default().fur.length * torus.bounds.radius());
+    let torus = FurAssets::prepare(pelage::core::mesh::torus(&Default::default()).unwrap(), &config).unwrap();
+    assert_eq!(torus.fur_length(&config), DEFAULT_LENGTH * torus.bounds.radius());
+    assert!(torus.length_note(&config).is_none());
 }

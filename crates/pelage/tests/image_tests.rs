@@ -12,7 +12,7 @@ fn fur_reaches_beyond_the_skin() {
     let furry = render(ctx, &config);
     assert_matches_golden("torus_default", &furry);
     let mut bare = config.clone();
-    bare.fur.length = 0.0;
+    bare.fur.length = Some(0.0);
     let skin = render(ctx, &bare);
     let (with, without) = (coverage(&furry, &config), coverage(&skin, &bare));
     assert!(without > 0.1, "the skin alone must cover part of the frame ({without})");
@@ -24,7 +24,8 @@ fn longer_fur_and_more_layers_change_the_picture() {
     let Some(ctx) = gpu() else { return };
     let base = scene_config("torus_default");
     let long = scene_config("torus_long_dense");
-    assert!(long.fur.length > base.fur.length && long.fur.layers > base.fur.layers);
+    let length = |c: &pelage::Config| c.fur.length.unwrap_or(pelage::core::config::DEFAULT_LENGTH);
+    assert!(length(&long) > length(&base) && long.fur.layers > base.fur.layers);
     let long_image = render(ctx, &long);
     assert_matches_golden("torus_long_dense", &long_image);
     let base_image = render(ctx, &base);

@@ -37,7 +37,10 @@ fn the_reference_converges() {
     // Measured: 0.009.
     let change = flip(&coarse, &fine);
     eprintln!("reference, 256 → 512 shells: FLIP {change:.4}");
-    assert!(change < pelage::core::reference::CONVERGED_FLIP, "doubling the shells changed FLIP by {change:.4}");
+    assert!(
+        change < pelage::core::reference::CONVERGED_FLIP,
+        "doubling the shells changed FLIP by {change:.4}"
+    );
 }
 
 /// FLIP and structure of `test` against `truth`.
@@ -48,11 +51,9 @@ fn judged(test: &RenderedImage, truth: &RenderedImage) -> (f64, f64) {
 #[test]
 fn the_default_sampler_holds_up_to_64_shells_where_16_do_not() {
     let Some(ctx) = gpu() else { return };
-    for (name, config) in [
-        ("dry", scene(0.0, false)),
-        ("soaked", scene(1.0, false)),
-        ("soaked, close up", scene(1.0, true)),
-    ] {
+    for (name, config) in
+        [("dry", scene(0.0, false)), ("soaked", scene(1.0, false)), ("soaked, close up", scene(1.0, true))]
+    {
         let truth = reference(ctx, &config, 512);
         let (default, sixteen, sixty_four) =
             (render(ctx, &config), render(ctx, &fixed(&config, 16)), render(ctx, &fixed(&config, 64)));
@@ -72,7 +73,10 @@ fn the_default_sampler_holds_up_to_64_shells_where_16_do_not() {
 #[test]
 fn the_sampler_is_deterministic_and_does_not_pop_as_the_camera_moves_in() {
     let Some(ctx) = gpu() else { return };
-    let at = |distance: f32| Config { camera: pelage::core::CameraConfig { distance: Some(distance), ..Default::default() }, ..scene(1.0, false) };
+    let at = |distance: f32| Config {
+        camera: pelage::core::CameraConfig { distance: Some(distance), ..Default::default() },
+        ..scene(1.0, false)
+    };
     let first = render(ctx, &at(6.0));
     assert_eq!(first.rgba, render(ctx, &at(6.0)).rgba, "the same frame twice");
     // A layer more or less, the way a shell count changes it: the step a pop would make.
@@ -86,7 +90,10 @@ fn the_sampler_is_deterministic_and_does_not_pop_as_the_camera_moves_in() {
         let (frame, frame_fixed) = (render(ctx, &config), render(ctx, &fixed(&config, 16)));
         let (moved, camera) = (mean_difference(&frame, &last), mean_difference(&frame_fixed, &last_fixed));
         eprintln!("dolly frame {i}: {moved:.3} levels, the camera alone {camera:.3} (a layer: {step:.3}), {} shells", frame.timings.layers);
-        assert!(moved - camera < 0.25 * step, "frame {i} moved {moved:.3} levels against the camera's {camera:.3}; a layer's step is {step:.3}");
+        assert!(
+            moved - camera < 0.25 * step,
+            "frame {i} moved {moved:.3} levels against the camera's {camera:.3}; a layer's step is {step:.3}"
+        );
         (last, last_fixed) = (frame, frame_fixed);
     }
 }

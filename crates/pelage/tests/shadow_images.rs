@@ -15,7 +15,7 @@ use pelage::{Config, RenderedImage};
 fn sheet(light: [f32; 3]) -> Config {
     let mut config = Config::default();
     (config.output.width, config.output.height) = (160, 160);
-    config.fur.length = 0.2;
+    config.fur.length = Some(0.2);
     config.fur.tiling = 3.0;
     config.fur.layers = 16;
     config.dynamics.enabled = false;

@@ -1,5 +1,5 @@
 //! Issue 11: the paper's effects must be *visible*, not merely present. Each test renders the
-//! default torus (default camera, 800×600, 16 layers; Figure 7's presets: 32) and measures on the CPU how far
+//! default torus (default camera, 800×600, 16 layers) and measures on the CPU how far
 //! an effect moves the picture, against the floor of merely moving every strand (`tiling` 5 →
 //! 5.02). The first readings of SPEC (Kα in fur lengths, step 1 on the undisplaced lookup) fail
 //! these thresholds; the tests check that too, so they cannot pass on an invisible effect.
@@ -18,10 +18,18 @@ use pelage::core::shells::CurlUnits;
 use pelage::core::wetness::ClumpTest;
 use pelage::{Config, RenderedImage};
 
+/// A shipped preset with the paper's look (no fins, no self-shadowing) and the sampler as it ships:
+/// Figure 7's presets ask no shell count of their own, and 16 shells each at its own height draw
+/// the small curls as noise (b16 3.6 against straight fur, under the threshold).
 fn preset(name: &str) -> Config {
     let path =
         std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../../presets").join(format!("{name}.toml"));
-    Config::load(&path).unwrap_or_else(|e| panic!("{e}")).paper_method()
+    let config = Config::load(&path).unwrap_or_else(|e| panic!("{e}"));
+    Config {
+        fins: Default::default(),
+        shadows: pelage::core::shadow::ShadowConfig { enabled: false, ..config.shadows.clone() },
+        ..config
+    }
 }
 
 /// b16 between `config` and the same with every strand moved (tiling 5.02): the noise floor.

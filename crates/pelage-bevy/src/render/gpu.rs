@@ -30,7 +30,8 @@ pub struct GpuFur {
     pub groom: Buffer,
     pub indices: Buffer,
     pub index_count: u32,
-    pub layer_count: u32,
+    /// The shells drawn: N (`fur.layers`), from the last uniforms written.
+    pub layers: u32,
     pub fur_uniforms: Buffer,
     mask: Texture,
     pub views: [TextureView; 5],
@@ -133,7 +134,7 @@ impl GpuFur {
             groom,
             indices,
             index_count: mesh.indices.len() as u32,
-            layer_count: geo.layers,
+            layers: 0,
             fur_uniforms,
             views: [
                 view(&color, d2),
@@ -157,6 +158,7 @@ impl GpuFur {
             queue.write_buffer(&self.vertices, 0, bytemuck::cast_slice(&self.posed));
         }
         queue.write_buffer(&self.fur_uniforms, 0, bytemuck::bytes_of(uniforms));
+        self.layers = uniforms.layer_count;
         if let Some(MaskPatch { rect, texels }) = mask {
             let width = rect.x1 - rect.x0;
             queue.write_texture(

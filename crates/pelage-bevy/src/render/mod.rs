@@ -190,8 +190,9 @@ pub fn prepare_fur(
                 view_proj: view_proj.to_cols_array_2d(),
                 model: fur.world_from_model.to_cols_array_2d(),
                 eye_position: view.world_from_view.translation().to_array(),
+                viewport_width: view.viewport.z as f32,
                 light_direction: fur.light_direction.to_array(),
-                ..Default::default()
+                viewport_height: view.viewport.w as f32,
             };
             let key = (view_entity, entity);
             live.insert(key);
@@ -274,7 +275,7 @@ impl<P: PhaseItem> RenderCommand<P> for DrawFur {
         pass.set_vertex_buffer(1, fur.strands.slice(..));
         pass.set_vertex_buffer(2, fur.groom.slice(..));
         pass.set_index_buffer(fur.indices.slice(..), IndexFormat::Uint32);
-        pass.draw_indexed(0..fur.index_count, 0, 0..fur.layer_count);
+        pass.draw_indexed(0..fur.index_count, 0, 0..fur.layers);
         RenderCommandResult::Success
     }
 }

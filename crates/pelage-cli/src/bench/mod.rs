@@ -8,6 +8,8 @@ mod measure;
 #[cfg(feature = "plot")]
 mod plot;
 mod quality;
+#[cfg(feature = "plot")]
+mod quality_plot;
 mod report;
 mod skinned;
 
@@ -174,7 +176,10 @@ fn run_quality(args: &BenchArgs) -> Result<(), String> {
             pelage::core::output::write_atomic(&args.output_dir.join("quality.md"), table.as_bytes())
         })
         .map_err(|e| format!("{}: {e}", args.output_dir.display()))?;
-    println!("wrote quality.md and quality.json to {}", args.output_dir.display());
+    #[cfg(feature = "plot")]
+    quality_plot::write(&args.output_dir.join("quality_pareto.png"), &cells, &ctx.adapter_summary())?;
+    let plot = if cfg!(feature = "plot") { ", quality_pareto.png" } else { "" };
+    println!("wrote quality.md, quality.json{plot} to {}", args.output_dir.display());
     Ok(())
 }
 

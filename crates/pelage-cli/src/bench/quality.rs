@@ -127,7 +127,12 @@ fn render_timed(ctx: &GpuContext, config: &Config, frames: u32) -> Result<(Vec<u
 
 /// The scene's reference at `layers` shells, kept in `cache` (a file per scene and configuration,
 /// so a rerun with the same fur reuses it).
-fn reference(ctx: &GpuContext, (name, config): (&str, &Config), layers: u32, cache: &Path) -> Result<Vec<u8>, String> {
+fn reference(
+    ctx: &GpuContext,
+    (name, config): (&str, &Config),
+    layers: u32,
+    cache: &Path,
+) -> Result<Vec<u8>, String> {
     let fine = reference_config(config, layers, REFERENCE_SUPERSAMPLE)?;
     // FNV-1a of the reference's whole configuration: any change to the fur makes a new file.
     let key = fine

@@ -182,6 +182,7 @@ fn a_host_posing_the_skeleton_moves_the_fur_as_the_clip_does() {
     // The same run twice: Wuson's clip played by Pelage, and its poses handed over by a host.
     let mut config = Config::default();
     config.fur.texture.size = 16;
+    config.fur.length = Some(0.12);
     let path = concat!(env!("CARGO_MANIFEST_DIR"), "/../../../shared/models/wuson_skinned.glb");
     let assets = FurAssets::prepare(crate::Mesh::load(std::path::Path::new(path)).unwrap(), &config).unwrap();
     let rig = assets.mesh.rig.clone().unwrap();

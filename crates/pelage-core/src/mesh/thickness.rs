@@ -18,7 +18,8 @@ pub const THIN_QUANTILE: f32 = 0.1;
 /// normal to the surface across. None where under half the rays find a far side (an open sheet:
 /// no thickness to keep).
 pub fn thin_thickness(mesh: &Mesh) -> Option<f32> {
-    let faces: Vec<[Vec3; 3]> = triangles(&mesh.indices).map(|t| t.map(|i| mesh.positions[i as usize])).collect();
+    let faces: Vec<[Vec3; 3]> =
+        triangles(&mesh.indices).map(|t| t.map(|i| mesh.positions[i as usize])).collect();
     let areas: Vec<f32> = faces.iter().map(|p| (p[1] - p[0]).cross(p[2] - p[0]).length() * 0.5).collect();
     let total: f32 = areas.iter().sum();
     if faces.is_empty() || !(total > 0.0) {
@@ -87,9 +88,10 @@ mod tests {
 
     #[test]
     fn an_open_sheet_has_no_thickness() {
-        let square =
-            Mesh::load(&std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../../presets/figures/square.obj"))
-                .unwrap();
+        let square = Mesh::load(
+            &std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../../presets/figures/square.obj"),
+        )
+        .unwrap();
         assert_eq!(thin_thickness(&square), None);
     }
 }

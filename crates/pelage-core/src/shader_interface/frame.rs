@@ -41,7 +41,7 @@ pub fn fur_uniforms(assets: &FurAssets, config: &Config) -> FurUniforms {
         sub_samples: config.lod.sub_samples(),
         sub_texels: config.lod.sub_texels,
         sub_pixels: config.lod.sub_pixels,
-        _pad0: 0,
+        clump_packing: u32::from(config.wetness.clump_packing),
         _pad1: 0,
     }
 }

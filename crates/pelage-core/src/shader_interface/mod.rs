@@ -266,9 +266,9 @@ gpu_struct! {
         /// How far on screen, in pixels, a strand's lookup may move between two samples (where a texel
         /// of the tile is smaller than a pixel).
         sub_pixels: f32,
+        /// 1 = a contracting clump packs its strands (`wetness.clump_packing`).
+        clump_packing: u32,
         /// Unused: pads the struct to a multiple of 16 bytes, which WebGL2 requires of a uniform.
-        _pad0: u32,
-        /// Unused, as `_pad0`.
         _pad1: u32,
     }
 }

@@ -21,15 +21,16 @@ pub static PAPER_AND_TOOLS: &[T] = &[
         .range_viewed(1.0, MAX_LAYERS as f64, 1.0, 128.0)
         .doc("Shells (Lengyel 2001; the paper uses 16 to 64): the most drawn, each sampling its slab of the fur as its strands need")
         .flag("layers"),
-    T::new("fur.length", |c| Slot::Float(&mut c.fur.length))
+    T::new("fur.length", |c| Slot::MaybeFloat(&mut c.fur.length))
         .symbol("L0")
         .unit(Unit::BoundingRadius)
         .range_viewed(0.0, 2.0, 0.005, 0.5)
-        .doc("Fur length, as a fraction of the mesh's bounding radius (half its bounding box's diagonal)")
-        .flag("length"),
+        .doc("Fur length, as a fraction of the mesh's bounding radius (half its bounding box's diagonal); absent: 0.12, shorter where the mesh is thin (fur.thickness_share)")
+        .flag("length")
+        .example("0.12"),
     T::new("fur.thickness_share", |c| Slot::Float(&mut c.fur.thickness_share))
         .range_viewed(0.0, 10.0, 0.0, 2.0)
-        .doc("Fur at most this share of the mesh's thickness where it is thin (its 10th percentile, measured inward), so limbs stay limbs; 0: the length as asked")
+        .doc("Without a fur.length: the fur at most this share of the mesh's thickness where it is thin (its 10th percentile, measured inward), so limbs stay limbs; 0: 0.12 everywhere")
         .flag("thickness-share"),
     T::new("fur.tiling", |c| Slot::Float(&mut c.fur.tiling))
         .range_viewed(0.01, 1000.0, 0.5, 40.0)
@@ -279,6 +280,9 @@ pub static PAPER_AND_TOOLS: &[T] = &[
         .rule(Rule::Named(NAMES_CLUMP_TEST))
         .doc("Algorithm 2 step 1 on c_pixel + d (displaced, SPEC: bundles with gaps) or on c_pixel (no clumps)")
         .flag("clump-test"),
+    T::new("wetness.clump_packing", |c| Slot::Switch(&mut c.wetness.clump_packing))
+        .doc("A contracting clump packs its strands (they keep their width), so soaked tufts are dense and pointed; off: Eq. 5's lookup alone, which thins them")
+        .switch("no-clump-packing", false),
     T::new("wetness.round_clumps", |c| Slot::Switch(&mut c.wetness.round_clumps))
         .doc("Clumps round on the surface, not in UV (ellipses where the UV map is stretched)")
         .switch("no-round-clumps", false),

@@ -35,7 +35,10 @@ fn nudge(slot: Slot<'_>, rule: Rule) {
             let other = names.iter().find(|n| **n != v.name()).unwrap();
             assert!(v.select(other));
         }
-        Slot::MaybeFloat(v) => *v = Some(3.5),
+        Slot::MaybeFloat(v) => {
+            let Rule::Range { min, max, .. } = rule else { panic!("an optional number needs a range") };
+            *v = Some((min + 0.25 * (max - min).min(14.0)) as f32)
+        }
         Slot::File(v) => *v = Some("x.png".into()),
         Slot::Text(v) => *v = Some("HI".into()),
     }

@@ -52,6 +52,13 @@ pub struct WetnessConfig {
     pub round_clumps: bool,
     /// Clump radius for painted images and soaking, in UV units (geometric mean of U and V).
     pub clump_radius: f32,
+    /// **[deviation, default]** A contracting clump packs its strands: the lookup spreads the
+    /// strand pattern by 1 + F (Eq. 5's d = F·(c_pixel − c_mask)), which by itself thins every
+    /// strand as its clump narrows; strands keep their width, so their coverage of the bundle is
+    /// raised by (1 + F)² (α' = 1 − (1 − α)^((1 + F)²)). Measured: with it the fur's continuum
+    /// shows the paper's dense pointed wet tufts; without, translucent fans (off: Eq. 5's lookup
+    /// alone).
+    pub clump_packing: bool,
     /// Wet fur looks wet: darker and glossier where ρ > 0 (not in the paper; off gives its plain colour).
     pub wet_look: bool,
     pub rain: RainConfig,
@@ -80,6 +87,7 @@ impl Default for WetnessConfig {
             clump_test: ClumpTest::Displaced,
             round_clumps: true,
             clump_radius: 0.02,
+            clump_packing: true,
             wet_look: true,
             rain: RainConfig::default(),
             initial_rain: 0.0,

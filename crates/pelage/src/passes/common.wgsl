@@ -49,8 +49,9 @@ struct FurUniforms {
     // How far on screen (pixels) a strand's lookup may move between two samples, where a
     // texel of the tile is smaller than a pixel.
     sub_pixels: f32,
+    // 1 = a contracting clump packs its strands (`wetness.clump_packing`).
+    clump_packing: u32,
     // To a multiple of 16 bytes, which WebGL2 requires of a uniform binding.
-    _pad0: u32,
     _pad1: u32,
 }
 
@@ -307,7 +308,7 @@ fn clump_in(site: ClumpSite, c_pixel: vec2<f32>, profile: f32, clumpiness: f32) 
         outside = outside || dot(other, other) > CLUMP_IDENTITY * CLUMP_IDENTITY;
     }
     // Step 2: the displaced lookup left the wet area.
-    let spread = 1.0 + factor;
+    let spread = select(1.0, 1.0 + factor, fur.clump_packing != 0u);
     return Clump(d, !outside && landing.a != 0.0, site.wetness, spread * spread);
 }
 

@@ -5,6 +5,7 @@
 
 pub mod metrics;
 
+#[allow(unused_imports)]
 pub use metrics::{flip, structure};
 
 use std::path::{Path, PathBuf};
