@@ -206,11 +206,11 @@ mod tests {
             let unit = t.unit.name();
             assert!(help(t).contains(unit), "{}: the help names the unit {unit}", t.key);
         }
-        // A switch with a value takes on and off (`--fins off`).
+        // A switch with a value takes on and off (`--fins on`).
         let fins = pelage::core::tunables::find("fins.enabled").unwrap();
         let mut config = Config::default();
-        fins.set(&mut config, &parse_for(fins, "off").unwrap()).unwrap();
-        assert!(!config.fins.enabled && help(fins).contains("[default: on]"), "{}", help(fins));
+        fins.set(&mut config, &parse_for(fins, "on").unwrap()).unwrap();
+        assert!(config.fins.enabled && help(fins).contains("[default: off]"), "{}", help(fins));
         assert!(parse_for(fins, "maybe").is_err());
         assert!(parse_for(pelage::core::tunables::find("fur.control_point").unwrap(), "bent")
             .unwrap_err()

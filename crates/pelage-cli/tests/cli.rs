@@ -90,7 +90,7 @@ fn bad_input_exits_2_with_one_line() {
             &["render", "--layers", "0"],
             "--layers 0 is out of range (allowed: 1 to 1024; the preset key fur.layers)",
         ),
-        (&["render", "--layers", "257"], "--layers 257 is out of range"),
+        (&["render", "--layers", "1025"], "--layers 1025 is out of range"),
         (&["render", "--length", "-1"], "--length -1 is out of range"),
         (&["render", "--shininess", "0"], "--shininess 0 is out of range"),
         (&["render", "--preset", "range.toml"], "shading.specular_exponent = 0 is out of range"),

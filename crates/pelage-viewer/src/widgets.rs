@@ -86,20 +86,20 @@ pub fn tunable(ui: &mut Ui, config: &mut Config, key: &str) {
     }
 }
 
-/// An optional number: "auto" (absent: the program chooses) or a slider, which starts from the
-/// declaration's example when "auto" is unticked.
+/// An optional number: a slider, and "auto" (absent: the program chooses) beside it. While auto the
+/// slider shows the declaration's example, and dragging it sets that value.
 fn optional_number(ui: &mut Ui, t: &Tunable, text: &str, value: &mut Option<f32>) {
     ui.horizontal(|ui| {
+        let mut shown = value.unwrap_or_else(|| t.example.parse().unwrap_or(0.0));
+        let before = shown;
+        number(ui, t, text, &mut shown);
         let mut auto = value.is_none();
-        if tip(ui.checkbox(&mut auto, "auto"), t).changed() {
-            *value = (!auto).then(|| t.example.parse().unwrap_or(0.0));
-        }
-        match value {
-            Some(v) => number(ui, t, text, v),
-            None => {
-                tip(ui.label(format!("{text}: auto")), t);
-            }
-        }
+        let toggled = tip(ui.checkbox(&mut auto, "auto"), t).changed();
+        *value = if (toggled && auto) || (!toggled && value.is_none() && shown == before) {
+            None
+        } else {
+            Some(shown)
+        };
     });
 }
 

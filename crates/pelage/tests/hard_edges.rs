@@ -143,7 +143,7 @@ fn thin_parts_keep_their_shape_under_default_fur() {
     let radius = assets.bounds.radius();
     let length = assets.fur_length(&config);
     assert!(length < DEFAULT_LENGTH * radius * 0.5, "{length} of {}", DEFAULT_LENGTH * radius);
-    assert!((length - 0.35 * 0.1).abs() < 0.005, "0.35 of the tube's 0.1: {length}");
+    assert!((length - 0.5 * 0.1).abs() < 0.005, "half the tube's 0.1: {length}");
     assert!(assets.length_note(&config).unwrap().contains("--length (fur.length) sets it"));
     // A length asked for is the length drawn, and says nothing.
     let mut asked = config.clone();
@@ -153,7 +153,7 @@ fn thin_parts_keep_their_shape_under_default_fur() {
     let mut unlimited = config.clone();
     unlimited.fur.thickness_share = 0.0;
     assert_eq!(assets.fur_length(&unlimited), DEFAULT_LENGTH * radius, "share 0: no limit");
-    // The default torus keeps its length: its tube is 0.7 thick, 0.35 of it above 0.12 R.
+    // The default torus keeps its length: its tube is 0.7 thick, half of it above 0.12 R.
     let torus = FurAssets::prepare(pelage::core::mesh::torus(&Default::default()).unwrap(), &config).unwrap();
     assert_eq!(torus.fur_length(&config), DEFAULT_LENGTH * torus.bounds.radius());
     assert!(torus.length_note(&config).is_none());

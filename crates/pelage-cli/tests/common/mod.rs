@@ -23,13 +23,15 @@ pub fn ok(out: Output) -> Output {
     out
 }
 
-/// Exit code 2 and one line on stderr that mentions `expected`, never a panic.
+/// Exit code 2 and one error line on stderr that mentions `expected`, never a panic (notes of
+/// what loading worked around may come before it).
 pub fn assert_refused(out: &Output, expected: &str, what: &str) {
     let stderr = String::from_utf8_lossy(&out.stderr);
     assert_eq!(out.status.code(), Some(2), "{what} should exit 2; stderr: {stderr}");
     assert!(stderr.contains(expected), "{what}: {stderr:?} should mention {expected:?}");
     assert!(!stderr.contains("panicked"), "{what} panicked: {stderr}");
-    assert_eq!(stderr.trim_end().lines().count(), 1, "{what}: one line expected, got {stderr:?}");
+    let said = stderr.trim_end().lines().filter(|l| !l.starts_with("note: ")).count();
+    assert_eq!(said, 1, "{what}: one line expected, got {stderr:?}");
 }
 
 pub fn pixels(path: &Path) -> Vec<u8> {

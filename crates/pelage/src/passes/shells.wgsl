@@ -140,6 +140,10 @@ struct Coverage {
 // in is `below` on screen, so the pixel there sees what this layer has one shift back. From the
 // UV's screen derivatives `uv_x`, `uv_y` (any mesh's UV scale and stretch are in them).
 fn slab_across(in: ShellVarying, uv_x: vec2<f32>, uv_y: vec2<f32>) -> vec2<f32> {
+    // Behind the camera (a camera inside the fur): no way through the slab to follow.
+    if !(in.below.w > 1e-6) {
+        return vec2<f32>(0.0);
+    }
     let ndc = in.below.xy / in.below.w;
     let pixel = vec2<f32>((ndc.x * 0.5 + 0.5) * view.viewport_width, (0.5 - ndc.y * 0.5) * view.viewport_height);
     let shift = pixel - in.clip.xy;
@@ -241,18 +245,14 @@ fn shell_coverage(in: ShellVarying, most_samples: u32) -> Coverage {
     for (var j = 1u; j < count; j++) {
         add_sample(&taken, slab, strands, j);
     }
-    let transmit = taken.transmit;
-    let uv_color = taken.uv_color;
-    let height = taken.height;
-    let strongest = taken.strongest;
     // Step 4 on the geometry texture's own alpha: a sample's share of the height thins it, but a
     // strand's soft edge is there however finely the height is sampled.
-    let alpha = (1.0 - transmit) * in.weight;
-    if !(strongest >= ALPHA_DISCARD) || alpha <= 0.0 {
+    let kept = 1.0 - taken.transmit;
+    let alpha = kept * in.weight;
+    if !(taken.strongest >= ALPHA_DISCARD) || alpha <= 0.0 {
         return Coverage(alpha, in.uv, h, site.wetness, false);
     }
-    let kept = 1.0 - transmit;
-    return Coverage(alpha, uv_color / kept, height / kept, site.wetness, true);
+    return Coverage(alpha, taken.uv_color / kept, taken.height / kept, site.wetness, true);
 }
 
 @fragment
