@@ -290,6 +290,7 @@ impl FurRenderer {
         let features = Features {
             shadows: shadow_layers.is_some(),
             vertex_shadows: config.shadows.receivers.per_vertex(self.cpu_adapter),
+            sampled: config.lod.sub_samples() > 1,
         };
         let layers = pelage_core::lod::drawn(lod_layers);
         let front_to_back = self.front_to_back_plan(config, layers);

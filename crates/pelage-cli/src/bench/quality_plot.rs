@@ -69,6 +69,8 @@ fn draw(root: &Area, cells: &[Cell], adapter: &str) -> Result<(), Box<dyn std::e
         .configure_mesh()
         .x_desc("ms a frame (median)")
         .y_desc("FLIP (0 = the continuum)")
+        .x_labels(6)
+        .x_label_formatter(&|v| format!("{v:.0}"))
         .label_style((FONT, 16))
         .draw()?;
     let means = means(cells);

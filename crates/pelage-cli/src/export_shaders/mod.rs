@@ -57,9 +57,10 @@ fn validate(module: &Module) -> Result<ModuleInfo, String> {
         .map_err(|e| format!("{e:?}"))
 }
 
-/// The pass' module with the constants of the renderer's plainest variant (`Features::NONE`:
-/// every layer drawn, back to front) and without the light's map (`unshadowed_source`: it needs
-/// passes of its own).
+/// The pass' module with the constants of the renderer's default variant without shadows
+/// (`Features::SAMPLED`: each shell's fragment samples its slab, back to front; the view
+/// uniforms' viewport size must be set) and without the light's map (`unshadowed_source`: it
+/// needs passes of its own).
 pub fn export(
     (name, desc, shading): (&'static str, &'static PipelineDesc, Option<ShellShading>),
 ) -> Result<Exported, String> {
@@ -67,7 +68,7 @@ pub fn export(
     let module = naga::front::wgsl::parse_str(&source)
         .map_err(|e| format!("{name}: {}", e.emit_to_string(&source)))?;
     let info = validate(&module).map_err(|e| format!("{name}: {e}"))?;
-    let constants = pipeline_constants(desc, shading, Features::NONE);
+    let constants = pipeline_constants(desc, shading, Features::SAMPLED);
     let resolved: PipelineConstants = constants.iter().map(|&(k, v)| (k.to_string(), v)).collect();
     let (module, _) = naga::back::pipeline_constants::process_overrides(&module, &info, None, &resolved)
         .map_err(|e| format!("{name}: {e}"))?;

@@ -88,6 +88,11 @@ struct GroomVertex {
 // The tip colour (sRGB), blended in by fur.tip_blend·h.
 @group(0) @binding(BINDING_TIP_TEXTURE) var tip_texture: texture_2d<f32>;
 
+// Built with the samples each shell's fragment takes through its slab (a pipeline of its own:
+// `Features::sampled`); without, each shell samples its own height alone, as the paper draws it
+// (and the light's passes do), at no cost of the slab's.
+override SAMPLED: bool = true;
+
 // Layer `instance` of the drawn ones (`pelage_core::lod::layer`): its height and the innermost's
 // fade. With n = N it is the paper's layer instance + 1 of N, exactly.
 struct ShellLayer {

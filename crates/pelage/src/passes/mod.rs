@@ -70,7 +70,7 @@ impl From<TargetDesc> for Attachments {
 }
 
 /// The costly paths a pipeline is built with, as pipeline-overridable constants (`SHADOWED`,
-/// `SHADOW_VERTEX`): a feature switched off costs nothing then. Measured on lavapipe,
+/// `SHADOW_VERTEX`, `SAMPLED`): a feature switched off costs nothing then. Measured on lavapipe,
 /// which runs both sides of a uniform branch: with the shadow taps behind a uniform alone the
 /// paper's frame took 2.8× as long (1655 against 592 ms, the torus, 16 layers, 800×600).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
@@ -80,16 +80,25 @@ pub struct Features {
     /// With `shadows`: the shells read it per vertex instead (`ShadowReceivers`); passes that
     /// have no such variant read it per fragment.
     pub vertex_shadows: bool,
+    /// The shells' fragments sample their slab of the fur (`lod.sub_samples` above 1).
+    pub sampled: bool,
 }
 
 impl Features {
-    pub const NONE: Features = Features { shadows: false, vertex_shadows: false };
+    pub const NONE: Features = Features { shadows: false, vertex_shadows: false, sampled: false };
     pub const SHADOWS: Features = Features { shadows: true, ..Features::NONE };
     pub const VERTEX_SHADOWS: Features = Features { vertex_shadows: true, ..Features::SHADOWS };
+    pub const SAMPLED: Features = Features { sampled: true, ..Features::NONE };
+    pub const SAMPLED_SHADOWS: Features = Features { sampled: true, ..Features::SHADOWS };
+    pub const SAMPLED_VERTEX_SHADOWS: Features = Features { sampled: true, ..Features::VERTEX_SHADOWS };
 
-    fn constants(self) -> [(&'static str, f64); 2] {
+    fn constants(self) -> [(&'static str, f64); 3] {
         let flag = |on: bool| f64::from(u8::from(on));
-        [("SHADOWED", flag(self.shadows)), ("SHADOW_VERTEX", flag(self.shadows && self.vertex_shadows))]
+        [
+            ("SHADOWED", flag(self.shadows)),
+            ("SHADOW_VERTEX", flag(self.shadows && self.vertex_shadows)),
+            ("SAMPLED", flag(self.sampled)),
+        ]
     }
 }
 
@@ -129,6 +138,7 @@ impl Variants {
         let offered = pipelines.iter().fold(Features::NONE, |a, (v, _)| Features {
             shadows: a.shadows || v.shadows,
             vertex_shadows: a.vertex_shadows || v.vertex_shadows,
+            sampled: a.sampled || v.sampled,
         });
         Variants { pipelines, offered }
     }
@@ -139,6 +149,7 @@ impl Variants {
         let wanted = Features {
             shadows: features.shadows && self.offered.shadows,
             vertex_shadows: features.vertex_shadows && features.shadows && self.offered.vertex_shadows,
+            sampled: features.sampled && self.offered.sampled,
         };
         &self.pipelines.iter().find(|(v, _)| *v == wanted).unwrap_or(&self.pipelines[0]).1
     }

@@ -16,7 +16,14 @@ pub const SHELL_PASS: PipelineDesc = PipelineDesc {
     depth_write: false,
     blend: Some(wgpu::BlendState::ALPHA_BLENDING),
     reversed: false,
-    variants: &[Features::NONE, Features::SHADOWS, Features::VERTEX_SHADOWS],
+    variants: &[
+        Features::NONE,
+        Features::SHADOWS,
+        Features::VERTEX_SHADOWS,
+        Features::SAMPLED,
+        Features::SAMPLED_SHADOWS,
+        Features::SAMPLED_VERTEX_SHADOWS,
+    ],
 };
 
 /// The under operator on premultiplied colour: C += (1 − A)·c, A += (1 − A)·α.

@@ -228,14 +228,18 @@ fn shell_coverage(in: ShellVarying, most_samples: u32) -> Coverage {
     // offset's change over the slab's depth), `fur.sub_texels` of the tile apart at most, or
     // `fur.sub_pixels` on screen where a texel is smaller than a pixel.
     let depth = 1.0 / fur.lod_layers;
-    let across = slab_across(in, uv_x, uv_y);
-    var sweep = abs(across);
-    var profile = vec2<f32>(0.0);
-    if site.wetness > 0.0 {
-        profile = vec2<f32>(clump_profile(h), clump_profile(max(h - depth, 1e-6)));
-        sweep += abs(clump_d(site, in.uv, profile.x, groom.clumpiness) - clump_d(site, in.uv, profile.y, groom.clumpiness));
+    var across = vec2<f32>(0.0);
+    var profile = vec2<f32>(clump_profile(h));
+    var count = 1u;
+    if SAMPLED && most_samples > 1u {
+        across = slab_across(in, uv_x, uv_y);
+        var sweep = abs(across);
+        if site.wetness > 0.0 {
+            profile.y = clump_profile(max(h - depth, 1e-6));
+            sweep += abs(clump_d(site, in.uv, profile.x, groom.clumpiness) - clump_d(site, in.uv, profile.y, groom.clumpiness));
+        }
+        count = slab_samples(length(sweep * fur.tiling) * tile, minor * tile, most_samples);
     }
-    let count = slab_samples(length(sweep * fur.tiling) * tile, minor * tile, most_samples);
     // The samples, outermost first, composited within the fragment; shaded once, where they
     // cover. The shell's own height first, outside the loop: most fragments need no other.
     var taken = Samples(1.0, vec2<f32>(0.0), 0.0, 0.0);
