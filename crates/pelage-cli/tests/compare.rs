@@ -7,7 +7,8 @@ use common::*;
 
 /// The number after `label` in `pelage compare`'s output.
 fn figure(stdout: &str, label: &str) -> f64 {
-    let line = stdout.lines().find(|l| l.starts_with(label)).unwrap_or_else(|| panic!("no {label} in {stdout}"));
+    let line =
+        stdout.lines().find(|l| l.starts_with(label)).unwrap_or_else(|| panic!("no {label} in {stdout}"));
     line[label.len()..].split_whitespace().next().unwrap().parse().unwrap()
 }
 
@@ -43,10 +44,22 @@ fn pictures_that_cannot_be_compared_are_refused_in_one_line() {
     let dir = scratch("compare-bad");
     ok(pelage(&["render", "--width", "64", "--height", "48", "-o", "small.png"], &dir));
     ok(pelage(&["render", "--width", "80", "--height", "48", "-o", "wide.png"], &dir));
-    assert_refused(&pelage(&["compare", "small.png", "wide.png"], &dir), "differ in size: 64×48 against 80×48", "sizes");
-    assert_refused(&pelage(&["compare", "small.png", "missing.png"], &dir), "missing.png: cannot read", "a missing file");
+    assert_refused(
+        &pelage(&["compare", "small.png", "wide.png"], &dir),
+        "differ in size: 64×48 against 80×48",
+        "sizes",
+    );
+    assert_refused(
+        &pelage(&["compare", "small.png", "missing.png"], &dir),
+        "missing.png: cannot read",
+        "a missing file",
+    );
     std::fs::write(dir.join("text.png"), "not a picture").unwrap();
-    assert_refused(&pelage(&["compare", "text.png", "small.png"], &dir), "text.png: cannot decode", "not a picture");
+    assert_refused(
+        &pelage(&["compare", "text.png", "small.png"], &dir),
+        "text.png: cannot decode",
+        "not a picture",
+    );
     assert_refused(
         &pelage(&["compare", "small.png", "small.png", "--heatmap", "map.jpg"], &dir),
         "must be a .png file",

@@ -7,23 +7,31 @@ use plotters::prelude::*;
 
 use super::CaseResult;
 
-const FONT: &str = "sans-serif";
+pub const FONT: &str = "sans-serif";
 
 pub fn write(path: &Path, results: &[CaseResult]) -> Result<(), String> {
+    chart_png(path, |root| draw(root, results))
+}
+
+pub type Area<'a> = DrawingArea<BitMapBackend<'a>, plotters::coord::Shift>;
+
+/// A 960 × 640 chart that `draw` fills, written to `path` as PNG.
+pub fn chart_png(
+    path: &Path,
+    draw: impl FnOnce(&Area) -> Result<(), Box<dyn std::error::Error>>,
+) -> Result<(), String> {
     // Text needs a font; the one egui ships is embedded, so no system fonts are required.
     let _ = plotters::style::register_font(FONT, FontStyle::Normal, epaint_default_fonts::UBUNTU_LIGHT);
     let (width, height) = (960u32, 640u32);
     let mut pixels = vec![0u8; (width * height * 3) as usize];
     {
         let root = BitMapBackend::with_buffer(&mut pixels, (width, height)).into_drawing_area();
-        draw(&root, results).map_err(|e| format!("plot: {e}"))?;
+        draw(&root).map_err(|e| format!("plot: {e}"))?;
         root.present().map_err(|e| format!("plot: {e}"))?;
     }
     let rgba: Vec<u8> = pixels.chunks(3).flat_map(|p| [p[0], p[1], p[2], 255]).collect();
     pelage::core::output::write_png(path, width, height, &rgba)
 }
-
-type Area<'a> = DrawingArea<BitMapBackend<'a>, plotters::coord::Shift>;
 
 fn draw(root: &Area, results: &[CaseResult]) -> Result<(), Box<dyn std::error::Error>> {
     root.fill(&WHITE)?;

@@ -6,9 +6,8 @@ use std::path::Path;
 
 use plotters::prelude::*;
 
+use super::plot::{chart_png, Area, FONT};
 use super::quality::{Cell, Setting, SETTINGS};
-
-const FONT: &str = "sans-serif";
 
 /// Each setting's mean frame time and FLIP over the scenes.
 pub fn means(cells: &[Cell]) -> Vec<(Setting, f64, f64)> {
@@ -40,19 +39,8 @@ pub fn pareto(points: &[(Setting, f64, f64)]) -> Vec<(Setting, f64, f64)> {
 }
 
 pub fn write(path: &Path, cells: &[Cell], adapter: &str) -> Result<(), String> {
-    let _ = plotters::style::register_font(FONT, FontStyle::Normal, epaint_default_fonts::UBUNTU_LIGHT);
-    let (width, height) = (960u32, 640u32);
-    let mut pixels = vec![0u8; (width * height * 3) as usize];
-    {
-        let root = BitMapBackend::with_buffer(&mut pixels, (width, height)).into_drawing_area();
-        draw(&root, cells, adapter).map_err(|e| format!("plot: {e}"))?;
-        root.present().map_err(|e| format!("plot: {e}"))?;
-    }
-    let rgba: Vec<u8> = pixels.chunks(3).flat_map(|p| [p[0], p[1], p[2], 255]).collect();
-    pelage::core::output::write_png(path, width, height, &rgba)
+    chart_png(path, |root| draw(root, cells, adapter))
 }
-
-type Area<'a> = DrawingArea<BitMapBackend<'a>, plotters::coord::Shift>;
 
 fn draw(root: &Area, cells: &[Cell], adapter: &str) -> Result<(), Box<dyn std::error::Error>> {
     root.fill(&WHITE)?;
