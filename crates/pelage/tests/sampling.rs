@@ -67,7 +67,22 @@ fn the_default_sampler_holds_up_to_64_shells_where_16_do_not() {
         assert!(d.1 >= 0.9, "{name}: the default keeps {:.3} of the fur-scale structure", d.1);
         // The targets have teeth: 16 shells at their own heights miss them.
         assert!(s16.0 > s64.0, "{name}: 16 shells reach FLIP {:.4}, 64 {:.4}", s16.0, s64.0);
+        if name == "dry" {
+            // The torus' hole, where fins drew wedges: the default as close as 64 shells there.
+            let hole = |i: &RenderedImage| crop(i, (70, 55), (60, 40));
+            let (d, s64) = (flip(&hole(&default), &hole(&truth)), flip(&hole(&sixty_four), &hole(&truth)));
+            eprintln!("the hole: default FLIP {d:.3}, 64 shells {s64:.3}");
+            assert!(d <= s64, "the hole: default {d:.4}, 64 shells {s64:.4}");
+        }
     }
+}
+
+/// The `size` pixels of `image` from `origin`.
+fn crop(image: &RenderedImage, (x0, y0): (u32, u32), (w, h): (u32, u32)) -> RenderedImage {
+    let rgba = (y0..y0 + h)
+        .flat_map(|y| image.rgba[((y * image.width + x0) * 4) as usize..][..(w * 4) as usize].to_vec())
+        .collect();
+    RenderedImage { width: w, height: h, rgba, sample_count: image.sample_count, timings: image.timings }
 }
 
 #[test]
