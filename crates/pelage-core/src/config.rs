@@ -201,7 +201,8 @@ pub enum ConfigError {
 
 impl Config {
     /// This configuration as the paper draws it: no fins, no self-shadowing, every layer at every
-    /// distance (issue 14's additions off), the shells back to front (issue 18's order off). The
+    /// distance and each at its own height alone (the LOD off, and with it the samples within a
+    /// shell's slab), the shells back to front. The
     /// benchmark's Table 1 rows and the visibility tests of the paper's effects use it.
     pub fn paper_method(mut self) -> Config {
         (self.fins.enabled, self.shadows.enabled, self.lod.enabled) = (false, false, false);

@@ -1,4 +1,6 @@
-//! Layer LOD (issue 14): the number of shells drawn follows the fur's projected length in pixels.
+//! Sampling the fur's height as the screen needs: the number of shells drawn follows the fur's
+//! projected length in pixels (the layer LOD), and each shell's fragment samples its slab of the
+//! fur as often as its strands move sideways there (`slab_samples`).
 //!
 //! The count is continuous. With n (≥ 1, ≤ N) layers wanted, ⌈n⌉ are drawn at heights
 //! h_i = 1 − (⌈n⌉ − 1 − i)/n: the outermost stays at h = 1, so the silhouette does not move, and

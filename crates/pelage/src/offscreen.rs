@@ -63,7 +63,7 @@ pub fn check_limits(adapter: &wgpu::Adapter, assets: &FurAssets, config: &Config
     let layers = assets.geometry_texture.layers;
     if layers > limits.max_texture_array_layers {
         return Err(RenderError::Limits(format!(
-            "{layers} layers exceed this adapter's {} texture array layers; lower fur.layers",
+            "the fur texture's {layers} layers exceed this adapter's {} texture array layers; lower fur.layers (it keeps a layer per shell, 64 to 256)",
             limits.max_texture_array_layers
         )));
     }
