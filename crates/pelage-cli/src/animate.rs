@@ -25,7 +25,7 @@ pub struct AnimateArgs {
     /// How many frames (120), or an inclusive range of frame numbers (120-179) to render exactly
     /// as the full run would: the simulation replays from frame 0, so chunks rendered on several
     /// machines match [default: the clip × --loops, else the scenario plus half a second, else 120].
-    #[arg(long, value_name = "N|FIRST-LAST")]
+    #[arg(long, value_name = "N|FIRST-LAST", allow_hyphen_values = true)]
     pub frames: Option<String>,
     /// With a clip playing and no --frames: how many times to play it through.
     #[arg(long, default_value_t = 1)]
@@ -101,7 +101,7 @@ fn choose_clip(mesh: &pelage::Mesh, config: &mut Config) -> Result<Option<f32>, 
                 "note: playing clip {:?} ({:.2} s) of {}; --clip NAME picks another, --clip none keeps the rest pose",
                 first.name,
                 first.duration,
-                rig.clips.iter().map(|c| c.name.as_str()).collect::<Vec<_>>().join(", ")
+                rig.clips.iter().map(|c| c.name.escape_debug().to_string()).collect::<Vec<_>>().join(", ")
             );
             config.animation.clip = Some(first.name.clone());
         }

@@ -115,8 +115,36 @@ fn quiet_headless_vulkan(command: &Command) {
     }
 }
 
+/// A command line clap refuses, as one line: its message and its tip, without the usage block
+/// (help and the version print as clap has them).
+fn parse_or_say() -> Result<Cli, ExitCode> {
+    use clap::error::ErrorKind;
+    match Cli::try_parse() {
+        Ok(cli) => Ok(cli),
+        Err(e) if matches!(e.kind(), ErrorKind::DisplayHelp | ErrorKind::DisplayVersion) => e.exit(),
+        Err(e) if e.kind() == ErrorKind::DisplayHelpOnMissingArgumentOrSubcommand => e.exit(),
+        Err(e) => {
+            eprintln!("{}", one_line_error(&e.render().to_string()));
+            Err(ExitCode::from(2))
+        }
+    }
+}
+
+/// clap's message lines joined: "error: …; tip: …", the usage and the pointer to --help left out.
+fn one_line_error(rendered: &str) -> String {
+    let said: Vec<&str> = rendered
+        .lines()
+        .map(str::trim)
+        .filter(|l| !l.is_empty() && !l.starts_with("Usage:") && !l.starts_with("For more information"))
+        .collect();
+    said.join("; ")
+}
+
 fn main() -> ExitCode {
-    let cli = Cli::parse();
+    let cli = match parse_or_say() {
+        Ok(cli) => cli,
+        Err(code) => return code,
+    };
     quiet_headless_vulkan(&cli.command);
     pelage::core::files::allow_outside_paths(cli.allow_outside_paths);
     // Ctrl+C or SIGTERM mid-write leaves no `.NAME.PID.tmp` behind.

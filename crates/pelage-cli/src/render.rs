@@ -31,7 +31,7 @@ pub struct RenderArgs {
     /// Render the pose at this scenario time, seconds: the fur settles at 0, then the clip
     /// (--clip) and the scenario run on to it in 1/30 s steps, so the fur lags as it would in
     /// `pelage animate` (the same as its frame 30·T) [default: 0].
-    #[arg(long, value_name = "SECONDS")]
+    #[arg(long, value_name = "SECONDS", allow_hyphen_values = true)]
     pub time: Option<f32>,
     /// Print where the time went (mesh, fur texture, GPU setup, dynamics, frame, read-back).
     #[arg(long)]

@@ -21,18 +21,13 @@ pub struct TextureError {
 
 impl ColorTexture {
     pub fn load(path: &Path) -> Result<ColorTexture, TextureError> {
-        let shown = path.display().to_string();
-        let error = |e: String| TextureError {
-            path: shown.clone(),
-            reason: format!("cannot use as a colour texture: {e} (expected a PNG or JPEG image)"),
-        };
         let bytes = crate::files::read_regular(path, crate::files::MAX_IMAGE_BYTES, "texture")
             .map_err(|e| TextureError { path: e.path, reason: e.reason })?;
-        let image = image::ImageReader::new(std::io::Cursor::new(bytes))
-            .with_guessed_format()
-            .map_err(|e| error(e.to_string()))?
-            .decode()
-            .map_err(|e| error(e.to_string()))?
+        let image = crate::picture::decode(&bytes, "colour texture")
+            .map_err(|e| TextureError {
+                path: path.display().to_string(),
+                reason: format!("{e} (expected a PNG or JPEG image)"),
+            })?
             .to_rgba8();
         Ok(ColorTexture { width: image.width(), height: image.height(), rgba: image.into_raw() })
     }

@@ -189,8 +189,6 @@ impl Default for OutputConfig {
 
 #[derive(Debug, thiserror::Error)]
 pub enum ConfigError {
-    #[error("{path}: cannot read the preset: {source}")]
-    Io { path: String, source: std::io::Error },
     #[error("{path}: line {line}: {message}")]
     Syntax { path: String, line: usize, message: String },
     #[error("{0}")]
@@ -231,8 +229,12 @@ impl Config {
     /// Loads a preset; relative file paths in it (textures, wetness images) are taken relative to
     /// the preset's own folder, so a preset and its images travel together.
     pub fn load(path: &Path) -> Result<Config, ConfigError> {
-        let text = std::fs::read_to_string(path)
-            .map_err(|source| ConfigError::Io { path: path.display().to_string(), source })?;
+        // A regular file within the presets' cap: never a device, a pipe or a runaway file.
+        let bytes = crate::files::read_regular(path, crate::files::MAX_TEXT_BYTES, "preset")
+            .map_err(|e| ConfigError::Invalid(e.to_string()))?;
+        let text = String::from_utf8(bytes).map_err(|e| {
+            ConfigError::Invalid(format!("{}: the preset is not UTF-8 text: {e}", path.display()))
+        })?;
         let mut config = Config::from_toml(&text, &path.display().to_string())?;
         // Paths are relative to the preset's folder and may not leave it: a shared preset must
         // not read (and render into a picture) any file the user can read.

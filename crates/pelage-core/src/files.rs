@@ -113,20 +113,33 @@ pub enum Referrer {
 /// `resolve_reference` for either kind of file that names another.
 pub fn resolve_in(folder: &Path, reference: &str, what: &str, referrer: Referrer) -> Result<PathBuf, String> {
     let (outside, scheme, relative) = leaves_folder(reference);
-    if outside && !ALLOW_OUTSIDE.load(Ordering::Relaxed) {
-        let (owner, owners) = match referrer {
-            Referrer::Model => ("the model's", "models"),
-            Referrer::Preset => ("the preset's", "presets"),
-        };
-        return Err(format!(
-            "{what} '{reference}' lies outside {owner} folder {}; {owners} may only refer to files beside them (--allow-outside-paths allows it)",
-            if folder.as_os_str().is_empty() { Path::new(".").display() } else { folder.display() }
-        ));
+    let allowed = ALLOW_OUTSIDE.load(Ordering::Relaxed);
+    let shown = if folder.as_os_str().is_empty() { Path::new(".") } else { folder };
+    let (owner, owners) = match referrer {
+        Referrer::Model => ("the model's", "models"),
+        Referrer::Preset => ("the preset's", "presets"),
+    };
+    let refuse = |how: String| {
+        format!(
+            "{what} '{}' {how} {owner} folder {}; {owners} may only refer to files beside them (--allow-outside-paths allows it)",
+            reference.escape_debug(),
+            shown.display()
+        )
+    };
+    if outside && !allowed {
+        return Err(refuse("lies outside".into()));
     }
     if scheme {
-        return Err(format!("{what} '{reference}': only files and data: URIs can be read"));
+        return Err(format!("{what} '{}': only files and data: URIs can be read", reference.escape_debug()));
     }
-    Ok(folder.join(relative))
+    let path = folder.join(relative);
+    // The rule is on where the file really is: a link inside the folder may point anywhere.
+    if let (false, Ok(root), Ok(target)) = (allowed, shown.canonicalize(), path.canonicalize()) {
+        if !target.starts_with(&root) {
+            return Err(refuse(format!("is a link to {}, outside", target.display())));
+        }
+    }
+    Ok(path)
 }
 
 #[cfg(test)]
@@ -152,6 +165,24 @@ mod tests {
             let error = resolve_reference(folder, bad, "buffer 0").unwrap_err();
             assert!(error.contains("outside the model's folder") && error.contains(bad), "{bad}: {error}");
         }
+    }
+
+    #[cfg(unix)]
+    #[test]
+    fn a_link_that_leads_out_of_the_folder_is_refused() {
+        let dir = std::env::temp_dir().join(format!("pelage-links-{}", std::process::id()));
+        let model = dir.join("model");
+        std::fs::create_dir_all(&model).unwrap();
+        std::fs::write(dir.join("secret.txt"), "outside").unwrap();
+        std::fs::write(model.join("inside.bin"), "inside").unwrap();
+        std::os::unix::fs::symlink(dir.join("secret.txt"), model.join("link.bin")).unwrap();
+        std::os::unix::fs::symlink(model.join("inside.bin"), model.join("near.bin")).unwrap();
+        let error = resolve_reference(&model, "link.bin", "buffer 0").unwrap_err();
+        assert!(error.contains("is a link to") && error.contains("secret.txt"), "{error}");
+        assert!(error.contains("outside the model's folder"), "{error}");
+        assert_eq!(resolve_reference(&model, "near.bin", "buffer 0").unwrap(), model.join("near.bin"));
+        assert_eq!(resolve_reference(&model, "inside.bin", "buffer 0").unwrap(), model.join("inside.bin"));
+        std::fs::remove_dir_all(&dir).unwrap();
     }
 
     #[test]

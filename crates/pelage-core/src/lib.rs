@@ -15,6 +15,7 @@ pub mod groom;
 pub mod lod;
 pub mod mesh;
 pub mod output;
+pub mod picture;
 pub mod raster;
 pub mod reference;
 pub mod rng;

@@ -136,7 +136,8 @@ impl Rig {
     pub fn clip_index(&self, name: &str) -> Result<usize, String> {
         self.clips.iter().position(|c| c.name == name).ok_or_else(|| {
             let names: Vec<String> =
-                self.clips.iter().map(|c| format!("{} ({:.2} s)", c.name, c.duration)).collect();
+                // Escaped: a file's names may hold newlines or direction overrides.
+                self.clips.iter().map(|c| format!("{} ({:.2} s)", c.name.escape_debug(), c.duration)).collect();
             if names.is_empty() {
                 format!("no clip named {name:?}: the file has no animations")
             } else {

@@ -12,8 +12,6 @@ use crate::output::write_atomic;
 
 /// The largest side a map keeps; bigger ones are resampled down (and the user told).
 pub const MAX_MAP_SIDE: u32 = 4096;
-/// The most texels a map file may decode to, as a square's side (bigger files are refused).
-pub const MAX_DECODED_SIDE: u32 = 16384;
 
 /// Row-major texels from v = 0 (the top row of the image file), `channels` floats each, in the
 /// map's own units: fractions for length, density, curl and clumpiness, the comb's tangent-space
@@ -90,20 +88,11 @@ impl StyleMap {
     /// Decodes an image file's bytes as a map of `kind`: grey maps read the image's luminance,
     /// direction its red and green, the tip colour its RGB (8-bit sRGB, as colour textures are).
     pub fn decode(kind: MapKind, bytes: &[u8]) -> Result<StyleMap, String> {
-        let unreadable =
-            |e: image::ImageError| format!("cannot read it as an image: {e} (expected a PNG, 8- or 16-bit)");
-        let reader = || image::ImageReader::new(std::io::Cursor::new(bytes)).with_guessed_format();
-        // The size first: a map is resampled to 4096 a side anyway, so a huge one is refused
-        // before it is decoded into memory.
-        let (width, height) =
-            reader().map_err(|e| unreadable(e.into()))?.into_dimensions().map_err(unreadable)?;
-        if width as u64 * height as u64 > (MAX_DECODED_SIDE as u64).pow(2) {
-            return Err(format!(
-                "{width}×{height} is more than a style map may be ({MAX_DECODED_SIDE}² texels; maps are used at \
-                 {MAX_MAP_SIDE} a side at most): save it smaller"
-            ));
-        }
-        let image = reader().map_err(|e| unreadable(e.into()))?.decode().map_err(unreadable)?;
+        // The size is checked from the header before anything is decoded (`picture::decode`);
+        // a map is resampled to MAX_MAP_SIDE a side anyway.
+        let image = crate::picture::decode(bytes, "style map")
+            .map_err(|e| format!("{e} (expected a PNG, 8- or 16-bit)"))?;
+        let (width, height) = (image.width(), image.height());
         let sixteen = matches!(image.color().bytes_per_pixel() / image.color().channel_count(), 2);
         if width == 0 || height == 0 {
             return Err("the image is empty".into());

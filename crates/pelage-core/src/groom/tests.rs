@@ -79,7 +79,10 @@ fn maps_decode_in_their_units_and_round_trip() {
 #[test]
 fn bad_maps_are_refused_with_the_reason() {
     let not_image = StyleMap::decode(MapKind::Length, b"not a png").unwrap_err();
-    assert!(not_image.contains("cannot read it as an image"), "{not_image}");
+    assert!(not_image.contains("cannot read the style map"), "{not_image}");
+    // A 1.5 MB 16-bit map of 16384 × 16000 once asked for 2 GB: refused from its header now.
+    let huge = StyleMap::decode(MapKind::Length, &crate::picture::tests::header(16384, 16000)).unwrap_err();
+    assert!(huge.contains("16384×16000, more than a picture may be"), "{huge}");
     let sixteen: Vec<u8> = [1u16; 6].iter().flat_map(|v| v.to_ne_bytes()).collect();
     let tip = StyleMap::decode(MapKind::TipColor, &png(2, 1, image::ExtendedColorType::Rgb16, &sixteen));
     assert!(tip.unwrap_err().contains("8-bit"), "a 16-bit tip colour is refused");

@@ -109,9 +109,7 @@ fn base_color(
         }
         gltf::image::Source::Uri { uri, .. } => read_uri(uri, folder, &what)?,
     };
-    let decoded = image::load_from_memory(&bytes)
-        .map_err(|e| invalid(format!("{what} is not an image: {e}")))?
-        .to_rgba8();
+    let decoded = crate::picture::decode(&bytes, &what).map_err(invalid)?.to_rgba8();
     Ok(Some(ColorTexture { width: decoded.width(), height: decoded.height(), rgba: decoded.into_raw() }))
 }
 

@@ -13,6 +13,11 @@ use super::MeshError;
 /// Deeper hierarchies are refused (real scenes nest a few dozen levels).
 pub const MAX_NODE_DEPTH: usize = 4096;
 
+/// The most elements one accessor may hold (64 Mi: a 20-million-triangle mesh's indices). Checked
+/// before the glTF crates read it: an accessor with no buffer view (all zeros, or sparse) is
+/// allocated from its count alone, so a 2 KB file could ask for gigabytes.
+pub const MAX_ACCESSOR_ELEMENTS: usize = 1 << 26;
+
 fn invalid(message: String) -> MeshError {
     MeshError::Invalid(format!("glTF: {message}"))
 }
@@ -102,6 +107,20 @@ fn check_accessor(root: &Root, index: usize, semantic: &str, user: &str) -> Resu
         return Err(invalid(format!(
             "accessor {index} ({user}, {semantic}): count is 0 (must be at least 1)"
         )));
+    }
+    if accessor.count.0 as usize > MAX_ACCESSOR_ELEMENTS {
+        return Err(invalid(format!(
+            "accessor {index} ({user}, {semantic}): count {} is more than an accessor may hold ({MAX_ACCESSOR_ELEMENTS})",
+            accessor.count.0
+        )));
+    }
+    if let Some(sparse) = &accessor.sparse {
+        if sparse.count.0 > accessor.count.0 {
+            return Err(invalid(format!(
+                "accessor {index} ({user}, {semantic}): {} sparse values for {} elements",
+                sparse.count.0, accessor.count.0
+            )));
+        }
     }
     let element = component_size(component) * components(*t);
     if let Some(view) = accessor.buffer_view.and_then(|v| root.buffer_views.get(v.value())) {

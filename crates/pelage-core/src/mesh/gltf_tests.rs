@@ -88,7 +88,7 @@ fn broken_gltf_files_are_clear_errors() {
     let cases = [
         ("missing.gltf", quad_gltf(Some("missing.bin"), 6, &png_2x2()), "missing.bin"),
         ("range.gltf", quad_gltf(None, 60, &png_2x2()), "reads past buffer view"),
-        ("notimage.gltf", quad_gltf(None, 6, b"this is no png"), "is not an image"),
+        ("notimage.gltf", quad_gltf(None, 6, b"this is no png"), "cannot read the texture image 0"),
         ("garbage.gltf", "{ not json".to_string(), "glTF"),
     ];
     for (name, text, expected) in cases {
@@ -195,4 +195,22 @@ fn the_shared_gltf_assets_still_load() {
         let mesh = Mesh::load(&models.join(name)).unwrap_or_else(|e| panic!("{name}: {e}"));
         assert!(mesh.triangle_count() > 0, "{name}");
     }
+}
+
+#[test]
+fn an_accessor_asking_for_gigabytes_is_refused_before_it_is_read() {
+    // A sparse POSITION accessor without a buffer view, two thousand million elements: the glTF
+    // crate would zero-fill 24 GB for it (issue 30's 2 KB file).
+    let quad = quad_gltf(None, 6, &png_2x2());
+    let huge = quad.replacen(
+        r#"{"bufferView": 0, "componentType": 5126, "count": 4, "type": "VEC3", "min": [0, 0, 0], "max": [1, 1, 0]}"#,
+        r#"{"componentType": 5126, "count": 2000000000, "type": "VEC3", "min": [0, 0, 0], "max": [1, 1, 0],
+            "sparse": {"count": 1, "indices": {"bufferView": 2, "componentType": 5123}, "values": {"bufferView": 0}}}"#,
+        1,
+    );
+    assert_ne!(huge, quad, "the accessor was replaced");
+    let start = std::time::Instant::now();
+    let message = Mesh::load(&write("sparse-huge.gltf", &huge)).unwrap_err().to_string();
+    assert!(message.contains("count 2000000000 is more than an accessor may hold"), "{message}");
+    assert!(start.elapsed().as_secs_f32() < 1.0, "refused at once");
 }

@@ -30,8 +30,7 @@ pub fn load_mask_png(mask: &mut WetnessMask, path: &Path) -> Result<(), String> 
 
 /// `load_mask_png` on bytes in memory.
 pub fn decode_mask_png(mask: &mut WetnessMask, bytes: &[u8]) -> Result<(), String> {
-    let image =
-        image::load_from_memory(bytes).map_err(|e| format!("cannot read the wetness mask: {e}"))?.to_rgba16();
+    let image = crate::picture::decode(bytes, "wetness mask")?.to_rgba16();
     if image.width() != mask.size() || image.height() != mask.size() {
         return Err(format!(
             "the mask is {}×{}, but wetness.mask_size is {}",
@@ -60,10 +59,8 @@ pub fn mask_visualization(mask: &WetnessMask) -> Vec<u8> {
 /// A greyscale image (luminance, 8-bit) for `paint_image`.
 pub fn load_grey(path: &Path) -> Result<(Vec<u8>, u32, u32), String> {
     let bytes = crate::files::read_regular(path, crate::files::MAX_IMAGE_BYTES, "wetness image")?;
-    let image = image::load_from_memory(&bytes)
-        .map_err(|e| {
-            format!("{}: cannot read the wetness image: {e} (expected a PNG or JPEG)", path.display())
-        })?
+    let image = crate::picture::decode(&bytes, "wetness image")
+        .map_err(|e| format!("{}: {e} (expected a PNG or JPEG)", path.display()))?
         .to_luma8();
     let (w, h) = (image.width(), image.height());
     Ok((image.into_raw(), w, h))

@@ -55,10 +55,24 @@ fn glyph(c: char) -> Option<[u8; 7]> {
 /// The characters `text_picture` can draw, for error messages.
 pub const TEXT_CHARACTERS: &str = "A–Z (either case), 0–9, space and . , - ! ? '";
 
-/// Checks that every character of `text` has a glyph; the error names the first one that does not.
+/// The most characters written across the UV square: at 64 each letter is 1/64 of it wide, about
+/// a texel of the default mask per font pixel, and the picture stays under 15 MB.
+pub const MAX_TEXT_CHARACTERS: usize = 64;
+
+/// Checks that every character of `text` has a glyph and that the line fits
+/// (`MAX_TEXT_CHARACTERS`); the error names the first character without a glyph.
 pub fn check_text(text: &str) -> Result<(), String> {
+    let count = text.chars().count();
+    if count > MAX_TEXT_CHARACTERS {
+        return Err(format!(
+            "wetness.text: {count} characters; at most {MAX_TEXT_CHARACTERS} fit across the UV square legibly"
+        ));
+    }
     match text.chars().find(|&c| glyph(c).is_none()) {
-        Some(c) => Err(format!("wetness.text: no glyph for {c:?} (the built-in font has {TEXT_CHARACTERS})")),
+        Some(c) => Err(format!(
+            "wetness.text: no glyph for '{}' (the built-in font has {TEXT_CHARACTERS})",
+            c.escape_debug()
+        )),
         None if text.trim().is_empty() => Err("wetness.text: the text is empty".into()),
         None => Ok(()),
     }
@@ -68,7 +82,7 @@ pub fn check_text(text: &str) -> Result<(), String> {
 /// one line, white on black; row 0 is v = 0, so the text reads upright where v runs up the
 /// surface. Characters without a glyph are skipped (see `check_text`).
 pub fn text_picture(text: &str) -> (Vec<u8>, u32) {
-    let glyphs: Vec<[u8; 7]> = text.chars().filter_map(glyph).collect();
+    let glyphs: Vec<[u8; 7]> = text.chars().filter_map(glyph).take(MAX_TEXT_CHARACTERS).collect();
     let columns = (glyphs.len() * 6).max(1) as u32 - 1;
     // Whole pixels per font cell; the picture is as wide as the text needs plus its margins.
     let cell = 8u32;
@@ -118,5 +132,13 @@ mod tests {
         let error = check_text("CGI€").unwrap_err();
         assert!(error.contains("'€'") && error.contains("A–Z"), "{error}");
         assert!(check_text("  ").is_err());
+        // A line too long to draw is refused before a picture is made, and never overflows.
+        let long = "A".repeat(1000);
+        assert!(check_text(&long).unwrap_err().contains("1000 characters; at most 64"));
+        let (grey, size) = text_picture(&long);
+        assert_eq!(grey.len(), (size * size) as usize);
+        assert!(size < 4000, "{size}");
+        // Control characters are named escaped: one line.
+        assert!(check_text("A\nB").unwrap_err().contains("'\\n'"));
     }
 }
