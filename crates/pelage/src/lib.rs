@@ -31,6 +31,7 @@ pub mod groom_upload;
 pub mod offscreen;
 mod offscreen_target;
 pub mod passes;
+pub mod plan;
 pub mod readback;
 pub mod renderer;
 pub mod resources;

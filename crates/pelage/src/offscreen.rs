@@ -50,32 +50,9 @@ pub struct DrawnFrame {
     pub shell_fragments: Option<u64>,
 }
 
-/// Refuses a frame the adapter cannot hold, instead of failing inside the driver.
-pub fn check_limits(adapter: &wgpu::Adapter, assets: &FurAssets, config: &Config) -> Result<(), RenderError> {
-    let limits = adapter.limits();
-    let edge = limits.max_texture_dimension_2d;
-    let (w, h) = (config.output.width, config.output.height);
-    if w > edge || h > edge {
-        return Err(RenderError::Limits(format!(
-            "{w}×{h} exceeds this adapter's largest texture ({edge}×{edge}); lower output.width/height"
-        )));
-    }
-    let layers = assets.geometry_texture.layers;
-    if layers > limits.max_texture_array_layers {
-        return Err(RenderError::Limits(format!(
-            "the fur texture's {layers} layers exceed this adapter's {} texture array layers; lower fur.layers (it keeps a layer per shell, 64 to 256)",
-            limits.max_texture_array_layers
-        )));
-    }
-    let color = &assets.color_texture;
-    // (The fur tile is capped at 2048 by the configuration, which every adapter holds.)
-    if color.width > edge || color.height > edge {
-        return Err(RenderError::Limits(format!(
-            "a {}×{} colour texture exceeds this adapter's largest texture ({edge}×{edge})",
-            color.width, color.height
-        )));
-    }
-    Ok(())
+/// Refuses a frame the device cannot hold before anything is created (`plan::check`).
+pub fn check_limits(device: &wgpu::Device, assets: &FurAssets, config: &Config) -> Result<(), RenderError> {
+    crate::plan::check(&device.limits(), assets, config, crate::passes::FinPass::supported(device))
 }
 
 /// A fur renderer bound to an offscreen target and a framed camera: made once, reused for every
@@ -103,7 +80,7 @@ impl OffscreenRenderer {
         config: &Config,
         shading: ShellShading,
     ) -> Result<OffscreenRenderer, RenderError> {
-        check_limits(&ctx.adapter, assets, config)?;
+        check_limits(&ctx.device, assets, config)?;
         let (width, height) = (config.output.width, config.output.height);
         let format = if config.output.float_blending { FLOAT_FORMAT } else { OUTPUT_FORMAT };
         let msaa = config.output.msaa == 4 && supports_msaa4(&ctx.adapter, format);
@@ -120,7 +97,9 @@ impl OffscreenRenderer {
         let mut renderer =
             FurRenderer::with_shading(&ctx.device, &ctx.queue, assets, target.target_desc(), shading);
         // PELAGE_CPU_DEFORM=1 keeps the CPU reference (uploaded each frame) where compute exists.
-        if let Some(rig) = assets.mesh.rig.clone().filter(|_| DeformPass::supported(&ctx.adapter)) {
+        let gpu_deforms = DeformPass::supported(&ctx.adapter)
+            && crate::plan::deformation_fits(&ctx.device.limits(), assets);
+        if let Some(rig) = assets.mesh.rig.clone().filter(|_| gpu_deforms) {
             if std::env::var_os("PELAGE_CPU_DEFORM").is_none() {
                 renderer.enable_gpu_deformation(
                     &ctx.device,

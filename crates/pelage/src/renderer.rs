@@ -82,8 +82,9 @@ impl FurRenderer {
         let strand_lines = StrandLinesPass::new(device, &resources, target);
         let shadow =
             crate::context::reads_depth_textures(device).then(|| ShadowPass::new(device, &resources));
-        let fins =
-            FinPass::supported(device).then(|| FinPass::new(device, queue, &resources, assets, target));
+        // A mesh too big for the fins' storage bindings draws none (`plan::check` refuses fins on).
+        let fins = (FinPass::supported(device) && crate::plan::fins_fit(&device.limits(), assets))
+            .then(|| FinPass::new(device, queue, &resources, assets, target));
         let lod_layers = 0f32.to_bits().into();
         FurRenderer {
             resources,
