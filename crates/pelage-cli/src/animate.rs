@@ -132,13 +132,24 @@ fn start_ffmpeg(ffmpeg: &Path, config: &Config, fps: f32, temporary: &Path) -> R
         .map_err(|e| format!("cannot start {}: {e}", ffmpeg.display()))
 }
 
+impl AnimateArgs {
+    /// The configuration, the frames asked for and the flags' ranges: every check that needs no
+    /// mesh, folder or device.
+    pub fn checked(&self) -> Result<(Config, Option<FrameSpec>), String> {
+        let config = self.scene.config()?;
+        let spec = self.frames.as_deref().map(crate::frames::parse_frames).transpose()?;
+        if !(1.0..=1000.0).contains(&self.fps) {
+            return Err(format!("--fps {} is out of range (allowed: 1 to 1000)", self.fps));
+        }
+        if !(1..=1000).contains(&self.loops) {
+            return Err(format!("--loops {} is out of range (allowed: 1 to 1000)", self.loops));
+        }
+        Ok((config, spec))
+    }
+}
+
+/// The outputs: the folder writable, the video's path and ffmpeg.
 fn check(args: &AnimateArgs, spec: Option<FrameSpec>) -> Result<Option<PathBuf>, String> {
-    if !(1.0..=1000.0).contains(&args.fps) {
-        return Err(format!("--fps {} is out of range (allowed: 1 to 1000)", args.fps));
-    }
-    if !(1..=1000).contains(&args.loops) {
-        return Err(format!("--loops {} is out of range (allowed: 1 to 1000)", args.loops));
-    }
     if args.output_dir.exists() && !args.output_dir.is_dir() {
         return Err(format!("{}: exists and is not a folder", args.output_dir.display()));
     }
@@ -194,8 +205,7 @@ fn earlier_frames(
 }
 
 pub fn run(args: AnimateArgs) -> Result<(), String> {
-    let mut config = args.scene.config()?;
-    let spec = args.frames.as_deref().map(crate::frames::parse_frames).transpose()?;
+    let (mut config, spec) = args.checked()?;
     let ffmpeg = check(&args, spec)?;
     let mesh = crate::scene::load_mesh(args.scene.mesh.as_deref(), &config)?;
     let clip_seconds = choose_clip(&mesh, &mut config)?;

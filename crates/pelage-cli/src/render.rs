@@ -5,8 +5,8 @@ use std::time::Instant;
 
 use clap::Args;
 use pelage::core::dynamics::FurSimulation;
-use pelage::core::output::write_png;
-use pelage::core::wetness::{load_mask_png, mask_visualization, write_mask_png};
+use pelage::core::output::Outputs;
+use pelage::core::wetness::{encode_mask_png, load_mask_png, mask_visualization};
 use pelage::{Config, FurAssets, GpuContext};
 
 use crate::scene::SceneArgs;
@@ -78,21 +78,22 @@ pub fn check_writable(folder: &Path) -> std::io::Result<()> {
     std::fs::remove_file(&probe)
 }
 
-/// The picture and the mask outputs asked for.
+/// The picture and the mask outputs asked for: all of them, or (a full disk, say) none replaced.
 fn write_outputs(
     args: &RenderArgs,
     image: &pelage::RenderedImage,
     simulation: &FurSimulation,
 ) -> Result<(), String> {
-    write_png(&args.output, image.width, image.height, &image.rgba)?;
+    let mut outputs = Outputs::default();
+    outputs.stage_png(&args.output, image.width, image.height, &image.rgba)?;
     let mask = simulation.weather().mask();
     if let Some(path) = &args.mask_out {
-        write_mask_png(mask, path)?;
+        outputs.stage(path, &encode_mask_png(mask)?)?;
     }
     if let Some(path) = &args.mask_view {
-        write_png(path, mask.size(), mask.size(), &mask_visualization(mask))?;
+        outputs.stage_png(path, mask.size(), mask.size(), &mask_visualization(mask))?;
     }
-    Ok(())
+    outputs.commit()
 }
 
 /// `--reference`: the picture's continuum limit, and how converged it is.
@@ -136,14 +137,23 @@ fn wet_simulation(args: &RenderArgs, assets: &FurAssets, config: &Config) -> Res
     Ok(simulation)
 }
 
+impl RenderArgs {
+    /// The configuration the flags and presets make, and the flags' own ranges: every check that
+    /// needs no mesh, file output or device.
+    pub fn checked_config(&self) -> Result<Config, String> {
+        let config = self.scene.config()?;
+        if let Some(time) = self.time.filter(|t| !(0.0..=3600.0).contains(t)) {
+            return Err(format!("--time {time} is out of range (allowed: 0 to 3600 seconds)"));
+        }
+        Ok(config)
+    }
+}
+
 pub fn run(args: RenderArgs) -> Result<(), String> {
-    let config = args.scene.config()?;
+    let config = args.checked_config()?;
     if args.print_config {
         print!("{}", config.to_toml());
         return Ok(());
-    }
-    if let Some(time) = args.time.filter(|t| !(0.0..=3600.0).contains(t)) {
-        return Err(format!("--time {time} is out of range (allowed: 0 to 3600 seconds)"));
     }
     for path in [Some(&args.output), args.mask_out.as_ref(), args.mask_view.as_ref()].into_iter().flatten() {
         check_output(path, "png")?;

@@ -6,7 +6,7 @@ use std::path::{Path, PathBuf};
 
 use clap::Args;
 use pelage::core::mesh::{read_raw, unwrap, write_obj, UnwrapConfig};
-use pelage::core::output::{write_atomic, write_png};
+use pelage::core::output::Outputs;
 use pelage::core::raster::coverage_counts;
 use pelage::glam::Vec2;
 use pelage::Config;
@@ -83,11 +83,13 @@ pub fn run(args: UnwrapArgs) -> Result<(), String> {
         .map_err(|e| e.in_file(&args.mesh).to_string())?;
     let source = args.mesh.file_name().map_or(String::new(), |n| n.to_string_lossy().into_owned());
     let header = format!("{source} unwrapped by pelage {}\n{}", env!("CARGO_PKG_VERSION"), report.summary());
-    write_atomic(&args.output, write_obj(&file.raw, &header).as_bytes())
-        .map_err(|e| format!("{}: cannot write: {e}", args.output.display()))?;
+    // The mesh and its layout picture: both, or neither replaced.
+    let mut outputs = Outputs::default();
+    outputs.stage(&args.output, write_obj(&file.raw, &header).as_bytes())?;
     if let Some(layout) = &args.layout {
-        write_layout(layout, &file.raw.uvs, &file.raw.uv_indices, config.page_size.min(2048))?;
+        stage_layout(&mut outputs, layout, &file.raw.uvs, &file.raw.uv_indices, config.page_size.min(2048))?;
     }
+    outputs.commit()?;
     println!("{}: {triangles} triangles, {}", args.output.display(), report.summary());
     if let Some(peak) = peak_memory_mib() {
         println!("peak memory {peak} MiB");
@@ -96,7 +98,13 @@ pub fn run(args: UnwrapArgs) -> Result<(), String> {
 }
 
 /// The UV layout as a picture: background black, chart texels blue, overlapping texels red.
-fn write_layout(path: &Path, uvs: &[Vec2], indices: &[u32], size: u32) -> Result<(), String> {
+fn stage_layout(
+    outputs: &mut Outputs,
+    path: &Path,
+    uvs: &[Vec2],
+    indices: &[u32],
+    size: u32,
+) -> Result<(), String> {
     let rgba: Vec<u8> = coverage_counts(uvs, indices, size)
         .iter()
         .flat_map(|&c| match c {
@@ -105,7 +113,7 @@ fn write_layout(path: &Path, uvs: &[Vec2], indices: &[u32], size: u32) -> Result
             _ => [255, 40, 40, 255],
         })
         .collect();
-    write_png(path, size, size, &rgba)
+    outputs.stage_png(path, size, size, &rgba)
 }
 
 /// This process's peak resident memory (Linux), to show large meshes stay within bounds.

@@ -110,7 +110,7 @@ fn bad_input_exits_2_with_one_line() {
         (&["render", "--mask-view", "no/such/m.png", "-o", "fine.png"], "does not exist"),
         (
             &["render", "--color-texture", "typo.toml", "--width", "8", "--height", "8"],
-            "typo.toml: cannot use as a colour texture",
+            "typo.toml: cannot read the colour texture",
         ),
         (&["render", "--width", "abc"], "abc"),
     ];

@@ -60,7 +60,7 @@ fn bad_maps_are_one_line_and_exit_2() {
     );
     assert_refused(
         &run(&["--groom-curl", "text.png"]),
-        "text.png: groom.curl map: cannot read it as an image",
+        "text.png: groom.curl map: cannot read the style map: The image format could not be determined",
         "a non-image",
     );
     assert_refused(&run(&["--groom-tip-color", "tip16.png"]), "save it as 8-bit", "a 16-bit tip colour");

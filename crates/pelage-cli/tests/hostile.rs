@@ -65,7 +65,7 @@ fn devices_and_folders_are_refused_fast() {
     std::os::unix::fs::symlink("/dev/zero", dir.join("zero.obj")).unwrap();
     std::fs::create_dir(dir.join("folder.png")).unwrap();
     let cases: [(&str, &[&str], &str); 3] = [
-        ("zero.gltf", &[], "not a regular file"),
+        ("zero.gltf", &[], "'zero' is a link to /dev/zero, outside the model's folder /"),
         ("zero.obj", &[], "not a regular file"),
         ("zero.gltf", &["--allow-outside-paths"], "not a regular file"),
     ];

@@ -119,15 +119,15 @@ pub fn resolve_in(folder: &Path, reference: &str, what: &str, referrer: Referrer
         Referrer::Model => ("the model's", "models"),
         Referrer::Preset => ("the preset's", "presets"),
     };
-    let refuse = |how: String| {
+    let refuse = |how: String, folder: &Path| {
         format!(
             "{what} '{}' {how} {owner} folder {}; {owners} may only refer to files beside them (--allow-outside-paths allows it)",
             reference.escape_debug(),
-            shown.display()
+            folder.display()
         )
     };
     if outside && !allowed {
-        return Err(refuse("lies outside".into()));
+        return Err(refuse("lies outside".into(), shown));
     }
     if scheme {
         return Err(format!("{what} '{}': only files and data: URIs can be read", reference.escape_debug()));
@@ -136,7 +136,7 @@ pub fn resolve_in(folder: &Path, reference: &str, what: &str, referrer: Referrer
     // The rule is on where the file really is: a link inside the folder may point anywhere.
     if let (false, Ok(root), Ok(target)) = (allowed, shown.canonicalize(), path.canonicalize()) {
         if !target.starts_with(&root) {
-            return Err(refuse(format!("is a link to {}, outside", target.display())));
+            return Err(refuse(format!("is a link to {}, outside", target.display()), &root));
         }
     }
     Ok(path)

@@ -6,15 +6,67 @@ use std::path::Path;
 
 /// Writes `bytes` to `path` atomically (a temporary file in the same folder, then a rename).
 pub fn write_atomic(path: &Path, bytes: &[u8]) -> std::io::Result<()> {
-    let folder = path.parent().filter(|p| !p.as_os_str().is_empty()).unwrap_or(Path::new("."));
-    let name = path.file_name().ok_or_else(|| std::io::Error::other("the output path names no file"))?;
-    let temporary = folder.join(format!(".{}.{}.tmp", name.to_string_lossy(), std::process::id()));
-    let _known = temporaries::Registered::new(&temporary);
-    let result = std::fs::write(&temporary, bytes).and_then(|_| std::fs::rename(&temporary, path));
-    if result.is_err() {
-        let _ = std::fs::remove_file(&temporary);
+    let mut outputs = Outputs::default();
+    outputs.stage_bytes(path, bytes)?;
+    outputs.commit_io()
+}
+
+/// The outputs of one command, all or none: each is written whole to a temporary beside its
+/// target first, and only when every one is written are they renamed into place. A full disk or
+/// an unwritable folder on the last output leaves every earlier target as it was; dropped before
+/// `commit`, the temporaries are removed.
+#[derive(Default)]
+pub struct Outputs {
+    staged: Vec<(std::path::PathBuf, std::path::PathBuf, temporaries::Registered)>,
+}
+
+impl Outputs {
+    /// Writes `bytes` to `path`'s temporary; the error names the file.
+    pub fn stage(&mut self, path: &Path, bytes: &[u8]) -> Result<(), String> {
+        self.stage_bytes(path, bytes).map_err(|e| format!("{}: cannot write: {e}", path.display()))
     }
-    result
+
+    /// `stage` for an RGBA8 picture.
+    pub fn stage_png(&mut self, path: &Path, width: u32, height: u32, rgba: &[u8]) -> Result<(), String> {
+        self.stage(path, &encode_png(width, height, rgba)?)
+    }
+
+    fn stage_bytes(&mut self, path: &Path, bytes: &[u8]) -> std::io::Result<()> {
+        let folder = path.parent().filter(|p| !p.as_os_str().is_empty()).unwrap_or(Path::new("."));
+        let name = path.file_name().ok_or_else(|| std::io::Error::other("the output path names no file"))?;
+        let temporary = folder.join(format!(".{}.{}.tmp", name.to_string_lossy(), std::process::id()));
+        let known = temporaries::Registered::new(&temporary);
+        if let Err(e) = std::fs::write(&temporary, bytes) {
+            let _ = std::fs::remove_file(&temporary);
+            return Err(e);
+        }
+        self.staged.push((temporary, path.to_path_buf(), known));
+        Ok(())
+    }
+
+    /// Renames every staged output into place (renames in one folder do not run out of space).
+    pub fn commit(self) -> Result<(), String> {
+        let mut outputs = self;
+        while let Some((temporary, path, known)) = outputs.staged.pop() {
+            if let Err(e) = std::fs::rename(&temporary, &path) {
+                outputs.staged.push((temporary, path.clone(), known));
+                return Err(format!("{}: cannot write: {e}", path.display()));
+            }
+        }
+        Ok(())
+    }
+
+    fn commit_io(self) -> std::io::Result<()> {
+        self.commit().map_err(std::io::Error::other)
+    }
+}
+
+impl Drop for Outputs {
+    fn drop(&mut self) {
+        for (temporary, _, _) in &self.staged {
+            let _ = std::fs::remove_file(temporary);
+        }
+    }
 }
 
 pub use temporaries::{remove_temporaries, remove_temporaries_on_signals};
@@ -120,11 +172,18 @@ mod temporaries {
 
 /// Encodes RGBA8 pixels (top row first) as PNG and writes them atomically.
 pub fn write_png(path: &Path, width: u32, height: u32, rgba: &[u8]) -> Result<(), String> {
+    let mut outputs = Outputs::default();
+    outputs.stage_png(path, width, height, rgba)?;
+    outputs.commit()
+}
+
+/// An RGBA8 picture as PNG bytes.
+pub fn encode_png(width: u32, height: u32, rgba: &[u8]) -> Result<Vec<u8>, String> {
     let mut encoded = Vec::new();
     image::codecs::png::PngEncoder::new(&mut encoded)
         .write_image(rgba, width, height, image::ExtendedColorType::Rgba8)
         .map_err(|e| e.to_string())?;
-    write_atomic(path, &encoded).map_err(|e| format!("{}: cannot write: {e}", path.display()))
+    Ok(encoded)
 }
 
 use image::ImageEncoder as _;
@@ -150,6 +209,30 @@ mod tests {
         registry.remove_all();
         assert!(temporary.exists(), "once forgotten, the file is no longer touched");
         std::fs::remove_dir_all(&dir).unwrap();
+    }
+
+    #[test]
+    fn outputs_are_all_written_or_none() {
+        let folder = std::env::temp_dir().join(format!("pelage-outputs-{}", std::process::id()));
+        std::fs::create_dir_all(&folder).unwrap();
+        let (first, second) = (folder.join("out.png"), folder.join("mask.png"));
+        std::fs::write(&first, b"the user's picture").unwrap();
+        let mut outputs = Outputs::default();
+        outputs.stage(&first, b"new picture").unwrap();
+        // The second output cannot be written: the first stays as it was, no temporary is left.
+        assert!(outputs.stage(&folder.join("missing/mask.png"), b"mask").is_err());
+        drop(outputs);
+        assert_eq!(std::fs::read(&first).unwrap(), b"the user's picture");
+        assert_eq!(std::fs::read_dir(&folder).unwrap().count(), 1, "no temporary left behind");
+        let mut outputs = Outputs::default();
+        outputs.stage(&first, b"new picture").unwrap();
+        outputs.stage(&second, b"mask").unwrap();
+        assert_eq!(std::fs::read(&first).unwrap(), b"the user's picture", "nothing replaced before commit");
+        outputs.commit().unwrap();
+        assert_eq!(std::fs::read(&first).unwrap(), b"new picture");
+        assert_eq!(std::fs::read(&second).unwrap(), b"mask");
+        assert_eq!(std::fs::read_dir(&folder).unwrap().count(), 2);
+        std::fs::remove_dir_all(&folder).unwrap();
     }
 
     #[test]

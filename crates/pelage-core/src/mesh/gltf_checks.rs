@@ -292,5 +292,6 @@ pub fn check_json(root: &Root) -> Result<(), MeshError> {
     check_meshes(root)?;
     check_nodes(root)?;
     check_skins(root)?;
-    check_animations(root)
+    check_animations(root)?;
+    super::budget::check_gltf(root)
 }

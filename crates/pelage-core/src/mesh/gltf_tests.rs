@@ -214,3 +214,26 @@ fn an_accessor_asking_for_gigabytes_is_refused_before_it_is_read() {
     assert!(message.contains("count 2000000000 is more than an accessor may hold"), "{message}");
     assert!(start.elapsed().as_secs_f32() < 1.0, "refused at once");
 }
+
+#[test]
+fn counts_past_a_budget_are_refused_from_the_json() {
+    let quad = quad_gltf(None, 6, &png_2x2());
+    let primitive = r#""indices": 2, "material": 0}"#;
+    // 300 morph targets on the quad: more than a mesh may hold.
+    let targets = vec![r#"{"POSITION": 0}"#; 300].join(",");
+    let morphing =
+        quad.replacen(primitive, &format!(r#""indices": 2, "material": 0, "targets": [{targets}]}}"#), 1);
+    assert_ne!(morphing, quad);
+    let message = Mesh::load(&write("many-targets.gltf", &morphing)).unwrap_err().to_string();
+    assert!(message.contains("more than 256 morph targets in one mesh (at least 300)"), "{message}");
+    // 70 000 joints, every one node 0.
+    let joints = vec!["0"; 70_000].join(",");
+    let skinned = quad.replacen(
+        r#""nodes": [{"mesh": 0}"#,
+        &format!(r#""skins": [{{"joints": [{joints}]}}], "nodes": [{{"mesh": 0}}"#),
+        1,
+    );
+    assert_ne!(skinned, quad);
+    let message = Mesh::load(&write("many-joints.gltf", &skinned)).unwrap_err().to_string();
+    assert!(message.contains("more than 65536 joints (at least 70000)"), "{message}");
+}

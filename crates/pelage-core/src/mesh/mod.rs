@@ -1,6 +1,7 @@
 //! Triangle meshes: loading (OBJ, PLY, procedural torus), validation and the per-vertex frame
 //! (normal n, tangent u, bitangent v) that the shells are displaced along (SPEC "Inputs").
 
+mod budget;
 mod frame;
 mod gltf;
 mod gltf_checks;
@@ -21,6 +22,9 @@ use std::path::Path;
 use glam::{Vec2, Vec3};
 
 pub use self::gltf::parse_gltf;
+pub use budget::{
+    MAX_JOINTS, MAX_KEYFRAMES, MAX_MORPH_DELTAS, MAX_MORPH_TARGETS, MAX_TRIANGLES, MAX_VERTICES,
+};
 pub use frame::{angle_weighted_normals, tangent_frames, uv_stretch};
 pub use load::{read_raw, RawFile};
 pub use obj::{parse_obj, write_obj};

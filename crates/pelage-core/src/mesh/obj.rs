@@ -2,6 +2,7 @@
 
 use glam::{Vec2, Vec3};
 
+use super::budget::{Tally, MAX_TRIANGLES, MAX_VERTICES};
 use super::{MeshError, RawMesh};
 
 fn parse_error(line: usize, message: impl Into<String>) -> MeshError {
@@ -56,6 +57,8 @@ pub fn parse_obj(text: &str) -> Result<RawMesh, MeshError> {
     let mut mesh = RawMesh::default();
     let mut has_uv = None;
     let mut has_normal = None;
+    let mut vertices = Tally::new("vertices", MAX_VERTICES);
+    let mut triangles = Tally::new("triangles", MAX_TRIANGLES);
     for (number, raw_line) in text.lines().enumerate() {
         let line = number + 1;
         let mut fields = raw_line.split_whitespace();
@@ -64,7 +67,10 @@ pub fn parse_obj(text: &str) -> Result<RawMesh, MeshError> {
         };
         let rest: Vec<&str> = fields.collect();
         match keyword {
-            "v" => mesh.positions.push(Vec3::from_array(floats::<3>(&rest, line, "v")?)),
+            "v" => {
+                vertices.add(1, 1).map_err(|e| parse_error(line, e.to_string()))?;
+                mesh.positions.push(Vec3::from_array(floats::<3>(&rest, line, "v")?));
+            }
             "vt" => {
                 // Files put v = 0 at the image's bottom; textures here have row 0 at the top.
                 let [u, v] = floats::<2>(&rest, line, "vt")?;
@@ -91,6 +97,7 @@ pub fn parse_obj(text: &str) -> Result<RawMesh, MeshError> {
                         ));
                     }
                 }
+                triangles.add(corners.len() as u64 - 2, 1).map_err(|e| parse_error(line, e.to_string()))?;
                 for k in 1..corners.len() - 1 {
                     for c in [&corners[0], &corners[k], &corners[k + 1]] {
                         mesh.position_indices.push(c.position);

@@ -3,6 +3,7 @@
 
 use glam::{Vec2, Vec3};
 
+use super::budget::{Tally, MAX_TRIANGLES, MAX_VERTICES};
 use super::{MeshError, RawMesh};
 
 fn invalid(message: impl Into<String>) -> MeshError {
@@ -183,6 +184,8 @@ fn read_faces(element: &Element, reader: &mut Reader, mesh: &mut RawMesh) -> Res
     let list = find(element, &["vertex_indices", "vertex_index"])
         .ok_or_else(|| invalid("faces need a vertex_indices list"))?;
     let mut corners = Vec::new();
+    // A fan of n corners is n − 2 triangles: the file's size alone does not bound them.
+    let mut triangles = Tally::new("triangles", MAX_TRIANGLES);
     for face in 0..element.count {
         for (i, property) in element.properties.iter().enumerate() {
             let Some(count_type) = property.list_count else {
@@ -203,6 +206,7 @@ fn read_faces(element: &Element, reader: &mut Reader, mesh: &mut RawMesh) -> Res
             if corners.len() < 3 {
                 return Err(invalid(format!("face {face} has fewer than 3 corners")));
             }
+            triangles.add(corners.len() as u64 - 2, 1)?;
             for k in 1..corners.len() - 1 {
                 for &c in &[corners[0], corners[k], corners[k + 1]] {
                     if c < 0.0 || c as usize >= mesh.positions.len() {
@@ -239,6 +243,10 @@ pub fn parse_ply(bytes: &[u8]) -> Result<RawMesh, MeshError> {
                 .split_ascii_whitespace(),
         )
     };
+    let mut vertices = Tally::new("vertices", MAX_VERTICES);
+    for element in elements.iter().filter(|e| e.name == "vertex") {
+        vertices.add(element.count as u64, 1)?;
+    }
     let mut mesh = RawMesh::default();
     for element in &elements {
         match element.name.as_str() {

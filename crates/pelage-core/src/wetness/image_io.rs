@@ -6,9 +6,15 @@ use std::path::Path;
 use image::ImageEncoder as _;
 
 use super::WetnessMask;
-use crate::output::write_atomic;
 
 pub fn write_mask_png(mask: &WetnessMask, path: &Path) -> Result<(), String> {
+    let mut outputs = crate::output::Outputs::default();
+    outputs.stage(path, &encode_mask_png(mask)?)?;
+    outputs.commit()
+}
+
+/// The mask as a 16-bit RGBA PNG's bytes (what `write_mask_png` writes).
+pub fn encode_mask_png(mask: &WetnessMask) -> Result<Vec<u8>, String> {
     let samples: Vec<u8> = mask
         .texels()
         .iter()
@@ -18,8 +24,8 @@ pub fn write_mask_png(mask: &WetnessMask, path: &Path) -> Result<(), String> {
     let mut encoded = Vec::new();
     image::codecs::png::PngEncoder::new(&mut encoded)
         .write_image(&samples, mask.size(), mask.size(), image::ExtendedColorType::Rgba16)
-        .map_err(|e| format!("{}: {e}", path.display()))?;
-    write_atomic(path, &encoded).map_err(|e| format!("{}: cannot write: {e}", path.display()))
+        .map_err(|e| format!("the wetness mask: {e}"))?;
+    Ok(encoded)
 }
 
 /// Reads a mask written by `write_mask_png` into `mask` (same size; chart texels only).

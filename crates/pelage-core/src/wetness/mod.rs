@@ -20,7 +20,9 @@ pub use clump::{
     CLUMP_IDENTITY, MAX_CONTRACTION,
 };
 pub use droplets::{paint_image, DropRanges, Rain, SurfaceSampler};
-pub use image_io::{decode_mask_png, load_grey, load_mask_png, mask_visualization, write_mask_png};
+pub use image_io::{
+    decode_mask_png, encode_mask_png, load_grey, load_mask_png, mask_visualization, write_mask_png,
+};
 pub use mask::{rasterize_charts, Droplet, Rect, WetnessMask};
 pub use text::{check_text, text_picture, TEXT_CHARACTERS};
 pub use weather::Weather;

@@ -86,7 +86,8 @@ pub fn text_picture(text: &str) -> (Vec<u8>, u32) {
     let columns = (glyphs.len() * 6).max(1) as u32 - 1;
     // Whole pixels per font cell; the picture is as wide as the text needs plus its margins.
     let cell = 8u32;
-    let size = ((columns * cell) as f32 / 0.8).ceil() as u32;
+    // At least as tall as a glyph's 7 rows with the same margin: one character is taller than wide.
+    let size = ((columns.max(7) * cell) as f32 / 0.8).ceil() as u32;
     let (left, bottom) = ((size - columns * cell) / 2, (size - 7 * cell) / 2);
     let mut grey = vec![0u8; (size * size) as usize];
     for (g, rows) in glyphs.iter().enumerate() {
@@ -123,6 +124,16 @@ mod tests {
         assert!(lit(left + 2 * 8 + 4, bottom + 4) && !lit(left + 4, bottom + 4));
         let share = grey.iter().filter(|&&g| g == 255).count() as f32 / grey.len() as f32;
         assert!(share > 0.05 && share < 0.3, "{share}");
+    }
+
+    #[test]
+    fn one_character_fits_its_picture() {
+        // Found by the text_picture fuzzer: a single glyph is 5 columns wide but 7 rows tall.
+        for text in ["I", "1", " .", "W"] {
+            let (grey, size) = text_picture(text);
+            assert_eq!(grey.len(), (size * size) as usize);
+            assert_eq!(grey.contains(&255), text.trim() != "", "{text:?}");
+        }
     }
 
     #[test]

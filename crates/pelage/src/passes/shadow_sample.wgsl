@@ -47,7 +47,10 @@ fn opacity_in_front(channels: vec4<f32>, dz: f32) -> f32 {
 // by 2 × 2 comparison (four taps cost twice the frame on a CPU rasterizer, for no visible gain
 // at the default map size).
 fn light_transmission(world: vec3<f32>) -> f32 {
-    if !SHADOWED || shadow.enabled == 0u {
+    // `enabled` scales the shade rather than being branched on: lavapipe (Mesa 22.3) compiles a
+    // new shader variant for a branch on a uniform alone ("inlinable uniforms") at every frame and
+    // never frees it, 2.4 MB a frame (issue 30's growing `animate`; `tests/long_run.rs`).
+    if !SHADOWED {
         return 1.0;
     }
     let p = light_space(world);
@@ -60,5 +63,5 @@ fn light_transmission(world: vec3<f32>) -> f32 {
     let z0 = textureLoad(shadow_depth, texel, 0);
     let channels = textureSampleLevel(shadow_opacity, shadow_sampler, p.xy, 0.0);
     let t = before_skin * exp(-shadow.opacity * opacity_in_front(channels, p.z - z0 - shadow.bias));
-    return 1.0 - shadow.strength * (1.0 - t);
+    return 1.0 - f32(shadow.enabled != 0u) * shadow.strength * (1.0 - t);
 }
