@@ -1,6 +1,7 @@
 //! How long a configuration's up-front work will take, estimated before it starts: the fur
-//! geometry texture and the raindrops of the initial shower and the scenario's rain. Absurd
-//! requests are refused with the estimate (`Config::validate`); long ones are announced.
+//! geometry texture, the raindrops of the initial shower and the scenario's rain, and the
+//! procedural torus' mesh. Absurd requests are refused with the estimate (`Config::validate`);
+//! long ones are announced.
 
 use crate::config::Config;
 use crate::scenario::Event;
@@ -9,6 +10,9 @@ use crate::scenario::Event;
 /// on a busy 2-core machine (debug build; a release build is faster).
 const TEXTURE_WORK_PER_SECOND: f64 = 5e6;
 const DROPS_PER_SECOND: f64 = 3e5;
+/// Torus triangles prepared per second (frames, thickness, charts, upload): 2000 × 2000 segments,
+/// 8 M triangles, took 63 s here.
+const TRIANGLES_PER_SECOND: f64 = 1.3e5;
 
 /// Work estimated to take longer than this is refused.
 pub const MAX_SECONDS: f64 = 600.0;
@@ -31,12 +35,18 @@ pub fn estimates(config: &Config) -> Vec<(&'static str, f64)> {
         })
         .sum();
     let drops = w.rain.rate as f64 * w.initial_rain as f64 + scenario_drops;
+    // A mesh file's size is known once it is read; the torus' from its segments.
+    let torus = match config.mesh {
+        None => 2.0 * config.torus.major_segments as f64 * config.torus.minor_segments as f64,
+        Some(_) => 0.0,
+    };
     vec![
         (
             "the fur texture (fur.texture.size, density, root_radius × fur.layers)",
             texture / TEXTURE_WORK_PER_SECOND,
         ),
         ("the rain (wetness.rain.rate × wetness.initial_rain and rain events)", drops / DROPS_PER_SECOND),
+        ("the torus (torus.major_segments × torus.minor_segments)", torus / TRIANGLES_PER_SECOND),
     ]
 }
 
@@ -77,6 +87,9 @@ mod tests {
         let mut texture = config.clone();
         (texture.fur.texture.size, texture.fur.texture.density, texture.fur.layers) = (2048, 1_000_000, 256);
         assert!(check(&texture).unwrap_err().contains("fur texture"));
+        let mut torus = config.clone();
+        (torus.torus.major_segments, torus.torus.minor_segments) = (20_000, 20_000);
+        assert!(check(&torus).unwrap_err().contains("torus.major_segments"), "800 M triangles");
         let mut scenario = config;
         scenario.scenario.events.push(Event::Rain { start: 0.0, end: 3000.0, rate: Some(1e5) });
         assert!(check(&scenario).is_err(), "rain events count too");

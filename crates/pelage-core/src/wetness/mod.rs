@@ -24,7 +24,7 @@ pub use image_io::{
     decode_mask_png, encode_mask_png, load_grey, load_mask_png, mask_visualization, write_mask_png,
 };
 pub use mask::{rasterize_charts, Droplet, Rect, WetnessMask};
-pub use text::{check_text, text_picture, TEXT_CHARACTERS};
+pub use text::{check_text, text_picture, MAX_TEXT_CHARACTERS, TEXT_CHARACTERS};
 pub use weather::Weather;
 
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
