@@ -195,14 +195,16 @@ impl ViewerScene {
         [self.offscreen.target.width, self.offscreen.target.height]
     }
 
-    pub fn resize(&mut self, ctx: &GpuContext, size: [u32; 2]) {
+    /// A view of `size` pixels; too large for the device, the old size stays and the error says why.
+    pub fn resize(&mut self, ctx: &GpuContext, size: [u32; 2]) -> Result<(), pelage::RenderError> {
         if size != self.size() && size[0] > 0 && size[1] > 0 {
-            self.offscreen.resize(ctx, size[0], size[1]);
+            self.offscreen.resize(ctx, size[0], size[1])?;
             // Until the user zooms or pans, the whole object stays framed at any window shape.
             if !self.zoomed {
                 self.frame_all();
             }
         }
+        Ok(())
     }
 
     /// The camera framing the whole furry mesh again, pan undone.

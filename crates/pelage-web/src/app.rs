@@ -297,7 +297,9 @@ impl eframe::App for WebViewer {
         if size != self.scene.size() {
             self.touch();
         }
-        self.scene.resize(&self.ctx, size);
+        if let Err(e) = self.scene.resize(&self.ctx, size) {
+            self.panel.message = Some(e.to_string());
+        }
         if !active && self.texture.is_some() {
             ctx.request_repaint_after(std::time::Duration::from_millis(250));
             return;

@@ -8,8 +8,8 @@ pub enum RenderError {
     Limits(String),
     #[error("the GPU refused the frame's resources: {0}")]
     Refused(String),
-    #[error("not enough GPU memory for {width}×{height} with {layers} layers ({detail}); lower output.width/height, output.msaa or fur.layers")]
-    OutOfMemory { width: u32, height: u32, layers: u32, detail: String },
+    #[error("not enough GPU memory for a {width}×{height} frame ({detail}); lower output.width/height, output.msaa or fur.layers")]
+    OutOfMemory { width: u32, height: u32, detail: String },
     #[error("the device was lost while {doing}: {detail}")]
     DeviceLost { doing: &'static str, detail: String },
     #[error("cannot map the read-back buffer: {0}")]

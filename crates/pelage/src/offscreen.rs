@@ -85,39 +85,29 @@ impl OffscreenRenderer {
         let format = if config.output.float_blending { FLOAT_FORMAT } else { OUTPUT_FORMAT };
         let msaa = config.output.msaa == 4 && supports_msaa4(&ctx.adapter, format);
         // A frame too big for the device's memory becomes an error here, not a panic later.
-        let out_of_memory = ctx.device.push_error_scope(wgpu::ErrorFilter::OutOfMemory);
-        let invalid = ctx.device.push_error_scope(wgpu::ErrorFilter::Validation);
-        let samples = if msaa { 4 } else { 1 };
-        let target = OffscreenTarget::with_format(
-            &ctx.device,
-            [width, height, samples],
-            format,
-            supports_view_formats(&ctx.adapter),
-        );
-        let mut renderer =
-            FurRenderer::with_shading(&ctx.device, &ctx.queue, assets, target.target_desc(), shading);
-        // PELAGE_CPU_DEFORM=1 keeps the CPU reference (uploaded each frame) where compute exists.
-        let gpu_deforms = DeformPass::supported(&ctx.adapter)
-            && crate::plan::deformation_fits(&ctx.device.limits(), assets);
-        if let Some(rig) = assets.mesh.rig.clone().filter(|_| gpu_deforms) {
-            if std::env::var_os("PELAGE_CPU_DEFORM").is_none() {
-                renderer.enable_gpu_deformation(
-                    &ctx.device,
-                    &pelage_core::animation::Deformer::new(rig, &assets.mesh),
-                );
+        let (target, renderer) = within_scopes(ctx, (width, height), || {
+            let samples = if msaa { 4 } else { 1 };
+            let target = OffscreenTarget::with_format(
+                &ctx.device,
+                [width, height, samples],
+                format,
+                supports_view_formats(&ctx.adapter),
+            );
+            let mut renderer =
+                FurRenderer::with_shading(&ctx.device, &ctx.queue, assets, target.target_desc(), shading);
+            // PELAGE_CPU_DEFORM=1 keeps the CPU reference (uploaded each frame) where compute exists.
+            let gpu_deforms = DeformPass::supported(&ctx.adapter)
+                && crate::plan::deformation_fits(&ctx.device.limits(), assets);
+            if let Some(rig) = assets.mesh.rig.clone().filter(|_| gpu_deforms) {
+                if std::env::var_os("PELAGE_CPU_DEFORM").is_none() {
+                    renderer.enable_gpu_deformation(
+                        &ctx.device,
+                        &pelage_core::animation::Deformer::new(rig, &assets.mesh),
+                    );
+                }
             }
-        }
-        if let Some(e) = ready_now(invalid.pop()).flatten() {
-            return Err(RenderError::Refused(e.to_string()));
-        }
-        if let Some(e) = ready_now(out_of_memory.pop()).flatten() {
-            return Err(RenderError::OutOfMemory {
-                width,
-                height,
-                layers: config.fur.layers,
-                detail: e.to_string(),
-            });
-        }
+            (target, renderer)
+        })?;
         let aspect = width as f32 / height as f32;
         let camera = Camera::framing(
             &assets.mesh.positions,
@@ -130,14 +120,26 @@ impl OffscreenRenderer {
     }
 
     /// A new target of `width` × `height` (the pipelines stay); the camera is the caller's to set.
-    pub fn resize(&mut self, ctx: &GpuContext, width: u32, height: u32) {
-        self.target = OffscreenTarget::with_views(
-            &ctx.device,
-            width.max(1),
-            height.max(1),
-            self.target.sample_count,
-            supports_view_formats(&ctx.adapter),
-        );
+    /// Past the device's texture limit or its memory the old target stays and the error says so.
+    pub fn resize(&mut self, ctx: &GpuContext, width: u32, height: u32) -> Result<(), RenderError> {
+        let (width, height) = (width.max(1), height.max(1));
+        let most = ctx.device.limits().max_texture_dimension_2d;
+        if width.max(height) > most {
+            return Err(RenderError::Limits(format!(
+                "a {width}×{height} frame is larger than this device's textures ({most} texels a side, max_texture_dimension_2d); make it smaller"
+            )));
+        }
+        let samples = self.target.sample_count;
+        self.target = within_scopes(ctx, (width, height), || {
+            OffscreenTarget::with_views(
+                &ctx.device,
+                width,
+                height,
+                samples,
+                supports_view_formats(&ctx.adapter),
+            )
+        })?;
+        Ok(())
     }
 
     /// Draws the simulation's current state (object pose, strand tips, wetness) and waits for the
@@ -239,6 +241,27 @@ impl OffscreenRenderer {
 /// A future's output if it is ready at once, else None. Native wgpu answers error scopes at
 /// once; a browser's WebGPU answers later, and a page's only thread cannot block for it (its
 /// errors then reach the console through the device's error handler).
+/// Runs `make` inside out-of-memory and validation error scopes: what it asked the device for and
+/// could not get comes back as `RenderError::OutOfMemory` or `Refused`, never as wgpu's panic.
+fn within_scopes<T>(
+    ctx: &GpuContext,
+    (width, height): (u32, u32),
+    make: impl FnOnce() -> T,
+) -> Result<T, RenderError> {
+    let out_of_memory = ctx.device.push_error_scope(wgpu::ErrorFilter::OutOfMemory);
+    let invalid = ctx.device.push_error_scope(wgpu::ErrorFilter::Validation);
+    let made = make();
+    let invalid = ready_now(invalid.pop()).flatten();
+    let out_of_memory = ready_now(out_of_memory.pop()).flatten();
+    if let Some(e) = invalid {
+        return Err(RenderError::Refused(e.to_string()));
+    }
+    if let Some(e) = out_of_memory {
+        return Err(RenderError::OutOfMemory { width, height, detail: e.to_string() });
+    }
+    Ok(made)
+}
+
 fn ready_now<T>(future: impl std::future::Future<Output = T>) -> Option<T> {
     let mut context = std::task::Context::from_waker(std::task::Waker::noop());
     match std::pin::pin!(future).poll(&mut context) {

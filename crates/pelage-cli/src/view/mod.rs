@@ -288,7 +288,9 @@ impl Running {
             (self.view.width() * ppp).round().max(1.0) as u32,
             (self.view.height() * ppp).round().max(1.0) as u32,
         ];
-        self.scene.resize(&self.gpu.ctx, size);
+        if let Err(e) = self.scene.resize(&self.gpu.ctx, size) {
+            self.panel.message = Some(e.to_string());
+        }
         let drawn = Instant::now();
         self.scene.draw(&self.gpu.ctx)?;
         self.panel.record_frame(drawn.elapsed().as_secs_f32() * 1000.0);
