@@ -55,5 +55,46 @@ fn every_seed_and_crasher_is_a_result_not_a_panic() {
         assert!(decoded > 0, "{name}: a seed decodes as some kind of map");
         count += 1;
     }
-    assert!(count + gltf.len() >= 17, "only {} inputs found", count + gltf.len());
+    for (name, bytes) in inputs("text_picture") {
+        let text = String::from_utf8_lossy(&bytes);
+        pelage_core::wetness::check_text(&text).unwrap_or_else(|e| panic!("{name}: {e}"));
+        let (grey, size) = pelage_core::wetness::text_picture(&text);
+        assert_eq!(grey.len(), (size * size) as usize, "{name}");
+        count += 1;
+    }
+    assert!(count + gltf.len() >= 19, "only {} inputs found", count + gltf.len());
+}
+
+/// `preset_file`'s inputs: the first byte makes the preset a file, a link to one, a FIFO or a link
+/// to /dev/zero; only the first two are read, the others refused at once (a FIFO never hangs).
+#[cfg(unix)]
+#[test]
+fn presets_from_disk_replay_as_the_fuzzer_made_them() {
+    let dir = std::env::temp_dir().join(format!("pelage-fuzz-preset-replay-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let seeds = inputs("preset_file");
+    assert!(seeds.len() >= 4, "one seed of each kind");
+    for (name, bytes) in seeds {
+        let (kind, body) = bytes.split_first().unwrap();
+        let (file, preset) = (dir.join("body.toml"), dir.join("preset.toml"));
+        let _ = std::fs::remove_file(&preset);
+        std::fs::write(&file, body).unwrap();
+        match kind % 4 {
+            0 => drop(std::fs::copy(&file, &preset).unwrap()),
+            1 => std::os::unix::fs::symlink(&file, &preset).unwrap(),
+            2 => {
+                let path = std::ffi::CString::new(preset.to_str().unwrap()).unwrap();
+                // SAFETY: a NUL-terminated path.
+                assert_eq!(unsafe { libc::mkfifo(path.as_ptr(), 0o600) }, 0);
+            }
+            _ => std::os::unix::fs::symlink("/dev/zero", &preset).unwrap(),
+        }
+        let result = Config::load(&preset);
+        if kind % 4 >= 2 {
+            assert!(result.unwrap_err().to_string().contains("not a regular file"), "{name}");
+        } else {
+            result.unwrap_or_else(|e| panic!("{name}: {e}"));
+        }
+    }
+    std::fs::remove_dir_all(&dir).unwrap();
 }
