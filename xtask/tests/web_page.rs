@@ -4,7 +4,7 @@
 //! Debian's `chromium` and Python's `playwright`, `numpy`, `pillow` (`.ci/run` installs them); a
 //! browser that does not start is a failure. `PELAGE_SKIP_BROWSER=1` skips it, saying so.
 
-use std::path::Path;
+use std::path::{Path, PathBuf};
 use std::process::Command;
 
 #[test]
@@ -25,7 +25,10 @@ fn the_web_page_draws_wets_and_clumps_in_a_real_browser() {
         .status()
         .expect("run cargo xtask web");
     assert!(built.success(), "cargo xtask web failed ({built})");
-    let mesh = root.join("../shared/models/wuson_skinned.glb");
+    // The shared meshes (PELAGE_MODELS, or beside the repository): without Wuson the page's own
+    // torus is tested alone.
+    let models = std::env::var_os("PELAGE_MODELS").map_or(root.join("../shared/models"), PathBuf::from);
+    let mesh = models.join("wuson_skinned.glb");
     let driver = root.join("crates/pelage-web/tests/browser.py");
     let run = Command::new("python3")
         .arg(&driver)

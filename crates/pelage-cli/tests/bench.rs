@@ -32,9 +32,10 @@ paper_fps = [1.0, 1.0, 1.0, 1.0]
 #[test]
 fn a_tiny_benchmark_writes_every_output() {
     let dir = scratch("bench");
+    let Some(wuson) = shared_model("wuson_skinned.glb") else { return };
     let skinned = format!(
         "{TINY}\n[[skinned]]\nfile = {:?}\nclip = \"Wuson_Run\"\n\n[[skinned]]\nfile = \"not-there.glb\"\nbones = 2\n",
-        shared_model("wuson_skinned.glb").display().to_string()
+        wuson.display().to_string()
     );
     std::fs::write(dir.join("tiny.toml"), skinned).unwrap();
     let out = ok(pelage(&["bench", "--config", "tiny.toml", "--output-dir", "r", "--models", "."], &dir));

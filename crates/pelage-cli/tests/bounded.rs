@@ -158,7 +158,8 @@ fn every_refusal_is_one_line() {
 
 #[test]
 fn names_from_a_file_are_printed_escaped() {
-    let source = std::fs::read_to_string(shared_model("gltf/simple_skin.gltf")).unwrap();
+    let Some(skin) = shared_model("gltf/simple_skin.gltf") else { return };
+    let source = std::fs::read_to_string(skin).unwrap();
     let named = source.replacen(
         "\"animations\" : [ {",
         "\"animations\" : [ { \"name\" : \"walk\\nerror: forged\\u202e\\u0000\",",

@@ -19,14 +19,15 @@ fn frame_bytes(folder: &Path) -> Vec<(String, Vec<u8>)> {
     frames
 }
 
-fn wuson() -> String {
-    shared_model("wuson_skinned.glb").display().to_string()
+fn wuson() -> Option<String> {
+    shared_model("wuson_skinned.glb").map(|p| p.display().to_string())
 }
 
 #[test]
 fn info_lists_the_rig_and_its_clips() {
     let dir = scratch("info-rig");
-    let out = ok(pelage(&["info", &wuson()], &dir));
+    let Some(wuson) = wuson() else { return };
+    let out = ok(pelage(&["info", &wuson], &dir));
     let text = String::from_utf8_lossy(&out.stdout);
     for expected in [
         "triangles: 3732",
@@ -38,11 +39,12 @@ fn info_lists_the_rig_and_its_clips() {
     ] {
         assert!(text.contains(expected), "{text} should say {expected:?}");
     }
-    let cube = shared_model("gltf/AnimatedMorphCube.gltf").display().to_string();
+    let Some(cube) = shared_model("gltf/AnimatedMorphCube.gltf") else { return };
+    let cube = cube.display().to_string();
     let text = String::from_utf8_lossy(&ok(pelage(&["info", &cube], &dir)).stdout).into_owned();
     assert!(text.contains("morph targets: 2") && text.contains("skins: none"), "{text}");
     let torus = String::from_utf8_lossy(
-        &ok(pelage(&["info", &shared_model("torus_uv.obj").display().to_string()], &dir)).stdout,
+        &ok(pelage(&["info", &shared_model("torus_uv.obj").unwrap().display().to_string()], &dir)).stdout,
     )
     .into_owned();
     assert!(torus.contains("clips: none"), "{torus}");
@@ -51,7 +53,8 @@ fn info_lists_the_rig_and_its_clips() {
 #[test]
 fn an_unknown_clip_lists_the_clips_there_are() {
     let dir = scratch("unknown-clip");
-    let out = pelage(&["render", &wuson(), "--clip", "Wuson_Fly"], &dir);
+    let Some(wuson) = wuson() else { return };
+    let out = pelage(&["render", &wuson, "--clip", "Wuson_Fly"], &dir);
     assert_refused(
         &out,
         "no clip named \"Wuson_Fly\"; the file has Wuson_Run (0.97 s), Wuson_Walk (3.60 s), Wuson_Bind",
@@ -64,7 +67,7 @@ fn an_unknown_clip_lists_the_clips_there_are() {
 
 /// Runs `animate` on Wuson's run cycle into `out`, with `extra` flags.
 fn run_cycle(dir: &Path, out: &str, extra: &[&str]) -> PathBuf {
-    let wuson = wuson();
+    let wuson = wuson().expect("the test checked for Wuson");
     let mut args = vec!["animate", wuson.as_str(), "--clip", "Wuson_Run", "--fps", "15", "--output-dir", out];
     args.extend_from_slice(&SMALL);
     args.extend_from_slice(extra);
@@ -74,6 +77,9 @@ fn run_cycle(dir: &Path, out: &str, extra: &[&str]) -> PathBuf {
 
 #[test]
 fn a_clip_moves_the_character_deterministically_and_a_range_matches_the_full_run() {
+    if wuson().is_none() {
+        return;
+    }
     let dir = scratch("run-cycle");
     let full = frame_bytes(&run_cycle(&dir, "full", &["--frames", "6"]));
     assert_eq!(full.len(), 6);
@@ -106,7 +112,7 @@ fn a_clip_moves_the_character_deterministically_and_a_range_matches_the_full_run
 #[test]
 fn render_time_poses_the_clip_with_the_fur_settled_into_it() {
     let dir = scratch("render-time");
-    let wuson = wuson();
+    let Some(wuson) = wuson() else { return };
     let mut args = vec!["render", wuson.as_str(), "--clip", "Wuson_Walk", "--yaw", "90"];
     args.extend_from_slice(&SMALL);
     let render = |time: &str, out: &str| {
@@ -124,7 +130,7 @@ fn render_time_poses_the_clip_with_the_fur_settled_into_it() {
 #[test]
 fn the_bind_clip_renders_like_the_static_load() {
     let dir = scratch("bind-pose");
-    let wuson = wuson();
+    let Some(wuson) = wuson() else { return };
     let render = |extra: &[&str], out: &str| {
         let mut a = vec!["render", wuson.as_str(), "--output", out];
         a.extend_from_slice(&SMALL);
@@ -144,7 +150,8 @@ fn the_bind_clip_renders_like_the_static_load() {
 #[test]
 fn a_broken_rig_is_refused_with_one_line() {
     let dir = scratch("broken-rig");
-    let text = std::fs::read_to_string(shared_model("gltf/simple_skin.gltf")).unwrap();
+    let Some(skin) = shared_model("gltf/simple_skin.gltf") else { return };
+    let text = std::fs::read_to_string(skin).unwrap();
     let cases = [
         ("\"joints\" : [ 1, 2 ]", "\"joints\" : [ 1, 7 ]", "skin 0 lists joint node 7"),
         ("\"node\" : 2,", "\"node\" : 9,", "targets node 9"),

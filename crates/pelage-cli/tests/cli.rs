@@ -30,7 +30,7 @@ fn default_render_writes_the_requested_png() {
 
 #[test]
 fn a_real_mesh_with_uvs_renders() {
-    let mesh = shared_model("spot_triangulated.obj");
+    let mesh = shared_model("spot_triangulated.obj").expect("shipped in assets/models");
     let dir = scratch("mesh");
     let out = pelage(
         &[

@@ -192,7 +192,8 @@ fn a_clip_plays_in_the_viewer_and_the_rest_pose_holds_still() {
     std::fs::write(dir.join("s.txt"), "frames 3\nscreenshot-scene a.png\nframes 9\nscreenshot-scene b.png\n")
         .unwrap();
     let x = Xvfb::start();
-    let wuson = shared_model("wuson_skinned.glb").display().to_string();
+    let Some(wuson) = shared_model("wuson_skinned.glb") else { return };
+    let wuson = wuson.display().to_string();
     let shots = |clip: &str| {
         let out = Command::new(env!("CARGO_BIN_EXE_pelage"))
             .args(["view", &wuson, "--clip", clip, "--script", "s.txt", "--size", "640x400"])

@@ -25,6 +25,8 @@ pub mod shading;
 pub mod shadow;
 pub mod shell_order;
 pub mod shells;
+#[doc(hidden)]
+pub mod test_models;
 pub mod tunables;
 /// A clock that also runs in a browser (`std::time::Instant` panics on wasm32-unknown-unknown).
 pub use web_time::Instant;

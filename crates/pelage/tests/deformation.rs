@@ -11,7 +11,8 @@ fn compare(name: &str, clip: &str, time: f32) {
     let mut config = Config::default();
     (config.output.width, config.output.height, config.fur.layers, config.fur.texture.size) = (64, 48, 4, 32);
     config.animation.clip = Some(clip.into());
-    let assets = FurAssets::prepare(Mesh::load(&common::shared_model(name)).unwrap(), &config).unwrap();
+    let Some(path) = common::shared_model(name) else { return };
+    let assets = FurAssets::prepare(Mesh::load(&path).unwrap(), &config).unwrap();
     let offscreen = OffscreenRenderer::new(ctx, &assets, &config).unwrap();
     if !offscreen.renderer.deforms_on_gpu() {
         eprintln!("{}: no compute shaders here; the CPU reference deforms instead", ctx.adapter_summary());

@@ -94,7 +94,7 @@ fn the_torus_front_to_back_is_the_torus_back_to_front() {
 #[test]
 fn spot_front_to_back_is_spot_back_to_front() {
     let config = plush(dense(scene_config("spot_rain_clumps")));
-    let spot = || Mesh::load(&shared_model("spot_cc1.obj")).unwrap();
+    let spot = || Mesh::load(&shared_model("spot_cc1.obj").expect("shipped in assets/models")).unwrap();
     assert_same_picture("Spot", &config, spot, 0.1);
 }
 

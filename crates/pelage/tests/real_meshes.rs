@@ -4,20 +4,24 @@
 
 mod common;
 
-use common::{coverage, gpu, shared_model};
+use common::{coverage, gpu};
 use pelage::core::mesh::read_raw;
 use pelage::core::raster::overlapping_texels;
 use pelage::{Config, FurAssets, Mesh};
 
-fn shared_meshes() -> Vec<std::path::PathBuf> {
-    let folder = shared_model("");
+/// The shared meshes (`PELAGE_MODELS`), or None, having said so.
+fn shared_meshes() -> Option<Vec<std::path::PathBuf>> {
+    let Some(folder) = pelage::core::test_models::shared_folder() else {
+        eprintln!("skipping: set PELAGE_MODELS to the folder of the shared test meshes");
+        return None;
+    };
     let mut meshes: Vec<_> = std::fs::read_dir(&folder)
         .unwrap()
         .map(|entry| entry.unwrap().path())
         .filter(|p| p.to_string_lossy().ends_with(".obj") || p.to_string_lossy().ends_with(".obj.gz"))
         .collect();
     meshes.sort();
-    meshes
+    Some(meshes)
 }
 
 /// Checks what an unwrap must give; returns what is wrong, if anything.
@@ -36,7 +40,7 @@ fn check_unwrapped(mesh: &Mesh) -> Option<String> {
 #[test]
 fn every_shared_mesh_loads_and_renders_and_unwraps_cleanly() {
     let Some(ctx) = gpu() else { return };
-    let meshes = shared_meshes();
+    let Some(meshes) = shared_meshes() else { return };
     assert!(meshes.len() >= 17, "expected the 17 shared meshes, found {}", meshes.len());
     let mut config = Config::default();
     (config.output.width, config.output.height, config.fur.layers) = (128, 128, 4);

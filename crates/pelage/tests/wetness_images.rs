@@ -116,7 +116,7 @@ fn water_writes_cgi10_into_the_fur() {
 fn spot_gets_wet_too() {
     let Some(ctx) = gpu() else { return };
     let config = scene_config("spot_rain_clumps");
-    let spot = shared_model("spot_cc1.obj");
+    let spot = shared_model("spot_cc1.obj").expect("shipped in assets/models");
     assert_matches_golden("spot_rain_clumps", &render_mesh(ctx, &config, &spot));
     let wet = mean_brightness(&render_mesh(ctx, &fur_only(&config), &spot));
     let dry = mean_brightness(&render_mesh(ctx, &fur_only(&dry(&config)), &spot));
@@ -126,7 +126,7 @@ fn spot_gets_wet_too() {
 #[test]
 fn clump_shape_w_changes_spots_clumps_too() {
     let Some(ctx) = gpu() else { return };
-    let spot = shared_model("spot_cc1.obj");
+    let spot = shared_model("spot_cc1.obj").expect("shipped in assets/models");
     let straight_in = render_mesh(ctx, &scene_config("spot_rain_clumps_w0"), &spot);
     assert_matches_golden("spot_rain_clumps_w0", &straight_in);
     // Soaked; at 256×192 Spot's fine fur puts the floor high: measured 5.0 against 2.0.

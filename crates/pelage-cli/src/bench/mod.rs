@@ -36,7 +36,7 @@ pub struct BenchArgs {
     #[arg(long, default_value = "bench-results")]
     pub output_dir: PathBuf,
     /// Folder of the test meshes (falls back to procedural tori of the same size where absent).
-    #[arg(long, default_value = "../shared/models")]
+    #[arg(long, env = "PELAGE_MODELS", default_value = "../shared/models")]
     pub models: PathBuf,
     /// Only the sampling table: dry, soaked and curly fur from the default camera and close up,
     /// against fixed shell counts and the default sampler — FLIP, structure and ms against each

@@ -42,13 +42,8 @@ pub fn mean_difference(a: &[u8], b: &[u8]) -> f64 {
     a.iter().zip(b).map(|(&x, &y)| (x as i32 - y as i32).abs() as f64).sum::<f64>() / a.len() as f64
 }
 
-/// A mesh from the shared test models (`../shared/models/`, beside the repository).
-pub fn shared_model(name: &str) -> PathBuf {
-    let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../../shared/models").join(name);
-    assert!(
-        path.exists(),
-        "{} is missing: the shared test meshes must sit beside the repository",
-        path.display()
-    );
-    path
+/// A test mesh: shipped in `assets/models/`, or among the shared ones (`PELAGE_MODELS`); None,
+/// having said so, when it is in neither (the test then skips).
+pub fn shared_model(name: &str) -> Option<PathBuf> {
+    pelage_core::test_models::find(name)
 }

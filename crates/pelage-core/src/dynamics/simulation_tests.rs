@@ -65,11 +65,12 @@ fn a_grabbed_object_pushed_sideways_leaves_its_fur_behind() {
 
 #[test]
 fn droplets_land_on_the_posed_skin() {
+    crate::needs_shared_models!();
     let mut config = Config::default();
     config.fur.texture.size = 16;
     config.animation.clip = Some("Wuson_Run".into());
-    let path = concat!(env!("CARGO_MANIFEST_DIR"), "/../../../shared/models/wuson_skinned.glb");
-    let assets = FurAssets::prepare(crate::Mesh::load(std::path::Path::new(path)).unwrap(), &config).unwrap();
+    let path = crate::test_models::shared("wuson_skinned.glb");
+    let assets = FurAssets::prepare(crate::Mesh::load(&path).unwrap(), &config).unwrap();
     let mut sim = FurSimulation::new(&assets, &config).unwrap();
     sim.settle(&config);
     sim.advance_to(&assets, &config, 0.3, 1.0 / 30.0);
@@ -179,12 +180,13 @@ fn a_host_shaking_the_object_swings_the_fur_against_the_push() {
 
 #[test]
 fn a_host_posing_the_skeleton_moves_the_fur_as_the_clip_does() {
+    crate::needs_shared_models!();
     // The same run twice: Wuson's clip played by Pelage, and its poses handed over by a host.
     let mut config = Config::default();
     config.fur.texture.size = 16;
     config.fur.length = Some(0.12);
-    let path = concat!(env!("CARGO_MANIFEST_DIR"), "/../../../shared/models/wuson_skinned.glb");
-    let assets = FurAssets::prepare(crate::Mesh::load(std::path::Path::new(path)).unwrap(), &config).unwrap();
+    let path = crate::test_models::shared("wuson_skinned.glb");
+    let assets = FurAssets::prepare(crate::Mesh::load(&path).unwrap(), &config).unwrap();
     let rig = assets.mesh.rig.clone().unwrap();
     let clip = rig.clip_index("Wuson_Run").unwrap();
     let mut played_config = config.clone();

@@ -10,13 +10,12 @@ use crate::animation::{AnimationConfig, Channel, Clip, Curve, Interpolation, Pro
 use crate::dynamics::rest_tips;
 use crate::dynamics::{DynamicsConfig, Forcing};
 
-const STRIP: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/../../../shared/models/gltf/simple_skin.gltf");
 const DT: f32 = 1.0 / 60.0;
 
 /// simple_skin's strip with its clip replaced: joint 2 (at y = 1) turns about `axis` with constant
 /// angular acceleration `alpha` for `swing` seconds, then stops dead and holds.
 fn swinging_strip(axis: Vec3, alpha: f32, swing: f32) -> Mesh {
-    let mut mesh = Mesh::load(std::path::Path::new(STRIP)).unwrap();
+    let mut mesh = Mesh::load(&crate::test_models::shared("gltf/simple_skin.gltf")).unwrap();
     let mut rig = (**mesh.rig.as_ref().unwrap()).clone();
     let mut times: Vec<f32> = (0..=(swing / DT).round() as usize).map(|k| k as f32 * DT).collect();
     times.push(30.0);
@@ -80,6 +79,7 @@ impl Run {
 
 #[test]
 fn tips_trail_their_roots_and_settle_after_the_bone_stops() {
+    crate::needs_shared_models!();
     let mut run = Run::new(swinging_strip(Vec3::Z, 0.5, 1.0));
     let mut history: Vec<Vec<Vec3>> = vec![run.frame(DT)];
     let (mut cosines, mut gains) = (Vec::new(), Vec::new());
@@ -118,6 +118,7 @@ fn tips_trail_their_roots_and_settle_after_the_bone_stops() {
 
 #[test]
 fn a_fast_swing_never_pushes_fur_through_the_skin() {
+    crate::needs_shared_models!();
     // About x the upper strip turns its normals too: 100 rad/s², then a dead stop at 25 rad/s.
     let mut run = Run::new(swinging_strip(Vec3::X, 100.0, 0.25));
     let mut moved = 0.0f32;
@@ -130,6 +131,7 @@ fn a_fast_swing_never_pushes_fur_through_the_skin() {
 
 #[test]
 fn the_whole_surface_follows_each_frame_once_asked_for() {
+    crate::needs_shared_models!();
     // Once the CPU path asks for frames, each frame deforms once into the same buffers: the
     // surface is the current pose's, and its positions are the strands' roots.
     let mut run = Run::new(swinging_strip(Vec3::Z, 4.0, 1.0));

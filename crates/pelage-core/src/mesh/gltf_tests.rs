@@ -190,9 +190,9 @@ fn hostile_gltf_files_are_errors_not_crashes() {
 /// The checks above refuse nothing the shared, valid glTF assets use (morph target deltas, skins).
 #[test]
 fn the_shared_gltf_assets_still_load() {
-    let models = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../../../shared/models");
+    crate::needs_shared_models!();
     for name in ["gltf/AnimatedMorphCube.gltf", "gltf/simple_skin.gltf", "wuson_skinned.glb"] {
-        let mesh = Mesh::load(&models.join(name)).unwrap_or_else(|e| panic!("{name}: {e}"));
+        let mesh = Mesh::load(&crate::test_models::shared(name)).unwrap_or_else(|e| panic!("{name}: {e}"));
         assert!(mesh.triangle_count() > 0, "{name}");
     }
 }

@@ -66,7 +66,8 @@ mod tests {
 
     #[test]
     fn the_shared_textured_bunny_brings_its_texture() {
-        let obj = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../../shared/models/bunny10k_textured.obj");
+        crate::needs_shared_models!();
+        let obj = crate::test_models::shared("bunny10k_textured.obj");
         let mesh = Mesh::load(&obj).unwrap();
         let Some(MaterialTexture::File(texture)) = mesh.material_texture else {
             panic!("map_Kd not resolved")

@@ -61,15 +61,10 @@ pub fn half_coverage(image: &RenderedImage, config: &Config) -> (f64, f64) {
     (coverage_in(image, config, 0..w / 2), coverage_in(image, config, w / 2..w))
 }
 
-/// A mesh from the shared test models (`../shared/models/`, beside the repository).
-pub fn shared_model(name: &str) -> PathBuf {
-    let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../../shared/models").join(name);
-    assert!(
-        path.exists(),
-        "{} is missing: the shared test meshes must sit beside the repository",
-        path.display()
-    );
-    path
+/// A test mesh: shipped in `assets/models/`, or among the shared ones (`PELAGE_MODELS`); None,
+/// having said so, when it is in neither (the test then skips).
+pub fn shared_model(name: &str) -> Option<PathBuf> {
+    pelage::core::test_models::find(name)
 }
 
 /// Renders `mesh` as `config` says.
