@@ -40,34 +40,6 @@ fn bounded(args: &[&str], dir: &Path, limit: Duration) -> Output {
     child.wait_with_output().unwrap()
 }
 
-/// A PNG of `width` × `height` grey texels that holds no pixels (IHDR, an empty IDAT, IEND).
-fn png_header(width: u32, height: u32) -> Vec<u8> {
-    fn crc(bytes: &[u8]) -> u32 {
-        let mut c = !0u32;
-        for &b in bytes {
-            c ^= b as u32;
-            for _ in 0..8 {
-                c = if c & 1 == 1 { 0xEDB8_8320 ^ (c >> 1) } else { c >> 1 };
-            }
-        }
-        !c
-    }
-    let mut chunk = b"IHDR".to_vec();
-    chunk.extend(width.to_be_bytes());
-    chunk.extend(height.to_be_bytes());
-    chunk.extend([8, 0, 0, 0, 0]);
-    let mut png = b"\x89PNG\r\n\x1a\n".to_vec();
-    png.extend(13u32.to_be_bytes());
-    png.extend(&chunk);
-    png.extend(crc(&chunk).to_be_bytes());
-    for empty in [&b"IDAT"[..], b"IEND"] {
-        png.extend(0u32.to_be_bytes());
-        png.extend(empty);
-        png.extend(crc(empty).to_be_bytes());
-    }
-    png
-}
-
 #[test]
 fn sizes_from_the_input_are_checked_before_anything_is_allocated() {
     let dir = scratch("bounded-sizes");
@@ -76,7 +48,7 @@ fn sizes_from_the_input_are_checked_before_anything_is_allocated() {
     assert_refused(&render(&dir, &["--wetness-text", &long]), "at most 64 fit", "1000 characters");
     ok(render(&dir, &["--wetness-text", "I"]));
     // A 16384² colour texture asked 3.3 GB before; its header alone says so.
-    std::fs::write(dir.join("huge.png"), png_header(16384, 16384)).unwrap();
+    std::fs::write(dir.join("huge.png"), pelage_core::picture::png_without_pixels(16384, 16384)).unwrap();
     let start = Instant::now();
     assert_refused(&render(&dir, &["--color-texture", "huge.png"]), "16384×16384", "a 16384² texture");
     assert!(start.elapsed() < Duration::from_secs(20), "refused from the header, not decoded");

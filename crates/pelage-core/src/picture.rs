@@ -39,43 +39,45 @@ pub fn decode(bytes: &[u8], what: &str) -> Result<DynamicImage, String> {
     reader.decode().map_err(|e| format!("cannot read the {what}: {}", one_line(e)))
 }
 
+/// A PNG claiming `width` × `height` (8-bit grey) with no pixels in it: what a hostile file's
+/// header says, for the tests of `decode`'s size check.
+#[doc(hidden)]
+pub fn png_without_pixels(width: u32, height: u32) -> Vec<u8> {
+    let mut png = b"\x89PNG\r\n\x1a\n".to_vec();
+    let mut ihdr = b"IHDR".to_vec();
+    ihdr.extend(width.to_be_bytes());
+    ihdr.extend(height.to_be_bytes());
+    ihdr.extend([8, 0, 0, 0, 0]);
+    png.extend(13u32.to_be_bytes());
+    png.extend(&ihdr);
+    png.extend(crc(&ihdr).to_be_bytes());
+    for chunk in [&b"IDAT"[..], b"IEND"] {
+        png.extend(0u32.to_be_bytes());
+        png.extend(chunk);
+        png.extend(crc(chunk).to_be_bytes());
+    }
+    png
+}
+
+fn crc(bytes: &[u8]) -> u32 {
+    let mut c = !0u32;
+    for &b in bytes {
+        c ^= b as u32;
+        for _ in 0..8 {
+            c = if c & 1 != 0 { 0xEDB8_8320 ^ (c >> 1) } else { c >> 1 };
+        }
+    }
+    !c
+}
+
 #[cfg(test)]
-pub(crate) mod tests {
+mod tests {
     use super::*;
-
-    /// A PNG claiming `width` × `height` (8-bit grey), with no pixels in it.
-    pub(crate) fn header(width: u32, height: u32) -> Vec<u8> {
-        let mut png = b"\x89PNG\r\n\x1a\n".to_vec();
-        let mut ihdr = b"IHDR".to_vec();
-        ihdr.extend(width.to_be_bytes());
-        ihdr.extend(height.to_be_bytes());
-        ihdr.extend([8, 0, 0, 0, 0]);
-        png.extend(13u32.to_be_bytes());
-        png.extend(&ihdr);
-        png.extend(crc(&ihdr).to_be_bytes());
-        for chunk in [&b"IDAT"[..], b"IEND"] {
-            png.extend(0u32.to_be_bytes());
-            png.extend(chunk);
-            png.extend(crc(chunk).to_be_bytes());
-        }
-        png
-    }
-
-    fn crc(bytes: &[u8]) -> u32 {
-        let mut c = !0u32;
-        for &b in bytes {
-            c ^= b as u32;
-            for _ in 0..8 {
-                c = if c & 1 != 0 { 0xEDB8_8320 ^ (c >> 1) } else { c >> 1 };
-            }
-        }
-        !c
-    }
 
     #[test]
     fn a_picture_too_large_is_refused_from_its_header() {
         let start = std::time::Instant::now();
-        let error = decode(&header(16384, 16384), "colour texture").unwrap_err();
+        let error = decode(&png_without_pixels(16384, 16384), "colour texture").unwrap_err();
         assert!(
             error.contains("16384×16384, more than a picture may be") && error.contains("save it smaller"),
             "{error}"
@@ -83,7 +85,7 @@ pub(crate) mod tests {
         assert!(start.elapsed().as_millis() < 500, "refused before decoding");
         // Within the budget the header passes and the missing pixels are the decoder's error,
         // on one line.
-        let error = decode(&header(64, 64), "style map").unwrap_err();
+        let error = decode(&png_without_pixels(64, 64), "style map").unwrap_err();
         assert!(error.starts_with("cannot read the style map: ") && !error.contains('\n'), "{error}");
         assert!(decode(b"not an image", "texture").unwrap_err().starts_with("cannot read the texture"));
         assert_eq!(one_line("a\n  b\tc"), "a b c");

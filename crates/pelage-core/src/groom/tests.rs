@@ -81,7 +81,8 @@ fn bad_maps_are_refused_with_the_reason() {
     let not_image = StyleMap::decode(MapKind::Length, b"not a png").unwrap_err();
     assert!(not_image.contains("cannot read the style map"), "{not_image}");
     // A 1.5 MB 16-bit map of 16384 × 16000 once asked for 2 GB: refused from its header now.
-    let huge = StyleMap::decode(MapKind::Length, &crate::picture::tests::header(16384, 16000)).unwrap_err();
+    let huge =
+        StyleMap::decode(MapKind::Length, &crate::picture::png_without_pixels(16384, 16000)).unwrap_err();
     assert!(huge.contains("16384×16000, more than a picture may be"), "{huge}");
     let sixteen: Vec<u8> = [1u16; 6].iter().flat_map(|v| v.to_ne_bytes()).collect();
     let tip = StyleMap::decode(MapKind::TipColor, &png(2, 1, image::ExtendedColorType::Rgb16, &sixteen));
