@@ -129,7 +129,7 @@ impl FurAssets {
     }
 
     /// The metric clump radii are measured in: the UV aspect, so clumps are round on the surface
-    /// (SPEC "Clumping"), or plain UV distance with `wetness.round_clumps` off.
+    /// (docs/METHOD.md, "Clumping"), or plain UV distance with `wetness.round_clumps` off.
     pub fn clump_metric(&self, config: &Config) -> Vec2 {
         if config.wetness.round_clumps {
             self.uv_aspect()

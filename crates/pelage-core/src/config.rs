@@ -75,14 +75,14 @@ pub struct FurConfig {
     /// Colour texture (PNG or JPEG); absent = the procedural two-tone coat.
     pub color_texture: Option<PathBuf>,
     /// Curl radius Kα, in units of R (the bounding radius: half the bounding box's diagonal), as
-    /// the paper's Figure 7 gives it (SPEC "Curls").
+    /// the paper's Figure 7 gives it (docs/METHOD.md, "Curls").
     pub curl_radius: f32,
-    /// What `curl_radius` is measured in: `bounding-radius` (SPEC, revised) or `fur-length` (the
+    /// What `curl_radius` is measured in: `bounding-radius` (docs/METHOD.md) or `fur-length` (the
     /// first reading, kept to compare).
     pub curl_units: CurlUnits,
     /// Curl frequency ω, radians over the strand length.
     pub curl_frequency: f32,
-    /// Middle control point of the strand Bézier (SPEC "Strand dynamics").
+    /// Middle control point of the strand Bézier (docs/METHOD.md, "Strand dynamics").
     pub control_point: ControlPoint,
     /// Without a `length`: the fur at most this share of the mesh's thin parts' thickness
     /// (`mesh::thin_thickness`), so limbs, ears and tails stay themselves. 0: no limit. Half, by
@@ -114,7 +114,7 @@ impl Default for FurConfig {
     }
 }
 
-/// Kajiya-Kay shading with the shadow factor γ (SPEC "Rendering").
+/// Kajiya-Kay shading with the shadow factor γ (docs/METHOD.md, "Rendering").
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields, default)]
 pub struct ShadingConfig {

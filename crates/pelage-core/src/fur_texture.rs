@@ -1,4 +1,4 @@
-//! The fur geometry texture (SPEC "Fur geometry texture"): N layers of strand cross-sections,
+//! The fur geometry texture (docs/METHOD.md, "Fur geometry texture"): N layers of strand cross-sections,
 //! after Lengyel 2000 / Papaioannou 2002. Layer n holds the strands still present at h = (1+n)/N.
 
 use rayon::prelude::*;

@@ -1,4 +1,4 @@
-//! Kajiya-Kay shading with the shadow factor γ (SPEC "Rendering") and the wet look: the CPU
+//! Kajiya-Kay shading with the shadow factor γ (docs/METHOD.md, "Rendering") and the wet look: the CPU
 //! reference of what `common.wgsl` computes per fragment.
 
 use glam::Vec3;
@@ -20,7 +20,7 @@ pub struct KajiyaKay {
 impl KajiyaKay {
     /// C = γ·(K_color·‖T × L‖ + K_s·shine·((T·L)(T·E) + ‖T × L‖‖T × E‖)^p), γ = (K_shadow − 1 + h)/K_shadow.
     /// T: unit strand tangent; L: unit direction from the fragment to the light; E: unit viewing
-    /// direction from the camera to the fragment **[choice, SPEC]**, so the highlight lies on the
+    /// direction from the camera to the fragment **[choice, docs/METHOD.md]**, so the highlight lies on the
     /// reflection cone θ_E = π − θ_L. `shine` scales the specular term (the wet look).
     pub fn shade(&self, t: Vec3, l: Vec3, e: Vec3, k_color: Vec3, h: f32, shine: f32) -> Vec3 {
         let (sin_tl, sin_te) = (t.cross(l).length(), t.cross(e).length());

@@ -1,4 +1,4 @@
-//! Layer heights and the layer offset v_offset(h) = β(h) + φ(h) (SPEC "Layers", "Strand dynamics",
+//! Layer heights and the layer offset v_offset(h) = β(h) + φ(h) (docs/METHOD.md, "Layers", "Strand dynamics",
 //! "Curls"). This is the CPU reference of what `common.wgsl` computes per vertex.
 
 use glam::Vec3;
@@ -44,7 +44,7 @@ pub fn layer_height(n: u32, layer_count: u32) -> f32 {
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default, serde::Serialize, serde::Deserialize)]
 #[serde(rename_all = "kebab-case")]
 pub enum ControlPoint {
-    /// SPEC's choice: p_root + ½L0·n, so the layers are evenly spaced at rest.
+    /// docs/METHOD.md's choice: p_root + ½L0·n, so the layers are evenly spaced at rest.
     #[default]
     Midpoint,
     /// The paper taken literally: p0, which bunches the layers towards the tip.
@@ -54,11 +54,11 @@ pub enum ControlPoint {
     Straight,
 }
 
-/// What the curl radius Kα is measured in (SPEC "Curls").
+/// What the curl radius Kα is measured in (docs/METHOD.md, "Curls").
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default, serde::Serialize, serde::Deserialize)]
 #[serde(rename_all = "kebab-case")]
 pub enum CurlUnits {
-    /// **[choice, revised]** Units of R, the mesh's bounding radius (half its bounding box's
+    /// **[choice, docs/METHOD.md]** Units of R, the mesh's bounding radius (half its bounding box's
     /// diagonal), the radius the fur length is a fraction of: Figure 7's numbers as printed.
     #[default]
     BoundingRadius,

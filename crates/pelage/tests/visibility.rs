@@ -1,7 +1,7 @@
 //! Issue 11: the paper's effects must be *visible*, not merely present. Each test renders the
 //! default torus (default camera, 800×600, 16 layers) and measures on the CPU how far
 //! an effect moves the picture, against the floor of merely moving every strand (`tiling` 5 →
-//! 5.02). The first readings of SPEC (Kα in fur lengths, step 1 on the undisplaced lookup) fail
+//! 5.02). The first readings of docs/METHOD.md (Kα in fur lengths, step 1 on the undisplaced lookup) fail
 //! these thresholds; the tests check that too, so they cannot pass on an invisible effect.
 //!
 //! The thresholds are the paper's look: fins, self-shadowing and the LOD (issue 14) are off here

@@ -1,5 +1,5 @@
 //! Carries per-triangle tips to vertices by area weighting over the faces around each position
-//! (SPEC's choice): the shells stay watertight, and the copies of one position (UV seams, hard
+//! (docs/METHOD.md's choice): the shells stay watertight, and the copies of one position (UV seams, hard
 //! edges) move as one.
 
 use glam::Vec3;

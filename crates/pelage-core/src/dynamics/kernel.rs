@@ -89,7 +89,7 @@ impl Kernel {
     }
 }
 
-/// SPEC's two constraints on d = p − p_root = rest + q (in fur lengths): the tip stays in the upper
+/// docs/METHOD.md's two constraints on d = p − p_root = rest + q (in fur lengths): the tip stays in the upper
 /// hemisphere, and the strand never stretches. Projection onto this convex set never moves the tip
 /// away from p0, and only outward velocity is removed, so neither adds energy. Branch-free.
 #[inline(always)]

@@ -1,4 +1,4 @@
-//! Strand dynamics (SPEC "Strand dynamics (β)"): one mass-spring strand per triangle, its tip p pulled
+//! Strand dynamics (docs/METHOD.md, "Strand dynamics (β)"): one mass-spring strand per triangle, its tip p pulled
 //! toward the rest tip p0 = p_root + L0·n (L0·d where a groom combs the rest direction d), pushed by gravity, wind and the inertial forces of the
 //! object's own motion, and constrained after every step to ‖p − p_root‖ ≤ L0 and (p − p_root)·n ≥ 0.
 //!

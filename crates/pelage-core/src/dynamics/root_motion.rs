@@ -1,4 +1,4 @@
-//! Each strand's root motion on a deforming surface (SPEC "Strand dynamics": every strand is pushed
+//! Each strand's root motion on a deforming surface (docs/METHOD.md, "Strand dynamics": every strand is pushed
 //! by the motion of its own root): the rest tips p0 measured on each frame's positions, and the
 //! root acceleration from their last three frames. A clip (`SkinnedMotion`) and a host engine's
 //! skeleton (`HostSkin`) pose the surface; this follows it.

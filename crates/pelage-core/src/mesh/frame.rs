@@ -1,5 +1,6 @@
-//! Normals and tangent frames. The tangent frame (u, v) follows the UV parameterization, as
-//! SPEC "Inputs" asks (MikkTSpace-style: per-triangle UV derivatives, accumulated and orthogonalized).
+//! Normals and tangent frames. The tangent frame (u, v) follows the UV parameterization
+//! (docs/METHOD.md, "Inputs"; MikkTSpace-style: per-triangle UV derivatives, accumulated and
+//! orthogonalized).
 
 use glam::{Vec2, Vec3};
 

@@ -1,5 +1,5 @@
 //! Triangle meshes: loading (OBJ, PLY, procedural torus), validation and the per-vertex frame
-//! (normal n, tangent u, bitangent v) that the shells are displaced along (SPEC "Inputs").
+//! (normal n, tangent u, bitangent v) that the shells are displaced along (docs/METHOD.md, "Inputs").
 
 mod budget;
 mod frame;

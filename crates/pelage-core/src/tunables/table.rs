@@ -49,7 +49,7 @@ pub static PAPER_AND_TOOLS: &[T] = &[
         .flag("curl-radius"),
     T::new("fur.curl_units", |c| Slot::Choice(&mut c.fur.curl_units))
         .rule(Rule::Named(NAMES_CURL_UNITS))
-        .doc("What the curl radius is measured in: R (SPEC) or fur lengths (the first reading)")
+        .doc("What the curl radius is measured in: R (docs/METHOD.md) or fur lengths (the first reading)")
         .flag("curl-units"),
     T::new("fur.curl_frequency", |c| Slot::Float(&mut c.fur.curl_frequency))
         .symbol("ω")
@@ -278,7 +278,7 @@ pub static PAPER_AND_TOOLS: &[T] = &[
         .flag("clump-contraction"),
     T::new("wetness.clump_test", |c| Slot::Choice(&mut c.wetness.clump_test))
         .rule(Rule::Named(NAMES_CLUMP_TEST))
-        .doc("Algorithm 2 step 1 on c_pixel + d (displaced, SPEC: bundles with gaps) or on c_pixel (no clumps)")
+        .doc("Algorithm 2 step 1 on c_pixel + d (displaced, docs/METHOD.md: bundles with gaps) or on c_pixel (no clumps)")
         .flag("clump-test"),
     T::new("wetness.clump_packing", |c| Slot::Switch(&mut c.wetness.clump_packing))
         .doc("A contracting clump packs its strands (they keep their width), so soaked tufts are dense and pointed; off: Eq. 5's lookup alone, which thins them")

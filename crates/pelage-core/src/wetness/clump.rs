@@ -4,7 +4,7 @@ use glam::Vec2;
 
 use super::WetnessMask;
 
-/// f(h) = (1 − w)·h + w·(1 + ln h / ln N) **[choice, SPEC]**: rises from 0 at h = 1/N to 1 at the tip
+/// f(h) = (1 − w)·h + w·(1 + ln h / ln N) **[choice, docs/METHOD.md]**: rises from 0 at h = 1/N to 1 at the tip
 /// (the paper's printed k = −ln N would fall from 2 to 1, against its Figure 9), 0 below 1/N. N is
 /// the fur's own `shells::VOLUME_LAYERS`, not the shells drawn. One layer: f = 1.
 pub fn clump_profile(h: f32, layers: u32, w: f32) -> f32 {
@@ -27,7 +27,7 @@ pub const CLUMP_IDENTITY: f32 = 1e-5;
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default, serde::Serialize, serde::Deserialize)]
 #[serde(rename_all = "kebab-case")]
 pub enum ClumpTest {
-    /// **[choice, revised]** The displaced lookup c_pixel + d: it must lie within r_mask of
+    /// **[choice, docs/METHOD.md]** The displaced lookup c_pixel + d: it must lie within r_mask of
     /// c_mask and on a texel of the same clump. Soaked fur parts into converging bundles.
     #[default]
     Displaced,

@@ -1,4 +1,4 @@
-//! The wetness mask (SPEC "Wetness mask and droplets"): per texel the clump it belongs to, centre c
+//! The wetness mask (docs/METHOD.md, "Wetness mask and droplets"): per texel the clump it belongs to, centre c
 //! (UV), radius r (UV units) and wetness ρ. Droplets are blended in by Algorithm 1; wet texels dry
 //! by evaporation. Texels outside every UV chart never get wet.
 
@@ -47,7 +47,7 @@ pub struct WetnessMask {
     /// A stamp unique to this mask's current texels (see `revision`).
     revision: u64,
     /// Surface length per UV unit along U and V, normalized to a geometric mean of 1: radii are
-    /// measured as ‖(p − c)·metric‖, so clumps are round on the surface, not in UV (SPEC
+    /// measured as ‖(p − c)·metric‖, so clumps are round on the surface, not in UV (docs/METHOD.md
     /// "Clumping"). (1, 1) measures plain UV distance.
     metric: Vec2,
 }
@@ -170,7 +170,7 @@ impl WetnessMask {
             .collect()
     }
 
-    /// Algorithm 1, as SPEC reads it: every chart texel within r_drop of c_drop either starts a clump
+    /// Algorithm 1, as docs/METHOD.md reads it: every chart texel within r_drop of c_drop either starts a clump
     /// (dry texel) or merges into its clump with weight a = ρ_drop/ρ_total. **[choice]** A negative
     /// droplet only lowers ρ: extrapolating centre and radius with a negative weight has no meaning.
     pub fn blend_droplet(&mut self, drop: Droplet) {

@@ -1,4 +1,4 @@
-//! Wet fur (SPEC "Wetness mask and droplets", "Clumping"): the mask, where droplets come from,
+//! Wet fur (docs/METHOD.md, "Wetness mask and droplets", "Clumping"): the mask, where droplets come from,
 //! drying, and the CPU reference of the clump offset the fragment shader applies.
 
 mod clump;
@@ -45,7 +45,7 @@ pub struct WetnessConfig {
     /// How d contracts a clump: `linear` (the exact inverse of a linear contraction: soaked bundles
     /// converge to points) or `paper` (Eq. 5 as printed: soaked tips half as wide).
     pub clump_contraction: Contraction,
-    /// Which lookup Algorithm 2's step 1 tests: `displaced` (SPEC, revised: c_pixel + d must stay
+    /// Which lookup Algorithm 2's step 1 tests: `displaced` (docs/METHOD.md: c_pixel + d must stay
     /// in the fragment's clump, so bundles converge with gaps between them) or `undisplaced` (the
     /// first reading: c_pixel itself, always inside, so soaked fur shows no clumps).
     pub clump_test: ClumpTest,

@@ -10,7 +10,7 @@ use crate::rng::Rng;
 const JITTER: [f32; 2] = [0.15, 0.85];
 
 impl WetnessMask {
-    /// Soaks every chart texel to exactly ρ = `wetness` (SPEC "Wetness mask": the user sets ρ;
+    /// Soaks every chart texel to exactly ρ = `wetness` (docs/METHOD.md, "Wetness mask and droplets": the user sets ρ;
     /// overlapping droplets would add up instead — `--soak 0.3` used to give a median ρ of 0.9).
     /// The surface is parted into clumps of radius ≈ `clump_radius` (mask radius units): each
     /// texel joins the nearest of a jittered grid of centres, spaced 2·`clump_radius` on the

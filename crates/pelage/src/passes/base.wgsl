@@ -1,4 +1,4 @@
-// The base mesh (the skin), drawn once, opaque, with depth writes (SPEC "Rendering", step 1).
+// The base mesh (the skin), drawn once, opaque, with depth writes (docs/METHOD.md, "Rendering", step 1).
 
 struct SkinVarying {
     @builtin(position) clip: vec4<f32>,

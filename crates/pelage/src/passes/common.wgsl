@@ -236,7 +236,7 @@ fn strand_tangent(h: f32, f: StrandFrame, rho: f32) -> vec3<f32> {
     return unit_tangent(strand_derivative(h, f, rho), f.normal);
 }
 
-// Eq. 5 with SPEC's reading: f(h) = (1 − w)·h + w·(1 + ln h / ln N), rising from 0 at h = 1/N to
+// Eq. 5 with docs/METHOD.md's reading: f(h) = (1 − w)·h + w·(1 + ln h / ln N), rising from 0 at h = 1/N to
 // 1, with N the volume's VOLUME_LAYERS (not the shells drawn: more samples draw the same clumps)
 // and f = 0 below 1/N.
 fn clump_profile(h: f32) -> f32 {
@@ -292,7 +292,7 @@ fn clump_d(site: ClumpSite, c_pixel: vec2<f32>, profile: f32, clumpiness: f32) -
 
 // Algorithm 2, steps 1–3: the texture-coordinate offset d toward the clump centre and whether the
 // fragment survives. Dry fur (ρ = 0) keeps its own coordinates. Step 1 tests the displaced lookup
-// (SPEC, revised): it must stay within r_mask of c_mask, on a texel of the same clump.
+// (docs/METHOD.md): it must stay within r_mask of c_mask, on a texel of the same clump.
 // `clumpiness` scales the strength (the groom's map, 1 without); `profile` is f(h) at the height.
 fn clump_in(site: ClumpSite, c_pixel: vec2<f32>, profile: f32, clumpiness: f32) -> Clump {
     if site.wetness == 0.0 {
@@ -321,7 +321,7 @@ fn clump_offset(c_pixel: vec2<f32>, h: f32, clumpiness: f32) -> Clump {
     return clump_in(clump_site(c_pixel), c_pixel, clump_profile(h), clumpiness);
 }
 
-// Kajiya-Kay with the shadow factor γ (SPEC "Rendering", the paper's Eq. 6). L is the unit vector
+// Kajiya-Kay with the shadow factor γ (docs/METHOD.md, "Rendering", the paper's Eq. 6). L is the unit vector
 // from the fragment towards the light, E the viewing direction from the camera towards the
 // fragment **[choice]**: so the '+' form peaks on the reflection cone θ_E = π − θ_L, where a
 // strand's highlight is (with E towards the camera it peaked on the light's own cone).

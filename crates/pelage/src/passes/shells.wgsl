@@ -1,5 +1,5 @@
 // All N layers in one instanced draw, innermost first (instance n = layer n), depth test on,
-// depth writes off, alpha blended (SPEC "Rendering", steps 2–3; clumping per Algorithm 2). With
+// depth writes off, alpha blended (docs/METHOD.md, "Rendering", steps 2–3; clumping per Algorithm 2). With
 // the LOD on, fewer instances span the same length (`shell_layer`); each fragment samples the fur
 // through its layer's slab, as often as its strands move there (`shell_coverage`).
 
