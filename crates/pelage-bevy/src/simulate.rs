@@ -2,7 +2,6 @@
 //! the entity's `GlobalTransform`, water messages land, and `Wetness` follows the mask.
 
 use std::collections::HashSet;
-use std::path::PathBuf;
 use std::sync::Arc;
 
 use bevy::asset::{AssetEvent, AssetId, Assets};
@@ -13,10 +12,8 @@ use bevy::mesh::skinning::{SkinnedMesh, SkinnedMeshInverseBindposes};
 use bevy::mesh::{Mesh, Mesh3d};
 use bevy::time::Time;
 use bevy::transform::components::GlobalTransform;
-use pelage_core::dynamics::{FurSimulation, TransformTracker, WindConfig};
-use pelage_core::groom::GroomConfig;
+use pelage_core::dynamics::{FurSimulation, TransformTracker};
 use pelage_core::wetness::Rect;
-use pelage_core::FurTextureParams;
 use pelage_core::{Config, FurAssets};
 
 use crate::fur::{Fur, FurPreset};
@@ -87,24 +84,13 @@ impl FurState {
 #[derive(Component)]
 pub(crate) struct FurFailed;
 
-/// What the assets and strands are made from: when one changes they are built again.
-#[allow(clippy::type_complexity)]
-fn asset_inputs(
-    c: &Config,
-) -> (u32, &FurTextureParams, &Option<PathBuf>, &GroomConfig, u32, (Option<f32>, f32), &WindConfig) {
-    (
-        c.fur.layers,
-        &c.fur.texture,
-        &c.fur.color_texture,
-        &c.groom,
-        c.wetness.mask_size,
-        (c.fur.length, c.fur.thickness_share),
-        &c.dynamics.wind,
-    )
-}
-
+/// Whether the assets (`FurAssets::inputs_differ`) and what this plugin's renderer bakes with them
+/// (the strands' length, the wind's seeded gusts, the groom's values) stay as they were for `b`.
 fn same_assets(a: &Config, b: &Config) -> bool {
-    asset_inputs(a) == asset_inputs(b)
+    !FurAssets::inputs_differ(a, b)
+        && (a.fur.length, a.fur.thickness_share) == (b.fur.length, b.fur.thickness_share)
+        && a.dynamics.wind == b.dynamics.wind
+        && a.groom == b.groom
 }
 
 fn build(

@@ -80,6 +80,18 @@ impl FurAssets {
         })
     }
 
+    /// Whether `prepare` would make other assets from `b` than from `a`: the settings it reads
+    /// (the fur texture and its layers, the coat, the wetness mask's size, the groom's maps, the
+    /// shadow map's size). What else a host rebuilds on (a new mesh, its renderer's MSAA) is its own.
+    pub fn inputs_differ(a: &Config, b: &Config) -> bool {
+        a.fur.layers != b.fur.layers
+            || a.fur.texture != b.fur.texture
+            || a.fur.color_texture != b.fur.color_texture
+            || a.wetness.mask_size != b.wetness.mask_size
+            || a.shadows.resolution != b.shadows.resolution
+            || crate::groom::MapKind::ALL.iter().any(|&k| a.groom.path(k) != b.groom.path(k))
+    }
+
     /// L0 in mesh units: the configured length, a fraction of the bounding radius; without one
     /// `DEFAULT_LENGTH`, at most `fur.thickness_share` of the mesh's thin parts.
     pub fn fur_length(&self, config: &Config) -> f32 {
@@ -148,6 +160,25 @@ impl FurAssets {
 mod tests {
     use super::*;
     use crate::mesh::{torus, TorusParams};
+
+    #[test]
+    fn the_inputs_of_prepare_differ_where_it_reads_them() {
+        let base = Config::default();
+        let changed = |edit: fn(&mut Config)| {
+            let mut c = base.clone();
+            edit(&mut c);
+            FurAssets::inputs_differ(&base, &c)
+        };
+        assert!(!changed(|_| {}));
+        assert!(changed(|c| c.fur.texture.density += 1));
+        assert!(changed(|c| c.fur.layers *= 2));
+        assert!(changed(|c| c.wetness.mask_size /= 2));
+        assert!(changed(|c| c.shadows.resolution /= 2), "the viewer's check had it, Bevy's did not");
+        assert!(changed(|c| c.fur.color_texture = Some("coat.png".into())));
+        // Uniforms: the same textures take the new values.
+        assert!(!changed(|c| c.fur.curl_radius = 0.05));
+        assert!(!changed(|c| c.wetness.clump_strength = 2.0));
+    }
 
     #[test]
     fn isotropic_tiling_follows_the_torus_aspect() {

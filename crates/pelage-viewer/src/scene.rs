@@ -343,18 +343,14 @@ impl ViewerScene {
 
     fn needs_new_assets(&self) -> bool {
         let (a, b) = (&self.config, &self.built);
-        a.fur.layers != b.fur.layers
-            || a.fur.texture != b.fur.texture
-            || a.fur.color_texture != b.fur.color_texture
+        // The assets' own inputs, then the mesh's (torus, unwrap), the renderer's and the clip's.
+        FurAssets::inputs_differ(a, b)
             || a.fur.mipmaps != b.fur.mipmaps
-            || a.wetness.mask_size != b.wetness.mask_size
-            || a.shadows.resolution != b.shadows.resolution
             || a.wetness.round_clumps != b.wetness.round_clumps
             || a.torus != b.torus
             || a.unwrap != b.unwrap
             || a.output.msaa != b.output.msaa
             || a.animation.clip != b.animation.clip
-            || MapKind::ALL.iter().any(|&k| a.groom.path(k) != b.groom.path(k))
     }
 
     /// Renders the scene into the offscreen picture (waits for the GPU).

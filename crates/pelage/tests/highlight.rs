@@ -92,7 +92,9 @@ fn the_highlight_band_sits_on_the_reflection_cone() {
     };
     let (spec_row, retro_row) = (argmax(&predict(true)), argmax(&predict(false)));
     let rendered = argmax(&row_luminance(&image));
-    eprintln!("highlight row: rendered {rendered}, docs/METHOD.md's E {spec_row}, E towards the camera {retro_row}");
+    eprintln!(
+        "highlight row: rendered {rendered}, docs/METHOD.md's E {spec_row}, E towards the camera {retro_row}"
+    );
     assert!(spec_row.abs_diff(retro_row) > 40, "the two readings must predict different rows");
     assert!(
         rendered.abs_diff(spec_row) <= 12,
