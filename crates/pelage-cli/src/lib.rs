@@ -131,6 +131,23 @@ fn parse_or_say() -> Result<Cli, ExitCode> {
     }
 }
 
+/// A refusal as one line whatever it quotes: control characters (a newline in an argument or a
+/// file name) and the bidirectional overrides are shown escaped, so a message can neither span lines
+/// nor reorder what follows it (found by the argv fuzzer: `--set` echoed a value with a newline).
+fn printable(message: &str) -> String {
+    message
+        .chars()
+        .map(|c| {
+            let reorders = matches!(c, '\u{202a}'..='\u{202e}' | '\u{2066}'..='\u{2069}');
+            if c.is_control() || reorders {
+                c.escape_default().to_string()
+            } else {
+                c.to_string()
+            }
+        })
+        .collect()
+}
+
 /// clap's message lines joined: "error: …; tip: …", the usage and the pointer to --help left out.
 fn one_line_error(rendered: &str) -> String {
     let said: Vec<&str> = rendered
@@ -162,6 +179,7 @@ where
         Command::Animate(args) => args.checked().map(drop),
         _ => Ok(()),
     }
+    .map_err(|message| printable(&message))
 }
 
 /// The `pelage` program: parse, run, one line and exit code 2 on failure.
@@ -177,7 +195,7 @@ pub fn run_cli() -> ExitCode {
     match run(cli) {
         Ok(()) => ExitCode::SUCCESS,
         Err(message) => {
-            eprintln!("error: {message}");
+            eprintln!("error: {}", printable(&message));
             ExitCode::from(2)
         }
     }

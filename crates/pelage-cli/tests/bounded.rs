@@ -120,6 +120,8 @@ fn every_refusal_is_one_line() {
         (&["animate", "--frames", "-3--1"][..], "-3--1"),
         (&["animate", "--loops", "-1"][..], "-1"),
         (&["render", "--layers", "-4"][..], "-4"),
+        // An argument with a newline and a bidirectional override, echoed escaped (the argv fuzzer).
+        (&["render", "--set", "fur.le\nerror: forged\u{202e}"][..], r"fur.le\nerror: forged\u{202e}"),
     ] {
         assert_refused(&pelage(args, &dir), expected, &format!("{args:?}"));
     }
