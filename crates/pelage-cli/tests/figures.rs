@@ -75,3 +75,40 @@ fn unknown_figures_are_refused_with_the_list() {
     assert_refused(&pelage(&["figures", "--index", "index.toml"], &dir), "nope.toml", "a missing preset");
     assert!(!dir.join("figures").exists(), "nothing is written before every preset is checked");
 }
+
+/// A panel whose mesh the repository cannot ship is skipped, named, and the rest render; with
+/// `--models` naming a folder that has the mesh, it renders too.
+#[test]
+fn a_panel_without_its_mesh_is_skipped_and_models_brings_it() {
+    let dir = scratch("figures-models");
+    std::fs::create_dir_all(dir.join("p")).unwrap();
+    std::fs::create_dir_all(dir.join("models")).unwrap();
+    std::fs::write(
+        dir.join("p/index.toml"),
+        "[[figure]]\nid = \"1\"\ncaption = \"Models\"\n[[figure.panels]]\nlabel = \"(a) bunny\"\npreset = \"bunny.toml\"\n[[figure.panels]]\nlabel = \"(b) torus\"\npreset = \"torus.toml\"\n",
+    )
+    .unwrap();
+    std::fs::write(dir.join("p/bunny.toml"), "mesh = \"gone/bunny.obj\"\n[fur]\nlayers = 2\n").unwrap();
+    std::fs::write(dir.join("p/torus.toml"), "[fur]\nlayers = 2\n").unwrap();
+    let run = |extra: &[&str]| {
+        let mut args = vec!["figures", "--index", "p/index.toml", "--width", "48", "--height", "36"];
+        args.extend_from_slice(extra);
+        let out = std::process::Command::new(env!("CARGO_BIN_EXE_pelage"))
+            .args(&args)
+            .current_dir(&dir)
+            .env_remove("PELAGE_MODELS")
+            .output()
+            .unwrap();
+        ok(out)
+    };
+    let out = run(&["--output-dir", "without"]);
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert!(stderr.contains("figure 1 (a) bunny: skipped, bunny.obj is not shipped"), "{stderr}");
+    assert!(String::from_utf8_lossy(&out.stdout)
+        .contains("wrote 1 figures (1 panels; 1 skipped for their meshes)"));
+    assert_eq!(std::fs::read_dir(dir.join("without/fig01")).unwrap().count(), 1);
+    std::fs::copy(shared_model("torus_uv.obj").unwrap(), dir.join("models/bunny.obj")).unwrap();
+    let out = run(&["--output-dir", "with", "--models", "models"]);
+    assert!(String::from_utf8_lossy(&out.stdout).contains("wrote 1 figures (2 panels)"));
+    assert_eq!(std::fs::read_dir(dir.join("with/fig01")).unwrap().count(), 2);
+}

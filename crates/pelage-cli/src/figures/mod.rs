@@ -36,6 +36,11 @@ pub struct FiguresArgs {
     /// The figures' index [default: presets/figures/index.toml here, else in the source tree].
     #[arg(long, value_name = "FILE")]
     pub index: Option<PathBuf>,
+    /// Folder of the shared test meshes, for the panels whose mesh the repository cannot ship
+    /// (Stanford's bunny, the cat, the teddy bear): a preset's mesh that is not where it says is
+    /// looked up there by its file name. Without it such panels are skipped, each named.
+    #[arg(long, env = "PELAGE_MODELS", value_name = "DIR")]
+    pub models: Option<PathBuf>,
 }
 
 #[derive(Deserialize)]
@@ -99,12 +104,43 @@ fn selected(figures: Vec<Figure>, only: &[String]) -> Result<Vec<Figure>, String
     Ok(figures.into_iter().filter(|f| only.is_empty() || only.iter().any(|o| o.trim() == f.id)).collect())
 }
 
-/// The preset at `path`, at the panel size, exactly as `pelage render --preset --width --height`.
-fn panel_config(path: &Path, args: &FiguresArgs) -> Result<Config, String> {
-    let mut config = Config::load(path).map_err(|e| e.to_string())?;
+/// The preset at `path`, at the panel size, exactly as `pelage render --preset --width --height`;
+/// its mesh found in `--models` when it is not where the preset says, or Err(Missing) naming it.
+fn panel_config(path: &Path, args: &FiguresArgs) -> Result<Config, PanelError> {
+    let mut config = Config::load(path).map_err(|e| PanelError::Refused(e.to_string()))?;
     (config.output.width, config.output.height) = (args.width, args.height);
-    config.validate().map_err(|e| e.to_string())?;
+    config.validate().map_err(|e| PanelError::Refused(e.to_string()))?;
+    if let Some(mesh) = config.mesh.clone().filter(|m| !m.exists()) {
+        let name = mesh.file_name().map(PathBuf::from).unwrap_or_default();
+        match args.models.as_ref().map(|d| d.join(&name)).filter(|m| m.is_file()) {
+            Some(found) => config.mesh = Some(found),
+            None => return Err(PanelError::Missing(name.display().to_string())),
+        }
+    }
     Ok(config)
+}
+
+enum PanelError {
+    /// The preset's mesh is neither where it says nor in `--models`: the panel is skipped.
+    Missing(String),
+    Refused(String),
+}
+
+impl From<PanelError> for String {
+    fn from(e: PanelError) -> String {
+        match e {
+            PanelError::Missing(mesh) => format!("{mesh} is missing"),
+            PanelError::Refused(message) => message,
+        }
+    }
+}
+
+/// The note for a panel skipped for want of its mesh.
+fn missing_note(figure: &Figure, spec: &PanelSpec, mesh: &str) -> String {
+    format!(
+        "note: figure {} {}: skipped, {mesh} is not shipped with the repository (its licence does not allow it); --models DIR or PELAGE_MODELS names a folder that has it",
+        figure.id, spec.label
+    )
 }
 
 /// Renders one panel: the preset's picture, or its starting wetness mask as a picture.
@@ -150,20 +186,30 @@ pub fn run(args: FiguresArgs) -> Result<(), String> {
     let index = index_path(args.index.as_deref())?;
     let folder = index.parent().unwrap_or(Path::new(""));
     let figures = selected(load_index(&index)?, &args.only)?;
-    // Every preset is checked before anything is rendered: a typo fails in a second, not after minutes.
+    // Every preset is checked before anything is rendered: a typo fails in a second, not after
+    // minutes. A panel whose mesh is missing is skipped, said once here.
+    let mut missing = std::collections::HashSet::new();
     for figure in &figures {
         for panel in &figure.panels {
             let preset = folder.join(panel.preset.as_ref().or(panel.mask_of.as_ref()).expect("checked"));
-            panel_config(&preset, &args)?;
+            match panel_config(&preset, &args) {
+                Ok(_) => {}
+                Err(PanelError::Missing(mesh)) => {
+                    eprintln!("{}", missing_note(figure, panel, &mesh));
+                    missing.insert(preset);
+                }
+                Err(e) => return Err(e.into()),
+            }
         }
     }
     std::fs::create_dir_all(&args.output_dir)
         .map_err(|e| format!("{}: cannot create the folder: {e}", args.output_dir.display()))?;
     let ctx = GpuContext::headless().map_err(|e| e.to_string())?;
-    let total = figures.iter().map(|f| f.panels.len()).sum();
+    let total = figures.iter().map(|f| f.panels.len()).sum::<usize>() - missing.len();
     let mut progress = Progress::new("panels", total);
     let mut done = 0;
     let mut meshes = Meshes::new();
+    let mut written = 0;
     let mut markdown = format!(
         "# The paper's figures, rendered by Pelage\n\nMade by `pelage figures --width {} --height {}` on {}.\n\
          Each panel below is one command; run it from the repository root.\n",
@@ -183,6 +229,10 @@ pub fn run(args: FiguresArgs) -> Result<(), String> {
                 (None, Some(p)) => (folder.join(p), true),
                 (None, None) => unreachable!("load_index checks every panel"),
             };
+            if missing.contains(&preset) {
+                markdown += &format!("- {}: skipped (its mesh is not shipped; see `--models`)\n", spec.label);
+                continue;
+            }
             let panel = render_panel(&ctx, &mut meshes, &preset, mask, &args)?;
             let file = subfolder.join(format!("{}{}.png", stem(&preset), if mask { "-mask" } else { "" }));
             write_png(&file, panel.width, panel.height, &panel.rgba)?;
@@ -191,6 +241,9 @@ pub fn run(args: FiguresArgs) -> Result<(), String> {
             done += 1;
             progress.update(done);
         }
+        if panels.is_empty() {
+            continue;
+        }
         let contact = sheet::compose(&figure.caption, &panels, args.width, args.height)?;
         write_png(
             &args.output_dir.join(format!("{name}.png")),
@@ -198,10 +251,15 @@ pub fn run(args: FiguresArgs) -> Result<(), String> {
             contact.height,
             &contact.rgba,
         )?;
+        written += 1;
     }
     let index_md = args.output_dir.join("index.md");
     write_atomic(&index_md, markdown.as_bytes()).map_err(|e| format!("{}: {e}", index_md.display()))?;
-    println!("wrote {} figures ({total} panels) and {}", figures.len(), index_md.display());
+    let skipped = match missing.len() {
+        0 => String::new(),
+        n => format!("; {n} skipped for their meshes"),
+    };
+    println!("wrote {written} figures ({total} panels{skipped}) and {}", index_md.display());
     Ok(())
 }
 
