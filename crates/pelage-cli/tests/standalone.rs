@@ -1,0 +1,54 @@
+#![cfg(feature = "plot")]
+//! A clone with nothing beside it (issue 31): the repository's presets and shipped meshes copied
+//! to a folder with no `../shared` near it, `PELAGE_MODELS` unset. The README's main job (`pelage
+//! render`: the furry default torus) and `pelage figures` run there; the figures whose meshes
+//! cannot be shipped are skipped, each named, and every other figure is written.
+
+mod common;
+
+use std::path::Path;
+use std::process::Command;
+
+use common::*;
+
+fn copy_tree(from: &Path, to: &Path) {
+    std::fs::create_dir_all(to).unwrap();
+    for entry in std::fs::read_dir(from).unwrap() {
+        let entry = entry.unwrap();
+        let target = to.join(entry.file_name());
+        if entry.file_type().unwrap().is_dir() {
+            copy_tree(&entry.path(), &target);
+        } else {
+            std::fs::copy(entry.path(), target).unwrap();
+        }
+    }
+}
+
+#[test]
+fn a_clone_alone_renders_the_default_and_the_figures_it_can() {
+    let root = Path::new(env!("CARGO_MANIFEST_DIR")).join("../..");
+    // Two levels down, so that the presets' ../../../shared climbs to a folder that has none.
+    let clone = scratch("standalone").join("a/clone");
+    copy_tree(&root.join("presets"), &clone.join("presets"));
+    copy_tree(&root.join("assets"), &clone.join("assets"));
+    let run = |args: &[&str]| {
+        Command::new(env!("CARGO_BIN_EXE_pelage"))
+            .args(args)
+            .current_dir(&clone)
+            .env_remove("PELAGE_MODELS")
+            .output()
+            .unwrap()
+    };
+    ok(run(&["render", "--width", "64", "--height", "48"]));
+    assert!(image::open(clone.join("pelage.png")).is_ok(), "the default torus");
+    let out = ok(run(&["figures", "--width", "40", "--height", "30", "--output-dir", "figures"]));
+    let (stdout, stderr) = (String::from_utf8_lossy(&out.stdout), String::from_utf8_lossy(&out.stderr));
+    for mesh in ["stanford_bunny.obj", "cat_lowres.obj", "teddy_bear_cgal.obj"] {
+        assert!(stderr.contains(&format!("skipped, {mesh} is not shipped")), "{mesh}: {stderr}");
+    }
+    assert!(clone.join("figures/fig03.png").is_file(), "Figure 3 (c) reads the shipped Spot");
+    let sheets = std::fs::read_dir(clone.join("figures"))
+        .unwrap()
+        .filter(|e| e.as_ref().unwrap().path().extension().is_some_and(|x| x == "png"));
+    assert!(sheets.count() >= 8, "{stdout}");
+}
