@@ -123,16 +123,11 @@ pub fn lod_sweep(ctx: &GpuContext, base: &Config, bench: &BenchConfig) -> Result
         let on =
             Config { lod: pelage::core::lod::LodConfig { enabled: true, ..off.lod.clone() }, ..off.clone() };
         let (runners, times) = interleave_still((ctx, bench), &assets, [&on, &off])?;
-        let median = |t: &[Duration]| {
-            let mut ms: Vec<f64> = t.iter().map(|d| d.as_secs_f64() * 1e3).collect();
-            ms.sort_by(f64::total_cmp);
-            ms[ms.len() / 2]
-        };
         rows.push(SweepRow {
             factor,
             layers_drawn: runners[0].layers,
-            lod_ms: median(&times[0]),
-            all_layers_ms: median(&times[1]),
+            lod_ms: super::measure::median_ms(&times[0]),
+            all_layers_ms: super::measure::median_ms(&times[1]),
             ratio: per_repetition(&times[0], &times[1]),
         });
     }

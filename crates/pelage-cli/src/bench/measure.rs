@@ -329,9 +329,15 @@ pub fn run_case(
     })
 }
 
-fn median(mut times: Vec<f64>) -> f64 {
-    times.sort_by(f64::total_cmp);
-    times[times.len() / 2]
+/// The benchmark's one median (the upper middle of an even count; 0 for none).
+pub fn median(mut values: Vec<f64>) -> f64 {
+    values.sort_by(f64::total_cmp);
+    values.get(values.len() / 2).copied().unwrap_or(0.0)
+}
+
+/// The median of a set of times, in milliseconds.
+pub fn median_ms(times: &[Duration]) -> f64 {
+    median(times.iter().map(|d| d.as_secs_f64() * 1e3).collect())
 }
 
 /// Seconds of one substep of the case's strands with gravity, gusty wind and rotation all on.

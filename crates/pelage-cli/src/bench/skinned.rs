@@ -3,13 +3,14 @@
 //! and share of the whole frame — deformation, strand dynamics and drawing — are what is reported.
 
 use std::sync::Arc;
-use std::time::{Duration, Instant};
+use std::time::Instant;
 
 use pelage::core::animation::{rig_along_axis, Deformer, Surface};
 use pelage::core::dynamics::FurSimulation;
 use pelage::{Config, FurAssets, GpuContext, Mesh, OffscreenRenderer};
 use serde::{Deserialize, Serialize};
 
+use super::measure::median_ms;
 use super::BenchConfig;
 
 /// A skinned row: a file with its own clip, or (with `bones`) one rigged here.
@@ -39,11 +40,6 @@ impl SkinnedRow {
     pub fn share(&self) -> f64 {
         self.deform_ms / (self.step_ms + self.frame_ms).max(1e-9)
     }
-}
-
-fn median_ms(mut times: Vec<Duration>) -> f64 {
-    times.sort();
-    times.get(times.len() / 2).map_or(0.0, |d| d.as_secs_f64() * 1e3)
 }
 
 /// The mesh with its rig (the file's, or one made here) and the clip to play.
@@ -114,10 +110,10 @@ pub fn run_row(
         name: format!("{} ({clip})", model.file),
         triangles: assets.mesh.triangle_count(),
         joints: rig.joint_count(),
-        deform_ms: median_ms(deform),
-        gpu_deform_ms: (!gpu_deform.is_empty()).then(|| median_ms(gpu_deform)),
-        step_ms: median_ms(step),
-        frame_ms: median_ms(frame),
+        deform_ms: median_ms(&deform),
+        gpu_deform_ms: (!gpu_deform.is_empty()).then(|| median_ms(&gpu_deform)),
+        step_ms: median_ms(&step),
+        frame_ms: median_ms(&frame),
     })
 }
 

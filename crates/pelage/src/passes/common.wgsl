@@ -1,6 +1,7 @@
 // Shared by every pass: the uniforms, the bindings, the layer offset v_offset(h) = β(h) + φ(h),
 // the clump offset (Eq. 5, Algorithm 2) and Kajiya-Kay shading. Constants in UPPER_CASE come from
-// the Rust preamble (uniforms.rs), the single source for values both sides use.
+// the Rust preamble (`pelage_core::shader_interface::wgsl_constants`), the single source for
+// values both sides use.
 
 struct ViewUniforms {
     view_proj: mat4x4<f32>,
