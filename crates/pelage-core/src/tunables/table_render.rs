@@ -58,7 +58,7 @@ pub static RENDER: &[T] = &[
         .flag("shadow-bias"),
     T::new("shadows.receivers", |c| Slot::Choice(&mut c.shadows.receivers))
         .rule(Rule::Named(&["auto", "fragment", "vertex"]))
-        .doc("Where the shells read the light's map: per fragment (full detail), per vertex (on lavapipe shadows cost 1.02× the frame so, 1.38× per fragment), or auto: vertex on CPU adapters, fragment on GPUs")
+        .doc("Where the shells read the light's map: per fragment (full detail), per vertex (the shadow smoothed over each triangle; far cheaper on a CPU renderer, see BENCHMARKS.md), or auto: vertex on CPU adapters, fragment on GPUs")
         .flag("shadow-receivers"),
     T::new("fins.enabled", |c| Slot::Switch(&mut c.fins.enabled))
         .doc("Fins: strands seen from the side where the surface is edge-on, so the silhouette is not striped (on or off)")
