@@ -19,7 +19,7 @@ const SHELLS_WGSL: &str = include_str!("../../../pelage/src/passes/shells.wgsl")
 /// constants, so each `override` becomes a `const` at its default — the full method, back to
 /// front, every layer (`LOD`'s path with n = N).
 pub fn shell_source() -> String {
-    si::shader_source(COMMON_WGSL, UNSHADOWED_WGSL, SHELLS_WGSL)
+    si::assemble_shader(COMMON_WGSL, UNSHADOWED_WGSL, SHELLS_WGSL)
         .lines()
         .map(|line| match line.strip_prefix("override ") {
             Some(rest) => format!("const {rest}\n"),

@@ -144,7 +144,7 @@ pub fn wgsl_constants() -> String {
 
 /// A pass' whole shader: the constants above, `common.wgsl`, how a fragment is lit (the light's
 /// opacity map, or full light), then the pass itself.
-pub fn shader_source(common_wgsl: &str, light_wgsl: &str, pass_wgsl: &str) -> String {
+pub fn assemble_shader(common_wgsl: &str, light_wgsl: &str, pass_wgsl: &str) -> String {
     format!("{}\n{}\n{}\n{}", wgsl_constants(), common_wgsl, light_wgsl, pass_wgsl)
 }
 

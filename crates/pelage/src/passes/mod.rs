@@ -44,7 +44,7 @@ pub fn unshadowed_source(pass_wgsl: &str) -> String {
 }
 
 fn source_with_light(pass_wgsl: &str, light: &str) -> String {
-    crate::uniforms::shader_source(include_str!("common.wgsl"), light, pass_wgsl)
+    crate::uniforms::assemble_shader(include_str!("common.wgsl"), light, pass_wgsl)
 }
 
 /// What a pipeline needs to know about the target it draws into.
