@@ -97,12 +97,12 @@ pub struct Scenario {
 
 /// The object's rigid placement at one instant: rotation about y through `centre`, then translation.
 #[derive(Debug, Clone, Copy, PartialEq)]
-pub struct Pose {
+pub struct Placement {
     pub angle: f32,
     pub translation: Vec3,
 }
 
-impl Pose {
+impl Placement {
     pub fn rotation(&self) -> Mat3 {
         Mat3::from_rotation_y(self.angle)
     }
@@ -188,8 +188,8 @@ impl Scenario {
     }
 
     /// Where the object is at time t; `radius` scales shake amplitudes.
-    pub fn pose(&self, t: f32, radius: f32) -> Pose {
-        let mut pose = Pose { angle: 0.0, translation: Vec3::ZERO };
+    pub fn placement(&self, t: f32, radius: f32) -> Placement {
+        let mut pose = Placement { angle: 0.0, translation: Vec3::ZERO };
         for event in &self.events {
             match *event {
                 Event::Spin { start, end, speed, ramp } => {
@@ -282,7 +282,7 @@ impl Motion {
                 _ => {}
             }
         }
-        let rotation = scenario.pose(t, radius).rotation();
+        let rotation = scenario.placement(t, radius).rotation();
         // Rotation about y only: the y axis is the same in both frames.
         Motion {
             rotation,
@@ -307,7 +307,7 @@ mod tests {
         let mid = Motion::at(&s, 1.0, 1.0);
         assert!((mid.angular_velocity.y - 90f32.to_radians()).abs() < 1e-2, "{mid:?}");
         // Total angle: full speed for 2 s minus the two half-ramps.
-        let total = s.pose(3.0, 1.0).angle.to_degrees();
+        let total = s.placement(3.0, 1.0).angle.to_degrees();
         assert!((total - 90.0 * 1.8).abs() < 0.5, "{total}");
         assert_eq!(Motion::at(&s, 2.5, 1.0).angular_velocity, Vec3::ZERO);
         assert!(Motion::at(&s, 0.1, 1.0).angular_acceleration.y > 0.0);
@@ -380,7 +380,7 @@ mod long_run_tests {
         // h large enough that f32 rounding of the angle stays below the tolerance.
         let h = 4e-3;
         for t in [0.1f32, 0.25, 1.8] {
-            let (a, b, c) = (s.pose(t - h, 1.0), s.pose(t, 1.0), s.pose(t + h, 1.0));
+            let (a, b, c) = (s.placement(t - h, 1.0), s.placement(t, 1.0), s.placement(t + h, 1.0));
             let m = Motion::at(&s, t, 1.0);
             let omega = (c.angle - a.angle) / (2.0 * h);
             let alpha = (c.angle - 2.0 * b.angle + a.angle) / (h * h);

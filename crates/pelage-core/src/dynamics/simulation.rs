@@ -8,7 +8,7 @@ use crate::animation::Surface;
 use crate::assets::FurAssets;
 use crate::config::Config;
 use crate::mesh::Mesh;
-use crate::scenario::{Motion, Pose};
+use crate::scenario::{Motion, Placement};
 use crate::wetness::Weather;
 
 /// Why a simulation could not start; each message names the file or the clip and the fix.
@@ -139,7 +139,7 @@ impl FurSimulation {
         let motion = self.host.unwrap_or_else(|| {
             let mut motion = Motion::at(&config.scenario, t, self.radius);
             let m = self.manual;
-            motion.rotation = self.pose(config, t).rotation();
+            motion.rotation = self.placement(config, t).rotation();
             motion.angular_velocity += Vec3::Y * m.angular_speed;
             motion.angular_acceleration += Vec3::Y * m.angular_acceleration;
             motion.linear_acceleration += motion.rotation.transpose() * m.acceleration;
@@ -296,9 +296,9 @@ impl FurSimulation {
     }
 
     /// The scenario's pose at t with the manual motion added.
-    fn pose(&self, config: &Config, t: f32) -> Pose {
-        let pose = config.scenario.pose(t, self.radius);
-        Pose {
+    fn placement(&self, config: &Config, t: f32) -> Placement {
+        let pose = config.scenario.placement(t, self.radius);
+        Placement {
             angle: pose.angle + self.manual.angle,
             translation: pose.translation + self.manual.translation,
         }
@@ -307,7 +307,7 @@ impl FurSimulation {
     /// Model → world at the current time: the scenario's pose (under a host, the host draws
     /// with its own transform).
     pub fn model_matrix(&self, config: &Config) -> Mat4 {
-        self.pose(config, self.time).matrix(self.centre)
+        self.placement(config, self.time).matrix(self.centre)
     }
 
     /// World → model, for a scenario's splashes (world points): under a host, its rotation
