@@ -2,7 +2,7 @@
 //! A clone with nothing beside it (issue 31): the repository's presets and shipped meshes copied
 //! to a folder with no `../shared` near it, `PELAGE_MODELS` unset. The README's main job (`pelage
 //! render`: the furry default torus) and `pelage figures` run there; the figures whose meshes
-//! cannot be shipped are skipped, each named, and every other figure is written.
+//! cannot be shipped (Stanford's bunny) are skipped, named, and every other figure is written.
 
 mod common;
 
@@ -43,10 +43,10 @@ fn a_clone_alone_renders_the_default_and_the_figures_it_can() {
     assert!(image::open(clone.join("pelage.png")).is_ok(), "the default torus");
     let out = ok(run(&["figures", "--width", "40", "--height", "30", "--output-dir", "figures"]));
     let (stdout, stderr) = (String::from_utf8_lossy(&out.stdout), String::from_utf8_lossy(&out.stderr));
-    for mesh in ["stanford_bunny.obj", "cat_lowres.obj", "teddy_bear_cgal.obj"] {
-        assert!(stderr.contains(&format!("skipped, {mesh} is not shipped")), "{mesh}: {stderr}");
+    assert!(stderr.contains("skipped, stanford_bunny.obj is not shipped"), "{stderr}");
+    for (sheet, mesh) in [("fig03", "Spot"), ("fig10", "the teddy bear"), ("fig12", "the cat")] {
+        assert!(clone.join(format!("figures/{sheet}.png")).is_file(), "{sheet} reads the shipped {mesh}");
     }
-    assert!(clone.join("figures/fig03.png").is_file(), "Figure 3 (c) reads the shipped Spot");
     let sheets = std::fs::read_dir(clone.join("figures"))
         .unwrap()
         .filter(|e| e.as_ref().unwrap().path().extension().is_some_and(|x| x == "png"));

@@ -37,8 +37,8 @@ pub struct FiguresArgs {
     #[arg(long, value_name = "FILE")]
     pub index: Option<PathBuf>,
     /// Folder of the shared test meshes, for the panels whose mesh the repository cannot ship
-    /// (Stanford's bunny, the cat, the teddy bear): a preset's mesh that is not where it says is
-    /// looked up there by its file name. Without it such panels are skipped, each named.
+    /// (Stanford's bunny): a preset's mesh that is not where it says is looked up there by its
+    /// file name. Without it such panels are skipped, each named.
     #[arg(long, env = "PELAGE_MODELS", value_name = "DIR")]
     pub models: Option<PathBuf>,
 }
