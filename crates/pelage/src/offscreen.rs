@@ -152,33 +152,6 @@ impl OffscreenRenderer {
         simulation: &mut FurSimulation,
     ) -> Result<DrawnFrame, RenderError> {
         let start = Instant::now();
-        // What the frame uploads and submits, inside error scopes: a staging buffer the device
-        // cannot give is `RenderError::OutOfMemory`, not wgpu's panic.
-        let size = (self.target.width, self.target.height);
-        let layers = within_scopes(ctx, size, || self.record_frame(ctx, assets, config, simulation))?;
-        // A page cannot block its only thread; its queue puts the frame before the UI showing it.
-        if !cfg!(target_arch = "wasm32") {
-            ctx.device
-                .poll(wgpu::PollType::wait_indefinitely())
-                .map_err(|e| RenderError::DeviceLost { doing: "rendering", detail: e.to_string() })?;
-        }
-        let wall = start.elapsed();
-        Ok(DrawnFrame {
-            wall,
-            gpu: self.timer.as_ref().and_then(|t| t.read(&ctx.device)),
-            layers,
-            shell_fragments: self.renderer.shell_fragments(&ctx.device),
-        })
-    }
-
-    /// Uploads the simulation's state, records the frame and submits it; the layers it draws.
-    fn record_frame(
-        &self,
-        ctx: &GpuContext,
-        assets: &FurAssets,
-        config: &Config,
-        simulation: &mut FurSimulation,
-    ) -> u32 {
         let model = simulation.model_matrix(config);
         let layers =
             self.renderer.update(&ctx.queue, assets, config, &self.camera, model, self.target.height);
@@ -203,7 +176,19 @@ impl OffscreenRenderer {
             timer.resolve(&mut encoder);
         }
         ctx.queue.submit([encoder.finish()]);
-        layers
+        // A page cannot block its only thread; its queue puts the frame before the UI showing it.
+        if !cfg!(target_arch = "wasm32") {
+            ctx.device
+                .poll(wgpu::PollType::wait_indefinitely())
+                .map_err(|e| RenderError::DeviceLost { doing: "rendering", detail: e.to_string() })?;
+        }
+        let wall = start.elapsed();
+        Ok(DrawnFrame {
+            wall,
+            gpu: self.timer.as_ref().and_then(|t| t.read(&ctx.device)),
+            layers,
+            shell_fragments: self.renderer.shell_fragments(&ctx.device),
+        })
     }
 
     /// Counts the shells' fragments in every frame from now on (`DrawnFrame::shell_fragments`).
