@@ -66,12 +66,12 @@ fn backend_name(backend: wgpu::Backend) -> &'static str {
 impl WebViewer {
     pub fn new(cc: &eframe::CreationContext) -> Result<WebViewer, String> {
         let render = cc.wgpu_render_state.clone().ok_or("eframe started without wgpu")?;
-        let ctx = GpuContext {
-            instance: render.instance.clone(),
-            adapter: render.adapter.clone(),
-            device: render.device.clone(),
-            queue: render.queue.clone(),
-        };
+        let ctx = GpuContext::from_parts(
+            render.instance.clone(),
+            render.adapter.clone(),
+            render.device.clone(),
+            render.queue.clone(),
+        );
         // The first frame sizes the view to the canvas (before it egui knows no screen size).
         let scene = ViewerScene::new(&ctx, HOST, MeshSource::Torus, Config::default(), [640, 480])?;
         let mut panel = PanelState::new(String::new(), false);

@@ -13,12 +13,22 @@ pub enum GpuError {
     Device(String),
 }
 
+/// An error the device raised outside any error scope (`GpuContext::take_error`).
+#[derive(Debug, Clone, PartialEq)]
+pub struct DeviceError {
+    pub out_of_memory: bool,
+    pub message: String,
+}
+
 /// An instance, adapter, device and queue, with nothing tied to a window.
 pub struct GpuContext {
     pub instance: wgpu::Instance,
     pub adapter: wgpu::Adapter,
     pub device: wgpu::Device,
     pub queue: wgpu::Queue,
+    /// The first error the device raised outside any error scope since the last `take_error`
+    /// (a device Pelage opened; one handed in keeps its owner's handler).
+    errors: std::sync::Arc<std::sync::Mutex<Option<DeviceError>>>,
 }
 
 fn device_kind(kind: wgpu::DeviceType) -> &'static str {
@@ -102,7 +112,35 @@ impl GpuContext {
             ..Default::default()
         }))
         .map_err(|e| GpuError::Device(e.to_string()))?;
-        Ok(GpuContext { instance, adapter, device, queue })
+        let ctx = GpuContext::from_parts(instance, adapter, device, queue);
+        // Errors no scope catches (a frame's staging memory, say) are kept for the next frame to
+        // return as a `RenderError`, instead of wgpu's default handler panicking.
+        let slot = ctx.errors.clone();
+        ctx.device.on_uncaptured_error(std::sync::Arc::new(move |error| {
+            let out_of_memory = matches!(error, wgpu::Error::OutOfMemory { .. });
+            let mut first = slot.lock().unwrap_or_else(|poisoned| poisoned.into_inner());
+            first.get_or_insert(DeviceError {
+                out_of_memory,
+                message: pelage_core::picture::one_line(&error),
+            });
+        }));
+        Ok(ctx)
+    }
+
+    /// A context around a device someone else opened (an engine's, a web page's): its errors
+    /// outside scopes stay with its owner's handler.
+    pub fn from_parts(
+        instance: wgpu::Instance,
+        adapter: wgpu::Adapter,
+        device: wgpu::Device,
+        queue: wgpu::Queue,
+    ) -> GpuContext {
+        GpuContext { instance, adapter, device, queue, errors: Default::default() }
+    }
+
+    /// The first error the device raised outside any error scope since the last call, if any.
+    pub fn take_error(&self) -> Option<DeviceError> {
+        self.errors.lock().unwrap_or_else(|poisoned| poisoned.into_inner()).take()
     }
 
     /// One line: the adapter, backend, device type and driver, each said once

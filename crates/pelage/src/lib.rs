@@ -42,7 +42,7 @@ pub use glam;
 pub use pelage_core as core;
 pub use pelage_core::{Camera, Config, FurAssets, Mesh};
 
-pub use context::{GpuContext, GpuError};
+pub use context::{DeviceError, GpuContext, GpuError};
 pub use error::RenderError;
 pub use offscreen::{
     render_image, render_still, render_still_at, DrawnFrame, OffscreenRenderer, OffscreenTarget,

@@ -182,6 +182,10 @@ impl OffscreenRenderer {
                 .poll(wgpu::PollType::wait_indefinitely())
                 .map_err(|e| RenderError::DeviceLost { doing: "rendering", detail: e.to_string() })?;
         }
+        // What the device could not do this frame outside a scope (staging memory for the uploads).
+        if let Some(error) = ctx.take_error() {
+            return Err(device_error(error, (self.target.width, self.target.height)));
+        }
         let wall = start.elapsed();
         Ok(DrawnFrame {
             wall,
@@ -241,6 +245,14 @@ impl OffscreenRenderer {
 /// A future's output if it is ready at once, else None. Native wgpu answers error scopes at
 /// once; a browser's WebGPU answers later, and a page's only thread cannot block for it (its
 /// errors then reach the console through the device's error handler).
+/// A device error as the frame's error: out of memory, or refused.
+fn device_error(error: crate::context::DeviceError, (width, height): (u32, u32)) -> RenderError {
+    match error.out_of_memory {
+        true => RenderError::OutOfMemory { width, height, detail: error.message },
+        false => RenderError::Refused(error.message),
+    }
+}
+
 /// Runs `make` inside out-of-memory and validation error scopes: what it asked the device for and
 /// could not get comes back as `RenderError::OutOfMemory` or `Refused`, never as wgpu's panic.
 fn within_scopes<T>(

@@ -36,7 +36,9 @@ fn memory_after_300_frames_is_within_a_few_mb_of_memory_after_30() {
     let mut simulation = FurSimulation::new(&assets, &config).unwrap();
     simulation.settle(&config);
     let mut frames = Vec::new();
-    let mut after_30 = 0.0;
+    // Resident memory after every frame: it swings by one 12.6 MiB block from frame to frame (a
+    // buffer released and taken again), so each end of the run is judged by its least over ten frames.
+    let mut resident = Vec::new();
     for frame in 0..300 {
         if frame > 0 {
             simulation.advance(&assets, &config, 1.0 / 30.0);
@@ -45,17 +47,18 @@ fn memory_after_300_frames_is_within_a_few_mb_of_memory_after_30() {
         if frame % 100 == 0 {
             frames.push(rgba);
         }
-        if frame == 29 {
-            after_30 = resident_mib().unwrap();
-        }
+        resident.push(resident_mib().unwrap());
     }
-    let after_300 = resident_mib().unwrap();
+    let least = |range: std::ops::Range<usize>| resident[range].iter().copied().fold(f64::MAX, f64::min);
+    let (after_30, after_300) = (least(20..30), least(290..300));
+    let every_tenth: Vec<u32> = resident.iter().step_by(10).map(|m| m.round() as u32).collect();
     eprintln!("resident: start {start:.1} MiB, after 30 frames {after_30:.1}, after 300 {after_300:.1}");
+    eprintln!("every tenth frame, MiB: {every_tenth:?}");
     // The run animates: the frames differ (the test measures a moving, raining scene).
     assert!(frames.windows(2).all(|w| w[0] != w[1]), "the demo scenario moves the torus");
     assert!(
         after_300 - after_30 < 8.0,
-        "memory grew by {:.1} MiB from frame 30 to frame 300 ({:.2} MiB a frame)",
+        "memory grew by {:.1} MiB from frame 30 to frame 300 ({:.2} MiB a frame); every tenth frame: {every_tenth:?}",
         after_300 - after_30,
         (after_300 - after_30) / 270.0
     );
