@@ -4,18 +4,12 @@
 
 mod common;
 
-use pelage::core::dynamics::FurSimulation;
-use pelage::core::mesh::torus;
-use pelage::{Config, FurAssets, OffscreenRenderer, RenderError};
+use pelage::RenderError;
 
 #[test]
 fn a_target_past_the_device_limit_is_an_error_and_the_old_one_stays() {
     let Some(ctx) = common::gpu() else { return };
-    let mut config = Config::default();
-    (config.output.width, config.output.height, config.fur.layers) = (24, 16, 2);
-    let assets = FurAssets::prepare(torus(&config.torus).unwrap(), &config).unwrap();
-    let mut offscreen = OffscreenRenderer::new(ctx, &assets, &config).unwrap();
-    let mut simulation = FurSimulation::new(&assets, &config).unwrap();
+    let (config, assets, mut offscreen, mut simulation) = common::small_torus(ctx);
     let most = ctx.device.limits().max_texture_dimension_2d;
     match offscreen.resize(ctx, most + 1, 16) {
         Err(RenderError::Limits(message)) => {

@@ -4,19 +4,13 @@
 
 mod common;
 
-use pelage::core::dynamics::FurSimulation;
-use pelage::core::mesh::torus;
-use pelage::{Config, FurAssets, OffscreenRenderer, RenderError};
+use pelage::RenderError;
 
 /// Here a buffer whose usage the device refuses, made by the caller; the frame after draws.
 #[test]
 fn an_error_outside_any_scope_comes_back_from_the_next_frame() {
     let Some(ctx) = common::gpu() else { return };
-    let mut config = Config::default();
-    (config.output.width, config.output.height, config.fur.layers) = (24, 16, 2);
-    let assets = FurAssets::prepare(torus(&config.torus).unwrap(), &config).unwrap();
-    let offscreen = OffscreenRenderer::new(ctx, &assets, &config).unwrap();
-    let mut simulation = FurSimulation::new(&assets, &config).unwrap();
+    let (config, assets, offscreen, mut simulation) = common::small_torus(ctx);
     drop(ctx.device.create_buffer(&wgpu::BufferDescriptor {
         label: Some("refused"),
         size: 16,

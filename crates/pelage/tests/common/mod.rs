@@ -259,3 +259,16 @@ pub fn assert_matches_golden(name: &str, image: &RenderedImage) {
         panic!("{name}: {:.3}% of pixels differ by more than {LEVEL_TOLERANCE}/255 (mean {mean:.2}/255); see {name}-actual.png and {name}-difference.png in tests/scenes", fraction * 100.0);
     }
 }
+
+/// A small torus ready to draw offscreen (24×16, 2 layers): its configuration, assets, renderer
+/// and simulation.
+pub fn small_torus(
+    ctx: &GpuContext,
+) -> (Config, FurAssets, pelage::OffscreenRenderer, pelage::core::dynamics::FurSimulation) {
+    let mut config = Config::default();
+    (config.output.width, config.output.height, config.fur.layers) = (24, 16, 2);
+    let assets = FurAssets::prepare(torus(&config.torus).unwrap(), &config).unwrap();
+    let offscreen = pelage::OffscreenRenderer::new(ctx, &assets, &config).unwrap();
+    let simulation = pelage::core::dynamics::FurSimulation::new(&assets, &config).unwrap();
+    (config, assets, offscreen, simulation)
+}
