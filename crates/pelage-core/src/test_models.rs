@@ -1,5 +1,5 @@
 //! Where the test meshes are, for the workspace's tests and benchmarks: the small ones this
-//! repository ships (`assets/models/`, public domain, see `assets/models/LICENSES.md`), then the
+//! repository ships (`assets/models/`, public domain, see `assets/README.md`), then the
 //! folder `PELAGE_MODELS` names, then `../shared/models` beside the repository. A test whose mesh
 //! is in none of them is skipped, saying which mesh and how to provide it.
 
