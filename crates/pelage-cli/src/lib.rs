@@ -182,6 +182,20 @@ where
     .map_err(|message| printable(&message))
 }
 
+/// The subcommands the argv fuzzer picks from (its first byte).
+const FUZZ_COMMANDS: [&str; 8] =
+    ["render", "animate", "info", "compare", "unwrap", "export-shaders", "bench", "figures"];
+
+/// A fuzzer's bytes as a command line: the first byte picks the subcommand, the rest split at NUL
+/// into its arguments (the `cli_argv` target and its replay test read inputs the same way).
+#[doc(hidden)]
+pub fn argv_from_fuzz_bytes(data: &[u8]) -> Option<Vec<String>> {
+    let (&pick, rest) = data.split_first()?;
+    let mut argv = vec!["pelage".to_string(), FUZZ_COMMANDS[pick as usize % FUZZ_COMMANDS.len()].to_string()];
+    argv.extend(rest.split(|&b| b == 0).map(|a| String::from_utf8_lossy(a).into_owned()));
+    Some(argv)
+}
+
 /// The `pelage` program: parse, run, one line and exit code 2 on failure.
 pub fn run_cli() -> ExitCode {
     let cli = match parse_or_say() {

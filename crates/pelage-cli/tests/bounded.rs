@@ -190,17 +190,13 @@ fn a_full_disk_replaces_no_output() {
 /// replayed through the same checks: accepted, or refused in one line.
 #[test]
 fn the_argv_fuzzers_inputs_are_accepted_or_refused_in_one_line() {
-    const COMMANDS: [&str; 8] =
-        ["render", "animate", "info", "compare", "unwrap", "export-shaders", "bench", "figures"];
     let fuzz = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../fuzz");
     let mut count = 0;
     for folder in ["seeds", "regressions"] {
         let Ok(entries) = std::fs::read_dir(fuzz.join(folder).join("cli_argv")) else { continue };
         for entry in entries {
             let data = std::fs::read(entry.unwrap().path()).unwrap();
-            let Some((&pick, rest)) = data.split_first() else { continue };
-            let mut argv = vec!["pelage".to_string(), COMMANDS[pick as usize % COMMANDS.len()].to_string()];
-            argv.extend(rest.split(|&b| b == 0).map(|a| String::from_utf8_lossy(a).into_owned()));
+            let Some(argv) = pelage_cli::argv_from_fuzz_bytes(&data) else { continue };
             if let Err(message) = pelage_cli::check_command_line(&argv) {
                 assert!(!message.trim().is_empty() && !message.contains('\n'), "{argv:?}: {message:?}");
             }
