@@ -5,6 +5,7 @@
 use std::path::{Path, PathBuf};
 use std::process::{Command, ExitCode};
 
+mod binaryen;
 mod optimize;
 mod site;
 
@@ -20,10 +21,10 @@ pelage_web_bg.wasm) that any static file server serves, e.g.
   --out-dir DIR   where the page goes (default target/web/site); replaced whole
   --no-opt        skip wasm-opt even when it is installed
 
-binaryen's wasm-opt, when installed, makes the module smaller (7.4 MB against 10.2); WASM_OPT=PATH
-names one. Use binaryen 132 or later (npm install binaryen, then
-WASM_OPT=node_modules/.bin/wasm-opt): Debian 12's 108 breaks the module, which is then kept
-unoptimized, saying so.
+binaryen's wasm-opt makes the module smaller (7.4 MB against 10.2): the first run installs
+binaryen 132 from npm into target/web/binaryen (needs Node.js and npm; about 100 MB), and later
+runs reuse it. WASM_OPT=PATH names another (binaryen 132 or later: Debian 12's 108 breaks the
+module, which is then kept unoptimized, saying so).
 
 Needs the wasm target once: rustup target add wasm32-unknown-unknown";
 

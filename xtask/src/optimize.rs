@@ -20,15 +20,14 @@ const FEATURES: [&str; 7] = [
     "--enable-simd",
 ];
 
-/// Runs `wasm-opt -Oz` (`$WASM_OPT`, else the one on PATH) over `module` in place when it is there
-/// and its output keeps the module's exports; says what it did.
-pub fn wasm_opt(module: &Path) -> Result<String, String> {
-    let program = std::env::var_os("WASM_OPT").unwrap_or_else(|| "wasm-opt".into());
+/// Runs `wasm-opt -Oz` (`program`: `crate::binaryen::wasm_opt_program`) over `module` in place
+/// when it is there and its output keeps the module's exports; says what it did.
+pub fn wasm_opt(module: &Path, program: &std::ffi::OsStr) -> Result<String, String> {
     let optimized = module.with_extension("opt.wasm");
     let run = Command::new(&program).arg("-Oz").args(FEATURES).arg(module).arg("-o").arg(&optimized).output();
     let out = match run {
         Err(e) if e.kind() == std::io::ErrorKind::NotFound => {
-            return Ok("not installed (binaryen: a smaller module; see --help)".into())
+            return Ok(format!("{} not found (binaryen: a smaller module; see --help)", program.to_string_lossy()))
         }
         Err(e) => return Err(format!("cannot run {}: {e}", program.to_string_lossy())),
         Ok(out) => out,
@@ -42,12 +41,13 @@ pub fn wasm_opt(module: &Path) -> Result<String, String> {
         let _ = std::fs::remove_file(&optimized);
         return Ok(format!(
             "{} broke the module ({change}): kept it unoptimized; use binaryen 132 or later \
-             (npm install binaryen; WASM_OPT=node_modules/.bin/wasm-opt)",
-            version(&program)
+             (unset WASM_OPT: `cargo xtask web` brings {} from npm)",
+            version(program),
+            crate::binaryen::BINARYEN
         ));
     }
     std::fs::rename(&optimized, module).map_err(|e| format!("{}: {e}", module.display()))?;
-    Ok(format!("-Oz ({})", version(&program)))
+    Ok(format!("-Oz ({})", version(program)))
 }
 
 /// The first export `after` lost or gave another type, in words.
@@ -192,7 +192,8 @@ mod tests {
         std::fs::create_dir_all(&dir).unwrap();
         let path = dir.join("m.wasm");
         std::fs::write(&path, module(1)).unwrap();
-        let said = wasm_opt(&path).unwrap();
+        let program = std::env::var_os("WASM_OPT").unwrap_or_else(|| "wasm-opt".into());
+        let said = wasm_opt(&path, &program).unwrap();
         eprintln!("wasm-opt: {said}");
         let after = export_types(&std::fs::read(&path).unwrap()).unwrap();
         assert_eq!(changed_export(&export_types(&module(1)).unwrap(), &after), None, "{said}");

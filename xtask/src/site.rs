@@ -25,7 +25,16 @@ pub fn assemble(root: &Path, wasm: &Path, out_dir: &Path, optimize: bool) -> Res
             .map_err(|e| format!("wasm-bindgen: {e:#}"))?;
         let module = stage.join("pelage_web_bg.wasm");
         let unoptimized = size(&module)?;
-        let optimizer = if optimize { crate::optimize::wasm_opt(&module)? } else { "skipped".into() };
+        let optimizer = if optimize {
+            let (program, why) = crate::binaryen::wasm_opt_program(root);
+            let done = crate::optimize::wasm_opt(&module, &program)?;
+            match why {
+                Some(why) => format!("{done}; {why}"),
+                None => done,
+            }
+        } else {
+            "skipped".into()
+        };
         let page = root.join("crates/pelage-web/web/index.html");
         std::fs::copy(&page, stage.join("index.html")).map_err(|e| format!("{}: {e}", page.display()))?;
         let bytes = std::fs::read(&module).map_err(|e| format!("{}: {e}", module.display()))?;

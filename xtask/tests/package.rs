@@ -1,12 +1,12 @@
 //! The library crates and the command-line tool package for crates.io (`cargo package`, without
 //! the verify build: that rebuilds every crate from its archive, a cold build's time on two cores;
-//! packaging alone takes under a second). pelage-bevy stays `publish = false` while it reads the
-//! renderer's WGSL by path.
+//! packaging alone takes a few seconds). pelage-bevy packages too: it reads no file outside
+//! itself (the fur is drawn by `pelage`'s renderer, whose WGSL is inside `pelage`).
 
 use std::path::Path;
 use std::process::Command;
 
-const CRATES: [&str; 5] = ["pelage-core", "pelage-compare", "pelage", "pelage-viewer", "pelage-cli"];
+const CRATES: [&str; 6] = ["pelage-core", "pelage-compare", "pelage", "pelage-viewer", "pelage-cli", "pelage-bevy"];
 
 #[test]
 fn the_crates_package() {

@@ -7,7 +7,6 @@
 //! default torus without one; PRESET a file of the repository's `presets/` (`fig7-wavy.toml`),
 //! which hot-reloads with `--features bevy/file_watcher`.
 
-use bevy::camera::primitives::MeshAabb;
 use bevy::core_pipeline::tonemapping::Tonemapping;
 use bevy::prelude::*;
 use bevy::window::PrimaryWindow;
@@ -55,7 +54,7 @@ fn setup(
 ) {
     let args: Vec<String> = std::env::args().skip(1).collect();
     let mesh = load_mesh(args.first());
-    let radius = mesh.compute_aabb().map_or(1.0, |b| b.half_extents.length());
+    let radius = half_diagonal(&mesh).unwrap_or(1.0);
     let fur = match args.get(1) {
         Some(preset) => Fur::from_preset(assets.load(preset.clone())),
         None => Fur::default(),
@@ -126,4 +125,16 @@ fn show_wetness(wetness: Query<&Wetness>, mut window: Query<&mut Window, With<Pr
     if let (Ok(w), Ok(mut window)) = (wetness.single(), window.single_mut()) {
         window.title = format!("Pelage wet dog — {:.0} % wet, mean ρ {:.2}", w.wet_fraction * 100.0, w.mean);
     }
+}
+
+/// Half the diagonal of the mesh's bounding box.
+fn half_diagonal(mesh: &Mesh) -> Option<f32> {
+    let Some(bevy::mesh::VertexAttributeValues::Float32x3(positions)) = mesh.attribute(Mesh::ATTRIBUTE_POSITION) else {
+        return None;
+    };
+    let (min, max) = positions.iter().map(|&p| Vec3::from_array(p)).fold(
+        (Vec3::splat(f32::MAX), Vec3::splat(f32::MIN)),
+        |(lo, hi), p| (lo.min(p), hi.max(p)),
+    );
+    (min.x <= max.x).then(|| (max - min).length() * 0.5)
 }

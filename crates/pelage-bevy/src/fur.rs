@@ -9,15 +9,15 @@ use bevy::render::sync_world::SyncToRenderWorld;
 
 use crate::water::Wetness;
 
-/// Fur on the entity's `Mesh3d`: shells bent by the strands, curled, clumped where wet, drawn in
-/// Bevy's transparent 3D pass (the mesh's own material draws the skin under it).
+/// Fur on the entity's `Mesh3d`: shells bent by the strands, curled, clumped where wet, drawn
+/// after Bevy's transparent 3D pass (the mesh's own material draws the skin under it).
 ///
 /// The settings are a Pelage configuration, so a preset file means here what it means to
 /// `pelage render`: `[fur]` (length, layers, curls), `[dynamics]`, `[wetness]`, `[shading]` and
 /// `[groom]` apply. The scene is Bevy's: `[camera]`, `[output]`, `[torus]` and `[scenario]` are not
-/// read, the light is the scene's first `DirectionalLight` (`shading.light_direction` without one),
-/// and this renderer draws the paper's method — the shells — without the fins, the light's
-/// opacity maps or the layer LOD of Pelage's own renderer.
+/// read, and the light is the scene's first `DirectionalLight` (`shading.light_direction` without
+/// one). `[fins]`, `[shadows]` (the light's opacity maps) and `[lod]` apply as they do to
+/// `pelage render`: the fur is drawn by the same renderer.
 ///
 /// The strands feel the entity's motion (its `GlobalTransform`); on a `SkinnedMesh` the fur is
 /// posed by the joints and each strand feels its own root's motion.

@@ -15,9 +15,10 @@
 //! }
 //! ```
 //!
-//! The method is `pelage-core`'s (mesh processing, fur textures, strands, wetness mask, droplets)
-//! and `pelage`'s WGSL, drawn through Bevy's renderer (Bevy 0.19 is on wgpu 29, Pelage's own
-//! renderer on wgpu 30: their GPU types do not mix, so the plugin does its own uploads and draw).
+//! The method is `pelage-core`'s (mesh processing, fur textures, strands, wetness mask, droplets),
+//! and the fur is drawn by `pelage`'s own `FurRenderer` on Bevy's device (both are on wgpu 30):
+//! what `pelage render` draws — the light's opacity maps, the shells with their LOD and sampling,
+//! the fins — over each 3D view after Bevy's transparent pass, against its depth.
 
 mod convert;
 mod fur;
@@ -27,13 +28,11 @@ mod skin;
 mod water;
 
 use bevy::app::{App, Plugin, PostUpdate};
-use bevy::asset::{AssetApp, Assets};
-use bevy::core_pipeline::core_3d::Transparent3d;
+use bevy::asset::AssetApp;
+use bevy::core_pipeline::core_3d::main_transparent_pass_3d;
+use bevy::core_pipeline::{Core3d, Core3dSystems};
 use bevy::ecs::prelude::*;
-use bevy::render::render_phase::AddRenderCommand;
-use bevy::render::render_resource::SpecializedRenderPipelines;
 use bevy::render::{ExtractSchedule, Render, RenderApp, RenderSystems};
-use bevy::shader::Shader;
 use bevy::transform::TransformSystems;
 
 pub use convert::{bevy_mesh, coat_texture, fur_mesh, load_mesh, torus};
@@ -79,19 +78,15 @@ impl Plugin for PelagePlugin {
         if app.get_sub_app(RenderApp).is_none() {
             return;
         }
-        let shader = app
-            .world_mut()
-            .resource_mut::<Assets<Shader>>()
-            .add(Shader::from_wgsl(render::shell_source(), "pelage/shells.wgsl"));
         let render_app = app.sub_app_mut(RenderApp);
         render_app
-            .insert_resource(render::FurPipeline { shader, layout: render::pipeline_layout() })
-            .init_resource::<SpecializedRenderPipelines<render::FurPipeline>>()
             .init_resource::<render::ExtractedFurs>()
-            .init_resource::<render::FurGpu>()
-            .add_render_command::<Transparent3d, render::DrawFurCommands>()
+            .init_resource::<render::FurRenderers>()
             .add_systems(ExtractSchedule, render::extract_fur)
-            .add_systems(Render, render::queue_fur.in_set(RenderSystems::Queue))
-            .add_systems(Render, render::prepare_fur.in_set(RenderSystems::PrepareResources));
+            .add_systems(Render, render::prepare_fur.in_set(RenderSystems::PrepareResources))
+            .add_systems(
+                Core3d,
+                render::draw_fur.after(main_transparent_pass_3d).in_set(Core3dSystems::MainPass),
+            );
     }
 }

@@ -3,7 +3,7 @@
 use bevy::ecs::component::Component;
 use bevy::ecs::entity::Entity;
 use bevy::ecs::message::Message;
-use bevy::math::Ray3d;
+use bevy::shape::Ray3d;
 use pelage_core::wetness::WetnessMask;
 
 /// A droplet where `ray` (world space) first meets a furry mesh: the paper's `blend_droplet` at

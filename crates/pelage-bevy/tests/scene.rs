@@ -16,9 +16,12 @@ fn v(p: pelage_core::glam::Vec3) -> Vec3 {
     Vec3::from_array(p.to_array())
 }
 
-/// The paper's method as both renderers draw it (no fins, light maps or LOD in the plugin).
+/// Everything `pelage render` can draw on: fins, the light's opacity maps (self-shadowing), the
+/// layer LOD and its sampling. One renderer draws it in both hosts.
 fn config() -> Config {
-    Config::default().paper_method()
+    let mut config = Config::default();
+    (config.fins.enabled, config.shadows.enabled, config.lod.enabled) = (true, true, true);
+    config
 }
 
 /// `pelage render`'s camera for the default torus at the tests' size.
@@ -108,6 +111,20 @@ fn fur_in_a_bevy_scene_grows_past_the_skin_gets_wet_where_splashed_hides_behind_
         everywhere < 3.0,
         "mean difference {everywhere:.2} levels from `pelage render` (see target/bevy-test)"
     );
+    // Each feature shows in the plugin's picture: it is nearer `pelage render` with the feature
+    // than without it.
+    let features: [(&str, fn(&mut Config)); 3] = [
+        ("fins", |c| c.fins.enabled = false),
+        ("self-shadowing", |c| c.shadows.enabled = false),
+        ("the LOD", |c| c.lod.enabled = false),
+    ];
+    for (feature, switch_off) in features {
+        let mut without = config.clone();
+        switch_off(&mut without);
+        let other = mean_difference(&furry, &pelage_render(&without), |_, _| true);
+        eprintln!("against pelage render without {feature}: {other:.2} levels");
+        assert!(other > everywhere, "without {feature} `pelage render` is as near ({other:.2} levels)");
+    }
 
     // The scene's directional light lights it: from the other side the coat looks otherwise.
     let set_light = |scene: &mut Scene, towards: Vec3| {

@@ -8,8 +8,9 @@ use crate::mesh::Bounds;
 #[derive(Debug, Clone, PartialEq, serde::Serialize, serde::Deserialize)]
 #[serde(deny_unknown_fields, default)]
 pub struct CameraConfig {
-    /// Rotation about the vertical axis, degrees (0 looks along −z).
-    pub yaw: f32,
+    /// Rotation about the vertical axis, degrees (0 looks along −z); absent = face the widest
+    /// side of the mesh's bounds, turned `AUTO_TURN` (`CameraConfig::facing`).
+    pub yaw: Option<f32>,
     /// Elevation above the horizontal plane, degrees.
     pub pitch: f32,
     /// Distance from the mesh centre, mesh units; absent = frame the whole furry mesh.
@@ -18,17 +19,42 @@ pub struct CameraConfig {
     pub fov: f32,
 }
 
+/// How far round from facing the widest side the automatic yaw turns, degrees: a three-quarter
+/// view, which also keeps the torus' view of earlier releases (its sides are all as wide).
+pub const AUTO_TURN: f32 = 20.0;
+
 impl CameraConfig {
+    /// The yaw in degrees: the configured one, or `AUTO_TURN` from −z where the mesh is unknown.
+    pub fn yaw_degrees(&self) -> f32 {
+        self.yaw.unwrap_or(AUTO_TURN)
+    }
+
     /// Unit vector from the target towards the eye.
     pub fn back(&self) -> Vec3 {
-        let (yaw, pitch) = (self.yaw.to_radians(), self.pitch.to_radians());
+        let (yaw, pitch) = (self.yaw_degrees().to_radians(), self.pitch.to_radians());
         Vec3::new(pitch.cos() * yaw.sin(), pitch.sin(), pitch.cos() * yaw.cos())
+    }
+
+    /// This configuration with its yaw settled for a mesh made of `points`: an absent yaw faces
+    /// the wider of the bounds' upright sides (an animal's flank, not its tail), turned
+    /// `AUTO_TURN`. The side facing ±z wins unless the other is 5 % wider, so a mesh as deep as
+    /// it is wide (the torus) keeps the view from −z.
+    pub fn facing(&self, points: &[Vec3]) -> CameraConfig {
+        if self.yaw.is_some() || points.is_empty() {
+            return self.clone();
+        }
+        let size = {
+            let b = Bounds::of(points);
+            b.max - b.min
+        };
+        let side = if size.z > size.x * 1.05 { 90.0 } else { 0.0 };
+        CameraConfig { yaw: Some(side + AUTO_TURN), ..self.clone() }
     }
 }
 
 impl Default for CameraConfig {
     fn default() -> Self {
-        CameraConfig { yaw: 20.0, pitch: 35.0, distance: None, fov: 35.0 }
+        CameraConfig { yaw: None, pitch: 35.0, distance: None, fov: 35.0 }
     }
 }
 
@@ -44,8 +70,10 @@ pub struct Camera {
 
 impl Camera {
     /// Frames the mesh with its fur: the distance is the smallest at which every vertex, grown by
-    /// the fur length, fits the field of view. The camera looks at the centre of the bounds.
+    /// the fur length, fits the field of view. The camera looks at the centre of the bounds, from
+    /// its widest side unless the yaw is set (`CameraConfig::facing`).
     pub fn framing(points: &[Vec3], fur_length: f32, config: &CameraConfig, aspect: f32) -> Camera {
+        let config = &config.facing(points);
         let bounds = Bounds::of(points);
         let pad = fur_length.max(0.0);
         let target = bounds.center();
@@ -119,6 +147,36 @@ impl Camera {
     pub fn view_projection(&self) -> Mat4 {
         self.projection() * self.view()
     }
+
+    /// What the renderer reads of this camera for a viewport `viewport_height` pixels tall (its
+    /// width by the aspect).
+    pub fn frame_view(&self, viewport_height: u32) -> FrameView {
+        let height = viewport_height as f32;
+        FrameView {
+            clip_from_world: self.view_projection(),
+            eye: self.eye,
+            focal_y: 1.0 / (self.fov_y * 0.5).tan(),
+            near: self.near,
+            viewport: glam::Vec2::new(height * self.aspect, height),
+        }
+    }
+}
+
+/// A frame's viewpoint as the renderer and the layer LOD read it. `Camera::frame_view` makes one;
+/// a host with its own camera (the Bevy plugin) fills it from its view's matrices, in whatever
+/// depth convention its target's depth test agrees with (`TargetDesc::reversed_z`).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct FrameView {
+    /// Clip space from world space.
+    pub clip_from_world: Mat4,
+    /// The eye, world space.
+    pub eye: Vec3,
+    /// The projection's vertical scale, 1 / tan(fov_y / 2) (`clip_from_view`'s y axis, y).
+    pub focal_y: f32,
+    /// The near plane's distance: the LOD never measures the fur nearer than this.
+    pub near: f32,
+    /// The viewport's width and height, pixels.
+    pub viewport: glam::Vec2,
 }
 
 #[cfg(test)]
@@ -154,6 +212,23 @@ mod tests {
         assert!(top.y > centre.y);
         let nearer = camera.target + (camera.eye - camera.target).normalize();
         assert!(vp.project_point3(nearer).z < centre.z);
+    }
+
+    /// A box `x` wide and `z` deep, one unit tall.
+    fn block(x: f32, z: f32) -> Vec<Vec3> {
+        vec![Vec3::new(-x, 0.0, -z), Vec3::new(x, 1.0, z)]
+    }
+
+    #[test]
+    fn an_absent_yaw_faces_the_widest_side_and_a_set_one_stays() {
+        let auto = CameraConfig::default();
+        assert_eq!(auto.facing(&block(3.0, 1.0)).yaw, Some(AUTO_TURN), "wide along x: seen from +z");
+        assert_eq!(auto.facing(&block(1.0, 3.0)).yaw, Some(90.0 + AUTO_TURN), "long along z: seen from +x");
+        assert_eq!(auto.facing(&block(1.0, 1.04)).yaw, Some(AUTO_TURN), "as deep as wide: from +z");
+        let torus = crate::mesh::torus(&Default::default()).unwrap();
+        assert_eq!(auto.facing(&torus.positions).yaw, Some(20.0), "the torus keeps its view");
+        let set = CameraConfig { yaw: Some(140.0), ..auto };
+        assert_eq!(set.facing(&block(1.0, 3.0)).yaw, Some(140.0));
     }
 
     #[test]

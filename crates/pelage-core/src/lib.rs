@@ -36,7 +36,7 @@ pub mod work;
 pub use glam;
 
 pub use assets::FurAssets;
-pub use camera::{Camera, CameraConfig};
+pub use camera::{Camera, CameraConfig, FrameView};
 pub use color_texture::ColorTexture;
 pub use config::Config;
 pub use fur_texture::{generate_fur_texture, FurGeometryTexture, FurTextureParams};

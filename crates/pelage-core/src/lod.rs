@@ -11,7 +11,7 @@
 use glam::{Mat4, Vec3};
 use serde::{Deserialize, Serialize};
 
-use crate::Camera;
+use crate::FrameView;
 
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields, default)]
@@ -47,18 +47,12 @@ impl Default for LodConfig {
 }
 
 /// The fur's length on screen, in pixels, at the point of the furry mesh nearest the camera:
-/// `fur_length` (world units, the mesh placed by `model`, a rigid motion) seen at the distance of
-/// the nearest point of the sphere around the mesh (`center`, `radius` in mesh units).
-pub fn projected_fur_pixels(
-    camera: &Camera,
-    model: Mat4,
-    (center, radius): (Vec3, f32),
-    fur_length: f32,
-    viewport_height: u32,
-) -> f32 {
+/// `fur_length` (world units, the mesh placed by `model`, a rigid motion) seen from `view` at the
+/// distance of the nearest point of the sphere around the mesh (`center`, `radius` in mesh units).
+pub fn projected_fur_pixels(view: &FrameView, model: Mat4, (center, radius): (Vec3, f32), fur_length: f32) -> f32 {
     let center = model.transform_point3(center);
-    let nearest = ((center - camera.eye).length() - radius).max(camera.near);
-    let focal = viewport_height as f32 * 0.5 / (camera.fov_y * 0.5).tan();
+    let nearest = ((center - view.eye).length() - radius).max(view.near);
+    let focal = view.viewport.y * 0.5 * view.focal_y;
     fur_length * focal / nearest
 }
 
@@ -111,7 +105,7 @@ pub fn layer(i: u32, layers: f32) -> (f32, f32) {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::CameraConfig;
+    use crate::{Camera, CameraConfig};
 
     #[test]
     fn whole_layer_counts_are_the_shells_of_that_count() {
@@ -178,14 +172,14 @@ mod tests {
         for d in [3.0f32, 4.0, 6.0, 10.0, 20.0] {
             let config = CameraConfig { distance: Some(d), ..Default::default() };
             let camera = Camera::orbit(Vec3::ZERO, &config, 1.0, 1.0);
-            let pixels = projected_fur_pixels(&camera, Mat4::IDENTITY, center, 0.2, 600);
+            let pixels = projected_fur_pixels(&camera.frame_view(600), Mat4::IDENTITY, center, 0.2);
             assert!(pixels < last, "distance {d}: {pixels} px");
             last = pixels;
         }
         // At distance 3 the nearest point is 2 away: 0.2 × 300 / tan(17.5°) / 2.
         let camera =
             Camera::orbit(Vec3::ZERO, &CameraConfig { distance: Some(3.0), ..Default::default() }, 1.0, 1.0);
-        let pixels = projected_fur_pixels(&camera, Mat4::IDENTITY, center, 0.2, 600);
+        let pixels = projected_fur_pixels(&camera.frame_view(600), Mat4::IDENTITY, center, 0.2);
         assert!((pixels - 0.2 * 300.0 / (17.5f32).to_radians().tan() / 2.0).abs() < 1e-3, "{pixels}");
     }
 }

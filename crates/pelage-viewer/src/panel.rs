@@ -177,8 +177,12 @@ fn wetness(ui: &mut Ui, scene: &mut ViewerScene) {
 
 fn camera(ui: &mut Ui, scene: &mut ViewerScene) {
     let c = &mut scene.camera;
-    for (key, value) in CAMERA.iter().zip([&mut c.yaw, &mut c.pitch, &mut c.fov]) {
+    let mut yaw = c.yaw_degrees();
+    for (key, value) in CAMERA.iter().zip([&mut yaw, &mut c.pitch, &mut c.fov]) {
         mirrored(ui, key, value);
+    }
+    if yaw != c.yaw_degrees() {
+        c.yaw = Some(yaw);
     }
     if ui.button("frame all (F)").clicked() {
         scene.frame_all();

@@ -79,9 +79,10 @@ impl ViewerScene {
         let offscreen = OffscreenRenderer::new(ctx, &assets, &scene_config)?;
         let mut simulation = FurSimulation::new(&assets, &config)?;
         simulation.settle(&config);
+        // The yaw the framing chose stays: orbiting turns from there.
         let camera = CameraConfig {
             distance: Some(offscreen.camera.eye.distance(offscreen.camera.target)),
-            ..config.camera.clone()
+            ..config.camera.facing(&assets.mesh.positions)
         };
         Ok(ViewerScene {
             built: config.clone(),
@@ -236,7 +237,7 @@ impl ViewerScene {
     }
 
     pub fn orbit(&mut self, delta: Vec2) {
-        self.camera.yaw = (self.camera.yaw - delta.x * 0.4).rem_euclid(360.0);
+        self.camera.yaw = Some((self.camera.yaw_degrees() - delta.x * 0.4).rem_euclid(360.0));
         self.camera.pitch = (self.camera.pitch + delta.y * 0.4).clamp(-89.0, 89.0);
     }
 

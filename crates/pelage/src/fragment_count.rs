@@ -4,7 +4,7 @@
 //! invocation before its depth test, so rejected fragments counted as shaded (measured: the
 //! same 29.06 M both ways at 64 layers).
 
-use std::cell::Cell;
+use std::sync::atomic::{AtomicU32, Ordering};
 
 /// One query per shell draw: a frame draws its shells in one draw back to front, in one per
 /// batch front to back.
@@ -15,7 +15,7 @@ pub struct FragmentCounter {
     resolved: wgpu::Buffer,
     readback: wgpu::Buffer,
     /// Queries begun since `start`.
-    used: Cell<u32>,
+    used: AtomicU32,
 }
 
 impl FragmentCounter {
@@ -35,7 +35,7 @@ impl FragmentCounter {
         };
         let resolved = buffer(wgpu::BufferUsages::QUERY_RESOLVE | wgpu::BufferUsages::COPY_SRC);
         let readback = buffer(wgpu::BufferUsages::COPY_DST | wgpu::BufferUsages::MAP_READ);
-        FragmentCounter { queries, resolved, readback, used: Cell::new(0) }
+        FragmentCounter { queries, resolved, readback, used: 0.into() }
     }
 
     /// What a render pass that counts needs in its descriptor.
@@ -45,24 +45,24 @@ impl FragmentCounter {
 
     /// A new frame: its draws count from the first query again.
     pub fn start(&self) {
-        self.used.set(0);
+        self.used.store(0, Ordering::Relaxed);
     }
 
     /// Counts the fragments `draw` draws in `pass` (begun with `query_set`).
     pub fn count(&self, pass: &mut wgpu::RenderPass<'_>, draw: impl FnOnce(&mut wgpu::RenderPass<'_>)) {
-        let index = self.used.get();
+        let index = self.used.load(Ordering::Relaxed);
         if index >= QUERIES {
             return draw(pass);
         }
         pass.begin_occlusion_query(index);
         draw(pass);
         pass.end_occlusion_query();
-        self.used.set(index + 1);
+        self.used.store(index + 1, Ordering::Relaxed);
     }
 
     /// Records the copy of this frame's counts out of the query set (after its passes).
     pub fn resolve(&self, encoder: &mut wgpu::CommandEncoder) {
-        let used = self.used.get();
+        let used = self.used.load(Ordering::Relaxed);
         if used > 0 {
             encoder.resolve_query_set(&self.queries, 0..used, &self.resolved, 0);
             encoder.copy_buffer_to_buffer(&self.resolved, 0, &self.readback, 0, u64::from(used) * 8);
@@ -71,7 +71,7 @@ impl FragmentCounter {
 
     /// The frame's shell fragments drawn, once the submission that resolved them has finished.
     pub fn read(&self, device: &wgpu::Device) -> Option<u64> {
-        let bytes = u64::from(self.used.get()) * 8;
+        let bytes = u64::from(self.used.load(Ordering::Relaxed)) * 8;
         if bytes == 0 {
             return Some(0);
         }

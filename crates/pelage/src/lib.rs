@@ -40,7 +40,7 @@ pub mod uniforms;
 
 pub use glam;
 pub use pelage_core as core;
-pub use pelage_core::{Camera, Config, FurAssets, Mesh};
+pub use pelage_core::{Camera, Config, FrameView, FurAssets, Mesh};
 
 pub use context::{DeviceError, GpuContext, GpuError};
 pub use error::RenderError;

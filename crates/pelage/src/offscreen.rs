@@ -108,15 +108,14 @@ impl OffscreenRenderer {
             }
             (target, renderer)
         })?;
-        let aspect = width as f32 / height as f32;
-        let camera = Camera::framing(
-            &assets.mesh.positions,
-            assets.fur_length(config),
-            &assets.mesh.units.camera(&config.camera),
-            aspect,
-        );
+        let camera = framing(&assets.mesh.positions, assets, config, width as f32 / height as f32);
         let timer = GpuTimer::new(&ctx.device, &ctx.queue);
         Ok(OffscreenRenderer { target, renderer, camera, timer })
+    }
+
+    /// Frames the mesh as `points` place it (a posed skin) the way `new` frames its rest pose.
+    pub fn frame(&mut self, points: &[glam::Vec3], assets: &FurAssets, config: &Config) {
+        self.camera = framing(points, assets, config, self.target.width as f32 / self.target.height as f32);
     }
 
     /// A new target of `width` × `height` (the pipelines stay); the camera is the caller's to set.
@@ -317,12 +316,16 @@ pub fn render_still_at(
     time: f32,
 ) -> Result<RenderedImage, RenderError> {
     let start = Instant::now();
-    let offscreen = OffscreenRenderer::new(ctx, assets, config)?;
+    let mut offscreen = OffscreenRenderer::new(ctx, assets, config)?;
     let setup = start.elapsed();
     let start = Instant::now();
     simulation.settle(config);
     simulation.advance_to(assets, config, time, 1.0 / STILL_FPS);
     let simulate = start.elapsed();
+    // A skin is framed as the clip posed it at `time`, not at rest.
+    if let Some(surface) = simulation.surface() {
+        offscreen.frame(&surface.positions, assets, config);
+    }
     let (rgba, timings) = offscreen.render(ctx, assets, config, simulation)?;
     Ok(RenderedImage {
         width: offscreen.target.width,
@@ -331,4 +334,9 @@ pub fn render_still_at(
         sample_count: offscreen.target.sample_count,
         timings: RenderTimings { setup, simulate, ..timings },
     })
+}
+
+/// `config`'s camera framing `points` (mesh units) with the fur, into a target of `aspect`.
+fn framing(points: &[glam::Vec3], assets: &FurAssets, config: &Config, aspect: f32) -> Camera {
+    Camera::framing(points, assets.fur_length(config), &assets.mesh.units.camera(&config.camera), aspect)
 }

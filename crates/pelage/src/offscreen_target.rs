@@ -130,7 +130,7 @@ impl OffscreenTarget {
     }
 
     pub fn target_desc(&self) -> TargetDesc {
-        TargetDesc { format: self.format, sample_count: self.sample_count }
+        TargetDesc::new(self.format, self.sample_count)
     }
 
     /// Records a frame of `renderer` into this target.

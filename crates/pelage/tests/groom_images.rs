@@ -17,7 +17,7 @@ fn square_config(pitch: f32) -> Config {
     config.fur.layers = 16;
     config.dynamics.enabled = false;
     config.camera.pitch = pitch;
-    config.camera.yaw = 0.0;
+    config.camera.yaw = Some(0.0);
     config.camera.distance = Some(3.6);
     config
 }

@@ -63,7 +63,7 @@ fn the_highlight_band_sits_on_the_reflection_cone() {
     let mut config = Config::default();
     (config.output.width, config.output.height) = (240, 240);
     config.dynamics.enabled = false;
-    config.camera.yaw = 0.0;
+    config.camera.yaw = Some(0.0);
     config.camera.pitch = 30.0;
     // The light below the horizon, behind the field: its reflection cone (θ = 60° from +Y
     // towards the eye) crosses the rows the camera sees, at elevation 30°.

@@ -22,13 +22,8 @@ fn fur_pixels(ctx: &pelage::GpuContext, config: &pelage::Config) -> f32 {
         lod: pelage::core::lod::LodConfig { min_layers: 1, pixels_per_layer: 1.0, ..config.lod.clone() },
         ..config.clone()
     };
-    let pixels = pelage::renderer::lod_layers(
-        &assets,
-        &per_pixel,
-        &camera,
-        pelage::glam::Mat4::IDENTITY,
-        config.output.height,
-    );
+    let view = camera.frame_view(config.output.height);
+    let pixels = pelage::renderer::lod_layers(&assets, &per_pixel, &view, pelage::glam::Mat4::IDENTITY);
     assert!(pixels < config.fur.layers as f32, "the fur must be fewer pixels tall than layers: {pixels}");
     pixels
 }

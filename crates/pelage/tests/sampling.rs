@@ -17,7 +17,7 @@ fn scene(soak: f32, close_up: bool) -> Config {
     (c.output.width, c.output.height) = SIZE;
     c.wetness.initial_soak = soak;
     if close_up {
-        (c.camera.pitch, c.camera.yaw, c.camera.distance) = (0.0, 0.0, Some(3.0));
+        (c.camera.pitch, c.camera.yaw, c.camera.distance) = (0.0, Some(0.0), Some(3.0));
     }
     c
 }

@@ -23,7 +23,7 @@ fn sheet(light: [f32; 3]) -> Config {
     config.shading.background = [0.0; 3];
     config.shading.light_direction = light;
     config.camera.pitch = 89.0;
-    config.camera.yaw = 0.0;
+    config.camera.yaw = Some(0.0);
     config.camera.distance = Some(3.4);
     config.fur.color_texture = Some(plain_coat());
     config

@@ -88,7 +88,7 @@ impl Scene {
         (c.fur.curl_radius, c.fur.curl_frequency) = self.curl;
         c.wetness.initial_soak = self.soak;
         if self.close_up {
-            (c.camera.pitch, c.camera.yaw, c.camera.distance) = (0.0, 0.0, Some(3.0));
+            (c.camera.pitch, c.camera.yaw, c.camera.distance) = (0.0, Some(0.0), Some(3.0));
         }
         c
     }

@@ -107,8 +107,8 @@ fn worked_example(out: &mut String) -> Result<(), String> {
     let assets = FurAssets::prepare(mesh, &config).map_err(|e| e.to_string())?;
     let aspect = config.output.width as f32 / config.output.height as f32;
     let camera = Camera::framing(&assets.mesh.positions, assets.fur_length(&config), &config.camera, aspect);
-    let view: ViewUniforms =
-        view_uniforms(&camera, pelage::glam::Mat4::IDENTITY, &config, config.output.height);
+    let frame = camera.frame_view(config.output.height);
+    let view: ViewUniforms = view_uniforms(&frame, pelage::glam::Mat4::IDENTITY, &config);
     let fur: FurUniforms = fur_uniforms(&assets, &config);
     out.push_str("## A worked example: the default torus, one frame\n\n`pelage render` with the default configuration (800×600, 16 layers, the paper's method) writes these values; bytes are little-endian, in the order and at the offsets above.\n\n```text\n");
     let _ = writeln!(out, "{view:#?}\n{fur:#?}");

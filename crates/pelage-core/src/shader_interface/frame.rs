@@ -1,7 +1,7 @@
 //! The uniforms of one frame, from the configuration, the assets, the camera and the model
 //! matrix: the fur's, the view's, the light's map and the LOD's layer count.
 
-use crate::{Camera, Config, FurAssets};
+use crate::{Config, FrameView, FurAssets};
 use glam::{Mat4, Vec3};
 
 use super::{
@@ -46,18 +46,11 @@ pub fn fur_uniforms(assets: &FurAssets, config: &Config) -> FurUniforms {
     }
 }
 
-/// n, the layers the LOD draws of these assets through `camera` (`crate::lod`) into a
-/// viewport `viewport_height` pixels tall.
-pub fn lod_layers(
-    assets: &FurAssets,
-    config: &Config,
-    camera: &Camera,
-    model: Mat4,
-    viewport_height: u32,
-) -> f32 {
+/// n, the layers the LOD draws of these assets seen from `view` (`crate::lod`).
+pub fn lod_layers(assets: &FurAssets, config: &Config, view: &FrameView, model: Mat4) -> f32 {
     let fur_length = assets.fur_length(config);
     let bounds = (assets.bounds.center(), assets.bounds.radius() + fur_length);
-    let pixels = crate::lod::projected_fur_pixels(camera, model, bounds, fur_length, viewport_height);
+    let pixels = crate::lod::projected_fur_pixels(view, model, bounds, fur_length);
     config.lod.layers(config.fur.layers, pixels)
 }
 
@@ -91,16 +84,15 @@ pub fn shadow_uniforms(
     (view, uniforms)
 }
 
-/// The view's uniforms for `camera` into a viewport `viewport_height` pixels tall (its width by
-/// the camera's aspect).
-pub fn view_uniforms(camera: &Camera, model: Mat4, config: &Config, viewport_height: u32) -> ViewUniforms {
+/// The view's uniforms seen from `view`, lit from `shading.light_direction`.
+pub fn view_uniforms(view: &FrameView, model: Mat4, config: &Config) -> ViewUniforms {
     let light = Vec3::from_array(config.shading.light_direction).normalize_or(Vec3::Y);
     ViewUniforms {
-        view_proj: camera.view_projection().to_cols_array_2d(),
+        view_proj: view.clip_from_world.to_cols_array_2d(),
         model: model.to_cols_array_2d(),
-        eye_position: camera.eye.to_array(),
-        viewport_width: viewport_height as f32 * camera.aspect,
+        eye_position: view.eye.to_array(),
+        viewport_width: view.viewport.x,
         light_direction: light.to_array(),
-        viewport_height: viewport_height as f32,
+        viewport_height: view.viewport.y,
     }
 }

@@ -123,11 +123,12 @@ pub static PAPER_AND_TOOLS: &[T] = &[
         .range(0.0, 1.0)
         .doc("Background colour"),
     // Camera.
-    T::new("camera.yaw", |c| Slot::Float(&mut c.camera.yaw))
+    T::new("camera.yaw", |c| Slot::MaybeFloat(&mut c.camera.yaw))
         .unit(Unit::Degrees)
         .range_viewed(-3600.0, 3600.0, 0.0, 360.0)
-        .doc("Camera rotation about the vertical axis (0 looks along −z)")
-        .flag("yaw"),
+        .doc("Camera rotation about the vertical axis (0 looks along −z); absent: 20° round from the mesh's widest side")
+        .flag("yaw")
+        .example("140"),
     T::new("camera.pitch", |c| Slot::Float(&mut c.camera.pitch))
         .unit(Unit::Degrees)
         .range_viewed(-89.9, 89.9, -89.0, 89.0)

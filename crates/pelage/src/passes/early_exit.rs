@@ -6,7 +6,7 @@
 //! before they are shaded. The main pass then draws the skin as before and composites the
 //! accumulated fur over it (`composite`).
 
-use std::cell::RefCell;
+use std::sync::{Mutex, OnceLock};
 
 use pelage_core::shell_order::{batches, mark_candidates, OpacityProfile};
 
@@ -84,8 +84,8 @@ impl Pipelines {
     ) -> Pipelines {
         let main = [&resources.bind_group_layout, &resources.shadow.sample_layout];
         let with_accumulation = [main[0], main[1], layout];
-        let depth_only = Attachments { color: None, depth: true, sample_count: 1 };
-        let accumulate = Attachments { color: Some(ACCUMULATION_FORMAT), depth: true, sample_count: 1 };
+        let depth_only = Attachments::own(None, true);
+        let accumulate = Attachments::own(Some(ACCUMULATION_FORMAT), true);
         let full = |attachments, desc: &PipelineDesc| {
             create_pipelines(device, &with_accumulation, attachments, desc, &[], None)
         };
@@ -102,13 +102,13 @@ impl Pipelines {
 pub struct FrontToBack {
     device: wgpu::Device,
     target: TargetDesc,
-    pipelines: std::cell::OnceCell<Pipelines>,
+    pipelines: OnceLock<Pipelines>,
     layout: wgpu::BindGroupLayout,
     uniforms: wgpu::Buffer,
-    accumulation: RefCell<Option<Accumulation>>,
+    accumulation: Mutex<Option<Accumulation>>,
     /// When this fur turns opaque front to back, at the last `output.opaque_alpha` (`update`):
     /// where the marks go, and what `shell_order = "auto"` decides by.
-    opacity: RefCell<Option<OpacityProfile>>,
+    opacity: Mutex<Option<OpacityProfile>>,
 }
 
 impl FrontToBack {
@@ -152,8 +152,8 @@ impl FrontToBack {
                 mapped_at_creation: false,
             }),
             layout,
-            accumulation: RefCell::new(None),
-            opacity: RefCell::new(None),
+            accumulation: Mutex::new(None),
+            opacity: Mutex::new(None),
         }
     }
 
@@ -162,7 +162,7 @@ impl FrontToBack {
     pub fn update(&self, queue: &wgpu::Queue, assets: &pelage_core::FurAssets, opaque_alpha: f32) {
         let uniforms = EarlyExitUniforms { opaque_alpha, ..Default::default() };
         queue.write_buffer(&self.uniforms, 0, bytemuck::bytes_of(&uniforms));
-        let mut opacity = self.opacity.borrow_mut();
+        let mut opacity = self.opacity.lock().unwrap_or_else(std::sync::PoisonError::into_inner);
         if opacity.as_ref().is_none_or(|o| o.opaque_alpha != opaque_alpha) {
             *opacity = Some(OpacityProfile::of(&assets.geometry_texture, opaque_alpha));
         }
@@ -172,7 +172,7 @@ impl FrontToBack {
     /// the share of the fragments front to back is predicted to skip so: where the profile says
     /// marks pay, or after every `layers_per_batch` without a profile for this threshold.
     pub fn plan(&self, drawn: u32, output: &pelage_core::config::OutputConfig) -> (Vec<u32>, Option<f64>) {
-        let opacity = self.opacity.borrow();
+        let opacity = self.opacity.lock().unwrap_or_else(std::sync::PoisonError::into_inner);
         match opacity.as_ref().filter(|o| o.opaque_alpha == output.opaque_alpha) {
             Some(profile) => {
                 let marks = profile.marks(drawn, output.layers_per_batch);
@@ -189,7 +189,7 @@ impl FrontToBack {
 
     /// The targets for a frame of `size`, kept while the size stays.
     fn accumulation(&self, size: wgpu::Extent3d) -> Accumulation {
-        let mut kept = self.accumulation.borrow_mut();
+        let mut kept = self.accumulation.lock().unwrap_or_else(std::sync::PoisonError::into_inner);
         if let Some(a) = kept.as_ref().filter(|a| a.size == size) {
             return a.clone();
         }

@@ -52,20 +52,47 @@ fn source_with_light(pass_wgsl: &str, light: &str) -> String {
 pub struct TargetDesc {
     pub format: wgpu::TextureFormat,
     pub sample_count: u32,
+    /// The depth buffer holds 1 nearest and 0 farthest (Bevy's reversed Z) rather than wgpu's
+    /// 0 nearest: the passes' depth test turns round with it.
+    pub reversed_z: bool,
+}
+
+impl TargetDesc {
+    /// A target of `format` with `sample_count` samples per pixel and wgpu's depth convention.
+    pub fn new(format: wgpu::TextureFormat, sample_count: u32) -> TargetDesc {
+        TargetDesc { format, sample_count, reversed_z: false }
+    }
 }
 
 /// The attachments a pipeline draws into: a colour target (none for a depth-only pass), a depth
-/// buffer of `DEPTH_FORMAT` or none, and the samples per pixel.
+/// buffer of `DEPTH_FORMAT` or none (reversed Z or not), and the samples per pixel.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub struct Attachments {
     pub color: Option<wgpu::TextureFormat>,
     pub depth: bool,
+    pub reversed_z: bool,
     pub sample_count: u32,
+}
+
+impl Attachments {
+    /// A pass of Pelage's own (the light's maps, the front-to-back accumulation).
+    pub fn own(color: Option<wgpu::TextureFormat>, depth: bool) -> Attachments {
+        Attachments { color, depth, reversed_z: false, sample_count: 1 }
+    }
+
+    fn depth_compare(self) -> wgpu::CompareFunction {
+        if self.reversed_z {
+            wgpu::CompareFunction::GreaterEqual
+        } else {
+            wgpu::CompareFunction::LessEqual
+        }
+    }
 }
 
 impl From<TargetDesc> for Attachments {
     fn from(target: TargetDesc) -> Attachments {
-        Attachments { color: Some(target.format), depth: true, sample_count: target.sample_count }
+        let TargetDesc { format, sample_count, reversed_z } = target;
+        Attachments { color: Some(format), depth: true, reversed_z, sample_count }
     }
 }
 
@@ -293,7 +320,7 @@ fn create_pipeline(
         depth_stencil: target.depth.then_some(wgpu::DepthStencilState {
             format: crate::DEPTH_FORMAT,
             depth_write_enabled: Some(desc.depth_write),
-            depth_compare: Some(wgpu::CompareFunction::LessEqual),
+            depth_compare: Some(target.depth_compare()),
             stencil: Default::default(),
             bias: Default::default(),
         }),

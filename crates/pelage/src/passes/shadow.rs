@@ -61,8 +61,8 @@ fn depth_pass<'a>(
 
 impl ShadowPass {
     pub fn new(device: &wgpu::Device, resources: &FurResources) -> ShadowPass {
-        let depth_only = Attachments { color: None, depth: true, sample_count: 1 };
-        let additive = Attachments { color: Some(OPACITY_FORMAT), depth: false, sample_count: 1 };
+        let depth_only = Attachments::own(None, true);
+        let additive = Attachments::own(Some(OPACITY_FORMAT), false);
         let fur = [&resources.bind_group_layout];
         let with_z0 = [&resources.bind_group_layout, &resources.shadow.opacity_layout];
         let pass = |groups: &[&wgpu::BindGroupLayout], attachments, desc: &PipelineDesc| {

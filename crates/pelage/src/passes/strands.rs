@@ -27,7 +27,7 @@ pub struct StrandLinesPass {
     lines: wgpu::Buffer,
     capacity: u32,
     /// Points uploaded by the last `set_lines`.
-    count: std::cell::Cell<u32>,
+    count: std::sync::atomic::AtomicU32,
 }
 
 impl StrandLinesPass {
@@ -52,20 +52,20 @@ impl StrandLinesPass {
             usage: wgpu::BufferUsages::VERTEX | wgpu::BufferUsages::COPY_DST,
             mapped_at_creation: false,
         });
-        StrandLinesPass { pipeline, lines, capacity, count: std::cell::Cell::new(0) }
+        StrandLinesPass { pipeline, lines, capacity, count: 0.into() }
     }
 
     /// Uploads the segments (`FurSimulation::strand_lines`: root, tip, … in mesh space).
     pub fn set_lines(&self, queue: &wgpu::Queue, points: &[[f32; 3]]) {
         let points = &points[..points.len().min(self.capacity as usize)];
         queue.write_buffer(&self.lines, 0, bytemuck::cast_slice(points));
-        self.count.set(points.len() as u32);
+        self.count.store(points.len() as u32, std::sync::atomic::Ordering::Relaxed);
     }
 
     pub fn draw(&self, pass: &mut wgpu::RenderPass<'_>, resources: &FurResources) {
         pass.set_pipeline(self.pipeline.get(Features::NONE));
         pass.set_bind_group(0, &resources.bind_group, &[]);
         pass.set_vertex_buffer(0, self.lines.slice(..));
-        pass.draw(0..self.count.get(), 0..1);
+        pass.draw(0..self.count.load(std::sync::atomic::Ordering::Relaxed), 0..1);
     }
 }

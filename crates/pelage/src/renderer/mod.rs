@@ -2,8 +2,7 @@
 //! format, and records the base and shell passes into the caller's encoder and views.
 
 use glam::Mat4;
-use pelage_core::wetness::WetnessMask;
-use pelage_core::{Camera, Config, FurAssets};
+use pelage_core::{Camera, Config, FrameView, FurAssets};
 
 use crate::fragment_count::{counted, FragmentCounter};
 use crate::passes::{
@@ -11,6 +10,8 @@ use crate::passes::{
     TargetDesc, BASE_PASS, SHELL_PASS,
 };
 use crate::resources::FurResources;
+mod upload;
+
 pub use crate::uniforms::{fur_uniforms, lod_layers, shadow_layers, shadow_uniforms, view_uniforms};
 use crate::uniforms::{FurUniforms, ShellShading, ViewUniforms};
 
@@ -130,11 +131,23 @@ impl FurRenderer {
         model: Mat4,
         viewport_height: u32,
     ) -> u32 {
-        let lod_layers = lod_layers(assets, config, camera, model, viewport_height);
+        self.update_view(queue, assets, config, &camera.frame_view(viewport_height), model)
+    }
+
+    /// `update` from a host's own view (its matrices: the Bevy plugin's camera).
+    pub fn update_view(
+        &self,
+        queue: &wgpu::Queue,
+        assets: &FurAssets,
+        config: &Config,
+        frame_view: &FrameView,
+        model: Mat4,
+    ) -> u32 {
+        let lod_layers = lod_layers(assets, config, frame_view, model);
         let fur = FurUniforms { lod_layers, ..fur_uniforms(assets, config) };
         self.lod_layers.store(lod_layers.to_bits(), std::sync::atomic::Ordering::Relaxed);
         queue.write_buffer(&self.resources.fur_buffer, 0, bytemuck::bytes_of(&fur));
-        let view = view_uniforms(camera, model, config, viewport_height);
+        let view = view_uniforms(frame_view, model, config);
         queue.write_buffer(&self.resources.view_buffer, 0, bytemuck::bytes_of(&view));
         self.update_light(queue, assets, config, (fur, view), model);
         if let Some(front_to_back) = &self.front_to_back {
@@ -165,109 +178,6 @@ impl FurRenderer {
         queue.write_buffer(&self.resources.light_view_buffer, 0, bytemuck::bytes_of(&light_view));
     }
 
-    /// Re-uploads the part of the wetness mask that changed since the last upload (if any).
-    pub fn upload_wetness(&self, queue: &wgpu::Queue, mask: &mut WetnessMask) {
-        let Some(rect) = mask.take_dirty() else {
-            return;
-        };
-        let size = mask.size();
-        assert_eq!(
-            size,
-            self.resources.wetness_mask.width(),
-            "the mask has the size the renderer was made with"
-        );
-        let texel = std::mem::size_of::<[f32; 4]>() as u32;
-        queue.write_texture(
-            wgpu::TexelCopyTextureInfo {
-                texture: &self.resources.wetness_mask,
-                mip_level: 0,
-                origin: wgpu::Origin3d { x: rect.x0, y: rect.y0, z: 0 },
-                aspect: wgpu::TextureAspect::All,
-            },
-            bytemuck::cast_slice(mask.texels()),
-            wgpu::TexelCopyBufferLayout {
-                offset: ((rect.y0 * size + rect.x0) * texel) as u64,
-                bytes_per_row: Some(size * texel),
-                rows_per_image: None,
-            },
-            wgpu::Extent3d { width: rect.x1 - rect.x0, height: rect.y1 - rect.y0, depth_or_array_layers: 1 },
-        );
-    }
-
-    /// Uploads what a brush changed of the assets' groom (the colour texture: `upload_color_texture`).
-    pub fn upload_groom(
-        &mut self,
-        device: &wgpu::Device,
-        queue: &wgpu::Queue,
-        assets: &FurAssets,
-        changed: pelage_core::groom::Changed,
-    ) {
-        self.resources.write_groom(device, queue, assets, changed);
-    }
-
-    pub fn upload_color_texture(&self, queue: &wgpu::Queue, color: &pelage_core::ColorTexture) {
-        self.resources.write_color(queue, color);
-    }
-
-    /// Uploads this frame's per-vertex tip offsets p − p0 (mesh units) in one buffer write.
-    pub fn set_strands(&self, queue: &wgpu::Queue, tips: &[[f32; 3]]) {
-        assert_eq!(tips.len(), self.resources.vertex_count, "one tip offset per mesh vertex");
-        queue.write_buffer(&self.resources.strand_buffer, 0, bytemuck::cast_slice(tips));
-    }
-
-    /// Deforms the mesh on the GPU from now on (a compute pass before the base pass): `set_pose`
-    /// then replaces `set_surface`. The caller checks `DeformPass::supported` first.
-    pub fn enable_gpu_deformation(
-        &mut self,
-        device: &wgpu::Device,
-        deformer: &pelage_core::animation::Deformer,
-    ) {
-        self.deform = Some(DeformPass::new(device, deformer, &self.resources.vertex_buffer));
-    }
-
-    pub fn deforms_on_gpu(&self) -> bool {
-        self.deform.is_some()
-    }
-
-    /// Records the deformation pass alone (the benchmark times it); false without one.
-    pub fn encode_deformation(&self, encoder: &mut wgpu::CommandEncoder) -> bool {
-        self.deform.as_ref().inspect(|d| d.encode(encoder)).is_some()
-    }
-
-    /// This frame's pose for the GPU deformation (`enable_gpu_deformation` first; ignored without).
-    pub fn set_pose(
-        &self,
-        queue: &wgpu::Queue,
-        rig: &pelage_core::animation::Rig,
-        pose: &pelage_core::animation::Pose,
-    ) {
-        if let Some(deform) = &self.deform {
-            deform.set_pose(queue, rig, pose);
-            self.posed.store(true, std::sync::atomic::Ordering::Relaxed);
-        }
-    }
-
-    /// The mesh vertex buffer as the passes read it (tests hold the GPU deformation to the CPU's).
-    pub fn read_vertices(
-        &self,
-        device: &wgpu::Device,
-        queue: &wgpu::Queue,
-    ) -> Result<Vec<f32>, crate::RenderError> {
-        crate::readback::read_buffer(device, queue, &self.resources.vertex_buffer)
-    }
-
-    /// Uploads this frame's deformed surface (a skinned or morphing mesh's pose,
-    /// `FurSimulation::surface`); without one the rest pose stays.
-    pub fn set_surface(&self, queue: &wgpu::Queue, surface: &pelage_core::animation::Surface) {
-        self.resources.write_surface(queue, surface);
-    }
-
-    /// The strand segments `encode` draws when `output.show_strands` is on
-    /// (`FurSimulation::strand_lines`).
-    pub fn set_strand_lines(&self, queue: &wgpu::Queue, points: &[[f32; 3]]) {
-        self.strand_lines.set_lines(queue, points);
-    }
-
     /// Records one frame: clear, skin, every shell (back to front, or front to back through the
     /// accumulation passes first: `output.shell_order`), the fins, then the strands if shown;
     /// `timestamps` times the passes on the GPU, the first to the last.
@@ -277,6 +187,25 @@ impl FurRenderer {
         frame: &FrameTarget,
         config: &Config,
         timestamps: Option<wgpu::RenderPassTimestampWrites>,
+    ) {
+        self.encode_frame(encoder, frame, config, (timestamps, Canvas::Cleared));
+    }
+
+    /// Records the fur over the scene the target holds (a host's: the Bevy plugin's view after
+    /// its transparent pass), testing and keeping its depth: the light's maps, every shell back
+    /// to front, the fins and the strands if shown. No skin: the host draws the mesh with its own
+    /// material. Front to back is never taken here, since its accumulation would not see the
+    /// host's scene.
+    pub fn encode_over(&self, encoder: &mut wgpu::CommandEncoder, frame: &FrameTarget, config: &Config) {
+        self.encode_frame(encoder, frame, config, (None, Canvas::Scene));
+    }
+
+    fn encode_frame(
+        &self,
+        encoder: &mut wgpu::CommandEncoder,
+        frame: &FrameTarget,
+        config: &Config,
+        (timestamps, canvas): (Option<wgpu::RenderPassTimestampWrites>, Canvas),
     ) {
         if let Some(deform) =
             self.deform.as_ref().filter(|_| self.posed.load(std::sync::atomic::Ordering::Relaxed))
@@ -294,7 +223,7 @@ impl FurRenderer {
             sampled: config.lod.sub_samples() > 1,
         };
         let layers = pelage_core::lod::drawn(lod_layers);
-        let front_to_back = self.front_to_back_plan(config, layers);
+        let front_to_back = self.front_to_back_plan(config, layers).filter(|_| canvas == Canvas::Cleared);
         let counter = self.fragments.as_ref();
         if let Some(counter) = counter {
             counter.start();
@@ -314,24 +243,20 @@ impl FurRenderer {
                 view: frame.color,
                 depth_slice: None,
                 resolve_target: frame.resolve,
-                ops: wgpu::Operations {
-                    load: wgpu::LoadOp::Clear(wgpu::Color { r, g, b, a: 1.0 }),
-                    store: wgpu::StoreOp::Store,
-                },
+                ops: wgpu::Operations { load: canvas.load(wgpu::Color { r, g, b, a: 1.0 }), store: wgpu::StoreOp::Store },
             })],
             depth_stencil_attachment: Some(wgpu::RenderPassDepthStencilAttachment {
                 view: frame.depth,
-                depth_ops: Some(wgpu::Operations {
-                    load: wgpu::LoadOp::Clear(1.0),
-                    store: wgpu::StoreOp::Discard,
-                }),
+                depth_ops: Some(wgpu::Operations { load: canvas.load(1.0), store: canvas.depth_store() }),
                 stencil_ops: None,
             }),
             timestamp_writes: last,
             occlusion_query_set: counter.map(FragmentCounter::query_set),
             multiview_mask: None,
         });
-        self.base.draw(&mut pass, &self.resources, features);
+        if canvas == Canvas::Cleared {
+            self.base.draw(&mut pass, &self.resources, features);
+        }
         match &accumulated {
             Some((front_to_back, a)) => front_to_back.composite(&mut pass, &self.resources, a),
             None => counted(counter, &mut pass, |pass| {
@@ -374,6 +299,31 @@ impl FurRenderer {
     /// The shells this frame draws: ⌈n⌉ of the LOD's n.
     fn drawn_layers(&self) -> u32 {
         pelage_core::lod::drawn(f32::from_bits(self.lod_layers.load(std::sync::atomic::Ordering::Relaxed)))
+    }
+}
+
+/// What a frame is drawn on: a target `encode` clears and draws the skin into, or a host's scene
+/// (`encode_over`), loaded and kept.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+enum Canvas {
+    Cleared,
+    Scene,
+}
+
+impl Canvas {
+    fn load<V>(self, clear: V) -> wgpu::LoadOp<V> {
+        match self {
+            Canvas::Cleared => wgpu::LoadOp::Clear(clear),
+            Canvas::Scene => wgpu::LoadOp::Load,
+        }
+    }
+
+    /// Pelage's own depth is needed by no later pass; a host's scene may be.
+    fn depth_store(self) -> wgpu::StoreOp {
+        match self {
+            Canvas::Cleared => wgpu::StoreOp::Discard,
+            Canvas::Scene => wgpu::StoreOp::Store,
+        }
     }
 }
 
