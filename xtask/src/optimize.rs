@@ -27,7 +27,10 @@ pub fn wasm_opt(module: &Path, program: &std::ffi::OsStr) -> Result<String, Stri
     let run = Command::new(&program).arg("-Oz").args(FEATURES).arg(module).arg("-o").arg(&optimized).output();
     let out = match run {
         Err(e) if e.kind() == std::io::ErrorKind::NotFound => {
-            return Ok(format!("{} not found (binaryen: a smaller module; see --help)", program.to_string_lossy()))
+            return Ok(format!(
+                "{} not found (binaryen: a smaller module; see --help)",
+                program.to_string_lossy()
+            ))
         }
         Err(e) => return Err(format!("cannot run {}: {e}", program.to_string_lossy())),
         Ok(out) => out,

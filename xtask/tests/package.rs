@@ -6,7 +6,8 @@
 use std::path::Path;
 use std::process::Command;
 
-const CRATES: [&str; 6] = ["pelage-core", "pelage-compare", "pelage", "pelage-viewer", "pelage-cli", "pelage-bevy"];
+const CRATES: [&str; 6] =
+    ["pelage-core", "pelage-compare", "pelage", "pelage-viewer", "pelage-cli", "pelage-bevy"];
 
 #[test]
 fn the_crates_package() {

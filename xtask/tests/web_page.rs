@@ -1,4 +1,4 @@
-//! The web page, built by `cargo xtask web` and driven in headless Chromium on WebGPU and on WebGL2
+//! The web page, built by `cargo xtask web` (at most 8 MB) and driven in headless Chromium on WebGPU and on WebGL2
 //! (`crates/pelage-web/tests/browser.py`: first frame, fur beyond the bare torus, a click that wets
 //! the fur and the mask there, the soak key's clumps, a mesh through the file picker). Needs
 //! Debian's `chromium` and Python's `playwright`, `numpy`, `pillow` (`.ci/run` installs them); a
@@ -18,13 +18,17 @@ fn the_web_page_draws_wets_and_clumps_in_a_real_browser() {
     let out = root.join("target/web-test/artifacts");
     let _ = std::fs::remove_dir_all(&out);
     std::fs::create_dir_all(&out).unwrap();
-    // The page as it ships, less wasm-opt (minutes, and optional).
+    // The page as it ships: optimized by the binaryen `cargo xtask web` brings from npm (about
+    // 4 minutes here, most of them wasm-opt's), and within its size.
     let built = Command::new(env!("CARGO_BIN_EXE_xtask"))
-        .args(["web", "--no-opt", "--out-dir"])
+        .args(["web", "--out-dir"])
         .arg(&site)
         .status()
         .expect("run cargo xtask web");
     assert!(built.success(), "cargo xtask web failed ({built})");
+    let module = std::fs::metadata(site.join("pelage_web_bg.wasm")).expect("the page's module").len();
+    eprintln!("pelage_web_bg.wasm: {:.2} MB", module as f64 / 1e6);
+    assert!(module <= 8_000_000, "the page's module is {module} bytes, over 8 MB: was wasm-opt run?");
     // The shared meshes (PELAGE_MODELS, or beside the repository): without Wuson the page's own
     // torus is tested alone.
     let models = std::env::var_os("PELAGE_MODELS").map_or(root.join("../shared/models"), PathBuf::from);

@@ -129,12 +129,14 @@ fn show_wetness(wetness: Query<&Wetness>, mut window: Query<&mut Window, With<Pr
 
 /// Half the diagonal of the mesh's bounding box.
 fn half_diagonal(mesh: &Mesh) -> Option<f32> {
-    let Some(bevy::mesh::VertexAttributeValues::Float32x3(positions)) = mesh.attribute(Mesh::ATTRIBUTE_POSITION) else {
+    let Some(bevy::mesh::VertexAttributeValues::Float32x3(positions)) =
+        mesh.attribute(Mesh::ATTRIBUTE_POSITION)
+    else {
         return None;
     };
-    let (min, max) = positions.iter().map(|&p| Vec3::from_array(p)).fold(
-        (Vec3::splat(f32::MAX), Vec3::splat(f32::MIN)),
-        |(lo, hi), p| (lo.min(p), hi.max(p)),
-    );
+    let (min, max) = positions
+        .iter()
+        .map(|&p| Vec3::from_array(p))
+        .fold((Vec3::splat(f32::MAX), Vec3::splat(f32::MIN)), |(lo, hi), p| (lo.min(p), hi.max(p)));
     (min.x <= max.x).then(|| (max - min).length() * 0.5)
 }

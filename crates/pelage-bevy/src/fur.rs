@@ -43,9 +43,16 @@ impl Fur {
     }
 }
 
+/// Fur on every mesh below this entity: a glTF character (`WorldAssetRoot` of a
+/// `GltfAssetLabel::Scene`), whose meshes appear only once its scene has spawned. Each `Mesh3d`
+/// descendant that has no `Fur` of its own gets a copy of this one.
+#[derive(Component, Clone, Debug, Default)]
+pub struct FurredScene(pub Fur);
+
 /// A Pelage preset file as an asset: the configuration `pelage --preset` reads from it.
 #[derive(Asset, TypePath, Clone, Debug)]
 pub struct FurPreset {
+    /// The settings the file holds, as the CLI reads them.
     pub config: Config,
     /// Keys that named files (a mesh, textures, style maps), cleared: the plugin takes only what
     /// Bevy's asset sources hand it.

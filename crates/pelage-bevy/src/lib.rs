@@ -20,6 +20,8 @@
 //! what `pelage render` draws — the light's opacity maps, the shells with their LOD and sampling,
 //! the fins — over each 3D view after Bevy's transparent pass, against its depth.
 
+#![warn(missing_docs)]
+
 mod convert;
 mod fur;
 mod render;
@@ -36,7 +38,7 @@ use bevy::render::{ExtractSchedule, Render, RenderApp, RenderSystems};
 use bevy::transform::TransformSystems;
 
 pub use convert::{bevy_mesh, coat_texture, fur_mesh, load_mesh, torus};
-pub use fur::{Fur, FurPreset, FurPresetLoader, PresetError};
+pub use fur::{Fur, FurPreset, FurPresetLoader, FurredScene, PresetError};
 pub use pelage_core::Config;
 pub use simulate::FurState;
 pub use water::{Dry, Rain, Soak, Splash, Wetness};
@@ -63,6 +65,7 @@ impl Plugin for PelagePlugin {
             .add_systems(
                 PostUpdate,
                 (
+                    simulate::fur_scene_meshes,
                     simulate::drop_removed_fur,
                     simulate::build_fur,
                     simulate::read_water.pipe(simulate::step_fur),

@@ -85,7 +85,13 @@ impl ExtractedFur {
     }
 
     /// This frame's state of `state`; `uploaded`: the GPU holds this generation's whole mask.
-    fn refresh(&mut self, state: &FurState, transform: &GlobalTransform, light: Option<Vec3>, uploaded: bool) {
+    fn refresh(
+        &mut self,
+        state: &FurState,
+        transform: &GlobalTransform,
+        light: Option<Vec3>,
+        uploaded: bool,
+    ) {
         if self.generation != state.generation {
             (self.assets, self.generation) = (state.assets.clone(), state.generation);
         }
@@ -96,7 +102,8 @@ impl ExtractedFur {
         copy_surface(&mut self.surface, state.simulation.surface());
         let mask = state.simulation.weather().mask();
         let changed = if uploaded { state.mask_changed } else { Some(mask.whole()) };
-        self.mask = changed.map(|rect| MaskPatch { rect, texels: mask.region(rect), whole: rect == mask.whole() });
+        self.mask =
+            changed.map(|rect| MaskPatch { rect, texels: mask.region(rect), whole: rect == mask.whole() });
         self.world_from_model = state.world_from_model(transform);
         self.centre =
             self.world_from_model.transform_point3(Vec3::from_array(state.assets.bounds.center().to_array()));
@@ -167,12 +174,16 @@ pub fn prepare_fur(
     let renderers = &mut *renderers;
     let mut live = HashSet::new();
     for (view_entity, view, msaa) in &views {
-        let target = TargetDesc { format: view.target_format, sample_count: msaa.samples(), reversed_z: true };
+        let target =
+            TargetDesc { format: view.target_format, sample_count: msaa.samples(), reversed_z: true };
         let seen_from = frame_view(view);
         for (&entity, fur) in &extracted.0 {
             let key = (view_entity, entity);
             live.insert(key);
-            let stale = renderers.views.get(&key).is_none_or(|v| v.generation != fur.generation || v.target != target);
+            let stale = renderers
+                .views
+                .get(&key)
+                .is_none_or(|v| v.generation != fur.generation || v.target != target);
             if stale {
                 let renderer = FurRenderer::new(device.wgpu_device(), &queue, &fur.assets, target);
                 renderers.views.insert(key, ViewFur { generation: fur.generation, target, renderer });
@@ -191,7 +202,13 @@ pub fn prepare_fur(
                 _ if stale => _ = renderers.complete.remove(&entity),
                 _ => {}
             }
-            renderer.update_view(&queue, &fur.assets, &fur.config, &seen_from, core_matrix(fur.world_from_model));
+            renderer.update_view(
+                &queue,
+                &fur.assets,
+                &fur.config,
+                &seen_from,
+                core_matrix(fur.world_from_model),
+            );
         }
     }
     renderers.views.retain(|key, _| live.contains(key));

@@ -5,6 +5,7 @@ use std::collections::HashSet;
 use std::sync::Arc;
 
 use bevy::asset::{AssetEvent, AssetId, Assets};
+use bevy::ecs::hierarchy::Children;
 use bevy::ecs::prelude::*;
 use bevy::log::{error, warn_once};
 use bevy::math::{Mat4, Vec2, Vec3};
@@ -16,7 +17,7 @@ use pelage_core::dynamics::{FurSimulation, TransformTracker};
 use pelage_core::wetness::Rect;
 use pelage_core::{Config, FurAssets};
 
-use crate::fur::{Fur, FurPreset};
+use crate::fur::{Fur, FurPreset, FurredScene};
 use crate::water::{aims_at, Dry, Rain, Soak, Splash, Wetness};
 
 /// An entity's fur as it stands, added by the plugin once its mesh and settings are there: what
@@ -83,15 +84,6 @@ impl FurState {
 /// The fur could not be built; logged once, tried again when `Fur` or the mesh changes.
 #[derive(Component)]
 pub(crate) struct FurFailed;
-
-/// Whether the assets (`FurAssets::inputs_differ`) and what this plugin's renderer bakes with them
-/// (the strands' length, the wind's seeded gusts, the groom's values) stay as they were for `b`.
-fn same_assets(a: &Config, b: &Config) -> bool {
-    !FurAssets::inputs_differ(a, b)
-        && (a.fur.length, a.fur.thickness_share) == (b.fur.length, b.fur.thickness_share)
-        && a.dynamics.wind == b.dynamics.wind
-        && a.groom == b.groom
-}
 
 fn build(
     mesh: &Mesh,
@@ -162,9 +154,9 @@ pub(crate) fn build_fur(
             Some(Some(bindposes)) => Some(&bindposes[..]),
             None => None,
         };
-        if let Some(mut state) =
-            state.filter(|s| s.mesh == mesh3d.id() && s.joints == joints && same_assets(&s.config, config))
-        {
+        if let Some(mut state) = state.filter(|s| {
+            s.mesh == mesh3d.id() && s.joints == joints && !FurAssets::rebuild_needed(&s.config, config)
+        }) {
             // Shading, curls, clumping, drying: the same textures and strands take the new values.
             state.config = config.clone();
             continue;
@@ -192,6 +184,20 @@ pub(crate) fn build_fur(
                 error!("no fur on {entity}: {reason}");
                 commands.entity(entity).remove::<FurState>().insert(FurFailed);
             }
+        }
+    }
+}
+
+/// Gives the meshes that appeared below a `FurredScene` its fur.
+pub(crate) fn fur_scene_meshes(
+    mut commands: Commands,
+    scenes: Query<(Entity, &FurredScene)>,
+    children: Query<&Children>,
+    bare: Query<(), (With<Mesh3d>, Without<Fur>)>,
+) {
+    for (root, furred) in &scenes {
+        for entity in children.iter_descendants(root).filter(|&e| bare.contains(e)) {
+            commands.entity(entity).insert(furred.0.clone());
         }
     }
 }

@@ -10,7 +10,9 @@ use pelage_core::wetness::WetnessMask;
 /// the hit, `radius` a fraction of that mesh's bounding radius (as `pelage render --splash`).
 #[derive(Message, Clone, Copy, Debug)]
 pub struct Splash {
+    /// World space.
     pub ray: Ray3d,
+    /// A fraction of the hit mesh's bounding radius.
     pub radius: f32,
     /// ρ of the droplet, 0 to 1.
     pub wetness: f32,
@@ -20,7 +22,9 @@ pub struct Splash {
 /// of its `[wetness.rain]`, until a `Rain` with rate 0.
 #[derive(Message, Clone, Copy, Debug)]
 pub struct Rain {
+    /// The furry entity, or every one.
     pub target: Option<Entity>,
+    /// Drops a second; 0 stops the rain.
     pub rate: f32,
 }
 
@@ -28,7 +32,9 @@ pub struct Rain {
 /// clumped at `wetness.clump_radius`.
 #[derive(Message, Clone, Copy, Debug)]
 pub struct Soak {
+    /// The furry entity, or every one.
     pub target: Option<Entity>,
+    /// ρ everywhere, 0 to 1.
     pub wetness: f32,
 }
 
@@ -36,6 +42,7 @@ pub struct Soak {
 /// `wetness.evaporation` a second.
 #[derive(Message, Clone, Copy, Debug)]
 pub struct Dry {
+    /// The furry entity, or every one.
     pub target: Option<Entity>,
 }
 

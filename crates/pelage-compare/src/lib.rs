@@ -10,6 +10,8 @@
 //!
 //! Pictures are 8-bit sRGB RGBA, row-major, top row first; alpha is ignored. No GPU API.
 
+#![warn(missing_docs)]
+
 mod planes;
 
 pub use planes::{convolve, foreground, gaussian, luminance, Plane};
@@ -17,8 +19,11 @@ pub use planes::{convolve, foreground, gaussian, luminance, Plane};
 /// One picture: its size and `width × height × 4` bytes of sRGB RGBA.
 #[derive(Debug, Clone, Copy)]
 pub struct Picture<'a> {
+    /// Pixels across.
     pub width: u32,
+    /// Pixels down.
     pub height: u32,
+    /// `width × height` pixels of four bytes, sRGB red, green, blue and alpha.
     pub rgba: &'a [u8],
 }
 

@@ -6,8 +6,11 @@ use crate::Picture;
 /// A single-channel image, row-major.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Plane {
+    /// Values across.
     pub width: usize,
+    /// Values down.
     pub height: usize,
+    /// `width × height` values, top row first.
     pub values: Vec<f64>,
 }
 

@@ -92,6 +92,19 @@ impl FurAssets {
             || crate::groom::MapKind::ALL.iter().any(|&k| a.groom.path(k) != b.groom.path(k))
     }
 
+    /// Whether a host must build the fur again — `prepare`, then a new `FurSimulation` and its
+    /// renderer — to show `b` after `a`: the assets' inputs (`inputs_differ`), and what the
+    /// simulation bakes when it starts: the strands' rest length (`fur.length`,
+    /// `fur.thickness_share`), the wind's seeded gusts and the mask's clump metric
+    /// (`wetness.round_clumps`). Every other setting takes effect in place. What else a
+    /// host builds from (its mesh's source, its target's MSAA) is its own to compare.
+    pub fn rebuild_needed(a: &Config, b: &Config) -> bool {
+        FurAssets::inputs_differ(a, b)
+            || (a.fur.length, a.fur.thickness_share) != (b.fur.length, b.fur.thickness_share)
+            || a.dynamics.wind != b.dynamics.wind
+            || a.wetness.round_clumps != b.wetness.round_clumps
+    }
+
     /// L0 in mesh units: the configured length, a fraction of the bounding radius; without one
     /// `DEFAULT_LENGTH`, at most `fur.thickness_share` of the mesh's thin parts.
     pub fn fur_length(&self, config: &Config) -> f32 {
@@ -178,6 +191,23 @@ mod tests {
         // Uniforms: the same textures take the new values.
         assert!(!changed(|c| c.fur.curl_radius = 0.05));
         assert!(!changed(|c| c.wetness.clump_strength = 2.0));
+    }
+
+    #[test]
+    fn a_rebuild_follows_what_the_simulation_bakes_too() {
+        let base = Config::default();
+        let rebuilds = |edit: fn(&mut Config)| {
+            let mut c = base.clone();
+            edit(&mut c);
+            FurAssets::rebuild_needed(&base, &c)
+        };
+        assert!(!rebuilds(|_| {}));
+        assert!(rebuilds(|c| c.fur.layers *= 2), "the assets' inputs");
+        assert!(rebuilds(|c| c.fur.length = Some(0.3)), "the strands' rest length");
+        assert!(rebuilds(|c| c.dynamics.wind.strength += 1.0), "the wind's gusts");
+        assert!(rebuilds(|c| c.wetness.round_clumps = !c.wetness.round_clumps), "the clump metric");
+        assert!(!rebuilds(|c| c.groom.tip_blend = 0.5), "a uniform");
+        assert!(!rebuilds(|c| c.fins.enabled = !c.fins.enabled), "the renderer draws them or not");
     }
 
     #[test]

@@ -27,7 +27,7 @@ pub struct FinConfig {
 }
 
 impl Default for FinConfig {
-    /// Off **[measured]**: against the fur's continuum (`pelage render --reference`) fins raised
+    /// Off **\[measured\]**: against the fur's continuum (`pelage render --reference`) fins raised
     /// FLIP at every sampling tried — 8, 16 and 64 fixed shells and the default sampler, dry and
     /// soaked, from the default camera and close up (the dry torus: 0.025 without, 0.084 with) —
     /// because the shells' samples already follow a grazing ray through each slab, and a fin's

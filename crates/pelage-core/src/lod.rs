@@ -49,7 +49,12 @@ impl Default for LodConfig {
 /// The fur's length on screen, in pixels, at the point of the furry mesh nearest the camera:
 /// `fur_length` (world units, the mesh placed by `model`, a rigid motion) seen from `view` at the
 /// distance of the nearest point of the sphere around the mesh (`center`, `radius` in mesh units).
-pub fn projected_fur_pixels(view: &FrameView, model: Mat4, (center, radius): (Vec3, f32), fur_length: f32) -> f32 {
+pub fn projected_fur_pixels(
+    view: &FrameView,
+    model: Mat4,
+    (center, radius): (Vec3, f32),
+    fur_length: f32,
+) -> f32 {
     let center = model.transform_point3(center);
     let nearest = ((center - view.eye).length() - radius).max(view.near);
     let focal = view.viewport.y * 0.5 * view.focal_y;

@@ -6,7 +6,7 @@ use glam::Vec3;
 /// The most shells a render may draw (a reference takes up to this many; `reference`).
 pub const MAX_LAYERS: u32 = 1024;
 
-/// The fur's own layer count **[choice]**: the volume every sampling draws is the paper's N = 16
+/// The fur's own layer count **\[choice\]**: the volume every sampling draws is the paper's N = 16
 /// layer fur made continuous. Eq. 5's clump profile f(h) takes ln N with this N (the bend starts at
 /// h = 1/16 whatever is drawn), and a slab 1/16 of the fur deep has the geometry texture's opacity
 /// (s samples each take α' = 1 − (1 − α)^(16/s)). With N tied to the shells drawn, as the paper

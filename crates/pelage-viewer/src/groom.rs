@@ -82,6 +82,7 @@ impl ViewerScene {
         self.groom.tinted |= changed.color;
     }
 
+    /// Ends the brush stroke: the next dab starts a new one.
     pub fn end_stroke(&mut self) {
         self.groom.last_dab = None;
         if let Some(painter) = &mut self.groom.painter {

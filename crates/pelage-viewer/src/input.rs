@@ -7,32 +7,50 @@ use pelage::glam::Vec2;
 
 use crate::scene::ViewerScene;
 
+/// A mouse button.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Button {
+    /// Drag: orbit (shift: pan, alt: swing the object); click: a droplet; with a brush: paint.
     Left,
+    /// Drag: pan.
     Middle,
+    /// Drag: spray water (with a brush on: orbit).
     Right,
 }
 
+/// The modifier keys held.
 #[derive(Debug, Clone, Copy, Default, PartialEq, Eq)]
 pub struct Mods {
+    /// Shift: a left drag pans.
     pub shift: bool,
+    /// Control: a click dries.
     pub ctrl: bool,
+    /// Alt: a left drag swings the object.
     pub alt: bool,
 }
 
 /// What a key does; the window maps physical keys and the script names to these.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Action {
+    /// Frame the whole furry mesh again.
     FrameAll,
+    /// Save the picture.
     Screenshot,
+    /// Start or stop the rain.
     ToggleRain,
+    /// Start or stop the turntable.
     ToggleTurntable,
+    /// Toggle waiting for the display's refresh.
     ToggleVsync,
+    /// Soak the whole coat.
     SoakAll,
+    /// Dry the whole coat.
     DryAll,
+    /// Undo the last groom stroke.
     Undo,
+    /// Redo it.
     Redo,
+    /// Close the viewer.
     Quit,
 }
 
@@ -72,9 +90,12 @@ struct Press {
     last_spray: Vec2,
 }
 
+/// Where the pointer is and what it is doing to the scene.
 #[derive(Default)]
 pub struct Pointer {
+    /// Pixels from the picture's top-left corner.
     pub position: Vec2,
+    /// The modifier keys held.
     pub mods: Mods,
     press: Option<Press>,
 }
@@ -119,6 +140,7 @@ impl Pointer {
         scene.groom.active && !self.mods.alt && !self.mods.shift
     }
 
+    /// A button went down or up over the picture.
     pub fn button(&mut self, button: Button, pressed: bool, scene: &mut ViewerScene) {
         let painting = self.painting(scene);
         if pressed {
@@ -146,6 +168,7 @@ impl Pointer {
         }
     }
 
+    /// The wheel turned `lines` notches: zooms.
     pub fn wheel(&mut self, lines: f32, scene: &mut ViewerScene) {
         scene.zoom(lines);
     }

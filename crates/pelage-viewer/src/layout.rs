@@ -14,6 +14,7 @@ pub struct MaskThumbnail {
 }
 
 impl MaskThumbnail {
+    /// The thumbnail of `mask`, uploaded again only when the mask changed.
     pub fn refresh(&mut self, ctx: &egui::Context, mask: &WetnessMask) -> &egui::TextureHandle {
         if self.revision != Some(mask.revision()) || self.handle.is_none() {
             let size = mask.size() as usize;

@@ -15,21 +15,31 @@ pub struct PanelRequests {
     pub open_mesh: Option<String>,
     /// Without a file system: ask the host for a file (a browser's picker).
     pub pick_mesh: bool,
+    /// Without a file system: ask the host for a preset file to open.
     pub pick_preset: bool,
+    /// A preset path typed in, to open.
     pub load_preset: Option<String>,
+    /// A path typed in to save the settings to.
     pub save_preset: Option<String>,
+    /// One of Figure 7's presets, by name, to open.
     pub figure7: Option<&'static str>,
+    /// Save a picture now.
     pub screenshot: bool,
+    /// Wait for the display's refresh (true) or not.
     pub vsync: Option<bool>,
 }
 
 /// Text fields and history the panel keeps between frames.
 pub struct PanelState {
+    /// The mesh path being typed.
     pub mesh_field: String,
+    /// The preset path being typed.
     pub preset_field: String,
     /// Recent frame times, milliseconds.
     pub frame_ms: std::collections::VecDeque<f32>,
+    /// Whether the window waits for the display's refresh.
     pub vsync: bool,
+    /// The last message for the user (an error, a file written).
     pub message: Option<String>,
     /// Path fields of the advanced group: the colour texture and the wetness image.
     pub paths: advanced::PathFields,
@@ -55,6 +65,7 @@ pub const FIGURE7: [(&str, &str); 4] = [
 ];
 
 impl PanelState {
+    /// The panel's state at start: `mesh` in the mesh field; `file_system`: the host reads files.
     pub fn new(mesh: String, file_system: bool) -> PanelState {
         PanelState {
             mesh_field: mesh,
@@ -67,6 +78,7 @@ impl PanelState {
         }
     }
 
+    /// Adds a frame's time to the graph.
     pub fn record_frame(&mut self, ms: f32) {
         if self.frame_ms.len() == GRAPH_FRAMES {
             self.frame_ms.pop_front();
@@ -336,7 +348,10 @@ mod tests {
             let t = pelage::core::tunables::find(key).unwrap_or_else(|| panic!("{key} is not declared"));
             let mut config = Config::default();
             if CAMERA.contains(key) {
-                assert!(matches!((t.field)(&mut config), pelage::core::tunables::Slot::Float(_)), "{key}");
+                // The yaw may be absent (face the widest side): the panel shows the one in use.
+                let slot = (t.field)(&mut config);
+                use pelage::core::tunables::Slot;
+                assert!(matches!(slot, Slot::Float(_) | Slot::MaybeFloat(_)), "{key}");
             }
         }
     }

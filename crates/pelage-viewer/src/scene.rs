@@ -16,18 +16,23 @@ pub struct WaterTools {
     pub radius: f32,
     /// Droplet wetness ρ (a dry click uses its negative).
     pub wetness: f32,
+    /// Rain falls on the fur.
     pub raining: bool,
 }
 
+/// The viewer's scene: the furry mesh, its fur and water, the camera and the tools, drawn on the library's render path.
 pub struct ViewerScene {
+    /// The settings as edited.
     pub config: Config,
     /// The configuration the assets were built with: some changes need new assets.
     built: Config,
     /// The last configuration that passed validation; an edit that fails it is undone.
     valid: Config,
+    /// Where the mesh came from.
     pub source: MeshSource,
     host: Host,
     pub(super) assets: FurAssets,
+    /// The strands and the weather.
     pub simulation: FurSimulation,
     pub(super) offscreen: OffscreenRenderer,
     /// Camera around the mesh centre; `pan` moves the point looked at.
@@ -35,8 +40,11 @@ pub struct ViewerScene {
     pan: Vec3,
     /// The user zoomed or panned: a resize keeps their view instead of framing the object.
     zoomed: bool,
+    /// The droplet and rain tools.
     pub tools: WaterTools,
+    /// The groom brush.
     pub groom: crate::groom::GroomTools,
+    /// The turntable spins the mesh.
     pub turntable: bool,
     /// Turntable speed, degrees per second.
     pub turntable_speed: f32,
@@ -111,6 +119,7 @@ impl ViewerScene {
         self.assets.mesh.rig.clone()
     }
 
+    /// The mesh's triangles.
     pub fn triangles(&self) -> usize {
         self.assets.mesh.triangle_count()
     }
@@ -192,6 +201,7 @@ impl ViewerScene {
         }
     }
 
+    /// The picture's size, pixels.
     pub fn size(&self) -> [u32; 2] {
         [self.offscreen.target.width, self.offscreen.target.height]
     }
@@ -227,6 +237,7 @@ impl ViewerScene {
         w as f32 / h as f32
     }
 
+    /// The camera as the view stands (orbit, zoom, pan).
     pub fn view_camera(&self) -> Camera {
         Camera::orbit(
             self.assets.bounds.center() + self.pan,
@@ -236,11 +247,13 @@ impl ViewerScene {
         )
     }
 
+    /// Turns the camera by a pointer drag of `delta` pixels.
     pub fn orbit(&mut self, delta: Vec2) {
         self.camera.yaw = Some((self.camera.yaw_degrees() - delta.x * 0.4).rem_euclid(360.0));
         self.camera.pitch = (self.camera.pitch + delta.y * 0.4).clamp(-89.0, 89.0);
     }
 
+    /// Moves the point looked at by a drag of `delta` pixels.
     pub fn pan(&mut self, delta: Vec2) {
         self.zoomed = true;
         let camera = self.view_camera();
@@ -269,6 +282,7 @@ impl ViewerScene {
         (self.pan, self.zoomed) = (pan, zoomed);
     }
 
+    /// Lets go of the fur held by the pointer: it springs back.
     pub fn release_grab(&mut self) {
         self.grab.target = Vec3::ZERO;
     }
@@ -284,11 +298,13 @@ impl ViewerScene {
         self.simulation.splash(&self.assets, o, d, self.tools.radius, wetness).is_some()
     }
 
+    /// Soaks the whole coat.
     pub fn soak_all(&mut self) {
         let w = &self.config.wetness;
         self.simulation.weather_mut().mask_mut().soak(w.clump_radius, 1.0, w.rain.seed);
     }
 
+    /// Dries the whole coat.
     pub fn dry_all(&mut self) {
         self.simulation.weather_mut().mask_mut().dry_all();
     }
@@ -344,10 +360,9 @@ impl ViewerScene {
 
     fn needs_new_assets(&self) -> bool {
         let (a, b) = (&self.config, &self.built);
-        // The assets' own inputs, then the mesh's (torus, unwrap), the renderer's and the clip's.
-        FurAssets::inputs_differ(a, b)
-            || a.fur.mipmaps != b.fur.mipmaps
-            || a.wetness.round_clumps != b.wetness.round_clumps
+        // The fur's own (`FurAssets::rebuild_needed`), then the mesh's source (torus, unwrap), the
+        // target's MSAA and the clip's.
+        FurAssets::rebuild_needed(a, b)
             || a.torus != b.torus
             || a.unwrap != b.unwrap
             || a.output.msaa != b.output.msaa
@@ -363,6 +378,7 @@ impl ViewerScene {
         Ok(())
     }
 
+    /// The last picture drawn, for the host to show.
     pub fn picture(&self) -> &wgpu::TextureView {
         self.offscreen.target.picture()
     }

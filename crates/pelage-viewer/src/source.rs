@@ -7,16 +7,20 @@ use std::sync::Arc;
 use pelage::core::mesh::torus;
 use pelage::{Config, FurAssets, Mesh};
 
+/// Where the viewer's mesh comes from.
 #[derive(Clone, Default)]
 pub enum MeshSource {
     /// The built-in torus (`torus` settings), or the preset's `mesh` where the host reads files.
     #[default]
     Torus,
+    /// A mesh file read from disk.
     File(PathBuf),
     /// A file's contents without a file system (a browser's picker or drop), the format from the
     /// name's ending.
     Bytes {
+        /// The file's name: its ending says the format.
         name: String,
+        /// Its contents.
         bytes: Arc<[u8]>,
     },
 }

@@ -3,12 +3,24 @@
 
 use std::fmt::Write as _;
 
+/// Why no GPU context could be opened.
 #[derive(Debug, thiserror::Error)]
 pub enum GpuError {
+    /// No adapter at all.
     #[error("no GPU adapter found{backends}. Install a Vulkan driver (Debian/Ubuntu: `apt-get install mesa-vulkan-drivers`, which runs on the CPU) or try WGPU_BACKEND=gl")]
-    NoAdapter { backends: String },
+    NoAdapter {
+        /// The backends `WGPU_BACKEND` allowed, in words (empty: all).
+        backends: String,
+    },
+    /// `WGPU_ADAPTER_NAME` named none of the adapters there are.
     #[error("WGPU_ADAPTER_NAME={wanted} matches no adapter; available: {available}")]
-    NoMatchingAdapter { wanted: String, available: String },
+    NoMatchingAdapter {
+        /// The name asked for.
+        wanted: String,
+        /// The adapters there are, by name.
+        available: String,
+    },
+    /// The adapter would not open a device.
     #[error("the adapter refused to open a device: {0}")]
     Device(String),
 }
@@ -16,15 +28,21 @@ pub enum GpuError {
 /// An error the device raised outside any error scope (`GpuContext::take_error`).
 #[derive(Debug, Clone, PartialEq)]
 pub struct DeviceError {
+    /// It was an out-of-memory error (else a validation or internal one).
     pub out_of_memory: bool,
+    /// The device's own words.
     pub message: String,
 }
 
 /// An instance, adapter, device and queue, with nothing tied to a window.
 pub struct GpuContext {
+    /// The instance the adapter came from.
     pub instance: wgpu::Instance,
+    /// The adapter in use.
     pub adapter: wgpu::Adapter,
+    /// The device Pelage draws with.
     pub device: wgpu::Device,
+    /// Its queue.
     pub queue: wgpu::Queue,
     /// The first error the device raised outside any error scope since the last `take_error`
     /// (a device Pelage opened; one handed in keeps its owner's handler).

@@ -16,6 +16,8 @@
 //! # Ok::<(), Box<dyn std::error::Error>>(())
 //! ```
 
+#![warn(missing_docs)]
+
 /// The README's library example, compiled as a doc test so it cannot rot.
 #[doc = include_str!("../../../README.md")]
 #[cfg(doctest)]
@@ -23,19 +25,19 @@ pub struct ReadmeDoctests;
 
 pub mod context;
 pub mod error;
-pub mod fragment_count;
+mod fragment_count;
 /// The uniforms of one frame (from `pelage_core`, which every host shares).
 pub use pelage_core::shader_interface as frame_uniforms;
-pub mod gpu_timer;
-pub mod groom_upload;
+mod gpu_timer;
+mod groom_upload;
 pub mod offscreen;
 mod offscreen_target;
 pub mod passes;
 pub mod plan;
 pub mod readback;
 pub mod renderer;
-pub mod resources;
-pub mod shadow_maps;
+mod resources;
+mod shadow_maps;
 pub mod uniforms;
 
 pub use glam;
@@ -53,4 +55,5 @@ pub use renderer::{FrameTarget, FurRenderer};
 
 /// The offscreen colour format: 8-bit sRGB, so shading happens in linear light and is encoded once.
 pub const OUTPUT_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Rgba8UnormSrgb;
+/// The depth buffer's format, Pelage's own targets and the light's maps alike.
 pub const DEPTH_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Depth32Float;

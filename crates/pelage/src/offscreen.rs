@@ -17,14 +17,20 @@ pub use crate::offscreen_target::{supports_view_formats, OffscreenTarget, FLOAT_
 
 /// A rendered picture and where the time went.
 pub struct RenderedImage {
+    /// Pixels across.
     pub width: u32,
+    /// Pixels down.
     pub height: u32,
+    /// `width × height` RGBA8 pixels, sRGB, top row first.
     pub rgba: Vec<u8>,
+    /// Samples per pixel it was drawn with (4 with MSAA).
     pub sample_count: u32,
+    /// Where the time went.
     pub timings: RenderTimings,
 }
 
 #[derive(Debug, Clone, Copy, Default)]
+/// The time a picture took, by stage.
 pub struct RenderTimings {
     /// Uploading assets and building pipelines.
     pub setup: Duration,
@@ -42,8 +48,11 @@ pub struct RenderTimings {
 /// device has timestamps, and the shells drawn.
 #[derive(Debug, Clone, Copy)]
 pub struct DrawnFrame {
+    /// From recording to the picture back on the CPU.
     pub wall: Duration,
+    /// The GPU's own time for the passes, where the device has timestamp queries.
     pub gpu: Option<Duration>,
+    /// The shells drawn (the LOD's ⌈n⌉).
     pub layers: u32,
     /// The fragments the shells drew (passed the depth test, not discarded), where counted
     /// (`count_shell_fragments`).
@@ -58,14 +67,19 @@ pub fn check_limits(device: &wgpu::Device, assets: &FurAssets, config: &Config) 
 /// A fur renderer bound to an offscreen target and a framed camera: made once, reused for every
 /// frame of an animation or benchmark.
 pub struct OffscreenRenderer {
+    /// The textures it draws into and reads back from.
     pub target: OffscreenTarget,
+    /// The passes.
     pub renderer: FurRenderer,
+    /// The camera the next `draw` uses (the framing `new` chose until set).
     pub camera: Camera,
     /// GPU pass time, where the device has timestamp queries.
     timer: Option<GpuTimer>,
 }
 
 impl OffscreenRenderer {
+    /// The renderer, its target of `output.width` × `output.height` and the camera framing the
+    /// furry mesh; refused up front where the device's limits cannot hold it.
     pub fn new(
         ctx: &GpuContext,
         assets: &FurAssets,
@@ -74,6 +88,7 @@ impl OffscreenRenderer {
         OffscreenRenderer::with_shading(ctx, assets, config, ShellShading::Full)
     }
 
+    /// Like `new`, with the shells shaded as `shading` says (the benchmark's variants).
     pub fn with_shading(
         ctx: &GpuContext,
         assets: &FurAssets,

@@ -14,8 +14,11 @@ pub const PICTURE_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Rgba8Unorm;
 
 /// Colour (multisampled or not), resolve, depth and a read-back buffer of one size.
 pub struct OffscreenTarget {
+    /// Pixels across.
     pub width: u32,
+    /// Pixels down.
     pub height: u32,
+    /// Samples per pixel (4 with MSAA).
     pub sample_count: u32,
     /// The colour format the fur is blended in: `OUTPUT_FORMAT`, or `FLOAT_FORMAT`.
     pub format: wgpu::TextureFormat,
@@ -66,6 +69,7 @@ pub fn supports_view_formats(adapter: &wgpu::Adapter) -> bool {
 }
 
 impl OffscreenTarget {
+    /// Textures for a `width` × `height` picture with `sample_count` samples per pixel.
     pub fn new(device: &wgpu::Device, width: u32, height: u32, sample_count: u32) -> OffscreenTarget {
         OffscreenTarget::with_views(device, width, height, sample_count, true)
     }
@@ -129,6 +133,7 @@ impl OffscreenTarget {
         &self.picture
     }
 
+    /// What the renderer's pipelines need to know of it.
     pub fn target_desc(&self) -> TargetDesc {
         TargetDesc::new(self.format, self.sample_count)
     }

@@ -10,6 +10,7 @@ pub struct Readback {
 }
 
 impl Readback {
+    /// A buffer that holds a `width` × `height` RGBA8 picture, rows padded as copies need.
     pub fn new(device: &wgpu::Device, width: u32, height: u32) -> Readback {
         let align = wgpu::COPY_BYTES_PER_ROW_ALIGNMENT;
         let padded_row = (width * 4).div_ceil(align) * align;

@@ -11,7 +11,7 @@ use pelage::{Config, FurAssets, Mesh};
 
 /// A small, quick picture: few layers, no MSAA.
 fn small(mut config: Config) -> Config {
-    (config.output.width, config.output.height, config.output.msaa) = (160, 120, false);
+    (config.output.width, config.output.height, config.output.msaa) = (160, 120, 1);
     config.fur.layers = 8;
     config
 }

@@ -13,9 +13,9 @@ use bevy::camera::RenderTarget;
 use bevy::core_pipeline::tonemapping::Tonemapping;
 use bevy::prelude::*;
 use bevy::render::gpu_readback::{Readback, ReadbackComplete};
+use bevy::render::render_resource::{Extent3d, TextureDimension, TextureFormat, TextureUsages};
 use bevy::render::settings::{Backends, RenderCreation, WgpuSettings};
 use bevy::render::RenderPlugin;
-use bevy::render::render_resource::{Extent3d, TextureDimension, TextureFormat, TextureUsages};
 use bevy::time::TimeUpdateStrategy;
 use bevy::window::ExitCondition;
 use bevy::winit::WinitPlugin;
@@ -72,7 +72,18 @@ pub struct Scene {
 
 /// `light`: towards the directional light (its forward axis points the other way).
 pub fn scene(camera: Transform, projection: PerspectiveProjection, background: Color, light: Vec3) -> Scene {
-    let mut app = app(&repository().join("presets"));
+    scene_reading(&repository().join("presets"), camera, projection, background, light)
+}
+
+/// `scene`, its assets read from `folder`.
+pub fn scene_reading(
+    folder: &Path,
+    camera: Transform,
+    projection: PerspectiveProjection,
+    background: Color,
+    light: Vec3,
+) -> Scene {
+    let mut app = app(folder);
     let world = app.world_mut();
     let mut image = Image::new_fill(
         Extent3d { width: WIDTH, height: HEIGHT, depth_or_array_layers: 1 },

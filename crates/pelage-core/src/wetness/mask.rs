@@ -171,7 +171,7 @@ impl WetnessMask {
     }
 
     /// Algorithm 1, as docs/METHOD.md reads it: every chart texel within r_drop of c_drop either starts a clump
-    /// (dry texel) or merges into its clump with weight a = ρ_drop/ρ_total. **[choice]** A negative
+    /// (dry texel) or merges into its clump with weight a = ρ_drop/ρ_total. **\[choice\]** A negative
     /// droplet only lowers ρ: extrapolating centre and radius with a negative weight has no meaning.
     pub fn blend_droplet(&mut self, drop: Droplet) {
         if !(drop.radius > 0.0)

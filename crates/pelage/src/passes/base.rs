@@ -2,6 +2,7 @@
 
 use super::{Features, PipelineDesc};
 
+/// The skin: the mesh drawn opaque under the fur, writing depth.
 pub const BASE_PASS: PipelineDesc = PipelineDesc {
     label: "pelage base",
     topology: wgpu::PrimitiveTopology::TriangleList,

@@ -7,9 +7,10 @@ use wgpu::util::DeviceExt;
 
 use crate::uniforms::{DeformParams, DeformPoint, MeshVertex};
 
+/// The compute shader that skins and morphs the mesh on the GPU.
 pub const DEFORM_WGSL: &str = include_str!("deform.wgsl");
 
-pub struct DeformPass {
+pub(crate) struct DeformPass {
     pipeline: wgpu::ComputePipeline,
     bind_group: wgpu::BindGroup,
     matrices: wgpu::Buffer,

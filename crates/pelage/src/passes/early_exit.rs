@@ -22,6 +22,7 @@ use crate::uniforms::{EarlyExitUniforms, EARLY_EXIT_BINDING_ACCUMULATED, EARLY_E
 /// small terms; 8 bits would drop the ones under 1/510).
 pub const ACCUMULATION_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Rgba16Float;
 
+/// The front-to-back passes' shader: the accumulation under the operator and its composite.
 pub const EARLY_EXIT_WGSL: &str = include_str!("early_exit.wgsl");
 
 /// The skin's depth, for the shells' depth test.
@@ -48,7 +49,7 @@ const fn full_screen(label: &'static str, fragment: &'static str, depth_write: b
 
 /// The shells a frame draws front to back: with which features, how many, after how many of
 /// them the opaque pixels are marked (`OpacityProfile::marks`), and what counts their fragments.
-pub struct ShellDraws<'a> {
+pub(crate) struct ShellDraws<'a> {
     pub features: Features,
     pub layers: u32,
     pub marks: Vec<u32>,
@@ -57,7 +58,7 @@ pub struct ShellDraws<'a> {
 
 /// What the passes draw into, made for the target's size on first use.
 #[derive(Clone)]
-pub struct Accumulation {
+pub(crate) struct Accumulation {
     size: wgpu::Extent3d,
     color: wgpu::TextureView,
     depth: wgpu::TextureView,
@@ -99,7 +100,7 @@ impl Pipelines {
     }
 }
 
-pub struct FrontToBack {
+pub(crate) struct FrontToBack {
     device: wgpu::Device,
     target: TargetDesc,
     pipelines: OnceLock<Pipelines>,

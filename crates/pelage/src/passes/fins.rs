@@ -14,6 +14,7 @@ use crate::resources::FurResources;
 use crate::uniforms::*;
 use wgpu::util::DeviceExt;
 
+/// The fins: strips standing on the silhouette's edges, where the shells thin out.
 pub const FIN_PASS: PipelineDesc = PipelineDesc {
     label: "pelage fins",
     topology: wgpu::PrimitiveTopology::TriangleStrip,
@@ -26,7 +27,7 @@ pub const FIN_PASS: PipelineDesc = PipelineDesc {
     variants: &[Features::NONE, Features::SHADOWS],
 };
 
-pub struct FinPass {
+pub(crate) struct FinPass {
     pipelines: Variants,
     group: wgpu::BindGroup,
     edges: u32,

@@ -10,13 +10,19 @@ mod shells;
 mod strands;
 
 pub use base::BASE_PASS;
-pub use deform::{DeformPass, DEFORM_WGSL};
-pub use early_exit::{Accumulation, FrontToBack, ShellDraws, ACCUMULATION_FORMAT, EARLY_EXIT_WGSL};
-pub use fins::{FinPass, FIN_PASS};
-pub use picture_copy::{cleared_colour_pass, PictureCopy, PICTURE_COPY_WGSL};
-pub use shadow::{ShadowPass, SHADOW_WGSL};
+pub(crate) use deform::DeformPass;
+pub use deform::DEFORM_WGSL;
+pub(crate) use early_exit::{FrontToBack, ShellDraws};
+pub use early_exit::{ACCUMULATION_FORMAT, EARLY_EXIT_WGSL};
+pub(crate) use fins::FinPass;
+pub use fins::FIN_PASS;
+pub(crate) use picture_copy::PictureCopy;
+pub use picture_copy::{cleared_colour_pass, PICTURE_COPY_WGSL};
+pub(crate) use shadow::ShadowPass;
+pub use shadow::SHADOW_WGSL;
 pub use shells::{SHELL_FRONT_TO_BACK_PASS, SHELL_PASS};
-pub use strands::{StrandLinesPass, STRANDS_SHOWN, STRAND_LINES_PASS};
+pub(crate) use strands::StrandLinesPass;
+pub use strands::{STRANDS_SHOWN, STRAND_LINES_PASS};
 
 use crate::resources::FurResources;
 use crate::uniforms::{groom_vertex_layout, mesh_vertex_layout, strand_vertex_layout, ShellShading};
@@ -50,7 +56,9 @@ fn source_with_light(pass_wgsl: &str, light: &str) -> String {
 /// What a pipeline needs to know about the target it draws into.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub struct TargetDesc {
+    /// The colour target's format.
     pub format: wgpu::TextureFormat,
+    /// Samples per pixel (1, or 4 with MSAA).
     pub sample_count: u32,
     /// The depth buffer holds 1 nearest and 0 farthest (Bevy's reversed Z) rather than wgpu's
     /// 0 nearest: the passes' depth test turns round with it.
@@ -68,9 +76,13 @@ impl TargetDesc {
 /// buffer of `DEPTH_FORMAT` or none (reversed Z or not), and the samples per pixel.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub struct Attachments {
+    /// The colour target's format, none for a depth-only pass.
     pub color: Option<wgpu::TextureFormat>,
+    /// A `DEPTH_FORMAT` depth buffer is attached.
     pub depth: bool,
+    /// It holds reversed Z (`TargetDesc::reversed_z`).
     pub reversed_z: bool,
+    /// Samples per pixel.
     pub sample_count: u32,
 }
 
@@ -112,11 +124,17 @@ pub struct Features {
 }
 
 impl Features {
+    /// Nothing costly: the paper's shells.
     pub const NONE: Features = Features { shadows: false, vertex_shadows: false, sampled: false };
+    /// The light's opacity map, read per fragment.
     pub const SHADOWS: Features = Features { shadows: true, ..Features::NONE };
+    /// The light's opacity map, read per vertex by the shells.
     pub const VERTEX_SHADOWS: Features = Features { vertex_shadows: true, ..Features::SHADOWS };
+    /// Each shell fragment samples its slab of the fur.
     pub const SAMPLED: Features = Features { sampled: true, ..Features::NONE };
+    /// `SAMPLED` and `SHADOWS`.
     pub const SAMPLED_SHADOWS: Features = Features { sampled: true, ..Features::SHADOWS };
+    /// `SAMPLED` and `VERTEX_SHADOWS`.
     pub const SAMPLED_VERTEX_SHADOWS: Features = Features { sampled: true, ..Features::VERTEX_SHADOWS };
 
     fn constants(self) -> [(&'static str, f64); 3] {
@@ -131,13 +149,19 @@ impl Features {
 
 /// What differs between the passes: shader, primitives, culling, depth writes, blending.
 pub struct PipelineDesc {
+    /// The pipeline's name in wgpu's messages and captures.
     pub label: &'static str,
+    /// Triangles, or lines for the strands.
     pub topology: wgpu::PrimitiveTopology,
+    /// The pass' own WGSL (`shader_source` adds the shared part).
     pub wgsl: &'static str,
     /// Vertex and fragment entry points; no fragment entry ("") writes depth alone.
     pub entry: (&'static str, &'static str),
+    /// The faces culled: the skin's back faces, none for the shells.
     pub cull_mode: Option<wgpu::Face>,
+    /// It writes depth (the skin) or only tests it (the fur).
     pub depth_write: bool,
+    /// How it blends into the target; none replaces.
     pub blend: Option<wgpu::BlendState>,
     /// Front to back (`pelage_core::shell_order`): instance 0 is the outermost layer
     /// (`FRONT_TO_BACK` in `shells.wgsl`) and the triangles are drawn last first, so the under
@@ -148,14 +172,14 @@ pub struct PipelineDesc {
 }
 
 /// A pass over the fur mesh: its pipelines (one per variant), drawn with the shared resources.
-pub struct MeshPass {
+pub(crate) struct MeshPass {
     pipelines: Variants,
     reversed: bool,
 }
 
 /// A pass' pipelines, one per variant it declares (`PipelineDesc::variants`), and every feature
 /// some variant has.
-pub struct Variants {
+pub(crate) struct Variants {
     pipelines: Vec<(Features, wgpu::RenderPipeline)>,
     offered: Features,
 }

@@ -30,7 +30,7 @@ pub const PICTURE_COPY_WGSL: &str = include_str!("picture_copy.wgsl");
 
 /// A pipeline and bind group drawing `finished` into `copy`; made with the target (a resize makes
 /// a new one).
-pub struct PictureCopy {
+pub(crate) struct PictureCopy {
     pipeline: wgpu::RenderPipeline,
     bind_group: wgpu::BindGroup,
     view: wgpu::TextureView,

@@ -36,7 +36,7 @@ const fn light_pass(
     }
 }
 
-pub struct ShadowPass {
+pub(crate) struct ShadowPass {
     depth_skin: MeshPass,
     depth_envelope: MeshPass,
     opacity_fur: MeshPass,

@@ -7,6 +7,7 @@
 
 use super::{Features, PipelineDesc};
 
+/// The shells, back to front: every layer of the fur in one instanced draw, blended.
 pub const SHELL_PASS: PipelineDesc = PipelineDesc {
     label: "pelage shells",
     topology: wgpu::PrimitiveTopology::TriangleList,

@@ -4,6 +4,7 @@
 use super::{create_pipelines, Features, PipelineDesc, TargetDesc, Variants};
 use crate::resources::FurResources;
 
+/// The strands shown as lines (`output.show_strands`), a few hundred of them.
 pub const STRAND_LINES_PASS: PipelineDesc = PipelineDesc {
     label: "pelage strand lines",
     topology: wgpu::PrimitiveTopology::LineList,
@@ -22,7 +23,7 @@ pub const STRANDS_SHOWN: usize = 700;
 const LINE_POINT: [wgpu::VertexAttribute; 1] = wgpu::vertex_attr_array![0 => Float32x3];
 
 /// Owns the pipeline and the line buffer (two points per shown strand, rewritten each frame).
-pub struct StrandLinesPass {
+pub(crate) struct StrandLinesPass {
     pipeline: Variants,
     lines: wgpu::Buffer,
     capacity: u32,

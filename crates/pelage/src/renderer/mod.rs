@@ -15,6 +15,8 @@ mod upload;
 pub use crate::uniforms::{fur_uniforms, lod_layers, shadow_layers, shadow_uniforms, view_uniforms};
 use crate::uniforms::{FurUniforms, ShellShading, ViewUniforms};
 
+/// The fur's passes on a host's device: what another wgpu program embeds (see the crate's
+/// example). It owns its pipelines and GPU resources; the host owns the device, queue and target.
 pub struct FurRenderer {
     resources: FurResources,
     base: MeshPass,
@@ -43,8 +45,11 @@ pub struct FurRenderer {
 /// Where one frame is drawn: the colour view (multisampled when the target is), its resolve
 /// target when multisampled, and a depth view of `DEPTH_FORMAT` with the same sample count.
 pub struct FrameTarget<'a> {
+    /// The colour attachment (multisampled with MSAA).
     pub color: &'a wgpu::TextureView,
+    /// Where a multisampled colour resolves to; none without MSAA.
     pub resolve: Option<&'a wgpu::TextureView>,
+    /// The depth attachment.
     pub depth: &'a wgpu::TextureView,
 }
 
@@ -115,6 +120,7 @@ impl FurRenderer {
         self.fragments.as_ref()?.read(device)
     }
 
+    /// The target it was built for.
     pub fn target(&self) -> TargetDesc {
         self.target
     }
@@ -243,7 +249,10 @@ impl FurRenderer {
                 view: frame.color,
                 depth_slice: None,
                 resolve_target: frame.resolve,
-                ops: wgpu::Operations { load: canvas.load(wgpu::Color { r, g, b, a: 1.0 }), store: wgpu::StoreOp::Store },
+                ops: wgpu::Operations {
+                    load: canvas.load(wgpu::Color { r, g, b, a: 1.0 }),
+                    store: wgpu::StoreOp::Store,
+                },
             })],
             depth_stencil_attachment: Some(wgpu::RenderPassDepthStencilAttachment {
                 view: frame.depth,

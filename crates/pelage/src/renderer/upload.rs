@@ -26,7 +26,11 @@ impl FurRenderer {
     /// a host that copies the changed part elsewhere first (the Bevy plugin's render world) hands in.
     pub fn upload_wetness_region(&self, queue: &wgpu::Queue, rect: Rect, texels: &[[f32; 4]]) {
         let width = rect.x1 - rect.x0;
-        assert_eq!(texels.len(), (width * (rect.y1 - rect.y0)) as usize, "one texel per texel of the rectangle");
+        assert_eq!(
+            texels.len(),
+            (width * (rect.y1 - rect.y0)) as usize,
+            "one texel per texel of the rectangle"
+        );
         self.write_mask(queue, rect, texels, (0, width));
     }
 
@@ -62,6 +66,7 @@ impl FurRenderer {
         self.resources.write_groom(device, queue, assets, changed);
     }
 
+    /// Uploads the coat's colour texture again (a brush painted it).
     pub fn upload_color_texture(&self, queue: &wgpu::Queue, color: &pelage_core::ColorTexture) {
         self.resources.write_color(queue, color);
     }
@@ -82,6 +87,7 @@ impl FurRenderer {
         self.deform = Some(DeformPass::new(device, deformer, &self.resources.vertex_buffer));
     }
 
+    /// Whether the mesh is skinned and morphed on the GPU (`enable_gpu_deformation`).
     pub fn deforms_on_gpu(&self) -> bool {
         self.deform.is_some()
     }
