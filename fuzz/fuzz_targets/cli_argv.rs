@@ -1,4 +1,4 @@
-//! Whole command lines (issue 30): the fuzzer's bytes split at NUL into arguments after a
+//! Whole command lines: the fuzzer's bytes split at NUL into arguments after a
 //! subcommand the first byte picks, through clap and each command's GPU-free checks (presets,
 //! `--set`, flags, ranges, frames, work estimates). Accepted, or refused in one line; never a
 //! panic, a hang or an abort.

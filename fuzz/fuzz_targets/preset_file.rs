@@ -1,4 +1,4 @@
-//! Presets read from disk (issue 30): the fuzzer's bytes become a file, a symlink to it, a FIFO
+//! Presets read from disk: the fuzzer's bytes become a file, a symlink to it, a FIFO
 //! or a link to a device, chosen by the first byte, and `Config::load` reads it. An error or a
 //! configuration, never a panic, a hang (a FIFO has no writer) or a read past the cap.
 #![no_main]

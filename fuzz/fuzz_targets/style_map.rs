@@ -1,4 +1,4 @@
-//! Any bytes as each kind of style map (issue 13): an error or a map that samples, resamples and
+//! Any bytes as each kind of style map: an error or a map that samples, resamples and
 //! encodes back, never a panic.
 #![no_main]
 use pelage_core::glam::Vec2;

@@ -1,4 +1,4 @@
-//! Any text as `wetness.text` (issue 30): refused by `check_text`, or a picture of the size it
+//! Any text as `wetness.text`: refused by `check_text`, or a picture of the size it
 //! says, with every glyph's pixels inside it and the text lit, never a panic or a runaway size.
 #![no_main]
 use pelage_core::wetness::{check_text, text_picture};

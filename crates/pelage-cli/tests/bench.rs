@@ -69,7 +69,7 @@ fn a_tiny_benchmark_writes_every_output() {
     assert_eq!(beyond.matches("| 4× |").count(), 1, "the LOD sweep reaches a quarter of the size: {beyond}");
     assert!(
         beyond.contains("| case | P6 front/back |") && beyond.contains("plush coat"),
-        "issue 18's P6: {beyond}"
+        "front to back's P6: {beyond}"
     );
     for case in cases {
         let e = &case["early_exit"];

@@ -1,4 +1,4 @@
-//! Issue 30's classes of hostile input, one test each, through the real binary: sizes believed
+//! The classes of hostile input, one test each, through the real binary: sizes believed
 //! before they were checked, special files and links, messages of more than one line, and
 //! outputs half written. Each input here panicked, aborted, hung, read outside its folder or
 //! printed several lines before.

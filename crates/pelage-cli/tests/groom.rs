@@ -1,4 +1,4 @@
-//! Style maps from the command line and presets (issue 13): a preset's `[groom]` maps, relative
+//! Style maps from the command line and presets (not in the paper): a preset's `[groom]` maps, relative
 //! to it, change the picture and `--groom-*` flags do the same; bad maps are one line and exit 2;
 //! an oversized map is resampled and said.
 

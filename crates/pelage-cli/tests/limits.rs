@@ -1,4 +1,4 @@
-//! Every tunable at its declared maximum (issue 30), alone and a few at once: `pelage render`
+//! Every tunable at its declared maximum, alone and a few at once: `pelage render`
 //! either refuses up front, in one line, or finishes within its own work estimate (what
 //! `pelage::core::work::estimates` says, plus a fixed allowance for starting up). A maximum that
 //! crashes, runs for ever or runs far past what the program announced fails here.

@@ -1,5 +1,5 @@
 #![cfg(feature = "plot")]
-//! A clone with nothing beside it (issue 31): the repository's presets and shipped meshes copied
+//! A clone with nothing beside it: the repository's presets and shipped meshes copied
 //! to a folder with no `../shared` near it, `PELAGE_MODELS` unset. The README's main job (`pelage
 //! render`: the furry default torus) and `pelage figures` run there; the figures whose meshes
 //! cannot be shipped (Stanford's bunny) are skipped, named, and every other figure is written.

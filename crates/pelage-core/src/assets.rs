@@ -25,9 +25,13 @@ pub fn coat_colour(
     }
 }
 
+/// Everything the renderer needs that is computed once from the mesh and the configuration: the mesh, the fur's textures, the charts, the groom, the fins' texture.
 pub struct FurAssets {
+    /// The mesh, with its tangent frames.
     pub mesh: Mesh,
+    /// The fur's geometry texture (its layers).
     pub geometry_texture: FurGeometryTexture,
+    /// The coat's colour.
     pub color_texture: ColorTexture,
     /// The style maps (`[groom]`); empty = the same fur everywhere.
     pub groom: Groom,
@@ -35,6 +39,7 @@ pub struct FurAssets {
     pub uv_stretch: Vec2,
     /// Edge of the wetness mask, and which of its texels lie on a UV chart.
     pub mask_size: u32,
+    /// Per wetness-mask texel: inside a UV chart.
     pub charts: Vec<bool>,
     /// The mesh's bounds, measured once: fur length, framing and strands derive from them.
     pub bounds: Bounds,
@@ -42,6 +47,7 @@ pub struct FurAssets {
     pub shadow_resolution: u32,
     /// Every mesh edge once (`fins::fin_edges`) and the strands seen from the side.
     pub fin_edges: Vec<[u32; 4]>,
+    /// The fins' texture.
     pub fin_texture: crate::fins::FinTexture,
     /// How thick the mesh is where it is thin (`mesh::thin_thickness`, mesh units): the fur's
     /// length is held under `fur.thickness_share` of it.
@@ -49,6 +55,7 @@ pub struct FurAssets {
 }
 
 impl FurAssets {
+    /// Builds them: the fur texture, the coat, the charts and the groom's maps, as `config` says.
     pub fn prepare(mesh: Mesh, config: &Config) -> Result<FurAssets, TextureError> {
         let color_texture = coat_colour(config, mesh.material_texture.as_ref())?;
         let geometry_texture = generate_fur_texture(

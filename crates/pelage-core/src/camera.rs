@@ -5,6 +5,7 @@ use glam::{Mat4, Vec3, Vec4};
 
 use crate::mesh::Bounds;
 
+/// `[camera]`: where the picture is seen from.
 #[derive(Debug, Clone, PartialEq, serde::Serialize, serde::Deserialize)]
 #[serde(deny_unknown_fields, default)]
 pub struct CameraConfig {
@@ -58,13 +59,20 @@ impl Default for CameraConfig {
     }
 }
 
+/// A perspective camera, right-handed, depth 0 (near) to 1 (far).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Camera {
+    /// Where it is.
     pub eye: Vec3,
+    /// What it looks at.
     pub target: Vec3,
+    /// Vertical field of view, radians.
     pub fov_y: f32,
+    /// Width ÷ height.
     pub aspect: f32,
+    /// The near plane's distance.
     pub near: f32,
+    /// The far plane's distance.
     pub far: f32,
 }
 
@@ -120,6 +128,7 @@ impl Camera {
         (self.eye, (far - self.eye).normalize_or(self.target - self.eye))
     }
 
+    /// World → view.
     pub fn view(&self) -> Mat4 {
         let forward = (self.target - self.eye).normalize();
         let up = if forward.cross(Vec3::Y).length_squared() < 1e-8 { Vec3::Z } else { Vec3::Y };
@@ -133,6 +142,7 @@ impl Camera {
         )
     }
 
+    /// View → clip.
     pub fn projection(&self) -> Mat4 {
         let f = 1.0 / (self.fov_y * 0.5).tan();
         let depth = self.far / (self.near - self.far);
@@ -144,6 +154,7 @@ impl Camera {
         )
     }
 
+    /// World → clip.
     pub fn view_projection(&self) -> Mat4 {
         self.projection() * self.view()
     }

@@ -7,19 +7,26 @@ use crate::rng::hash2;
 /// RGBA8 texels in sRGB, row-major from the top-left (as image files store them).
 #[derive(Debug, Clone, PartialEq)]
 pub struct ColorTexture {
+    /// Pixels across.
     pub width: u32,
+    /// Pixels down.
     pub height: u32,
+    /// RGBA8, sRGB, top row first.
     pub rgba: Vec<u8>,
 }
 
+/// Why a texture could not be made or read.
 #[derive(Debug, thiserror::Error)]
 #[error("{path}: {reason}")]
 pub struct TextureError {
+    /// The file.
     pub path: String,
+    /// Why.
     pub reason: String,
 }
 
 impl ColorTexture {
+    /// Reads an image file (PNG or JPEG) within the pictures' caps.
     pub fn load(path: &Path) -> Result<ColorTexture, TextureError> {
         let bytes = crate::files::read_regular(path, crate::files::MAX_IMAGE_BYTES, "texture")
             .map_err(|e| TextureError { path: e.path, reason: e.reason })?;

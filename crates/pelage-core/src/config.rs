@@ -19,23 +19,32 @@ use crate::wetness::WetnessConfig;
 /// that named files, cleared.
 #[derive(Debug)]
 pub struct OpenedPreset {
+    /// The settings.
     pub config: Config,
+    /// The keys that named files.
     pub dropped_files: Vec<&'static str>,
 }
 
+/// Every setting of a render, as presets, flags and the viewer set them (`tunables::TABLE` lists them).
 #[derive(Debug, Clone, PartialEq, Default, Serialize, Deserialize)]
 #[serde(deny_unknown_fields, default)]
 pub struct Config {
     /// The mesh to render when the command line names none (relative to the preset's folder);
     /// absent: the embedded torus.
     pub mesh: Option<PathBuf>,
+    /// `[fur]`: the shells and the strands' look.
     pub fur: FurConfig,
+    /// `[shading]`: Kajiya-Kay and the skin.
     pub shading: ShadingConfig,
+    /// `[camera]`.
     pub camera: CameraConfig,
+    /// `[output]`: the picture.
     pub output: OutputConfig,
     /// The embedded default mesh, used when no mesh file is given.
     pub torus: TorusParams,
+    /// `[dynamics]`: the strands' motion.
     pub dynamics: DynamicsConfig,
+    /// `[wetness]`: the mask, droplets, clumping and drying.
     pub wetness: WetnessConfig,
     /// What happens over time in `pelage animate`.
     pub scenario: Scenario,
@@ -53,6 +62,7 @@ pub struct Config {
     pub fins: crate::fins::FinConfig,
 }
 
+/// `[fur]`.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields, default)]
 pub struct FurConfig {
@@ -145,13 +155,16 @@ impl Default for ShadingConfig {
     }
 }
 
+/// `[output]`.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields, default)]
 pub struct OutputConfig {
+    /// Pixels across.
     pub width: u32,
+    /// Pixels down.
     pub height: u32,
-    /// Samples per pixel: 1 or 4 (4 falls back to 1 where the adapter cannot). 1 by measurement
-    /// (issue 18): on lavapipe 4 costs 1.8–2.0× the frame and changes 0.5–0.8 % of the default
+    /// Samples per pixel: 1 or 4 (4 falls back to 1 where the adapter cannot). 1 by measurement:
+    /// on lavapipe 4 costs 1.8–2.0× the frame and changes 0.5–0.8 % of the default
     /// torus's pixels by more than 6/255, since the fur's own alpha already softens its edges; 4
     /// smooths the skin's silhouette where the fur is sparse.
     pub msaa: u32,
@@ -159,7 +172,7 @@ pub struct OutputConfig {
     /// as the paper's Figure 4 does.
     pub show_strands: bool,
     /// The shells' order: back to front (the reference) or front to back with early rejection
-    /// (issue 18, `shell_order`); auto picks by the fur's predicted saving.
+    /// (`shell_order`); auto picks by the fur's predicted saving.
     pub shell_order: ShellOrder,
     /// Front to back: a pixel this covered is opaque, and the layers under it are not shaded.
     pub opaque_alpha: f32,
@@ -187,14 +200,32 @@ impl Default for OutputConfig {
     }
 }
 
+/// Why a configuration was refused.
 #[derive(Debug, thiserror::Error)]
 pub enum ConfigError {
+    /// The TOML does not parse.
     #[error("{path}: line {line}: {message}")]
-    Syntax { path: String, line: usize, message: String },
+    Syntax {
+        /// The preset.
+        path: String,
+        /// The line, from 1.
+        line: usize,
+        /// What is wrong.
+        message: String,
+    },
+    /// Anything else, in words.
     #[error("{0}")]
     Invalid(String),
+    /// A value outside its range.
     #[error("{key} = {value} is out of range (allowed: {allowed})")]
-    OutOfRange { key: &'static str, value: String, allowed: String },
+    OutOfRange {
+        /// The key.
+        key: &'static str,
+        /// The value given.
+        value: String,
+        /// What is allowed, in words.
+        allowed: String,
+    },
 }
 
 impl Config {

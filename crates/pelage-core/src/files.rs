@@ -34,7 +34,9 @@ fn human(bytes: u64) -> String {
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
 #[error("{path}: {reason}")]
 pub struct FileError {
+    /// The file.
     pub path: String,
+    /// Why.
     pub reason: String,
 }
 
@@ -106,7 +108,9 @@ pub fn lies_outside(reference: &str) -> bool {
 /// texture and wetness image). Either may only reach its own folder and below.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Referrer {
+    /// A mesh file.
     Model,
+    /// A preset.
     Preset,
 }
 

@@ -1,4 +1,4 @@
-//! Fins at the silhouette (issue 14, after Lengyel et al. 2001): where shells are seen edge-on
+//! Fins at the silhouette (beyond the paper, after Lengyel et al. 2001): where shells are seen edge-on
 //! they turn into stripes, so each mesh edge near the silhouette also draws a quad standing out of
 //! the surface, bent along the same β + φ as the shells and textured with the same strands seen
 //! from the side.
@@ -13,6 +13,7 @@ use serde::{Deserialize, Serialize};
 use crate::fur_texture::{scatter, strand_radius, FurTextureParams};
 use crate::mesh::{triangles, Mesh};
 
+/// `[fins]`: strips at the silhouette, where the shells are seen edge-on.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields, default)]
 pub struct FinConfig {
@@ -86,8 +87,11 @@ pub const FIN_SLAB: f32 = 1.0 / 12.0;
 /// first), the coverage of the strands in the slab seen from the side, 8-bit.
 #[derive(Debug, Clone, PartialEq)]
 pub struct FinTexture {
+    /// Columns: the tile's x.
     pub width: u32,
+    /// Rows: `FIN_ROWS`, root first.
     pub height: u32,
+    /// The strands' coverage, one byte a texel, row by row.
     pub texels: Vec<u8>,
 }
 

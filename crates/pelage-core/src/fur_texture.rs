@@ -23,6 +23,7 @@ pub struct FurTextureParams {
     pub root_radius: f32,
     /// How much thinner the tip is than the root: 0 = cylinder, 1 = comes to a point.
     pub taper: f32,
+    /// The strands' random seed.
     pub seed: u64,
 }
 
@@ -55,8 +56,11 @@ pub(crate) struct StrandSeed {
 /// below it and thinning removes whole strands instead of fading them.
 #[derive(Debug, Clone, PartialEq)]
 pub struct FurGeometryTexture {
+    /// Texels along a side of the tile.
     pub size: u32,
+    /// Layers: the fur's height, root first.
     pub layers: u32,
+    /// Coverage, one byte a texel, layer after layer, row by row.
     pub texels: Vec<u8>,
     /// `size`² ranks, row-major, the same for every layer (strands are straight in the tile).
     pub ranks: Vec<u8>,
@@ -66,6 +70,7 @@ pub struct FurGeometryTexture {
 pub const MAX_RANK: u8 = 254;
 
 impl FurGeometryTexture {
+    /// Layer `n`'s texels.
     pub fn layer(&self, n: u32) -> &[u8] {
         let area = (self.size * self.size) as usize;
         &self.texels[n as usize * area..(n as usize + 1) * area]

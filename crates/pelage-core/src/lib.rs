@@ -1,6 +1,8 @@
 //! The CPU side of Pelage: everything that needs no GPU (meshes, fur textures, layer offsets, camera,
 //! configuration). The `pelage` crate adds the wgpu passes on top.
 
+#![warn(missing_docs)]
+
 pub mod animation;
 pub mod assets;
 pub mod camera;

@@ -13,6 +13,7 @@ use serde::{Deserialize, Serialize};
 
 use crate::FrameView;
 
+/// `[lod]`: how many shells to draw, and how finely each samples its slab, by the fur's size on screen.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields, default)]
 pub struct LodConfig {

@@ -1,13 +1,16 @@
 //! A small seeded generator (SplitMix64): deterministic across platforms and dependency-free.
 
+/// A small deterministic random generator (SplitMix64): the same seed, the same fur.
 #[derive(Debug, Clone)]
 pub struct Rng(u64);
 
 impl Rng {
+    /// A generator started at `seed`.
     pub fn new(seed: u64) -> Rng {
         Rng(seed ^ 0x5EED_F0F0_1234_ABCD)
     }
 
+    /// The next 64 random bits.
     pub fn next_u64(&mut self) -> u64 {
         self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
         let mut z = self.0;

@@ -11,47 +11,88 @@ use serde::{Deserialize, Serialize};
 pub enum Event {
     /// Turntable: rotation about the vertical axis through the mesh centre, degrees per second.
     Spin {
+        /// Seconds from the start when it begins.
         start: f32,
+        /// Seconds when it ends.
         end: f32,
+        /// Degrees per second.
         speed: f32,
+        /// Seconds it eases in and out over.
         #[serde(default = "default_ramp")]
         ramp: f32,
     },
     /// Side-to-side shake: sinusoidal translation, amplitude in mesh bounding radii, frequency in Hz.
     Shake {
+        /// Seconds from the start when it begins.
         start: f32,
+        /// Seconds when it ends.
         end: f32,
+        /// Along x, y and z, mesh bounding radii.
         amplitude: [f32; 3],
+        /// Hz.
         frequency: f32,
+        /// Seconds it eases in and out over.
         #[serde(default = "default_ramp")]
         ramp: f32,
     },
     /// Extra wind on top of `dynamics.wind`: direction (world), strength (force per strand) and gustiness.
     Wind {
+        /// Seconds from the start when it begins.
         start: f32,
+        /// Seconds when it ends.
         end: f32,
+        /// Where it blows, world space.
         direction: [f32; 3],
+        /// Force per strand.
         strength: f32,
+        /// How much it gusts, 0 (steady) to 1.
         #[serde(default)]
         gusts: f32,
+        /// Seconds it eases in and out over.
         #[serde(default = "default_ramp")]
         ramp: f32,
     },
     /// Rain over the whole surface; `rate` droplets per second (absent: `wetness.rain.rate`).
     Rain {
+        /// Seconds from the start when it begins.
         start: f32,
+        /// Seconds when it ends.
         end: f32,
+        /// Droplets a second; absent: `wetness.rain.rate`.
         #[serde(default)]
         rate: Option<f32>,
     },
     /// One splash where the ray from `origin` through `toward` (world space, the mesh file's units)
     /// hits the mesh;
     /// radius in mesh bounding radii, wetness is ρ_drop.
-    Splash { at: f32, origin: [f32; 3], toward: [f32; 3], radius: f32, wetness: f32 },
+    Splash {
+        /// Seconds from the start.
+        at: f32,
+        /// The ray's origin.
+        origin: [f32; 3],
+        /// A point the ray passes through.
+        toward: [f32; 3],
+        /// Mesh bounding radii.
+        radius: f32,
+        /// ρ_drop, 0 to 1.
+        wetness: f32,
+    },
     /// Soak the whole surface at once (clumps of `wetness.clump_radius`).
-    Soak { at: f32, wetness: f32 },
+    Soak {
+        /// Seconds from the start.
+        at: f32,
+        /// ρ everywhere, 0 to 1.
+        wetness: f32,
+    },
     /// Extra drying (a hair dryer, the sun): ρ lost per second on top of `wetness.evaporation`.
-    Dry { start: f32, end: f32, rate: f32 },
+    Dry {
+        /// Seconds from the start when it begins.
+        start: f32,
+        /// Seconds when it ends.
+        end: f32,
+        /// ρ lost a second.
+        rate: f32,
+    },
 }
 
 impl Event {
@@ -91,18 +132,23 @@ fn default_ramp() -> f32 {
 
 #[derive(Debug, Clone, PartialEq, Default, Serialize, Deserialize)]
 #[serde(deny_unknown_fields, default)]
+/// What happens to the furry object over time (`[scenario]`): motion, wind and water, as events.
 pub struct Scenario {
+    /// The events, in any order.
     pub events: Vec<Event>,
 }
 
 /// The object's rigid placement at one instant: rotation about y through `centre`, then translation.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Placement {
+    /// Radians about y.
     pub angle: f32,
+    /// Mesh units.
     pub translation: Vec3,
 }
 
 impl Placement {
+    /// The rotation alone.
     pub fn rotation(&self) -> Mat3 {
         Mat3::from_rotation_y(self.angle)
     }
@@ -224,6 +270,7 @@ impl Scenario {
         self.events.iter().map(|e| e.span().1).fold(0.0, f32::max)
     }
 
+    /// Every event finite, in time order within itself, ramps ≥ 0; else which one and why.
     pub fn validate(&self) -> Result<(), String> {
         for (i, event) in self.events.iter().enumerate() {
             let (start, end) = event.span();
@@ -255,6 +302,7 @@ pub struct Motion {
     pub rotation: Mat3,
     /// Angular velocity and acceleration, model frame (rad/s, rad/s²).
     pub angular_velocity: Vec3,
+    /// (See `angular_velocity`.)
     pub angular_acceleration: Vec3,
     /// Linear acceleration of the centre, model frame (mesh units/s²).
     pub linear_acceleration: Vec3,

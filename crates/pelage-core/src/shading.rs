@@ -12,8 +12,11 @@ pub const WET_SHINE: f32 = 1.5;
 /// The constants of Kajiya-Kay shading: K_s, the exponent p and K_shadow.
 #[derive(Debug, Clone, Copy)]
 pub struct KajiyaKay {
+    /// K_s.
     pub specular_strength: f32,
+    /// p.
     pub specular_exponent: f32,
+    /// K_shadow: γ's darkening of the inner layers.
     pub shadow: f32,
 }
 

@@ -1,4 +1,4 @@
-//! Self-shadowing (issue 14): a deep opacity map (Yuksel & Keyser 2008) seen from the light.
+//! Self-shadowing (beyond the paper): a deep opacity map (Yuksel & Keyser 2008) seen from the light.
 //!
 //! Passes from a directional light, orthographic over the furry mesh's bounding sphere: the depth
 //! of the skin (an ordinary shadow map: the skin is opaque), the depth z0 of the fur's outer
@@ -10,6 +10,7 @@
 use glam::{Mat4, Vec3, Vec4};
 use serde::{Deserialize, Serialize};
 
+/// `[shadows]`: self-shadowing by a deep opacity map from the light.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields, default)]
 pub struct ShadowConfig {
@@ -75,12 +76,14 @@ impl Default for ShadowConfig {
 /// framing a sphere of `radius` around `center`, depth 0 to 1 over the sphere's diameter.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct LightView {
+    /// World → the light's clip space.
     pub view_projection: Mat4,
     /// World units per unit of light depth.
     pub depth_scale: f32,
 }
 
 impl LightView {
+    /// The view along `toward_light` framing the sphere of `radius` around `center`.
     pub fn fit(toward_light: Vec3, center: Vec3, radius: f32) -> LightView {
         let l = toward_light.normalize_or(Vec3::Y);
         let radius = radius.max(1e-6);

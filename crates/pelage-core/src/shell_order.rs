@@ -1,4 +1,4 @@
-//! The order the shells are drawn in (issue 18). Back to front is the paper's: innermost layer
+//! The order the shells are drawn in. Back to front is the paper's: innermost layer
 //! first, each blended over what is there. Front to back draws the same fragments in exactly the
 //! reverse order with the "under" operator, C += (1 − A)·α·c, A += (1 − A)·α, into a
 //! premultiplied accumulation target that is composited over the skin afterwards: the same
@@ -18,6 +18,7 @@ use crate::fur_texture::FurGeometryTexture;
 /// coat at 65 % and 0.44×.
 pub const AUTO_MIN_SAVING: f64 = 0.2;
 
+/// `output.shell_order`: the order the shells are drawn in.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
 #[serde(rename_all = "kebab-case")]
 pub enum ShellOrder {
@@ -51,6 +52,7 @@ impl ShellOrder {
 /// more fur per pixel and turn opaque sooner, so it errs towards back to front.
 #[derive(Debug, Clone, PartialEq)]
 pub struct OpacityProfile {
+    /// The coverage it counts as opaque.
     pub opaque_alpha: f32,
     /// `opaque[k]`: the share of the texels whose coverage has reached `opaque_alpha` after the
     /// outermost k layers (k = 0 to N).
@@ -58,6 +60,7 @@ pub struct OpacityProfile {
 }
 
 impl OpacityProfile {
+    /// The profile of `texture`'s fur, opaque at `opaque_alpha`.
     pub fn of(texture: &FurGeometryTexture, opaque_alpha: f32) -> OpacityProfile {
         let area = (texture.size * texture.size) as usize;
         let mut transmitted = vec![1.0f32; area];

@@ -80,8 +80,11 @@ impl CurlUnits {
 /// The surface frame and strand state at one vertex.
 #[derive(Debug, Clone, Copy)]
 pub struct StrandFrame {
+    /// The surface normal.
     pub normal: Vec3,
+    /// The tangent (along u).
     pub tangent: Vec3,
+    /// The bitangent (along v).
     pub bitangent: Vec3,
     /// p − p0: how far the simulated tip has left its rest position.
     pub tip_delta: Vec3,
@@ -91,8 +94,11 @@ pub struct StrandFrame {
 /// the vertex.
 #[derive(Debug, Clone, Copy)]
 pub struct Curl {
+    /// K, the curl's radius.
     pub radius: f32,
+    /// α, the curl's frequency.
     pub frequency: f32,
+    /// ρ at the vertex.
     pub wetness: f32,
 }
 

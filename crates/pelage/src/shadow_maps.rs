@@ -1,4 +1,4 @@
-//! The light's deep opacity map on the GPU (issue 14): the skin's depth, z0 (depth of the fur's
+//! The light's deep opacity map on the GPU (beyond the paper): the skin's depth, z0 (depth of the fur's
 //! outer envelope), the four-channel optical depth behind z0, their uniforms, and the bind groups
 //! that read them — group 1 of the main passes (all of it) and of the opacity pass (uniforms and
 //! z0 only).

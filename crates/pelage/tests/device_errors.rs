@@ -1,4 +1,4 @@
-//! What the device cannot give comes back as a `RenderError`, never as wgpu's panic (issue 30):
+//! What the device cannot give comes back as a `RenderError`, never as wgpu's panic:
 //! a target past the texture limit is refused in words and the renderer keeps drawing at its old
 //! size; the frame's resources are made inside out-of-memory and validation error scopes.
 

@@ -1,4 +1,4 @@
-//! Front to back with early rejection (issue 18) in pictures: the same picture as back to front on
+//! Front to back with early rejection in pictures: the same picture as back to front on
 //! the torus, Spot and a wet, curly, clumped torus, within the golden tolerance, with fewer shell
 //! fragments shaded; opaque fur never lets the background through; a threshold set too low is
 //! caught by the same comparison; `auto` picks one order per adapter, always the same.

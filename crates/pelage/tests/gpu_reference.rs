@@ -1,4 +1,4 @@
-//! The GPU computes what the CPU reference says (issue 11): a compute shader built from the shell
+//! The GPU computes what the CPU reference says: a compute shader built from the shell
 //! shader's own `common.wgsl` evaluates β, φ, the strand tangent, the clump offset (with both
 //! step-1 tests), Kajiya-Kay, the wet look and the samples a slab takes for a grid of inputs on the
 //! test adapter, and every value is compared with `pelage-core`'s functions.

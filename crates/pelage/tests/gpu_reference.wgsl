@@ -1,5 +1,5 @@
 // Evaluates common.wgsl's functions for a grid of inputs, so a test can hold the GPU to
-// pelage-core's CPU reference (issue 11). Prepended: the constants and common.wgsl.
+// pelage-core's CPU reference. Prepended: the constants and common.wgsl.
 
 struct Case {
     // xyz: the surface normal; w: the layer height h.

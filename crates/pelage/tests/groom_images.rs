@@ -1,4 +1,4 @@
-//! Grooming (issue 13) in pictures: style maps on the paper's furry square (u = x, v = −z), seen
+//! Grooming (not in the paper) in pictures: style maps on the paper's furry square (u = x, v = −z), seen
 //! from above or edge-on, with only the fur lit (black skin and background), and a groomed torus
 //! against its golden image.
 

@@ -1,4 +1,4 @@
-//! Kajiya-Kay's highlight lands where the CPU formula says (issue 11): a flat field of straight
+//! Kajiya-Kay's highlight lands where the CPU formula says: a flat field of straight
 //! strands (T = +Y everywhere) under a known light and camera shows its brightest band on the
 //! rows whose viewing direction lies on the light's reflection cone, θ_E = π − θ_L.
 

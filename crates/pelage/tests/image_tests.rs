@@ -44,7 +44,7 @@ fn light_direction_moves_the_highlight() {
     assert_matches_golden("torus_light_left", &left_image);
     // The highlight lies on the reflection cone (tests/highlight.rs holds it to the formula): on
     // this torus, on the far side from the light. It must move when the light does. Measured on
-    // the paper's method: self-shadowing (issue 14) darkens that far side, as the light must pass
+    // the paper's method: self-shadowing (beyond the paper) darkens that far side, as the light must pass
     // through the torus, and fins make the silhouette's rim (strands across the view, lit on their
     // cone too) the brightest part of the picture whichever side the light is on.
     let unshadowed = left.clone().paper_method();

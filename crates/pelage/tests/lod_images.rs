@@ -1,4 +1,4 @@
-//! Layer LOD (issue 14): the layer count follows the fur's size on screen, and changes without a pop.
+//! Layer LOD (beyond the paper): the layer count follows the fur's size on screen, and changes without a pop.
 
 mod common;
 

@@ -1,4 +1,4 @@
-//! Memory that stays flat however many frames are drawn (issue 30): `pelage animate`'s loop —
+//! Memory that stays flat however many frames are drawn: `pelage animate`'s loop —
 //! advance the simulation, draw, read back — through the built-in demo scenario (spin, shake,
 //! wind) with wet fur and the light's shadow passes on, measured in this process. It grew by
 //! 2.4 MB a frame on lavapipe: Mesa 22.3 compiled and kept a new shader variant at each frame for

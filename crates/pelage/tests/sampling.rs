@@ -1,4 +1,4 @@
-//! The fur's height sampled as the screen needs (issue 29): against the fur's own continuum —
+//! The fur's height sampled as the screen needs: against the fur's own continuum —
 //! the same fur sampled finely (`pelage render --reference`) — the default sampler does at least
 //! as well as 64 shells each drawn at its own height, where 16 such shells do not; the reference
 //! converges; and the sampler is deterministic and does not pop as the camera moves in.

@@ -1,4 +1,4 @@
-//! Self-shadowing (issue 14) in pictures: a rim light darkens the fur facing the camera, a ridge of
+//! Self-shadowing (beyond the paper) in pictures: a rim light darkens the fur facing the camera, a ridge of
 //! long fur casts its shadow away from a low light, and a sheet lit at a slant shows no acne;
 //! the shells' two ways of reading the map (per fragment, per vertex) agree.
 

@@ -1,5 +1,5 @@
 //! An error the device raises outside any error scope comes back from the next frame as a
-//! `RenderError`, never as wgpu's panic (issue 30). Its own test binary: the device is shared by the
+//! `RenderError`, never as wgpu's panic. Its own test binary: the device is shared by the
 //! tests of one binary, and another test's frame would take the error.
 
 mod common;

@@ -1,10 +1,10 @@
-//! Issue 11: the paper's effects must be *visible*, not merely present. Each test renders the
+//! The paper's effects must be *visible*, not merely present. Each test renders the
 //! default torus (default camera, 800×600, 16 layers) and measures on the CPU how far
 //! an effect moves the picture, against the floor of merely moving every strand (`tiling` 5 →
 //! 5.02). The first readings of docs/METHOD.md (Kα in fur lengths, step 1 on the undisplaced lookup) fail
 //! these thresholds; the tests check that too, so they cannot pass on an invisible effect.
 //!
-//! The thresholds are the paper's look: fins, self-shadowing and the LOD (issue 14) are off here
+//! The thresholds are the paper's look: fins, self-shadowing and the LOD (beyond the paper) are off here
 //! (`Config::paper_method`). Self-shadowing gives dry fur strand-scale shade of its own and fins add strand detail
 //! at the silhouette, which raises the dry picture's contrast and the noise floor the ratios are
 //! taken against; where that matters the tests also check the effect with them on, in absolute
@@ -145,7 +145,7 @@ fn figure_9_clump_shape_changes_the_picture() {
 #[test]
 fn a_five_second_shower_raises_local_contrast() {
     let Some(ctx) = gpu() else { return };
-    // Issue 8's bound is the paper's look, unshadowed: self-shadowing (issue 14) gives dry fur
+    // The bound is the paper's look, unshadowed: self-shadowing (beyond the paper) gives dry fur
     // strand-scale shade of its own (local contrast 10.97 → 12.8 at 800×600), which lowers this
     // ratio to ×1.06 while the wet picture's contrast stays (13.37 → 13.52). So the bound is held
     // without shadows, and with them the shower must lose none of its absolute contrast.

@@ -1,4 +1,4 @@
-//! What issue 14 adds beyond the paper, as benchmark variants: fins, self-shadowing and the layer
+//! What Pelage adds beyond the paper, as benchmark variants: fins, self-shadowing and the layer
 //! LOD, each on alone over the paper's method (which the Table 1 rows keep: all three off), and
 //! the LOD's saving over a distance sweep.
 
@@ -147,7 +147,7 @@ pub fn table(
     (adapter, auto): (&str, &str),
 ) -> String {
     let mut out = format!(
-        "\n## Beyond the paper (issue 14)\n\nAdapter: {adapter}. Each on alone ÷ the paper's method, per repetition (median, IQR). Shadows read by the shells' vertices or by their fragments (`shadows.receivers`; `auto` picks {auto} here).\n\n| case | fins on/off | shadows (vertex) on/off | shadows (fragment) on/off | LOD on/off | layers the LOD draws |\n|---|---:|---:|---:|---:|---:|\n"
+        "\n## Beyond the paper\n\nAdapter: {adapter}. Each on alone ÷ the paper's method, per repetition (median, IQR). Shadows read by the shells' vertices or by their fragments (`shadows.receivers`; `auto` picks {auto} here).\n\n| case | fins on/off | shadows (vertex) on/off | shadows (fragment) on/off | LOD on/off | layers the LOD draws |\n|---|---:|---:|---:|---:|---:|\n"
     );
     for (case, b) in cases {
         let _ = writeln!(

@@ -1,4 +1,4 @@
-//! Issue 18 as a benchmark variant: the paper's method with its shells drawn front to back with
+//! Front to back as a benchmark variant: the paper's method with its shells drawn front to back with
 //! early rejection, against today's back to front (the Table 1 rows), per case. P6 = front to
 //! back ÷ back to front, per repetition; the fragments the shells draw each way, counted with
 //! occlusion queries in one frame each; and the saving `auto` predicted (`OpacityProfile`).
@@ -77,7 +77,7 @@ pub fn plush_row(
 /// The cases as Markdown, each with its P2 where measured.
 pub fn table(cases: &[(String, EarlyExit, Option<Interval>)], adapter: &str) -> String {
     let mut out = format!(
-        "\n## Front to back with early rejection (issue 18)\n\nAdapter: {adapter}. The paper's method drawn front to back (`output.shell_order`, defaults `opaque_alpha` and `layers_per_batch`) ÷ back to front, per repetition (median, IQR); the shells' fragments drawn (passing the depth test, not discarded) counted with occlusion queries in one frame each way. `auto` draws front to back where the predicted saving is at least {:.0} %.\n\n| case | P6 front/back | P2 × P6 | fragments back to front | fragments front to back | saved | predicted | auto |\n|---|---:|---:|---:|---:|---:|---:|---|\n",
+        "\n## Front to back with early rejection\n\nAdapter: {adapter}. The paper's method drawn front to back (`output.shell_order`, defaults `opaque_alpha` and `layers_per_batch`) ÷ back to front, per repetition (median, IQR); the shells' fragments drawn (passing the depth test, not discarded) counted with occlusion queries in one frame each way. `auto` draws front to back where the predicted saving is at least {:.0} %.\n\n| case | P6 front/back | P2 × P6 | fragments back to front | fragments front to back | saved | predicted | auto |\n|---|---:|---:|---:|---:|---:|---:|---|\n",
         100.0 * AUTO_MIN_SAVING
     );
     let count = |n: Option<u64>| n.map_or("not counted".to_string(), |n| format!("{:.2} M", n as f64 / 1e6));

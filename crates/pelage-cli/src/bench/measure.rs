@@ -82,12 +82,12 @@ pub struct CaseResult {
     /// full, plain, floor, full, …) so load that changes between repetitions cancels out.
     pub p1: Interval,
     pub p2: Interval,
-    /// The full method with every style map on (512² each, issue 13), and P4 = groomed ÷ full.
+    /// The full method with every style map on (512² each), and P4 = groomed ÷ full.
     pub groomed: Stats,
     pub p4: Interval,
-    /// Fins, shadows and the LOD each on ÷ the paper's method (issue 14).
+    /// Fins, shadows and the LOD each on ÷ the paper's method.
     pub beyond: super::beyond::Beyond,
-    /// The shells front to back with early rejection ÷ back to front (issue 18).
+    /// The shells front to back with early rejection ÷ back to front.
     pub early_exit: super::early_exit::EarlyExit,
     /// One frame's strand simulation (1/60 s of dynamics, substeps included).
     pub step: Stats,

@@ -20,7 +20,7 @@ pub struct Ratios {
     pub p2_full_over_floor: f64,
     pub p1: Interval,
     pub p2: Interval,
-    /// P4 = the full method with every style map on ÷ without (issue 13's target: ≤ 1.10).
+    /// P4 = the full method with every style map on ÷ without (target: ≤ 1.10).
     pub p4: Interval,
     pub p3_substep_over_memcpy: f64,
     pub step_share_of_frame: f64,

@@ -16,9 +16,13 @@ use crate::mesh::Mesh;
 /// targets' normal and tangent deltas at the pose's weights (mesh space).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Posed {
+    /// Where it is.
     pub position: Vec3,
+    /// The linear part of its transform (for normals and tangents).
     pub linear: Mat3,
+    /// The morph targets' normal delta.
     pub normal_delta: Vec3,
+    /// Their tangent delta.
     pub tangent_delta: Vec3,
 }
 
@@ -91,9 +95,13 @@ pub fn pose_points(rig: &Rig, pose: &Pose) -> Vec<Posed> {
 /// The surface the renderer draws, per render vertex.
 #[derive(Debug, Clone, Default, PartialEq)]
 pub struct Surface {
+    /// Per render vertex, mesh units.
     pub positions: Vec<Vec3>,
+    /// Unit normals.
     pub normals: Vec<Vec3>,
+    /// Unit tangents.
     pub tangents: Vec<Vec3>,
+    /// Unit bitangents.
     pub bitangents: Vec<Vec3>,
 }
 
@@ -133,6 +141,7 @@ impl Deformer {
         deformer
     }
 
+    /// The rig it poses.
     pub fn rig(&self) -> &Rig {
         &self.rig
     }

@@ -21,11 +21,21 @@ use glam::{Mat4, Quat, Vec3};
 /// animating.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub enum Local {
-    Trs { translation: Vec3, rotation: Quat, scale: Vec3 },
+    /// Translation, rotation and scale, applied scale first.
+    Trs {
+        /// Where the node's origin goes.
+        translation: Vec3,
+        /// Its rotation.
+        rotation: Quat,
+        /// Its scale along each axis.
+        scale: Vec3,
+    },
+    /// A whole matrix.
     Matrix(Mat4),
 }
 
 impl Local {
+    /// The transform as one matrix.
     pub fn matrix(&self) -> Mat4 {
         match *self {
             Local::Trs { translation, rotation, scale } => {
@@ -36,10 +46,14 @@ impl Local {
     }
 }
 
+/// A node of the file's hierarchy.
 #[derive(Debug, Clone, PartialEq)]
 pub struct RigNode {
+    /// Its name in the file.
     pub name: Option<String>,
+    /// Its parent node; none for a root.
     pub parent: Option<usize>,
+    /// Its transform at rest.
     pub rest: Local,
     /// Morph weights the node starts with (its own, else its mesh's defaults).
     pub weights: Vec<f32>,
@@ -48,40 +62,57 @@ pub struct RigNode {
 /// Joints (node indices) and their inverse bind matrices, one each.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Skin {
+    /// Its name in the file.
     pub name: Option<String>,
+    /// The joints' node indices.
     pub joints: Vec<usize>,
+    /// Each joint's inverse bind matrix.
     pub inverse_bind: Vec<Mat4>,
 }
 
 /// Which property of a node a channel animates.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Property {
+    /// The translation, three floats a key.
     Translation,
+    /// The rotation, a quaternion a key.
     Rotation,
+    /// The scale, three floats a key.
     Scale,
+    /// The morph weights, one a target a key.
     Weights,
 }
 
+/// One animated property of one node.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Channel {
+    /// The node it moves.
     pub node: usize,
+    /// What of it moves.
     pub property: Property,
+    /// The keys.
     pub curve: Curve,
 }
 
 /// One animation: its channels, played together; `duration` is its last key.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Clip {
+    /// Its name in the file.
     pub name: String,
+    /// Seconds.
     pub duration: f32,
+    /// The properties it animates.
     pub channels: Vec<Channel>,
 }
 
 /// Morph target deltas of one part, per vertex of the part (empty where the file gives none).
 #[derive(Debug, Clone, PartialEq, Default)]
 pub struct MorphTarget {
+    /// Position deltas.
     pub positions: Vec<Vec3>,
+    /// Normal deltas.
     pub normals: Vec<Vec3>,
+    /// Tangent deltas.
     pub tangents: Vec<Vec3>,
 }
 
@@ -89,10 +120,15 @@ pub struct MorphTarget {
 /// loaded mesh, in the primitive's own (mesh) space.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Part {
+    /// The node that places it.
     pub node: usize,
+    /// The skin that poses it, if any.
     pub skin: Option<usize>,
+    /// Its first raw position.
     pub start: u32,
+    /// How many raw positions it has.
     pub count: u32,
+    /// Its morph targets.
     pub targets: Vec<MorphTarget>,
 }
 
@@ -100,20 +136,27 @@ pub struct Part {
 /// skin's joint list, and weights that sum to one.
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
 pub struct Influences {
+    /// Joint indices.
     pub joints: [u16; 8],
+    /// Their weights.
     pub weights: [f32; 8],
 }
 
 /// A file's animation data, checked: every index in range, every curve well formed.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Rig {
+    /// The hierarchy.
     pub nodes: Vec<RigNode>,
+    /// The skins.
     pub skins: Vec<Skin>,
+    /// The animations.
     pub clips: Vec<Clip>,
+    /// The primitives and their nodes.
     pub parts: Vec<Part>,
     /// Per raw position: where its primitive stores it (mesh space), and its joint influences
     /// (all zero for a position of an unskinned part).
     pub bind_positions: Vec<Vec3>,
+    /// Per raw position: its joints and weights.
     pub influences: Vec<Influences>,
     /// Nodes in an order that puts every parent before its children.
     pub order: Vec<usize>,
@@ -122,7 +165,9 @@ pub struct Rig {
 /// The node hierarchy at one instant: every node's global matrix and morph weights.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Pose {
+    /// Each node's world matrix.
     pub globals: Vec<Mat4>,
+    /// Each node's morph weights.
     pub weights: Vec<Vec<f32>>,
 }
 
@@ -185,6 +230,7 @@ impl Rig {
         self.skins.iter().map(|s| s.joints.len()).sum()
     }
 
+    /// The most morph targets any part has.
     pub fn morph_target_count(&self) -> usize {
         self.parts.iter().map(|p| p.targets.len()).max().unwrap_or(0)
     }

@@ -6,8 +6,11 @@ use glam::{Quat, Vec4};
 /// How a curve passes between its keys.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Interpolation {
+    /// The value holds until the next key.
     Step,
+    /// Straight lines between keys (rotations: spherical).
     Linear,
+    /// glTF's cubic Hermite spline, with in and out tangents.
     CubicSpline,
 }
 
@@ -16,9 +19,13 @@ pub enum Interpolation {
 /// For CUBICSPLINE each key holds in-tangent, value and out-tangent, in that order.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Curve {
+    /// Key times, seconds, increasing.
     pub times: Vec<f32>,
+    /// The keys' values, `width` floats a key (three a key for a spline).
     pub values: Vec<f32>,
+    /// Floats per value.
     pub width: usize,
+    /// How values between keys are made.
     pub interpolation: Interpolation,
     /// Rotations interpolate on the unit sphere and come out normalized.
     pub rotation: bool,

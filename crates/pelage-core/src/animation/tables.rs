@@ -11,13 +11,19 @@ use super::{pose_points, Deformer, Pose, Rig};
 /// (first delta triple, stride between targets, target count, first weight).
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
 pub struct PointEntry {
+    /// Bind position, w = 1.
     pub position: [f32; 4],
+    /// Matrix slots of its eight influences.
     pub joints: [u32; 8],
+    /// Their weights.
     pub weights: [f32; 8],
+    /// First delta triple, stride between targets, target count, first weight.
     pub morph: [u32; 4],
 }
 
+/// The rig flattened into the tables the deformation pass reads.
 pub struct DeformTables {
+    /// One entry per raw position.
     pub points: Vec<PointEntry>,
     /// Three per (part target, position): position, normal and tangent deltas.
     pub deltas: Vec<[f32; 4]>,
@@ -29,11 +35,14 @@ pub struct DeformTables {
     part_slots: Vec<u32>,
     /// Where each part's morph weights start.
     weight_starts: Vec<u32>,
+    /// Matrices a pose fills.
     pub slot_count: usize,
+    /// Morph weights a pose fills.
     pub weight_count: usize,
 }
 
 impl DeformTables {
+    /// The tables for `deformer`'s rig and mesh.
     pub fn new(deformer: &Deformer) -> DeformTables {
         let rig = deformer.rig();
         let mut skin_slots = Vec::new();

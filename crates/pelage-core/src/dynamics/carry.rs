@@ -7,6 +7,7 @@ use rayon::prelude::*;
 
 use crate::mesh::{triangles, Mesh};
 
+/// Carries the strands' motion to the mesh's vertices: each vertex follows the strands of its triangles.
 pub struct VertexCarry {
     /// Per weld (`Mesh::weld`): the range of its faces in `faces` / `weights` (CSR).
     starts: Vec<u32>,
@@ -17,6 +18,7 @@ pub struct VertexCarry {
 }
 
 impl VertexCarry {
+    /// The carry for `mesh`.
     pub fn new(mesh: &Mesh) -> VertexCarry {
         let positions = mesh.weld.iter().map(|&p| p as usize + 1).max().unwrap_or(0);
         let mut around: Vec<Vec<(u32, f32)>> = vec![Vec::new(); positions];

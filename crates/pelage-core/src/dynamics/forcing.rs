@@ -21,13 +21,16 @@ pub struct Forcing {
     pub gust_wind: Vec3,
     /// Gust amplitude (0 = none).
     pub gusts: f32,
+    /// The frame's angular velocity, rad/s.
     pub angular_velocity: Vec3,
+    /// The frame's angular acceleration, rad/s².
     pub angular_acceleration: Vec3,
     /// Seconds, for the gusts' phase.
     pub time: f32,
 }
 
 impl Forcing {
+    /// No force at all.
     pub const NONE: Forcing = Forcing {
         uniform: Vec3::ZERO,
         gust_wind: Vec3::ZERO,

@@ -9,6 +9,7 @@ use super::StrandSystem;
 use crate::animation::{Deformer, Pose, Surface};
 use crate::mesh::Mesh;
 
+/// A skin the host poses (an engine's joints): the surface it deforms, and each strand root's motion.
 pub struct HostSkin {
     deformer: Deformer,
     root: RootMotion,
@@ -59,6 +60,7 @@ impl HostSkin {
         &self.surface
     }
 
+    /// The groom's leans, per face, for the roots.
     pub fn set_leans(&mut self, leans: Vec<Vec2>) {
         self.root.set_leans(leans);
     }

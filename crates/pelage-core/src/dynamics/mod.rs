@@ -72,6 +72,7 @@ impl Default for DynamicsConfig {
     }
 }
 
+/// `[dynamics.wind]`: a steady wind with seeded gusts.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields, default)]
 pub struct WindConfig {
@@ -85,6 +86,7 @@ pub struct WindConfig {
     pub gust_frequency: f32,
     /// Size of a gust, in mesh bounding radii.
     pub gust_scale: f32,
+    /// The gusts' random seed.
     pub seed: u64,
 }
 
@@ -228,10 +230,12 @@ impl StrandSystem {
         }
     }
 
+    /// Strands.
     pub fn len(&self) -> usize {
         self.count
     }
 
+    /// No strands.
     pub fn is_empty(&self) -> bool {
         self.count == 0
     }
@@ -241,10 +245,12 @@ impl StrandSystem {
         get(&self.state[strand / LANES].q, strand % LANES)
     }
 
+    /// A strand's tip velocity.
     pub fn velocity(&self, strand: usize) -> Vec3 {
         get(&self.state[strand / LANES].v, strand % LANES)
     }
 
+    /// A strand's rest normal.
     pub fn normal(&self, strand: usize) -> Vec3 {
         get(&self.rest[strand / LANES].n, strand % LANES)
     }
@@ -259,10 +265,12 @@ impl StrandSystem {
         get(&self.rest[strand / LANES].x, strand % LANES)
     }
 
+    /// Every strand's tip offset from rest.
     pub fn offsets(&self) -> Vec<Vec3> {
         (0..self.count).map(|i| self.offset(i)).collect()
     }
 
+    /// Seconds simulated.
     pub fn time(&self) -> f32 {
         self.time
     }

@@ -29,6 +29,7 @@ impl From<SimulationError> for String {
     }
 }
 
+/// The strands and the weather of one furry mesh, stepped in fixed time steps (Algorithm 1).
 pub struct FurSimulation {
     strands: StrandSystem,
     carry: VertexCarry,
@@ -61,10 +62,13 @@ pub struct FurSimulation {
 pub struct ManualMotion {
     /// Radians about y, rad/s and rad/s².
     pub angle: f32,
+    /// (See `angle`.)
     pub angular_speed: f32,
+    /// (See `angle`.)
     pub angular_acceleration: f32,
     /// World offset (mesh units) and its acceleration (mesh units/s²).
     pub translation: Vec3,
+    /// (See `translation`.)
     pub acceleration: Vec3,
 }
 
@@ -121,6 +125,7 @@ impl FurSimulation {
         &self.weather
     }
 
+    /// (See `weather`.)
     pub fn weather_mut(&mut self) -> &mut Weather {
         &mut self.weather
     }
@@ -130,6 +135,7 @@ impl FurSimulation {
         self.time
     }
 
+    /// The strands.
     pub fn strands(&self) -> &StrandSystem {
         &self.strands
     }
@@ -201,6 +207,7 @@ impl FurSimulation {
         self.carry.carry(|f| strands.offset(f), self.fur_length, &mut self.tips);
     }
 
+    /// The strands' tips, one per triangle: what the renderer's strand buffer holds.
     pub fn tips(&self) -> &[[f32; 3]] {
         &self.tips
     }
@@ -241,6 +248,7 @@ impl FurSimulation {
         self.skinned.as_ref()
     }
 
+    /// (See `skinned`.)
     pub fn skinned_mut(&mut self) -> Option<&mut SkinnedMotion> {
         self.skinned.as_mut()
     }

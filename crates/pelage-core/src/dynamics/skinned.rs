@@ -10,12 +10,14 @@ use super::StrandSystem;
 use crate::animation::{clip_time, AnimationConfig, Deformer, Pose, Rig, Surface};
 use crate::mesh::Mesh;
 
+/// A clip playing on a skinned mesh: its pose over time, the surface it deforms, and each strand root's motion.
 pub struct SkinnedMotion {
     deformer: Deformer,
     clip: usize,
     /// Playback: clip seconds per scenario second, whether the clip moves on, and the clip clock
     /// (unwrapped; the pose loops it over the clip's duration).
     pub speed: f32,
+    /// (See `speed`.)
     pub playing: bool,
     clock: f32,
     /// Render-vertex positions in the latest pose (the strands' roots and the droplets' target),
@@ -83,6 +85,7 @@ impl SkinnedMotion {
         &self.pose
     }
 
+    /// The rig it plays.
     pub fn rig(&self) -> &Rig {
         self.deformer.rig()
     }
@@ -92,10 +95,12 @@ impl SkinnedMotion {
         clip_time(&self.deformer.rig().clips[self.clip], self.clock, 1.0)
     }
 
+    /// The clip's length, seconds.
     pub fn duration(&self) -> f32 {
         self.deformer.rig().clips[self.clip].duration
     }
 
+    /// The clip's name.
     pub fn clip_name(&self) -> &str {
         &self.deformer.rig().clips[self.clip].name
     }

@@ -223,7 +223,7 @@ fn carried_tips_are_area_weighted_and_shared_across_seams() {
     }
 }
 
-/// Issue 17: 10⁵ random configurations within the declared ranges (`tunables::TABLE`), each
+/// 10⁵ random configurations within the declared ranges (`tunables::TABLE`), each
 /// advanced through `FurSimulation::advance` with a spin, a shake and gusty wind: no panic, no
 /// NaN in any strand, both constraints hold.
 #[test]

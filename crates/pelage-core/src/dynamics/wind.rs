@@ -9,6 +9,7 @@ use crate::rng::Rng;
 
 pub(super) const WAVES: usize = 3;
 
+/// The wind's gusts: a few seeded travelling waves over the surface.
 pub struct Gusts {
     /// Wave vector of each wave, per fur length.
     vectors: [Vec3; WAVES],

@@ -37,6 +37,7 @@ pub enum BrushKind {
 }
 
 impl BrushKind {
+    /// Every kind, in the panel's order.
     pub const ALL: [BrushKind; 9] = [
         BrushKind::Comb,
         BrushKind::Grow,
@@ -49,6 +50,7 @@ impl BrushKind {
         BrushKind::Erase,
     ];
 
+    /// Its name in presets and scripts.
     pub fn name(self) -> &'static str {
         match self {
             BrushKind::Comb => "comb",
@@ -63,6 +65,7 @@ impl BrushKind {
         }
     }
 
+    /// The kind of that name.
     pub fn from_name(name: &str) -> Option<BrushKind> {
         BrushKind::ALL.into_iter().find(|k| k.name() == name)
     }
@@ -86,16 +89,22 @@ impl BrushKind {
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default, serde::Serialize, serde::Deserialize)]
 #[serde(rename_all = "snake_case")]
 pub enum Mirror {
+    /// No mirror.
     #[default]
     Off,
+    /// Mirrored across x = 0.
     X,
+    /// Mirrored across y = 0.
     Y,
+    /// Mirrored across z = 0.
     Z,
 }
 
 impl Mirror {
+    /// Every choice, in the panel's order.
     pub const ALL: [Mirror; 4] = [Mirror::Off, Mirror::X, Mirror::Y, Mirror::Z];
 
+    /// Its name in presets and scripts.
     pub fn name(self) -> &'static str {
         match self {
             Mirror::Off => "off",
@@ -105,6 +114,7 @@ impl Mirror {
         }
     }
 
+    /// The choice of that name.
     pub fn from_name(name: &str) -> Option<Mirror> {
         Mirror::ALL.into_iter().find(|m| m.name() == name)
     }
@@ -120,8 +130,10 @@ impl Mirror {
     }
 }
 
+/// A grooming brush: what it does and how it lands on the surface.
 #[derive(Debug, Clone, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct Brush {
+    /// What it does.
     pub kind: BrushKind,
     /// Radius in bounding radii of the mesh.
     pub radius: f32,
@@ -133,6 +145,7 @@ pub struct Brush {
     pub value: f32,
     /// The tint, sRGB 0–1.
     pub color: [f32; 3],
+    /// Whether each dab lands mirrored too.
     pub mirror: Mirror,
 }
 
@@ -268,6 +281,7 @@ struct Patch {
 #[derive(Debug, Clone, Copy, Default, PartialEq, Eq)]
 pub struct Changed {
     maps: [bool; 6],
+    /// The colour texture changed.
     pub color: bool,
 }
 
@@ -275,6 +289,7 @@ impl Changed {
     /// Everything: after an undo, or new assets.
     pub const ALL: Changed = Changed { maps: [true; 6], color: true };
 
+    /// The map of `kind` changed.
     pub fn map(&self, kind: MapKind) -> bool {
         self.maps[kind.index()]
     }
@@ -292,6 +307,7 @@ impl Changed {
         }
     }
 
+    /// Adds what `other` changed.
     pub fn merge(&mut self, other: Changed) {
         for (a, b) in self.maps.iter_mut().zip(other.maps) {
             *a |= b;

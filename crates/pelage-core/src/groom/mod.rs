@@ -1,4 +1,4 @@
-//! Grooming (issue 13; not in the paper): style maps over the UV square that vary the fur across
+//! Grooming (not in the paper): style maps over the UV square that vary the fur across
 //! the body. Length, direction and curl act per vertex (sampled here at each vertex's shared UV,
 //! like its wetness); length, density and clumpiness per fragment, and the tip colour blends from
 //! root to tip. No map means the neutral value, so a mesh without a groom renders as before.
@@ -38,11 +38,17 @@ pub const DEFAULT_MAP_SIDE: u32 = 512;
 #[derive(Debug, Clone, PartialEq, Default, serde::Serialize, serde::Deserialize)]
 #[serde(deny_unknown_fields, default)]
 pub struct GroomConfig {
+    /// The length map: × the fur length.
     pub length: Option<PathBuf>,
+    /// The density map: how much fur grows.
     pub density: Option<PathBuf>,
+    /// The direction map: the comb, tangent-space x and y.
     pub direction: Option<PathBuf>,
+    /// The curl map: × the curl radius.
     pub curl: Option<PathBuf>,
+    /// The clumpiness map: × how strongly wet fur clumps.
     pub clumpiness: Option<PathBuf>,
+    /// The tip colour map.
     pub tip_color: Option<PathBuf>,
     /// How much of the tip colour the tips take (0 = none, the default; 1 = all of it at h = 1).
     pub tip_blend: f32,
@@ -51,15 +57,22 @@ pub struct GroomConfig {
 /// The kinds of style map, in the order `Groom` stores them.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
 pub enum MapKind {
+    /// `groom.length`.
     Length,
+    /// `groom.density`.
     Density,
+    /// `groom.direction`.
     Direction,
+    /// `groom.curl`.
     Curl,
+    /// `groom.clumpiness`.
     Clumpiness,
+    /// `groom.tip_color`.
     TipColor,
 }
 
 impl MapKind {
+    /// Every kind, in storage order.
     pub const ALL: [MapKind; 6] = [
         MapKind::Length,
         MapKind::Density,
@@ -81,6 +94,7 @@ impl MapKind {
         }
     }
 
+    /// Channels a map of this kind holds.
     pub fn channels(self) -> usize {
         match self {
             MapKind::Direction => 2,
@@ -103,6 +117,7 @@ impl MapKind {
 }
 
 impl GroomConfig {
+    /// The file `kind` reads, if any.
     pub fn path(&self, kind: MapKind) -> &Option<PathBuf> {
         match kind {
             MapKind::Length => &self.length,
@@ -114,6 +129,7 @@ impl GroomConfig {
         }
     }
 
+    /// (See `path`.)
     pub fn path_mut(&mut self, kind: MapKind) -> &mut Option<PathBuf> {
         match kind {
             MapKind::Length => &mut self.length,
@@ -133,6 +149,7 @@ pub type GroomVertexValues = [f32; 4];
 #[derive(Debug, Clone, Default, PartialEq)]
 pub struct Groom {
     maps: [Option<StyleMap>; 6],
+    /// What was adjusted on load, in words.
     pub notes: Vec<String>,
 }
 
@@ -199,6 +216,7 @@ impl Groom {
         self.fragment_size().is_some()
     }
 
+    /// The map of `kind`, if loaded.
     pub fn map(&self, kind: MapKind) -> Option<&StyleMap> {
         self.maps[kind.index()].as_ref()
     }
@@ -218,6 +236,7 @@ impl Groom {
         self.maps[kind.index()] = map;
     }
 
+    /// No map is loaded.
     pub fn is_empty(&self) -> bool {
         self.maps.iter().all(Option::is_none)
     }

@@ -18,9 +18,13 @@ pub const MAX_MAP_SIDE: u32 = 4096;
 /// (x, y) in [−1, 1] for direction, sRGB in [0, 1] for the tip colour.
 #[derive(Debug, Clone, PartialEq)]
 pub struct StyleMap {
+    /// Texels across.
     pub width: u32,
+    /// Texels down.
     pub height: u32,
+    /// Values a texel.
     pub channels: usize,
+    /// `width × height × channels` values, row by row, top row first.
     pub values: Vec<f32>,
 }
 
@@ -32,11 +36,13 @@ impl StyleMap {
         StyleMap { width, height, channels, values }
     }
 
+    /// The texel at column `x`, row `y`.
     pub fn texel(&self, x: u32, y: u32) -> &[f32] {
         let at = (y as usize * self.width as usize + x as usize) * self.channels;
         &self.values[at..at + self.channels]
     }
 
+    /// (See `texel`.)
     pub fn texel_mut(&mut self, x: u32, y: u32) -> &mut [f32] {
         let at = (y as usize * self.width as usize + x as usize) * self.channels;
         &mut self.values[at..at + self.channels]
@@ -157,6 +163,7 @@ impl StyleMap {
         Ok(encoded)
     }
 
+    /// Writes the map as the PNG a preset's `[groom]` reads for `kind`.
     pub fn save(&self, kind: MapKind, path: &Path) -> Result<(), String> {
         let bytes = self.encode(kind).map_err(|e| format!("{}: {e}", path.display()))?;
         write_atomic(path, &bytes).map_err(|e| format!("{}: cannot write: {e}", path.display()))

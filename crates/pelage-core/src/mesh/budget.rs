@@ -1,4 +1,4 @@
-//! What one mesh file may hold (issue 30): one budget per kind of thing a loader allocates for,
+//! What one mesh file may hold: one budget per kind of thing a loader allocates for,
 //! checked against the counts a file declares (glTF accessors, PLY element counts) before anything
 //! is read, or as an OBJ's lines arrive. The sums use checked arithmetic: a count that overflows
 //! is over budget. The largest shared models (190 k vertices, 375 k triangles) are far inside.

@@ -200,7 +200,7 @@ fn the_shared_gltf_assets_still_load() {
 #[test]
 fn an_accessor_asking_for_gigabytes_is_refused_before_it_is_read() {
     // A sparse POSITION accessor without a buffer view, two thousand million elements: the glTF
-    // crate would zero-fill 24 GB for it (issue 30's 2 KB file).
+    // crate would zero-fill 24 GB for it (a 2 KB file asked it to).
     let quad = quad_gltf(None, 6, &png_2x2());
     let huge = quad.replacen(
         r#"{"bufferView": 0, "componentType": 5126, "count": 4, "type": "VEC3", "min": [0, 0, 0], "max": [1, 1, 0]}"#,

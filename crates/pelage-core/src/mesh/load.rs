@@ -14,8 +14,11 @@ use crate::files::{read_regular, MAX_MESH_BYTES};
 
 /// A file's geometry as parsed, its material's colour texture, and notes for the user.
 pub struct RawFile {
+    /// The geometry.
     pub raw: RawMesh,
+    /// Its material's colour texture.
     pub texture: Option<MaterialTexture>,
+    /// What loading noticed, for the user.
     pub notes: Vec<String>,
 }
 

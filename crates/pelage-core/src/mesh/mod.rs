@@ -37,26 +37,55 @@ pub use unwrap::{unwrap, LoadStep, UnwrapConfig, UnwrapReport};
 /// Why a mesh could not be loaded. Every message names the problem and, where there is one, the fix.
 #[derive(Debug, thiserror::Error)]
 pub enum MeshError {
+    /// The file could not be read.
     #[error("{path}: cannot read the file: {source}")]
-    Io { path: String, source: std::io::Error },
+    Io {
+        /// The file.
+        path: String,
+        /// Why.
+        source: std::io::Error,
+    },
     /// Not a readable regular file, too large, or (for a referenced file) outside the model's
     /// folder; the message names the file.
     #[error("{0}")]
     File(String),
+    /// The file's name ends in no format Pelage reads.
     #[error("{path}: unknown mesh format (expected .obj, .obj.gz, .ply, .gltf or .glb)")]
-    UnknownFormat { path: String },
+    UnknownFormat {
+        /// The file.
+        path: String,
+    },
+    /// A line of a text format that does not parse.
     #[error("line {line}: {message}")]
-    Parse { line: usize, message: String },
+    Parse {
+        /// The line, from 1.
+        line: usize,
+        /// What is wrong with it.
+        message: String,
+    },
+    /// Nothing to grow fur on.
     #[error("the mesh has no triangles")]
     Empty,
+    /// A coordinate is NaN or infinite.
     #[error("vertex {index} has a non-finite coordinate (NaN or infinity)")]
-    NonFinite { index: usize },
+    NonFinite {
+        /// The vertex, from 0.
+        index: usize,
+    },
+    /// The fur needs UVs and the mesh has none.
     #[error("the mesh has no UV coordinates; unwrap it first (`mesh::unwrap`, or `pelage unwrap MESH --output MESH_WITH_UV.obj`)")]
     NoUvs,
+    /// Anything else wrong with the file's contents, in words.
     #[error("{0}")]
     Invalid(String),
+    /// An error of the contents, with the file's name in front.
     #[error("{path}: {source}")]
-    InFile { path: String, source: Box<MeshError> },
+    InFile {
+        /// The file.
+        path: String,
+        /// What is wrong in it.
+        source: Box<MeshError>,
+    },
 }
 
 impl MeshError {
@@ -76,8 +105,11 @@ impl MeshError {
 /// Corners index `positions` and, when present, `uvs` / `normals` separately (face-varying).
 #[derive(Debug, Default, Clone)]
 pub struct RawMesh {
+    /// The file's positions.
     pub positions: Vec<Vec3>,
+    /// Its texture coordinates, if any.
     pub uvs: Vec<Vec2>,
+    /// Its normals, if any.
     pub normals: Vec<Vec3>,
     /// Per triangle corner: index into `positions`.
     pub position_indices: Vec<u32>,
@@ -87,6 +119,7 @@ pub struct RawMesh {
     pub normal_indices: Vec<u32>,
     /// OBJ: the `mtllib` file and the first `usemtl` material, for the colour texture (`map_Kd`).
     pub material_library: Option<String>,
+    /// (See `material_library`.)
     pub material: Option<String>,
     /// glTF: skins, morph targets and clips; `positions` are its rest pose, one per rig position.
     pub rig: Option<std::sync::Arc<crate::animation::Rig>>,
@@ -97,8 +130,11 @@ pub struct RawMesh {
 /// point (their fur must move together).
 #[derive(Debug, Clone)]
 pub struct Mesh {
+    /// Per vertex, mesh units.
     pub positions: Vec<Vec3>,
+    /// Per vertex, unit length.
     pub normals: Vec<Vec3>,
+    /// Per vertex.
     pub uvs: Vec<Vec2>,
     /// Unit tangent u (direction of increasing U), orthogonal to the normal.
     pub tangents: Vec<Vec3>,
@@ -110,6 +146,7 @@ pub struct Mesh {
     /// (seam copies, and the copies a flat-shaded file splits at every hard edge). The fur grows,
     /// moves and is lit as one there (`weld_positions`), so its shells stay closed.
     pub weld: Vec<u32>,
+    /// Three vertex indices a triangle.
     pub indices: Vec<u32>,
     /// Degenerate triangles (repeated corners or zero area) dropped on load.
     pub dropped_triangles: usize,
@@ -129,7 +166,9 @@ pub struct Mesh {
 /// A material's colour texture: a file to read, or an image the mesh file carried.
 #[derive(Debug, Clone, PartialEq)]
 pub enum MaterialTexture {
+    /// An image file, beside the mesh.
     File(std::path::PathBuf),
+    /// An image inside the mesh file.
     Image(crate::color_texture::ColorTexture),
 }
 
@@ -137,15 +176,19 @@ pub enum MaterialTexture {
 /// length, the curl radius and every other size given relative to the mesh are fractions of.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Bounds {
+    /// The least x, y and z.
     pub min: Vec3,
+    /// The greatest.
     pub max: Vec3,
 }
 
 impl Bounds {
+    /// The bounds of `points`.
     pub fn of(points: &[Vec3]) -> Bounds {
         let init = Bounds { min: Vec3::splat(f32::MAX), max: Vec3::splat(f32::MIN) };
         points.iter().fold(init, |b, &p| Bounds { min: b.min.min(p), max: b.max.max(p) })
     }
+    /// The box's centre.
     pub fn center(&self) -> Vec3 {
         (self.min + self.max) * 0.5
     }
@@ -238,10 +281,12 @@ impl Mesh {
         Ok(mesh)
     }
 
+    /// Triangles.
     pub fn triangle_count(&self) -> usize {
         self.indices.len() / 3
     }
 
+    /// The bounds of its positions.
     pub fn bounds(&self) -> Bounds {
         Bounds::of(&self.positions)
     }

@@ -12,15 +12,20 @@ use obvhs::BvhBuildParams;
 
 use super::{triangles, Mesh};
 
+/// Where a ray meets the mesh.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Hit {
     /// Distance along the (normalized) ray.
     pub distance: f32,
+    /// The triangle.
     pub triangle: usize,
+    /// The point, mesh units.
     pub position: Vec3,
+    /// The UV there.
     pub uv: Vec2,
 }
 
+/// Casts rays at a mesh: a bounding-volume hierarchy over its triangles.
 pub struct Raycaster {
     bvh: Bvh2,
     triangles: Vec<Triangle>,
@@ -48,6 +53,7 @@ fn build_bvh(tris: &[Triangle]) -> Bvh2 {
 }
 
 impl Raycaster {
+    /// The hierarchy for `mesh`.
     pub fn new(mesh: &Mesh) -> Raycaster {
         let mut tris = Vec::with_capacity(mesh.triangle_count());
         let mut uvs = Vec::with_capacity(mesh.triangle_count());

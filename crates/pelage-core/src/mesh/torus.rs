@@ -10,9 +10,13 @@ use super::{Mesh, MeshError, RawMesh};
 #[derive(Debug, Clone, Copy, PartialEq, serde::Serialize, serde::Deserialize)]
 #[serde(deny_unknown_fields, default)]
 pub struct TorusParams {
+    /// R, the ring's radius.
     pub major_radius: f32,
+    /// r, the tube's radius.
     pub minor_radius: f32,
+    /// Quads around the ring.
     pub major_segments: u32,
+    /// Quads around the tube.
     pub minor_segments: u32,
 }
 
@@ -23,6 +27,7 @@ impl Default for TorusParams {
     }
 }
 
+/// The torus of `params`, in the xz plane, with UVs (u around the ring, v around the tube).
 pub fn torus(params: &TorusParams) -> Result<Mesh, MeshError> {
     let TorusParams { major_radius: big_r, minor_radius: r, major_segments: nu, minor_segments: nv } =
         *params;

@@ -14,7 +14,9 @@ pub const COMFORTABLE_RADIUS: [f64; 2] = [1e-3, 1e4];
 /// How the loaded positions relate to the file's: file = centre + internal · scale.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Units {
+    /// The file's point the internal origin is.
     pub centre: Vec3,
+    /// File units per internal unit.
     pub scale: f32,
 }
 
@@ -50,6 +52,7 @@ impl Units {
         (Units { centre: centre.as_vec3(), scale }, radius)
     }
 
+    /// Positions are the file's own.
     pub fn is_file(&self) -> bool {
         *self == Units::FILE
     }

@@ -36,6 +36,7 @@ impl Default for UnwrapConfig {
 /// What the unwrap produced, for the user to judge it by.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct UnwrapReport {
+    /// Charts made.
     pub charts: u32,
     /// Share of the atlas square covered by charts (packing efficiency).
     pub utilization: f32,
@@ -46,6 +47,7 @@ pub struct UnwrapReport {
     pub stretched_share: f32,
     /// Texels of the atlas covered by more than one triangle (folds or overlapping charts).
     pub overlapping_texels: usize,
+    /// How long it took.
     pub seconds: f32,
 }
 
@@ -72,7 +74,9 @@ pub struct LoadStep {
     pub stage: &'static str,
     /// What `done` counts ("faces").
     pub unit: &'static str,
+    /// How many of `unit` are done.
     pub done: usize,
+    /// Of how many, where known.
     pub total: Option<usize>,
 }
 

@@ -29,59 +29,88 @@ pub use crate::wetness::CLUMP_IDENTITY;
 /// The shell pass' `SHADING_MODE` override: the full method, plain shells, or the fill/blend floor.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
 pub enum ShellShading {
+    /// The full method.
     #[default]
     Full = 0,
+    /// Plain shells: the texture's alpha, flat colour.
     Plain = 1,
+    /// The floor: a trivial blended shell, what fill and blending cost alone.
     Floor = 2,
 }
 
 /// `FurUniforms::clump_test` values.
+/// Algorithm 2's test at the displaced lookup (docs/METHOD.md, "Clumping").
 pub const CLUMP_TEST_DISPLACED: u32 = 0;
+/// The test at the undisplaced texel.
 pub const CLUMP_TEST_UNDISPLACED: u32 = 1;
 
 /// `FurUniforms::clump_contraction` values.
+/// Eq. 5's contraction as the paper writes it.
 pub const CLUMP_CONTRACTION_PAPER: u32 = 0;
+/// A contraction linear in ρ.
 pub const CLUMP_CONTRACTION_LINEAR: u32 = 1;
 pub use crate::wetness::MAX_CONTRACTION;
 
 /// `FurUniforms::control_point` values.
+/// The Bézier's control point at the strand's midpoint.
 pub const CONTROL_POINT_MIDPOINT: u32 = 0;
+/// The control point as the paper's equation writes it.
 pub const CONTROL_POINT_LITERAL: u32 = 1;
+/// No bend: straight shells.
 pub const CONTROL_POINT_STRAIGHT: u32 = 2;
 
 /// Bind group 0 slots; `common.wgsl` declares its bindings with these names.
 pub const BINDING_VIEW: u32 = 0;
+/// `FurUniforms`.
 pub const BINDING_FUR: u32 = 1;
+/// The coat's colour texture.
 pub const BINDING_COLOR_TEXTURE: u32 = 2;
+/// The fur's geometry texture (its layers).
 pub const BINDING_GEOMETRY_TEXTURE: u32 = 3;
+/// The textures' sampler.
 pub const BINDING_SAMPLER: u32 = 4;
+/// The wetness mask.
 pub const BINDING_WETNESS_MASK: u32 = 5;
+/// The per-fragment style maps.
 pub const BINDING_GROOM_TEXTURE: u32 = 6;
+/// The tip colour map.
 pub const BINDING_TIP_TEXTURE: u32 = 7;
 
 /// Bind group 1 slots: the light's deep opacity map as the main passes read it
 /// (`shadow_sample.wgsl`); the opacity pass binds the first two only.
 pub const SHADOW_BINDING_UNIFORMS: u32 = 0;
+/// z0: the depth of the fur's first surface from the light.
 pub const SHADOW_BINDING_DEPTH: u32 = 1;
+/// The opacity layers.
 pub const SHADOW_BINDING_OPACITY: u32 = 2;
+/// Their sampler.
 pub const SHADOW_BINDING_SAMPLER: u32 = 3;
+/// The skin's depth from the light.
 pub const SHADOW_BINDING_SKIN_DEPTH: u32 = 4;
+/// The comparison sampler for the skin's depth.
 pub const SHADOW_BINDING_COMPARE: u32 = 5;
 
 /// Bind group 2 slots of the fin pass (`fins.wgsl`): the edges and the mesh's vertex buffers read
 /// as storage, and the fin texture.
 pub const FIN_BINDING_EDGES: u32 = 0;
+/// The mesh's vertices.
 pub const FIN_BINDING_VERTICES: u32 = 1;
+/// The strands' tips.
 pub const FIN_BINDING_STRANDS: u32 = 2;
+/// The per-vertex groom.
 pub const FIN_BINDING_GROOM: u32 = 3;
+/// The fin texture.
 pub const FIN_BINDING_TEXTURE: u32 = 4;
 /// Bind group 2 slots of the front-to-back passes (`early_exit.wgsl`): the accumulated fur and
 /// its uniforms.
 pub const EARLY_EXIT_BINDING_ACCUMULATED: u32 = 0;
+/// Their uniforms.
 pub const EARLY_EXIT_BINDING_UNIFORMS: u32 = 1;
 /// Floats per vertex of the mesh, strand and groom buffers, as the fin pass reads them.
 pub const MESH_VERTEX_FLOATS: u32 = (std::mem::size_of::<MeshVertex>() / 4) as u32;
+/// (See `MESH_VERTEX_FLOATS`.)
 pub const STRAND_VERTEX_FLOATS: u32 = (std::mem::size_of::<StrandVertex>() / 4) as u32;
+/// (See `MESH_VERTEX_FLOATS`.)
 pub const GROOM_VERTEX_FLOATS: u32 = (std::mem::size_of::<GroomVertex>() / 4) as u32;
 pub use crate::fins::{FIN_ROOT_FADE, FIN_ROWS, NO_TRIANGLE as FIN_NO_TRIANGLE};
 pub use crate::shells::VOLUME_LAYERS;
@@ -148,6 +177,7 @@ pub fn assemble_shader(common_wgsl: &str, light_wgsl: &str, pass_wgsl: &str) -> 
     format!("{}\n{}\n{}\n{}", wgsl_constants(), common_wgsl, light_wgsl, pass_wgsl)
 }
 
+/// `FurUniforms::clump_contraction`'s value for `contraction`.
 pub fn contraction_code(contraction: Contraction) -> u32 {
     match contraction {
         Contraction::Paper => CLUMP_CONTRACTION_PAPER,
@@ -155,6 +185,7 @@ pub fn contraction_code(contraction: Contraction) -> u32 {
     }
 }
 
+/// `FurUniforms::clump_test`'s value for `test`.
 pub fn clump_test_code(test: ClumpTest) -> u32 {
     match test {
         ClumpTest::Displaced => CLUMP_TEST_DISPLACED,
@@ -162,6 +193,7 @@ pub fn clump_test_code(test: ClumpTest) -> u32 {
     }
 }
 
+/// `FurUniforms::control_point`'s value for `control`.
 pub fn control_point_code(control: ControlPoint) -> u32 {
     match control {
         ControlPoint::Midpoint => CONTROL_POINT_MIDPOINT,
@@ -179,6 +211,7 @@ macro_rules! gpu_struct {
         #[derive(Clone, Copy, Debug, Default, PartialEq, Pod, Zeroable)]
         pub struct $name { $($(#[doc = $doc])* pub $field: $ty,)* }
         impl $name {
+            /// Each field's name and byte offset.
             pub const FIELDS: &'static [(&'static str, usize)] =
                 &[$((stringify!($field), std::mem::offset_of!($name, $field)),)*];
             /// Each field's doc comment, its lines joined by newlines.
@@ -286,6 +319,7 @@ gpu_struct! {
         opacity: f32,
         /// 0 no shadow, 1 black.
         strength: f32,
+        /// Padding to the WGSL layout.
         _pad: f32,
         /// 0 = lit everywhere (the maps are not read).
         enabled: u32,
@@ -297,8 +331,11 @@ gpu_struct! {
     EarlyExitUniforms {
         /// A pixel covered this much is opaque: the layers under it are not shaded.
         opaque_alpha: f32,
+        /// Padding to the WGSL layout.
         _pad0: f32,
+        /// Padding to the WGSL layout.
         _pad1: f32,
+        /// Padding to the WGSL layout.
         _pad2: f32,
     }
 }
@@ -306,10 +343,15 @@ gpu_struct! {
 gpu_struct! {
     /// One base-mesh vertex (vertex buffer 0).
     MeshVertex {
+        /// Mesh units.
         position: [f32; 3],
+        /// Unit normal.
         normal: [f32; 3],
+        /// Unit tangent (along u).
         tangent: [f32; 3],
+        /// Unit bitangent (along v).
         bitangent: [f32; 3],
+        /// Texture coordinates.
         uv: [f32; 2],
         /// The UV of the position's first seam copy: every copy reads its wetness ρ (which
         /// straightens curls) there, so curly wet fur stays closed across UV seams.
@@ -320,8 +362,11 @@ gpu_struct! {
 gpu_struct! {
     /// One raw position of a rig, for the deformation pass (`DeformTables`' `PointEntry`).
     DeformPoint {
+        /// Where its primitive stores it (mesh space), w = 1.
         position: [f32; 4],
+        /// Its joints, indices into the pose's joint matrices.
         joints: [u32; 8],
+        /// Their weights, summing to one.
         weights: [f32; 8],
         /// First delta triple, stride between targets, target count, first weight.
         morph: [u32; 4],
@@ -331,9 +376,13 @@ gpu_struct! {
 gpu_struct! {
     /// The deformation pass' sizes.
     DeformParams {
+        /// Vertices to deform.
         vertex_count: u32,
+        /// Floats per vertex of the mesh buffer.
         floats_per_vertex: u32,
+        /// Padding to the WGSL layout.
         _pad0: u32,
+        /// Padding to the WGSL layout.
         _pad1: u32,
     }
 }

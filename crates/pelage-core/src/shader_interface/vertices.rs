@@ -34,6 +34,7 @@ pub fn pose_vertices(rest: &[MeshVertex], surface: &Surface, out: &mut Vec<MeshV
     }));
 }
 
+/// Per vertex of `mesh`, the groom's values there (`GroomVertex`).
 pub fn groom_vertices(groom: &Groom, mesh: &Mesh) -> Vec<GroomVertex> {
     groom
         .vertex_values(mesh)

@@ -32,14 +32,23 @@ pub enum Unit {
     FurLength,
     /// The UV square is 1 wide.
     Uv,
+    /// Texels of a texture.
     Texels,
+    /// Pixels on screen.
     Pixels,
+    /// Degrees.
     Degrees,
+    /// Radians.
     Radians,
+    /// Seconds.
     Seconds,
+    /// Per second.
     PerSecond,
+    /// Cycles per second.
     Hertz,
+    /// Drops a second.
     DropsPerSecond,
+    /// The mesh file's own units.
     MeshUnits,
     /// Strand mass, the unit the spring and damping constants are per.
     Mass,
@@ -86,11 +95,21 @@ impl Unit {
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub enum Rule {
     /// `min` to `max`; the viewer's slider spans `view` (within the range; typing reaches the rest).
-    Range { min: f64, max: f64, view: [f64; 2] },
+    Range {
+        /// The least allowed.
+        min: f64,
+        /// The most allowed.
+        max: f64,
+        /// The viewer's slider's span.
+        view: [f64; 2],
+    },
     /// One of these values (the viewer shows one button each).
     OneOf(&'static [u32]),
     /// A finite, non-zero direction (normalized on use), each component within ±`max`.
-    Direction { max: f32 },
+    Direction {
+        /// The largest magnitude of a component.
+        max: f32,
+    },
     /// One of these names (an enum, as its preset spells it).
     Named(&'static [&'static str]),
     /// Anything of the field's type: seeds, switches, files, text.
@@ -115,10 +134,13 @@ pub struct Tunable {
     pub key: &'static str,
     /// The paper's symbol ("" where it has none).
     pub symbol: &'static str,
+    /// What its numbers are measured in.
     pub unit: Unit,
+    /// What values it allows.
     pub rule: Rule,
     /// One line saying what it does.
     pub doc: &'static str,
+    /// How the command line sets it.
     pub flag: Flag,
     /// For keys that may be absent: a value to show, commented out, in `--print-config`.
     pub example: &'static str,
@@ -127,6 +149,7 @@ pub struct Tunable {
 }
 
 impl Tunable {
+    /// A tunable of `key`, reading and writing `field`; the setters add the rest.
     pub const fn new(key: &'static str, field: fn(&mut Config) -> Slot<'_>) -> Tunable {
         Tunable {
             key,
@@ -139,9 +162,11 @@ impl Tunable {
             field,
         }
     }
+    /// The paper's symbol.
     pub const fn symbol(self, symbol: &'static str) -> Tunable {
         Tunable { symbol, ..self }
     }
+    /// The unit.
     pub const fn unit(self, unit: Unit) -> Tunable {
         Tunable { unit, ..self }
     }
@@ -153,18 +178,23 @@ impl Tunable {
     pub const fn range_viewed(self, min: f64, max: f64, lo: f64, hi: f64) -> Tunable {
         Tunable { rule: Rule::Range { min, max, view: [lo, hi] }, ..self }
     }
+    /// The allowed values.
     pub const fn rule(self, rule: Rule) -> Tunable {
         Tunable { rule, ..self }
     }
+    /// The one-line description.
     pub const fn doc(self, doc: &'static str) -> Tunable {
         Tunable { doc, ..self }
     }
+    /// Set by `--NAME VALUE`.
     pub const fn flag(self, name: &'static str) -> Tunable {
         Tunable { flag: Flag::Value(name), ..self }
     }
+    /// Set by `--NAME`, to `sets`.
     pub const fn switch(self, name: &'static str, sets: bool) -> Tunable {
         Tunable { flag: Flag::Switch(name, sets), ..self }
     }
+    /// A value `--print-config` shows, commented out, for a key that may be absent.
     pub const fn example(self, example: &'static str) -> Tunable {
         Tunable { example, ..self }
     }

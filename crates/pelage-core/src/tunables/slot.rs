@@ -8,7 +8,9 @@ use serde::Serialize;
 
 /// An enum field that reads and writes the names its preset uses (serde's).
 pub trait Named {
+    /// The name the preset uses for the current value.
     fn name(&self) -> String;
+    /// Sets the value named `name`; false if no value has that name.
     fn select(&mut self, name: &str) -> bool;
 }
 
@@ -27,18 +29,25 @@ impl<T: Serialize + DeserializeOwned> Named for T {
 
 /// A mutable view of one tunable's field.
 pub enum Slot<'a> {
+    /// A number.
     Float(&'a mut f32),
+    /// A whole number.
     Count(&'a mut u32),
+    /// A random seed.
     Seed(&'a mut u64),
+    /// On or off.
     Switch(&'a mut bool),
     /// X, Y, Z.
     Vector(&'a mut [f32; 3]),
     /// Smallest and largest.
     Span(&'a mut [f32; 2]),
+    /// One of an enum's names.
     Choice(&'a mut dyn Named),
     /// A number that may be absent ("none").
     MaybeFloat(&'a mut Option<f32>),
+    /// A file path, or none.
     File(&'a mut Option<PathBuf>),
+    /// Text, or none.
     Text(&'a mut Option<String>),
 }
 
@@ -137,6 +146,7 @@ impl Slot<'_> {
         matches!(self, Slot::Float(_) | Slot::Vector(_) | Slot::Span(_) | Slot::MaybeFloat(_))
     }
 
+    /// Whether it is a span (smallest, largest).
     pub fn is_span(&self) -> bool {
         matches!(self, Slot::Span(_))
     }

@@ -1,4 +1,4 @@
-//! The renderer's tunables beyond the paper (issue 14): layer LOD, self-shadowing and fins.
+//! The renderer's tunables beyond the paper: layer LOD, self-shadowing and fins.
 
 use super::{Rule, Slot, Tunable as T, Unit};
 use crate::shells::MAX_LAYERS;

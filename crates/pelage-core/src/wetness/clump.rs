@@ -12,6 +12,7 @@ pub fn clump_profile(h: f32, layers: u32, w: f32) -> f32 {
     (1.0 - w) * h + w * bent
 }
 
+/// A fragment's clump (Eq. 5, Algorithm 2): where its lookups move to, and whether it is kept.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Clump {
     /// d, added to the colour and geometry lookups.
@@ -58,10 +59,15 @@ pub const MAX_CONTRACTION: f32 = 0.97;
 /// How clumps are shaped: w and strength of Eq. 5, the contraction and the step-1 test.
 #[derive(Debug, Clone, Copy)]
 pub struct ClumpParams {
+    /// N, the fur's layers.
     pub layers: u32,
+    /// w, Eq. 5's shape.
     pub shape: f32,
+    /// Eq. 5's strength.
     pub strength: f32,
+    /// How the clump contracts with ρ.
     pub contraction: Contraction,
+    /// Algorithm 2's first test.
     pub test: ClumpTest,
 }
 
@@ -193,7 +199,7 @@ mod tests {
         assert!(clump_offset(&mask, pixel, 1.0, params(1.0, UNDISPLACED)).keep);
     }
 
-    /// Issue 11: at the tip of a soaked mask Algorithm 2 must part the fur into clumps — keep at
+    /// At the tip of a soaked mask Algorithm 2 must part the fur into clumps — keep at
     /// most 40 % of the wet fragments (the first reading kept 95 %).
     #[test]
     fn soaked_tips_keep_few_fragments() {

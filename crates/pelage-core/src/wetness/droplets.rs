@@ -17,6 +17,7 @@ pub struct SurfaceSampler {
 }
 
 impl SurfaceSampler {
+    /// A sampler of points on `mesh`, uniform by area.
     pub fn new(mesh: &Mesh) -> SurfaceSampler {
         let (mut cumulative, mut uv_per_world, mut uvs) = (Vec::new(), Vec::new(), Vec::new());
         let mut total = 0.0;
@@ -62,15 +63,19 @@ pub struct Rain {
 /// Ranges a raindrop's size and wetness are drawn from. Radii are world units.
 #[derive(Debug, Clone, Copy)]
 pub struct DropRanges {
+    /// Smallest and largest.
     pub radius: [f32; 2],
+    /// Smallest and largest ρ_drop.
     pub wetness: [f32; 2],
 }
 
 impl Rain {
+    /// Rain seeded by `seed`.
     pub fn new(seed: u64) -> Rain {
         Rain { rng: Rng::new(seed), carry: 0.0 }
     }
 
+    /// Lets `rate` drops a second fall for `dt` seconds: each blended into `mask` (`blend_droplet`).
     pub fn fall(
         &mut self,
         mask: &mut WetnessMask,

@@ -7,6 +7,8 @@ use image::ImageEncoder as _;
 
 use super::WetnessMask;
 
+/// Writes the whole mask as a 16-bit RGBA PNG (c_u, c_v, r, ρ): what `--mask-out` writes and
+/// `--mask-in` starts from.
 pub fn write_mask_png(mask: &WetnessMask, path: &Path) -> Result<(), String> {
     let mut outputs = crate::output::Outputs::default();
     outputs.stage(path, &encode_mask_png(mask)?)?;

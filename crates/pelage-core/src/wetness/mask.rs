@@ -7,7 +7,9 @@ use glam::Vec2;
 /// One droplet in UV space.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Droplet {
+    /// Its centre, UV.
     pub center: Vec2,
+    /// Its radius, UV.
     pub radius: f32,
     /// ρ_drop; negative dries.
     pub wetness: f32,
@@ -16,9 +18,13 @@ pub struct Droplet {
 /// A texel rectangle [x0, x1) × [y0, y1).
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub struct Rect {
+    /// The first column.
     pub x0: u32,
+    /// The first row.
     pub y0: u32,
+    /// One past the last column.
     pub x1: u32,
+    /// One past the last row.
     pub y1: u32,
 }
 
@@ -33,6 +39,7 @@ impl Rect {
     }
 }
 
+/// The wetness mask (§4): per texel the clump centre's UV, and ρ, the texel's wetness.
 #[derive(Debug, Clone)]
 pub struct WetnessMask {
     size: u32,
@@ -84,6 +91,7 @@ impl WetnessMask {
         self
     }
 
+    /// The metric clump radii are measured in (`FurAssets::clump_metric`).
     pub fn metric(&self) -> Vec2 {
         self.metric
     }
@@ -112,18 +120,22 @@ impl WetnessMask {
         (Vec2::new(x as f32, y as f32) + 0.5) / self.size as f32
     }
 
+    /// Texels along a side.
     pub fn size(&self) -> u32 {
         self.size
     }
 
+    /// Every texel, row by row: clump centre u, v, unused, ρ.
     pub fn texels(&self) -> &[[f32; 4]] {
         &self.texels
     }
 
+    /// Per texel, whether it lies inside a UV chart.
     pub fn charts(&self) -> &[bool] {
         &self.charts
     }
 
+    /// The texel at column `x`, row `y`.
     pub fn texel(&self, x: u32, y: u32) -> [f32; 4] {
         self.texels[(y * self.size + x) as usize]
     }

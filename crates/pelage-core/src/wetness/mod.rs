@@ -27,6 +27,7 @@ pub use mask::{rasterize_charts, Droplet, Rect, WetnessMask};
 pub use text::{check_text, text_picture, MAX_TEXT_CHARACTERS, TEXT_CHARACTERS};
 pub use weather::Weather;
 
+/// `[wetness]`: the mask, droplets, clumping, the wet look and drying.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields, default)]
 pub struct WetnessConfig {
@@ -63,6 +64,7 @@ pub struct WetnessConfig {
     pub clump_packing: bool,
     /// Wet fur looks wet: darker and glossier where ρ > 0 (not in the paper; off gives its plain colour).
     pub wet_look: bool,
+    /// `[wetness.rain]`.
     pub rain: RainConfig,
     /// Seconds of rain before the start (a still render's frame, an animation's first frame).
     pub initial_rain: f32,
@@ -105,11 +107,13 @@ impl Default for WetnessConfig {
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields, default)]
 pub struct RainConfig {
+    /// Drops a second over the whole surface.
     pub rate: f32,
     /// Drop radius range, in mesh bounding radii.
     pub radius: [f32; 2],
     /// ρ_drop range.
     pub wetness: [f32; 2],
+    /// The drops' random seed.
     pub seed: u64,
 }
 
@@ -123,7 +127,10 @@ impl Default for RainConfig {
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct DropletConfig {
+    /// Its centre.
     pub uv: [f32; 2],
+    /// Its radius.
     pub radius: f32,
+    /// ρ_drop, 0 to 1.
     pub wetness: f32,
 }

@@ -9,6 +9,7 @@ use crate::config::Config;
 use crate::mesh::raycast::Raycaster;
 use crate::scenario::Event;
 
+/// The water on one furry mesh: the wetness mask and what wets and dries it (droplets, rain, soaking, evaporation).
 pub struct Weather {
     mask: WetnessMask,
     sampler: SurfaceSampler,
@@ -56,10 +57,12 @@ impl Weather {
         Ok(weather)
     }
 
+    /// The mask.
     pub fn mask(&self) -> &WetnessMask {
         &self.mask
     }
 
+    /// (See `mask`.)
     pub fn mask_mut(&mut self) -> &mut WetnessMask {
         &mut self.mask
     }

@@ -23,7 +23,7 @@ fn fs_base(in: SkinVarying) -> @location(0) vec4<f32> {
     // The wet look darkens the fur, not the skin: skin seen between wet clumps keeps its colour.
     let k_color = textureSampleLevel(color_texture, repeat_sampler, in.uv, 0.0).rgb;
     // The skin is the coat colour darkened; a soft Lambert term keeps the shape readable.
-    // The fur (and the skin) between it and the light shadows it (issue 14).
+    // The fur (and the skin) between it and the light shadows it (beyond the paper).
     let lambert = max(dot(normalize(in.normal), view.light_direction), 0.0) * light_transmission(in.world);
     return vec4<f32>(k_color * fur.skin_brightness * (SKIN_AMBIENT + (1.0 - SKIN_AMBIENT) * lambert), 1.0);
 }

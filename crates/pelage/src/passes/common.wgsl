@@ -70,7 +70,7 @@ struct StrandVertex {
     @location(6) tip_delta: vec3<f32>,
 }
 
-// Per-vertex groom (issue 13): × the fur length, the comb (tangent-space x, y), × the curl.
+// Per-vertex groom (not in the paper): × the fur length, the comb (tangent-space x, y), × the curl.
 struct GroomVertex {
     @location(7) length: f32,
     @location(8) lean: vec2<f32>,

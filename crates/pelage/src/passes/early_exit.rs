@@ -1,4 +1,4 @@
-//! Front to back with early rejection (issue 18, `pelage_core::shell_order`). Before the main
+//! Front to back with early rejection (`pelage_core::shell_order`). Before the main
 //! pass: the skin's depth alone, then the shells outermost first under what is there into a
 //! premultiplied half-float accumulation target, in batches; between two batches (where the fur's
 //! opacity profile says it pays) a full-screen pass writes depth 0 where the accumulated coverage

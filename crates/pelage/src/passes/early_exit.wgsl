@@ -1,4 +1,4 @@
-// Front to back with early rejection (issue 18, `pelage_core::shell_order`): full-screen passes
+// Front to back with early rejection (`pelage_core::shell_order`): full-screen passes
 // over the premultiplied fur the shells accumulated outermost first.
 
 struct EarlyExitUniforms {

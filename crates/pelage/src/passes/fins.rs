@@ -1,4 +1,4 @@
-//! Fins at the silhouette (issue 14): one instanced draw of every mesh edge (instance = edge), a
+//! Fins at the silhouette (beyond the paper): one instanced draw of every mesh edge (instance = edge), a
 //! triangle strip per fin, no vertex buffers — the fin's vertex stage reads the mesh, strand and
 //! groom buffers as storage (`fins.wgsl`), so deformed meshes, moving strands and brush strokes
 //! reach the fins with no copy. Depth tested against the skin, not written; alpha blended after

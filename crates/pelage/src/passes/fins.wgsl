@@ -1,4 +1,4 @@
-// Fins at the silhouette (issue 14, Lengyel et al. 2001): one instance per mesh edge, a strip of
+// Fins at the silhouette (beyond the paper, Lengyel et al. 2001): one instance per mesh edge, a strip of
 // `fur.fin_segments` quads standing on the edge and bent like the shells (β + φ, the groom, the
 // wetness), textured with the strands seen from the side. The vertex stage keeps silhouette edges
 // (one face towards the eye and one away, or a border), fades each by how edge-on its surface is

@@ -1,4 +1,4 @@
-//! The light's passes (issue 14): before the main view, the mesh is drawn from the light three
+//! The light's passes (beyond the paper): before the main view, the mesh is drawn from the light three
 //! times — the skin into its depth map, the fur's outer envelope (the outermost shell) into z0,
 //! then `layers` shells into the four-channel optical depth behind z0 (`shadow.wgsl`). All reuse
 //! the main vertex stages through the light's uniforms (`FurResources::light_bind_group`).

@@ -1,4 +1,4 @@
-// The light's passes (issue 14; follows shells.wgsl, whose vertex stage they reuse through the
+// The light's passes (beyond the paper; follows shells.wgsl, whose vertex stage they reuse through the
 // light's view and fur uniforms): the depth passes write the skin's depth and z0, the fur's outer
 // envelope, with no fragment stage; the opacity pass adds each fur fragment's optical depth
 // σ = −ln(1 − α) to the channel its depth behind z0 falls in (additive blending). The skin is

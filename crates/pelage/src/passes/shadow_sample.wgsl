@@ -1,4 +1,4 @@
-// How a fragment of the main view reads the light's deep opacity map (issue 14; the CPU reference
+// How a fragment of the main view reads the light's deep opacity map (beyond the paper; the CPU reference
 // is `pelage_core::shadow`): bind group 1, written by the shadow pass before the main pass.
 
 // Built with the shadow taps (a pipeline of its own: `Features::shadows`); without, lit everywhere.
@@ -49,7 +49,7 @@ fn opacity_in_front(channels: vec4<f32>, dz: f32) -> f32 {
 fn light_transmission(world: vec3<f32>) -> f32 {
     // `enabled` scales the shade rather than being branched on: lavapipe (Mesa 22.3) compiles a
     // new shader variant for a branch on a uniform alone ("inlinable uniforms") at every frame and
-    // never frees it, 2.4 MB a frame (issue 30's growing `animate`; `tests/long_run.rs`).
+    // never frees it, 2.4 MB a frame (`pelage animate` grew so; `tests/long_run.rs`).
     if !SHADOWED {
         return 1.0;
     }

@@ -2,7 +2,7 @@
 //! on, depth writes off, alpha blending. Back faces are culled, decided by measurement: on the
 //! default torus (32 layers, 800×600, one sample, lavapipe) culling cut the frame from 510 to
 //! 330 ms while fur coverage fell by 3% (front-facing shells still reach past the silhouette).
-//! Front to back (issue 18), the same shells go outermost first under what is there, into the
+//! Front to back, the same shells go outermost first under what is there, into the
 //! premultiplied accumulation target of `early_exit`.
 
 use super::{Features, PipelineDesc};

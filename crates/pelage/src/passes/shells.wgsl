@@ -7,7 +7,7 @@
 // wetness, no clumps). SHADING_FLOOR: geometry alpha in a constant colour, the fill/blend floor.
 // The benchmark compares the three; everything else uses the full method.
 override SHADING_MODE: u32 = SHADING_FULL;
-// Front to back (issue 18): instance 0 is the outermost layer, and fragments come out
+// Front to back: instance 0 is the outermost layer, and fragments come out
 // premultiplied for the under operator (`SHELL_FRONT_TO_BACK_PASS`).
 override FRONT_TO_BACK: bool = false;
 

@@ -1,4 +1,4 @@
-//! How visible an effect is, measured from rendered images (issue 11): the Rust twins of
+//! How visible an effect is, measured from rendered images: the Rust twins of
 //! `../shared/tools/fur_metrics.py`. The background is the corner pixel's colour.
 
 use pelage::RenderedImage;

@@ -49,6 +49,7 @@ fn crop(values: &[f32], width: u32, channels: usize, [x0, y0, x1, y1]: [u32; 4])
 }
 
 impl Painter {
+    /// A painter for `mesh`, whose colour texture is `color`.
     pub fn new(mesh: &Mesh, color: &ColorTexture) -> Painter {
         let bounds = mesh.bounds();
         Painter {
@@ -156,10 +157,12 @@ impl Painter {
         }
     }
 
+    /// A stroke to undo.
     pub fn can_undo(&self) -> bool {
         !self.undo.is_empty()
     }
 
+    /// A stroke to redo.
     pub fn can_redo(&self) -> bool {
         !self.redo.is_empty()
     }
