@@ -22,10 +22,12 @@ fn main() {
     App::new()
         // The repository's presets are the example's assets, wherever it is started from.
         .add_plugins((
-            DefaultPlugins.set(AssetPlugin {
-                file_path: concat!(env!("CARGO_MANIFEST_DIR"), "/../../presets").into(),
-                ..default()
-            }),
+            DefaultPlugins
+                .set(AssetPlugin {
+                    file_path: concat!(env!("CARGO_MANIFEST_DIR"), "/../../presets").into(),
+                    ..default()
+                })
+                .set(pelage_bevy::render_plugin()),
             PelagePlugin,
         ))
         .init_resource::<Raining>()

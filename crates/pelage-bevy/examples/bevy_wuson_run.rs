@@ -83,7 +83,9 @@ fn main() {
     }
     App::new()
         .add_plugins((
-            DefaultPlugins.set(AssetPlugin { file_path: folder.display().to_string(), ..default() }),
+            DefaultPlugins
+                .set(AssetPlugin { file_path: folder.display().to_string(), ..default() })
+                .set(pelage_bevy::render_plugin()),
             PelagePlugin,
         ))
         .insert_resource(Character { file: file.to_string_lossy().into_owned(), animation })

@@ -34,7 +34,8 @@ use bevy::asset::AssetApp;
 use bevy::core_pipeline::core_3d::main_transparent_pass_3d;
 use bevy::core_pipeline::{Core3d, Core3dSystems};
 use bevy::ecs::prelude::*;
-use bevy::render::{ExtractSchedule, Render, RenderApp, RenderSystems};
+use bevy::render::settings::{Backends, RenderCreation, WgpuSettings};
+use bevy::render::{ExtractSchedule, Render, RenderApp, RenderPlugin, RenderSystems};
 use bevy::transform::TransformSystems;
 
 pub use convert::{bevy_mesh, coat_texture, fur_mesh, load_mesh, torus};
@@ -42,6 +43,16 @@ pub use fur::{Fur, FurPreset, FurPresetLoader, FurredScene, PresetError};
 pub use pelage_core::Config;
 pub use simulate::FurState;
 pub use water::{Dry, Rain, Soak, Splash, Wetness};
+
+/// Bevy's render plugin on the primary backends (Vulkan, Metal, DX12; `WGPU_BACKEND` overrides):
+/// `DefaultPlugins.set(pelage_bevy::render_plugin())`. Pelage's wgpu brings its GL backend into
+/// Bevy's, and where the only adapters are software ones (lavapipe and llvmpipe) Bevy then picks
+/// GL, where Bevy 0.20's own shadow shader does not compile. On a GPU it changes nothing.
+pub fn render_plugin() -> RenderPlugin {
+    let backends = Backends::from_env().unwrap_or(Backends::PRIMARY);
+    let settings = WgpuSettings { backends: Some(backends), ..Default::default() };
+    RenderPlugin { render_creation: RenderCreation::Automatic(Box::new(settings)), ..Default::default() }
+}
 
 /// Adds fur to Bevy: the `Fur` component, `.toml` presets as `FurPreset` assets, the water
 /// messages, the strand and drying systems and the shell pass. Add it after `DefaultPlugins` (or

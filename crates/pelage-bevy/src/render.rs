@@ -43,8 +43,6 @@ pub struct ExtractedFur {
 pub struct MaskPatch {
     rect: Rect,
     texels: Vec<[f32; 4]>,
-    /// The rectangle is the whole mask.
-    whole: bool,
 }
 
 #[derive(Resource, Default)]
@@ -102,8 +100,7 @@ impl ExtractedFur {
         copy_surface(&mut self.surface, state.simulation.surface());
         let mask = state.simulation.weather().mask();
         let changed = if uploaded { state.mask_changed } else { Some(mask.whole()) };
-        self.mask =
-            changed.map(|rect| MaskPatch { rect, texels: mask.region(rect), whole: rect == mask.whole() });
+        self.mask = changed.map(|rect| MaskPatch { rect, texels: mask.region(rect) });
         self.world_from_model = state.world_from_model(transform);
         self.centre =
             self.world_from_model.transform_point3(Vec3::from_array(state.assets.bounds.center().to_array()));
@@ -152,9 +149,8 @@ pub struct FurRenderers {
 fn frame_view(view: &ExtractedView) -> FrameView {
     let world_from_view = view.world_from_view.to_matrix();
     let clip_from_world = view.clip_from_world.unwrap_or(view.clip_from_view * world_from_view.inverse());
-    let core = |m: Mat4| pelage_core::glam::Mat4::from_cols_array(&m.to_cols_array());
     FrameView {
-        clip_from_world: core(clip_from_world),
+        clip_from_world: core_matrix(clip_from_world),
         eye: pelage_core::glam::Vec3::from_array(view.world_from_view.translation().to_array()),
         focal_y: view.clip_from_view.y_axis.y,
         // A perspective projection's near plane (`clip_from_view[3][2]`).
@@ -196,8 +192,9 @@ pub fn prepare_fur(
             if let Some(patch) = &fur.mask {
                 renderer.upload_wetness_region(&queue, patch.rect, &patch.texels);
             }
+            let whole = Rect::covering(fur.assets.mask_size);
             match &fur.mask {
-                Some(patch) if patch.whole => _ = renderers.complete.insert(entity, fur.generation),
+                Some(patch) if patch.rect == whole => _ = renderers.complete.insert(entity, fur.generation),
                 // A new renderer holds a dry mask: the next frame hands every renderer the whole.
                 _ if stale => _ = renderers.complete.remove(&entity),
                 _ => {}

@@ -41,13 +41,18 @@ impl CameraConfig {
     /// `AUTO_TURN`. The side facing ±z wins unless the other is 5 % wider, so a mesh as deep as
     /// it is wide (the torus) keeps the view from −z.
     pub fn facing(&self, points: &[Vec3]) -> CameraConfig {
-        if self.yaw.is_some() || points.is_empty() {
+        if points.is_empty() {
             return self.clone();
         }
-        let size = {
-            let b = Bounds::of(points);
-            b.max - b.min
-        };
+        self.facing_bounds(&Bounds::of(points))
+    }
+
+    /// `facing` for a mesh of these bounds.
+    fn facing_bounds(&self, bounds: &Bounds) -> CameraConfig {
+        if self.yaw.is_some() {
+            return self.clone();
+        }
+        let size = bounds.max - bounds.min;
         let side = if size.z > size.x * 1.05 { 90.0 } else { 0.0 };
         CameraConfig { yaw: Some(side + AUTO_TURN), ..self.clone() }
     }
@@ -81,8 +86,8 @@ impl Camera {
     /// the fur length, fits the field of view. The camera looks at the centre of the bounds, from
     /// its widest side unless the yaw is set (`CameraConfig::facing`).
     pub fn framing(points: &[Vec3], fur_length: f32, config: &CameraConfig, aspect: f32) -> Camera {
-        let config = &config.facing(points);
         let bounds = Bounds::of(points);
+        let config = &config.facing_bounds(&bounds);
         let pad = fur_length.max(0.0);
         let target = bounds.center();
         let radius = (bounds.radius() + pad).max(1e-6);

@@ -14,8 +14,6 @@ use bevy::core_pipeline::tonemapping::Tonemapping;
 use bevy::prelude::*;
 use bevy::render::gpu_readback::{Readback, ReadbackComplete};
 use bevy::render::render_resource::{Extent3d, TextureDimension, TextureFormat, TextureUsages};
-use bevy::render::settings::{Backends, RenderCreation, WgpuSettings};
-use bevy::render::RenderPlugin;
 use bevy::time::TimeUpdateStrategy;
 use bevy::window::ExitCondition;
 use bevy::winit::WinitPlugin;
@@ -35,14 +33,6 @@ pub fn skip() -> bool {
     skip
 }
 
-/// Vulkan, Metal or DX12 (`WGPU_BACKEND` overrides): Pelage's wgpu brings the GL backend into
-/// Bevy's too, and Bevy 0.20's shadow shaders do not compile on llvmpipe's GL (no
-/// `textureGatherOffset` on a shadow sampler), where Bevy, given both, picks GL.
-fn primary_backends() -> RenderCreation {
-    let backends = Backends::from_env().unwrap_or(Backends::PRIMARY);
-    RenderCreation::Automatic(Box::new(WgpuSettings { backends: Some(backends), ..default() }))
-}
-
 /// The app with Bevy's default plugins but no window, Pelage's plugin, assets read from `assets`.
 pub fn app(assets: &Path) -> App {
     let mut app = App::new();
@@ -50,7 +40,7 @@ pub fn app(assets: &Path) -> App {
         DefaultPlugins
             .set(WindowPlugin { primary_window: None, exit_condition: ExitCondition::DontExit, ..default() })
             .set(AssetPlugin { file_path: assets.display().to_string(), ..default() })
-            .set(RenderPlugin { render_creation: primary_backends(), ..default() })
+            .set(pelage_bevy::render_plugin())
             .disable::<WinitPlugin>(),
         PelagePlugin,
     ))

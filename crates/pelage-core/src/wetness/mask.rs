@@ -29,6 +29,11 @@ pub struct Rect {
 }
 
 impl Rect {
+    /// All of a mask `size` texels on a side.
+    pub fn covering(size: u32) -> Rect {
+        Rect { x0: 0, y0: 0, x1: size, y1: size }
+    }
+
     fn union(self, other: Rect) -> Rect {
         Rect {
             x0: self.x0.min(other.x0),
@@ -169,7 +174,7 @@ impl WetnessMask {
 
     /// The whole mask as a rectangle.
     pub fn whole(&self) -> Rect {
-        Rect { x0: 0, y0: 0, x1: self.size, y1: self.size }
+        Rect::covering(self.size)
     }
 
     /// The texels of `rect`, row by row (what a renderer that cannot read the mask in place
