@@ -5,6 +5,7 @@
 //! averaged down in linear light. Because the fur's volume does not depend on the shells drawn
 //! (`shells::VOLUME_LAYERS`), more shells draw the same fur, and a reference converges.
 
+use crate::color_texture::srgb_to_linear;
 use crate::config::Config;
 use crate::shell_order::ShellOrder;
 
@@ -68,14 +69,6 @@ pub fn downsample(width: u32, height: u32, rgba: &[u8], factor: u32) -> Vec<u8> 
         }
     }
     out
-}
-
-fn srgb_to_linear(c: f32) -> f32 {
-    if c <= 0.04045 {
-        c / 12.92
-    } else {
-        ((c + 0.055) / 1.055).powf(2.4)
-    }
 }
 
 fn linear_to_srgb(c: f32) -> f32 {

@@ -38,52 +38,54 @@ impl Kernel {
         }
     }
 
-    /// Lane-wise over one block; no branches, so it vectorizes.
+    /// Lane-wise over one block, one quantity at a time across the lanes, with no branch: each
+    /// loop is straight-line over `LANES` floats, so it vectorizes. Written strand by strand,
+    /// with a short-circuiting `||` deciding whether the constraint moved the tip, it did not:
+    /// 31 ns a strand (9× a copy of its state); now 8 ns.
     pub(super) fn run(&self, s: &mut StateBlock, r: &RestBlock) {
         let (m, c) = (self.m.to_cols_array(), self.c.to_cols_array());
-        for i in 0..LANES {
-            let mut gust = 0.0;
-            for w in 0..wind::WAVES {
-                gust += r.gust[2 * w][i] * self.gust_phase[2 * w]
-                    + r.gust[2 * w + 1][i] * self.gust_phase[2 * w + 1];
+        let mut gust = [0.0; LANES];
+        for w in 0..wind::WAVES {
+            let (cos, sin) = (self.gust_phase[2 * w], self.gust_phase[2 * w + 1]);
+            for i in 0..LANES {
+                gust[i] += r.gust[2 * w][i] * cos + r.gust[2 * w + 1][i] * sin;
             }
-            let gust = gust * (1.0 / wind::WAVES as f32);
-            let (x, v, q, n, rest) = (
-                [r.x[0][i], r.x[1][i], r.x[2][i]],
-                [s.v[0][i], s.v[1][i], s.v[2][i]],
-                [s.q[0][i], s.q[1][i], s.q[2][i]],
-                [r.n[0][i], r.n[1][i], r.n[2][i]],
-                [r.d[0][i], r.d[1][i], r.d[2][i]],
-            );
-            let uniform =
-                [self.uniform.x + r.a[0][i], self.uniform.y + r.a[1][i], self.uniform.z + r.a[2][i]];
-            let gust_wind = self.gust_wind.to_array();
-            let mut q_next = [0.0; 3];
-            let mut vel = [0.0; 3];
-            for a in 0..3 {
+        }
+        for g in &mut gust {
+            *g *= 1.0 / wind::WAVES as f32;
+        }
+        let (uniform, gust_wind) = (self.uniform.to_array(), self.gust_wind.to_array());
+        let mut q_next = [[0.0; LANES]; 3];
+        let mut vel = [[0.0; LANES]; 3];
+        for a in 0..3 {
+            for i in 0..LANES {
                 let acc = uniform[a]
-                    + gust_wind[a] * gust
-                    + m[a] * x[0]
-                    + m[3 + a] * x[1]
-                    + m[6 + a] * x[2]
-                    + c[a] * v[0]
-                    + c[3 + a] * v[1]
-                    + c[6 + a] * v[2];
-                vel[a] = (v[a] + self.h * (acc - q[a] * self.k_over_m)) * self.denominator;
-                q_next[a] = q[a] + self.h * vel[a];
+                    + r.a[a][i]
+                    + gust_wind[a] * gust[i]
+                    + m[a] * r.x[0][i]
+                    + m[3 + a] * r.x[1][i]
+                    + m[6 + a] * r.x[2][i]
+                    + c[a] * s.v[0][i]
+                    + c[3 + a] * s.v[1][i]
+                    + c[6 + a] * s.v[2][i];
+                vel[a][i] = (s.v[a][i] + self.h * (acc - s.q[a][i] * self.k_over_m)) * self.denominator;
+                q_next[a][i] = s.q[a][i] + self.h * vel[a][i];
             }
-            // Constrain d = rest + q (rest = n unless combed). Unconstrained, q stays as computed
-            // (it keeps its precision: it is small next to n); constrained, q = d − rest exactly —
-            // adding the correction to a huge q_next (forces of 10⁴ fur lengths/s²) cancelled away
-            // the precision and let the strand stretch by 0.1 % (found by the random-configuration
-            // test).
-            let before = [rest[0] + q_next[0], rest[1] + q_next[1], rest[2] + q_next[2]];
+        }
+        // Constrain d = rest + q (rest = n unless combed). Unconstrained, q stays as computed (it
+        // keeps its precision: it is small next to n); constrained, q = d − rest exactly — adding
+        // the correction to a huge q_next (forces of 10⁴ fur lengths/s²) cancelled away the
+        // precision and let the strand stretch by 0.1 % (found by the random-configuration test).
+        for i in 0..LANES {
+            let rest = [r.d[0][i], r.d[1][i], r.d[2][i]];
+            let before = [rest[0] + q_next[0][i], rest[1] + q_next[1][i], rest[2] + q_next[2][i]];
             let mut d = before;
-            constrain(&mut d, &mut vel, n);
-            let moved = d != before;
+            let mut v = [vel[0][i], vel[1][i], vel[2][i]];
+            constrain(&mut d, &mut v, [r.n[0][i], r.n[1][i], r.n[2][i]]);
+            let moved = (d[0] != before[0]) | (d[1] != before[1]) | (d[2] != before[2]);
             for a in 0..3 {
-                s.q[a][i] = if moved { d[a] - rest[a] } else { q_next[a] };
-                s.v[a][i] = vel[a];
+                s.q[a][i] = if moved { d[a] - rest[a] } else { q_next[a][i] };
+                s.v[a][i] = v[a];
             }
         }
     }

@@ -53,15 +53,6 @@ pub struct FrameTarget<'a> {
     pub depth: &'a wgpu::TextureView,
 }
 
-fn srgb_to_linear(c: f32) -> f64 {
-    let c = c as f64;
-    if c <= 0.04045 {
-        c / 12.92
-    } else {
-        ((c + 0.055) / 1.055).powf(2.4)
-    }
-}
-
 impl FurRenderer {
     /// Uploads the assets and builds the pipelines for `target`.
     pub fn new(
@@ -242,7 +233,8 @@ impl FurRenderer {
             let shells = ShellDraws { features, layers, marks, counter };
             (f, f.accumulate(encoder, &self.resources, (frame.color.texture().size(), &shells), first))
         });
-        let [r, g, b] = config.shading.background.map(srgb_to_linear);
+        let [r, g, b] =
+            config.shading.background.map(|c| f64::from(pelage_core::color_texture::srgb_to_linear(c)));
         let mut pass = encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
             label: Some("pelage fur"),
             color_attachments: &[Some(wgpu::RenderPassColorAttachment {
