@@ -13,6 +13,9 @@ pub struct GroomTextures {
     pub vertex_buffer: wgpu::Buffer,
     pub fragment: wgpu::Texture,
     pub tip: wgpu::Texture,
+    /// `fragment` holds the length, density and clumpiness maps (else a neutral 1 × 1): the fur's
+    /// passes then take their `groomed` variant.
+    pub maps: bool,
 }
 
 fn texture(
@@ -49,6 +52,7 @@ impl GroomTextures {
                 groom.tip_texels(),
                 wgpu::TextureFormat::Rgba8UnormSrgb,
             ),
+            maps: groom.has_fragment_maps(),
         }
     }
 
@@ -78,6 +82,7 @@ impl GroomTextures {
         if changed.any(&[MapKind::Length, MapKind::Density, MapKind::Clumpiness]) {
             rewrite(&mut self.fragment, fragment_texels(groom), F::Rgba16Float, "pelage groom");
         }
+        self.maps = groom.has_fragment_maps();
         if changed.map(MapKind::TipColor) {
             rewrite(&mut self.tip, groom.tip_texels(), F::Rgba8UnormSrgb, "pelage tip colour");
         }

@@ -2,7 +2,8 @@
 //! advance the simulation, draw, read back — through the built-in demo scenario (spin, shake,
 //! wind) with wet fur and the light's shadow passes on, measured in this process. It grew by
 //! 2.4 MB a frame on lavapipe: Mesa 22.3 compiled and kept a new shader variant at each frame for
-//! every branch on a uniform alone (the shadow receivers' `enabled`, the groom's `groom_maps`).
+//! every branch on a uniform alone (the shadow receivers' `enabled`, whether the groom has maps):
+//! both are pipeline constants now.
 
 mod common;
 

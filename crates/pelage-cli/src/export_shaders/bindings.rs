@@ -19,7 +19,7 @@ const RESOURCES: [(&str, &str); 6] = [
     ("geometry_texture", "RG8 2D array, one layer per shell (N), mipmapped: R the strands' coverage α, G their rank against the groom's density"),
     ("repeat_sampler", "linear, repeat, linear mipmaps: every texture above"),
     ("wetness_mask", "RGBA32F, read texel-exact (textureLoad): clump centre (u, v), clump radius, wetness ρ"),
-    ("groom_texture", "RGBA16F: length, density, clumpiness maps (read only when `fur.groom_maps` is 1)"),
+    ("groom_texture", "RGBA16F: length, density, clumpiness maps (without maps: one texel of (1, 1, 1))"),
     ("tip_texture", "RGBA8 sRGB: the tip colour, blended in by `fur.tip_blend`·h"),
 ];
 

@@ -59,8 +59,9 @@ fn validate(module: &Module) -> Result<ModuleInfo, String> {
 
 /// The pass' module with the constants of the renderer's default variant without shadows
 /// (`Features::SAMPLED`: each shell's fragment samples its slab, back to front; the view
-/// uniforms' viewport size must be set) and without the light's map (`unshadowed_source`: it
-/// needs passes of its own).
+/// uniforms' viewport size must be set), reading the groom's maps (a neutral 1 × 1 groom texture
+/// draws full length and density) and without the light's map (`unshadowed_source`: it needs
+/// passes of its own).
 pub fn export(
     (name, desc, shading): (&'static str, &'static PipelineDesc, Option<ShellShading>),
 ) -> Result<Exported, String> {
@@ -68,7 +69,7 @@ pub fn export(
     let module = naga::front::wgsl::parse_str(&source)
         .map_err(|e| format!("{name}: {}", e.emit_to_string(&source)))?;
     let info = validate(&module).map_err(|e| format!("{name}: {e}"))?;
-    let constants = pipeline_constants(desc, shading, Features::SAMPLED);
+    let constants = pipeline_constants(desc, shading, Features::SAMPLED.groomed());
     let resolved: PipelineConstants = constants.iter().map(|&(k, v)| (k.to_string(), v)).collect();
     let (module, _) = naga::back::pipeline_constants::process_overrides(&module, &info, None, &resolved)
         .map_err(|e| format!("{name}: {e}"))?;

@@ -31,7 +31,6 @@ pub fn fur_uniforms(assets: &FurAssets, config: &Config) -> FurUniforms {
         mipmaps: u32::from(config.fur.mipmaps),
         clump_metric: assets.clump_metric(config).to_array(),
         clump_contraction: contraction_code(config.wetness.clump_contraction),
-        groom_maps: u32::from(assets.groom.has_fragment_maps()),
         tip_blend: config.groom.tip_blend,
         lod_layers: config.fur.layers as f32,
         edge_fade: if config.fins.enabled { config.fins.shell_fade } else { 0.0 },
@@ -42,6 +41,7 @@ pub fn fur_uniforms(assets: &FurAssets, config: &Config) -> FurUniforms {
         sub_texels: config.lod.sub_texels,
         sub_pixels: config.lod.sub_pixels,
         clump_packing: u32::from(config.wetness.clump_packing),
+        _pad0: 0,
         _pad1: 0,
     }
 }

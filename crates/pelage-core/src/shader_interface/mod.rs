@@ -278,8 +278,6 @@ gpu_struct! {
         clump_contraction: u32,
         /// The wetness mask's metric: clump radii are ‖(p − c)·clump_metric‖ (round clumps).
         clump_metric: [f32; 2],
-        /// 1 = the groom texture holds length, density and clumpiness maps.
-        groom_maps: u32,
         /// How much of the tip colour the tips take (`groom.tip_blend`).
         tip_blend: f32,
         /// n, the layers drawn (`lod::layer`): `layer_count` draws every layer as the paper does.
@@ -301,7 +299,9 @@ gpu_struct! {
         sub_pixels: f32,
         /// 1 = a contracting clump packs its strands (`wetness.clump_packing`).
         clump_packing: u32,
-        /// Unused: pads the struct to a multiple of 16 bytes, which WebGL2 requires of a uniform.
+        /// Unused: with `_pad1`, pads the struct to a multiple of 16 bytes (WebGL2 requires it).
+        _pad0: u32,
+        /// Unused (`_pad0`).
         _pad1: u32,
     }
 }

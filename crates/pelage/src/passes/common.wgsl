@@ -34,8 +34,6 @@ struct FurUniforms {
     mipmaps: u32,
     clump_contraction: u32,
     clump_metric: vec2<f32>,
-    // 1 = the groom texture holds length, density and clumpiness maps (else it is not read).
-    groom_maps: u32,
     tip_blend: f32,
     lod_layers: f32,
     edge_fade: f32,
@@ -53,6 +51,7 @@ struct FurUniforms {
     // 1 = a contracting clump packs its strands (`wetness.clump_packing`).
     clump_packing: u32,
     // To a multiple of 16 bytes, which WebGL2 requires of a uniform binding.
+    _pad0: u32,
     _pad1: u32,
 }
 
@@ -84,7 +83,7 @@ struct GroomVertex {
 @group(0) @binding(BINDING_SAMPLER) var repeat_sampler: sampler;
 // RGBA = clump centre (u, v), clump radius, wetness ρ. Read texel-exact: clump data must not blend.
 @group(0) @binding(BINDING_WETNESS_MASK) var wetness_mask: texture_2d<f32>;
-// RGB = the length, density and clumpiness maps (linear); read only when fur.groom_maps is 1.
+// RGB = the length, density and clumpiness maps (linear); read only by the `GROOMED` pipelines.
 @group(0) @binding(BINDING_GROOM_TEXTURE) var groom_texture: texture_2d<f32>;
 // The tip colour (sRGB), blended in by fur.tip_blend·h.
 @group(0) @binding(BINDING_TIP_TEXTURE) var tip_texture: texture_2d<f32>;
@@ -93,6 +92,10 @@ struct GroomVertex {
 // `Features::sampled`); without, each shell samples its own height alone, as the paper draws it
 // (and the light's passes do), at no cost of the slab's.
 override SAMPLED: bool = true;
+
+// Built to read the groom's length, density and clumpiness maps (`Features::groomed`, where the
+// groom has them); without, the fur's full length and density everywhere, no tap.
+override GROOMED: bool = false;
 
 // Layer `instance` of the drawn ones (`pelage_core::lod::layer`): its height and the innermost's
 // fade. With n = N it is the paper's layer instance + 1 of N, exactly.

@@ -24,7 +24,7 @@ pub const FIN_PASS: PipelineDesc = PipelineDesc {
     depth_write: false,
     blend: Some(wgpu::BlendState::ALPHA_BLENDING),
     reversed: false,
-    variants: &[Features::NONE, Features::SHADOWS],
+    variants: &[Features::NONE, Features::SHADOWS, Features::NONE.groomed(), Features::SHADOWS.groomed()],
 };
 
 pub(crate) struct FinPass {

@@ -97,12 +97,14 @@ fn vs_fin(@builtin(vertex_index) corner: u32, @builtin(instance_index) edge: u32
 @fragment
 fn fs_fin(in: FinVarying) -> @location(0) vec4<f32> {
     let h = in.height;
-    // Selected, not branched on a uniform alone (lavapipe's variant per frame: `groomed`).
-    let maps = fur.groom_maps != 0u;
-    let g = textureSampleLevel(groom_texture, repeat_sampler, in.uv, 0.0);
-    let density = select(1.0, g.g, maps);
-    let clumpiness = select(1.0, g.b, maps);
-    if maps && g.r < GROOM_BALD {
+    // The groom's maps where the pipeline reads them (`GROOMED`), else full density.
+    var g = vec4<f32>(1.0);
+    if GROOMED {
+        g = textureSampleLevel(groom_texture, repeat_sampler, in.uv, 0.0);
+    }
+    let density = g.g;
+    let clumpiness = g.b;
+    if g.r < GROOM_BALD {
         discard;
     }
     // Algorithm 2 as the shells have it, the offset carried along the edge.

@@ -24,6 +24,8 @@ pub use shells::{SHELL_FRONT_TO_BACK_PASS, SHELL_PASS};
 pub(crate) use strands::StrandLinesPass;
 pub use strands::{STRANDS_SHOWN, STRAND_LINES_PASS};
 
+use std::sync::OnceLock;
+
 use crate::resources::FurResources;
 use crate::uniforms::{groom_vertex_layout, mesh_vertex_layout, strand_vertex_layout, ShellShading};
 
@@ -121,11 +123,15 @@ pub struct Features {
     pub vertex_shadows: bool,
     /// The shells' fragments sample their slab of the fur (`lod.sub_samples` above 1).
     pub sampled: bool,
+    /// The fur's fragments read the groom's length, density and clumpiness maps (where it has
+    /// them): without, the tap of its 1 × 1 stand-in cost 5 % of a 64-layer frame on lavapipe.
+    pub groomed: bool,
 }
 
 impl Features {
     /// Nothing costly: the paper's shells.
-    pub const NONE: Features = Features { shadows: false, vertex_shadows: false, sampled: false };
+    pub const NONE: Features =
+        Features { shadows: false, vertex_shadows: false, sampled: false, groomed: false };
     /// The light's opacity map, read per fragment.
     pub const SHADOWS: Features = Features { shadows: true, ..Features::NONE };
     /// The light's opacity map, read per vertex by the shells.
@@ -137,17 +143,24 @@ impl Features {
     /// `SAMPLED` and `VERTEX_SHADOWS`.
     pub const SAMPLED_VERTEX_SHADOWS: Features = Features { sampled: true, ..Features::VERTEX_SHADOWS };
 
-    fn constants(self) -> [(&'static str, f64); 3] {
+    /// These features with the groom's maps read.
+    pub const fn groomed(self) -> Features {
+        Features { groomed: true, ..self }
+    }
+
+    fn constants(self) -> [(&'static str, f64); 4] {
         let flag = |on: bool| f64::from(u8::from(on));
         [
             ("SHADOWED", flag(self.shadows)),
             ("SHADOW_VERTEX", flag(self.shadows && self.vertex_shadows)),
             ("SAMPLED", flag(self.sampled)),
+            ("GROOMED", flag(self.groomed)),
         ]
     }
 }
 
 /// What differs between the passes: shader, primitives, culling, depth writes, blending.
+#[derive(Debug, Clone, Copy)]
 pub struct PipelineDesc {
     /// The pipeline's name in wgpu's messages and captures.
     pub label: &'static str,
@@ -177,32 +190,40 @@ pub(crate) struct MeshPass {
     reversed: bool,
 }
 
-/// A pass' pipelines, one per variant it declares (`PipelineDesc::variants`), and every feature
-/// some variant has.
+/// A pass' pipelines, one per variant it declares (`PipelineDesc::variants`), each made on its
+/// first draw: a renderer uses few of them, and lavapipe compiles each in 10–20 ms.
 pub(crate) struct Variants {
-    pipelines: Vec<(Features, wgpu::RenderPipeline)>,
+    recipe: Recipe,
+    pipelines: Vec<(Features, OnceLock<wgpu::RenderPipeline>)>,
+    /// Every feature some variant has.
     offered: Features,
 }
 
-impl Variants {
-    fn new(pipelines: Vec<(Features, wgpu::RenderPipeline)>) -> Variants {
-        let offered = pipelines.iter().fold(Features::NONE, |a, (v, _)| Features {
-            shadows: a.shadows || v.shadows,
-            vertex_shadows: a.vertex_shadows || v.vertex_shadows,
-            sampled: a.sampled || v.sampled,
-        });
-        Variants { pipelines, offered }
-    }
+/// What a pass' pipelines are made from.
+struct Recipe {
+    device: wgpu::Device,
+    module: wgpu::ShaderModule,
+    layout: wgpu::PipelineLayout,
+    target: Attachments,
+    desc: PipelineDesc,
+    buffers: Vec<Option<wgpu::VertexBufferLayout<'static>>>,
+    shading: Option<ShellShading>,
+}
 
+impl Variants {
     /// The pipeline for `features`, less those the pass has no variant for (the skin has no
     /// per-vertex shadows, the light's passes no shadows at all).
     pub fn get(&self, features: Features) -> &wgpu::RenderPipeline {
+        let offered = self.offered;
         let wanted = Features {
-            shadows: features.shadows && self.offered.shadows,
-            vertex_shadows: features.vertex_shadows && features.shadows && self.offered.vertex_shadows,
-            sampled: features.sampled && self.offered.sampled,
+            shadows: features.shadows && offered.shadows,
+            vertex_shadows: features.vertex_shadows && features.shadows && offered.vertex_shadows,
+            sampled: features.sampled && offered.sampled,
+            groomed: features.groomed && offered.groomed,
         };
-        &self.pipelines.iter().find(|(v, _)| *v == wanted).unwrap_or(&self.pipelines[0]).1
+        let (variant, pipeline) =
+            self.pipelines.iter().find(|(v, _)| *v == wanted).unwrap_or(&self.pipelines[0]);
+        pipeline.get_or_init(|| create_pipeline(&self.recipe, *variant))
     }
 }
 
@@ -257,13 +278,13 @@ impl MeshPass {
 }
 
 /// Every variant of `desc` (`PipelineDesc::variants`): one shader module and one layout, one
-/// pipeline per set of pipeline-overridable constants.
+/// pipeline per set of pipeline-overridable constants, each made when first drawn with.
 fn create_pipelines(
     device: &wgpu::Device,
     groups: &[&wgpu::BindGroupLayout],
     target: Attachments,
     desc: &PipelineDesc,
-    buffers: &[Option<wgpu::VertexBufferLayout>],
+    buffers: &[Option<wgpu::VertexBufferLayout<'static>>],
     shading: Option<ShellShading>,
 ) -> Variants {
     let module = device.create_shader_module(wgpu::ShaderModuleDescriptor {
@@ -282,13 +303,22 @@ fn create_pipelines(
         bind_group_layouts: &groups.iter().map(|&g| Some(g)).collect::<Vec<_>>(),
         immediate_size: 0,
     });
-    let shared = (&module, &layout, target);
-    Variants::new(
-        desc.variants
-            .iter()
-            .map(|&features| (features, create_pipeline(device, shared, desc, buffers, (shading, features))))
-            .collect(),
-    )
+    let offered = desc.variants.iter().fold(Features::NONE, |a, v| Features {
+        shadows: a.shadows || v.shadows,
+        vertex_shadows: a.vertex_shadows || v.vertex_shadows,
+        sampled: a.sampled || v.sampled,
+        groomed: a.groomed || v.groomed,
+    });
+    let recipe = Recipe {
+        device: device.clone(),
+        module,
+        layout,
+        target,
+        desc: *desc,
+        buffers: buffers.to_vec(),
+        shading,
+    };
+    Variants { recipe, pipelines: desc.variants.iter().map(|&v| (v, OnceLock::new())).collect(), offered }
 }
 
 /// The pipeline-overridable constants of one variant of `desc`: the shells' shading mode (where
@@ -307,14 +337,10 @@ pub fn pipeline_constants(
     constants
 }
 
-fn create_pipeline(
-    device: &wgpu::Device,
-    (module, layout, target): (&wgpu::ShaderModule, &wgpu::PipelineLayout, Attachments),
-    desc: &PipelineDesc,
-    buffers: &[Option<wgpu::VertexBufferLayout>],
-    (shading, features): (Option<ShellShading>, Features),
-) -> wgpu::RenderPipeline {
-    let constants = pipeline_constants(desc, shading, features);
+fn create_pipeline(recipe: &Recipe, features: Features) -> wgpu::RenderPipeline {
+    let Recipe { device, module, layout, target, desc, buffers, shading } = recipe;
+    let (target, desc) = (*target, desc);
+    let constants = pipeline_constants(desc, *shading, features);
     let options = || wgpu::PipelineCompilationOptions { constants: &constants, ..Default::default() };
     // A pass without a fragment entry writes depth alone; one without colour may still discard.
     let color_targets: Vec<_> = target

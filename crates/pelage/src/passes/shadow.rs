@@ -17,6 +17,9 @@ const ADD: wgpu::BlendComponent = wgpu::BlendComponent {
     operation: wgpu::BlendOperation::Add,
 };
 
+/// The light's fur reads no shadow of its own; it reads the groom's maps where there are some.
+const LIGHT_VARIANTS: &[Features] = &[Features::NONE, Features::NONE.groomed()];
+
 const fn light_pass(
     label: &'static str,
     entry: (&'static str, &'static str),
@@ -31,8 +34,7 @@ const fn light_pass(
         depth_write,
         blend: if depth_write { None } else { Some(wgpu::BlendState { color: ADD, alpha: ADD }) },
         reversed: false,
-        // The light's fur reads no shadow of its own.
-        variants: &[Features::NONE],
+        variants: LIGHT_VARIANTS,
     }
 }
 
@@ -112,6 +114,7 @@ impl ShadowPass {
             ..Default::default()
         });
         let with_z0 = [&resources.light_bind_group, &resources.shadow.opacity_group];
-        self.opacity_fur.draw_range(&mut pass, resources, (&with_z0, Features::NONE), 0..layers);
+        let groomed = Features { groomed: resources.groom.maps, ..Features::NONE };
+        self.opacity_fur.draw_range(&mut pass, resources, (&with_z0, groomed), 0..layers);
     }
 }

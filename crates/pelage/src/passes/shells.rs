@@ -24,6 +24,12 @@ pub const SHELL_PASS: PipelineDesc = PipelineDesc {
         Features::SAMPLED,
         Features::SAMPLED_SHADOWS,
         Features::SAMPLED_VERTEX_SHADOWS,
+        Features::NONE.groomed(),
+        Features::SHADOWS.groomed(),
+        Features::VERTEX_SHADOWS.groomed(),
+        Features::SAMPLED.groomed(),
+        Features::SAMPLED_SHADOWS.groomed(),
+        Features::SAMPLED_VERTEX_SHADOWS.groomed(),
     ],
 };
 

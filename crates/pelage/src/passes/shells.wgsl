@@ -100,19 +100,16 @@ struct Groomed {
 }
 
 fn groomed(in: ShellVarying) -> Groomed {
-    // Chosen, not branched on: lavapipe (Mesa 22.3) compiles and keeps a new shader variant at
-    // every frame for a branch on a uniform alone (1.2 MB a frame in the light's opacity pass;
-    // `tests/long_run.rs`). Without maps the texture is 1 × 1 and its tap costs nothing visible.
-    let maps = fur.groom_maps != 0u;
+    // A pipeline constant, not a uniform: lavapipe (Mesa 22.3) compiles and keeps a new shader
+    // variant at every frame for a branch on a uniform alone (1.2 MB a frame in the light's
+    // opacity pass; `tests/long_run.rs`).
+    if !GROOMED {
+        return Groomed(1.0, 1.0, 1.0, false);
+    }
     let g = textureSampleLevel(groom_texture, repeat_sampler, in.uv, 0.0);
     let l_frag = g.r;
-    let rescaled = maps && abs(in.length - l_frag) > GROOM_LENGTH_TOLERANCE * l_frag;
-    return Groomed(
-        select(1.0, in.length / l_frag, rescaled),
-        select(1.0, g.g, maps),
-        select(1.0, g.b, maps),
-        maps && l_frag < GROOM_BALD,
-    );
+    let rescaled = abs(in.length - l_frag) > GROOM_LENGTH_TOLERANCE * l_frag;
+    return Groomed(select(1.0, in.length / l_frag, rescaled), g.g, g.b, l_frag < GROOM_BALD);
 }
 
 // R: the strands' coverage; G: their rank, against the density (whole strands go).

@@ -218,6 +218,7 @@ impl FurRenderer {
             shadows: shadow_layers.is_some(),
             vertex_shadows: config.shadows.receivers.per_vertex(self.cpu_adapter),
             sampled: config.lod.sub_samples() > 1,
+            groomed: self.resources.groom.maps,
         };
         let layers = pelage_core::lod::drawn(lod_layers);
         let front_to_back = self.front_to_back_plan(config, layers).filter(|_| canvas == Canvas::Cleared);
