@@ -8,7 +8,8 @@ use std::time::Duration;
 use pelage::{Camera, Config, FurAssets, GpuContext};
 use serde::{Deserialize, Serialize};
 
-use super::measure::{interleave_still, per_repetition, Interval};
+use super::measure::interleave_still;
+use super::stats::{median_ms, per_repetition, Interval};
 use super::BenchConfig;
 use pelage::core::shadow::ShadowReceivers;
 
@@ -126,17 +127,12 @@ pub fn lod_sweep(ctx: &GpuContext, base: &Config, bench: &BenchConfig) -> Result
         rows.push(SweepRow {
             factor,
             layers_drawn: runners[0].layers,
-            lod_ms: super::measure::median_ms(&times[0]),
-            all_layers_ms: super::measure::median_ms(&times[1]),
+            lod_ms: median_ms(&times[0]),
+            all_layers_ms: median_ms(&times[1]),
             ratio: per_repetition(&times[0], &times[1]),
         });
     }
     Ok(rows)
-}
-
-/// "1.15 (1.10–1.20)".
-pub fn interval(i: &Interval) -> String {
-    format!("{:.2} ({:.2}–{:.2}){}", i.median, i.q1, i.q3, if i.noisy() { " noisy" } else { "" })
 }
 
 /// The variants per case and the sweep, as Markdown.
@@ -153,11 +149,7 @@ pub fn table(
         let _ = writeln!(
             out,
             "| {case} | {} | {} | {} | {} | {} |",
-            interval(&b.fins),
-            interval(&b.shadows_vertex),
-            interval(&b.shadows_fragment),
-            interval(&b.lod),
-            b.lod_layers
+            b.fins, b.shadows_vertex, b.shadows_fragment, b.lod, b.lod_layers
         );
     }
     if !sweep.is_empty() {
@@ -166,11 +158,7 @@ pub fn table(
             let _ = writeln!(
                 out,
                 "| {:.0}× | {} | {:.1} | {:.1} | {} |",
-                r.factor,
-                r.layers_drawn,
-                r.lod_ms,
-                r.all_layers_ms,
-                interval(&r.ratio)
+                r.factor, r.layers_drawn, r.lod_ms, r.all_layers_ms, r.ratio
             );
         }
     }

@@ -10,7 +10,8 @@ use pelage::core::shell_order::{ShellOrder, AUTO_MIN_SAVING};
 use pelage::{Config, FurAssets, GpuContext};
 use serde::Serialize;
 
-use super::measure::{interleave_still, per_repetition, Interval, Runner};
+use super::measure::{interleave_still, Runner};
+use super::stats::{per_repetition, Interval};
 use super::BenchConfig;
 
 /// The paper's method (back to front) drawn front to back.
@@ -85,7 +86,7 @@ pub fn table(cases: &[(String, EarlyExit, Option<Interval>)], adapter: &str) -> 
         let _ = writeln!(
             out,
             "| {case} | {} | {} | {} | {} | {} | {} | {} |",
-            super::beyond::interval(&e.p6),
+            e.p6.to_string(),
             p2.map_or("—".to_string(), |p2| format!("{:.2}", e.p6.median * p2.median)),
             count(e.fragments_back_to_front),
             count(e.fragments_front_to_back),

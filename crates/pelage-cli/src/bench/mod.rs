@@ -3,6 +3,7 @@
 //! and never fails on speed.
 
 mod beyond;
+mod case;
 mod early_exit;
 mod measure;
 #[cfg(feature = "plot")]
@@ -12,6 +13,7 @@ mod quality;
 mod quality_plot;
 mod report;
 mod skinned;
+mod stats;
 
 use std::path::{Path, PathBuf};
 
@@ -21,7 +23,7 @@ use pelage::{Config, GpuContext, Mesh};
 use serde::{Deserialize, Serialize};
 
 use crate::progress::Progress;
-pub use measure::CaseResult;
+pub use case::CaseResult;
 
 #[derive(Args)]
 #[command(allow_negative_numbers = true)]
@@ -218,8 +220,8 @@ pub fn run(args: BenchArgs) -> Result<(), String> {
         let (mesh, source) = load_model(model, &args.models, &base)?;
         for &layers in &bench.layers {
             for &[width, height] in &bench.resolutions {
-                let case = measure::Case { model, source: &source, mesh: &mesh, layers, width, height };
-                results.push(measure::run_case(&ctx, &base, &bench, &case)?);
+                let case = case::Case { model, source: &source, mesh: &mesh, layers, width, height };
+                results.push(case::run_case(&ctx, &base, &bench, &case)?);
                 progress.update(results.len());
             }
         }

@@ -121,8 +121,7 @@ fn render_timed(ctx: &GpuContext, config: &Config, frames: u32) -> Result<(Vec<u
         times.push(frame.gpu.unwrap_or(frame.wall).as_secs_f64() * 1e3);
         layers = frame.layers;
     }
-    times.sort_by(f64::total_cmp);
-    Ok((offscreen.read(ctx)?, times[times.len() / 2], layers))
+    Ok((offscreen.read(ctx)?, super::stats::median(times), layers))
 }
 
 /// The scene's reference at `layers` shells, kept in `cache` (a file per scene and configuration,

@@ -7,7 +7,7 @@ use std::path::Path;
 use pelage::core::output::write_atomic;
 use serde::Serialize;
 
-use super::measure::Interval;
+use super::stats::Interval;
 use super::CaseResult;
 
 /// Per case: P1 = full ÷ plain shells, P2 = full ÷ fill/blend floor (medians over interleaved
@@ -41,16 +41,6 @@ pub struct Summary {
     pub layer_scaling: Vec<Scaling>,
     pub resolution_scaling: Vec<Scaling>,
     pub targets: &'static str,
-}
-
-/// "1.15 (1.10–1.20)", or "noisy: 1.15 (0.90–1.40)".
-fn interval(i: &Interval) -> String {
-    let text = format!("{:.2} ({:.2}–{:.2})", i.median, i.q1, i.q3);
-    if i.noisy() {
-        format!("noisy: {text}")
-    } else {
-        text
-    }
 }
 
 pub fn label(r: &CaseResult) -> String {
@@ -117,11 +107,11 @@ impl Summary {
                 out,
                 "| {} | {} | {} | {:.2} | {:.1}% | {} |",
                 r.case,
-                interval(&r.p1),
-                interval(&r.p2),
+                r.p1,
+                r.p2,
                 r.p3_substep_over_memcpy,
                 r.step_share_of_frame * 100.0,
-                interval(&r.p4)
+                r.p4
             );
         }
         let _ = writeln!(

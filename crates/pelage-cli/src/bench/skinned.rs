@@ -10,7 +10,7 @@ use pelage::core::dynamics::FurSimulation;
 use pelage::{Config, FurAssets, GpuContext, Mesh, OffscreenRenderer};
 use serde::{Deserialize, Serialize};
 
-use super::measure::median_ms;
+use super::stats::median_ms;
 use super::BenchConfig;
 
 /// A skinned row: a file with its own clip, or (with `bones`) one rigged here.
