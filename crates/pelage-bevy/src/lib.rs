@@ -20,7 +20,7 @@
 //! what `pelage render` draws — the light's opacity maps, the shells with their LOD and sampling,
 //! the fins — over each 3D view after Bevy's transparent pass, against its depth.
 
-#![warn(missing_docs)]
+#![deny(missing_docs)]
 
 mod convert;
 mod fur;

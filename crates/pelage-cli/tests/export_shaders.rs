@@ -85,7 +85,7 @@ fn bindings_md_names_every_binding_and_means_every_uniform() {
         .skip(4)
         .take_while(|l| l.starts_with('|'))
         .collect();
-    let fields = pelage::uniforms::FurUniforms::FIELDS.len();
+    let fields = pelage::core::shader_interface::FurUniforms::FIELDS.len();
     assert_eq!(rows.len(), fields, "one row per FurUniforms field:\n{}", rows.join("\n"));
     assert!(rows.iter().all(|r| !r.ends_with("|  |")), "every field means something:\n{}", rows.join("\n"));
     assert!(doc.contains("| 8 | `fur_length` | f32 | L0 in mesh units. |"), "{doc}");

@@ -10,7 +10,7 @@
 //!
 //! Pictures are 8-bit sRGB RGBA, row-major, top row first; alpha is ignored. No GPU API.
 
-#![warn(missing_docs)]
+#![deny(missing_docs)]
 
 mod planes;
 

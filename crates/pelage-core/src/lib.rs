@@ -1,7 +1,7 @@
 //! The CPU side of Pelage: everything that needs no GPU (meshes, fur textures, layer offsets, camera,
 //! configuration). The `pelage` crate adds the wgpu passes on top.
 
-#![warn(missing_docs)]
+#![deny(missing_docs)]
 
 pub mod animation;
 pub mod assets;

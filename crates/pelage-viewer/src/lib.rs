@@ -2,7 +2,7 @@
 //! on the library's render path, the panel with every setting, the water and groom tools, and the
 //! pointer's meaning. The host owns the window, the GPU surface and the files.
 
-#![warn(missing_docs)]
+#![deny(missing_docs)]
 
 mod advanced;
 mod grab;

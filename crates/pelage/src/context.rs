@@ -194,7 +194,7 @@ impl GpuContext {
         let _ = writeln!(
             out,
             "msaa 4x:  {}",
-            if supports_msaa4(&self.adapter, crate::OUTPUT_FORMAT) { "yes" } else { "no" }
+            if supports_msaa4(&self.adapter, crate::formats::OUTPUT_FORMAT) { "yes" } else { "no" }
         );
         let timestamps = self.device.features().contains(wgpu::Features::TIMESTAMP_QUERY);
         let _ = writeln!(
@@ -208,7 +208,7 @@ impl GpuContext {
 
 /// Whether `format` (and the depth format) can be rendered with 4 samples.
 pub fn supports_msaa4(adapter: &wgpu::Adapter, format: wgpu::TextureFormat) -> bool {
-    [format, crate::DEPTH_FORMAT]
+    [format, crate::formats::DEPTH_FORMAT]
         .iter()
         .all(|&f| adapter.get_texture_format_features(f).flags.sample_count_supported(4))
 }

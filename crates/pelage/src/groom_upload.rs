@@ -6,7 +6,7 @@ use pelage_core::groom::{Changed, Groom, MapKind};
 use pelage_core::Mesh;
 use wgpu::util::DeviceExt as _;
 
-use crate::uniforms::{groom_fragment_texels as fragment_texels, groom_vertices};
+use pelage_core::shader_interface::{groom_fragment_texels as fragment_texels, groom_vertices};
 
 /// The groom's GPU copies, rebuilt or rewritten when a brush changes it.
 pub struct GroomTextures {
@@ -26,7 +26,7 @@ fn texture(
     format: wgpu::TextureFormat,
 ) -> wgpu::Texture {
     let size = wgpu::Extent3d { width, height, depth_or_array_layers: 1 };
-    crate::resources::upload_texture(device, queue, label, size, format, (1, &data))
+    crate::texture_upload::upload_texture(device, queue, label, size, format, (1, &data))
 }
 
 impl GroomTextures {
@@ -76,7 +76,12 @@ impl GroomTextures {
                 *target = texture(device, queue, label, texels, format);
                 remade = true;
             } else {
-                write_whole(queue, target, &texels.2, format.block_copy_size(None).unwrap_or(4));
+                crate::texture_upload::write_whole(
+                    queue,
+                    target,
+                    &texels.2,
+                    format.block_copy_size(None).unwrap_or(4),
+                );
             }
         };
         if changed.any(&[MapKind::Length, MapKind::Density, MapKind::Clumpiness]) {
@@ -88,18 +93,4 @@ impl GroomTextures {
         }
         remade
     }
-}
-
-/// Overwrites all of a 2D texture's level 0 with `data` (`texel_bytes` per texel).
-pub fn write_whole(queue: &wgpu::Queue, texture: &wgpu::Texture, data: &[u8], texel_bytes: u32) {
-    queue.write_texture(
-        texture.as_image_copy(),
-        data,
-        wgpu::TexelCopyBufferLayout {
-            offset: 0,
-            bytes_per_row: Some(texture.width() * texel_bytes),
-            rows_per_image: None,
-        },
-        texture.size(),
-    );
 }

@@ -16,7 +16,7 @@
 //! # Ok::<(), Box<dyn std::error::Error>>(())
 //! ```
 
-#![warn(missing_docs)]
+#![deny(missing_docs)]
 
 /// The README's library example, compiled as a doc test so it cannot rot.
 #[doc = include_str!("../../../README.md")]
@@ -25,9 +25,8 @@ pub struct ReadmeDoctests;
 
 pub mod context;
 pub mod error;
+mod formats;
 mod fragment_count;
-/// The uniforms of one frame (from `pelage_core`, which every host shares).
-pub use pelage_core::shader_interface as frame_uniforms;
 mod gpu_timer;
 mod groom_upload;
 pub mod offscreen;
@@ -38,7 +37,8 @@ pub mod readback;
 pub mod renderer;
 mod resources;
 mod shadow_maps;
-pub mod uniforms;
+mod texture_upload;
+pub mod vertex_layouts;
 
 pub use glam;
 pub use pelage_core as core;
@@ -46,14 +46,10 @@ pub use pelage_core::{Camera, Config, FrameView, FurAssets, Mesh};
 
 pub use context::{DeviceError, GpuContext, GpuError};
 pub use error::RenderError;
+pub use formats::{DEPTH_FORMAT, OUTPUT_FORMAT};
 pub use offscreen::{
     render_image, render_still, render_still_at, DrawnFrame, OffscreenRenderer, OffscreenTarget,
     RenderTimings, RenderedImage,
 };
 pub use passes::TargetDesc;
 pub use renderer::{FrameTarget, FurRenderer};
-
-/// The offscreen colour format: 8-bit sRGB, so shading happens in linear light and is encoded once.
-pub const OUTPUT_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Rgba8UnormSrgb;
-/// The depth buffer's format, Pelage's own targets and the light's maps alike.
-pub const DEPTH_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Depth32Float;

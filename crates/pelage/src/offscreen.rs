@@ -7,11 +7,11 @@ use pelage_core::{Camera, Config, FurAssets, Instant};
 
 use crate::context::{supports_msaa4, GpuContext};
 use crate::error::RenderError;
+use crate::formats::OUTPUT_FORMAT;
 use crate::gpu_timer::GpuTimer;
 use crate::passes::DeformPass;
 use crate::renderer::FurRenderer;
-use crate::uniforms::ShellShading;
-use crate::OUTPUT_FORMAT;
+use pelage_core::shader_interface::ShellShading;
 
 pub use crate::offscreen_target::{supports_view_formats, OffscreenTarget, FLOAT_FORMAT, PICTURE_FORMAT};
 

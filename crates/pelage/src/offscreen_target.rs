@@ -4,10 +4,10 @@
 use pelage_core::Config;
 
 use crate::error::RenderError;
+use crate::formats::{DEPTH_FORMAT, OUTPUT_FORMAT};
 use crate::passes::{PictureCopy, TargetDesc};
 use crate::readback::Readback;
 use crate::renderer::{FrameTarget, FurRenderer};
-use crate::{DEPTH_FORMAT, OUTPUT_FORMAT};
 
 /// How `OffscreenTarget::picture` views the finished picture.
 pub const PICTURE_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Rgba8Unorm;

@@ -3,9 +3,10 @@
 use pelage_core::FurAssets;
 use wgpu::util::DeviceExt;
 
-use crate::groom_upload::{write_whole, GroomTextures};
+use crate::groom_upload::GroomTextures;
 use crate::shadow_maps::ShadowMaps;
-use crate::uniforms::*;
+use crate::texture_upload::{upload_texture, write_whole};
+use pelage_core::shader_interface::*;
 
 pub struct FurResources {
     pub vertex_buffer: wgpu::Buffer,
@@ -91,32 +92,6 @@ pub fn bind_group_layout(device: &wgpu::Device) -> wgpu::BindGroupLayout {
             texture_entry(BINDING_TIP_TEXTURE, S::FRAGMENT, D::D2, true),
         ],
     })
-}
-
-pub(crate) fn upload_texture(
-    device: &wgpu::Device,
-    queue: &wgpu::Queue,
-    label: &str,
-    size: wgpu::Extent3d,
-    format: wgpu::TextureFormat,
-    (mip_level_count, data): (u32, &[u8]),
-) -> wgpu::Texture {
-    device.create_texture_with_data(
-        queue,
-        &wgpu::TextureDescriptor {
-            label: Some(label),
-            size,
-            mip_level_count,
-            sample_count: 1,
-            dimension: wgpu::TextureDimension::D2,
-            format,
-            usage: wgpu::TextureUsages::TEXTURE_BINDING | wgpu::TextureUsages::COPY_DST,
-            view_formats: &[],
-        },
-        // Every layer's level 0, then every layer's level 1, …: how the fur texture stores its mips.
-        wgpu::util::TextureDataOrder::MipMajor,
-        data,
-    )
 }
 
 impl FurResources {

@@ -3,7 +3,7 @@
 //! that read them — group 1 of the main passes (all of it) and of the opacity pass (uniforms and
 //! z0 only).
 
-use crate::uniforms::*;
+use pelage_core::shader_interface::*;
 
 pub struct ShadowMaps {
     pub uniforms: wgpu::Buffer,
@@ -43,8 +43,8 @@ impl ShadowMaps {
     /// Maps `resolution` texels a side (at least 1).
     pub fn new(device: &wgpu::Device, resolution: u32) -> ShadowMaps {
         let size = resolution.max(1);
-        let depth_view = map(device, "pelage shadow depth", size, crate::DEPTH_FORMAT);
-        let skin_depth_view = map(device, "pelage shadow skin depth", size, crate::DEPTH_FORMAT);
+        let depth_view = map(device, "pelage shadow depth", size, crate::formats::DEPTH_FORMAT);
+        let skin_depth_view = map(device, "pelage shadow skin depth", size, crate::formats::DEPTH_FORMAT);
         let opacity_view = map(device, "pelage shadow opacity", size, OPACITY_FORMAT);
         let uniforms = device.create_buffer(&wgpu::BufferDescriptor {
             label: Some("pelage shadow"),

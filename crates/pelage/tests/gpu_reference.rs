@@ -8,6 +8,10 @@ mod common;
 use bytemuck::{Pod, Zeroable};
 use common::gpu;
 use pelage::core::rng::Rng;
+use pelage::core::shader_interface::{
+    clump_test_code, contraction_code, control_point_code, FurUniforms, ViewUniforms,
+};
+use pelage::core::shader_interface::{BINDING_FUR, BINDING_VIEW, BINDING_WETNESS_MASK};
 use pelage::core::shading::{wet_look, KajiyaKay};
 use pelage::core::shells::{beta, curl_offset, strand_tangent, ControlPoint, Curl, StrandFrame};
 use pelage::core::wetness::{
@@ -15,8 +19,6 @@ use pelage::core::wetness::{
 };
 use pelage::glam::{Vec2, Vec3};
 use pelage::passes::shader_source;
-use pelage::uniforms::{clump_test_code, contraction_code, control_point_code, FurUniforms, ViewUniforms};
-use pelage::uniforms::{BINDING_FUR, BINDING_VIEW, BINDING_WETNESS_MASK};
 use pelage::GpuContext;
 
 #[repr(C)]

@@ -1,8 +1,9 @@
 //! CPU-only: every shader parses and validates with naga, and every uniform struct's size and field
 //! offsets in Rust match naga's layout of the WGSL declaration.
 
+use pelage::core::shader_interface::*;
 use pelage::passes::{shader_source, PASS_SHADERS};
-use pelage::uniforms::*;
+use pelage::vertex_layouts::*;
 
 fn module(name: &str, wgsl: &str) -> naga::Module {
     let source = shader_source(wgsl);

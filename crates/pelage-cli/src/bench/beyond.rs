@@ -6,11 +6,11 @@ use std::fmt::Write as _;
 use std::time::Duration;
 
 use pelage::{Camera, Config, FurAssets, GpuContext};
-use serde::{Deserialize, Serialize};
+use serde::Serialize;
 
 use super::measure::interleave_still;
+use super::settings::{BenchConfig, SweepSize};
 use super::stats::{median_ms, per_repetition, Interval};
-use super::BenchConfig;
 use pelage::core::shadow::ShadowReceivers;
 
 /// The paper's method with fins, with shadows read per vertex of the shells, per fragment, with
@@ -69,42 +69,6 @@ pub struct SweepRow {
     pub all_layers_ms: f64,
     /// LOD on ÷ off.
     pub ratio: Interval,
-}
-
-/// The size of the LOD sweep and the plush coat (`[sweep]`): the targets are set at 64 layers,
-/// 800×600; a small configuration (a test) makes them small too.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields, default)]
-pub struct SweepSize {
-    pub layers: u32,
-    pub width: u32,
-    pub height: u32,
-}
-
-impl Default for SweepSize {
-    fn default() -> Self {
-        SweepSize { layers: 64, width: 800, height: 600 }
-    }
-}
-
-impl SweepSize {
-    /// `config` at this size, one sample a pixel.
-    pub fn apply(&self, config: &mut Config) {
-        (config.fur.layers, config.output.width, config.output.height, config.output.msaa) =
-            (self.layers, self.width, self.height, 1);
-    }
-
-    /// "64L 800×600", as the cases are named.
-    pub fn label(&self) -> String {
-        format!("{}L {}×{}", self.layers, self.width, self.height)
-    }
-
-    /// Refuses a size the renderer would (`Config::validate`'s ranges), naming `[sweep]`.
-    pub fn check(&self, base: &Config) -> Result<(), String> {
-        let mut config = base.clone().paper_method();
-        self.apply(&mut config);
-        config.validate().map_err(|e| format!("[sweep] ({}): {e}", self.label()))
-    }
 }
 
 /// The default torus at the sweep's size, from its framing distance out to 4× (a quarter of the

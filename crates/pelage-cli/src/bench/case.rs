@@ -4,15 +4,15 @@
 
 use std::time::Duration;
 
-use pelage::uniforms::ShellShading;
+use pelage::core::shader_interface::ShellShading;
 use pelage::{Config, FurAssets, GpuContext, Mesh};
 use serde::Serialize;
 
 use super::beyond::{self, Beyond};
 use super::early_exit::{self, EarlyExit};
 use super::measure::{interleave, memcpy_seconds, substep_seconds, Runner};
+use super::settings::{BenchConfig, BenchModel};
 use super::stats::{per_repetition, Interval, Stats};
-use super::{BenchConfig, BenchModel};
 
 /// What one case draws: a model's mesh at a layer count and resolution.
 pub struct Case<'a> {

@@ -11,8 +11,8 @@ use pelage::{Config, FurAssets, GpuContext};
 use serde::Serialize;
 
 use super::measure::{interleave_still, Runner};
+use super::settings::BenchConfig;
 use super::stats::{per_repetition, Interval};
-use super::BenchConfig;
 
 /// The paper's method (back to front) drawn front to back.
 pub fn variant(paper: &Config) -> Config {

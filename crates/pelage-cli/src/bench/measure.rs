@@ -5,11 +5,11 @@
 use std::time::{Duration, Instant};
 
 use pelage::core::dynamics::FurSimulation;
-use pelage::uniforms::ShellShading;
+use pelage::core::shader_interface::ShellShading;
 use pelage::{Config, FurAssets, GpuContext, Mesh, OffscreenRenderer};
 
+use super::settings::BenchConfig;
 use super::stats::median;
-use super::BenchConfig;
 
 /// One variant's renderer and simulation, drawing a frame at a time.
 pub struct Runner<'a> {

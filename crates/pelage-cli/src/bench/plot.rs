@@ -5,7 +5,7 @@ use std::path::Path;
 
 use plotters::prelude::*;
 
-use super::CaseResult;
+use super::case::CaseResult;
 
 pub const FONT: &str = "sans-serif";
 

@@ -7,8 +7,8 @@ use std::path::Path;
 use pelage::core::output::write_atomic;
 use serde::Serialize;
 
+use super::case::CaseResult;
 use super::stats::Interval;
-use super::CaseResult;
 
 /// Per case: P1 = full ÷ plain shells, P2 = full ÷ fill/blend floor (medians over interleaved
 /// repetitions, with their interquartile ranges), P3 = one substep ÷ memcpy of the strand state,

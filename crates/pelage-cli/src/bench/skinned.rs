@@ -8,21 +8,9 @@ use std::time::Instant;
 use pelage::core::animation::{rig_along_axis, Deformer, Surface};
 use pelage::core::dynamics::FurSimulation;
 use pelage::{Config, FurAssets, GpuContext, Mesh, OffscreenRenderer};
-use serde::{Deserialize, Serialize};
 
+use super::settings::{BenchConfig, SkinnedModel};
 use super::stats::median_ms;
-use super::BenchConfig;
-
-/// A skinned row: a file with its own clip, or (with `bones`) one rigged here.
-#[derive(Debug, Clone, Serialize, Deserialize)]
-#[serde(deny_unknown_fields)]
-pub struct SkinnedModel {
-    pub file: String,
-    /// The file's clip to play; absent with `bones` set.
-    pub clip: Option<String>,
-    /// Rig the mesh with this many bones along its longest axis and play their swing.
-    pub bones: Option<u32>,
-}
 
 pub struct SkinnedRow {
     pub name: String,

@@ -7,11 +7,11 @@ use std::fmt::Write as _;
 use naga::common::wgsl::TypeContext as _;
 use naga::{Module, TypeInner};
 use pelage::core::mesh::torus;
-use pelage::frame_uniforms::{fur_uniforms, view_uniforms};
-use pelage::uniforms::{FurUniforms, GroomVertex, MeshVertex, StrandVertex, ViewUniforms};
+use pelage::core::shader_interface::{fur_uniforms, view_uniforms};
+use pelage::core::shader_interface::{FurUniforms, GroomVertex, MeshVertex, StrandVertex, ViewUniforms};
 use pelage::{Camera, Config, FurAssets};
 
-use super::{Exported, Lang};
+use super::exported::{Exported, Lang};
 
 /// What each texture and sampler holds (the WGSL comments in `common.wgsl`, as a table).
 const RESOURCES: [(&str, &str); 6] = [

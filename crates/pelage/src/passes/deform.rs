@@ -5,7 +5,7 @@
 use pelage_core::animation::{DeformTables, Deformer, Pose, Rig};
 use wgpu::util::DeviceExt;
 
-use crate::uniforms::{DeformParams, DeformPoint, MeshVertex};
+use pelage_core::shader_interface::{DeformParams, DeformPoint, MeshVertex};
 
 /// The compute shader that skins and morphs the mesh on the GPU.
 pub const DEFORM_WGSL: &str = include_str!("deform.wgsl");

@@ -16,7 +16,9 @@ use super::{
 };
 use crate::fragment_count::{counted, FragmentCounter};
 use crate::resources::FurResources;
-use crate::uniforms::{EarlyExitUniforms, EARLY_EXIT_BINDING_ACCUMULATED, EARLY_EXIT_BINDING_UNIFORMS};
+use pelage_core::shader_interface::{
+    EarlyExitUniforms, EARLY_EXIT_BINDING_ACCUMULATED, EARLY_EXIT_BINDING_UNIFORMS,
+};
 
 /// The fur accumulated front to back: premultiplied, half floats (the under operator adds up many
 /// small terms; 8 bits would drop the ones under 1/510).
@@ -90,7 +92,7 @@ impl Pipelines {
         let full = |attachments, desc: &PipelineDesc| {
             create_pipelines(device, &with_accumulation, attachments, desc, &[], None)
         };
-        let shading = Some(crate::uniforms::ShellShading::Full);
+        let shading = Some(pelage_core::shader_interface::ShellShading::Full);
         Pipelines {
             skin_depth: MeshPass::with_groups(device, &main, depth_only, &SKIN_DEPTH_PASS, None),
             shells: MeshPass::with_groups(device, &main, accumulate, &SHELL_FRONT_TO_BACK_PASS, shading),
@@ -224,7 +226,8 @@ impl FrontToBack {
                 },
             ],
         });
-        let depth = texture("pelage front to back depth", crate::DEPTH_FORMAT, wgpu::TextureUsages::empty());
+        let depth =
+            texture("pelage front to back depth", crate::formats::DEPTH_FORMAT, wgpu::TextureUsages::empty());
         *kept = Some(Accumulation { size, color, depth, group });
         kept.clone().expect("just made")
     }

@@ -11,7 +11,7 @@
 
 use super::{create_pipelines, Attachments, Features, PipelineDesc, TargetDesc, Variants};
 use crate::resources::FurResources;
-use crate::uniforms::*;
+use pelage_core::shader_interface::*;
 use wgpu::util::DeviceExt;
 
 /// The fins: strips standing on the silhouette's edges, where the shells thin out.
@@ -82,7 +82,7 @@ impl FinPass {
             usage: wgpu::BufferUsages::STORAGE,
         });
         let fin = &assets.fin_texture;
-        let texture = crate::resources::upload_texture(
+        let texture = crate::texture_upload::upload_texture(
             device,
             queue,
             "pelage fin texture",

@@ -27,7 +27,8 @@ pub use strands::{STRANDS_SHOWN, STRAND_LINES_PASS};
 use std::sync::OnceLock;
 
 use crate::resources::FurResources;
-use crate::uniforms::{groom_vertex_layout, mesh_vertex_layout, strand_vertex_layout, ShellShading};
+use crate::vertex_layouts::{groom_vertex_layout, mesh_vertex_layout, strand_vertex_layout};
+use pelage_core::shader_interface::ShellShading;
 
 /// Every pass' own WGSL, by name (the shader-interface test parses each).
 pub const PASS_SHADERS: [(&str, &str); 6] = [
@@ -52,7 +53,7 @@ pub fn unshadowed_source(pass_wgsl: &str) -> String {
 }
 
 fn source_with_light(pass_wgsl: &str, light: &str) -> String {
-    crate::uniforms::assemble_shader(include_str!("common.wgsl"), light, pass_wgsl)
+    pelage_core::shader_interface::assemble_shader(include_str!("common.wgsl"), light, pass_wgsl)
 }
 
 /// What a pipeline needs to know about the target it draws into.
@@ -368,7 +369,7 @@ fn create_pipeline(recipe: &Recipe, features: Features) -> wgpu::RenderPipeline 
             ..Default::default()
         },
         depth_stencil: target.depth.then_some(wgpu::DepthStencilState {
-            format: crate::DEPTH_FORMAT,
+            format: crate::formats::DEPTH_FORMAT,
             depth_write_enabled: Some(desc.depth_write),
             depth_compare: Some(target.depth_compare()),
             stencil: Default::default(),

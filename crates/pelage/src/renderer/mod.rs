@@ -12,8 +12,10 @@ use crate::passes::{
 use crate::resources::FurResources;
 mod upload;
 
-pub use crate::uniforms::{fur_uniforms, lod_layers, shadow_layers, shadow_uniforms, view_uniforms};
-use crate::uniforms::{FurUniforms, ShellShading, ViewUniforms};
+use pelage_core::shader_interface::{
+    fur_uniforms, lod_layers, shadow_layers, shadow_uniforms, view_uniforms,
+};
+use pelage_core::shader_interface::{FurUniforms, ShellShading, ViewUniforms};
 
 /// The fur's passes on a host's device: what another wgpu program embeds (see the crate's
 /// example). It owns its pipelines and GPU resources; the host owns the device, queue and target.

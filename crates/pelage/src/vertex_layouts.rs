@@ -1,8 +1,8 @@
-//! The shaders' interface (`pelage_core::shader_interface`: uniform structs, constants, their
-//! WGSL declarations) and the wgpu vertex layouts of its vertex structs. A CPU test parses every
-//! shader with naga and checks these layouts against it.
+//! The wgpu vertex layouts of the shader interface's vertex structs
+//! (`pelage_core::shader_interface`, which holds the uniforms, constants and their WGSL). A CPU
+//! test parses every shader with naga and checks these layouts against it.
 
-pub use pelage_core::shader_interface::*;
+use pelage_core::shader_interface::{GroomVertex, MeshVertex, StrandVertex};
 
 /// `MeshVertex`'s attributes: position, normal, tangent, bitangent, UV, groom UV (locations 0–5).
 pub const MESH_VERTEX_ATTRIBUTES: [wgpu::VertexAttribute; 6] = wgpu::vertex_attr_array![
