@@ -43,6 +43,24 @@ impl Kernel {
     /// with a short-circuiting `||` deciding whether the constraint moved the tip, it did not:
     /// 31 ns a strand (9× a copy of its state); now 8 ns.
     pub(super) fn run(&self, s: &mut StateBlock, r: &RestBlock) {
+        #[cfg(target_arch = "x86_64")]
+        if std::arch::is_x86_feature_detected!("avx2") {
+            // SAFETY: this CPU has AVX2, checked just above.
+            return unsafe { self.run_avx2(s, r) };
+        }
+        self.run_lanes(s, r)
+    }
+
+    /// `run_lanes` compiled for AVX2's eight lanes, where the CPU has it (the binary's baseline
+    /// x86-64 has four). The same result to the bit: Rust never fuses a multiply and an add.
+    #[cfg(target_arch = "x86_64")]
+    #[target_feature(enable = "avx2")]
+    fn run_avx2(&self, s: &mut StateBlock, r: &RestBlock) {
+        self.run_lanes(s, r)
+    }
+
+    #[inline(always)]
+    fn run_lanes(&self, s: &mut StateBlock, r: &RestBlock) {
         let (m, c) = (self.m.to_cols_array(), self.c.to_cols_array());
         let mut gust = [0.0; LANES];
         for w in 0..wind::WAVES {
@@ -113,5 +131,38 @@ fn constrain(d: &mut [f32; 3], v: &mut [f32; 3], n: [f32; 3]) {
     let stretching = if length > 1.0 { radial.max(0.0) } else { 0.0 };
     for a in 0..3 {
         v[a] -= d[a] * stretching;
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::rng::hash2;
+
+    /// AVX2 or not, a block steps to the same bits: the vector width must not change the fur.
+    #[test]
+    fn every_code_path_steps_a_block_to_the_same_bits() {
+        let config = DynamicsConfig::default();
+        let gusts = Gusts::new(&config.wind, 1.0);
+        let kernel = Kernel::new(&config, config.substep, &Forcing::benchmark(), &gusts);
+        let value = |k: i32, i: usize| 2.0 * hash2(k, i as i32, 7) - 1.0;
+        let lanes = |k: i32| std::array::from_fn(|i| value(k, i));
+        let lanes3 = |k: i32| [lanes(3 * k), lanes(3 * k + 1), lanes(3 * k + 2)];
+        let rest = RestBlock {
+            n: lanes3(0),
+            d: lanes3(1),
+            x: lanes3(2),
+            a: lanes3(3),
+            gust: std::array::from_fn(|w| lanes(20 + w as i32)),
+        };
+        let state = StateBlock { q: lanes3(4), v: lanes3(5) };
+        let (mut dispatched, mut baseline) = (state, state);
+        for _ in 0..10 {
+            kernel.run(&mut dispatched, &rest);
+            kernel.run_lanes(&mut baseline, &rest);
+        }
+        let bits = |s: &StateBlock| s.q.iter().chain(&s.v).flatten().map(|f| f.to_bits()).collect::<Vec<_>>();
+        assert_eq!(bits(&dispatched), bits(&baseline));
+        assert_ne!(bits(&dispatched), bits(&state), "the block did not move");
     }
 }
