@@ -111,7 +111,7 @@ impl ExtractedFur {
 pub fn extract_fur(
     mut extracted: ResMut<ExtractedFurs>,
     renderers: Res<FurRenderers>,
-    furs: Extract<Query<(Entity, &FurState, &GlobalTransform, &InheritedVisibility), With<crate::Fur>>>,
+    furs: Extract<Query<(Entity, &FurState, &GlobalTransform, &InheritedVisibility), With<crate::fur::Fur>>>,
     lights: Extract<Query<&GlobalTransform, With<DirectionalLight>>>,
 ) {
     let light = lights.iter().next().map(|t| t.back().as_vec3());

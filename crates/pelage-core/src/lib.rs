@@ -8,6 +8,7 @@ pub mod assets;
 pub mod camera;
 pub mod color_texture;
 pub mod config;
+mod config_load;
 mod config_toml;
 pub mod dynamics;
 pub mod files;

@@ -9,7 +9,7 @@
 
 use glam::Vec3;
 
-use super::DynamicsConfig;
+use super::settings::DynamicsConfig;
 use crate::scenario::Motion;
 
 /// What pushes the strands during one step, already in the model frame and in fur lengths.

@@ -3,7 +3,10 @@
 
 use glam::Vec3;
 
-use super::{wind, DynamicsConfig, Forcing, Gusts, RestBlock, StateBlock, LANES};
+use super::blocks::{RestBlock, StateBlock, LANES};
+use super::forcing::Forcing;
+use super::settings::DynamicsConfig;
+use super::wind::{self, Gusts};
 
 /// Everything one substep needs, folded into per-substep constants: the acceleration of a strand is
 /// a0 + gust·g + M·x + C·v, with M = −([α]× + [ω]×²) (Euler and centrifugal) and C = −2[ω]× (Coriolis).

@@ -6,12 +6,14 @@
 //! Each substep integrates the linear spring-damper implicitly (backward Euler, closed form per
 //! strand): unconditionally stable, and it never adds energy.
 
+mod blocks;
 mod carry;
 mod forcing;
 mod host_motion;
 mod host_skin;
 mod kernel;
 mod root_motion;
+mod settings;
 mod simulation;
 mod skinned;
 mod wind;
@@ -21,87 +23,18 @@ pub use forcing::Forcing;
 pub use host_motion::TransformTracker;
 pub use host_skin::HostSkin;
 pub use root_motion::rest_tips;
+pub use settings::{DynamicsConfig, WindConfig};
 pub use simulation::{FurSimulation, ManualMotion, SimulationError};
 pub use skinned::SkinnedMotion;
 pub use wind::Gusts;
 
+use blocks::{get, put, RestBlock, StateBlock, LANES};
 use kernel::Kernel;
 
 use glam::Vec3;
 use rayon::prelude::*;
-use serde::{Deserialize, Serialize};
 
 use crate::mesh::{triangles, Mesh};
-
-/// Lengths and accelerations are relative to the mesh (R, fur lengths), so one setting bends fur
-/// alike on any mesh scale.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields, default)]
-pub struct DynamicsConfig {
-    /// Simulate at all; off = fur at rest (β = h·L0·n).
-    pub enabled: bool,
-    /// Spring constant k (force per fur length of tip displacement).
-    pub stiffness: f32,
-    /// Strand mass m.
-    pub mass: f32,
-    /// Damping coefficient c (force per fur length per second).
-    pub damping: f32,
-    /// Largest fixed time step, seconds; longer steps are split into equal substeps.
-    pub substep: f32,
-    /// Gravity, world space, in R/s² (bounding radii per second²), as the object's own motion is
-    /// measured: the default is 9.81 fur lengths/s² at the default fur length (0.12 R).
-    pub gravity: [f32; 3],
-    /// Steady wind.
-    pub wind: WindConfig,
-    /// Seconds simulated before a still frame or the first animation frame, so fur starts at rest.
-    pub settle: f32,
-}
-
-impl Default for DynamicsConfig {
-    fn default() -> Self {
-        DynamicsConfig {
-            enabled: true,
-            stiffness: 60.0,
-            mass: 1.0,
-            damping: 6.0,
-            substep: 1.0 / 120.0,
-            gravity: [0.0, -1.18, 0.0],
-            wind: WindConfig::default(),
-            settle: 2.0,
-        }
-    }
-}
-
-/// `[dynamics.wind]`: a steady wind with seeded gusts.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields, default)]
-pub struct WindConfig {
-    /// World-space direction (normalized on use).
-    pub direction: [f32; 3],
-    /// Force per strand, in mass × fur lengths/s².
-    pub strength: f32,
-    /// Gust amplitude relative to the strength: 0 = steady, 1 = gusts as strong as the wind.
-    pub gusts: f32,
-    /// How fast gusts change, Hz.
-    pub gust_frequency: f32,
-    /// Size of a gust, in mesh bounding radii.
-    pub gust_scale: f32,
-    /// The gusts' random seed.
-    pub seed: u64,
-}
-
-impl Default for WindConfig {
-    fn default() -> Self {
-        WindConfig {
-            direction: [1.0, 0.0, 0.0],
-            strength: 0.0,
-            gusts: 0.5,
-            gust_frequency: 0.7,
-            gust_scale: 0.8,
-            seed: 7,
-        }
-    }
-}
 
 /// How a step of `dt` seconds is split: equal substeps no longer than `substep`, at most 240 of
 /// them (backward Euler stays stable at any length). Nothing for a dt that is not positive.
@@ -111,33 +44,6 @@ pub fn substeps(dt: f32, substep: f32) -> (usize, f32) {
     }
     let count = (dt / substep.max(1e-5)).ceil().clamp(1.0, 240.0) as usize;
     (count, dt / count as f32)
-}
-
-/// Strands per block. State is stored as blocks of this many lanes per component (AoSoA), so the
-/// step's inner loop is branch-free over fixed-size arrays and the compiler vectorizes it.
-const LANES: usize = 16;
-
-type Lanes = [f32; LANES];
-type Lanes3 = [Lanes; 3];
-
-/// The moving part of a block: q = (p − p0)/L0 and dq/dt.
-#[derive(Clone, Copy)]
-struct StateBlock {
-    q: Lanes3,
-    v: Lanes3,
-}
-
-/// Where a block's strands stand: face normal n, rest direction d (n unless a groom combs it), rest
-/// tip x relative to the rotation centre (fur lengths), the gust coefficients, and the acceleration a deforming surface gives them (−p̈0/L0,
-/// fur lengths/s²; zero on a rigid mesh). Fixed for a rigid mesh; a skinned one updates n, x and a
-/// every frame (`StrandSystem::follow`).
-#[derive(Clone, Copy)]
-struct RestBlock {
-    n: Lanes3,
-    d: Lanes3,
-    x: Lanes3,
-    a: Lanes3,
-    gust: [Lanes; 2 * wind::WAVES],
 }
 
 /// All strands of a mesh, one per triangle.
@@ -163,14 +69,6 @@ fn rest_frames<'a>(
         let root = (p[0] + p[1] + p[2]) / 3.0;
         (n, d, (root - centre) / l0 + d)
     })
-}
-
-fn get(lanes: &Lanes3, i: usize) -> Vec3 {
-    Vec3::new(lanes[0][i], lanes[1][i], lanes[2][i])
-}
-
-fn put(lanes: &mut Lanes3, i: usize, v: Vec3) {
-    (lanes[0][i], lanes[1][i], lanes[2][i]) = (v.x, v.y, v.z);
 }
 
 impl StrandSystem {

@@ -4,7 +4,7 @@
 
 use glam::Vec3;
 
-use super::WindConfig;
+use super::settings::WindConfig;
 use crate::rng::Rng;
 
 pub(super) const WAVES: usize = 3;

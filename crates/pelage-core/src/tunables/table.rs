@@ -3,7 +3,8 @@
 //! shape (Eq. 5), d the clump offset, K_s and p the specular term, K_shadow the self-shadow, k, c,
 //! m and h the strand dynamics, g gravity.
 
-use super::{Rule, Slot, Tunable as T, Unit};
+use super::slot::Slot;
+use super::tunable::{Rule, Tunable as T, Unit};
 use crate::shells::MAX_LAYERS;
 
 const NAMES_CONTROL_POINT: &[&str] = &["midpoint", "literal", "straight"];
@@ -148,12 +149,12 @@ pub static PAPER_AND_TOOLS: &[T] = &[
     // Output.
     T::new("output.width", |c| Slot::Count(&mut c.output.width))
         .unit(Unit::Pixels)
-        .range(1.0, super::MAX_PICTURE_EDGE as f64)
+        .range(1.0, super::tunable::MAX_PICTURE_EDGE as f64)
         .doc("Image width")
         .flag("width"),
     T::new("output.height", |c| Slot::Count(&mut c.output.height))
         .unit(Unit::Pixels)
-        .range(1.0, super::MAX_PICTURE_EDGE as f64)
+        .range(1.0, super::tunable::MAX_PICTURE_EDGE as f64)
         .doc("Image height")
         .flag("height"),
     T::new("output.msaa", |c| Slot::Count(&mut c.output.msaa))

@@ -1,6 +1,7 @@
 //! The renderer's tunables beyond the paper: layer LOD, self-shadowing and fins.
 
-use super::{Rule, Slot, Tunable as T, Unit};
+use super::slot::Slot;
+use super::tunable::{Rule, Tunable as T, Unit};
 use crate::shells::MAX_LAYERS;
 
 pub static RENDER: &[T] = &[
