@@ -72,7 +72,7 @@ fn a_tiny_benchmark_writes_every_output() {
         "front to back's P6: {beyond}"
     );
     for case in cases {
-        let e = &case["early_exit"];
+        let e = &case["front_to_back"];
         let (back, front) = (e["fragments_back_to_front"].as_u64(), e["fragments_front_to_back"].as_u64());
         assert!(e["p6"]["median"].as_f64().unwrap() > 0.0 && e["predicted"].as_f64().is_some(), "{e}");
         assert!(back.unwrap() > 0 && front.unwrap() <= back.unwrap(), "fragments counted each way: {e}");

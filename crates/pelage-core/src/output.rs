@@ -166,7 +166,9 @@ mod temporaries {
             Registered
         }
     }
+    /// Nothing to remove: without unix signals no write is cut short by one.
     pub fn remove_temporaries() {}
+    /// No signals to handle here.
     pub fn remove_temporaries_on_signals() {}
 }
 

@@ -3,46 +3,14 @@
 
 use std::path::Path;
 
-use pelage::core::groom::{rest_point, save_groomed_preset, Brush, Changed, Groom, MapKind, Painter};
+use pelage::core::groom::{rest_point, save_groomed_preset, Changed, Groom, MapKind, Painter};
 use pelage::core::mesh::raycast::Raycaster;
 use pelage::core::ColorTexture;
 use pelage::glam::{Vec2, Vec3};
 use pelage::GpuContext;
 
+use crate::groom_tools::{GroomTools, DAB_STEP};
 use crate::scene::ViewerScene;
-
-/// Pointer pixels between two dabs of a stroke.
-const DAB_STEP: f32 = 3.0;
-
-#[derive(Default)]
-pub struct GroomTools {
-    /// A left drag paints with the brush (the right button orbits meanwhile).
-    pub active: bool,
-    pub brush: Brush,
-    painter: Option<Painter>,
-    /// The ray caster of the mesh as it stands, and the simulation time of that pose (None: the
-    /// rest pose, which never changes): a playing clip builds one a frame, not one a pointer move.
-    raycaster: Option<(Option<f32>, Raycaster)>,
-    /// What changed since the last upload.
-    changed: Changed,
-    /// A tint stroke was made: `Save groom` writes the colour texture too.
-    pub tinted: bool,
-    /// The stroke's last dab, view pixels.
-    last_dab: Option<Vec2>,
-    /// The brush outline under the pointer: a circle of the brush's radius in the surface's plane
-    /// at the hit, as a closed line in view pixels.
-    pub cursor: Vec<Vec2>,
-}
-
-impl GroomTools {
-    pub fn can_undo(&self) -> bool {
-        self.painter.as_ref().is_some_and(Painter::can_undo)
-    }
-
-    pub fn can_redo(&self) -> bool {
-        self.painter.as_ref().is_some_and(Painter::can_redo)
-    }
-}
 
 impl ViewerScene {
     /// Where the pixel's ray meets the mesh as it stands: the rest-pose point, and the posed point

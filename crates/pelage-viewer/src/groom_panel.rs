@@ -3,7 +3,7 @@
 use egui::Ui;
 use pelage::core::groom::{BrushKind, Mirror};
 
-use crate::panel::PanelState;
+use crate::panel_state::PanelState;
 use crate::scene::ViewerScene;
 use crate::widgets::tunable;
 

@@ -3,7 +3,8 @@
 
 use pelage::core::wetness::{mask_visualization, WetnessMask};
 
-use crate::panel::{self, PanelRequests, PanelState};
+use crate::panel;
+use crate::panel_state::{PanelRequests, PanelState};
 use crate::scene::ViewerScene;
 
 /// The wetness mask as an egui texture, re-made only when the mask has changed.

@@ -4,53 +4,13 @@
 use egui::{Color32, RichText, Ui};
 use pelage::Config;
 
+use crate::panel_state::{PanelRequests, PanelState, GRAPH_FRAMES};
 use crate::scene::ViewerScene;
 use crate::widgets::{mirrored, slider, tunable};
 use crate::{advanced, timeline};
 
-/// What the panel asks the window to do, beyond editing the scene.
-#[derive(Default)]
-pub struct PanelRequests {
-    /// A path typed in (empty: the torus).
-    pub open_mesh: Option<String>,
-    /// Without a file system: ask the host for a file (a browser's picker).
-    pub pick_mesh: bool,
-    /// Without a file system: ask the host for a preset file to open.
-    pub pick_preset: bool,
-    /// A preset path typed in, to open.
-    pub load_preset: Option<String>,
-    /// A path typed in to save the settings to.
-    pub save_preset: Option<String>,
-    /// One of Figure 7's presets, by name, to open.
-    pub figure7: Option<&'static str>,
-    /// Save a picture now.
-    pub screenshot: bool,
-    /// Wait for the display's refresh (true) or not.
-    pub vsync: Option<bool>,
-}
-
-/// Text fields and history the panel keeps between frames.
-pub struct PanelState {
-    /// The mesh path being typed.
-    pub mesh_field: String,
-    /// The preset path being typed.
-    pub preset_field: String,
-    /// Recent frame times, milliseconds.
-    pub frame_ms: std::collections::VecDeque<f32>,
-    /// Whether the window waits for the display's refresh.
-    pub vsync: bool,
-    /// The last message for the user (an error, a file written).
-    pub message: Option<String>,
-    /// Path fields of the advanced group: the colour texture and the wetness image.
-    pub paths: advanced::PathFields,
-    /// Whether the host reads and writes files by path (a terminal's viewer); a browser's has
-    /// pickers and downloads instead, and no screenshot or vsync switch.
-    pub file_system: bool,
-}
-
 /// Colour of the frame-time bars (plain rectangles, so a screenshot shows exactly this colour).
 pub const GRAPH_COLOUR: Color32 = Color32::from_rgb(90, 220, 120);
-const GRAPH_FRAMES: usize = 120;
 /// Width of the side panel, points.
 pub const PANEL_WIDTH: f32 = 300.0;
 /// Edge of the wetness-mask thumbnail in the view's bottom-left corner, points (8 from the edges).
@@ -63,29 +23,6 @@ pub const FIGURE7: [(&str, &str); 4] = [
     ("large curls", include_str!("../../../presets/fig7-large-curls.toml")),
     ("small curls", include_str!("../../../presets/fig7-small-curls.toml")),
 ];
-
-impl PanelState {
-    /// The panel's state at start: `mesh` in the mesh field; `file_system`: the host reads files.
-    pub fn new(mesh: String, file_system: bool) -> PanelState {
-        PanelState {
-            mesh_field: mesh,
-            preset_field: "preset.toml".into(),
-            frame_ms: Default::default(),
-            vsync: true,
-            message: None,
-            paths: advanced::PathFields::default(),
-            file_system,
-        }
-    }
-
-    /// Adds a frame's time to the graph.
-    pub fn record_frame(&mut self, ms: f32) {
-        if self.frame_ms.len() == GRAPH_FRAMES {
-            self.frame_ms.pop_front();
-        }
-        self.frame_ms.push_back(ms);
-    }
-}
 
 /// The tunables of each group, in the order they are shown; their widgets, ranges and tooltips
 /// come from their declarations.

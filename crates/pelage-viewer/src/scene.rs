@@ -43,7 +43,7 @@ pub struct ViewerScene {
     /// The droplet and rain tools.
     pub tools: WaterTools,
     /// The groom brush.
-    pub groom: crate::groom::GroomTools,
+    pub groom: crate::groom_tools::GroomTools,
     /// The turntable spins the mesh.
     pub turntable: bool,
     /// Turntable speed, degrees per second.

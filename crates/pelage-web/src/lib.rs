@@ -8,3 +8,5 @@ pub mod preset;
 mod app;
 #[cfg(target_arch = "wasm32")]
 mod page;
+#[cfg(target_arch = "wasm32")]
+mod start;

@@ -129,12 +129,13 @@ fn the_deformation_pass_validates_and_its_structs_match_rust() {
 
 #[test]
 fn the_front_to_back_passes_match_rust() {
-    let module = module("early_exit", pelage::passes::EARLY_EXIT_WGSL);
-    let size = std::mem::size_of::<EarlyExitUniforms>();
-    assert_same_layout(&module, "EarlyExitUniforms", size, EarlyExitUniforms::FIELDS);
-    for (name, binding) in
-        [("accumulated", EARLY_EXIT_BINDING_ACCUMULATED), ("early_exit", EARLY_EXIT_BINDING_UNIFORMS)]
-    {
+    let module = module("front_to_back", pelage::passes::FRONT_TO_BACK_WGSL);
+    let size = std::mem::size_of::<FrontToBackUniforms>();
+    assert_same_layout(&module, "FrontToBackUniforms", size, FrontToBackUniforms::FIELDS);
+    for (name, binding) in [
+        ("accumulated", FRONT_TO_BACK_BINDING_ACCUMULATED),
+        ("front_to_back", FRONT_TO_BACK_BINDING_UNIFORMS),
+    ] {
         let global = module.global_variables.iter().find(|(_, g)| g.name.as_deref() == Some(name)).unwrap().1;
         let b = global.binding.as_ref().unwrap_or_else(|| panic!("{name} has no binding"));
         assert_eq!((b.group, b.binding), (2, binding), "{name}");

@@ -9,7 +9,7 @@ use pelage::{Config, FurAssets, GpuContext, Mesh};
 use serde::Serialize;
 
 use super::beyond::{self, Beyond};
-use super::early_exit::{self, EarlyExit};
+use super::front_to_back::{self, FrontToBackRow};
 use super::measure::{interleave, memcpy_seconds, substep_seconds, Runner};
 use super::settings::{BenchConfig, BenchModel};
 use super::stats::{per_repetition, Interval, Stats};
@@ -48,7 +48,7 @@ pub struct CaseResult {
     /// Fins, shadows and the LOD each on ÷ the paper's method.
     pub beyond: Beyond,
     /// The shells front to back with early rejection ÷ back to front.
-    pub early_exit: EarlyExit,
+    pub front_to_back: FrontToBackRow,
     /// One frame's strand simulation (1/60 s of dynamics, substeps included).
     pub step: Stats,
     /// One strand substep alone (every force on), and copying the strand state's bytes once: the
@@ -131,7 +131,7 @@ pub fn run_case(
         ..FurAssets::prepare(case.mesh.clone(), &full_config).map_err(|e| e.to_string())?
     };
     let [fins, vertex_shadows, fragment_shadows, lod] = beyond::variants(&full_config);
-    let front_to_back = early_exit::variant(&full_config);
+    let front_to_back = front_to_back::variant(&full_config);
     let mut runners = [
         Runner::new(ctx, &full_config, &assets, ShellShading::Full, true)?,
         Runner::new(ctx, &plain_config, &assets, ShellShading::Plain, false)?,
@@ -153,7 +153,7 @@ pub fn run_case(
         Duration,
     >; 9] = times.try_into().expect("nine variants");
     let (back, front) = runners.split_at_mut(8);
-    let early_exit = EarlyExit::measure((&mut back[0], &mut front[0]), (&full, &front_to_back))?;
+    let front_to_back_row = FrontToBackRow::measure((&mut back[0], &mut front[0]), (&full, &front_to_back))?;
     let beyond = Beyond::of(&full, [&fins, &vertex_shadows, &fragment_shadows, &lod], lod_layers);
     let column = match (case.layers, case.width) {
         (16, 800) => Some(0),
@@ -174,7 +174,7 @@ pub fn run_case(
         p4: per_repetition(&groomed, &full),
         groomed: Stats::of(&groomed),
         beyond,
-        early_exit,
+        front_to_back: front_to_back_row,
         full: Stats::of(&full),
         plain: Stats::of(&plain),
         floor: Stats::of(&floor),

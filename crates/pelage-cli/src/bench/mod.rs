@@ -4,7 +4,7 @@
 
 mod beyond;
 mod case;
-mod early_exit;
+mod front_to_back;
 mod measure;
 #[cfg(feature = "plot")]
 mod plot;
@@ -150,10 +150,10 @@ pub fn run(args: BenchArgs) -> Result<(), String> {
     let auto = if auto { "vertex" } else { "fragment" };
     let mut table = beyond::table(&cases, (&sweep, &bench.sweep), (&ctx.adapter_summary(), auto));
     println!("front to back on a plush coat (torus, {})…", bench.sweep.label());
-    let (plush, row) = early_exit::plush_row(&ctx, &base, &bench)?;
-    let mut cases: Vec<_> = results.iter().map(|r| (report::label(r), r.early_exit, Some(r.p2))).collect();
+    let (plush, row) = front_to_back::plush_row(&ctx, &base, &bench)?;
+    let mut cases: Vec<_> = results.iter().map(|r| (report::label(r), r.front_to_back, Some(r.p2))).collect();
     cases.push((plush, row, None));
-    table.push_str(&early_exit::table(&cases, &ctx.adapter_summary()));
+    table.push_str(&front_to_back::table(&cases, &ctx.adapter_summary()));
     print!("{table}");
     pelage::core::output::write_atomic(&args.output_dir.join("beyond.md"), table.as_bytes())
         .map_err(|e| format!("{}: {e}", args.output_dir.display()))?;

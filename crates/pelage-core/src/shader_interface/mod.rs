@@ -101,11 +101,11 @@ pub const FIN_BINDING_STRANDS: u32 = 2;
 pub const FIN_BINDING_GROOM: u32 = 3;
 /// The fin texture.
 pub const FIN_BINDING_TEXTURE: u32 = 4;
-/// Bind group 2 slots of the front-to-back passes (`early_exit.wgsl`): the accumulated fur and
+/// Bind group 2 slots of the front-to-back passes (`front_to_back.wgsl`): the accumulated fur and
 /// its uniforms.
-pub const EARLY_EXIT_BINDING_ACCUMULATED: u32 = 0;
+pub const FRONT_TO_BACK_BINDING_ACCUMULATED: u32 = 0;
 /// Their uniforms.
-pub const EARLY_EXIT_BINDING_UNIFORMS: u32 = 1;
+pub const FRONT_TO_BACK_BINDING_UNIFORMS: u32 = 1;
 /// Floats per vertex of the mesh, strand and groom buffers, as the fin pass reads them.
 pub const MESH_VERTEX_FLOATS: u32 = (std::mem::size_of::<MeshVertex>() / 4) as u32;
 /// (See `MESH_VERTEX_FLOATS`.)
@@ -158,8 +158,8 @@ pub fn wgsl_constants() -> String {
          const MESH_VERTEX_FLOATS: u32 = {MESH_VERTEX_FLOATS}u;\n\
          const STRAND_VERTEX_FLOATS: u32 = {STRAND_VERTEX_FLOATS}u;\n\
          const GROOM_VERTEX_FLOATS: u32 = {GROOM_VERTEX_FLOATS}u;\n\
-         const EARLY_EXIT_BINDING_ACCUMULATED: u32 = {EARLY_EXIT_BINDING_ACCUMULATED}u;\n\
-         const EARLY_EXIT_BINDING_UNIFORMS: u32 = {EARLY_EXIT_BINDING_UNIFORMS}u;\n\
+         const FRONT_TO_BACK_BINDING_ACCUMULATED: u32 = {FRONT_TO_BACK_BINDING_ACCUMULATED}u;\n\
+         const FRONT_TO_BACK_BINDING_UNIFORMS: u32 = {FRONT_TO_BACK_BINDING_UNIFORMS}u;\n\
          const FIN_ROWS: u32 = {FIN_ROWS}u;\n\
          const FIN_ROOT_FADE: f32 = {FIN_ROOT_FADE:?};\n\
          const FIN_NO_TRIANGLE: u32 = {FIN_NO_TRIANGLE}u;\n\
@@ -328,7 +328,7 @@ gpu_struct! {
 
 gpu_struct! {
     /// Front to back's early rejection (`pelage_core::shell_order`).
-    EarlyExitUniforms {
+    FrontToBackUniforms {
         /// A pixel covered this much is opaque: the layers under it are not shaded.
         opaque_alpha: f32,
         /// Padding to the WGSL layout.

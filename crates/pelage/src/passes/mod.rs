@@ -2,8 +2,8 @@
 
 mod base;
 mod deform;
-mod early_exit;
 mod fins;
+mod front_to_back;
 mod picture_copy;
 mod shadow;
 mod shells;
@@ -12,10 +12,10 @@ mod strands;
 pub use base::BASE_PASS;
 pub(crate) use deform::DeformPass;
 pub use deform::DEFORM_WGSL;
-pub(crate) use early_exit::{FrontToBack, ShellDraws};
-pub use early_exit::{ACCUMULATION_FORMAT, EARLY_EXIT_WGSL};
 pub(crate) use fins::FinPass;
 pub use fins::FIN_PASS;
+pub(crate) use front_to_back::{FrontToBack, ShellDraws};
+pub use front_to_back::{ACCUMULATION_FORMAT, FRONT_TO_BACK_WGSL};
 pub(crate) use picture_copy::PictureCopy;
 pub use picture_copy::{cleared_colour_pass, PICTURE_COPY_WGSL};
 pub(crate) use shadow::ShadowPass;
@@ -37,7 +37,7 @@ pub const PASS_SHADERS: [(&str, &str); 6] = [
     ("strands", STRAND_LINES_PASS.wgsl),
     ("shadow", SHADOW_WGSL),
     ("fins", FIN_PASS.wgsl),
-    ("early_exit", EARLY_EXIT_WGSL),
+    ("front_to_back", FRONT_TO_BACK_WGSL),
 ];
 
 /// A pass' full shader: the constants from `uniforms`, `common.wgsl` and `shadow_sample.wgsl`

@@ -3,7 +3,7 @@
 //! default torus (32 layers, 800×600, one sample, lavapipe) culling cut the frame from 510 to
 //! 330 ms while fur coverage fell by 3% (front-facing shells still reach past the silhouette).
 //! Front to back, the same shells go outermost first under what is there, into the
-//! premultiplied accumulation target of `early_exit`.
+//! premultiplied accumulation target of `front_to_back`.
 
 use super::{Features, PipelineDesc};
 

@@ -22,7 +22,7 @@ pub fn variant(paper: &Config) -> Config {
 }
 
 #[derive(Debug, Clone, Copy, Serialize)]
-pub struct EarlyExit {
+pub struct FrontToBackRow {
     /// The share of the fragments front to back was predicted to skip (what `auto` decides by).
     pub predicted: Option<f64>,
     /// Front to back ÷ back to front.
@@ -32,14 +32,14 @@ pub struct EarlyExit {
     pub fragments_front_to_back: Option<u64>,
 }
 
-impl EarlyExit {
+impl FrontToBackRow {
     /// P6 from the two variants' interleaved times, then one more frame of each with its shells'
     /// fragments counted, and the saving the front-to-back runner predicted.
     pub fn measure(
         (back, front): (&mut Runner, &mut Runner),
         (back_times, front_times): (&[Duration], &[Duration]),
-    ) -> Result<EarlyExit, String> {
-        Ok(EarlyExit {
+    ) -> Result<FrontToBackRow, String> {
+        Ok(FrontToBackRow {
             predicted: front.predicted_saving(),
             p6: per_repetition(front_times, back_times),
             fragments_back_to_front: back.counted_frame()?,
@@ -60,7 +60,7 @@ pub fn plush_row(
     ctx: &GpuContext,
     base: &Config,
     bench: &BenchConfig,
-) -> Result<(String, EarlyExit), String> {
+) -> Result<(String, FrontToBackRow), String> {
     let mut back = base.clone().paper_method();
     bench.sweep.apply(&mut back);
     let t = &mut back.fur.texture;
@@ -70,13 +70,13 @@ pub fn plush_row(
     let assets = FurAssets::prepare(mesh, &back).map_err(|e| e.to_string())?;
     let (mut runners, times) = interleave_still((ctx, bench), &assets, [&back, &front])?;
     let [b, f] = &mut runners;
-    let row = EarlyExit::measure((b, f), (&times[0], &times[1]))?;
+    let row = FrontToBackRow::measure((b, f), (&times[0], &times[1]))?;
     let size = bench.sweep.label();
     Ok((format!("Torus, plush coat (root radius 3, taper 0.2, l_min 0.9), {size}, dry"), row))
 }
 
 /// The cases as Markdown, each with its P2 where measured.
-pub fn table(cases: &[(String, EarlyExit, Option<Interval>)], adapter: &str) -> String {
+pub fn table(cases: &[(String, FrontToBackRow, Option<Interval>)], adapter: &str) -> String {
     let mut out = format!(
         "\n## Front to back with early rejection\n\nAdapter: {adapter}. The paper's method drawn front to back (`output.shell_order`, defaults `opaque_alpha` and `layers_per_batch`) ÷ back to front, per repetition (median, IQR); the shells' fragments drawn (passing the depth test, not discarded) counted with occlusion queries in one frame each way. `auto` draws front to back where the predicted saving is at least {:.0} %.\n\n| case | P6 front/back | P2 × P6 | fragments back to front | fragments front to back | saved | predicted | auto |\n|---|---:|---:|---:|---:|---:|---:|---|\n",
         100.0 * AUTO_MIN_SAVING

@@ -17,7 +17,7 @@ use super::{
 use crate::fragment_count::{counted, FragmentCounter};
 use crate::resources::FurResources;
 use pelage_core::shader_interface::{
-    EarlyExitUniforms, EARLY_EXIT_BINDING_ACCUMULATED, EARLY_EXIT_BINDING_UNIFORMS,
+    FrontToBackUniforms, FRONT_TO_BACK_BINDING_ACCUMULATED, FRONT_TO_BACK_BINDING_UNIFORMS,
 };
 
 /// The fur accumulated front to back: premultiplied, half floats (the under operator adds up many
@@ -25,7 +25,7 @@ use pelage_core::shader_interface::{
 pub const ACCUMULATION_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Rgba16Float;
 
 /// The front-to-back passes' shader: the accumulation under the operator and its composite.
-pub const EARLY_EXIT_WGSL: &str = include_str!("early_exit.wgsl");
+pub const FRONT_TO_BACK_WGSL: &str = include_str!("front_to_back.wgsl");
 
 /// The skin's depth, for the shells' depth test.
 const SKIN_DEPTH_PASS: PipelineDesc = PipelineDesc {
@@ -39,7 +39,7 @@ const fn full_screen(label: &'static str, fragment: &'static str, depth_write: b
     PipelineDesc {
         label,
         topology: wgpu::PrimitiveTopology::TriangleList,
-        wgsl: EARLY_EXIT_WGSL,
+        wgsl: FRONT_TO_BACK_WGSL,
         entry: ("vs_full_screen", fragment),
         cull_mode: None,
         depth_write,
@@ -123,7 +123,7 @@ impl FrontToBack {
             label: Some("pelage front to back"),
             entries: &[
                 wgpu::BindGroupLayoutEntry {
-                    binding: EARLY_EXIT_BINDING_ACCUMULATED,
+                    binding: FRONT_TO_BACK_BINDING_ACCUMULATED,
                     visibility: S::FRAGMENT,
                     ty: wgpu::BindingType::Texture {
                         sample_type: wgpu::TextureSampleType::Float { filterable: false },
@@ -133,7 +133,7 @@ impl FrontToBack {
                     count: None,
                 },
                 wgpu::BindGroupLayoutEntry {
-                    binding: EARLY_EXIT_BINDING_UNIFORMS,
+                    binding: FRONT_TO_BACK_BINDING_UNIFORMS,
                     visibility: S::FRAGMENT,
                     ty: wgpu::BindingType::Buffer {
                         ty: wgpu::BufferBindingType::Uniform,
@@ -150,7 +150,7 @@ impl FrontToBack {
             pipelines: Default::default(),
             uniforms: device.create_buffer(&wgpu::BufferDescriptor {
                 label: Some("pelage front to back"),
-                size: std::mem::size_of::<EarlyExitUniforms>() as u64,
+                size: std::mem::size_of::<FrontToBackUniforms>() as u64,
                 usage: wgpu::BufferUsages::UNIFORM | wgpu::BufferUsages::COPY_DST,
                 mapped_at_creation: false,
             }),
@@ -163,7 +163,7 @@ impl FrontToBack {
     /// This frame's threshold (`output.opaque_alpha`), and the fur's opacity profile at it (made
     /// again only when the threshold moves: the renderer's geometry texture stays).
     pub fn update(&self, queue: &wgpu::Queue, assets: &pelage_core::FurAssets, opaque_alpha: f32) {
-        let uniforms = EarlyExitUniforms { opaque_alpha, ..Default::default() };
+        let uniforms = FrontToBackUniforms { opaque_alpha, ..Default::default() };
         queue.write_buffer(&self.uniforms, 0, bytemuck::bytes_of(&uniforms));
         let mut opacity = self.opacity.lock().unwrap_or_else(std::sync::PoisonError::into_inner);
         if opacity.as_ref().is_none_or(|o| o.opaque_alpha != opaque_alpha) {
@@ -217,11 +217,11 @@ impl FrontToBack {
             layout: &self.layout,
             entries: &[
                 wgpu::BindGroupEntry {
-                    binding: EARLY_EXIT_BINDING_ACCUMULATED,
+                    binding: FRONT_TO_BACK_BINDING_ACCUMULATED,
                     resource: wgpu::BindingResource::TextureView(&color),
                 },
                 wgpu::BindGroupEntry {
-                    binding: EARLY_EXIT_BINDING_UNIFORMS,
+                    binding: FRONT_TO_BACK_BINDING_UNIFORMS,
                     resource: self.uniforms.as_entire_binding(),
                 },
             ],

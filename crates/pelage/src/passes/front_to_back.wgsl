@@ -1,15 +1,15 @@
 // Front to back with early rejection (`pelage_core::shell_order`): full-screen passes
 // over the premultiplied fur the shells accumulated outermost first.
 
-struct EarlyExitUniforms {
+struct FrontToBackUniforms {
     opaque_alpha: f32,
     _pad0: f32,
     _pad1: f32,
     _pad2: f32,
 }
 
-@group(2) @binding(EARLY_EXIT_BINDING_ACCUMULATED) var accumulated: texture_2d<f32>;
-@group(2) @binding(EARLY_EXIT_BINDING_UNIFORMS) var<uniform> early_exit: EarlyExitUniforms;
+@group(2) @binding(FRONT_TO_BACK_BINDING_ACCUMULATED) var accumulated: texture_2d<f32>;
+@group(2) @binding(FRONT_TO_BACK_BINDING_UNIFORMS) var<uniform> front_to_back: FrontToBackUniforms;
 
 // One triangle over the whole target, at depth 0 (in front of everything).
 @vertex
@@ -22,7 +22,7 @@ fn vs_full_screen(@builtin(vertex_index) i: u32) -> @builtin(position) vec4<f32>
 // there, before their fragments are shaded.
 @fragment
 fn fs_mark_opaque(@builtin(position) pixel: vec4<f32>) {
-    if textureLoad(accumulated, vec2<i32>(pixel.xy), 0).a < early_exit.opaque_alpha {
+    if textureLoad(accumulated, vec2<i32>(pixel.xy), 0).a < front_to_back.opaque_alpha {
         discard;
     }
 }
