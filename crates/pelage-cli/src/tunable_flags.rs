@@ -4,7 +4,7 @@
 
 use clap::{Arg, ArgAction, ArgMatches, Command};
 use pelage::core::config::ConfigError;
-use pelage::core::tunables::{Flag, Slot, Tunable, TABLE};
+use pelage::core::tunables::{Flag, Renamed, Slot, Tunable, TABLE};
 use pelage::Config;
 
 /// Which declared flags a command takes.
@@ -115,9 +115,21 @@ fn arg(t: &'static Tunable) -> Option<Arg> {
     })
 }
 
+/// A renamed tunable's old flag, hidden from `--help`: it still sets the tunable, with a note.
+/// Its id is the old flag (keys have dots, flags none, so they never meet).
+fn renamed_arg(t: &'static Tunable) -> Option<Arg> {
+    let old = old_flag(t)?;
+    Some(arg(t)?.id(old).long(old).hide(true))
+}
+
+fn old_flag(t: &Tunable) -> Option<&'static str> {
+    t.renamed.map(|r| r.flag).filter(|f| !f.is_empty())
+}
+
 impl<K: Keys> clap::Args for TunableFlags<K> {
     fn augment_args(command: Command) -> Command {
-        selected::<K>().filter_map(arg).fold(command, Command::arg)
+        let renamed = selected::<K>().filter_map(renamed_arg);
+        selected::<K>().filter_map(arg).chain(renamed).fold(command, Command::arg)
     }
     fn augment_args_for_update(command: Command) -> Command {
         Self::augment_args(command)
@@ -128,14 +140,18 @@ impl<K: Keys> clap::FromArgMatches for TunableFlags<K> {
     fn from_arg_matches(matches: &ArgMatches) -> Result<Self, clap::Error> {
         let mut given = Vec::new();
         for t in selected::<K>() {
-            match t.flag {
-                Flag::Switch(..) if matches.get_flag(t.key) => given.push((t, None)),
-                Flag::Value(_) => {
-                    if let Some(text) = matches.get_one::<String>(t.key) {
-                        given.push((t, Some(text.clone())));
-                    }
+            let ids = std::iter::once((t.key, None)).chain(old_flag(t).map(|old| (old, Some(old))));
+            for (id, old) in ids {
+                let found = match t.flag {
+                    Flag::Switch(..) if matches.get_flag(id) => Some(None),
+                    Flag::Value(_) => matches.get_one::<String>(id).map(|text| Some(text.clone())),
+                    _ => None,
+                };
+                let Some(text) = found else { continue };
+                if let (Some(old), Flag::Value(new) | Flag::Switch(new, _)) = (old, t.flag) {
+                    eprintln!("{}", Renamed::note(&format!("--{old}"), &format!("--{new}")));
                 }
-                _ => {}
+                given.push((t, text));
             }
         }
         Ok(TunableFlags { given, keys: std::marker::PhantomData })

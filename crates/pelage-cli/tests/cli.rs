@@ -194,3 +194,31 @@ fn headless_runs_print_no_mesa_wayland_noise() {
     let stdout = String::from_utf8_lossy(&out.stdout);
     assert!(!stdout.contains("driver ") && !stdout.contains("Cpu"), "{stdout}");
 }
+
+#[test]
+fn a_renamed_key_is_read_under_its_old_names_with_a_note() {
+    let dir = scratch("renamed-key");
+    std::fs::write(dir.join("old.toml"), "[shading]\nshadow = 4.0\n").unwrap();
+    for (args, value, old) in [
+        (vec!["render", "--shadow", "3", "--print-config"], "3.0", "`--shadow` is now `--k-shadow`"),
+        (
+            vec!["render", "--preset", "old.toml", "--print-config"],
+            "4.0",
+            "`shading.shadow` is now `shading.k_shadow`",
+        ),
+        (vec!["render", "--set", "shading.shadow=5", "--print-config"], "5.0", "`shading.shadow` is now"),
+    ] {
+        let out = ok(pelage(&args, &dir));
+        let (stdout, stderr) = (String::from_utf8_lossy(&out.stdout), String::from_utf8_lossy(&out.stderr));
+        assert!(stdout.contains(&format!("\nk_shadow = {value}\n")), "{args:?}: {stdout}");
+        assert!(!stdout.contains("\nshadow = "), "{args:?} prints the old key");
+        assert_eq!(stderr.matches(old).count(), 1, "{args:?}: one note, said {stderr:?}");
+    }
+    // The new names print no note, and --help shows only the new flag.
+    let out = ok(pelage(&["render", "--k-shadow", "6", "--print-config"], &dir));
+    assert!(String::from_utf8_lossy(&out.stdout).contains("\nk_shadow = 6.0\n"));
+    assert!(!String::from_utf8_lossy(&out.stderr).contains("is now"));
+    let help = String::from_utf8(ok(pelage(&["render", "--help"], &dir)).stdout).unwrap();
+    assert!(help.contains("--k-shadow") && !help.contains("--shadow "), "{help}");
+    std::fs::remove_dir_all(&dir).ok();
+}

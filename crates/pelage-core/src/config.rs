@@ -134,8 +134,10 @@ pub struct ShadingConfig {
     pub specular_strength: f32,
     /// Phong exponent p of the specular term.
     pub specular_exponent: f32,
-    /// K_shadow ≥ 1: γ = (K_shadow − 1 + h)/K_shadow darkens the inner layers.
-    pub shadow: f32,
+    /// The paper's K_shadow ≥ 1: γ = (K_shadow − 1 + h)/K_shadow darkens the inner layers (was
+    /// `shadow`, still read).
+    #[serde(alias = "shadow")]
+    pub k_shadow: f32,
     /// Skin brightness: the base mesh is the colour texture times this.
     pub skin_brightness: f32,
     /// Background colour, sRGB in [0, 1].
@@ -148,7 +150,7 @@ impl Default for ShadingConfig {
             light_direction: [0.4, 0.8, 0.45],
             specular_strength: 0.25,
             specular_exponent: 30.0,
-            shadow: 2.0,
+            k_shadow: 2.0,
             skin_brightness: 0.35,
             background: [0.10, 0.11, 0.13],
         }

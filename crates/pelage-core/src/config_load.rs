@@ -23,6 +23,12 @@ impl Config {
                 .join(": "),
         })?;
         config.validate()?;
+        // Renamed keys are read through serde aliases; each old one used says so, once.
+        if let Ok(table) = text.parse::<toml::Table>() {
+            for note in crate::tunables::renamed_in(&table) {
+                eprintln!("{origin}: {note}");
+            }
+        }
         Ok(config)
     }
 

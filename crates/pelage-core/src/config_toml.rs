@@ -173,11 +173,17 @@ impl Config {
     /// Applies one `KEY=VALUE` (`fur.layers=32`, `shading.light_direction=[1,1,0]`,
     /// `wetness.text=CGI10`): the value is read as TOML, or taken as a string when it is not TOML.
     /// Unknown keys and values of the wrong type are errors that name the assignment; ranges are
-    /// checked by `validate`, as for presets.
+    /// checked by `validate`, as for presets. A renamed key's old name sets its new one, with a
+    /// note on stderr.
     pub fn set_key(&mut self, assignment: &str) -> Result<(), String> {
         let fail = |why: String| format!("--set {assignment}: {why}");
         let (key, raw) = assignment.split_once('=').ok_or_else(|| fail("expected KEY=VALUE".into()))?;
-        let path: Vec<&str> = key.trim().split('.').collect();
+        let mut key = key.trim();
+        if let Some((t, Some(note))) = tunables::find_or_renamed(key) {
+            eprintln!("--set {assignment}: {note}");
+            key = t.key;
+        }
+        let path: Vec<&str> = key.split('.').collect();
         if path.iter().any(|p| p.is_empty()) {
             return Err(fail("the key is empty or has an empty part".into()));
         }

@@ -17,7 +17,7 @@ pub struct KajiyaKay {
     /// p.
     pub specular_exponent: f32,
     /// K_shadow: γ's darkening of the inner layers.
-    pub shadow: f32,
+    pub k_shadow: f32,
 }
 
 impl KajiyaKay {
@@ -29,7 +29,7 @@ impl KajiyaKay {
         let (sin_tl, sin_te) = (t.cross(l).length(), t.cross(e).length());
         let cosine = (t.dot(l) * t.dot(e) + sin_tl * sin_te).max(0.0);
         let specular = self.specular_strength * shine * cosine.powf(self.specular_exponent);
-        let gamma = (self.shadow - 1.0 + h) / self.shadow;
+        let gamma = (self.k_shadow - 1.0 + h) / self.k_shadow;
         gamma * (k_color * sin_tl + Vec3::splat(specular))
     }
 }
@@ -47,7 +47,7 @@ pub fn wet_look(rho: f32, on: bool) -> (f32, f32) {
 mod tests {
     use super::*;
 
-    const KK: KajiyaKay = KajiyaKay { specular_strength: 1.0, specular_exponent: 40.0, shadow: 1.0 };
+    const KK: KajiyaKay = KajiyaKay { specular_strength: 1.0, specular_exponent: 40.0, k_shadow: 1.0 };
 
     /// The highlight of a strand along X, lit from θ_L = 60°, peaks where the eye looks along the
     /// reflection cone (θ_E = 120° from T, measured from the camera's side), not on the light's cone.
@@ -67,7 +67,7 @@ mod tests {
 
     #[test]
     fn gamma_darkens_inner_layers_and_wet_fur_is_darker_and_shinier() {
-        let kk = KajiyaKay { shadow: 2.0, ..KK };
+        let kk = KajiyaKay { k_shadow: 2.0, ..KK };
         let (t, l, e) = (Vec3::Y, Vec3::X, Vec3::Z);
         let inner = kk.shade(t, l, e, Vec3::ONE, 0.25, 1.0);
         let outer = kk.shade(t, l, e, Vec3::ONE, 1.0, 1.0);

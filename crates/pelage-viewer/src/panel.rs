@@ -68,7 +68,7 @@ const SHADING: &[&str] = &[
     "shading.light_direction",
     "shading.specular_strength",
     "shading.specular_exponent",
-    "shading.shadow",
+    "shading.k_shadow",
     "shading.skin_brightness",
     "shading.background",
 ];

@@ -106,7 +106,7 @@ fn uniforms(test: ClumpTest, contraction: Contraction) -> (FurUniforms, ViewUnif
         control_point: control_point_code(ControlPoint::Midpoint),
         specular_strength: 0.4,
         specular_exponent: 30.0,
-        shadow: 2.0,
+        k_shadow: 2.0,
         clump_shape: 0.7,
         clump_strength: 1.2,
         wet_look: 1,
@@ -283,7 +283,7 @@ fn the_gpu_computes_what_the_cpu_reference_says() {
         let kk = KajiyaKay {
             specular_strength: fur.specular_strength,
             specular_exponent: fur.specular_exponent,
-            shadow: fur.shadow,
+            k_shadow: fur.k_shadow,
         };
         let params = ClumpParams {
             layers: LAYERS,

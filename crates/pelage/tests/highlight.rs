@@ -75,7 +75,7 @@ fn the_highlight_band_sits_on_the_reflection_cone() {
     let fur_length = assets.fur_length(&config);
     let camera = Camera::framing(&assets.mesh.positions, fur_length, &config.camera, 1.0);
     let light = Vec3::from_array(config.shading.light_direction).normalize();
-    let kk = KajiyaKay { specular_strength: 1.0, specular_exponent: 40.0, shadow: 1.0 };
+    let kk = KajiyaKay { specular_strength: 1.0, specular_exponent: 40.0, k_shadow: 1.0 };
     // The CPU prediction on the tip layer (y = L0) along the middle column.
     let predict = |towards_fragment: bool| -> Vec<f64> {
         (0..image.height)

@@ -22,7 +22,7 @@ pub fn fur_uniforms(assets: &FurAssets, config: &Config) -> FurUniforms {
         control_point: control_point_code(config.fur.control_point),
         specular_strength: s.specular_strength,
         specular_exponent: s.specular_exponent,
-        shadow: s.shadow,
+        k_shadow: s.k_shadow,
         skin_brightness: s.skin_brightness,
         clump_shape: config.wetness.clump_shape,
         clump_strength: config.wetness.clump_strength,

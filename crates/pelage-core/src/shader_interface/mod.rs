@@ -261,7 +261,7 @@ gpu_struct! {
         /// p, the specular term's Phong exponent.
         specular_exponent: f32,
         /// K_shadow ≥ 1: γ = (K_shadow − 1 + h)/K_shadow darkens the inner layers.
-        shadow: f32,
+        k_shadow: f32,
         /// The skin is the colour texture × this.
         skin_brightness: f32,
         /// w of Eq. 5: 0 = strands lean straight toward the clump centre, 1 = they bend in along their length.

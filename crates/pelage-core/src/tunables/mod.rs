@@ -10,7 +10,7 @@ mod table_render;
 mod tunable;
 
 pub use slot::{Named, Slot};
-pub use tunable::{Flag, Rule, Tunable, Unit, MAX_PICTURE_EDGE};
+pub use tunable::{Flag, Renamed, Rule, Tunable, Unit, MAX_PICTURE_EDGE};
 
 use crate::config::{Config, ConfigError};
 
@@ -22,6 +22,29 @@ pub static TABLE: std::sync::LazyLock<Vec<Tunable>> =
 /// The tunable with this preset key.
 pub fn find(key: &str) -> Option<&'static Tunable> {
     TABLE.iter().find(|t| t.key == key)
+}
+
+/// The tunable with this key or, renamed, with this old key, and the note the old name prints.
+pub fn find_or_renamed(key: &str) -> Option<(&'static Tunable, Option<String>)> {
+    find(key).map(|t| (t, None)).or_else(|| {
+        let t = TABLE.iter().find(|t| t.renamed.is_some_and(|r| r.key == key))?;
+        Some((t, Some(Renamed::note(key, t.key))))
+    })
+}
+
+/// The notes for the old keys a preset's TOML uses (its `Config` reads them through serde
+/// aliases): one line each.
+pub fn renamed_in(table: &toml::Table) -> Vec<String> {
+    TABLE
+        .iter()
+        .filter_map(|t| {
+            let old = t.renamed?.key;
+            let mut parts = old.split('.');
+            let first = table.get(parts.next()?);
+            parts.try_fold(first, |v, part| Some(v?.as_table()?.get(part))).flatten()?;
+            Some(Renamed::note(old, t.key))
+        })
+        .collect()
 }
 
 /// Checks every tunable of `config` against its rule, in table order.

@@ -111,11 +111,12 @@ pub static PAPER_AND_TOOLS: &[T] = &[
         .range_viewed(1.0, 1000.0, 1.0, 200.0)
         .doc("Kajiya-Kay specular (Phong) exponent")
         .flag("shininess"),
-    T::new("shading.shadow", |c| Slot::Float(&mut c.shading.shadow))
+    T::new("shading.k_shadow", |c| Slot::Float(&mut c.shading.k_shadow))
         .symbol("K_shadow")
         .range_viewed(1.0, 100.0, 1.0, 8.0)
-        .doc("Self-shadow: inner layers darkened by γ = (K_shadow − 1 + h)/K_shadow")
-        .flag("shadow"),
+        .doc("The paper's shadow factor: inner layers darkened by γ = (K_shadow − 1 + h)/K_shadow (not the light's self-shadowing, [shadows])")
+        .flag("k-shadow")
+        .renamed_from("shading.shadow", "shadow"),
     T::new("shading.skin_brightness", |c| Slot::Float(&mut c.shading.skin_brightness))
         .range(0.0, 1.0)
         .doc("Brightness of the skin: the colour texture times this"),

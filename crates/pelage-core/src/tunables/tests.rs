@@ -180,3 +180,24 @@ fn command_line_values_parse_into_their_fields() {
     assert_eq!(find("wetness.rain.rate").unwrap().label(), "rain rate");
     assert_eq!(find("fur.texture.root_radius").unwrap().label(), "root radius");
 }
+
+#[test]
+fn renamed_keys_are_found_under_their_old_names_and_never_clash() {
+    let (t, note) = find_or_renamed("shading.shadow").unwrap();
+    assert_eq!(t.key, "shading.k_shadow");
+    assert!(note.unwrap().contains("`shading.shadow` is now `shading.k_shadow`"));
+    assert!(find_or_renamed("shading.k_shadow").unwrap().1.is_none());
+    let old: toml::Table = "[shading]\nshadow = 4.0\n".parse().unwrap();
+    assert_eq!(renamed_in(&old).len(), 1);
+    assert!(renamed_in(&"[shading]\nk_shadow = 4.0\n".parse().unwrap()).is_empty());
+    assert_eq!(Config::from_toml("[shading]\nshadow = 4.0\n", "old").unwrap().shading.k_shadow, 4.0);
+    // An old key or flag is no one's current name.
+    for t in TABLE.iter().filter_map(|t| t.renamed) {
+        assert!(find(t.key).is_none(), "{} is still a key", t.key);
+        let flags = TABLE.iter().filter_map(|u| match u.flag {
+            Flag::Value(f) | Flag::Switch(f, _) => Some(f),
+            Flag::None => None,
+        });
+        assert!(flags.clone().all(|f| f != t.flag), "--{} is still a flag", t.flag);
+    }
+}

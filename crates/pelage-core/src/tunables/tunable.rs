@@ -134,6 +134,25 @@ pub struct Tunable {
     pub example: &'static str,
     /// The field the key names.
     pub field: fn(&mut Config) -> Slot<'_>,
+    /// Its key and flag before a rename (flag "" where it had none): still read, with a note
+    /// (`Renamed::note`), for one release.
+    pub renamed: Option<Renamed>,
+}
+
+/// A tunable's names before a rename.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct Renamed {
+    /// The old preset key.
+    pub key: &'static str,
+    /// The old flag, without its dashes ("" for none).
+    pub flag: &'static str,
+}
+
+impl Renamed {
+    /// The one line a preset, `--set` or flag that used the old name prints: "`old` is now `new`".
+    pub fn note(old: &str, new: &str) -> String {
+        format!("note: `{old}` is now `{new}`; the old name is read until Pelage 0.2")
+    }
 }
 
 impl Tunable {
@@ -148,6 +167,7 @@ impl Tunable {
             flag: Flag::None,
             example: "",
             field,
+            renamed: None,
         }
     }
     /// The paper's symbol.
@@ -185,6 +205,10 @@ impl Tunable {
     /// A value `--print-config` shows, commented out, for a key that may be absent.
     pub const fn example(self, example: &'static str) -> Tunable {
         Tunable { example, ..self }
+    }
+    /// Was `key` in presets and `--flag` on the command line before a rename.
+    pub const fn renamed_from(self, key: &'static str, flag: &'static str) -> Tunable {
+        Tunable { renamed: Some(Renamed { key, flag }), ..self }
     }
 
     /// The key in words, for the viewer's label: its last part ("curl radius"), after the wind's

@@ -25,7 +25,7 @@ struct FurUniforms {
     control_point: u32,
     specular_strength: f32,
     specular_exponent: f32,
-    shadow: f32,
+    k_shadow: f32,
     skin_brightness: f32,
     clump_shape: f32,
     clump_strength: f32,
@@ -336,7 +336,7 @@ fn kajiya_kay(t: vec3<f32>, k_color: vec3<f32>, e: vec3<f32>, h: f32, shine: f32
     let diffuse = k_color * sin_tl;
     let cosine = max(dot(t, l) * dot(t, e) + sin_tl * sin_te, 0.0);
     let specular = fur.specular_strength * shine * pow(cosine, fur.specular_exponent);
-    let gamma = (fur.shadow - 1.0 + h) / fur.shadow;
+    let gamma = (fur.k_shadow - 1.0 + h) / fur.k_shadow;
     return gamma * (diffuse + vec3<f32>(specular));
 }
 
