@@ -23,7 +23,8 @@ fn fur_pixels(ctx: &pelage::GpuContext, config: &pelage::Config) -> f32 {
         ..config.clone()
     };
     let view = camera.frame_view(config.output.height);
-    let pixels = pelage::renderer::lod_layers(&assets, &per_pixel, &view, pelage::glam::Mat4::IDENTITY);
+    let pixels =
+        pelage::core::shader_interface::lod_layers(&assets, &per_pixel, &view, pelage::glam::Mat4::IDENTITY);
     assert!(pixels < config.fur.layers as f32, "the fur must be fewer pixels tall than layers: {pixels}");
     pixels
 }
