@@ -184,7 +184,7 @@ pub fn prepare_fur(
                 let renderer = FurRenderer::new(device.wgpu_device(), &queue, &fur.assets, target);
                 renderers.views.insert(key, ViewFur { generation: fur.generation, target, renderer });
             }
-            let renderer = &renderers.views[&key].renderer;
+            let renderer = &mut renderers.views.get_mut(&key).expect("made above").renderer;
             renderer.set_strands(&queue, &fur.tips);
             if let Some(surface) = &fur.surface {
                 renderer.set_surface(&queue, surface);

@@ -218,7 +218,7 @@ pub fn run(args: AnimateArgs) -> Result<(), String> {
     }
     let assets = crate::scene::prepare_assets(mesh, &config)?;
     let ctx = GpuContext::headless().map_err(|e| e.to_string())?;
-    let offscreen = OffscreenRenderer::new(&ctx, &assets, &config)?;
+    let mut offscreen = OffscreenRenderer::new(&ctx, &assets, &config)?;
     std::fs::create_dir_all(&args.output_dir)
         .map_err(|e| format!("{}: cannot create: {e}", args.output_dir.display()))?;
     let temporary_video = args.video.as_ref().map(|v| {

@@ -31,7 +31,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     // Fur: CPU-side assets from a mesh and a configuration, then the GPU renderer.
     let config = Config::default();
     let assets = FurAssets::prepare(torus(&TorusParams::default())?, &config)?;
-    let renderer = FurRenderer::new(&device, &queue, &assets, TargetDesc::new(format, 1));
+    let mut renderer = FurRenderer::new(&device, &queue, &assets, TargetDesc::new(format, 1));
     let camera = Camera::framing(
         &assets.mesh.positions,
         assets.fur_length(&config),

@@ -159,7 +159,7 @@ impl OffscreenRenderer {
     /// Draws the simulation's current state (object pose, strand tips, wetness) and waits for the
     /// GPU.
     pub fn draw(
-        &self,
+        &mut self,
         ctx: &GpuContext,
         assets: &FurAssets,
         config: &Config,
@@ -235,7 +235,7 @@ impl OffscreenRenderer {
 
     /// `draw` then `read`.
     pub fn render(
-        &self,
+        &mut self,
         ctx: &GpuContext,
         assets: &FurAssets,
         config: &Config,

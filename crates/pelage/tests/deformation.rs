@@ -13,7 +13,7 @@ fn compare(name: &str, clip: &str, time: f32) {
     config.animation.clip = Some(clip.into());
     let Some(path) = common::shared_model(name) else { return };
     let assets = FurAssets::prepare(Mesh::load(&path).unwrap(), &config).unwrap();
-    let offscreen = OffscreenRenderer::new(ctx, &assets, &config).unwrap();
+    let mut offscreen = OffscreenRenderer::new(ctx, &assets, &config).unwrap();
     if !offscreen.renderer.deforms_on_gpu() {
         eprintln!("{}: no compute shaders here; the CPU reference deforms instead", ctx.adapter_summary());
         return;

@@ -143,7 +143,7 @@ fn auto_draws_front_to_back_where_the_fur_turns_opaque_and_always_the_same() {
         let assets = FurAssets::prepare(torus(&config.torus).unwrap(), &config).unwrap();
         let mut first = None;
         for _ in 0..2 {
-            let offscreen = OffscreenRenderer::new(ctx, &assets, &config).unwrap();
+            let mut offscreen = OffscreenRenderer::new(ctx, &assets, &config).unwrap();
             let mut simulation = FurSimulation::new(&assets, &config).unwrap();
             offscreen.draw(ctx, &assets, &config, &mut simulation).unwrap();
             let saving = offscreen.predicted_saving(&config).unwrap();
@@ -165,7 +165,7 @@ fn auto_draws_front_to_back_where_the_fur_turns_opaque_and_always_the_same() {
         let mut four = config.clone();
         four.output.msaa = 4;
         if pelage::context::supports_msaa4(&ctx.adapter, pelage::OUTPUT_FORMAT) {
-            let offscreen = OffscreenRenderer::new(ctx, &assets, &four).unwrap();
+            let mut offscreen = OffscreenRenderer::new(ctx, &assets, &four).unwrap();
             let mut simulation = FurSimulation::new(&assets, &four).unwrap();
             offscreen.draw(ctx, &assets, &four, &mut simulation).unwrap();
             assert!(

@@ -33,7 +33,7 @@ fn memory_after_300_frames_is_within_a_few_mb_of_memory_after_30() {
     config.wetness.initial_rain = 1.0;
     assert!(config.shadows.enabled, "the shadow passes are part of what is measured");
     let assets = FurAssets::prepare(torus(&config.torus).unwrap(), &config).unwrap();
-    let offscreen = OffscreenRenderer::new(ctx, &assets, &config).unwrap();
+    let mut offscreen = OffscreenRenderer::new(ctx, &assets, &config).unwrap();
     let mut simulation = FurSimulation::new(&assets, &config).unwrap();
     simulation.settle(&config);
     let mut frames = Vec::new();

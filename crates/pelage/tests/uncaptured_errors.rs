@@ -10,7 +10,7 @@ use pelage::RenderError;
 #[test]
 fn an_error_outside_any_scope_comes_back_from_the_next_frame() {
     let Some(ctx) = common::gpu() else { return };
-    let (config, assets, offscreen, mut simulation) = common::small_torus(ctx);
+    let (config, assets, mut offscreen, mut simulation) = common::small_torus(ctx);
     drop(ctx.device.create_buffer(&wgpu::BufferDescriptor {
         label: Some("refused"),
         size: 16,

@@ -112,7 +112,7 @@ fn render_timed(ctx: &GpuContext, config: &Config, frames: u32) -> Result<(Vec<u
     let assets = FurAssets::prepare(mesh, config).map_err(|e| e.to_string())?;
     let mut simulation = pelage::core::dynamics::FurSimulation::new(&assets, config)?;
     simulation.settle(config);
-    let offscreen = OffscreenRenderer::new(ctx, &assets, config)?;
+    let mut offscreen = OffscreenRenderer::new(ctx, &assets, config)?;
     offscreen.draw(ctx, &assets, config, &mut simulation)?;
     let mut times = Vec::new();
     let mut layers = 0;

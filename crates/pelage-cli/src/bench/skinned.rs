@@ -60,7 +60,7 @@ pub fn run_row(
     let rig = assets.mesh.rig.clone().expect("rigged above");
     let clip_index = rig.clip_index(&clip)?;
     let deformer = Deformer::new(rig.clone(), &assets.mesh);
-    let offscreen = OffscreenRenderer::new(ctx, &assets, &config)?;
+    let mut offscreen = OffscreenRenderer::new(ctx, &assets, &config)?;
     let mut simulation = FurSimulation::new(&assets, &config)?;
     simulation.settle(&config);
     let (mut deform, mut gpu_deform, mut step, mut frame) = (Vec::new(), Vec::new(), Vec::new(), Vec::new());

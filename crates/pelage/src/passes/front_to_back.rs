@@ -111,7 +111,7 @@ pub(crate) struct FrontToBack {
     accumulation: Mutex<Option<Accumulation>>,
     /// When this fur turns opaque front to back, at the last `output.opaque_alpha` (`update`):
     /// where the marks go, and what `shell_order = "auto"` decides by.
-    opacity: Mutex<Option<OpacityProfile>>,
+    opacity: Option<OpacityProfile>,
 }
 
 impl FrontToBack {
@@ -156,18 +156,17 @@ impl FrontToBack {
             }),
             layout,
             accumulation: Mutex::new(None),
-            opacity: Mutex::new(None),
+            opacity: None,
         }
     }
 
     /// This frame's threshold (`output.opaque_alpha`), and the fur's opacity profile at it (made
     /// again only when the threshold moves: the renderer's geometry texture stays).
-    pub fn update(&self, queue: &wgpu::Queue, assets: &pelage_core::FurAssets, opaque_alpha: f32) {
+    pub fn update(&mut self, queue: &wgpu::Queue, assets: &pelage_core::FurAssets, opaque_alpha: f32) {
         let uniforms = FrontToBackUniforms { opaque_alpha, ..Default::default() };
         queue.write_buffer(&self.uniforms, 0, bytemuck::bytes_of(&uniforms));
-        let mut opacity = self.opacity.lock().unwrap_or_else(std::sync::PoisonError::into_inner);
-        if opacity.as_ref().is_none_or(|o| o.opaque_alpha != opaque_alpha) {
-            *opacity = Some(OpacityProfile::of(&assets.geometry_texture, opaque_alpha));
+        if self.opacity.as_ref().is_none_or(|o| o.opaque_alpha != opaque_alpha) {
+            self.opacity = Some(OpacityProfile::of(&assets.geometry_texture, opaque_alpha));
         }
     }
 
@@ -175,8 +174,7 @@ impl FrontToBack {
     /// the share of the fragments front to back is predicted to skip so: where the profile says
     /// marks pay, or after every `layers_per_batch` without a profile for this threshold.
     pub fn plan(&self, drawn: u32, output: &pelage_core::config::OutputConfig) -> (Vec<u32>, Option<f64>) {
-        let opacity = self.opacity.lock().unwrap_or_else(std::sync::PoisonError::into_inner);
-        match opacity.as_ref().filter(|o| o.opaque_alpha == output.opaque_alpha) {
+        match self.opacity.as_ref().filter(|o| o.opaque_alpha == output.opaque_alpha) {
             Some(profile) => {
                 let marks = profile.marks(drawn, output.layers_per_batch);
                 let saving = profile.saving(drawn, &marks);

@@ -28,7 +28,7 @@ pub(crate) struct StrandLinesPass {
     lines: wgpu::Buffer,
     capacity: u32,
     /// Points uploaded by the last `set_lines`.
-    count: std::sync::atomic::AtomicU32,
+    count: u32,
 }
 
 impl StrandLinesPass {
@@ -53,20 +53,20 @@ impl StrandLinesPass {
             usage: wgpu::BufferUsages::VERTEX | wgpu::BufferUsages::COPY_DST,
             mapped_at_creation: false,
         });
-        StrandLinesPass { pipeline, lines, capacity, count: 0.into() }
+        StrandLinesPass { pipeline, lines, capacity, count: 0 }
     }
 
     /// Uploads the segments (`FurSimulation::strand_lines`: root, tip, … in mesh space).
-    pub fn set_lines(&self, queue: &wgpu::Queue, points: &[[f32; 3]]) {
+    pub fn set_lines(&mut self, queue: &wgpu::Queue, points: &[[f32; 3]]) {
         let points = &points[..points.len().min(self.capacity as usize)];
         queue.write_buffer(&self.lines, 0, bytemuck::cast_slice(points));
-        self.count.store(points.len() as u32, std::sync::atomic::Ordering::Relaxed);
+        self.count = points.len() as u32;
     }
 
     pub fn draw(&self, pass: &mut wgpu::RenderPass<'_>, resources: &FurResources) {
         pass.set_pipeline(self.pipeline.get(Features::NONE));
         pass.set_bind_group(0, &resources.bind_group, &[]);
         pass.set_vertex_buffer(0, self.lines.slice(..));
-        pass.draw(0..self.count.load(std::sync::atomic::Ordering::Relaxed), 0..1);
+        pass.draw(0..self.count, 0..1);
     }
 }

@@ -33,10 +33,10 @@ pub struct FurRenderer {
     /// Skins and morphs the mesh on the GPU when its rig plays and compute is there
     /// (`enable_gpu_deformation`); whether a pose was set, so `encode` runs it.
     deform: Option<DeformPass>,
-    posed: std::sync::atomic::AtomicBool,
-    /// n, the layers the LOD asks for this frame (f32 bits; set by `update`, read by `encode`:
+    posed: bool,
+    /// n, the layers the LOD asks for this frame (set by `update`, read by `encode`:
     /// ⌈n⌉ shells are drawn, with the LOD's pipelines where n < N).
-    lod_layers: std::sync::atomic::AtomicU32,
+    lod_layers: f32,
     target: TargetDesc,
     /// A CPU rasterizer: `ShadowReceivers::Auto` reads the map per vertex there.
     cpu_adapter: bool,
@@ -84,7 +84,7 @@ impl FurRenderer {
         // A mesh too big for the fins' storage bindings draws none (`plan::check` refuses fins on).
         let fins = (FinPass::supported(device) && crate::plan::fins_fit(&device.limits(), assets))
             .then(|| FinPass::new(device, queue, &resources, assets, target));
-        let lod_layers = 0f32.to_bits().into();
+        let lod_layers = 0.0;
         FurRenderer {
             resources,
             base,
@@ -94,7 +94,7 @@ impl FurRenderer {
             shadow,
             fins,
             deform: None,
-            posed: Default::default(),
+            posed: false,
             lod_layers,
             target,
             cpu_adapter: crate::context::is_cpu_rasterizer(device),
@@ -122,7 +122,7 @@ impl FurRenderer {
     /// `viewport_height` pixels tall (the LOD's measure). `model` places the mesh in the world
     /// (identity for a still object). Returns the layers the frame draws.
     pub fn update(
-        &self,
+        &mut self,
         queue: &wgpu::Queue,
         assets: &FurAssets,
         config: &Config,
@@ -135,7 +135,7 @@ impl FurRenderer {
 
     /// `update` from a host's own view (its matrices: the Bevy plugin's camera).
     pub fn update_view(
-        &self,
+        &mut self,
         queue: &wgpu::Queue,
         assets: &FurAssets,
         config: &Config,
@@ -144,12 +144,12 @@ impl FurRenderer {
     ) -> u32 {
         let lod_layers = lod_layers(assets, config, frame_view, model);
         let fur = FurUniforms { lod_layers, ..fur_uniforms(assets, config) };
-        self.lod_layers.store(lod_layers.to_bits(), std::sync::atomic::Ordering::Relaxed);
+        self.lod_layers = lod_layers;
         queue.write_buffer(&self.resources.fur_buffer, 0, bytemuck::bytes_of(&fur));
         let view = view_uniforms(frame_view, model, config);
         queue.write_buffer(&self.resources.view_buffer, 0, bytemuck::bytes_of(&view));
         self.update_light(queue, assets, config, (fur, view), model);
-        if let Some(front_to_back) = &self.front_to_back {
+        if let Some(front_to_back) = &mut self.front_to_back {
             front_to_back.update(queue, assets, config.output.opaque_alpha);
         }
         pelage_core::lod::drawn(lod_layers)
@@ -206,16 +206,14 @@ impl FurRenderer {
         config: &Config,
         (timestamps, canvas): (Option<wgpu::RenderPassTimestampWrites>, Canvas),
     ) {
-        if let Some(deform) =
-            self.deform.as_ref().filter(|_| self.posed.load(std::sync::atomic::Ordering::Relaxed))
-        {
+        if let Some(deform) = self.deform.as_ref().filter(|_| self.posed) {
             deform.encode(encoder);
         }
         let shadow_layers = self.shadow.as_ref().and(shadow_layers(config, config.fur.layers));
         if let (Some(shadow), Some(layers)) = (&self.shadow, shadow_layers) {
             shadow.encode(encoder, &self.resources, layers);
         }
-        let lod_layers = f32::from_bits(self.lod_layers.load(std::sync::atomic::Ordering::Relaxed));
+        let lod_layers = self.lod_layers;
         let features = Features {
             shadows: shadow_layers.is_some(),
             vertex_shadows: config.shadows.receivers.per_vertex(self.cpu_adapter),
@@ -302,7 +300,7 @@ impl FurRenderer {
 
     /// The shells this frame draws: ⌈n⌉ of the LOD's n.
     fn drawn_layers(&self) -> u32 {
-        pelage_core::lod::drawn(f32::from_bits(self.lod_layers.load(std::sync::atomic::Ordering::Relaxed)))
+        pelage_core::lod::drawn(self.lod_layers)
     }
 }
 

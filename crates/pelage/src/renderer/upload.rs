@@ -99,14 +99,14 @@ impl FurRenderer {
 
     /// This frame's pose for the GPU deformation (`enable_gpu_deformation` first; ignored without).
     pub fn set_pose(
-        &self,
+        &mut self,
         queue: &wgpu::Queue,
         rig: &pelage_core::animation::Rig,
         pose: &pelage_core::animation::Pose,
     ) {
         if let Some(deform) = &self.deform {
             deform.set_pose(queue, rig, pose);
-            self.posed.store(true, std::sync::atomic::Ordering::Relaxed);
+            self.posed = true;
         }
     }
 
@@ -127,7 +127,7 @@ impl FurRenderer {
 
     /// The strand segments `encode` draws when `output.show_strands` is on
     /// (`FurSimulation::strand_lines`).
-    pub fn set_strand_lines(&self, queue: &wgpu::Queue, points: &[[f32; 3]]) {
+    pub fn set_strand_lines(&mut self, queue: &wgpu::Queue, points: &[[f32; 3]]) {
         self.strand_lines.set_lines(queue, points);
     }
 }
