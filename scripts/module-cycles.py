@@ -16,7 +16,7 @@ import re
 import sys
 from pathlib import Path
 
-PATH = re.compile(r"\b(crate|super|self)((?:::[A-Za-z_][A-Za-z0-9_]*)+|::\{)")
+PATH = re.compile(r"\b(crate|super|self)((?:::[A-Za-z_][A-Za-z0-9_]*)+)")
 USE_GROUP = re.compile(r"\buse\s+(crate|super|self)::\{([^;]*)\};", re.S)
 
 
@@ -65,6 +65,17 @@ def resolve(current: tuple, anchor: str, names: list, known: dict) -> tuple:
     return target
 
 
+def top_level(group: str) -> list:
+    """The items of a `use` group, split at its own commas (not those of nested groups)."""
+    items, depth, start = [], 0, 0
+    for i, c in enumerate(group):
+        depth += {"{": 1, "}": -1}.get(c, 0)
+        if c == "," and depth == 0:
+            items.append(group[start:i])
+            start = i + 1
+    return items + [group[start:]]
+
+
 def arrows(current: tuple, text: str, known: dict) -> set:
     children = [m[-1] for m in known if len(m) == len(current) + 1 and m[:-1] == current]
     # A parent's re-exports of its children (`pub use child::Item;`) are its facade, not a use.
@@ -73,9 +84,10 @@ def arrows(current: tuple, text: str, known: dict) -> set:
         text = facade.sub("", text)
     out = set()
     for anchor, group in USE_GROUP.findall(text):
-        for item in re.split(r",", group):
-            names = [n for n in re.split(r"::|\{|\}|\s+as\s+\w+", item.strip()) if n.strip()]
-            names = [n.strip() for n in names if re.match(r"^[A-Za-z_]\w*$", n.strip())]
+        for item in top_level(group):
+            # `a::b::{c, d}` or `a::b as e`: the path before any inner group or rename.
+            path = re.split(r"::\{|\s+as\s+", item.strip())[0]
+            names = [n for n in path.split("::") if re.match(r"^[A-Za-z_]\w*$", n)]
             if names:
                 out.add(resolve(current, anchor, names, known))
     for anchor, rest in PATH.findall(text):

@@ -44,8 +44,27 @@ impl Keys for GroomKeys {
 /// The tunable flags given on one command line, each with its text.
 #[derive(Clone, Default)]
 pub struct TunableFlags<K: Keys = SceneKeys> {
-    given: Vec<(&'static Tunable, Option<String>)>,
+    given: Vec<Given>,
     keys: std::marker::PhantomData<K>,
+}
+
+/// One flag given: its tunable, its text (none for a switch), and the old name it was typed as.
+#[derive(Clone)]
+struct Given {
+    tunable: &'static Tunable,
+    text: Option<String>,
+    old_flag: Option<&'static str>,
+}
+
+impl Given {
+    /// The flag as the user typed it.
+    fn typed(&self) -> &'static str {
+        match (self.old_flag, self.tunable.flag) {
+            (Some(old), _) => old,
+            (None, Flag::Value(name) | Flag::Switch(name, _)) => name,
+            (None, Flag::None) => unreachable!("only flags are given"),
+        }
+    }
 }
 
 fn selected<K: Keys>() -> impl Iterator<Item = &'static Tunable> {
@@ -147,11 +166,9 @@ impl<K: Keys> clap::FromArgMatches for TunableFlags<K> {
                     Flag::Value(_) => matches.get_one::<String>(id).map(|text| Some(text.clone())),
                     _ => None,
                 };
-                let Some(text) = found else { continue };
-                if let (Some(old), Flag::Value(new) | Flag::Switch(new, _)) = (old, t.flag) {
-                    eprintln!("{}", Renamed::note(&format!("--{old}"), &format!("--{new}")));
+                if let Some(text) = found {
+                    given.push(Given { tunable: t, text, old_flag: old });
                 }
-                given.push((t, text));
             }
         }
         Ok(TunableFlags { given, keys: std::marker::PhantomData })
@@ -163,13 +180,17 @@ impl<K: Keys> clap::FromArgMatches for TunableFlags<K> {
 }
 
 impl<K: Keys> TunableFlags<K> {
-    /// Sets each given flag's field.
+    /// Sets each given flag's field; a flag typed by its old name says its new one, once.
     pub fn apply(&self, config: &mut Config) -> Result<(), String> {
-        for (t, text) in &self.given {
-            match (t.flag, (t.field)(config), text) {
+        for given in &self.given {
+            let (t, typed) = (given.tunable, given.typed());
+            if let (Some(_), Flag::Value(new) | Flag::Switch(new, _)) = (given.old_flag, t.flag) {
+                eprintln!("{}", Renamed::note(&format!("--{typed}"), &format!("--{new}")));
+            }
+            match (t.flag, (t.field)(config), &given.text) {
                 (Flag::Switch(_, state), Slot::Switch(v), _) => *v = state,
-                (Flag::Value(name), _, Some(text)) => {
-                    t.set(config, text).map_err(|e| format!("--{name} {text}: {e}"))?
+                (Flag::Value(_), _, Some(text)) => {
+                    t.set(config, text).map_err(|e| format!("--{typed} {text}: {e}"))?
                 }
                 _ => unreachable!("{}: a switch flag sets a switch, a value flag has a value", t.key),
             }
@@ -195,12 +216,9 @@ impl<K: Keys> TunableFlags<K> {
         error.to_string()
     }
 
-    /// The flag given for this preset key ("--shininess" for shading.specular_exponent).
+    /// The flag given for this preset key ("--shininess" for shading.specular_exponent), as typed.
     pub fn flag_for(&self, key: &str) -> Option<&'static str> {
-        self.given.iter().find(|(t, _)| t.key == key).map(|(t, _)| match t.flag {
-            Flag::Value(name) | Flag::Switch(name, _) => name,
-            Flag::None => unreachable!("only flags are given"),
-        })
+        self.given.iter().find(|g| g.tunable.key == key).map(Given::typed)
     }
 }
 

@@ -220,5 +220,8 @@ fn a_renamed_key_is_read_under_its_old_names_with_a_note() {
     assert!(!String::from_utf8_lossy(&out.stderr).contains("is now"));
     let help = String::from_utf8(ok(pelage(&["render", "--help"], &dir)).stdout).unwrap();
     assert!(help.contains("--k-shadow") && !help.contains("--shadow "), "{help}");
+    // A value out of range is refused in the terms typed.
+    let out = pelage(&["render", "--shadow", "0.5"], &dir);
+    assert_refused(&out, "--shadow 0.5 is out of range", "--shadow 0.5");
     std::fs::remove_dir_all(&dir).ok();
 }

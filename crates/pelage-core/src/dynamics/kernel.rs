@@ -19,6 +19,9 @@ pub(super) struct Kernel {
     gust_phase: [f32; 2 * wind::WAVES],
     m: glam::Mat3,
     c: glam::Mat3,
+    /// The CPU has AVX2 (asked once per substep, not once per block).
+    #[cfg(target_arch = "x86_64")]
+    avx2: bool,
 }
 
 fn skew(w: Vec3) -> glam::Mat3 {
@@ -38,16 +41,18 @@ impl Kernel {
             gust_phase: gusts.phase(f.time),
             m: -(a + w * w),
             c: w * -2.0,
+            #[cfg(target_arch = "x86_64")]
+            avx2: std::arch::is_x86_feature_detected!("avx2"),
         }
     }
 
     /// Lane-wise over one block, one quantity at a time across the lanes, with no branch: each
     /// loop is straight-line over `LANES` floats, so it vectorizes. Written strand by strand,
     /// with a short-circuiting `||` deciding whether the constraint moved the tip, it did not:
-    /// 31 ns a strand (9× a copy of its state); now 8 ns.
+    /// 31 ns a strand on one thread (9× a copy of its state); 7 ns vectorized, 4 ns on AVX2.
     pub(super) fn run(&self, s: &mut StateBlock, r: &RestBlock) {
         #[cfg(target_arch = "x86_64")]
-        if std::arch::is_x86_feature_detected!("avx2") {
+        if self.avx2 {
             // SAFETY: this CPU has AVX2, checked just above.
             return unsafe { self.run_avx2(s, r) };
         }

@@ -37,14 +37,21 @@ pub fn find_or_renamed(key: &str) -> Option<(&'static Tunable, Option<String>)> 
 pub fn renamed_in(table: &toml::Table) -> Vec<String> {
     TABLE
         .iter()
-        .filter_map(|t| {
-            let old = t.renamed?.key;
-            let mut parts = old.split('.');
-            let first = table.get(parts.next()?);
-            parts.try_fold(first, |v, part| Some(v?.as_table()?.get(part))).flatten()?;
-            Some(Renamed::note(old, t.key))
-        })
+        .filter_map(|t| t.renamed.filter(|r| holds(table, r.key)).map(|r| Renamed::note(r.key, t.key)))
         .collect()
+}
+
+/// Whether the TOML `table` sets the dotted `key`.
+fn holds(table: &toml::Table, key: &str) -> bool {
+    let (tables, last) = key.rsplit_once('.').unwrap_or(("", key));
+    let mut inner = table;
+    for part in tables.split('.').filter(|p| !p.is_empty()) {
+        match inner.get(part).and_then(toml::Value::as_table) {
+            Some(t) => inner = t,
+            None => return false,
+        }
+    }
+    inner.contains_key(last)
 }
 
 /// Checks every tunable of `config` against its rule, in table order.

@@ -149,6 +149,26 @@ impl Features {
         Features { groomed: true, ..self }
     }
 
+    /// Every feature either has.
+    fn union(self, other: Features) -> Features {
+        Features {
+            shadows: self.shadows || other.shadows,
+            vertex_shadows: self.vertex_shadows || other.vertex_shadows,
+            sampled: self.sampled || other.sampled,
+            groomed: self.groomed || other.groomed,
+        }
+    }
+
+    /// These features, less those not `offered` (per-vertex shadows only with shadows).
+    fn within(self, offered: Features) -> Features {
+        Features {
+            shadows: self.shadows && offered.shadows,
+            vertex_shadows: self.vertex_shadows && self.shadows && offered.vertex_shadows,
+            sampled: self.sampled && offered.sampled,
+            groomed: self.groomed && offered.groomed,
+        }
+    }
+
     fn constants(self) -> [(&'static str, f64); 4] {
         let flag = |on: bool| f64::from(u8::from(on));
         [
@@ -192,7 +212,9 @@ pub(crate) struct MeshPass {
 }
 
 /// A pass' pipelines, one per variant it declares (`PipelineDesc::variants`), each made on its
-/// first draw: a renderer uses few of them, and lavapipe compiles each in 10–20 ms.
+/// first draw: a renderer uses few of them, and made up front they were most of `pelage
+/// render`'s GPU setup on lavapipe (150 ms; 45 ms made lazily). A pipeline that fails to build is
+/// reported through the device's uncaptured errors, which a frame returns (`GpuContext::take_error`).
 pub(crate) struct Variants {
     recipe: Recipe,
     pipelines: Vec<(Features, OnceLock<wgpu::RenderPipeline>)>,
@@ -215,13 +237,7 @@ impl Variants {
     /// The pipeline for `features`, less those the pass has no variant for (the skin has no
     /// per-vertex shadows, the light's passes no shadows at all).
     pub fn get(&self, features: Features) -> &wgpu::RenderPipeline {
-        let offered = self.offered;
-        let wanted = Features {
-            shadows: features.shadows && offered.shadows,
-            vertex_shadows: features.vertex_shadows && features.shadows && offered.vertex_shadows,
-            sampled: features.sampled && offered.sampled,
-            groomed: features.groomed && offered.groomed,
-        };
+        let wanted = features.within(self.offered);
         let (variant, pipeline) =
             self.pipelines.iter().find(|(v, _)| *v == wanted).unwrap_or(&self.pipelines[0]);
         pipeline.get_or_init(|| create_pipeline(&self.recipe, *variant))
@@ -304,12 +320,7 @@ fn create_pipelines(
         bind_group_layouts: &groups.iter().map(|&g| Some(g)).collect::<Vec<_>>(),
         immediate_size: 0,
     });
-    let offered = desc.variants.iter().fold(Features::NONE, |a, v| Features {
-        shadows: a.shadows || v.shadows,
-        vertex_shadows: a.vertex_shadows || v.vertex_shadows,
-        sampled: a.sampled || v.sampled,
-        groomed: a.groomed || v.groomed,
-    });
+    let offered = desc.variants.iter().fold(Features::NONE, |a, &v| a.union(v));
     let recipe = Recipe {
         device: device.clone(),
         module,
@@ -340,7 +351,6 @@ pub fn pipeline_constants(
 
 fn create_pipeline(recipe: &Recipe, features: Features) -> wgpu::RenderPipeline {
     let Recipe { device, module, layout, target, desc, buffers, shading } = recipe;
-    let (target, desc) = (*target, desc);
     let constants = pipeline_constants(desc, *shading, features);
     let options = || wgpu::PipelineCompilationOptions { constants: &constants, ..Default::default() };
     // A pass without a fragment entry writes depth alone; one without colour may still discard.
