@@ -3,7 +3,10 @@
 #![no_main]
 libfuzzer_sys::fuzz_target!(|data: &[u8]| {
     let folder = std::env::temp_dir().join("pelage-fuzz-empty");
-    if let Ok((raw, _)) = pelage_core::mesh::parse_gltf(data, Some(&folder)) {
+    if let Ok((raw, _)) = pelage_core::mesh::parse_gltf(
+        data,
+        Some(pelage_core::files::Folder { path: &folder, policy: pelage_core::files::PathPolicy::BesideOnly }),
+    ) {
         let _ = pelage_core::Mesh::from_raw(raw);
     }
 });

@@ -9,6 +9,7 @@ use std::time::{Duration, Instant};
 
 use clap::Args;
 use pelage::core::dynamics::FurSimulation;
+use pelage::core::files::PathPolicy;
 use pelage::core::output::write_png;
 use pelage::core::scenario::{Event, Scenario};
 use pelage::{Config, GpuContext, OffscreenRenderer};
@@ -135,8 +136,8 @@ fn start_ffmpeg(ffmpeg: &Path, config: &Config, fps: f32, temporary: &Path) -> R
 impl AnimateArgs {
     /// The configuration, the frames asked for and the flags' ranges: every check that needs no
     /// mesh, folder or device.
-    pub fn checked(&self) -> Result<(Config, Option<FrameSpec>), String> {
-        let config = self.scene.config()?;
+    pub fn checked(&self, paths: PathPolicy) -> Result<(Config, Option<FrameSpec>), String> {
+        let config = self.scene.config(paths)?;
         let spec = self.frames.as_deref().map(crate::frames::parse_frames).transpose()?;
         if !(1.0..=1000.0).contains(&self.fps) {
             return Err(format!("--fps {} is out of range (allowed: 1 to 1000)", self.fps));
@@ -204,10 +205,10 @@ fn earlier_frames(
     Ok(Vec::new())
 }
 
-pub fn run(args: AnimateArgs) -> Result<(), String> {
-    let (mut config, spec) = args.checked()?;
+pub fn run(args: AnimateArgs, paths: PathPolicy) -> Result<(), String> {
+    let (mut config, spec) = args.checked(paths)?;
     let ffmpeg = check(&args, spec)?;
-    let mesh = crate::scene::load_mesh(args.scene.mesh.as_deref(), &config)?;
+    let mesh = crate::scene::load_mesh(args.scene.mesh.as_deref(), &config, paths)?;
     let clip_seconds = choose_clip(&mesh, &mut config)?;
     let (natural, demo) = scenario(&args, spec, &mut config, clip_seconds);
     let numbers = crate::frames::frame_numbers(spec, natural);

@@ -4,6 +4,7 @@
 use std::path::PathBuf;
 
 use clap::Args;
+use pelage::core::files::PathPolicy;
 use pelage::core::mesh::{read_raw, Bounds, MaterialTexture};
 
 #[derive(Args)]
@@ -12,13 +13,13 @@ pub struct InfoArgs {
     pub mesh: Option<PathBuf>,
 }
 
-pub fn run(args: InfoArgs) -> Result<(), String> {
+pub fn run(args: InfoArgs, paths: PathPolicy) -> Result<(), String> {
     let Some(path) = args.mesh else {
         let ctx = pelage::GpuContext::headless().map_err(|e| e.to_string())?;
         print!("{}", ctx.describe());
         return Ok(());
     };
-    let file = read_raw(&path).map_err(|e| e.to_string())?;
+    let file = read_raw(&path, paths).map_err(|e| e.to_string())?;
     print!("{}", describe(&path.display().to_string(), &file));
     Ok(())
 }

@@ -22,6 +22,7 @@ mod view;
 use std::process::ExitCode;
 
 use clap::{Parser, Subcommand};
+use pelage::core::files::PathPolicy;
 
 #[derive(Parser)]
 #[command(
@@ -38,8 +39,9 @@ use clap::{Parser, Subcommand};
 struct Cli {
     #[command(subcommand)]
     command: Command,
-    /// Let mesh files refer to files outside their own folder (glTF buffer and image URIs, OBJ
-    /// mtllib and map_Kd that are absolute or climb out with ..). Off: such a model is refused.
+    /// Let mesh files and presets refer to files outside their own folder (glTF buffer and image
+    /// URIs, OBJ mtllib and map_Kd, a preset's mesh, color_texture and wetness image that are
+    /// absolute or climb out with ..). Off: such a model or preset is refused.
     #[arg(long, global = true, display_order = 1000)]
     allow_outside_paths: bool,
 }
@@ -86,16 +88,18 @@ enum Command {
 }
 
 fn run(cli: Cli) -> Result<(), String> {
+    // Whoever opens a file decides where the files it names may lie: this flag, passed down.
+    let paths = PathPolicy::allowing_outside(cli.allow_outside_paths);
     match cli.command {
-        Command::Render(args) => render::run(args),
-        Command::Animate(args) => animate::run(args),
-        Command::Bench(args) => bench::run(args),
+        Command::Render(args) => render::run(args, paths),
+        Command::Animate(args) => animate::run(args, paths),
+        Command::Bench(args) => bench::run(args, paths),
         #[cfg(feature = "plot")]
         Command::Figures(args) => figures::run(args),
-        Command::Unwrap(args) => unwrap::run(args),
+        Command::Unwrap(args) => unwrap::run(args, paths),
         #[cfg(feature = "viewer")]
-        Command::View(args) => view::run(args),
-        Command::Info(args) => info::run(args),
+        Command::View(args) => view::run(args, paths),
+        Command::Info(args) => info::run(args, paths),
         Command::Compare(args) => compare::run(args),
         Command::ExportShaders(args) => export_shaders::run(args),
     }
@@ -174,9 +178,10 @@ where
         Err(e) if e.kind() == ErrorKind::DisplayHelpOnMissingArgumentOrSubcommand => return Ok(()),
         Err(e) => return Err(one_line_error(&e.render().to_string())),
     };
+    let paths = PathPolicy::allowing_outside(cli.allow_outside_paths);
     match cli.command {
-        Command::Render(args) => args.checked_config().map(drop),
-        Command::Animate(args) => args.checked().map(drop),
+        Command::Render(args) => args.checked_config(paths).map(drop),
+        Command::Animate(args) => args.checked(paths).map(drop),
         _ => Ok(()),
     }
     .map_err(|message| printable(&message))
@@ -203,7 +208,6 @@ pub fn run_cli() -> ExitCode {
         Err(code) => return code,
     };
     quiet_headless_vulkan(&cli.command);
-    pelage::core::files::allow_outside_paths(cli.allow_outside_paths);
     // Ctrl+C or SIGTERM mid-write leaves no `.NAME.PID.tmp` behind.
     pelage::core::output::remove_temporaries_on_signals();
     match run(cli) {

@@ -5,6 +5,7 @@ use std::time::Instant;
 
 use clap::Args;
 use pelage::core::dynamics::FurSimulation;
+use pelage::core::files::PathPolicy;
 use pelage::core::output::Outputs;
 use pelage::core::wetness::{encode_mask_png, load_mask_png, mask_visualization};
 use pelage::{Config, FurAssets, GpuContext};
@@ -140,8 +141,8 @@ fn wet_simulation(args: &RenderArgs, assets: &FurAssets, config: &Config) -> Res
 impl RenderArgs {
     /// The configuration the flags and presets make, and the flags' own ranges: every check that
     /// needs no mesh, file output or device.
-    pub fn checked_config(&self) -> Result<Config, String> {
-        let config = self.scene.config()?;
+    pub fn checked_config(&self, paths: PathPolicy) -> Result<Config, String> {
+        let config = self.scene.config(paths)?;
         if let Some(time) = self.time.filter(|t| !(0.0..=3600.0).contains(t)) {
             return Err(format!("--time {time} is out of range (allowed: 0 to 3600 seconds)"));
         }
@@ -149,8 +150,8 @@ impl RenderArgs {
     }
 }
 
-pub fn run(args: RenderArgs) -> Result<(), String> {
-    let config = args.checked_config()?;
+pub fn run(args: RenderArgs, paths: PathPolicy) -> Result<(), String> {
+    let config = args.checked_config(paths)?;
     if args.print_config {
         print!("{}", config.to_toml());
         return Ok(());
@@ -159,7 +160,7 @@ pub fn run(args: RenderArgs) -> Result<(), String> {
         check_output(path, "png")?;
     }
     let start = Instant::now();
-    let mesh = crate::scene::load_mesh(args.scene.mesh.as_deref(), &config)?;
+    let mesh = crate::scene::load_mesh(args.scene.mesh.as_deref(), &config, paths)?;
     let loaded = start.elapsed();
     let triangles = mesh.triangle_count();
     let assets = crate::scene::prepare_assets(mesh, &config)?;

@@ -4,6 +4,7 @@
 use std::path::{Path, PathBuf};
 
 use clap::Args;
+use pelage::core::files::PathPolicy;
 use pelage::core::mesh::torus;
 use pelage::{Config, Mesh};
 
@@ -38,10 +39,11 @@ fn parse_vec3(text: &str) -> Result<[f32; 3], String> {
 }
 
 impl SceneArgs {
-    /// Defaults, then the preset, then the flags; validated once at the end.
-    pub fn config(&self) -> Result<Config, String> {
+    /// Defaults, then the preset (the files it names allowed where `paths` says), then the
+    /// flags; validated once at the end.
+    pub fn config(&self, paths: PathPolicy) -> Result<Config, String> {
         let mut c = match &self.preset {
-            Some(path) => Config::load(path).map_err(|e| e.to_string())?,
+            Some(path) => Config::load_with(path, paths).map_err(|e| e.to_string())?,
             None => Config::default(),
         };
         for assignment in &self.set {
@@ -80,10 +82,10 @@ pub fn prepare_assets(mesh: Mesh, config: &Config) -> Result<pelage::FurAssets, 
 
 /// Loads the mesh named on the command line, else the configuration's (saying what loading worked
 /// around), or builds the default torus.
-pub fn load_mesh(path: Option<&Path>, config: &Config) -> Result<Mesh, String> {
+pub fn load_mesh(path: Option<&Path>, config: &Config, paths: PathPolicy) -> Result<Mesh, String> {
     match path.or(config.mesh.as_deref()) {
         Some(path) => {
-            let mesh = load_file(path, config)?;
+            let mesh = load_file(path, config, paths)?;
             for note in &mesh.notes {
                 eprintln!("note: {}: {note}", path.display());
             }
@@ -93,8 +95,9 @@ pub fn load_mesh(path: Option<&Path>, config: &Config) -> Result<Mesh, String> {
     }
 }
 
-/// Reads a mesh file, an unwrap's stages on a progress bar.
-pub fn load_file(path: &Path, config: &Config) -> Result<Mesh, String> {
+/// Reads a mesh file, an unwrap's stages on a progress bar; the files it names may lie where
+/// `paths` says.
+pub fn load_file(path: &Path, config: &Config, paths: PathPolicy) -> Result<Mesh, String> {
     let bar = crate::progress::StepBar::new();
-    Mesh::load_with(path, &config.unwrap, &|step| bar.report(step)).map_err(|e| e.to_string())
+    Mesh::load_with(path, &config.unwrap, paths, &|step| bar.report(step)).map_err(|e| e.to_string())
 }

@@ -5,6 +5,7 @@
 use std::path::{Path, PathBuf};
 
 use clap::Args;
+use pelage::core::files::PathPolicy;
 use pelage::core::mesh::{read_raw, unwrap, write_obj, UnwrapConfig};
 use pelage::core::output::Outputs;
 use pelage::core::raster::coverage_counts;
@@ -37,9 +38,9 @@ pub struct UnwrapArgs {
 }
 
 impl UnwrapArgs {
-    fn config(&self) -> Result<UnwrapConfig, String> {
+    fn config(&self, paths: PathPolicy) -> Result<UnwrapConfig, String> {
         let mut config = match &self.preset {
-            Some(path) => Config::load(path).map_err(|e| e.to_string())?,
+            Some(path) => Config::load_with(path, paths).map_err(|e| e.to_string())?,
             None => Config::default(),
         };
         self.tunables.apply(&mut config)?;
@@ -64,13 +65,13 @@ fn check_output(input: &Path, output: &Path, force: bool) -> Result<(), String> 
     Ok(())
 }
 
-pub fn run(args: UnwrapArgs) -> Result<(), String> {
-    let config = args.config()?;
+pub fn run(args: UnwrapArgs, paths: PathPolicy) -> Result<(), String> {
+    let config = args.config(paths)?;
     check_output(&args.mesh, &args.output, args.force)?;
     if let Some(layout) = &args.layout {
         crate::render::check_output(layout, "png")?;
     }
-    let mut file = read_raw(&args.mesh).map_err(|e| e.to_string())?;
+    let mut file = read_raw(&args.mesh, paths).map_err(|e| e.to_string())?;
     for note in &file.notes {
         eprintln!("note: {}: {note}", args.mesh.display());
     }

@@ -99,7 +99,10 @@ fn bad_input_exits_2_with_one_line() {
             &["render", "--preset", "deluge.toml"],
             "the rain (wetness.rain.rate × wetness.initial_rain and rain events) would take about",
         ),
-        (&["render", "--set", "fur.layres=4"], "--set fur.layres=4: unknown field `layres`"),
+        (
+            &["render", "--set", "fur.layres=4"],
+            "--set fur.layres=4: `fur.layres` is not a tunable (did you mean `fur.layers`?)",
+        ),
         (&["render", "--set", "fur.layers=0"], "fur.layers = 0 is out of range"),
         (&["render", "--preset", "twice.toml"], "twice.toml: line 3: invalid table header: duplicate key"),
         (&["render", "--preset", "typo.toml"], "layres"),

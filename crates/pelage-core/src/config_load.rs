@@ -5,6 +5,7 @@
 use std::path::Path;
 
 use crate::config::{Config, ConfigError, OpenedPreset};
+use crate::files::{Folder, PathPolicy};
 use crate::shell_order::ShellOrder;
 
 impl Config {
@@ -33,8 +34,14 @@ impl Config {
     }
 
     /// Loads a preset; relative file paths in it (textures, wetness images) are taken relative to
-    /// the preset's own folder, so a preset and its images travel together.
+    /// the preset's own folder, so a preset and its images travel together, and may not leave it
+    /// (`PathPolicy::BesideOnly`).
     pub fn load(path: &Path) -> Result<Config, ConfigError> {
+        Config::load_with(path, PathPolicy::BesideOnly)
+    }
+
+    /// `load`, with the files the preset names allowed where `policy` says.
+    pub fn load_with(path: &Path, policy: PathPolicy) -> Result<Config, ConfigError> {
         // A regular file within the presets' cap: never a device, a pipe or a runaway file.
         let bytes = crate::files::read_regular(path, crate::files::MAX_TEXT_BYTES, "preset")
             .map_err(|e| ConfigError::Invalid(e.to_string()))?;
@@ -42,9 +49,10 @@ impl Config {
             ConfigError::Invalid(format!("{}: the preset is not UTF-8 text: {e}", path.display()))
         })?;
         let mut config = Config::from_toml(&text, &path.display().to_string())?;
-        // Paths are relative to the preset's folder and may not leave it: a shared preset must
-        // not read (and render into a picture) any file the user can read.
-        let folder = path.parent().unwrap_or(Path::new(""));
+        // Paths are relative to the preset's folder and, unless the caller allows it, may not
+        // leave it: a shared preset must not read (and render into a picture) any file the user
+        // can read.
+        let folder = Folder::of(path, policy);
         // Every file a preset names is a `Slot::File` tunable: the declarations list them all.
         for t in crate::tunables::TABLE.iter() {
             let crate::tunables::Slot::File(Some(file)) = (t.field)(&mut config) else { continue };

@@ -1,10 +1,10 @@
 //! Reading the files a user or a model names: regular files only (never a device such as
 //! /dev/zero, a folder or a pipe), never more than a stated size, and — for the files a model
-//! refers to (glTF buffers and images, OBJ `mtllib` and `map_Kd`) — only inside the model's folder.
+//! refers to (glTF buffers and images, OBJ `mtllib` and `map_Kd`) — only inside the model's folder,
+//! unless the caller's [`PathPolicy`] says otherwise.
 
 use std::io::Read;
 use std::path::{Component, Path, PathBuf};
-use std::sync::atomic::{AtomicBool, Ordering};
 
 /// The most a mesh file may hold.
 pub const MAX_MESH_BYTES: u64 = 4 << 30;
@@ -13,12 +13,45 @@ pub const MAX_IMAGE_BYTES: u64 = 512 << 20;
 /// The most a material library or preset may hold.
 pub const MAX_TEXT_BYTES: u64 = 16 << 20;
 
-static ALLOW_OUTSIDE: AtomicBool = AtomicBool::new(false);
+/// Where the files that a model or a preset names may lie. Every loader that follows a reference
+/// takes one, so that whoever opens a file decides: a shared model or preset must not read (and
+/// render into a picture) any file the user can read.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum PathPolicy {
+    /// Only in the naming file's own folder and below, links followed to where they lead.
+    #[default]
+    BesideOnly,
+    /// Anywhere the user can read: absolute paths and `..` that climbs out
+    /// (`--allow-outside-paths`, and the figures' own presets, which name the shared models).
+    Anywhere,
+}
 
-/// Lets models refer to files outside their own folder (absolute paths, `..` that climbs out):
-/// for people who mean it (`--allow-outside-paths`). Off by default, process-wide.
-pub fn allow_outside_paths(allow: bool) {
-    ALLOW_OUTSIDE.store(allow, Ordering::Relaxed);
+impl PathPolicy {
+    /// `Anywhere` when `allow` (a command-line switch), else `BesideOnly`.
+    pub fn allowing_outside(allow: bool) -> PathPolicy {
+        if allow {
+            PathPolicy::Anywhere
+        } else {
+            PathPolicy::BesideOnly
+        }
+    }
+}
+
+/// The folder of a file that names others (a mesh, a material library, a preset), with how far
+/// its references may reach.
+#[derive(Debug, Clone, Copy)]
+pub struct Folder<'a> {
+    /// Where relative references start.
+    pub path: &'a Path,
+    /// How far they may reach.
+    pub policy: PathPolicy,
+}
+
+impl<'a> Folder<'a> {
+    /// The folder `file` lies in.
+    pub fn of(file: &'a Path, policy: PathPolicy) -> Folder<'a> {
+        Folder { path: file.parent().unwrap_or(Path::new("")), policy }
+    }
 }
 
 fn human(bytes: u64) -> String {
@@ -72,8 +105,8 @@ pub fn read_regular(path: &Path, cap: u64, what: &str) -> Result<Vec<u8>, FileEr
 
 /// The file a model at `folder` refers to by `reference` (a glTF URI, percent-encoded, or an OBJ
 /// material path): refused when it is absolute, names a scheme (`file:`, `http:` …) or climbs out
-/// of the folder with `..`, unless `allow_outside_paths` is on.
-pub fn resolve_reference(folder: &Path, reference: &str, what: &str) -> Result<PathBuf, String> {
+/// of the folder with `..`, unless the folder's policy is `Anywhere`.
+pub fn resolve_reference(folder: Folder, reference: &str, what: &str) -> Result<PathBuf, String> {
     resolve_in(folder, reference, what, Referrer::Model)
 }
 
@@ -99,7 +132,7 @@ fn leaves_folder(reference: &str) -> (bool, bool, PathBuf) {
     (scheme || relative.is_absolute() || climbs_out, scheme, relative)
 }
 
-/// Whether `reference` would be refused without `--allow-outside-paths`.
+/// Whether `reference` would be refused under `PathPolicy::BesideOnly`.
 pub fn lies_outside(reference: &str) -> bool {
     leaves_folder(reference).0
 }
@@ -115,10 +148,15 @@ pub enum Referrer {
 }
 
 /// `resolve_reference` for either kind of file that names another.
-pub fn resolve_in(folder: &Path, reference: &str, what: &str, referrer: Referrer) -> Result<PathBuf, String> {
+pub fn resolve_in(
+    folder: Folder,
+    reference: &str,
+    what: &str,
+    referrer: Referrer,
+) -> Result<PathBuf, String> {
     let (outside, scheme, relative) = leaves_folder(reference);
-    let allowed = ALLOW_OUTSIDE.load(Ordering::Relaxed);
-    let shown = if folder.as_os_str().is_empty() { Path::new(".") } else { folder };
+    let allowed = folder.policy == PathPolicy::Anywhere;
+    let shown = if folder.path.as_os_str().is_empty() { Path::new(".") } else { folder.path };
     let (owner, owners) = match referrer {
         Referrer::Model => ("the model's", "models"),
         Referrer::Preset => ("the preset's", "presets"),
@@ -136,7 +174,7 @@ pub fn resolve_in(folder: &Path, reference: &str, what: &str, referrer: Referrer
     if scheme {
         return Err(format!("{what} '{}': only files and data: URIs can be read", reference.escape_debug()));
     }
-    let path = folder.join(relative);
+    let path = folder.path.join(relative);
     // The rule is on where the file really is: a link inside the folder may point anywhere.
     if let (false, Ok(root), Ok(target)) = (allowed, shown.canonicalize(), path.canonicalize()) {
         if !target.starts_with(&root) {
@@ -152,12 +190,13 @@ mod tests {
 
     #[test]
     fn references_stay_in_the_models_folder() {
-        let folder = Path::new("models/cat");
+        let path = Path::new("models/cat");
+        let folder = Folder { path, policy: PathPolicy::BesideOnly };
         assert_eq!(
             resolve_reference(folder, "fur%20coat.bin", "buffer 0").unwrap(),
-            folder.join("fur coat.bin")
+            path.join("fur coat.bin")
         );
-        assert_eq!(resolve_reference(folder, "tex/../a.png", "image").unwrap(), folder.join("tex/../a.png"));
+        assert_eq!(resolve_reference(folder, "tex/../a.png", "image").unwrap(), path.join("tex/../a.png"));
         for bad in [
             "/etc/shadow",
             "../../../../etc/passwd",
@@ -169,6 +208,14 @@ mod tests {
             let error = resolve_reference(folder, bad, "buffer 0").unwrap_err();
             assert!(error.contains("outside the model's folder") && error.contains(bad), "{bad}: {error}");
         }
+        // The caller's policy, not a switch somewhere else, lets them through.
+        let anywhere = Folder { path, policy: PathPolicy::Anywhere };
+        assert_eq!(resolve_reference(anywhere, "../../x.bin", "buffer 0").unwrap(), path.join("../../x.bin"));
+        assert_eq!(resolve_reference(anywhere, "/etc/hosts", "image").unwrap(), Path::new("/etc/hosts"));
+        let scheme = resolve_reference(anywhere, "http://host/x", "buffer 0").unwrap_err();
+        assert!(scheme.contains("only files and data: URIs"), "{scheme}");
+        // Refusing one folder's reference leaves the next caller's policy alone.
+        assert!(resolve_reference(folder, "/etc/hosts", "image").is_err());
     }
 
     #[cfg(unix)]
@@ -181,11 +228,14 @@ mod tests {
         std::fs::write(model.join("inside.bin"), "inside").unwrap();
         std::os::unix::fs::symlink(dir.join("secret.txt"), model.join("link.bin")).unwrap();
         std::os::unix::fs::symlink(model.join("inside.bin"), model.join("near.bin")).unwrap();
-        let error = resolve_reference(&model, "link.bin", "buffer 0").unwrap_err();
+        let folder = Folder { path: &model, policy: PathPolicy::BesideOnly };
+        let error = resolve_reference(folder, "link.bin", "buffer 0").unwrap_err();
         assert!(error.contains("is a link to") && error.contains("secret.txt"), "{error}");
         assert!(error.contains("outside the model's folder"), "{error}");
-        assert_eq!(resolve_reference(&model, "near.bin", "buffer 0").unwrap(), model.join("near.bin"));
-        assert_eq!(resolve_reference(&model, "inside.bin", "buffer 0").unwrap(), model.join("inside.bin"));
+        assert_eq!(resolve_reference(folder, "near.bin", "buffer 0").unwrap(), model.join("near.bin"));
+        assert_eq!(resolve_reference(folder, "inside.bin", "buffer 0").unwrap(), model.join("inside.bin"));
+        let anywhere = Folder { path: &model, policy: PathPolicy::Anywhere };
+        assert_eq!(resolve_reference(anywhere, "link.bin", "buffer 0").unwrap(), model.join("link.bin"));
         std::fs::remove_dir_all(&dir).unwrap();
     }
 

@@ -35,7 +35,8 @@ fn every_seed_and_crasher_is_a_result_not_a_panic() {
     }
     let gltf = inputs("gltf");
     for (name, bytes) in &gltf {
-        let result = parse_gltf(bytes, Some(&empty));
+        let result =
+            parse_gltf(bytes, Some(pelage_core::files::Folder { path: &empty, policy: Default::default() }));
         assert_eq!(result.is_err(), name.contains("regressions"), "{name}: {:?}", result.err());
     }
     for (name, bytes) in inputs("preset") {

@@ -2,18 +2,20 @@
 
 use std::path::PathBuf;
 
+use pelage_core::files::PathPolicy;
+
 /// Every preset in `presets/FOLDER` (not the figures' index), loaded; a preset that fails panics.
 fn presets_in(folder: &str) -> Vec<(PathBuf, pelage_core::Config)> {
-    // The figures' presets name the shared models beside the repository, as `pelage figures`
-    // allows them to.
-    pelage_core::files::allow_outside_paths(true);
     let folder = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../../presets").join(folder);
     let mut presets: Vec<_> = std::fs::read_dir(&folder)
         .unwrap()
         .map(|entry| entry.unwrap().path())
         .filter(|p| p.extension().is_some_and(|e| e == "toml") && !p.ends_with("index.toml"))
         .map(|p| {
-            let config = pelage_core::Config::load(&p).unwrap_or_else(|e| panic!("{e}"));
+            // The figures' presets name the shared models beside the repository, as `pelage
+            // figures` allows them to.
+            let config =
+                pelage_core::Config::load_with(&p, PathPolicy::Anywhere).unwrap_or_else(|e| panic!("{e}"));
             (p, config)
         })
         .collect();
@@ -73,4 +75,21 @@ fn figure_presets_are_valid_and_their_files_exist() {
         }
     }
     assert!(presets.len() >= 20, "only {} figure presets", presets.len());
+}
+
+#[test]
+fn the_callers_path_policy_decides_whether_a_preset_may_leave_its_folder() {
+    let bunny =
+        std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../../presets/figures/fig10a-bunny.toml");
+    let refused = pelage_core::Config::load(&bunny).unwrap_err().to_string();
+    assert!(
+        refused.contains("mesh")
+            && refused.contains("outside the preset's folder")
+            && refused.contains("--allow-outside-paths"),
+        "{refused}"
+    );
+    let config = pelage_core::Config::load_with(&bunny, PathPolicy::Anywhere).unwrap();
+    assert!(config.mesh.unwrap().ends_with("shared/models/stanford_bunny.obj"));
+    // One caller's permission is not another's: the next plain load refuses again.
+    assert!(pelage_core::Config::load(&bunny).is_err());
 }

@@ -119,6 +119,11 @@ impl ViewerScene {
         self.assets.mesh.rig.clone()
     }
 
+    /// Where the files a model or preset opened in this scene may name can lie (the host's).
+    pub fn paths(&self) -> pelage::core::files::PathPolicy {
+        self.host.paths
+    }
+
     /// The mesh's triangles.
     pub fn triangles(&self) -> usize {
         self.assets.mesh.triangle_count()

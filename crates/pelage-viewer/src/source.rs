@@ -4,6 +4,7 @@
 use std::path::PathBuf;
 use std::sync::Arc;
 
+use pelage::core::files::PathPolicy;
 use pelage::core::mesh::torus;
 use pelage::{Config, FurAssets, Mesh};
 
@@ -48,9 +49,12 @@ impl MeshSource {
 /// a scene keeps its host through rebuilds.
 #[derive(Clone, Copy)]
 pub struct Host {
-    /// Loads a mesh file (with the host's progress report); bytes and the torus load the same
-    /// everywhere.
-    pub load_file: fn(&std::path::Path, &Config) -> Result<Mesh, String>,
+    /// Loads a mesh file (with the host's progress report), the files it names allowed where
+    /// the policy says; bytes and the torus load the same everywhere.
+    pub load_file: fn(&std::path::Path, &Config, PathPolicy) -> Result<Mesh, String>,
+    /// Where the files that a model or a preset opened here may name can lie (the command
+    /// line's `--allow-outside-paths`).
+    pub paths: PathPolicy,
     /// A note for the user (what loading worked around).
     pub note: fn(&str),
 }
@@ -60,10 +64,10 @@ impl Host {
     pub fn load(&self, source: &MeshSource, config: &Config) -> Result<Mesh, String> {
         let mesh = match source {
             MeshSource::Torus => match &config.mesh {
-                Some(path) => (self.load_file)(path, config)?,
+                Some(path) => (self.load_file)(path, config, self.paths)?,
                 None => return torus(&config.torus).map_err(|e| format!("torus: {e}")),
             },
-            MeshSource::File(path) => (self.load_file)(path, config)?,
+            MeshSource::File(path) => (self.load_file)(path, config, self.paths)?,
             MeshSource::Bytes { name, bytes } => {
                 Mesh::from_bytes(name, bytes, &config.unwrap, &|_| {}).map_err(|e| e.to_string())?
             }

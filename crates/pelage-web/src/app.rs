@@ -16,9 +16,10 @@ use crate::page;
 
 /// A page has no files by path: only the torus and the bytes the user hands over load.
 const HOST: Host = Host {
-    load_file: |path, _| {
+    load_file: |path, _, _| {
         Err(format!("{}: a web page cannot read files by path; open it with the picker", path.display()))
     },
+    paths: pelage::core::files::PathPolicy::BesideOnly,
     note: |note| log::warn!("{note}"),
 };
 

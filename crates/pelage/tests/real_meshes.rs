@@ -5,6 +5,7 @@
 mod common;
 
 use common::{coverage, gpu};
+use pelage::core::files::PathPolicy;
 use pelage::core::mesh::read_raw;
 use pelage::core::raster::overlapping_texels;
 use pelage::{Config, FurAssets, Mesh};
@@ -48,7 +49,7 @@ fn every_shared_mesh_loads_and_renders_and_unwraps_cleanly() {
     let mut unwrapped = 0;
     for path in &meshes {
         let name = path.file_name().unwrap().to_string_lossy().into_owned();
-        let triangles = read_raw(path).unwrap().raw.position_indices.len() / 3;
+        let triangles = read_raw(path, PathPolicy::BesideOnly).unwrap().raw.position_indices.len() / 3;
         let mesh = match Mesh::load(path) {
             Ok(mesh) => mesh,
             Err(e) => {

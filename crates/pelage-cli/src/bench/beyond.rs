@@ -11,6 +11,7 @@ use serde::Serialize;
 use super::measure::interleave_still;
 use super::settings::{BenchConfig, SweepSize};
 use super::stats::{median_ms, per_repetition, Interval};
+use super::table::{Align, Markdown};
 use pelage::core::shadow::ShadowReceivers;
 
 /// The paper's method with fins, with shadows read per vertex of the shells, per fragment, with
@@ -107,24 +108,46 @@ pub fn table(
     (adapter, auto): (&str, &str),
 ) -> String {
     let mut out = format!(
-        "\n## Beyond the paper\n\nAdapter: {adapter}. Each on alone ÷ the paper's method, per repetition (median, IQR). Shadows read by the shells' vertices or by their fragments (`shadows.receivers`; `auto` picks {auto} here).\n\n| case | fins on/off | shadows (vertex) on/off | shadows (fragment) on/off | LOD on/off | layers the LOD draws |\n|---|---:|---:|---:|---:|---:|\n"
+        "\n## Beyond the paper\n\nAdapter: {adapter}. Each on alone ÷ the paper's method, per repetition (median, IQR). Shadows read by the shells' vertices or by their fragments (`shadows.receivers`; `auto` picks {auto} here).\n\n"
     );
+    let mut table = Markdown::new([
+        ("case", Align::Left),
+        ("fins on/off", Align::Right),
+        ("shadows (vertex) on/off", Align::Right),
+        ("shadows (fragment) on/off", Align::Right),
+        ("LOD on/off", Align::Right),
+        ("layers the LOD draws", Align::Right),
+    ]);
     for (case, b) in cases {
-        let _ = writeln!(
-            out,
-            "| {case} | {} | {} | {} | {} | {} |",
-            b.fins, b.shadows_vertex, b.shadows_fragment, b.lod, b.lod_layers
-        );
+        table.row([
+            case,
+            &b.fins.to_string(),
+            &b.shadows_vertex.to_string(),
+            &b.shadows_fragment.to_string(),
+            &b.lod.to_string(),
+            &b.lod_layers.to_string(),
+        ]);
     }
+    out += &table.render();
     if !sweep.is_empty() {
-        let _ = write!(out, "\nLOD over distance: the torus, {}, one sample.\n\n| distance (× framing) | layers drawn | ms LOD | ms all layers | LOD on/off |\n|---:|---:|---:|---:|---:|\n", size.label());
+        let _ = write!(out, "\nLOD over distance: the torus, {}, one sample.\n\n", size.label());
+        let mut table = Markdown::new([
+            ("distance (× framing)", Align::Right),
+            ("layers drawn", Align::Right),
+            ("ms LOD", Align::Right),
+            ("ms all layers", Align::Right),
+            ("LOD on/off", Align::Right),
+        ]);
         for r in sweep {
-            let _ = writeln!(
-                out,
-                "| {:.0}× | {} | {:.1} | {:.1} | {} |",
-                r.factor, r.layers_drawn, r.lod_ms, r.all_layers_ms, r.ratio
-            );
+            table.row([
+                format!("{:.0}×", r.factor),
+                r.layers_drawn.to_string(),
+                format!("{:.1}", r.lod_ms),
+                format!("{:.1}", r.all_layers_ms),
+                r.ratio.to_string(),
+            ]);
         }
+        out += &table.render();
     }
     out.push_str(
         "\nTargets (lavapipe): fins ≤ 1.15, shadows ≤ 1.25, the LOD at a quarter of the size (4×) ≤ 0.60.\n",

@@ -3,7 +3,6 @@
 //! back ÷ back to front, per repetition; the fragments the shells draw each way, counted with
 //! occlusion queries in one frame each; and the saving `auto` predicted (`OpacityProfile`).
 
-use std::fmt::Write as _;
 use std::time::Duration;
 
 use pelage::core::shell_order::{ShellOrder, AUTO_MIN_SAVING};
@@ -13,6 +12,7 @@ use serde::Serialize;
 use super::measure::{interleave_still, Runner};
 use super::settings::BenchConfig;
 use super::stats::{per_repetition, Interval};
+use super::table::{Align, Markdown};
 
 /// The paper's method (back to front) drawn front to back.
 pub fn variant(paper: &Config) -> Config {
@@ -78,14 +78,23 @@ pub fn plush_row(
 /// The cases as Markdown, each with its P2 where measured.
 pub fn table(cases: &[(String, FrontToBackRow, Option<Interval>)], adapter: &str) -> String {
     let mut out = format!(
-        "\n## Front to back with early rejection\n\nAdapter: {adapter}. The paper's method drawn front to back (`output.shell_order`, defaults `opaque_alpha` and `layers_per_batch`) ÷ back to front, per repetition (median, IQR); the shells' fragments drawn (passing the depth test, not discarded) counted with occlusion queries in one frame each way. `auto` draws front to back where the predicted saving is at least {:.0} %.\n\n| case | P6 front/back | P2 × P6 | fragments back to front | fragments front to back | saved | predicted | auto |\n|---|---:|---:|---:|---:|---:|---:|---|\n",
+        "\n## Front to back with early rejection\n\nAdapter: {adapter}. The paper's method drawn front to back (`output.shell_order`, defaults `opaque_alpha` and `layers_per_batch`) ÷ back to front, per repetition (median, IQR); the shells' fragments drawn (passing the depth test, not discarded) counted with occlusion queries in one frame each way. `auto` draws front to back where the predicted saving is at least {:.0} %.\n\n",
         100.0 * AUTO_MIN_SAVING
     );
+    let mut table = Markdown::new([
+        ("case", Align::Left),
+        ("P6 front/back", Align::Right),
+        ("P2 × P6", Align::Right),
+        ("fragments back to front", Align::Right),
+        ("fragments front to back", Align::Right),
+        ("saved", Align::Right),
+        ("predicted", Align::Right),
+        ("auto", Align::Left),
+    ]);
     let count = |n: Option<u64>| n.map_or("not counted".to_string(), |n| format!("{:.2} M", n as f64 / 1e6));
     for (case, e, p2) in cases {
-        let _ = writeln!(
-            out,
-            "| {case} | {} | {} | {} | {} | {} | {} | {} |",
+        table.row([
+            case.clone(),
             e.p6.to_string(),
             p2.map_or("—".to_string(), |p2| format!("{:.2}", e.p6.median * p2.median)),
             count(e.fragments_back_to_front),
@@ -96,9 +105,11 @@ pub fn table(cases: &[(String, FrontToBackRow, Option<Interval>)], adapter: &str
                 "front to back"
             } else {
                 "back to front"
-            },
-        );
+            }
+            .to_string(),
+        ]);
     }
+    out += &table.render();
     out.push_str("\nTargets (lavapipe): P6 ≤ 1/1.5 = 0.67 at 64 layers on the default torus, the picture unchanged; P2 ≤ 1.2.\n");
     out
 }

@@ -15,10 +15,12 @@ mod report;
 mod settings;
 mod skinned;
 mod stats;
+mod table;
 
 use std::path::{Path, PathBuf};
 
 use clap::Args;
+use pelage::core::files::{read_regular, PathPolicy, MAX_TEXT_BYTES};
 use pelage::core::mesh::{torus, TorusParams};
 use pelage::{Config, GpuContext, Mesh};
 
@@ -58,8 +60,14 @@ fn torus_of(triangles: u32) -> Result<Mesh, String> {
         .map_err(|e| e.to_string())
 }
 
-/// The mesh for a model, and what was used: the file, or a torus stand-in and why.
-pub fn load_model(model: &BenchModel, folder: &Path, base: &Config) -> Result<(Mesh, String), String> {
+/// The mesh for a model, and what was used: the file, or a torus stand-in and why. The files a
+/// mesh names may lie where `paths` says.
+pub fn load_model(
+    model: &BenchModel,
+    folder: &Path,
+    base: &Config,
+    paths: PathPolicy,
+) -> Result<(Mesh, String), String> {
     let Some(file) = &model.file else {
         return Ok((torus_of(model.paper_triangles)?, "procedural torus".into()));
     };
@@ -69,7 +77,8 @@ pub fn load_model(model: &BenchModel, folder: &Path, base: &Config) -> Result<(M
     }
     // Meshes without UVs are unwrapped on load, as `pelage render` does; the row says so.
     let bar = crate::progress::StepBar::new();
-    let mesh = Mesh::load_with(&path, &base.unwrap, &|step| bar.report(step)).map_err(|e| e.to_string())?;
+    let mesh =
+        Mesh::load_with(&path, &base.unwrap, paths, &|step| bar.report(step)).map_err(|e| e.to_string())?;
     let source =
         if mesh.unwrap_report.is_some() { format!("{file} (unwrapped on load)") } else { file.clone() };
     Ok((mesh, source))
@@ -98,14 +107,15 @@ fn run_quality(args: &BenchArgs) -> Result<(), String> {
     Ok(())
 }
 
-pub fn run(args: BenchArgs) -> Result<(), String> {
+pub fn run(args: BenchArgs, paths: PathPolicy) -> Result<(), String> {
     if args.quality {
         return run_quality(&args);
     }
     let bench = match (&args.config, args.quick) {
         (Some(path), _) => {
-            let text = std::fs::read_to_string(path).map_err(|e| format!("{}: {e}", path.display()))?;
-            toml::from_str::<BenchConfig>(&text)
+            let bytes =
+                read_regular(path, MAX_TEXT_BYTES, "benchmark configuration").map_err(|e| e.to_string())?;
+            toml::from_str::<BenchConfig>(&String::from_utf8_lossy(&bytes))
                 .map_err(|e| format!("{}: {}", path.display(), e.message()))?
         }
         (None, true) => BenchConfig::quick(),
@@ -119,7 +129,7 @@ pub fn run(args: BenchArgs) -> Result<(), String> {
         return Err("the benchmark needs at least one model, layer count, resolution and frame".into());
     }
     let base = match &bench.preset {
-        Some(path) => Config::load(path).map_err(|e| e.to_string())?,
+        Some(path) => Config::load_with(path, paths).map_err(|e| e.to_string())?,
         None => Config::default(),
     };
     bench.sweep.check(&base)?;
@@ -130,7 +140,7 @@ pub fn run(args: BenchArgs) -> Result<(), String> {
     let mut progress = Progress::new("cases", total);
     let mut results = Vec::new();
     for model in &bench.models {
-        let (mesh, source) = load_model(model, &args.models, &base)?;
+        let (mesh, source) = load_model(model, &args.models, &base, paths)?;
         for &layers in &bench.layers {
             for &[width, height] in &bench.resolutions {
                 let case = case::Case { model, source: &source, mesh: &mesh, layers, width, height };

@@ -11,6 +11,8 @@ use pelage::core::reference::{downsample, reference_config, REFERENCE_SUPERSAMPL
 use pelage::{Config, FurAssets, GpuContext, OffscreenRenderer};
 use serde::Serialize;
 
+use super::table::{Align, Markdown};
+
 /// One scene of the table: the torus with these curls (Kα in R, ω) and this soak, framed by
 /// default or close up.
 pub struct Scene {
@@ -186,20 +188,20 @@ pub fn table(
 /// The table as markdown: a row per scene, FLIP / structure / ms per setting.
 pub fn markdown(cells: &[Cell], adapter: &str, layers: u32) -> String {
     let mut out = format!(
-        "### Sampling against the fur's continuum ({}×{}, shadows off, {adapter})\n\nEach cell: FLIP / structure / ms against the scene's reference ({layers} shells, {REFERENCE_SUPERSAMPLE}× supersampled). Fixed counts draw every shell at its own height (no fins, no LOD); default is `pelage render` as it ships.\n\n| scene |",
+        "### Sampling against the fur's continuum ({}×{}, shadows off, {adapter})\n\nEach cell: FLIP / structure / ms against the scene's reference ({layers} shells, {REFERENCE_SUPERSAMPLE}× supersampled). Fixed counts draw every shell at its own height (no fins, no LOD); default is `pelage render` as it ships.\n\n",
         SIZE.0, SIZE.1
     );
-    for setting in SETTINGS {
-        out.push_str(&format!(" {} |", setting.label()));
-    }
-    out.push_str("\n|---|");
-    out.push_str(&"---|".repeat(SETTINGS.len()));
+    let mut table = Markdown::new(
+        std::iter::once(("scene".to_string(), Align::Left))
+            .chain(SETTINGS.iter().map(|s| (s.label(), Align::Left))),
+    );
     for scene in &SCENES {
-        out.push_str(&format!("\n| {} |", scene.name));
-        for c in cells.iter().filter(|c| c.scene == scene.name) {
-            out.push_str(&format!(" {:.3} / {:.2} / {:.0} |", c.flip, c.structure, c.median_ms));
-        }
+        let cells = cells
+            .iter()
+            .filter(|c| c.scene == scene.name)
+            .map(|c| format!("{:.3} / {:.2} / {:.0}", c.flip, c.structure, c.median_ms));
+        table.row(std::iter::once(scene.name.to_string()).chain(cells));
     }
-    out.push('\n');
+    out += &table.render();
     out
 }

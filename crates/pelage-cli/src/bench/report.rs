@@ -9,6 +9,7 @@ use serde::Serialize;
 
 use super::case::CaseResult;
 use super::stats::Interval;
+use super::table::{Align, Markdown};
 
 /// Per case: P1 = full ÷ plain shells, P2 = full ÷ fill/blend floor (medians over interleaved
 /// repetitions, with their interquartile ranges), P3 = one substep ÷ memcpy of the strand state,
@@ -101,19 +102,25 @@ impl Summary {
     }
 
     pub fn ratios_table(&self) -> String {
-        let mut out = String::from("\n| case | P1 full/plain (IQR) | P2 full/floor (IQR) | P3 substep/memcpy | step share | P4 maps on/off (IQR) |\n|---|---:|---:|---:|---:|---:|\n");
+        let mut table = Markdown::new([
+            ("case", Align::Left),
+            ("P1 full/plain (IQR)", Align::Right),
+            ("P2 full/floor (IQR)", Align::Right),
+            ("P3 substep/memcpy", Align::Right),
+            ("step share", Align::Right),
+            ("P4 maps on/off (IQR)", Align::Right),
+        ]);
         for r in &self.ratios {
-            let _ = writeln!(
-                out,
-                "| {} | {} | {} | {:.2} | {:.1}% | {} |",
-                r.case,
-                r.p1,
-                r.p2,
-                r.p3_substep_over_memcpy,
-                r.step_share_of_frame * 100.0,
-                r.p4
-            );
+            table.row([
+                r.case.clone(),
+                r.p1.to_string(),
+                r.p2.to_string(),
+                format!("{:.2}", r.p3_substep_over_memcpy),
+                format!("{:.1}%", r.step_share_of_frame * 100.0),
+                r.p4.to_string(),
+            ]);
         }
+        let mut out = format!("\n{}", table.render());
         let _ = writeln!(
             out,
             "\nP1, P2 and P4 are taken per repetition (full, plain, floor and groomed drawn in turn; groomed: every style map on at 512²), median and interquartile range; \"noisy\": the range is wider than ±10 % of the median."
@@ -122,10 +129,12 @@ impl Summary {
             [("t(64)/t(16)", &self.layer_scaling), ("t(1680×1050)/t(800×600)", &self.resolution_scaling)]
         {
             if !rows.is_empty() {
-                let _ = writeln!(out, "\n| model | at | {title} |\n|---|---|---:|");
+                let mut table =
+                    Markdown::new([("model", Align::Left), ("at", Align::Left), (title, Align::Right)]);
                 for s in rows {
-                    let _ = writeln!(out, "| {} | {} | {:.2} |", s.model, s.at, s.ratio);
+                    table.row([s.model.clone(), s.at.clone(), format!("{:.2}", s.ratio)]);
                 }
+                out += &format!("\n{}", table.render());
             }
         }
         let _ = writeln!(out, "\nTargets: {}.", self.targets);
@@ -143,59 +152,39 @@ fn markdown(results: &[CaseResult], summary: &Summary) -> String {
         "# Pelage benchmark\n\nAdapter: {}. Frame times: {timing}; fps = 1000 / median.\n\n",
         summary.adapter
     );
-    out.push_str("| paper model (triangles) | mesh here | triangles | layers | resolution | paper fps | fps (full) | ms min / median / max | p95 ms | plain fps | floor fps | step ms |\n|---|---|---:|---:|---|---:|---:|---:|---:|---:|---:|---:|\n");
+    let mut table = Markdown::new([
+        ("paper model (triangles)", Align::Left),
+        ("mesh here", Align::Left),
+        ("triangles", Align::Right),
+        ("layers", Align::Right),
+        ("resolution", Align::Left),
+        ("paper fps", Align::Right),
+        ("fps (full)", Align::Right),
+        ("ms min / median / max", Align::Right),
+        ("p95 ms", Align::Right),
+        ("plain fps", Align::Right),
+        ("floor fps", Align::Right),
+        ("step ms", Align::Right),
+    ]);
     for r in results {
-        let paper = r.paper_fps.map_or("–".to_string(), |f| format!("{f}"));
-        let _ = writeln!(
-            out,
-            "| {} | {} | {} | {} | {}×{} | {} | {:.1} | {:.1} / {:.1} / {:.1} | {:.1} | {:.1} | {:.1} | {:.2} |",
-            r.paper,
-            r.source,
-            r.triangles,
-            r.layers,
-            r.width,
-            r.height,
-            paper,
-            r.full.fps(),
-            r.full.min_ms,
-            r.full.median_ms,
-            r.full.max_ms,
-            r.full.p95_ms,
-            r.plain.fps(),
-            r.floor.fps(),
-            r.step.median_ms
-        );
+        table.row([
+            r.paper.clone(),
+            r.source.clone(),
+            r.triangles.to_string(),
+            r.layers.to_string(),
+            format!("{}×{}", r.width, r.height),
+            r.paper_fps.map_or("–".to_string(), |f| format!("{f}")),
+            format!("{:.1}", r.full.fps()),
+            format!("{:.1} / {:.1} / {:.1}", r.full.min_ms, r.full.median_ms, r.full.max_ms),
+            format!("{:.1}", r.full.p95_ms),
+            format!("{:.1}", r.plain.fps()),
+            format!("{:.1}", r.floor.fps()),
+            format!("{:.2}", r.step.median_ms),
+        ]);
     }
+    out += &table.render();
     out.push_str("\nThe paper's numbers: GeForce 8800 GTS, Intel quad core 3 GHz (Table 1).\n");
     out.push_str(&summary.ratios_table());
-    out
-}
-
-fn csv(results: &[CaseResult]) -> String {
-    let mut out = String::from("paper,source,triangles,layers,width,height,paper_fps,full_median_ms,full_p95_ms,full_fps,plain_median_ms,floor_median_ms,step_median_ms,substep_ms,memcpy_ms,gpu_timed\n");
-    for r in results {
-        let paper = r.paper_fps.map_or(String::new(), |f| f.to_string());
-        let _ = writeln!(
-            out,
-            "{},\"{}\",{},{},{},{},{},{:.3},{:.3},{:.2},{:.3},{:.3},{:.3},{:.4},{:.4},{}",
-            r.paper,
-            r.source,
-            r.triangles,
-            r.layers,
-            r.width,
-            r.height,
-            paper,
-            r.full.median_ms,
-            r.full.p95_ms,
-            r.full.fps(),
-            r.plain.median_ms,
-            r.floor.median_ms,
-            r.step.median_ms,
-            r.substep_ms,
-            r.memcpy_ms,
-            r.gpu_timed
-        );
-    }
     out
 }
 
@@ -207,8 +196,10 @@ pub fn write_all(folder: &Path, results: &[CaseResult], summary: &Summary) -> Re
     }
     let json =
         serde_json::to_string_pretty(&Everything { summary, cases: results }).map_err(|e| e.to_string())?;
+    // Every field of every case, by its dotted name (`full.median_ms`, `beyond.fins.median`).
+    let csv = super::table::csv(results)?;
     for (name, text) in
-        [("results.md", markdown(results, summary)), ("results.csv", csv(results)), ("results.json", json)]
+        [("results.md", markdown(results, summary)), ("results.csv", csv), ("results.json", json)]
     {
         let path = folder.join(name);
         write_atomic(&path, text.as_bytes()).map_err(|e| format!("{}: cannot write: {e}", path.display()))?;

@@ -11,6 +11,7 @@ use pelage::{Config, FurAssets, GpuContext, Mesh, OffscreenRenderer};
 
 use super::settings::{BenchConfig, SkinnedModel};
 use super::stats::median_ms;
+use super::table::{Align, Markdown};
 
 pub struct SkinnedRow {
     pub name: String,
@@ -107,26 +108,35 @@ pub fn run_row(
 
 /// The rows as a Markdown table.
 pub fn table(rows: &[SkinnedRow], adapter: &str) -> String {
-    let mut out = format!(
+    let out = format!(
         "\n## Skinned characters ({adapter}, 16 layers)\n\nCPU deformation: the reference (skinning, morphing, frames carried), which the strand step \
          runs once per frame for the strands' roots (it includes it). GPU pass: the compute pass that deforms the vertex buffer, \
-         submitted alone and waited for (its share is of the draw plus it). Medians over the timed frames.\n\n\
-         | mesh | triangles | joints | CPU deformation ms | GPU pass ms | strand step ms | draw ms | CPU share | GPU share |\n|---|---:|---:|---:|---:|---:|---:|---:|---:|\n"
+         submitted alone and waited for (its share is of the draw plus it). Medians over the timed frames.\n\n"
     );
+    let mut table = Markdown::new([
+        ("mesh", Align::Left),
+        ("triangles", Align::Right),
+        ("joints", Align::Right),
+        ("CPU deformation ms", Align::Right),
+        ("GPU pass ms", Align::Right),
+        ("strand step ms", Align::Right),
+        ("draw ms", Align::Right),
+        ("CPU share", Align::Right),
+        ("GPU share", Align::Right),
+    ]);
     for r in rows {
-        out += &format!(
-            "| {} | {} | {} | {:.2} | {} | {:.2} | {:.1} | {:.1} % | {} |\n",
-            r.name,
-            r.triangles,
-            r.joints,
-            r.deform_ms,
+        table.row([
+            r.name.clone(),
+            r.triangles.to_string(),
+            r.joints.to_string(),
+            format!("{:.2}", r.deform_ms),
             r.gpu_deform_ms.map_or("none".into(), |ms| format!("{ms:.2}")),
-            r.step_ms,
-            r.frame_ms,
-            100.0 * r.share(),
+            format!("{:.2}", r.step_ms),
+            format!("{:.1}", r.frame_ms),
+            format!("{:.1} %", 100.0 * r.share()),
             r.gpu_deform_ms
-                .map_or("—".into(), |ms| format!("{:.1} %", 100.0 * ms / (r.frame_ms + ms).max(1e-9)))
-        );
+                .map_or("—".into(), |ms| format!("{:.1} %", 100.0 * ms / (r.frame_ms + ms).max(1e-9))),
+        ]);
     }
-    out
+    out + &table.render()
 }

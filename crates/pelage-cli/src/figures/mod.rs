@@ -9,6 +9,7 @@ use std::path::{Path, PathBuf};
 
 use clap::Args;
 use pelage::core::dynamics::FurSimulation;
+use pelage::core::files::PathPolicy;
 use pelage::core::output::{write_atomic, write_png};
 use pelage::core::wetness::mask_visualization;
 use pelage::{Config, FurAssets, GpuContext};
@@ -107,7 +108,7 @@ fn selected(figures: Vec<Figure>, only: &[String]) -> Result<Vec<Figure>, String
 /// The preset at `path`, at the panel size, exactly as `pelage render --preset --width --height`;
 /// its mesh found in `--models` when it is not where the preset says, or Err(Missing) naming it.
 fn panel_config(path: &Path, args: &FiguresArgs) -> Result<Config, PanelError> {
-    let mut config = Config::load(path).map_err(|e| PanelError::Refused(e.to_string()))?;
+    let mut config = Config::load_with(path, FIGURE_PATHS).map_err(|e| PanelError::Refused(e.to_string()))?;
     (config.output.width, config.output.height) = (args.width, args.height);
     config.validate().map_err(|e| PanelError::Refused(e.to_string()))?;
     if let Some(mesh) = config.mesh.clone().filter(|m| !m.exists()) {
@@ -160,8 +161,8 @@ fn render_panel(
     let mesh = match meshes.get(&key) {
         Some(mesh) => mesh.clone(),
         None => {
-            let mesh =
-                crate::scene::load_mesh(None, &config).map_err(|e| format!("{}: {e}", preset.display()))?;
+            let mesh = crate::scene::load_mesh(None, &config, FIGURE_PATHS)
+                .map_err(|e| format!("{}: {e}", preset.display()))?;
             meshes.entry(key).or_insert(mesh).clone()
         }
     };
@@ -175,14 +176,15 @@ fn render_panel(
     Ok(Panel { width: image.width, height: image.height, rgba: image.rgba })
 }
 
+/// The figures' presets name the shared test models beside the repository (../shared/models),
+/// outside their own folder: this command is the one place that trusts them to.
+const FIGURE_PATHS: PathPolicy = PathPolicy::Anywhere;
+
 fn stem(path: &Path) -> String {
     path.file_stem().map_or_else(|| "panel".into(), |s| s.to_string_lossy().into_owned())
 }
 
 pub fn run(args: FiguresArgs) -> Result<(), String> {
-    // The figures' presets name the shared test models beside the repository (../shared/models),
-    // outside their own folder: this command is the one place that trusts them to.
-    pelage::core::files::allow_outside_paths(true);
     let index = index_path(args.index.as_deref())?;
     let folder = index.parent().unwrap_or(Path::new(""));
     let figures = selected(load_index(&index)?, &args.only)?;

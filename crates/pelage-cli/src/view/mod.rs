@@ -9,6 +9,7 @@ use std::sync::Arc;
 use std::time::Instant;
 
 use clap::Args;
+use pelage::core::files::PathPolicy;
 use pelage::glam::Vec2;
 use pelage::Config;
 use winit::application::ApplicationHandler;
@@ -87,8 +88,11 @@ struct Running {
     screenshot: Option<PathBuf>,
 }
 
-/// A terminal's viewer: files with a progress bar, notes on stderr.
-const HOST: Host = Host { load_file: crate::scene::load_file, note: |note| eprintln!("note: {note}") };
+/// A terminal's viewer: files with a progress bar (reaching as far as `paths` lets them), notes
+/// on stderr.
+fn host(paths: PathPolicy) -> Host {
+    Host { load_file: crate::scene::load_file, paths, note: |note| eprintln!("note: {note}") }
+}
 
 /// Seconds the viewer keeps drawing after the last input, for the fur to settle.
 const SETTLE_SECONDS: f32 = 3.0;
@@ -102,14 +106,16 @@ struct Player {
 
 struct App {
     start: Option<(Option<PathBuf>, Config, [u32; 2])>,
+    /// Where the files a model or preset opened here names may lie.
+    paths: PathPolicy,
     player: Option<Player>,
     running: Option<Running>,
     result: Result<(), String>,
 }
 
-pub fn run(args: ViewArgs) -> Result<(), String> {
+pub fn run(args: ViewArgs, paths: PathPolicy) -> Result<(), String> {
     let mut config = match &args.preset {
-        Some(path) => Config::load(path).map_err(|e| e.to_string())?,
+        Some(path) => Config::load_with(path, paths).map_err(|e| e.to_string())?,
         None => Config::default(),
     };
     if args.clip.is_some() {
@@ -127,7 +133,8 @@ pub fn run(args: ViewArgs) -> Result<(), String> {
     };
     let event_loop = EventLoop::new()
         .map_err(|e| format!("cannot open a window: {e} (no display? set DISPLAY, or run under xvfb-run)"))?;
-    let mut app = App { start: Some((args.mesh, config, args.size)), player, running: None, result: Ok(()) };
+    let mut app =
+        App { start: Some((args.mesh, config, args.size)), paths, player, running: None, result: Ok(()) };
     event_loop.run_app(&mut app).map_err(|e| format!("the window closed with an error: {e}"))?;
     app.result
 }
@@ -147,7 +154,7 @@ impl App {
         (panel.paths.color, panel.paths.image) =
             (shown(&config.fur.color_texture), shown(&config.wetness.image));
         let view = [w.saturating_sub(PANEL_WIDTH as u32).max(1), h];
-        let scene = ViewerScene::new(&gpu.ctx, HOST, source, config, view)?;
+        let scene = ViewerScene::new(&gpu.ctx, host(self.paths), source, config, view)?;
         let egui = egui::Context::default();
         let egui_input = egui_winit::State::new(
             egui.clone(),
@@ -237,7 +244,7 @@ impl Running {
             self.scene.open(ctx, mesh.map_or(MeshSource::Torus, MeshSource::File), self.scene.config.clone());
         }
         if let Some(path) = requests.load_preset {
-            match Config::load(std::path::Path::new(&path)) {
+            match Config::load_with(std::path::Path::new(&path), self.scene.paths()) {
                 Ok(config) => self.scene.config = config,
                 Err(e) => self.scene.error = Some(e.to_string()),
             }
@@ -324,10 +331,10 @@ mod tests {
         assert_eq!(with_value(&config, "dynamics.wind.strength", "3.5").unwrap().dynamics.wind.strength, 3.5);
         assert!(with_value(&config, "fur.layres", "8")
             .unwrap_err()
-            .contains("set fur.layres=8: unknown field `layres`"));
+            .contains("set fur.layres=8: `fur.layres` is not a tunable (did you mean `fur.layers`?)"));
         assert!(with_value(&config, "fur.layers", "0").unwrap_err().contains("fur.layers"));
         assert!(with_value(&config, "fur.layers", "eight")
             .unwrap_err()
-            .contains("set fur.layers=eight: invalid type"));
+            .contains("set fur.layers=eight: `eight` is not a whole number"));
     }
 }

@@ -3,6 +3,7 @@ use std::path::Path;
 use glam::{Mat4, Quat, Vec3};
 
 use super::*;
+use crate::files::{Folder, PathPolicy};
 use crate::mesh::parse_gltf;
 
 fn model(name: &str) -> std::path::PathBuf {
@@ -10,7 +11,8 @@ fn model(name: &str) -> std::path::PathBuf {
 }
 
 fn rig_of(bytes: &[u8], folder: &Path) -> Result<Rig, String> {
-    let (raw, _) = parse_gltf(bytes, Some(folder)).map_err(|e| e.to_string())?;
+    let (raw, _) = parse_gltf(bytes, Some(Folder { path: folder, policy: PathPolicy::BesideOnly }))
+        .map_err(|e| e.to_string())?;
     Ok((*raw.rig.ok_or("the file has no rig")?).clone())
 }
 
@@ -313,7 +315,8 @@ fn an_unknown_clip_lists_the_clips_there_are() {
 fn wuson_binds_where_it_loads_and_runs_away_from_it() {
     crate::needs_shared_models!();
     let bytes = std::fs::read(model("wuson_skinned.glb")).unwrap();
-    let (raw, _) = parse_gltf(&bytes, Some(&model(""))).unwrap();
+    let (raw, _) =
+        parse_gltf(&bytes, Some(Folder { path: &model(""), policy: PathPolicy::BesideOnly })).unwrap();
     let rig = raw.rig.unwrap();
     let radius = crate::mesh::Bounds::of(&raw.positions).radius();
     let farthest = |pose: &Pose| {
@@ -361,7 +364,7 @@ fn the_gpu_tables_deform_like_the_reference() {
     crate::needs_shared_models!();
     for name in ["wuson_skinned.glb", "gltf/AnimatedMorphCube.gltf", "gltf/simple_skin.gltf"] {
         let bytes = std::fs::read(model(name)).unwrap();
-        let (raw, _) = parse_gltf(&bytes, model(name).parent()).unwrap();
+        let (raw, _) = parse_gltf(&bytes, Some(Folder::of(&model(name), PathPolicy::BesideOnly))).unwrap();
         let rig = raw.rig.unwrap();
         let mesh = crate::Mesh::load(&model(name)).unwrap();
         let tables = DeformTables::new(&Deformer::new(rig.clone(), &mesh));

@@ -3,7 +3,7 @@
 //! (set 0), normals, the first primitive's base-colour texture as the fur colour, and the
 //! animation data as a [`Rig`] that poses the same positions at any clip time.
 
-use std::path::Path;
+use crate::files::Folder;
 
 use base64::Engine as _;
 use glam::{Vec2, Vec3};
@@ -17,8 +17,8 @@ fn invalid(message: impl Into<String>) -> MeshError {
 }
 
 /// Bytes behind a URI: a `data:` URI (base64) or a file beside the glTF (in `folder`, when the
-/// glTF came from one).
-fn read_uri(uri: &str, folder: Option<&Path>, what: &str) -> Result<Vec<u8>, MeshError> {
+/// glTF came from one, and as far as its policy lets a reference reach).
+fn read_uri(uri: &str, folder: Option<Folder>, what: &str) -> Result<Vec<u8>, MeshError> {
     if let Some(rest) = uri.strip_prefix("data:") {
         let (_, payload) = rest
             .split_once(";base64,")
@@ -38,7 +38,7 @@ fn read_uri(uri: &str, folder: Option<&Path>, what: &str) -> Result<Vec<u8>, Mes
 fn buffers(
     document: &gltf::Document,
     blob: Option<Vec<u8>>,
-    folder: Option<&Path>,
+    folder: Option<Folder>,
 ) -> Result<Vec<Vec<u8>>, MeshError> {
     let mut blob = blob;
     let mut out = Vec::new();
@@ -91,7 +91,7 @@ fn check_ranges(document: &gltf::Document, buffers: &[Vec<u8>]) -> Result<(), Me
 fn base_color(
     document: &gltf::Document,
     buffers: &[Vec<u8>],
-    folder: Option<&Path>,
+    folder: Option<Folder>,
 ) -> Result<Option<ColorTexture>, MeshError> {
     let texture = document
         .meshes()
@@ -194,7 +194,10 @@ fn pose_at_rest(raw: &mut RawMesh, rig: &Rig) {
 }
 
 /// Parses a glTF or GLB file's default scene (or its first) into one raw mesh and its texture.
-pub fn parse_gltf(bytes: &[u8], folder: Option<&Path>) -> Result<(RawMesh, Option<ColorTexture>), MeshError> {
+pub fn parse_gltf(
+    bytes: &[u8],
+    folder: Option<Folder>,
+) -> Result<(RawMesh, Option<ColorTexture>), MeshError> {
     let gltf::Gltf { document, blob } =
         gltf::Gltf::from_slice_without_validation(bytes).map_err(|e| invalid(format!("glTF: {e}")))?;
     // Our checks first: the crate's own validation panics on some of what they refuse.

@@ -10,7 +10,7 @@ use glam::Vec2;
 use super::gltf::parse_gltf;
 use super::unwrap::{unwrap, LoadStep, UnwrapConfig, UnwrapReport};
 use super::{material, parse_obj, parse_ply, MaterialTexture, Mesh, MeshError, RawMesh};
-use crate::files::{read_regular, MAX_MESH_BYTES};
+use crate::files::{read_regular, Folder, PathPolicy, MAX_MESH_BYTES};
 
 /// A file's geometry as parsed, its material's colour texture, and notes for the user.
 pub struct RawFile {
@@ -23,14 +23,14 @@ pub struct RawFile {
 }
 
 /// Reads `.obj`, `.obj.gz`, `.ply`, `.gltf` or `.glb` without building the render mesh; errors
-/// name the file.
-pub fn read_raw(path: &Path) -> Result<RawFile, MeshError> {
+/// name the file. The files it names (buffers, images, materials) may lie where `policy` says.
+pub fn read_raw(path: &Path, policy: PathPolicy) -> Result<RawFile, MeshError> {
     let name = path.display().to_string();
     format_of(&name)?;
     let bytes = read_regular(path, MAX_MESH_BYTES, "mesh").map_err(|e| MeshError::File(e.to_string()))?;
-    let mut file = parse_raw(&name, &bytes, Some(path.parent().unwrap_or(Path::new(""))))?;
+    let mut file = parse_raw(&name, &bytes, Some(Folder::of(path, policy)))?;
     if let Some(library) = file.raw.material_library.clone() {
-        match material::color_texture(path, &library, file.raw.material.as_deref()) {
+        match material::color_texture(path, &library, file.raw.material.as_deref(), policy) {
             Ok(texture) => file.texture = texture.map(MaterialTexture::File),
             Err(note) => file.notes.push(note),
         }
@@ -51,7 +51,7 @@ fn format_of(name: &str) -> Result<&'static str, MeshError> {
 
 /// Parses a mesh file's bytes, the format from `name`'s ending. `dir` is where a glTF's external
 /// buffers and images are looked for; without one (bytes from a browser) only embedded ones load.
-fn parse_raw(name: &str, bytes: &[u8], dir: Option<&Path>) -> Result<RawFile, MeshError> {
+fn parse_raw(name: &str, bytes: &[u8], dir: Option<Folder>) -> Result<RawFile, MeshError> {
     let in_file = |e: MeshError| e.in_file(Path::new(name));
     if bytes.len() as u64 > MAX_MESH_BYTES {
         return Err(MeshError::File(format!(
@@ -81,19 +81,22 @@ fn parse_raw(name: &str, bytes: &[u8], dir: Option<&Path>) -> Result<RawFile, Me
 }
 
 impl Mesh {
-    /// Loads a mesh file with the default unwrap settings and no progress reports.
+    /// Loads a mesh file with the default unwrap settings and no progress reports; the files it
+    /// names must lie beside it (`PathPolicy::BesideOnly`).
     pub fn load(path: &Path) -> Result<Mesh, MeshError> {
-        Mesh::load_with(path, &UnwrapConfig::default(), &|_| {})
+        Mesh::load_with(path, &UnwrapConfig::default(), PathPolicy::BesideOnly, &|_| {})
     }
 
     /// Loads a mesh file; one without UVs is unwrapped automatically (and said so in `notes`).
-    /// `progress` hears about the unwrap's stages, for a progress bar.
+    /// The files it names may lie where `policy` says. `progress` hears about the unwrap's
+    /// stages, for a progress bar.
     pub fn load_with(
         path: &Path,
         unwrap: &UnwrapConfig,
+        policy: PathPolicy,
         progress: &(dyn Fn(LoadStep) + Sync),
     ) -> Result<Mesh, MeshError> {
-        let mut file = read_raw(path)?;
+        let mut file = read_raw(path, policy)?;
         let report = if file.raw.uv_indices.is_empty() {
             Some(cached_unwrap(path, &mut file.raw, unwrap, progress).map_err(|e| e.in_file(path))?)
         } else {

@@ -2,7 +2,7 @@
 
 use std::path::{Path, PathBuf};
 
-use crate::files::{read_regular, resolve_reference, MAX_TEXT_BYTES};
+use crate::files::{read_regular, resolve_reference, Folder, PathPolicy, MAX_TEXT_BYTES};
 
 /// The `map_Kd` of `material` (or of the first material) in the `.mtl` text; options before the
 /// file name (`-s 1 1 1 …`) are skipped by taking the last token.
@@ -32,15 +32,19 @@ pub fn map_kd(mtl: &str, material: Option<&str>) -> Option<String> {
 
 /// The colour texture named by the material library beside `obj`: `Ok(None)` when the material has
 /// no `map_Kd`, `Err(note)` when the library or the texture is missing (the procedural coat is used).
-pub fn color_texture(obj: &Path, library: &str, material: Option<&str>) -> Result<Option<PathBuf>, String> {
-    let folder = obj.parent().unwrap_or(Path::new(""));
+/// Both files may lie only where `policy` lets the OBJ reach.
+pub fn color_texture(
+    obj: &Path,
+    library: &str,
+    material: Option<&str>,
+    policy: PathPolicy,
+) -> Result<Option<PathBuf>, String> {
     let coat = |e: String| format!("{e}; using the procedural coat");
-    let mtl_path = resolve_reference(folder, library, "mtllib").map_err(coat)?;
+    let mtl_path = resolve_reference(Folder::of(obj, policy), library, "mtllib").map_err(coat)?;
     let bytes =
         read_regular(&mtl_path, MAX_TEXT_BYTES, "material library").map_err(|e| coat(e.to_string()))?;
     let Some(file) = map_kd(&String::from_utf8_lossy(&bytes), material) else { return Ok(None) };
-    let texture: PathBuf =
-        resolve_reference(mtl_path.parent().unwrap_or(Path::new("")), &file, "map_Kd").map_err(coat)?;
+    let texture: PathBuf = resolve_reference(Folder::of(&mtl_path, policy), &file, "map_Kd").map_err(coat)?;
     if !texture.exists() {
         return Err(format!(
             "{}: map_Kd {} not found; using the procedural coat",

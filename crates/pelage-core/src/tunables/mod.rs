@@ -32,6 +32,18 @@ pub fn find_or_renamed(key: &str) -> Option<(&'static Tunable, Option<String>)> 
     })
 }
 
+/// Why `key` names no tunable, with the nearest key when one is near (a typo) and where the
+/// keys are listed.
+pub fn unknown_key(key: &str) -> String {
+    let nearest = TABLE
+        .iter()
+        .map(|t| (strsim::levenshtein(key, t.key), t.key))
+        .min()
+        .filter(|&(distance, _)| distance <= 3);
+    let hint = nearest.map_or(String::new(), |(_, near)| format!(" (did you mean `{near}`?)"));
+    format!("`{key}` is not a tunable{hint}; `pelage render --print-config` lists them all")
+}
+
 /// The notes for the old keys a preset's TOML uses (its `Config` reads them through serde
 /// aliases): one line each.
 pub fn renamed_in(table: &toml::Table) -> Vec<String> {

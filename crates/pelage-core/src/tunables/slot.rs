@@ -123,8 +123,9 @@ impl Slot<'_> {
                     t => Some(t.parse().map_err(|_| number("a number or none"))?),
                 }
             }
-            Slot::File(v) => **v = Some(PathBuf::from(text)),
-            Slot::Text(v) => **v = Some(text.to_string()),
+            // "none" is how `text` shows an unset one, and reads back as unset.
+            Slot::File(v) => **v = (text != "none").then(|| PathBuf::from(text)),
+            Slot::Text(v) => **v = (text != "none").then(|| text.to_string()),
         }
         Ok(())
     }

@@ -11,6 +11,7 @@ pub use metrics::{flip, structure};
 use std::path::{Path, PathBuf};
 use std::sync::OnceLock;
 
+use pelage::core::files::PathPolicy;
 use pelage::core::mesh::torus;
 use pelage::{Config, FurAssets, GpuContext, RenderedImage};
 
@@ -37,8 +38,7 @@ pub fn scene_path(name: &str, extension: &str) -> PathBuf {
 
 pub fn scene_config(name: &str) -> Config {
     // Some scenes name the shared test models beside the repository, outside their folder.
-    pelage::core::files::allow_outside_paths(true);
-    Config::load(&scene_path(name, "toml")).unwrap_or_else(|e| panic!("{e}"))
+    Config::load_with(&scene_path(name, "toml"), PathPolicy::Anywhere).unwrap_or_else(|e| panic!("{e}"))
 }
 
 /// `presets/NAME.toml`.
