@@ -3,9 +3,12 @@
 #![no_main]
 libfuzzer_sys::fuzz_target!(|data: &[u8]| {
     let folder = std::env::temp_dir().join("pelage-fuzz-empty");
-    if let Ok((raw, _)) = pelage_core::mesh::parse_gltf(
+    if let Ok((raw, _)) = pelage_core::input::mesh::parse_gltf(
         data,
-        Some(pelage_core::files::Folder { path: &folder, policy: pelage_core::files::PathPolicy::BesideOnly }),
+        Some(pelage_core::input::files::Folder {
+            path: &folder,
+            policy: pelage_core::input::files::PathPolicy::BesideOnly,
+        }),
     ) {
         let _ = pelage_core::Mesh::from_raw(raw);
     }

@@ -1,8 +1,8 @@
 //! Any bytes as each kind of style map: an error or a map that samples, resamples and
 //! encodes back, never a panic.
 #![no_main]
+use pelage_core::fur::groom::{MapKind, StyleMap};
 use pelage_core::glam::Vec2;
-use pelage_core::groom::{MapKind, StyleMap};
 
 libfuzzer_sys::fuzz_target!(|data: &[u8]| {
     for kind in MapKind::ALL {

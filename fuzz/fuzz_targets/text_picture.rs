@@ -1,7 +1,7 @@
 //! Any text as `wetness.text`: refused by `check_text`, or a picture of the size it
 //! says, with every glyph's pixels inside it and the text lit, never a panic or a runaway size.
 #![no_main]
-use pelage_core::wetness::{check_text, text_picture};
+use pelage_core::fur::wetness::{check_text, text_picture};
 
 libfuzzer_sys::fuzz_target!(|data: &[u8]| {
     let text = String::from_utf8_lossy(data);

@@ -5,7 +5,7 @@ use bevy::asset::RenderAssetUsages;
 use bevy::image::Image;
 use bevy::mesh::{Indices, Mesh, PrimitiveTopology, VertexAttributeValues};
 use bevy::render::render_resource::{Extent3d, TextureDimension, TextureFormat};
-use pelage_core::mesh::RawMesh;
+use pelage_core::input::mesh::RawMesh;
 
 /// A Bevy mesh as Pelage's (split at UV seams, given a tangent frame), or why it cannot grow fur:
 /// each message says what the mesh needs.
@@ -79,7 +79,7 @@ pub fn load_mesh(path: &std::path::Path) -> Result<Mesh, pelage_core::MeshError>
 /// `fur.texture.seed`, or `fur.color_texture`), for the skin's material so that skin seen between
 /// clumps matches the fur.
 pub fn coat_texture(config: &pelage_core::Config) -> Result<Image, String> {
-    let coat = pelage_core::assets::coat_colour(config, None).map_err(|e| e.to_string())?;
+    let coat = pelage_core::fur::assets::coat_colour(config, None).map_err(|e| e.to_string())?;
     Ok(Image::new(
         Extent3d { width: coat.width, height: coat.height, depth_or_array_layers: 1 },
         TextureDimension::D2,
@@ -91,7 +91,7 @@ pub fn coat_texture(config: &pelage_core::Config) -> Result<Image, String> {
 
 /// Pelage's default torus (the CLI's `[torus]` defaults) as a Bevy mesh: no files needed.
 pub fn torus() -> Mesh {
-    let torus = pelage_core::mesh::torus(&pelage_core::mesh::TorusParams::default())
+    let torus = pelage_core::input::mesh::torus(&pelage_core::input::mesh::TorusParams::default())
         .expect("the default torus parameters are valid");
     bevy_mesh(&torus)
 }
@@ -104,7 +104,7 @@ mod tests {
     fn the_torus_goes_to_bevy_and_back_unchanged() {
         let bevy = torus();
         let back = fur_mesh(&bevy).unwrap();
-        let original = pelage_core::mesh::torus(&Default::default()).unwrap();
+        let original = pelage_core::input::mesh::torus(&Default::default()).unwrap();
         assert_eq!(back.indices.len(), original.indices.len());
         assert_eq!(back.positions.len(), original.positions.len());
         for (a, b) in back.positions.iter().zip(&original.positions) {

@@ -16,8 +16,8 @@ use bevy::render::view::{ExtractedView, Msaa, ViewDepthStencilTexture, ViewTarge
 use bevy::render::Extract;
 use bevy::transform::components::GlobalTransform;
 use pelage::{FrameTarget, FurRenderer, TargetDesc};
-use pelage_core::animation::Surface;
-use pelage_core::wetness::Rect;
+use pelage_core::fur::wetness::Rect;
+use pelage_core::input::animation::Surface;
 use pelage_core::{Config, FrameView, FurAssets};
 
 use crate::simulate::FurState;

@@ -13,8 +13,8 @@ use bevy::mesh::skinning::{SkinnedMesh, SkinnedMeshInverseBindposes};
 use bevy::mesh::{Mesh, Mesh3d};
 use bevy::time::Time;
 use bevy::transform::components::GlobalTransform;
-use pelage_core::dynamics::{FurSimulation, TransformTracker};
-use pelage_core::wetness::Rect;
+use pelage_core::fur::dynamics::{FurSimulation, TransformTracker};
+use pelage_core::fur::wetness::Rect;
 use pelage_core::{Config, FurAssets};
 
 use crate::fur::{Fur, FurPreset, FurredScene};

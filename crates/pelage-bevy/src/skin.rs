@@ -6,9 +6,9 @@ use std::sync::Arc;
 
 use bevy::math::Mat4;
 use bevy::mesh::{Mesh, VertexAttributeValues};
-use pelage_core::animation::{parent_first_order, Influences, Local, Part, Pose, Rig, RigNode, Skin};
 use pelage_core::glam;
-use pelage_core::mesh::RawMesh;
+use pelage_core::input::animation::{parent_first_order, Influences, Local, Part, Pose, Rig, RigNode, Skin};
+use pelage_core::input::mesh::RawMesh;
 
 fn core(m: &Mat4) -> glam::Mat4 {
     glam::Mat4::from_cols_array(&m.to_cols_array())

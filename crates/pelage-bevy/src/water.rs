@@ -4,7 +4,7 @@ use bevy::ecs::component::Component;
 use bevy::ecs::entity::Entity;
 use bevy::ecs::message::Message;
 use bevy::shape::Ray3d;
-use pelage_core::wetness::WetnessMask;
+use pelage_core::fur::wetness::WetnessMask;
 
 /// A droplet where `ray` (world space) first meets a furry mesh: the paper's `blend_droplet` at
 /// the hit, `radius` a fraction of that mesh's bounding radius (as `pelage render --splash`).

@@ -70,8 +70,8 @@ fn every_preset_loads_as_the_cli_reads_it() {
             .or_else(|_| Config::from_toml(&std::fs::read_to_string(&path).unwrap(), &name))
             .unwrap();
         for key in &preset.dropped_files {
-            if let pelage_core::tunables::Slot::File(file) =
-                (pelage_core::tunables::find(key).unwrap().field)(&mut cli)
+            if let pelage_core::settings::tunables::Slot::File(file) =
+                (pelage_core::settings::tunables::find(key).unwrap().field)(&mut cli)
             {
                 *file = None;
             }

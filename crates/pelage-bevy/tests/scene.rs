@@ -27,7 +27,8 @@ fn config() -> Config {
 /// `pelage render`'s camera for the default torus at the tests' size.
 fn pelage_camera(config: &Config) -> pelage_core::Camera {
     let assets =
-        pelage_core::FurAssets::prepare(pelage_core::mesh::torus(&config.torus).unwrap(), config).unwrap();
+        pelage_core::FurAssets::prepare(pelage_core::input::mesh::torus(&config.torus).unwrap(), config)
+            .unwrap();
     let (mesh, fur_length) = (&assets.mesh, assets.fur_length(config));
     pelage_core::Camera::framing(&mesh.positions, fur_length, &config.camera, WIDTH as f32 / HEIGHT as f32)
 }
@@ -48,7 +49,7 @@ fn pelage_render(config: &Config) -> image::RgbaImage {
     (config.output.width, config.output.height) = (WIDTH, HEIGHT);
     let ctx = pelage::GpuContext::headless().expect("an adapter for `pelage render`");
     let assets =
-        pelage::FurAssets::prepare(pelage_core::mesh::torus(&config.torus).unwrap(), &config).unwrap();
+        pelage::FurAssets::prepare(pelage_core::input::mesh::torus(&config.torus).unwrap(), &config).unwrap();
     let picture = pelage::render_image(&ctx, &assets, &config).unwrap();
     image::RgbaImage::from_raw(picture.width, picture.height, picture.rgba).unwrap()
 }

@@ -8,10 +8,10 @@ use std::process::{Child, Command, Stdio};
 use std::time::{Duration, Instant};
 
 use clap::Args;
-use pelage::core::dynamics::FurSimulation;
-use pelage::core::files::PathPolicy;
+use pelage::core::fur::dynamics::FurSimulation;
+use pelage::core::fur::scenario::{Event, Scenario};
+use pelage::core::input::files::PathPolicy;
 use pelage::core::output::write_png;
-use pelage::core::scenario::{Event, Scenario};
 use pelage::{Config, GpuContext, OffscreenRenderer};
 
 use crate::frames::{existing_frames, frame_path, FrameSpec, MAX_FRAMES};

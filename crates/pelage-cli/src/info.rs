@@ -4,8 +4,8 @@
 use std::path::PathBuf;
 
 use clap::Args;
-use pelage::core::files::PathPolicy;
-use pelage::core::mesh::{read_raw, Bounds, MaterialTexture};
+use pelage::core::input::files::PathPolicy;
+use pelage::core::input::mesh::{read_raw, Bounds, MaterialTexture};
 
 #[derive(Args)]
 pub struct InfoArgs {
@@ -24,12 +24,12 @@ pub fn run(args: InfoArgs, paths: PathPolicy) -> Result<(), String> {
     Ok(())
 }
 
-fn describe(name: &str, file: &pelage::core::mesh::RawFile) -> String {
+fn describe(name: &str, file: &pelage::core::input::mesh::RawFile) -> String {
     let raw = &file.raw;
     let bounds = Bounds::of(&raw.positions);
     // In f64 and with exponents where the file's units are extreme (R = 1.7e19, not inf).
-    let radius = pelage::core::mesh::units::bounds_f64(&raw.positions).1;
-    let [lo, hi] = pelage::core::mesh::COMFORTABLE_RADIUS;
+    let radius = pelage::core::input::mesh::units::bounds_f64(&raw.positions).1;
+    let [lo, hi] = pelage::core::input::mesh::COMFORTABLE_RADIUS;
     let number = |v: f64| if (lo..=hi).contains(&radius) { format!("{v:.4}") } else { format!("{v:.4e}") };
     let corner = |c: pelage::glam::Vec3| c.to_array().map(|v| number(v as f64)).join(", ");
     let mut out = format!(

@@ -22,7 +22,7 @@ mod view;
 use std::process::ExitCode;
 
 use clap::{Parser, Subcommand};
-use pelage::core::files::PathPolicy;
+use pelage::core::input::files::PathPolicy;
 
 #[derive(Parser)]
 #[command(

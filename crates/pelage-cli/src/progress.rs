@@ -83,7 +83,7 @@ impl StepBar {
         StepBar { state: std::sync::Mutex::new(StepState { stage: "", since: Instant::now(), bar: None }) }
     }
 
-    pub fn report(&self, step: pelage::core::mesh::LoadStep) {
+    pub fn report(&self, step: pelage::core::input::mesh::LoadStep) {
         let mut state = self.state.lock().unwrap_or_else(|poisoned| poisoned.into_inner());
         if state.stage != step.stage {
             *state = StepState { stage: step.stage, since: Instant::now(), bar: None };

@@ -1,10 +1,10 @@
 //! `pelage render --reference`: the continuum limit of the fur a command line describes, to judge
 //! a real-time picture against (`pelage compare`). Shells are doubled from 256 until two
 //! successive references differ by less than `CONVERGED_FLIP` (or a count is fixed), each drawn
-//! supersampled and averaged down (`pelage_core::reference`).
+//! supersampled and averaged down (`pelage_core::drawing::reference`).
 
-use pelage::core::dynamics::FurSimulation;
-use pelage::core::reference::{downsample, reference_config, CONVERGED_FLIP, REFERENCE_LAYERS};
+use pelage::core::drawing::reference::{downsample, reference_config, CONVERGED_FLIP, REFERENCE_LAYERS};
+use pelage::core::fur::dynamics::FurSimulation;
 use pelage::{Config, FurAssets, GpuContext, Mesh, RenderedImage};
 
 /// How the reference is sampled: a fixed shell count (else doubled until converged) and the

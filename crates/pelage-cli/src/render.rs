@@ -4,10 +4,10 @@ use std::path::{Path, PathBuf};
 use std::time::Instant;
 
 use clap::Args;
-use pelage::core::dynamics::FurSimulation;
-use pelage::core::files::PathPolicy;
+use pelage::core::fur::dynamics::FurSimulation;
+use pelage::core::fur::wetness::{encode_mask_png, load_mask_png, mask_visualization};
+use pelage::core::input::files::PathPolicy;
 use pelage::core::output::Outputs;
-use pelage::core::wetness::{encode_mask_png, load_mask_png, mask_visualization};
 use pelage::{Config, FurAssets, GpuContext};
 
 use crate::scene::SceneArgs;
@@ -46,10 +46,10 @@ pub struct RenderArgs {
     #[arg(long)]
     pub reference: bool,
     /// With --reference: exactly this many shells (no doubling).
-    #[arg(long, value_name = "N", requires = "reference", value_parser = clap::value_parser!(u32).range(1..=pelage::core::shells::MAX_LAYERS as i64))]
+    #[arg(long, value_name = "N", requires = "reference", value_parser = clap::value_parser!(u32).range(1..=pelage::core::fur::shells::MAX_LAYERS as i64))]
     pub reference_layers: Option<u32>,
     /// With --reference: render at this many times the size and average down.
-    #[arg(long, value_name = "K", default_value_t = pelage::core::reference::REFERENCE_SUPERSAMPLE, requires = "reference", value_parser = clap::value_parser!(u32).range(1..=4))]
+    #[arg(long, value_name = "K", default_value_t = pelage::core::drawing::reference::REFERENCE_SUPERSAMPLE, requires = "reference", value_parser = clap::value_parser!(u32).range(1..=4))]
     pub supersample: u32,
 }
 
@@ -110,7 +110,7 @@ fn run_reference(
     let reference = crate::reference::render_reference(ctx, scene, &options, &simulate, time)?;
     write_outputs(args, &reference.image, &reference.simulation)?;
     let converged = match reference.change {
-        Some(change) if change < pelage::core::reference::CONVERGED_FLIP => {
+        Some(change) if change < pelage::core::drawing::reference::CONVERGED_FLIP => {
             format!("FLIP {change:.4} against half the shells: converged")
         }
         Some(change) => format!(

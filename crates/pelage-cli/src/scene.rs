@@ -4,8 +4,8 @@
 use std::path::{Path, PathBuf};
 
 use clap::Args;
-use pelage::core::files::PathPolicy;
-use pelage::core::mesh::torus;
+use pelage::core::input::files::PathPolicy;
+use pelage::core::input::mesh::torus;
 use pelage::{Config, Mesh};
 
 use crate::tunable_flags::TunableFlags;
@@ -34,7 +34,7 @@ pub struct SceneArgs {
 /// X,Y,Z, as every vector flag takes it.
 fn parse_vec3(text: &str) -> Result<[f32; 3], String> {
     let mut vector = [0.0; 3];
-    pelage::core::tunables::Slot::Vector(&mut vector).parse(text)?;
+    pelage::core::settings::tunables::Slot::Vector(&mut vector).parse(text)?;
     Ok(vector)
 }
 
@@ -59,11 +59,11 @@ impl SceneArgs {
         self.tunables.apply(&mut c)?;
         let wind = self.wind.map(|_| ("wind", "dynamics.wind.strength"));
         c.validate().map_err(|e| self.tunables.flag_terms(e, wind))?;
-        for (what, seconds) in pelage::core::work::estimates(&c) {
+        for (what, seconds) in pelage::core::settings::work::estimates(&c) {
             if seconds > 10.0 {
                 eprintln!(
                     "note: {what} will take about {} (Ctrl+C stops it)",
-                    pelage::core::work::duration(seconds)
+                    pelage::core::settings::work::duration(seconds)
                 );
             }
         }

@@ -3,8 +3,8 @@
 //! the value's syntax checked as clap parses, and the key a range error names.
 
 use clap::{Arg, ArgAction, ArgMatches, Command};
-use pelage::core::config::ConfigError;
-use pelage::core::tunables::{Flag, Renamed, Slot, Tunable, TABLE};
+use pelage::core::settings::config::ConfigError;
+use pelage::core::settings::tunables::{Flag, Renamed, Slot, Tunable, TABLE};
 use pelage::Config;
 
 /// Which declared flags a command takes.
@@ -241,12 +241,12 @@ mod tests {
             assert!(help(t).contains(unit), "{}: the help names the unit {unit}", t.key);
         }
         // A switch with a value takes on and off (`--fins on`).
-        let fins = pelage::core::tunables::find("fins.enabled").unwrap();
+        let fins = pelage::core::settings::tunables::find("fins.enabled").unwrap();
         let mut config = Config::default();
         fins.set(&mut config, &parse_for(fins, "on").unwrap()).unwrap();
         assert!(config.fins.enabled && help(fins).contains("[default: off]"), "{}", help(fins));
         assert!(parse_for(fins, "maybe").is_err());
-        assert!(parse_for(pelage::core::tunables::find("fur.control_point").unwrap(), "bent")
+        assert!(parse_for(pelage::core::settings::tunables::find("fur.control_point").unwrap(), "bent")
             .unwrap_err()
             .contains("midpoint, literal or straight"));
     }

@@ -5,10 +5,10 @@
 use std::path::{Path, PathBuf};
 
 use clap::Args;
-use pelage::core::files::PathPolicy;
-use pelage::core::mesh::{read_raw, unwrap, write_obj, UnwrapConfig};
+use pelage::core::input::files::PathPolicy;
+use pelage::core::input::mesh::{read_raw, unwrap, write_obj, UnwrapConfig};
+use pelage::core::input::raster::coverage_counts;
 use pelage::core::output::Outputs;
-use pelage::core::raster::coverage_counts;
 use pelage::glam::Vec2;
 use pelage::Config;
 

@@ -48,7 +48,8 @@ fn sizes_from_the_input_are_checked_before_anything_is_allocated() {
     assert_refused(&render(&dir, &["--wetness-text", &long]), "at most 64 fit", "1000 characters");
     ok(render(&dir, &["--wetness-text", "I"]));
     // A 16384² colour texture asked 3.3 GB before; its header alone says so.
-    std::fs::write(dir.join("huge.png"), pelage_core::picture::png_without_pixels(16384, 16384)).unwrap();
+    std::fs::write(dir.join("huge.png"), pelage_core::input::picture::png_without_pixels(16384, 16384))
+        .unwrap();
     let start = Instant::now();
     assert_refused(&render(&dir, &["--color-texture", "huge.png"]), "16384×16384", "a 16384² texture");
     assert!(start.elapsed() < Duration::from_secs(20), "refused from the header, not decoded");

@@ -145,7 +145,7 @@ fn help_explains_units_and_defaults() {
 #[test]
 fn help_comes_from_the_declarations_and_agrees_with_print_config() {
     // Every declared flag is in `--help` with its range and the default `--print-config` prints.
-    use pelage::core::tunables::{Flag, TABLE};
+    use pelage::core::settings::tunables::{Flag, TABLE};
     let printed =
         String::from_utf8(ok(pelage(&["render", "--print-config"], Path::new("."))).stdout).unwrap();
     let printed = pelage::Config::from_toml(&printed, "print-config").unwrap();

@@ -1,6 +1,6 @@
 //! Every tunable at its declared maximum, alone and a few at once: `pelage render`
 //! either refuses up front, in one line, or finishes within its own work estimate (what
-//! `pelage::core::work::estimates` says, plus a fixed allowance for starting up). A maximum that
+//! `pelage::core::settings::work::estimates` says, plus a fixed allowance for starting up). A maximum that
 //! crashes, runs for ever or runs far past what the program announced fails here.
 
 mod common;
@@ -11,7 +11,7 @@ use std::sync::Mutex;
 use std::time::{Duration, Instant};
 
 use common::*;
-use pelage_core::tunables::{Rule, Slot, TABLE};
+use pelage_core::settings::tunables::{Rule, Slot, TABLE};
 use pelage_core::Config;
 
 /// Starting up, loading, one small frame and writing it: what no estimate counts.
@@ -31,7 +31,7 @@ fn at_maximum(key: &str) -> Option<String> {
         Slot::Span(_) => 2,
         Slot::Float(_) | Slot::Count(_) | Slot::MaybeFloat(_) => 1,
         Slot::Text(_) => {
-            return Some(format!("{key}={}", "W".repeat(pelage_core::wetness::MAX_TEXT_CHARACTERS)))
+            return Some(format!("{key}={}", "W".repeat(pelage_core::fur::wetness::MAX_TEXT_CHARACTERS)))
         }
         _ => return None,
     };
@@ -54,7 +54,7 @@ fn estimate(sets: &[String]) -> Option<Duration> {
         config.set_key(&set).ok()?;
     }
     config.validate().ok()?;
-    let seconds: f64 = pelage_core::work::estimates(&config).iter().map(|(_, s)| s).sum();
+    let seconds: f64 = pelage_core::settings::work::estimates(&config).iter().map(|(_, s)| s).sum();
     Some(Duration::from_secs_f64(seconds))
 }
 

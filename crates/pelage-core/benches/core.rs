@@ -3,9 +3,9 @@
 
 use criterion::{criterion_group, criterion_main, BatchSize, Criterion};
 use glam::{Vec2, Vec3};
-use pelage_core::dynamics::{DynamicsConfig, Forcing, StrandSystem};
-use pelage_core::mesh::{torus, TorusParams};
-use pelage_core::wetness::{Droplet, WetnessMask};
+use pelage_core::fur::dynamics::{DynamicsConfig, Forcing, StrandSystem};
+use pelage_core::fur::wetness::{Droplet, WetnessMask};
+use pelage_core::input::mesh::{torus, TorusParams};
 
 fn strand_substep(c: &mut Criterion) {
     let config = DynamicsConfig::default();

@@ -4,8 +4,8 @@
 use std::time::Instant;
 
 use glam::Vec3;
-use pelage_core::dynamics::{DynamicsConfig, Forcing, StrandSystem, VertexCarry};
-use pelage_core::mesh::{torus, TorusParams};
+use pelage_core::fur::dynamics::{DynamicsConfig, Forcing, StrandSystem, VertexCarry};
+use pelage_core::input::mesh::{torus, TorusParams};
 
 fn median_ms(mut run: impl FnMut(), repeats: usize) -> f64 {
     let mut times: Vec<f64> = (0..repeats)

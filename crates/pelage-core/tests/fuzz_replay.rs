@@ -4,8 +4,8 @@
 
 use std::path::Path;
 
-use pelage_core::mesh::{parse_gltf, parse_obj, parse_ply};
-use pelage_core::wetness::{decode_mask_png, WetnessMask};
+use pelage_core::fur::wetness::{decode_mask_png, WetnessMask};
+use pelage_core::input::mesh::{parse_gltf, parse_obj, parse_ply};
 use pelage_core::{Config, Mesh};
 
 fn inputs(target: &str) -> Vec<(String, Vec<u8>)> {
@@ -35,8 +35,10 @@ fn every_seed_and_crasher_is_a_result_not_a_panic() {
     }
     let gltf = inputs("gltf");
     for (name, bytes) in &gltf {
-        let result =
-            parse_gltf(bytes, Some(pelage_core::files::Folder { path: &empty, policy: Default::default() }));
+        let result = parse_gltf(
+            bytes,
+            Some(pelage_core::input::files::Folder { path: &empty, policy: Default::default() }),
+        );
         assert_eq!(result.is_err(), name.contains("regressions"), "{name}: {:?}", result.err());
     }
     for (name, bytes) in inputs("preset") {
@@ -50,16 +52,16 @@ fn every_seed_and_crasher_is_a_result_not_a_panic() {
         count += 1;
     }
     for (name, bytes) in inputs("style_map") {
-        let kinds = pelage_core::groom::MapKind::ALL;
+        let kinds = pelage_core::fur::groom::MapKind::ALL;
         let decoded =
-            kinds.iter().filter(|&&k| pelage_core::groom::StyleMap::decode(k, &bytes).is_ok()).count();
+            kinds.iter().filter(|&&k| pelage_core::fur::groom::StyleMap::decode(k, &bytes).is_ok()).count();
         assert!(decoded > 0, "{name}: a seed decodes as some kind of map");
         count += 1;
     }
     for (name, bytes) in inputs("text_picture") {
         let text = String::from_utf8_lossy(&bytes);
-        pelage_core::wetness::check_text(&text).unwrap_or_else(|e| panic!("{name}: {e}"));
-        let (grey, size) = pelage_core::wetness::text_picture(&text);
+        pelage_core::fur::wetness::check_text(&text).unwrap_or_else(|e| panic!("{name}: {e}"));
+        let (grey, size) = pelage_core::fur::wetness::text_picture(&text);
         assert_eq!(grey.len(), (size * size) as usize, "{name}");
         count += 1;
     }

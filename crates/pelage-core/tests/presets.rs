@@ -2,7 +2,7 @@
 
 use std::path::PathBuf;
 
-use pelage_core::files::PathPolicy;
+use pelage_core::input::files::PathPolicy;
 
 /// Every preset in `presets/FOLDER` (not the figures' index), loaded; a preset that fails panics.
 fn presets_in(folder: &str) -> Vec<(PathBuf, pelage_core::Config)> {
@@ -53,12 +53,12 @@ fn figure_7_presets_carry_the_papers_curls() {
 fn the_scenario_preset_is_the_built_in_demo() {
     let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../../presets/scenario-demo.toml");
     let config = pelage_core::Config::load(&path).unwrap();
-    assert_eq!(config.scenario, pelage_core::scenario::Scenario::demo());
+    assert_eq!(config.scenario, pelage_core::fur::scenario::Scenario::demo());
 }
 
 #[test]
 fn the_wet_scenario_rains_splashes_and_dries() {
-    use pelage_core::scenario::Event;
+    use pelage_core::fur::scenario::Event;
     let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../../presets/scenario-wet.toml");
     let events = pelage_core::Config::load(&path).unwrap().scenario.events;
     assert!(events.iter().any(|e| matches!(e, Event::Rain { .. })));

@@ -3,8 +3,8 @@
 
 use std::path::Path;
 
-use pelage::core::groom::{rest_point, save_groomed_preset, Changed, Groom, MapKind, Painter};
-use pelage::core::mesh::raycast::Raycaster;
+use pelage::core::fur::groom::{rest_point, save_groomed_preset, Changed, Groom, MapKind, Painter};
+use pelage::core::input::mesh::raycast::Raycaster;
 use pelage::core::ColorTexture;
 use pelage::glam::{Vec2, Vec3};
 use pelage::GpuContext;

@@ -1,7 +1,7 @@
 //! The panel's Groom group: the brush, its settings, undo and redo, and saving the groom.
 
 use egui::Ui;
-use pelage::core::groom::{BrushKind, Mirror};
+use pelage::core::fur::groom::{BrushKind, Mirror};
 
 use crate::panel_state::PanelState;
 use crate::scene::ViewerScene;

@@ -1,8 +1,8 @@
 //! The viewer's grooming state: the brush, the painter with its undo history, the ray caster of
 //! the pose, what changed since the last upload, the brush outline.
 
-use pelage::core::groom::{Brush, Changed, Painter};
-use pelage::core::mesh::raycast::Raycaster;
+use pelage::core::fur::groom::{Brush, Changed, Painter};
+use pelage::core::input::mesh::raycast::Raycaster;
 use pelage::glam::Vec2;
 
 /// Pointer pixels between two dabs of a stroke.

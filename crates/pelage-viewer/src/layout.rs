@@ -1,7 +1,7 @@
 //! One frame's layout, the same in every host: the panel, the scene picture filling the rest, the
 //! wetness mask in the view's corner, the brush outline.
 
-use pelage::core::wetness::{mask_visualization, WetnessMask};
+use pelage::core::fur::wetness::{mask_visualization, WetnessMask};
 
 use crate::panel;
 use crate::panel_state::{PanelRequests, PanelState};

@@ -282,12 +282,13 @@ mod tests {
             &["wetness.rain.rate", "animation.speed"],
         ];
         for key in groups.iter().flat_map(|g| g.iter()) {
-            let t = pelage::core::tunables::find(key).unwrap_or_else(|| panic!("{key} is not declared"));
+            let t = pelage::core::settings::tunables::find(key)
+                .unwrap_or_else(|| panic!("{key} is not declared"));
             let mut config = Config::default();
             if CAMERA.contains(key) {
                 // The yaw may be absent (face the widest side): the panel shows the one in use.
                 let slot = (t.field)(&mut config);
-                use pelage::core::tunables::Slot;
+                use pelage::core::settings::tunables::Slot;
                 assert!(matches!(slot, Slot::Float(_) | Slot::MaybeFloat(_)), "{key}");
             }
         }

@@ -1,9 +1,9 @@
 //! What the viewer shows and changes: the configuration, the furry mesh, its simulation and an
 //! offscreen renderer (the CLI's render path), the orbit camera, and the water tools.
 
-use pelage::core::camera::CameraConfig;
-use pelage::core::dynamics::{FurSimulation, ManualMotion};
-use pelage::core::groom::MapKind;
+use pelage::core::drawing::camera::CameraConfig;
+use pelage::core::fur::dynamics::{FurSimulation, ManualMotion};
+use pelage::core::fur::groom::MapKind;
 use pelage::glam::{Vec2, Vec3};
 use pelage::{Camera, Config, FurAssets, GpuContext, Mesh, OffscreenRenderer};
 
@@ -115,12 +115,12 @@ impl ViewerScene {
     }
 
     /// The clips the mesh can play (none for a mesh without a rig).
-    pub fn rig(&self) -> Option<std::sync::Arc<pelage::core::animation::Rig>> {
+    pub fn rig(&self) -> Option<std::sync::Arc<pelage::core::input::animation::Rig>> {
         self.assets.mesh.rig.clone()
     }
 
     /// Where the files a model or preset opened in this scene may name can lie (the host's).
-    pub fn paths(&self) -> pelage::core::files::PathPolicy {
+    pub fn paths(&self) -> pelage::core::input::files::PathPolicy {
         self.host.paths
     }
 
@@ -134,7 +134,7 @@ impl ViewerScene {
     pub fn open(&mut self, ctx: &GpuContext, source: MeshSource, config: Config) -> bool {
         // Another mesh has other clips: it plays its own first one.
         let config = Config {
-            animation: pelage::core::animation::AnimationConfig { clip: None, ..config.animation },
+            animation: pelage::core::input::animation::AnimationConfig { clip: None, ..config.animation },
             ..config
         };
         let scene = ViewerScene::new(ctx, self.host, source, config, self.size());

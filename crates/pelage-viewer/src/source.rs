@@ -4,8 +4,8 @@
 use std::path::PathBuf;
 use std::sync::Arc;
 
-use pelage::core::files::PathPolicy;
-use pelage::core::mesh::torus;
+use pelage::core::input::files::PathPolicy;
+use pelage::core::input::mesh::torus;
 use pelage::{Config, FurAssets, Mesh};
 
 /// Where the viewer's mesh comes from.

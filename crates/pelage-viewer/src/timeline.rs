@@ -2,7 +2,7 @@
 //! to scrub and the speed. The fur keeps its dynamics throughout: a scrub is a motion it feels.
 
 use egui::Ui;
-use pelage::core::animation::NO_CLIP;
+use pelage::core::input::animation::NO_CLIP;
 
 use crate::scene::ViewerScene;
 use crate::widgets::tunable;

@@ -3,7 +3,7 @@
 //! range), the label from its key and the tooltip from its doc, symbol, unit and range.
 
 use egui::Ui;
-use pelage::core::tunables::{self, Rule, Slot, Tunable, Unit};
+use pelage::core::settings::tunables::{self, Rule, Slot, Tunable, Unit};
 use pelage::Config;
 
 /// The declaration of a key the panel shows (every key it names is tested to be declared).

@@ -19,7 +19,7 @@ const HOST: Host = Host {
     load_file: |path, _, _| {
         Err(format!("{}: a web page cannot read files by path; open it with the picker", path.display()))
     },
-    paths: pelage::core::files::PathPolicy::BesideOnly,
+    paths: pelage::core::input::files::PathPolicy::BesideOnly,
     note: |note| log::warn!("{note}"),
 };
 

@@ -22,10 +22,10 @@ pub fn download_name(field: &str) -> String {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use pelage::core::tunables::Slot;
+    use pelage::core::settings::tunables::Slot;
     use std::path::Path;
 
-    fn open(name: &str, bytes: &[u8]) -> Result<pelage::core::config::OpenedPreset, String> {
+    fn open(name: &str, bytes: &[u8]) -> Result<pelage::core::settings::config::OpenedPreset, String> {
         Config::from_preset_bytes(name, bytes)
     }
 
@@ -49,7 +49,7 @@ mod tests {
             let opened = open(name, &bytes).unwrap_or_else(|e| panic!("{e}"));
             let mut native = Config::load(&path).unwrap();
             for key in &opened.dropped_files {
-                let t = pelage::core::tunables::find(key).unwrap();
+                let t = pelage::core::settings::tunables::find(key).unwrap();
                 if let Slot::File(file) = (t.field)(&mut native) {
                     *file = None;
                 }

@@ -1,7 +1,7 @@
 //! Embedding Pelage in your own wgpu program: your device, your queue, your target, your encoder.
 //! Run with `cargo run -p pelage --example embed`.
 
-use pelage::core::mesh::{torus, TorusParams};
+use pelage::core::input::mesh::{torus, TorusParams};
 use pelage::{Camera, Config, FrameTarget, FurAssets, FurRenderer, TargetDesc};
 
 fn main() -> Result<(), Box<dyn std::error::Error>> {
@@ -36,7 +36,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         &assets.mesh.positions,
         assets.fur_length(&config),
         // camera.distance is in the file's units; a mesh of extreme scale is rescaled on load.
-        &assets.mesh.units.camera(&config.camera),
+        &config.camera.in_units(&assets.mesh.units),
         width as f32 / height as f32,
     );
 

@@ -139,7 +139,7 @@ impl GpuContext {
             let mut first = slot.lock().unwrap_or_else(|poisoned| poisoned.into_inner());
             first.get_or_insert(DeviceError {
                 out_of_memory,
-                message: pelage_core::picture::one_line(&error),
+                message: pelage_core::input::picture::one_line(&error),
             });
         }));
         Ok(ctx)

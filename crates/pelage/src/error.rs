@@ -33,7 +33,7 @@ pub enum RenderError {
     Map(String),
     /// The scene could not start (a wetness image that cannot be read, a clip the mesh lacks).
     #[error(transparent)]
-    Scene(#[from] pelage_core::dynamics::SimulationError),
+    Scene(#[from] pelage_core::fur::dynamics::SimulationError),
 }
 
 /// Command-line glue reports errors as text.

@@ -8,7 +8,7 @@ use std::sync::atomic::{AtomicU32, Ordering};
 
 /// One query per shell draw: a frame draws its shells in one draw back to front, in one per
 /// batch front to back.
-const QUERIES: u32 = pelage_core::shells::MAX_LAYERS + 1;
+const QUERIES: u32 = pelage_core::fur::shells::MAX_LAYERS + 1;
 
 pub struct FragmentCounter {
     queries: wgpu::QuerySet,

@@ -2,7 +2,7 @@
 //! (length, density, clumpiness, as half floats) and the tip colour (their texels from
 //! `pelage_core::shader_interface`).
 
-use pelage_core::groom::{Changed, Groom, MapKind};
+use pelage_core::fur::groom::{Changed, Groom, MapKind};
 use pelage_core::Mesh;
 use wgpu::util::DeviceExt as _;
 

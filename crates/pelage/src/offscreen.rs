@@ -2,7 +2,7 @@
 
 use std::time::Duration;
 
-use pelage_core::dynamics::FurSimulation;
+use pelage_core::fur::dynamics::FurSimulation;
 use pelage_core::{Camera, Config, FurAssets, Instant};
 
 use crate::context::{supports_msaa4, GpuContext};
@@ -117,7 +117,7 @@ impl OffscreenRenderer {
                 if std::env::var_os("PELAGE_CPU_DEFORM").is_none() {
                     renderer.enable_gpu_deformation(
                         &ctx.device,
-                        &pelage_core::animation::Deformer::new(rig, &assets.mesh),
+                        &pelage_core::input::animation::Deformer::new(rig, &assets.mesh),
                     );
                 }
             }
@@ -353,5 +353,5 @@ pub fn render_still_at(
 
 /// `config`'s camera framing `points` (mesh units) with the fur, into a target of `aspect`.
 fn framing(points: &[glam::Vec3], assets: &FurAssets, config: &Config, aspect: f32) -> Camera {
-    Camera::framing(points, assets.fur_length(config), &assets.mesh.units.camera(&config.camera), aspect)
+    Camera::framing(points, assets.fur_length(config), &config.camera.in_units(&assets.mesh.units), aspect)
 }

@@ -143,7 +143,7 @@ pub fn check(
 #[cfg(test)]
 mod tests {
     use super::*;
-    use pelage_core::mesh::{torus, TorusParams};
+    use pelage_core::input::mesh::{torus, TorusParams};
 
     fn assets(segments: u32, config: &Config) -> FurAssets {
         let params = TorusParams { major_segments: segments, minor_segments: segments, ..Default::default() };
@@ -160,7 +160,7 @@ mod tests {
         let tight = wgpu::Limits { max_storage_buffer_binding_size: 64 << 10, ..limits.clone() };
         assert!(check(&tight, &small, &config, true).is_ok(), "fins off: no storage binding asked");
         let with_fins = Config {
-            fins: pelage_core::fins::FinConfig { enabled: true, ..Default::default() },
+            fins: pelage_core::drawing::fins::FinConfig { enabled: true, ..Default::default() },
             ..config.clone()
         };
         let said = check(&tight, &small, &with_fins, true).unwrap_err().to_string();
@@ -172,7 +172,7 @@ mod tests {
         assert!(check(&tight, &small, &with_fins, false).is_ok(), "a device without fins draws none");
         // A picture past the largest texture, and its read-back past the largest buffer.
         let big = Config {
-            output: pelage_core::config::OutputConfig { width: 9000, ..config.output.clone() },
+            output: pelage_core::settings::config::OutputConfig { width: 9000, ..config.output.clone() },
             ..config.clone()
         };
         let said = check(&limits, &small, &big, true).unwrap_err().to_string();

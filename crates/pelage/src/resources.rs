@@ -213,7 +213,7 @@ impl FurResources {
         device: &wgpu::Device,
         queue: &wgpu::Queue,
         assets: &FurAssets,
-        changed: pelage_core::groom::Changed,
+        changed: pelage_core::fur::groom::Changed,
     ) {
         if self.groom.write(device, queue, (&assets.groom, &assets.mesh), changed) {
             let textures = [
@@ -244,7 +244,7 @@ impl FurResources {
 
     /// Replaces the mesh's positions and frames with a deformed surface (a clip's pose), in one
     /// buffer write that the base pass and every shell then read.
-    pub fn write_surface(&self, queue: &wgpu::Queue, surface: &pelage_core::animation::Surface) {
+    pub fn write_surface(&self, queue: &wgpu::Queue, surface: &pelage_core::input::animation::Surface) {
         let mut vertices = Vec::new();
         pose_vertices(&self.rest_vertices, surface, &mut vertices);
         queue.write_buffer(&self.vertex_buffer, 0, bytemuck::cast_slice(&vertices));

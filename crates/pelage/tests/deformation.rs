@@ -3,7 +3,7 @@
 
 mod common;
 
-use pelage::core::dynamics::FurSimulation;
+use pelage::core::fur::dynamics::FurSimulation;
 use pelage::{Config, FurAssets, Mesh, OffscreenRenderer};
 
 fn compare(name: &str, clip: &str, time: f32) {

@@ -132,7 +132,8 @@ fn no_fin_where_the_surface_faces_the_camera() {
     config.fins.enabled = false;
     let off = render(ctx, &config);
     let assets =
-        pelage::FurAssets::prepare(pelage::core::mesh::torus(&config.torus).unwrap(), &config).unwrap();
+        pelage::FurAssets::prepare(pelage::core::input::mesh::torus(&config.torus).unwrap(), &config)
+            .unwrap();
     let camera = pelage::OffscreenRenderer::new(ctx, &assets, &config).unwrap().camera;
     let (w, h) = (on.width as f32, on.height as f32);
     let mut differences = Vec::new();

@@ -6,7 +6,7 @@
 mod common;
 
 use common::*;
-use pelage::core::dynamics::FurSimulation;
+use pelage::core::fur::dynamics::FurSimulation;
 use pelage::{Config, FurAssets, Mesh};
 
 /// A small, quick picture: few layers, no MSAA.
@@ -27,7 +27,7 @@ fn cover(ctx: &pelage::GpuContext, assets: &FurAssets, config: &Config, time: f3
 fn against_fixed_yaw(ctx: &pelage::GpuContext, mesh: Mesh, config: &Config, time: f32) -> (f64, f64) {
     let assets = FurAssets::prepare(mesh, config).unwrap();
     let mut fixed = config.clone();
-    fixed.camera.yaw = Some(pelage::core::camera::AUTO_TURN);
+    fixed.camera.yaw = Some(pelage::core::drawing::camera::AUTO_TURN);
     (cover(ctx, &assets, config, time), cover(ctx, &assets, &fixed, time))
 }
 

@@ -6,9 +6,9 @@
 mod common;
 
 use common::*;
-use pelage::core::dynamics::FurSimulation;
-use pelage::core::mesh::torus;
-use pelage::core::shell_order::ShellOrder;
+use pelage::core::drawing::shell_order::ShellOrder;
+use pelage::core::fur::dynamics::FurSimulation;
+use pelage::core::input::mesh::torus;
 use pelage::{Config, FurAssets, GpuContext, Mesh, OffscreenRenderer, RenderedImage};
 
 /// One still frame of `mesh` and the fragments its shells shaded, where the device counts them.

@@ -7,16 +7,16 @@ mod common;
 
 use bytemuck::{Pod, Zeroable};
 use common::gpu;
+use pelage::core::drawing::shading::{wet_look, KajiyaKay};
+use pelage::core::fur::shells::{beta, curl_offset, strand_tangent, ControlPoint, Curl, StrandFrame};
+use pelage::core::fur::wetness::{
+    clump_offset, clump_profile, ClumpParams, ClumpTest, Contraction, Droplet, WetnessMask,
+};
 use pelage::core::rng::Rng;
 use pelage::core::shader_interface::{
     clump_test_code, contraction_code, control_point_code, FurUniforms, ViewUniforms,
 };
 use pelage::core::shader_interface::{BINDING_FUR, BINDING_VIEW, BINDING_WETNESS_MASK};
-use pelage::core::shading::{wet_look, KajiyaKay};
-use pelage::core::shells::{beta, curl_offset, strand_tangent, ControlPoint, Curl, StrandFrame};
-use pelage::core::wetness::{
-    clump_offset, clump_profile, ClumpParams, ClumpTest, Contraction, Droplet, WetnessMask,
-};
 use pelage::glam::{Vec2, Vec3};
 use pelage::passes::shader_source;
 use pelage::GpuContext;
@@ -321,13 +321,13 @@ fn the_gpu_computes_what_the_cpu_reference_says() {
             );
             close(&e.shade, shade, "Kajiya-Kay", i);
             let (colour, specular) = wet_look(rho, true);
-            let lod = pelage::core::lod::LodConfig {
+            let lod = pelage::core::drawing::lod::LodConfig {
                 sub_samples: fur.sub_samples,
                 sub_texels: fur.sub_texels,
                 sub_pixels: fur.sub_pixels,
                 ..Default::default()
             };
-            let samples = pelage::core::lod::slab_samples(c.shade_t[3], c.shade_e[3], &lod) as f32;
+            let samples = pelage::core::drawing::lod::slab_samples(c.shade_t[3], c.shade_e[3], &lod) as f32;
             close(&e.wet, Vec3::new(colour, specular, samples), "wet look, samples a slab takes", i);
             let fragment = Vec2::new(c.fragment[0], c.fragment[1]);
             let mask_rho = mask.at(fragment)[3];

@@ -5,7 +5,7 @@
 mod common;
 
 use common::*;
-use pelage::core::groom::{MapKind, StyleMap};
+use pelage::core::fur::groom::{MapKind, StyleMap};
 use pelage::{Config, FurAssets, RenderedImage};
 
 /// The square with still fur (no dynamics), only the fur lit, from `pitch` degrees.
@@ -176,7 +176,8 @@ fn a_neutral_groom_renders_exactly_like_none() {
         with_map(&mut groomed, "neutral", kind, StyleMap::neutral(kind, 16, 16));
     }
     let render = |config: &Config| {
-        let assets = FurAssets::prepare(pelage::core::mesh::torus(&config.torus).unwrap(), config).unwrap();
+        let assets =
+            FurAssets::prepare(pelage::core::input::mesh::torus(&config.torus).unwrap(), config).unwrap();
         pelage::render_image(ctx, &assets, config).unwrap()
     };
     let (a, b) = (render(&plain), render(&groomed));

@@ -6,7 +6,7 @@
 mod common;
 
 use common::*;
-use pelage::core::mesh::RawMesh;
+use pelage::core::input::mesh::RawMesh;
 use pelage::glam::{Vec2, Vec3};
 use pelage::{Config, FurAssets, Mesh};
 
@@ -131,13 +131,13 @@ fn a_flat_shaded_mesh_grows_the_fur_of_its_smooth_twin() {
 #[test]
 fn thin_parts_keep_their_shape_under_default_fur() {
     // A bar 0.1 thick and 2 long: at 0.12 R its fur would be 0.12 long, more than the bar is thick.
-    let bar = pelage::core::mesh::torus(&pelage::core::mesh::TorusParams {
+    let bar = pelage::core::input::mesh::torus(&pelage::core::input::mesh::TorusParams {
         major_radius: 1.0,
         minor_radius: 0.05,
         ..Default::default()
     })
     .unwrap();
-    use pelage::core::config::DEFAULT_LENGTH;
+    use pelage::core::settings::config::DEFAULT_LENGTH;
     let config = Config::default();
     let assets = FurAssets::prepare(bar, &config).unwrap();
     let radius = assets.bounds.radius();
@@ -154,7 +154,8 @@ fn thin_parts_keep_their_shape_under_default_fur() {
     unlimited.fur.thickness_share = 0.0;
     assert_eq!(assets.fur_length(&unlimited), DEFAULT_LENGTH * radius, "share 0: no limit");
     // The default torus keeps its length: its tube is 0.7 thick, half of it above 0.12 R.
-    let torus = FurAssets::prepare(pelage::core::mesh::torus(&Default::default()).unwrap(), &config).unwrap();
+    let torus =
+        FurAssets::prepare(pelage::core::input::mesh::torus(&Default::default()).unwrap(), &config).unwrap();
     assert_eq!(torus.fur_length(&config), DEFAULT_LENGTH * torus.bounds.radius());
     assert!(torus.length_note(&config).is_none());
 }

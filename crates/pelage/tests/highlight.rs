@@ -5,8 +5,8 @@
 mod common;
 
 use common::*;
-use pelage::core::mesh::RawMesh;
-use pelage::core::shading::KajiyaKay;
+use pelage::core::drawing::shading::KajiyaKay;
+use pelage::core::input::mesh::RawMesh;
 use pelage::glam::{Vec2, Vec3};
 use pelage::{Camera, Config, FurAssets, Mesh};
 

@@ -24,7 +24,7 @@ fn longer_fur_and_more_layers_change_the_picture() {
     let Some(ctx) = gpu() else { return };
     let base = scene_config("torus_default");
     let long = scene_config("torus_long_dense");
-    let length = |c: &pelage::Config| c.fur.length.unwrap_or(pelage::core::config::DEFAULT_LENGTH);
+    let length = |c: &pelage::Config| c.fur.length.unwrap_or(pelage::core::settings::config::DEFAULT_LENGTH);
     assert!(length(&long) > length(&base) && long.fur.layers > base.fur.layers);
     let long_image = render(ctx, &long);
     assert_matches_golden("torus_long_dense", &long_image);

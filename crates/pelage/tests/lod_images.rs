@@ -16,10 +16,14 @@ fn at(distance: f32, lod: bool) -> pelage::Config {
 /// The fur's projected length the LOD measures for `config`, in pixels.
 fn fur_pixels(ctx: &pelage::GpuContext, config: &pelage::Config) -> f32 {
     let assets =
-        pelage::FurAssets::prepare(pelage::core::mesh::torus(&config.torus).unwrap(), config).unwrap();
+        pelage::FurAssets::prepare(pelage::core::input::mesh::torus(&config.torus).unwrap(), config).unwrap();
     let camera = pelage::OffscreenRenderer::new(ctx, &assets, config).unwrap().camera;
     let per_pixel = pelage::Config {
-        lod: pelage::core::lod::LodConfig { min_layers: 1, pixels_per_layer: 1.0, ..config.lod.clone() },
+        lod: pelage::core::drawing::lod::LodConfig {
+            min_layers: 1,
+            pixels_per_layer: 1.0,
+            ..config.lod.clone()
+        },
         ..config.clone()
     };
     let view = camera.frame_view(config.output.height);

@@ -7,9 +7,9 @@
 
 mod common;
 
-use pelage::core::dynamics::FurSimulation;
-use pelage::core::mesh::torus;
-use pelage::core::scenario::Scenario;
+use pelage::core::fur::dynamics::FurSimulation;
+use pelage::core::fur::scenario::Scenario;
+use pelage::core::input::mesh::torus;
 use pelage::{Config, FurAssets, OffscreenRenderer};
 
 /// This process's resident memory, in MiB (Linux), or None where /proc is not there.

@@ -5,14 +5,14 @@
 mod common;
 
 use common::{coverage, gpu};
-use pelage::core::files::PathPolicy;
-use pelage::core::mesh::read_raw;
-use pelage::core::raster::overlapping_texels;
+use pelage::core::input::files::PathPolicy;
+use pelage::core::input::mesh::read_raw;
+use pelage::core::input::raster::overlapping_texels;
 use pelage::{Config, FurAssets, Mesh};
 
 /// The shared meshes (`PELAGE_MODELS`), or None, having said so.
 fn shared_meshes() -> Option<Vec<std::path::PathBuf>> {
-    let Some(folder) = pelage::core::test_models::shared_folder() else {
+    let Some(folder) = pelage::core::input::test_models::shared_folder() else {
         eprintln!("skipping: set PELAGE_MODELS to the folder of the shared test meshes");
         return None;
     };

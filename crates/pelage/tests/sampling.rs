@@ -38,7 +38,7 @@ fn the_reference_converges() {
     let change = flip(&coarse, &fine);
     eprintln!("reference, 256 → 512 shells: FLIP {change:.4}");
     assert!(
-        change < pelage::core::reference::CONVERGED_FLIP,
+        change < pelage::core::drawing::reference::CONVERGED_FLIP,
         "doubling the shells changed FLIP by {change:.4}"
     );
 }

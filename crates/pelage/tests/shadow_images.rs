@@ -7,8 +7,8 @@ mod common;
 use std::path::PathBuf;
 
 use common::*;
-use pelage::core::groom::{MapKind, StyleMap};
-use pelage::core::shadow::ShadowReceivers;
+use pelage::core::drawing::shadow::ShadowReceivers;
+use pelage::core::fur::groom::{MapKind, StyleMap};
 use pelage::{Config, RenderedImage};
 
 /// The furry square from above (u = x), still fur, lit from `light`.

@@ -14,8 +14,8 @@ mod common;
 
 use common::metrics::{b16, clump_contrast, fringe_background_share, local_contrast, skin_share};
 use common::*;
-use pelage::core::shells::CurlUnits;
-use pelage::core::wetness::ClumpTest;
+use pelage::core::fur::shells::CurlUnits;
+use pelage::core::fur::wetness::ClumpTest;
 use pelage::{Config, RenderedImage};
 
 /// A shipped preset with the paper's look (no fins, no self-shadowing) and the sampler as it ships:
@@ -27,7 +27,7 @@ fn preset(name: &str) -> Config {
     let config = Config::load(&path).unwrap_or_else(|e| panic!("{e}"));
     Config {
         fins: Default::default(),
-        shadows: pelage::core::shadow::ShadowConfig { enabled: false, ..config.shadows.clone() },
+        shadows: pelage::core::drawing::shadow::ShadowConfig { enabled: false, ..config.shadows.clone() },
         ..config
     }
 }

@@ -12,7 +12,7 @@ use super::measure::interleave_still;
 use super::settings::{BenchConfig, SweepSize};
 use super::stats::{median_ms, per_repetition, Interval};
 use super::table::{Align, Markdown};
-use pelage::core::shadow::ShadowReceivers;
+use pelage::core::drawing::shadow::ShadowReceivers;
 
 /// The paper's method with fins, with shadows read per vertex of the shells, per fragment, with
 /// the LOD: one feature on each.
@@ -77,7 +77,7 @@ pub struct SweepRow {
 pub fn lod_sweep(ctx: &GpuContext, base: &Config, bench: &BenchConfig) -> Result<Vec<SweepRow>, String> {
     let mut paper = base.clone().paper_method();
     bench.sweep.apply(&mut paper);
-    let mesh = pelage::core::mesh::torus(&paper.torus).map_err(|e| e.to_string())?;
+    let mesh = pelage::core::input::mesh::torus(&paper.torus).map_err(|e| e.to_string())?;
     let assets = FurAssets::prepare(mesh, &paper).map_err(|e| e.to_string())?;
     let aspect = bench.sweep.width as f32 / bench.sweep.height as f32;
     let framed = Camera::framing(&assets.mesh.positions, assets.fur_length(&paper), &paper.camera, aspect);
@@ -86,8 +86,10 @@ pub fn lod_sweep(ctx: &GpuContext, base: &Config, bench: &BenchConfig) -> Result
     for factor in [1.0f32, 2.0, 4.0] {
         let mut off = paper.clone();
         off.camera.distance = Some(distance * factor);
-        let on =
-            Config { lod: pelage::core::lod::LodConfig { enabled: true, ..off.lod.clone() }, ..off.clone() };
+        let on = Config {
+            lod: pelage::core::drawing::lod::LodConfig { enabled: true, ..off.lod.clone() },
+            ..off.clone()
+        };
         let (runners, times) = interleave_still((ctx, bench), &assets, [&on, &off])?;
         rows.push(SweepRow {
             factor,

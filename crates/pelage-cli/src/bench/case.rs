@@ -73,8 +73,13 @@ fn full_method(base: &Config, case: &Case) -> Config {
     c.wetness.initial_rain = 1.0;
     c.wetness.rain.rate = 150.0;
     c.dynamics.wind.strength = 15.0;
-    c.scenario = pelage::core::scenario::Scenario {
-        events: vec![pelage::core::scenario::Event::Spin { start: 0.0, end: 1e4, speed: 30.0, ramp: 0.5 }],
+    c.scenario = pelage::core::fur::scenario::Scenario {
+        events: vec![pelage::core::fur::scenario::Event::Spin {
+            start: 0.0,
+            end: 1e4,
+            speed: 30.0,
+            ramp: 0.5,
+        }],
     };
     c
 }
@@ -92,8 +97,8 @@ fn plain_shells(full: &Config) -> Config {
 /// Every style map at the viewer's default 512², every lookup done but no fur taken away (full
 /// length and density, so P4 is what the maps cost, not what thinner fur saves): a comb along u,
 /// curls at 0.7, clumpiness 0.8, cream tips blended half in.
-fn bench_groom() -> pelage::core::groom::Groom {
-    use pelage::core::groom::{Groom, MapKind, StyleMap, DEFAULT_MAP_SIDE as SIDE};
+fn bench_groom() -> pelage::core::fur::groom::Groom {
+    use pelage::core::fur::groom::{Groom, MapKind, StyleMap, DEFAULT_MAP_SIDE as SIDE};
     let mut groom = Groom::default();
     for kind in MapKind::ALL {
         let mut map = StyleMap::neutral(kind, SIDE, SIDE);

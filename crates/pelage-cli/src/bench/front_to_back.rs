@@ -5,7 +5,7 @@
 
 use std::time::Duration;
 
-use pelage::core::shell_order::{ShellOrder, AUTO_MIN_SAVING};
+use pelage::core::drawing::shell_order::{ShellOrder, AUTO_MIN_SAVING};
 use pelage::{Config, FurAssets, GpuContext};
 use serde::Serialize;
 
@@ -66,7 +66,7 @@ pub fn plush_row(
     let t = &mut back.fur.texture;
     (t.root_radius, t.taper, t.length_min) = (3.0, 0.2, 0.9);
     let front = variant(&back);
-    let mesh = pelage::core::mesh::torus(&back.torus).map_err(|e| e.to_string())?;
+    let mesh = pelage::core::input::mesh::torus(&back.torus).map_err(|e| e.to_string())?;
     let assets = FurAssets::prepare(mesh, &back).map_err(|e| e.to_string())?;
     let (mut runners, times) = interleave_still((ctx, bench), &assets, [&back, &front])?;
     let [b, f] = &mut runners;

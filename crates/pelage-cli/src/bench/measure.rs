@@ -4,7 +4,7 @@
 
 use std::time::{Duration, Instant};
 
-use pelage::core::dynamics::FurSimulation;
+use pelage::core::fur::dynamics::FurSimulation;
 use pelage::core::shader_interface::ShellShading;
 use pelage::{Config, FurAssets, GpuContext, Mesh, OffscreenRenderer};
 
@@ -115,7 +115,7 @@ pub fn interleave_still<'a, const N: usize>(
 
 /// Seconds of one substep of the case's strands with gravity, gusty wind and rotation all on.
 pub fn substep_seconds(mesh: &Mesh, config: &Config) -> f64 {
-    use pelage::core::dynamics::{Forcing, StrandSystem};
+    use pelage::core::fur::dynamics::{Forcing, StrandSystem};
     use pelage::glam::Vec3;
     let mut strands = StrandSystem::new(mesh, 0.05, Vec3::ZERO, &config.dynamics.wind);
     let forcing = Forcing::benchmark();

@@ -20,8 +20,8 @@ mod table;
 use std::path::{Path, PathBuf};
 
 use clap::Args;
-use pelage::core::files::{read_regular, PathPolicy, MAX_TEXT_BYTES};
-use pelage::core::mesh::{torus, TorusParams};
+use pelage::core::input::files::{read_regular, PathPolicy, MAX_TEXT_BYTES};
+use pelage::core::input::mesh::{torus, TorusParams};
 use pelage::{Config, GpuContext, Mesh};
 
 use crate::progress::Progress;
@@ -155,7 +155,7 @@ pub fn run(args: BenchArgs, paths: PathPolicy) -> Result<(), String> {
     println!("LOD distance sweep (torus, {})…", bench.sweep.label());
     let sweep = beyond::lod_sweep(&ctx, &base, &bench)?;
     let cases: Vec<_> = results.iter().map(|r| (report::label(r), r.beyond)).collect();
-    let auto = pelage::core::shadow::ShadowReceivers::Auto
+    let auto = pelage::core::drawing::shadow::ShadowReceivers::Auto
         .per_vertex(pelage::context::is_cpu_rasterizer(&ctx.device));
     let auto = if auto { "vertex" } else { "fragment" };
     let mut table = beyond::table(&cases, (&sweep, &bench.sweep), (&ctx.adapter_summary(), auto));

@@ -6,8 +6,8 @@
 
 use std::path::Path;
 
-use pelage::core::mesh::torus;
-use pelage::core::reference::{downsample, reference_config, REFERENCE_SUPERSAMPLE};
+use pelage::core::drawing::reference::{downsample, reference_config, REFERENCE_SUPERSAMPLE};
+use pelage::core::input::mesh::torus;
 use pelage::{Config, FurAssets, GpuContext, OffscreenRenderer};
 use serde::Serialize;
 
@@ -112,7 +112,7 @@ pub struct Cell {
 fn render_timed(ctx: &GpuContext, config: &Config, frames: u32) -> Result<(Vec<u8>, f64, u32), String> {
     let mesh = torus(&config.torus).map_err(|e| e.to_string())?;
     let assets = FurAssets::prepare(mesh, config).map_err(|e| e.to_string())?;
-    let mut simulation = pelage::core::dynamics::FurSimulation::new(&assets, config)?;
+    let mut simulation = pelage::core::fur::dynamics::FurSimulation::new(&assets, config)?;
     simulation.settle(config);
     let mut offscreen = OffscreenRenderer::new(ctx, &assets, config)?;
     offscreen.draw(ctx, &assets, config, &mut simulation)?;

@@ -5,8 +5,8 @@
 use std::sync::Arc;
 use std::time::Instant;
 
-use pelage::core::animation::{rig_along_axis, Deformer, Surface};
-use pelage::core::dynamics::FurSimulation;
+use pelage::core::fur::dynamics::FurSimulation;
+use pelage::core::input::animation::{rig_along_axis, Deformer, Surface};
 use pelage::{Config, FurAssets, GpuContext, Mesh, OffscreenRenderer};
 
 use super::settings::{BenchConfig, SkinnedModel};

@@ -6,7 +6,7 @@ use std::fmt::Write as _;
 
 use naga::common::wgsl::TypeContext as _;
 use naga::{Module, TypeInner};
-use pelage::core::mesh::torus;
+use pelage::core::input::mesh::torus;
 use pelage::core::shader_interface::{fur_uniforms, view_uniforms};
 use pelage::core::shader_interface::{FurUniforms, GroomVertex, MeshVertex, StrandVertex, ViewUniforms};
 use pelage::{Camera, Config, FurAssets};

@@ -8,10 +8,10 @@ mod sheet;
 use std::path::{Path, PathBuf};
 
 use clap::Args;
-use pelage::core::dynamics::FurSimulation;
-use pelage::core::files::PathPolicy;
+use pelage::core::fur::dynamics::FurSimulation;
+use pelage::core::fur::wetness::mask_visualization;
+use pelage::core::input::files::PathPolicy;
 use pelage::core::output::{write_atomic, write_png};
-use pelage::core::wetness::mask_visualization;
 use pelage::{Config, FurAssets, GpuContext};
 use serde::Deserialize;
 
@@ -273,7 +273,7 @@ fn reaches_outside(preset: &Path) -> bool {
     [config.mesh, config.fur.color_texture, config.wetness.image]
         .iter()
         .flatten()
-        .any(|p| pelage::core::files::lies_outside(&p.to_string_lossy()))
+        .any(|p| pelage::core::input::files::lies_outside(&p.to_string_lossy()))
 }
 
 /// One index.md line: the label and the command that renders that panel on its own.

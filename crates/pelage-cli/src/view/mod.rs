@@ -9,7 +9,7 @@ use std::sync::Arc;
 use std::time::Instant;
 
 use clap::Args;
-use pelage::core::files::PathPolicy;
+use pelage::core::input::files::PathPolicy;
 use pelage::glam::Vec2;
 use pelage::Config;
 use winit::application::ApplicationHandler;

@@ -50,7 +50,7 @@ pub enum Command {
     Screenshot(PathBuf),
     SceneShot(PathBuf),
     /// Turns the groom brush on with these settings (`water`: off).
-    Brush(Option<pelage::core::groom::Brush>),
+    Brush(Option<pelage::core::fur::groom::Brush>),
     Undo,
     Redo,
     SaveGroom(PathBuf),
@@ -58,8 +58,8 @@ pub enum Command {
 }
 
 /// `brush KIND [radius R] [strength S] [falloff F] [value V] [color R G B] [mirror off|x|y|z]`.
-fn brush(args: &[&str], line: usize) -> Result<pelage::core::groom::Brush, String> {
-    use pelage::core::groom::{Brush, BrushKind, Mirror};
+fn brush(args: &[&str], line: usize) -> Result<pelage::core::fur::groom::Brush, String> {
+    use pelage::core::fur::groom::{Brush, BrushKind, Mirror};
     let (&kind, mut rest) = args.split_first().ok_or(format!("line {line}: brush needs a kind"))?;
     let names: Vec<&str> = BrushKind::ALL.iter().map(|k| k.name()).collect();
     let kind = BrushKind::from_name(kind)
@@ -212,7 +212,7 @@ mod tests {
 
     #[test]
     fn brush_commands_parse_their_settings() {
-        use pelage::core::groom::{Brush, BrushKind, Mirror};
+        use pelage::core::fur::groom::{Brush, BrushKind, Mirror};
         let text = "brush tint radius 0.2 color 0.1 0.2 0.3 mirror x strength 1\nwater\nundo\nredo\nsave-groom g.toml\n";
         let commands = parse(text).unwrap();
         let tint = Brush {

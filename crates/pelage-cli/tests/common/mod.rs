@@ -45,5 +45,5 @@ pub fn mean_difference(a: &[u8], b: &[u8]) -> f64 {
 /// A test mesh: shipped in `assets/models/`, or among the shared ones (`PELAGE_MODELS`); None,
 /// having said so, when it is in neither (the test then skips).
 pub fn shared_model(name: &str) -> Option<PathBuf> {
-    pelage_core::test_models::find(name)
+    pelage_core::input::test_models::find(name)
 }

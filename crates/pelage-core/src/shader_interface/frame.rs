@@ -46,11 +46,11 @@ pub fn fur_uniforms(assets: &FurAssets, config: &Config) -> FurUniforms {
     }
 }
 
-/// n, the layers the LOD draws of these assets seen from `view` (`crate::lod`).
+/// n, the layers the LOD draws of these assets seen from `view` (`crate::drawing::lod`).
 pub fn lod_layers(assets: &FurAssets, config: &Config, view: &FrameView, model: Mat4) -> f32 {
     let fur_length = assets.fur_length(config);
     let bounds = (assets.bounds.center(), assets.bounds.radius() + fur_length);
-    let pixels = crate::lod::projected_fur_pixels(view, model, bounds, fur_length);
+    let pixels = crate::drawing::lod::projected_fur_pixels(view, model, bounds, fur_length);
     config.lod.layers(config.fur.layers, pixels)
 }
 
@@ -65,13 +65,14 @@ pub fn shadow_uniforms(
     assets: &FurAssets,
     config: &Config,
     model: Mat4,
-) -> (crate::shadow::LightView, ShadowUniforms) {
+) -> (crate::drawing::shadow::LightView, ShadowUniforms) {
     let s = &config.shadows;
     let fur_length = assets.fur_length(config);
     // A margin for a pose that leaves the rest bounds.
     let radius = (assets.bounds.radius() + fur_length) * 1.1;
     let light = Vec3::from_array(config.shading.light_direction);
-    let view = crate::shadow::LightView::fit(light, model.transform_point3(assets.bounds.center()), radius);
+    let view =
+        crate::drawing::shadow::LightView::fit(light, model.transform_point3(assets.bounds.center()), radius);
     let uniforms = ShadowUniforms {
         light_view_proj: view.view_projection.to_cols_array_2d(),
         channel_depths: view.channel_depths(fur_length),

@@ -10,8 +10,8 @@ mod vertices;
 pub use frame::{fur_uniforms, lod_layers, shadow_layers, shadow_uniforms, view_uniforms};
 pub use vertices::{f16_bits, groom_fragment_texels, groom_vertices, mesh_vertices, pose_vertices};
 
-use crate::shells::ControlPoint;
-use crate::wetness::{ClumpTest, Contraction};
+use crate::fur::shells::ControlPoint;
+use crate::fur::wetness::{ClumpTest, Contraction};
 use bytemuck::{Pod, Zeroable};
 
 /// Fragments of a layer whose geometry alpha is below this are discarded (Algorithm 2, step 4).
@@ -22,9 +22,9 @@ pub const GROOM_BALD: f32 = 1.0 / 512.0;
 pub const GROOM_LENGTH_TOLERANCE: f32 = 1e-3;
 /// Share of the skin colour that does not depend on the light.
 pub const SKIN_AMBIENT: f32 = 0.35;
-pub use crate::shading::{WET_DARKENING, WET_SHINE};
-pub use crate::shadow::MIN_TRANSMISSION;
-pub use crate::wetness::CLUMP_IDENTITY;
+pub use crate::drawing::shading::{WET_DARKENING, WET_SHINE};
+pub use crate::drawing::shadow::MIN_TRANSMISSION;
+pub use crate::fur::wetness::CLUMP_IDENTITY;
 
 /// The shell pass' `SHADING_MODE` override: the full method, plain shells, or the fill/blend floor.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
@@ -49,7 +49,7 @@ pub const CLUMP_TEST_UNDISPLACED: u32 = 1;
 pub const CLUMP_CONTRACTION_PAPER: u32 = 0;
 /// A contraction linear in ρ.
 pub const CLUMP_CONTRACTION_LINEAR: u32 = 1;
-pub use crate::wetness::MAX_CONTRACTION;
+pub use crate::fur::wetness::MAX_CONTRACTION;
 
 /// `FurUniforms::control_point` values.
 /// The Bézier's control point at the strand's midpoint.
@@ -112,8 +112,8 @@ pub const MESH_VERTEX_FLOATS: u32 = (std::mem::size_of::<MeshVertex>() / 4) as u
 pub const STRAND_VERTEX_FLOATS: u32 = (std::mem::size_of::<StrandVertex>() / 4) as u32;
 /// (See `MESH_VERTEX_FLOATS`.)
 pub const GROOM_VERTEX_FLOATS: u32 = (std::mem::size_of::<GroomVertex>() / 4) as u32;
-pub use crate::fins::{FIN_ROOT_FADE, FIN_ROWS, NO_TRIANGLE as FIN_NO_TRIANGLE};
-pub use crate::shells::VOLUME_LAYERS;
+pub use crate::drawing::fins::{FIN_ROOT_FADE, FIN_ROWS, NO_TRIANGLE as FIN_NO_TRIANGLE};
+pub use crate::fur::shells::VOLUME_LAYERS;
 
 /// WGSL declarations of the constants above, prepended to every shader.
 pub fn wgsl_constants() -> String {
@@ -307,7 +307,7 @@ gpu_struct! {
 }
 
 gpu_struct! {
-    /// The light's deep opacity map (`pelage_core::shadow`), once per frame.
+    /// The light's deep opacity map (`pelage_core::drawing::shadow`), once per frame.
     ShadowUniforms {
         /// World → the light's clip space (orthographic, depth 0 to 1).
         light_view_proj: [[f32; 4]; 4],
@@ -327,7 +327,7 @@ gpu_struct! {
 }
 
 gpu_struct! {
-    /// Front to back's early rejection (`pelage_core::shell_order`).
+    /// Front to back's early rejection (`pelage_core::drawing::shell_order`).
     FrontToBackUniforms {
         /// A pixel covered this much is opaque: the layers under it are not shaded.
         opaque_alpha: f32,

@@ -1,8 +1,8 @@
 //! The per-vertex buffers and the groom's texels as the shaders read them, from the CPU meshes.
 
 use super::{GroomVertex, MeshVertex};
-use crate::animation::Surface;
-use crate::groom::Groom;
+use crate::fur::groom::Groom;
+use crate::input::animation::Surface;
 use crate::Mesh;
 
 /// The mesh's vertices: every seam copy reads its wetness at the first copy's UV (`wet_uv`).
@@ -93,7 +93,7 @@ mod tests {
 
     #[test]
     fn seam_copies_read_wetness_at_one_uv() {
-        let mesh = crate::mesh::torus(&Default::default()).unwrap();
+        let mesh = crate::input::mesh::torus(&Default::default()).unwrap();
         let vertices = mesh_vertices(&mesh);
         let mut seen = std::collections::HashMap::new();
         let mut seam_copies = 0;

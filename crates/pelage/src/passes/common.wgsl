@@ -97,7 +97,7 @@ override SAMPLED: bool = true;
 // groom has them); without, the fur's full length and density everywhere, no tap.
 override GROOMED: bool = false;
 
-// Layer `instance` of the drawn ones (`pelage_core::lod::layer`): its height and the innermost's
+// Layer `instance` of the drawn ones (`pelage_core::drawing::lod::layer`): its height and the innermost's
 // fade. With n = N it is the paper's layer instance + 1 of N, exactly.
 struct ShellLayer {
     height: f32,
@@ -117,13 +117,13 @@ fn shell_layer(instance: u32, drawn: f32) -> ShellLayer {
 }
 
 // The geometry texture's layer holding the strands at height h: the first at or above it
-// (texture layer m is the height (m + 1)/T, `pelage_core::shells::layer_height`).
+// (texture layer m is the height (m + 1)/T, `pelage_core::fur::shells::layer_height`).
 fn texture_layer(h: f32) -> u32 {
     let t = f32(fur.texture_layers);
     return u32(clamp(ceil(h * t - 1e-3) - 1.0, 0.0, t - 1.0));
 }
 
-// How many samples a slab takes (`pelage_core::lod::slab_samples`): its lookups sweep `texels` of
+// How many samples a slab takes (`pelage_core::drawing::lod::slab_samples`): its lookups sweep `texels` of
 // the tile, a pixel spans `texels_per_pixel`; one sample each `fur.sub_texels`, or each
 // `fur.sub_pixels` on screen where that is fewer, 1 to `most`.
 fn slab_samples(texels: f32, texels_per_pixel: f32, most: u32) -> u32 {

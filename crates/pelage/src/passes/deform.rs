@@ -2,7 +2,7 @@
 //! once per frame, before the base pass and the shells read it. A stateful pass: it owns the
 //! tables (uploaded once), the per-frame matrix and weight buffers, and its pipeline.
 
-use pelage_core::animation::{DeformTables, Deformer, Pose, Rig};
+use pelage_core::input::animation::{DeformTables, Deformer, Pose, Rig};
 use wgpu::util::DeviceExt;
 
 use pelage_core::shader_interface::{DeformParams, DeformPoint, MeshVertex};

@@ -1,4 +1,4 @@
-//! Front to back with early rejection (`pelage_core::shell_order`). Before the main
+//! Front to back with early rejection (`pelage_core::drawing::shell_order`). Before the main
 //! pass: the skin's depth alone, then the shells outermost first under what is there into a
 //! premultiplied half-float accumulation target, in batches; between two batches (where the fur's
 //! opacity profile says it pays) a full-screen pass writes depth 0 where the accumulated coverage
@@ -8,7 +8,7 @@
 
 use std::sync::{Mutex, OnceLock};
 
-use pelage_core::shell_order::{batches, mark_candidates, OpacityProfile};
+use pelage_core::drawing::shell_order::{batches, mark_candidates, OpacityProfile};
 
 use super::{
     create_pipelines, Attachments, Features, MeshPass, PipelineDesc, TargetDesc, Variants, BASE_PASS,
@@ -173,7 +173,11 @@ impl FrontToBack {
     /// Where the opaque pixels are marked, `drawn` layers drawn (after how many of them), and
     /// the share of the fragments front to back is predicted to skip so: where the profile says
     /// marks pay, or after every `layers_per_batch` without a profile for this threshold.
-    pub fn plan(&self, drawn: u32, output: &pelage_core::config::OutputConfig) -> (Vec<u32>, Option<f64>) {
+    pub fn plan(
+        &self,
+        drawn: u32,
+        output: &pelage_core::settings::config::OutputConfig,
+    ) -> (Vec<u32>, Option<f64>) {
         match self.opacity.as_ref().filter(|o| o.opaque_alpha == output.opaque_alpha) {
             Some(profile) => {
                 let marks = profile.marks(drawn, output.layers_per_batch);

@@ -1,4 +1,4 @@
-// Front to back with early rejection (`pelage_core::shell_order`): full-screen passes
+// Front to back with early rejection (`pelage_core::drawing::shell_order`): full-screen passes
 // over the premultiplied fur the shells accumulated outermost first.
 
 struct FrontToBackUniforms {

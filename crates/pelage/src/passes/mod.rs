@@ -197,7 +197,7 @@ pub struct PipelineDesc {
     pub depth_write: bool,
     /// How it blends into the target; none replaces.
     pub blend: Option<wgpu::BlendState>,
-    /// Front to back (`pelage_core::shell_order`): instance 0 is the outermost layer
+    /// Front to back (`pelage_core::drawing::shell_order`): instance 0 is the outermost layer
     /// (`FRONT_TO_BACK` in `shells.wgsl`) and the triangles are drawn last first, so the under
     /// operator meets exactly the reverse of the reference's fragments.
     pub reversed: bool,

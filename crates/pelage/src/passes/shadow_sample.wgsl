@@ -1,5 +1,5 @@
 // How a fragment of the main view reads the light's deep opacity map (beyond the paper; the CPU reference
-// is `pelage_core::shadow`): bind group 1, written by the shadow pass before the main pass.
+// is `pelage_core::drawing::shadow`): bind group 1, written by the shadow pass before the main pass.
 
 // Built with the shadow taps (a pipeline of its own: `Features::shadows`); without, lit everywhere.
 override SHADOWED: bool = true;

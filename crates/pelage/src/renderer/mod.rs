@@ -152,7 +152,7 @@ impl FurRenderer {
         if let Some(front_to_back) = &mut self.front_to_back {
             front_to_back.update(queue, assets, config.output.opaque_alpha);
         }
-        pelage_core::lod::drawn(lod_layers)
+        pelage_core::drawing::lod::drawn(lod_layers)
     }
 
     /// The light's uniforms for the shadow pass: its view, its fur (spaced over
@@ -220,7 +220,7 @@ impl FurRenderer {
             sampled: config.lod.sub_samples() > 1,
             groomed: self.resources.groom.maps,
         };
-        let layers = pelage_core::lod::drawn(lod_layers);
+        let layers = pelage_core::drawing::lod::drawn(lod_layers);
         let front_to_back = self.front_to_back_plan(config, layers).filter(|_| canvas == Canvas::Cleared);
         let counter = self.fragments.as_ref();
         if let Some(counter) = counter {
@@ -234,8 +234,10 @@ impl FurRenderer {
             let shells = ShellDraws { features, layers, marks, counter };
             (f, f.accumulate(encoder, &self.resources, (frame.color.texture().size(), &shells), first))
         });
-        let [r, g, b] =
-            config.shading.background.map(|c| f64::from(pelage_core::color_texture::srgb_to_linear(c)));
+        let [r, g, b] = config
+            .shading
+            .background
+            .map(|c| f64::from(pelage_core::input::color_texture::srgb_to_linear(c)));
         let mut pass = encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
             label: Some("pelage fur"),
             color_attachments: &[Some(wgpu::RenderPassColorAttachment {
@@ -300,7 +302,7 @@ impl FurRenderer {
 
     /// The shells this frame draws: ⌈n⌉ of the LOD's n.
     fn drawn_layers(&self) -> u32 {
-        pelage_core::lod::drawn(self.lod_layers)
+        pelage_core::drawing::lod::drawn(self.lod_layers)
     }
 }
 

@@ -1,7 +1,7 @@
 //! What the renderer is handed between frames: the wetness mask's changes, the groom, the
 //! strands' tips, a pose or a skinned surface.
 
-use pelage_core::wetness::{Rect, WetnessMask};
+use pelage_core::fur::wetness::{Rect, WetnessMask};
 use pelage_core::FurAssets;
 
 use super::FurRenderer;
@@ -61,7 +61,7 @@ impl FurRenderer {
         device: &wgpu::Device,
         queue: &wgpu::Queue,
         assets: &FurAssets,
-        changed: pelage_core::groom::Changed,
+        changed: pelage_core::fur::groom::Changed,
     ) {
         self.resources.write_groom(device, queue, assets, changed);
     }
@@ -82,7 +82,7 @@ impl FurRenderer {
     pub fn enable_gpu_deformation(
         &mut self,
         device: &wgpu::Device,
-        deformer: &pelage_core::animation::Deformer,
+        deformer: &pelage_core::input::animation::Deformer,
     ) {
         self.deform = Some(DeformPass::new(device, deformer, &self.resources.vertex_buffer));
     }
@@ -101,8 +101,8 @@ impl FurRenderer {
     pub fn set_pose(
         &mut self,
         queue: &wgpu::Queue,
-        rig: &pelage_core::animation::Rig,
-        pose: &pelage_core::animation::Pose,
+        rig: &pelage_core::input::animation::Rig,
+        pose: &pelage_core::input::animation::Pose,
     ) {
         if let Some(deform) = &self.deform {
             deform.set_pose(queue, rig, pose);
@@ -121,7 +121,7 @@ impl FurRenderer {
 
     /// Uploads this frame's deformed surface (a skinned or morphing mesh's pose,
     /// `FurSimulation::surface`); without one the rest pose stays.
-    pub fn set_surface(&self, queue: &wgpu::Queue, surface: &pelage_core::animation::Surface) {
+    pub fn set_surface(&self, queue: &wgpu::Queue, surface: &pelage_core::input::animation::Surface) {
         self.resources.write_surface(queue, surface);
     }
 

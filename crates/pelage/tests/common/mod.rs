@@ -11,8 +11,8 @@ pub use metrics::{flip, structure};
 use std::path::{Path, PathBuf};
 use std::sync::OnceLock;
 
-use pelage::core::files::PathPolicy;
-use pelage::core::mesh::torus;
+use pelage::core::input::files::PathPolicy;
+use pelage::core::input::mesh::torus;
 use pelage::{Config, FurAssets, GpuContext, RenderedImage};
 
 /// The context for all tests in this binary; the adapter comes from WGPU_BACKEND / WGPU_ADAPTER_NAME.
@@ -64,7 +64,7 @@ pub fn half_coverage(image: &RenderedImage, config: &Config) -> (f64, f64) {
 /// A test mesh: shipped in `assets/models/`, or among the shared ones (`PELAGE_MODELS`); None,
 /// having said so, when it is in neither (the test then skips).
 pub fn shared_model(name: &str) -> Option<PathBuf> {
-    pelage::core::test_models::find(name)
+    pelage::core::input::test_models::find(name)
 }
 
 /// Renders `mesh` as `config` says.
@@ -120,7 +120,7 @@ pub fn render(ctx: &GpuContext, config: &Config) -> RenderedImage {
 /// The torus' reference as `config` describes it (`pelage render --reference`): `layers` shells,
 /// twice the size, averaged down.
 pub fn reference(ctx: &GpuContext, config: &Config, layers: u32) -> RenderedImage {
-    use pelage::core::reference::{downsample, reference_config, REFERENCE_SUPERSAMPLE as SS};
+    use pelage::core::drawing::reference::{downsample, reference_config, REFERENCE_SUPERSAMPLE as SS};
     let fine = reference_config(config, layers, SS).unwrap();
     let mut image = render(ctx, &fine);
     image.rgba = downsample(image.width, image.height, &image.rgba, SS);
@@ -264,11 +264,11 @@ pub fn assert_matches_golden(name: &str, image: &RenderedImage) {
 /// and simulation.
 pub fn small_torus(
     ctx: &GpuContext,
-) -> (Config, FurAssets, pelage::OffscreenRenderer, pelage::core::dynamics::FurSimulation) {
+) -> (Config, FurAssets, pelage::OffscreenRenderer, pelage::core::fur::dynamics::FurSimulation) {
     let mut config = Config::default();
     (config.output.width, config.output.height, config.fur.layers) = (24, 16, 2);
     let assets = FurAssets::prepare(torus(&config.torus).unwrap(), &config).unwrap();
     let offscreen = pelage::OffscreenRenderer::new(ctx, &assets, &config).unwrap();
-    let simulation = pelage::core::dynamics::FurSimulation::new(&assets, &config).unwrap();
+    let simulation = pelage::core::fur::dynamics::FurSimulation::new(&assets, &config).unwrap();
     (config, assets, offscreen, simulation)
 }
