@@ -49,7 +49,8 @@ fn the_assets_in_part_names_no_other_part_of_core() {
     let input = Path::new(env!("CARGO_MANIFEST_DIR")).join("../pelage-core/src/input");
     let files = rust_files(&input);
     assert!(files.len() > 20, "found only {} files under {}", files.len(), input.display());
-    let others = ["crate::fur", "crate::drawing", "crate::settings", "crate::shader_interface", "crate::output"];
+    let others =
+        ["crate::fur", "crate::drawing", "crate::settings", "crate::shader_interface", "crate::output"];
     let mut found = Vec::new();
     for file in &files {
         let text = std::fs::read_to_string(file).unwrap();
