@@ -6,7 +6,7 @@
 //! and it records its passes into your encoder. [`render_image`] does the whole job offscreen.
 //!
 //! ```no_run
-//! use pelage::{core::mesh::{torus, TorusParams}, Config, FurAssets, GpuContext};
+//! use pelage::{core::input::mesh::{torus, TorusParams}, Config, FurAssets, GpuContext};
 //!
 //! let ctx = GpuContext::headless()?;
 //! let config = Config::default();
