@@ -211,6 +211,8 @@ mod set_tests {
         assert!(c.set_key("fur.layers=many").unwrap_err().contains("--set fur.layers=many"));
         assert!(c.set_key("fur.layers").unwrap_err().contains("KEY=VALUE"));
         assert!(c.set_key("fur.layers.x=1").unwrap_err().contains("not a tunable"));
+        let droplets = c.set_key("wetness.droplets=[]").unwrap_err();
+        assert!(droplets.contains("holds a list or a table") && droplets.contains("preset"), "{droplets}");
         assert_eq!(c.fur.layers, 32, "a refused assignment changes nothing");
     }
 

@@ -41,6 +41,11 @@ pub fn unknown_key(key: &str) -> String {
         .min()
         .filter(|&(distance, _)| distance <= 3);
     let hint = nearest.map_or(String::new(), |(_, near)| format!(" (did you mean `{near}`?)"));
+    // A key of the configuration that holds more than one value (droplets, scenario events).
+    let structured = toml::Table::try_from(Config::default()).is_ok_and(|table| holds(&table, key));
+    if structured {
+        return format!("`{key}` holds a list or a table, not one value: set it in a preset (--preset FILE)");
+    }
     format!("`{key}` is not a tunable{hint}; `pelage render --print-config` lists them all")
 }
 
