@@ -211,21 +211,54 @@ mod set_tests {
         assert!(c.set_key("fur.layers=many").unwrap_err().contains("--set fur.layers=many"));
         assert!(c.set_key("fur.layers").unwrap_err().contains("KEY=VALUE"));
         assert!(c.set_key("fur.layers.x=1").unwrap_err().contains("not a tunable"));
+        // "none" is the rest pose, not an absent clip (which `pelage animate` fills with the first).
+        c.set_key("animation.clip=none").unwrap();
+        assert_eq!(c.animation.clip.as_deref(), Some(crate::input::animation::NO_CLIP));
         let droplets = c.set_key("wetness.droplets=[]").unwrap_err();
         assert!(droplets.contains("holds a list or a table") && droplets.contains("preset"), "{droplets}");
         assert_eq!(c.fur.layers, 32, "a refused assignment changes nothing");
     }
 
-    /// `--set`, a flag and the viewer read a value alike: every tunable, set from the text the
-    /// viewer and `--print-config`'s flags show, gives back the same value.
-    #[test]
-    fn every_tunable_reads_its_own_text_through_set_key() {
+    /// A value of the tunable's type other than the default, as a flag writes it.
+    fn another(t: &tunables::Tunable) -> String {
+        use tunables::{Rule, Slot};
         let mut config = Config::default();
+        let slot = (t.field)(&mut config);
+        let current = slot.text();
+        match slot {
+            Slot::Float(v) => (*v + 0.5).to_string(),
+            Slot::Count(v) => (*v + 1).to_string(),
+            Slot::Seed(v) => (*v + 1).to_string(),
+            Slot::Switch(v) => (!*v).to_string(),
+            Slot::Vector(v) => v.map(|c| (c + 0.5).to_string()).join(","),
+            Slot::Span(v) => v.map(|c| (c + 0.5).to_string()).join(","),
+            Slot::Choice(_) => match t.rule {
+                Rule::Named(names) => names.iter().find(|n| **n != current).expect("two names").to_string(),
+                _ => panic!("{}: a choice without names", t.key),
+            },
+            Slot::MaybeFloat(v) => v.map_or("0.5".into(), |_| "none".into()),
+            Slot::File(_) => "elsewhere.png".into(),
+            Slot::Text(_) => "OTHER".into(),
+        }
+    }
+
+    /// `--set`, a flag and the viewer read a value alike: every tunable set by `set_key` to a value
+    /// other than its default holds what `Slot::parse` makes of that text, and set back to the
+    /// default's own text it is the default again.
+    #[test]
+    fn every_tunable_is_set_by_set_key_as_its_flag_sets_it() {
         for t in TABLE.iter() {
-            let text = (t.field)(&mut config).text();
+            let (default, other) = ((t.field)(&mut Config::default()).text(), another(t));
+            assert_ne!(default, other, "{}", t.key);
+            let mut parsed = Config::default();
+            (t.field)(&mut parsed).parse(&other).unwrap_or_else(|e| panic!("{}: {e}", t.key));
             let mut set = Config::default();
-            set.set_key(&format!("{}={text}", t.key)).unwrap_or_else(|e| panic!("{e}"));
-            assert_eq!((t.field)(&mut set).text(), text, "{}", t.key);
+            set.set_key(&format!("{}={other}", t.key)).unwrap_or_else(|e| panic!("{e}"));
+            assert_eq!((t.field)(&mut set).text(), (t.field)(&mut parsed).text(), "{}", t.key);
+            if !(t.field)(&mut Config::default()).is_optional() {
+                set.set_key(&format!("{}={default}", t.key)).unwrap_or_else(|e| panic!("{e}"));
+                assert_eq!((t.field)(&mut set).text(), default, "{}", t.key);
+            }
         }
     }
 }

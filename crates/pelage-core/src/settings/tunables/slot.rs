@@ -123,9 +123,10 @@ impl Slot<'_> {
                     t => Some(t.parse().map_err(|_| number("a number or none"))?),
                 }
             }
-            // "none" is how `text` shows an unset one, and reads back as unset.
-            Slot::File(v) => **v = (text != "none").then(|| PathBuf::from(text)),
-            Slot::Text(v) => **v = (text != "none").then(|| text.to_string()),
+            // Taken as written: "none" is a value of its own for some (`animation.clip = "none"`
+            // is the rest pose, where an absent clip plays the first).
+            Slot::File(v) => **v = Some(PathBuf::from(text)),
+            Slot::Text(v) => **v = Some(text.to_string()),
         }
         Ok(())
     }
