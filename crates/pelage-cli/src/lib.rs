@@ -46,6 +46,14 @@ struct Cli {
     allow_outside_paths: bool,
 }
 
+impl Cli {
+    /// Where the files a model or preset names may lie: whoever opens a file decides, and this
+    /// flag is passed down to every loader.
+    fn paths(&self) -> PathPolicy {
+        PathPolicy::allowing_outside(self.allow_outside_paths)
+    }
+}
+
 #[derive(Subcommand)]
 enum Command {
     /// Render one frame of a furry mesh to a PNG file.
@@ -88,8 +96,7 @@ enum Command {
 }
 
 fn run(cli: Cli) -> Result<(), String> {
-    // Whoever opens a file decides where the files it names may lie: this flag, passed down.
-    let paths = PathPolicy::allowing_outside(cli.allow_outside_paths);
+    let paths = cli.paths();
     match cli.command {
         Command::Render(args) => render::run(args, paths),
         Command::Animate(args) => animate::run(args, paths),
@@ -178,7 +185,7 @@ where
         Err(e) if e.kind() == ErrorKind::DisplayHelpOnMissingArgumentOrSubcommand => return Ok(()),
         Err(e) => return Err(one_line_error(&e.render().to_string())),
     };
-    let paths = PathPolicy::allowing_outside(cli.allow_outside_paths);
+    let paths = cli.paths();
     match cli.command {
         Command::Render(args) => args.checked_config(paths).map(drop),
         Command::Animate(args) => args.checked(paths).map(drop),

@@ -115,7 +115,10 @@ pub fn run(args: BenchArgs, paths: PathPolicy) -> Result<(), String> {
         (Some(path), _) => {
             let bytes =
                 read_regular(path, MAX_TEXT_BYTES, "benchmark configuration").map_err(|e| e.to_string())?;
-            toml::from_str::<BenchConfig>(&String::from_utf8_lossy(&bytes))
+            let text = String::from_utf8(bytes).map_err(|e| {
+                format!("{}: the benchmark configuration is not UTF-8 text: {e}", path.display())
+            })?;
+            toml::from_str::<BenchConfig>(&text)
                 .map_err(|e| format!("{}: {}", path.display(), e.message()))?
         }
         (None, true) => BenchConfig::quick(),

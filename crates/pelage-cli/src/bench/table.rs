@@ -77,14 +77,29 @@ fn csv_field(value: &Value) -> String {
 }
 
 /// The rows as CSV: a header of every field's dotted name (from the first row), then a line each.
+/// Rows whose fields differ (an absent struct flattens to one empty field) are an error, not
+/// columns that slip.
 pub fn csv<T: Serialize>(rows: &[T]) -> Result<String, String> {
     let mut out = String::new();
-    for (i, row) in rows.iter().enumerate() {
+    let mut header: Option<Vec<String>> = None;
+    for row in rows {
         let mut fields = Vec::new();
         flatten("", &serde_json::to_value(row).map_err(|e| e.to_string())?, &mut fields);
-        if i == 0 {
-            out += &fields.iter().map(|(name, _)| name.as_str()).collect::<Vec<_>>().join(",");
-            out.push('\n');
+        let names: Vec<String> = fields.iter().map(|(name, _)| name.clone()).collect();
+        match &header {
+            None => {
+                out += &names.join(",");
+                out.push('\n');
+                header = Some(names);
+            }
+            Some(first) if *first != names => {
+                return Err(format!(
+                    "CSV rows differ in their fields: {} against {}",
+                    names.join(","),
+                    first.join(",")
+                ))
+            }
+            Some(_) => {}
         }
         out += &fields.iter().map(|(_, v)| csv_field(v)).collect::<Vec<_>>().join(",");
         out.push('\n');
@@ -123,6 +138,16 @@ mod tests {
             csv(&rows).unwrap(),
             "case,full.median_ms,full.frames,paper_fps\n\"Torus, 16L\",1.5,7,64.0\n\"say \"\"hi\"\"\",2.0,3,\n"
         );
+    }
+
+    #[test]
+    fn rows_whose_fields_differ_are_refused() {
+        #[derive(Serialize)]
+        struct Maybe {
+            full: Option<Inner>,
+        }
+        let rows = [Maybe { full: Some(Inner { median_ms: 1.0, frames: 1 }) }, Maybe { full: None }];
+        assert!(csv(&rows).unwrap_err().contains("differ in their fields"));
     }
 
     #[test]
