@@ -22,6 +22,10 @@ fn shared_meshes() -> Option<Vec<std::path::PathBuf>> {
         .filter(|p| p.to_string_lossy().ends_with(".obj") || p.to_string_lossy().ends_with(".obj.gz"))
         .collect();
     meshes.sort();
+    if meshes.is_empty() {
+        eprintln!("skipping: {} holds none of the shared test meshes (.obj, .obj.gz)", folder.display());
+        return None;
+    }
     Some(meshes)
 }
 

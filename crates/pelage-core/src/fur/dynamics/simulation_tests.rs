@@ -65,7 +65,7 @@ fn a_grabbed_object_pushed_sideways_leaves_its_fur_behind() {
 
 #[test]
 fn droplets_land_on_the_posed_skin() {
-    crate::needs_shared_models!();
+    crate::needs_shared_models!("wuson_skinned.glb");
     let mut config = Config::default();
     config.fur.texture.size = 16;
     config.animation.clip = Some("Wuson_Run".into());
@@ -181,7 +181,7 @@ fn a_host_shaking_the_object_swings_the_fur_against_the_push() {
 
 #[test]
 fn a_host_posing_the_skeleton_moves_the_fur_as_the_clip_does() {
-    crate::needs_shared_models!();
+    crate::needs_shared_models!("wuson_skinned.glb");
     // The same run twice: Wuson's clip played by Pelage, and its poses handed over by a host.
     let mut config = Config::default();
     config.fur.texture.size = 16;

@@ -79,7 +79,7 @@ impl Run {
 
 #[test]
 fn tips_trail_their_roots_and_settle_after_the_bone_stops() {
-    crate::needs_shared_models!();
+    crate::needs_shared_models!("gltf/simple_skin.gltf");
     let mut run = Run::new(swinging_strip(Vec3::Z, 0.5, 1.0));
     let mut history: Vec<Vec<Vec3>> = vec![run.frame(DT)];
     let (mut cosines, mut gains) = (Vec::new(), Vec::new());
@@ -118,7 +118,7 @@ fn tips_trail_their_roots_and_settle_after_the_bone_stops() {
 
 #[test]
 fn a_fast_swing_never_pushes_fur_through_the_skin() {
-    crate::needs_shared_models!();
+    crate::needs_shared_models!("gltf/simple_skin.gltf");
     // About x the upper strip turns its normals too: 100 rad/s², then a dead stop at 25 rad/s.
     let mut run = Run::new(swinging_strip(Vec3::X, 100.0, 0.25));
     let mut moved = 0.0f32;
@@ -131,7 +131,7 @@ fn a_fast_swing_never_pushes_fur_through_the_skin() {
 
 #[test]
 fn the_whole_surface_follows_each_frame_once_asked_for() {
-    crate::needs_shared_models!();
+    crate::needs_shared_models!("gltf/simple_skin.gltf");
     // Once the CPU path asks for frames, each frame deforms once into the same buffers: the
     // surface is the current pose's, and its positions are the strands' roots.
     let mut run = Run::new(swinging_strip(Vec3::Z, 4.0, 1.0));

@@ -140,7 +140,7 @@ fn simple_skin() -> SimpleSkin {
 
 #[test]
 fn simple_skin_deforms_like_joint_matrices_times_inverse_bind_times_weights() {
-    crate::needs_shared_models!();
+    crate::needs_shared_models!("gltf/simple_skin.gltf");
     let file = simple_skin();
     let bytes = std::fs::read(model("gltf/simple_skin.gltf")).unwrap();
     let rig = rig_of(&bytes, &model("gltf")).unwrap();
@@ -178,7 +178,7 @@ fn simple_skin_deforms_like_joint_matrices_times_inverse_bind_times_weights() {
 
 #[test]
 fn animated_morph_cube_is_base_plus_weighted_deltas_at_its_keys() {
-    crate::needs_shared_models!();
+    crate::needs_shared_models!("gltf/AnimatedMorphCube.gltf");
     let (document, buffers) = import("gltf/AnimatedMorphCube.gltf");
     let get = |b: gltf::Buffer| Some(&buffers[b.index()][..]);
     let node = document.nodes().next().unwrap();
@@ -246,7 +246,7 @@ fn refusal(text: &str) -> String {
 
 #[test]
 fn broken_skins_and_animations_are_refused_with_one_line_naming_the_problem() {
-    crate::needs_shared_models!();
+    crate::needs_shared_models!("gltf/simple_skin.gltf");
     let cases = [
         (
             edited("\"joints\" : [ 1, 2 ]", "\"joints\" : [ 1, 9 ]"),
@@ -285,7 +285,7 @@ fn refusal_with_patched_buffer(buffer: usize, patch: impl Fn(&mut Vec<u8>)) -> S
 
 #[test]
 fn a_nan_key_time_is_refused() {
-    crate::needs_shared_models!();
+    crate::needs_shared_models!("gltf/simple_skin.gltf");
     // Buffer 3 holds the 12 key times, then the rotations.
     let message = refusal_with_patched_buffer(3, |data| data[4..8].copy_from_slice(&f32::NAN.to_le_bytes()));
     assert!(message.contains("key time 1 is not a finite number"), "{message}");
@@ -293,7 +293,7 @@ fn a_nan_key_time_is_refused() {
 
 #[test]
 fn all_zero_weights_name_the_mesh() {
-    crate::needs_shared_models!();
+    crate::needs_shared_models!("gltf/simple_skin.gltf");
     // Buffer 1: joints (10 × 8 bytes), then the weights (10 × 16 bytes) from byte 160.
     let message = refusal_with_patched_buffer(1, |data| data[160 + 3 * 16..160 + 4 * 16].fill(0));
     assert!(message.contains("mesh 0 vertex 3 has all joint weights zero"), "{message}");
@@ -301,7 +301,7 @@ fn all_zero_weights_name_the_mesh() {
 
 #[test]
 fn an_unknown_clip_lists_the_clips_there_are() {
-    crate::needs_shared_models!();
+    crate::needs_shared_models!("gltf/simple_skin.gltf");
     let bytes = std::fs::read(model("gltf/simple_skin.gltf")).unwrap();
     let rig = rig_of(&bytes, &model("gltf")).unwrap();
     let message = rig.clip_index("Walk").unwrap_err();
@@ -313,7 +313,7 @@ fn an_unknown_clip_lists_the_clips_there_are() {
 
 #[test]
 fn wuson_binds_where_it_loads_and_runs_away_from_it() {
-    crate::needs_shared_models!();
+    crate::needs_shared_models!("wuson_skinned.glb");
     let bytes = std::fs::read(model("wuson_skinned.glb")).unwrap();
     let (raw, _) =
         parse_gltf(&bytes, Some(Folder { path: &model(""), policy: PathPolicy::BesideOnly })).unwrap();
@@ -334,7 +334,7 @@ fn wuson_binds_where_it_loads_and_runs_away_from_it() {
 
 #[test]
 fn the_deformer_at_the_rest_pose_gives_back_the_loaded_frames_and_keeps_seams_welded() {
-    crate::needs_shared_models!();
+    crate::needs_shared_models!("wuson_skinned.glb");
     let mesh = crate::Mesh::load(&model("wuson_skinned.glb")).unwrap();
     let rig = mesh.rig.clone().unwrap();
     let deformer = Deformer::new(rig.clone(), &mesh);
@@ -361,7 +361,7 @@ fn the_deformer_at_the_rest_pose_gives_back_the_loaded_frames_and_keeps_seams_we
 
 #[test]
 fn the_gpu_tables_deform_like_the_reference() {
-    crate::needs_shared_models!();
+    crate::needs_shared_models!("wuson_skinned.glb", "gltf/AnimatedMorphCube.gltf", "gltf/simple_skin.gltf");
     for name in ["wuson_skinned.glb", "gltf/AnimatedMorphCube.gltf", "gltf/simple_skin.gltf"] {
         let bytes = std::fs::read(model(name)).unwrap();
         let (raw, _) = parse_gltf(&bytes, Some(Folder::of(&model(name), PathPolicy::BesideOnly))).unwrap();

@@ -190,7 +190,7 @@ fn hostile_gltf_files_are_errors_not_crashes() {
 /// The checks above refuse nothing the shared, valid glTF assets use (morph target deltas, skins).
 #[test]
 fn the_shared_gltf_assets_still_load() {
-    crate::needs_shared_models!();
+    crate::needs_shared_models!("gltf/AnimatedMorphCube.gltf", "gltf/simple_skin.gltf", "wuson_skinned.glb");
     for name in ["gltf/AnimatedMorphCube.gltf", "gltf/simple_skin.gltf", "wuson_skinned.glb"] {
         let mesh =
             Mesh::load(&crate::input::test_models::shared(name)).unwrap_or_else(|e| panic!("{name}: {e}"));

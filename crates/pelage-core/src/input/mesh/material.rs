@@ -70,7 +70,7 @@ mod tests {
 
     #[test]
     fn the_shared_textured_bunny_brings_its_texture() {
-        crate::needs_shared_models!();
+        crate::needs_shared_models!("bunny10k_textured.obj");
         let obj = crate::input::test_models::shared("bunny10k_textured.obj");
         let mesh = Mesh::load(&obj).unwrap();
         let Some(MaterialTexture::File(texture)) = mesh.material_texture else {
