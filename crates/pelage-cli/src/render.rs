@@ -34,7 +34,8 @@ pub struct RenderArgs {
     /// `pelage animate` (the same as its frame 30·T) [default: 0].
     #[arg(long, value_name = "SECONDS", allow_hyphen_values = true)]
     pub time: Option<f32>,
-    /// Print where the time went (mesh, fur texture, GPU setup, dynamics, frame, read-back).
+    /// Print where the time went (mesh, fur texture, GPU setup, dynamics, frame, read-back). The
+    /// frame is drawn twice: the first (which also builds the pipelines) and the steady one.
     #[arg(long)]
     pub timings: bool,
     /// Print the effective configuration as TOML (a starting point for a preset) and exit.
@@ -171,7 +172,9 @@ pub fn run(args: RenderArgs, paths: PathPolicy) -> Result<(), String> {
         return run_reference(&args, (&assets.mesh, &config), &ctx, time);
     }
     let mut simulation = wet_simulation(&args, &assets, &config)?;
-    let image = pelage::render_still_at(&ctx, &assets, &config, &mut simulation, time)?;
+    // --timings draws the frame twice: the first builds the pipelines it uses.
+    let still = if args.timings { pelage::render_still_timed } else { pelage::render_still_at };
+    let image = still(&ctx, &assets, &config, &mut simulation, time)?;
     write_outputs(&args, &image, &simulation)?;
     println!(
         "wrote {} ({}×{}, {} layers, {} triangles, {}× MSAA) on {}",
@@ -187,9 +190,9 @@ pub fn run(args: RenderArgs, paths: PathPolicy) -> Result<(), String> {
         let t = image.timings;
         let ms = |d: std::time::Duration| d.as_secs_f64() * 1e3;
         println!(
-            "timings: mesh {:.1} ms, fur texture {:.1} ms, GPU setup {:.1} ms, dynamics {:.1} ms, frame {:.1} ms ({} of {} layers drawn), read-back {:.1} ms, total {:.1} ms",
-            ms(loaded), ms(prepared), ms(t.setup),
-            ms(t.simulate), ms(t.frame), t.layers, config.fur.layers, ms(t.readback), ms(start.elapsed())
+            "timings: mesh {:.1} ms, fur texture {:.1} ms, GPU setup {:.1} ms, dynamics {:.1} ms, first frame {:.1} ms (pipelines built), steady frame {:.1} ms ({} of {} layers drawn), read-back {:.1} ms, total {:.1} ms",
+            ms(loaded), ms(prepared), ms(t.setup), ms(t.simulate), ms(t.frame),
+            ms(t.steady_frame.unwrap_or(t.frame)), t.layers, config.fur.layers, ms(t.readback), ms(start.elapsed())
         );
     }
     Ok(())

@@ -73,6 +73,9 @@ impl SceneArgs {
 
 /// Prepares what the renderer uploads, saying what the groom's maps needed (resampling).
 pub fn prepare_assets(mesh: Mesh, config: &Config) -> Result<pelage::FurAssets, String> {
+    let triangles = mesh.triangle_count() as u64;
+    let what = format!("a mesh of {:.2} M triangles", triangles as f64 / 1e6);
+    fits_in_memory(config, triangles, &what, "use a mesh of fewer triangles")?;
     let assets = pelage::FurAssets::prepare(mesh, config).map_err(|e| e.to_string())?;
     for note in assets.groom.notes.iter().cloned().chain(assets.length_note(config)) {
         eprintln!("note: {note}");
@@ -91,8 +94,25 @@ pub fn load_mesh(path: Option<&Path>, config: &Config, paths: PathPolicy) -> Res
             }
             Ok(mesh)
         }
-        None => torus(&config.torus).map_err(|e| format!("torus: {e}")),
+        None => {
+            let (nu, nv) = (config.torus.major_segments, config.torus.minor_segments);
+            let what = format!("a {nu}×{nv}-segment torus");
+            fits_in_memory(
+                config,
+                2 * nu as u64 * nv as u64,
+                &what,
+                "lower torus.major_segments/minor_segments",
+            )?;
+            torus(&config.torus).map_err(|e| format!("torus: {e}"))
+        }
     }
+}
+
+/// Refuses, before anything is allocated, a render of `triangles` that this process has not the
+/// memory for (`settings::memory`): the renderer is not started yet, so its start-up counts too.
+fn fits_in_memory(config: &Config, triangles: u64, what: &str, fix: &str) -> Result<(), String> {
+    use pelage::core::settings::memory::{check, Footprint, Headroom};
+    check(Footprint::of(config, triangles), Headroom::now(), true, what, fix)
 }
 
 /// Reads a mesh file, an unwrap's stages on a progress bar; the files it names may lie where

@@ -21,7 +21,14 @@ fn default_render_writes_the_requested_png() {
         &dir,
     );
     assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
-    assert!(String::from_utf8_lossy(&out.stdout).contains("timings: "));
+    let stdout = String::from_utf8_lossy(&out.stdout);
+    // The first frame builds the pipelines it draws with; the steady frame is timed apart.
+    let ms = |label: &str| -> f64 {
+        let after = stdout.split(label).nth(1).unwrap_or_else(|| panic!("no {label:?} in {stdout}"));
+        after.trim_start().split(' ').next().unwrap().parse().unwrap()
+    };
+    let (first, steady) = (ms("first frame"), ms("steady frame"));
+    assert!(steady > 0.0 && steady < first, "steady {steady} ms, first {first} ms: {stdout}");
     let image = image::open(dir.join("small.png")).unwrap();
     assert_eq!((image.width(), image.height()), (64, 48));
     // Only the two outputs: no temporary files left behind.

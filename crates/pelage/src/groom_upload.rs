@@ -4,7 +4,6 @@
 
 use pelage_core::fur::groom::{Changed, Groom, MapKind};
 use pelage_core::Mesh;
-use wgpu::util::DeviceExt as _;
 
 use pelage_core::shader_interface::{groom_fragment_texels as fragment_texels, groom_vertices};
 
@@ -31,11 +30,13 @@ fn texture(
 
 impl GroomTextures {
     pub fn new(device: &wgpu::Device, queue: &wgpu::Queue, groom: &Groom, mesh: &Mesh) -> GroomTextures {
-        let vertex_buffer = device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
-            label: Some("pelage groom vertices"),
-            contents: bytemuck::cast_slice(&groom_vertices(groom, mesh)),
-            usage: wgpu::BufferUsages::VERTEX | wgpu::BufferUsages::COPY_DST | wgpu::BufferUsages::STORAGE,
-        });
+        let vertex_buffer = crate::buffer_upload::buffer_with(
+            device,
+            queue,
+            "pelage groom vertices",
+            bytemuck::cast_slice(&groom_vertices(groom, mesh)),
+            wgpu::BufferUsages::VERTEX | wgpu::BufferUsages::STORAGE,
+        );
         GroomTextures {
             vertex_buffer,
             fragment: texture(

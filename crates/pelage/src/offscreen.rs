@@ -36,8 +36,12 @@ pub struct RenderTimings {
     pub setup: Duration,
     /// Settling or stepping the strand dynamics.
     pub simulate: Duration,
-    /// Submitting one frame and waiting for the GPU to finish it.
+    /// Submitting the first frame and waiting for the GPU to finish it; the pipelines it draws
+    /// with are made on first use, so this includes building them.
     pub frame: Duration,
+    /// The same frame drawn again, its pipelines made: what each further frame costs
+    /// (`render_still_timed` only).
+    pub steady_frame: Option<Duration>,
     /// Copying the picture back to memory.
     pub readback: Duration,
     /// The shells drawn (fewer than the layers where the LOD drops some).
@@ -96,6 +100,7 @@ impl OffscreenRenderer {
         shading: ShellShading,
     ) -> Result<OffscreenRenderer, RenderError> {
         check_limits(&ctx.device, assets, config)?;
+        crate::plan::check_memory(&ctx.adapter, assets, config)?;
         let (width, height) = (config.output.width, config.output.height);
         let format = if config.output.float_blending { FLOAT_FORMAT } else { OUTPUT_FORMAT };
         let msaa = config.output.msaa == 4 && supports_msaa4(&ctx.adapter, format);
@@ -330,6 +335,29 @@ pub fn render_still_at(
     simulation: &mut FurSimulation,
     time: f32,
 ) -> Result<RenderedImage, RenderError> {
+    still(ctx, assets, config, simulation, time, false)
+}
+
+/// Like `render_still_at`, and the frame drawn a second time to time it apart from the first
+/// (`RenderTimings::steady_frame`): the first also builds the pipelines.
+pub fn render_still_timed(
+    ctx: &GpuContext,
+    assets: &FurAssets,
+    config: &Config,
+    simulation: &mut FurSimulation,
+    time: f32,
+) -> Result<RenderedImage, RenderError> {
+    still(ctx, assets, config, simulation, time, true)
+}
+
+fn still(
+    ctx: &GpuContext,
+    assets: &FurAssets,
+    config: &Config,
+    simulation: &mut FurSimulation,
+    time: f32,
+    steady: bool,
+) -> Result<RenderedImage, RenderError> {
     let start = Instant::now();
     let mut offscreen = OffscreenRenderer::new(ctx, assets, config)?;
     let setup = start.elapsed();
@@ -342,12 +370,16 @@ pub fn render_still_at(
         offscreen.frame(&surface.positions, assets, config);
     }
     let (rgba, timings) = offscreen.render(ctx, assets, config, simulation)?;
+    let steady_frame = match steady {
+        true => Some(offscreen.draw(ctx, assets, config, simulation)?.wall),
+        false => None,
+    };
     Ok(RenderedImage {
         width: offscreen.target.width,
         height: offscreen.target.height,
         rgba,
         sample_count: offscreen.target.sample_count,
-        timings: RenderTimings { setup, simulate, ..timings },
+        timings: RenderTimings { setup, simulate, steady_frame, ..timings },
     })
 }
 

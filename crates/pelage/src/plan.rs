@@ -140,6 +140,23 @@ pub fn check(
     }
 }
 
+/// Refuses a frame whose GPU resources a CPU adapter cannot hold: its memory is this process's, so
+/// the buffers and textures are held to what the process may still have (`settings::memory`).
+/// A GPU's own memory is not checked here (wgpu reports no budget); what it cannot allocate is an
+/// out-of-memory error from the device, caught where the resources are made.
+pub fn check_memory(adapter: &wgpu::Adapter, assets: &FurAssets, config: &Config) -> Result<(), RenderError> {
+    use pelage_core::settings::memory::{check, Footprint, Headroom};
+    if adapter.get_info().device_type != wgpu::DeviceType::Cpu {
+        return Ok(());
+    }
+    let vertices: u64 = vertex_buffers(assets).iter().map(|&(_, size)| size).sum();
+    // The indices twice (both orders) and the fins' edges.
+    let mesh = vertices + 2 * 4 * assets.mesh.indices.len() as u64 + 16 * assets.fin_edges.len() as u64;
+    let footprint = Footprint { mesh, textures: Footprint::of(config, 0).textures / 2 };
+    let fix = "use a mesh of fewer triangles (torus.major_segments/minor_segments for the torus)";
+    check(footprint, Headroom::now(), false, "the mesh's GPU buffers", fix).map_err(RenderError::Limits)
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

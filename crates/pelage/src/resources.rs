@@ -1,7 +1,6 @@
 //! GPU copies of the fur assets: mesh buffers, textures, uniforms and the bind group all passes share.
 
 use pelage_core::FurAssets;
-use wgpu::util::DeviceExt;
 
 use crate::groom_upload::GroomTextures;
 use crate::shadow_maps::ShadowMaps;
@@ -98,11 +97,7 @@ impl FurResources {
     pub fn new(device: &wgpu::Device, queue: &wgpu::Queue, assets: &FurAssets) -> FurResources {
         let mesh = &assets.mesh;
         let buffer = |label, contents: &[u8], usage| {
-            device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
-                label: Some(label),
-                contents,
-                usage,
-            })
+            crate::buffer_upload::buffer_with(device, queue, label, contents, usage)
         };
         use wgpu::BufferUsages as U;
         let rest_vertices = mesh_vertices(mesh);

@@ -5,5 +5,6 @@
 pub mod config;
 mod config_load;
 mod config_toml;
+pub mod memory;
 pub mod tunables;
 pub mod work;

@@ -12,7 +12,6 @@
 use super::{create_pipelines, Attachments, Features, PipelineDesc, TargetDesc, Variants};
 use crate::resources::FurResources;
 use pelage_core::shader_interface::*;
-use wgpu::util::DeviceExt;
 
 /// The fins: strips standing on the silhouette's edges, where the shells thin out.
 pub const FIN_PASS: PipelineDesc = PipelineDesc {
@@ -76,11 +75,13 @@ impl FinPass {
         });
         // An empty list still binds: one unused edge.
         let edges: &[[u32; 4]] = if assets.fin_edges.is_empty() { &[[0; 4]] } else { &assets.fin_edges };
-        let edge_buffer = device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
-            label: Some("pelage fin edges"),
-            contents: bytemuck::cast_slice(edges),
-            usage: wgpu::BufferUsages::STORAGE,
-        });
+        let edge_buffer = crate::buffer_upload::buffer_with(
+            device,
+            queue,
+            "pelage fin edges",
+            bytemuck::cast_slice(edges),
+            wgpu::BufferUsages::STORAGE,
+        );
         let fin = &assets.fin_texture;
         let texture = crate::texture_upload::upload_texture(
             device,
