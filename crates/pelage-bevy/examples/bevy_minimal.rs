@@ -1,6 +1,6 @@
 //! The least a Bevy app needs for fur: the plugin, a `Fur` on a mesh with UVs, a camera.
 //!
-//! `cargo run -p pelage-bevy --example bevy_minimal`
+//! `cargo +1.97.1 run -p pelage-bevy --example bevy_minimal`
 
 use bevy::core_pipeline::tonemapping::Tonemapping;
 use bevy::prelude::*;

@@ -1,10 +1,11 @@
 //! A furry mesh on a turntable: click to splash it, `R` for rain (again to stop), `S` to soak it
 //! through, `D` to dry it; the window title says how wet it is. The strands swing with the turn.
 //!
-//! `cargo run -p pelage-bevy --release --example bevy_wet_dog [MESH] [PRESET]`
+//! `cargo +1.97.1 run -p pelage-bevy --release --example bevy_wet_dog [MESH] [PRESET]`
 //!
 //! MESH is any mesh Pelage reads (OBJ, OBJ.GZ, PLY, glTF; without UVs Pelage unwraps it) — the
-//! default torus without one; PRESET a file of the repository's `presets/` (`fig7-wavy.toml`),
+//! default torus without one, or the shipped `assets/models/spot_cc1.obj`; PRESET a file of the
+//! repository's `presets/` (`fig7-wavy.toml`),
 //! which hot-reloads with `--features bevy/file_watcher`.
 
 use bevy::core_pipeline::tonemapping::Tonemapping;

@@ -2,7 +2,7 @@
 //! `Wuson_Run` clip played by Bevy's animation player, and `FurredScene` putting fur on its
 //! skinned mesh (the fur's surface follows the joints, and each strand feels its root's motion).
 //!
-//! `cargo run -p pelage-bevy --release --example bevy_wuson_run [GLB [ANIMATION]]`: GLB defaults
+//! `cargo +1.97.1 run -p pelage-bevy --release --example bevy_wuson_run [GLB [ANIMATION]]`: GLB defaults
 //! to the repository's `assets/models/wuson_skinned.glb`, ANIMATION (the clip's index in the
 //! file) to 0, Wuson_Run. `tests/gltf.rs` runs this example's systems headless.
 

@@ -62,3 +62,66 @@ fn the_assets_in_part_names_no_other_part_of_core() {
     }
     assert!(found.is_empty(), "the assets-in part names the rest of core:\n{}", found.join("\n"));
 }
+
+/// "1.95" → (1, 95, 0).
+fn version(text: &str) -> (u32, u32, u32) {
+    let mut parts = text.split('.').map(|p| p.parse::<u32>().unwrap_or(0));
+    (parts.next().unwrap_or(0), parts.next().unwrap_or(0), parts.next().unwrap_or(0))
+}
+
+/// Each crate's `rust-version` is true: no lower than the highest any of its dependencies (normal
+/// and build, every platform, through the lock) declares, so a toolchain it accepts can build it.
+#[test]
+fn every_crate_declares_a_rust_version_its_dependencies_allow() {
+    use serde_json::Value;
+    let root = Path::new(env!("CARGO_MANIFEST_DIR")).join("../..");
+    let out = Command::new(env!("CARGO"))
+        .args(["metadata", "--locked", "--format-version", "1"])
+        .current_dir(&root)
+        .output()
+        .expect("run cargo metadata");
+    assert!(out.status.success(), "cargo metadata: {}", String::from_utf8_lossy(&out.stderr));
+    let metadata: Value = serde_json::from_slice(&out.stdout).unwrap();
+    let packages: std::collections::HashMap<&str, &Value> =
+        metadata["packages"].as_array().unwrap().iter().map(|p| (p["id"].as_str().unwrap(), p)).collect();
+    let nodes: std::collections::HashMap<&str, &Value> = metadata["resolve"]["nodes"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|n| (n["id"].as_str().unwrap(), n))
+        .collect();
+    // A dependency an ordinary build compiles: a normal or build one (kind null or "build").
+    let built = |dep: &&Value| dep["dep_kinds"].as_array().unwrap().iter().any(|k| k["kind"] != "dev");
+    let mut wrong = Vec::new();
+    for member in metadata["workspace_members"].as_array().unwrap() {
+        let member = member.as_str().unwrap();
+        let name = packages[member]["name"].as_str().unwrap();
+        let (mut seen, mut stack) = (std::collections::HashSet::new(), vec![member]);
+        let mut highest: Option<((u32, u32, u32), String)> = None;
+        while let Some(id) = stack.pop() {
+            for dep in nodes[id]["deps"].as_array().unwrap().iter().filter(built) {
+                let dep = dep["pkg"].as_str().unwrap();
+                if !seen.insert(dep) {
+                    continue;
+                }
+                stack.push(dep);
+                let package = packages[dep];
+                if let Some(needs) = package["rust_version"].as_str() {
+                    if highest.as_ref().is_none_or(|(most, _)| version(needs) > *most) {
+                        let who = format!("{} {} needs {needs}", package["name"], package["version"]);
+                        highest = Some((version(needs), who.replace('"', "")));
+                    }
+                }
+            }
+        }
+        let Some((needed, who)) = highest else { continue };
+        match packages[member]["rust_version"].as_str() {
+            None => wrong.push(format!("{name} declares no rust-version ({who})")),
+            Some(declared) if version(declared) < needed => {
+                wrong.push(format!("{name} declares rust-version {declared}, but {who}"))
+            }
+            Some(_) => {}
+        }
+    }
+    assert!(wrong.is_empty(), "rust-version too low:\n{}", wrong.join("\n"));
+}
