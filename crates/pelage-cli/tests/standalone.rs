@@ -11,19 +11,6 @@ use std::process::Command;
 
 use common::*;
 
-fn copy_tree(from: &Path, to: &Path) {
-    std::fs::create_dir_all(to).unwrap();
-    for entry in std::fs::read_dir(from).unwrap() {
-        let entry = entry.unwrap();
-        let target = to.join(entry.file_name());
-        if entry.file_type().unwrap().is_dir() {
-            copy_tree(&entry.path(), &target);
-        } else {
-            std::fs::copy(entry.path(), target).unwrap();
-        }
-    }
-}
-
 #[test]
 fn a_clone_alone_renders_the_default_and_the_figures_it_can() {
     let root = Path::new(env!("CARGO_MANIFEST_DIR")).join("../..");
