@@ -142,8 +142,9 @@ fn thin_parts_keep_their_shape_under_default_fur() {
     let assets = FurAssets::prepare(bar, &config).unwrap();
     let radius = assets.bounds.radius();
     let length = assets.fur_length(&config);
-    assert!(length < DEFAULT_LENGTH * radius * 0.5, "{length} of {}", DEFAULT_LENGTH * radius);
-    assert!((length - 0.5 * 0.1).abs() < 0.005, "half the tube's 0.1: {length}");
+    assert!(length < DEFAULT_LENGTH * radius * 0.6, "{length} of {}", DEFAULT_LENGTH * radius);
+    let share = config.fur.thickness_share;
+    assert!((length - share * 0.1).abs() < 0.01 * share, "{share} of the tube's 0.1: {length}");
     assert!(assets.length_note(&config).unwrap().contains("--length (fur.length) sets it"));
     // A length asked for is the length drawn, and says nothing.
     let mut asked = config.clone();
@@ -153,7 +154,7 @@ fn thin_parts_keep_their_shape_under_default_fur() {
     let mut unlimited = config.clone();
     unlimited.fur.thickness_share = 0.0;
     assert_eq!(assets.fur_length(&unlimited), DEFAULT_LENGTH * radius, "share 0: no limit");
-    // The default torus keeps its length: its tube is 0.7 thick, half of it above 0.12 R.
+    // The default torus keeps its length: its tube is 0.7 thick, more than 0.12 R.
     let torus =
         FurAssets::prepare(pelage::core::input::mesh::torus(&Default::default()).unwrap(), &config).unwrap();
     assert_eq!(torus.fur_length(&config), DEFAULT_LENGTH * torus.bounds.radius());

@@ -95,10 +95,10 @@ pub struct FurConfig {
     /// Middle control point of the strand Bézier (docs/METHOD.md, "Strand dynamics").
     pub control_point: ControlPoint,
     /// Without a `length`: the fur at most this share of the mesh's thin parts' thickness
-    /// (`mesh::thin_thickness`), so limbs, ears and tails stay themselves. 0: no limit. Half, by
-    /// eye on the shared meshes: Spot's default then comes to 0.067 R (its README picture was
-    /// tuned by hand to 0.06), Wuson's 0.016 R (0.03 looks best, 0.06 thickens its legs), the
-    /// torus keeps 0.12 R (its tube is 0.36 R thick).
+    /// (`mesh::thin_thickness`), so limbs, ears and tails stay themselves. 0: no limit. One, by
+    /// eye on the shipped characters: Wuson comes to 0.032 R (at a half, 0.016 R read as velvet;
+    /// 0.06 thickens its legs), the cat 0.082 R (0.041), the teddy bear 0.111 R (0.091); Spot
+    /// and the torus keep 0.12 R (the torus' tube is 0.36 R thick).
     pub thickness_share: f32,
 }
 
@@ -119,7 +119,7 @@ impl Default for FurConfig {
             curl_units: CurlUnits::BoundingRadius,
             curl_frequency: 0.0,
             control_point: ControlPoint::Midpoint,
-            thickness_share: 0.5,
+            thickness_share: 1.0,
         }
     }
 }
