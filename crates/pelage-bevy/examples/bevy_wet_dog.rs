@@ -108,7 +108,7 @@ fn water(
         let cursor = window.single().ok().and_then(Window::cursor_position);
         if let (Some(cursor), Ok((camera, at))) = (cursor, camera.single()) {
             if let Ok(ray) = camera.viewport_to_world(at, cursor) {
-                splash.write(Splash { ray, radius: 0.15, wetness: 1.0 });
+                splash.write(Splash { ray, radius: 1.25, wetness: 1.0 });
             }
         }
     }

@@ -283,7 +283,7 @@ pub(crate) fn step_fur(
         let w = &state.config.wetness;
         let weather = state.simulation.weather_mut();
         for soak in water.soaks.iter().filter(|s| aims_at(s.target, *entity)) {
-            weather.mask_mut().soak(w.clump_radius, soak.wetness.clamp(0.0, 1.0), w.rain.seed);
+            weather.soak(w, soak.wetness.clamp(0.0, 1.0));
         }
         if water.dries.iter().any(|d| aims_at(d.target, *entity)) {
             weather.mask_mut().dry_all();

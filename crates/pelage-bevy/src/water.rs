@@ -7,12 +7,12 @@ use bevy::shape::Ray3d;
 use pelage_core::fur::wetness::WetnessMask;
 
 /// A droplet where `ray` (world space) first meets a furry mesh: the paper's `blend_droplet` at
-/// the hit, `radius` a fraction of that mesh's bounding radius (as `pelage render --splash`).
+/// the hit, `radius` in that mesh's fur lengths (as the rain's drops and a scenario's splashes).
 #[derive(Message, Clone, Copy, Debug)]
 pub struct Splash {
     /// World space.
     pub ray: Ray3d,
-    /// A fraction of the hit mesh's bounding radius.
+    /// Fur lengths of the hit mesh.
     pub radius: f32,
     /// ρ of the droplet, 0 to 1.
     pub wetness: f32,
@@ -29,7 +29,7 @@ pub struct Rain {
 }
 
 /// Soaks `target` (every furry entity when None) through: the whole coat wet to `wetness`,
-/// clumped at `wetness.clump_radius`.
+/// clumped at `wetness.clump_size` fur lengths (or `clump_radius`).
 #[derive(Message, Clone, Copy, Debug)]
 pub struct Soak {
     /// The furry entity, or every one.

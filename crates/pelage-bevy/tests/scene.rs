@@ -159,7 +159,7 @@ fn fur_in_a_bevy_scene_grows_past_the_skin_gets_wet_where_splashed_hides_behind_
     let aim = Vec3::new(0.8, 0.0, 0.55).normalize() * 1.0;
     let (hx, hy) = project(&camera, aim);
     let ray = Ray3d::new(eye.translation, Dir3::new(aim - eye.translation).unwrap());
-    scene.app.world_mut().write_message(Splash { ray, radius: 0.12, wetness: 1.0 });
+    scene.app.world_mut().write_message(Splash { ray, radius: 1.0, wetness: 1.0 });
     scene.frames(4);
     let wet = scene.capture();
     save(&wet, "splashed.png");

@@ -57,7 +57,7 @@ const WETNESS: &[&str] = &[
     "wetness.evaporation",
     "wetness.clump_shape",
     "wetness.clump_strength",
-    "wetness.clump_radius",
+    "wetness.clump_size",
     "wetness.clump_test",
     "wetness.clump_contraction",
     "wetness.round_clumps",
@@ -107,8 +107,8 @@ fn wetness(ui: &mut Ui, scene: &mut ViewerScene) {
         ui,
         "droplet radius",
         &mut t.radius,
-        0.01..=0.5,
-        "Click droplets, a fraction of R (the mesh's bounding radius)",
+        0.1..=4.0,
+        "Click droplets, in fur lengths (as the rain's drops: short fur, small clumps)",
     );
     slider(ui, "droplet wetness", &mut t.wetness, 0.05..=1.0, "ρ a droplet brings (Algorithm 1)");
     ui.checkbox(&mut t.raining, "rain (R)").on_hover_text("Seeded rain over the whole surface");

@@ -12,7 +12,7 @@ use crate::source::{Host, MeshSource};
 
 /// The water tools' settings, from the panel.
 pub struct WaterTools {
-    /// Droplet radius as a fraction of the mesh's bounding radius.
+    /// Droplet radius in fur lengths (as the rain's drops).
     pub radius: f32,
     /// Droplet wetness ρ (a dry click uses its negative).
     pub wetness: f32,
@@ -104,7 +104,7 @@ impl ViewerScene {
             camera,
             pan: Vec3::ZERO,
             zoomed: false,
-            tools: WaterTools { radius: 0.1, wetness: 1.0, raining: false },
+            tools: WaterTools { radius: 1.0, wetness: 1.0, raining: false },
             groom: Default::default(),
             turntable: false,
             turntable_speed: 45.0,
@@ -160,8 +160,8 @@ impl ViewerScene {
     }
 
     /// New assets (layers, fur texture, mask size … changed) for the mesh already loaded — read
-    /// again only when the torus or the unwrap settings changed. The view, the water (when the
-    /// mask keeps its size), the swing and the turntable's angle carry over.
+    /// again only when the torus or the unwrap settings changed. The view, the water (resampled
+    /// where the mask's size changed), the swing and the turntable's angle carry over.
     fn rebuild(&mut self, ctx: &GpuContext) {
         let (source, config, size) = (self.source.clone(), self.config.clone(), self.size());
         let same_mesh = config.torus == self.built.torus && config.unwrap == self.built.unwrap;
@@ -179,15 +179,12 @@ impl ViewerScene {
             let color = self.assets.color_texture.clone();
             (groom, color, std::mem::take(&mut self.groom))
         });
-        let water = self.simulation.weather().mask().texels().to_vec();
+        let water = self.simulation.weather().mask().clone();
         let (manual, camera, pan, zoomed) =
             (self.simulation.manual, self.camera.clone(), self.pan, self.zoomed);
         let grab = std::mem::take(&mut self.grab);
         if self.replace(built) {
-            let mask = self.simulation.weather_mut().mask_mut();
-            if mask.texels().len() == water.len() {
-                let _ = mask.load_texels(water);
-            }
+            self.simulation.weather_mut().mask_mut().take_water(&water);
             self.simulation.manual = manual;
             (self.camera, self.pan, self.zoomed) = (camera, pan, zoomed);
             if let Some(painted) = painted {
@@ -306,7 +303,7 @@ impl ViewerScene {
     /// Soaks the whole coat.
     pub fn soak_all(&mut self) {
         let w = &self.config.wetness;
-        self.simulation.weather_mut().mask_mut().soak(w.clump_radius, 1.0, w.rain.seed);
+        self.simulation.weather_mut().soak(w, 1.0);
     }
 
     /// Dries the whole coat.

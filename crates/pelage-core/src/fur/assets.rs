@@ -4,7 +4,7 @@ use glam::Vec2;
 
 use crate::fur::fur_texture::{generate_fur_texture, FurGeometryTexture};
 use crate::fur::groom::Groom;
-use crate::fur::wetness::{rasterize_charts, WetnessMask};
+use crate::fur::wetness::{clump_size, rasterize_charts, WetnessMask};
 use crate::input::color_texture::{ColorTexture, TextureError};
 use crate::input::mesh::{uv_stretch, Bounds, MaterialTexture, Mesh};
 use crate::settings::config::{Config, DEFAULT_LENGTH};
@@ -23,6 +23,20 @@ pub fn coat_colour(
         (None, Some(MaterialTexture::Image(image))) => Ok(image.clone()),
         (None, None) => Ok(ColorTexture::procedural(PROCEDURAL_COLOR_SIZE, config.fur.texture.seed)),
     }
+}
+
+/// L0 in mesh units on a mesh of bounding radius `radius` (`FurAssets::fur_length`).
+fn fur_length(radius: f32, thin_thickness: Option<f32>, config: &Config) -> f32 {
+    match (config.fur.length, thickness_limit(thin_thickness, config)) {
+        (Some(length), _) => length * radius,
+        (None, Some(limit)) => (DEFAULT_LENGTH * radius).min(limit),
+        (None, None) => DEFAULT_LENGTH * radius,
+    }
+}
+
+fn thickness_limit(thin_thickness: Option<f32>, config: &Config) -> Option<f32> {
+    let share = config.fur.thickness_share;
+    thin_thickness.filter(|_| share > 0.0).map(|t| share * t)
 }
 
 /// Everything the renderer needs that is computed once from the mesh and the configuration: the mesh, the fur's textures, the charts, the groom, the fins' texture.
@@ -63,14 +77,15 @@ impl FurAssets {
             crate::fur::shells::texture_layers(config.fur.layers, config.fur.texture.size),
         );
         let uv_stretch = uv_stretch(&mesh.positions, &mesh.uvs, &mesh.indices);
-        let mask_size = config.wetness.mask_size;
-        let charts = rasterize_charts(&mesh.uvs, &mesh.indices, mask_size);
         let bounds = mesh.bounds();
+        let thin_thickness = crate::input::mesh::thin_thickness(&mesh);
+        let length = fur_length(bounds.radius(), thin_thickness, config);
+        let mask_size = clump_size::mask_size(&config.wetness, length, clump_size::uv_length(uv_stretch));
+        let charts = rasterize_charts(&mesh.uvs, &mesh.indices, mask_size);
         let groom = Groom::load(&config.groom)?;
         let shadow_resolution = config.shadows.resolution;
         let fin_edges = crate::drawing::fins::fin_edges(&mesh);
         let fin_texture = crate::drawing::fins::fin_texture(&config.fur.texture);
-        let thin_thickness = crate::input::mesh::thin_thickness(&mesh);
         Ok(FurAssets {
             mesh,
             geometry_texture,
@@ -88,13 +103,25 @@ impl FurAssets {
     }
 
     /// Whether `prepare` would make other assets from `b` than from `a`: the settings it reads
-    /// (the fur texture and its layers, the coat, the wetness mask's size, the groom's maps, the
-    /// shadow map's size). What else a host rebuilds on (a new mesh, its renderer's MSAA) is its own.
+    /// (the fur texture and its layers, the coat, the wetness mask's size and the clump sizes that
+    /// raise it, the groom's maps, the shadow map's size). What else a host rebuilds on (a new
+    /// mesh, its renderer's MSAA) is its own.
     pub fn inputs_differ(a: &Config, b: &Config) -> bool {
+        let mask = |c: &Config| {
+            let w = &c.wetness;
+            (
+                c.fur.length,
+                c.fur.thickness_share,
+                w.mask_size,
+                w.clump_size,
+                w.clump_radius,
+                w.rain.drop_radius[0],
+            )
+        };
         a.fur.layers != b.fur.layers
             || a.fur.texture != b.fur.texture
             || a.fur.color_texture != b.fur.color_texture
-            || a.wetness.mask_size != b.wetness.mask_size
+            || mask(a) != mask(b)
             || a.shadows.resolution != b.shadows.resolution
             || crate::fur::groom::MapKind::ALL.iter().any(|&k| a.groom.path(k) != b.groom.path(k))
     }
@@ -115,17 +142,11 @@ impl FurAssets {
     /// L0 in mesh units: the configured length, a fraction of the bounding radius; without one
     /// `DEFAULT_LENGTH`, at most `fur.thickness_share` of the mesh's thin parts.
     pub fn fur_length(&self, config: &Config) -> f32 {
-        let radius = self.bounds.radius();
-        match (config.fur.length, self.thickness_limit(config)) {
-            (Some(length), _) => length * radius,
-            (None, Some(limit)) => (DEFAULT_LENGTH * radius).min(limit),
-            (None, None) => DEFAULT_LENGTH * radius,
-        }
+        fur_length(self.bounds.radius(), self.thin_thickness, config)
     }
 
     fn thickness_limit(&self, config: &Config) -> Option<f32> {
-        let share = config.fur.thickness_share;
-        self.thin_thickness.filter(|_| share > 0.0).map(|t| share * t)
+        thickness_limit(self.thin_thickness, config)
     }
 
     /// A line for the user where the default length was shortened to suit the mesh, saying how to

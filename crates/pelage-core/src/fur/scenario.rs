@@ -64,7 +64,7 @@ pub enum Event {
     },
     /// One splash where the ray from `origin` through `toward` (world space, the mesh file's units)
     /// hits the mesh;
-    /// radius in mesh bounding radii, wetness is ρ_drop.
+    /// drop_radius in fur lengths (as the rain's drops; it was `radius`, in R), wetness is ρ_drop.
     Splash {
         /// Seconds from the start.
         at: f32,
@@ -72,12 +72,12 @@ pub enum Event {
         origin: [f32; 3],
         /// A point the ray passes through.
         toward: [f32; 3],
-        /// Mesh bounding radii.
-        radius: f32,
+        /// Fur lengths L0.
+        drop_radius: f32,
         /// ρ_drop, 0 to 1.
         wetness: f32,
     },
-    /// Soak the whole surface at once (clumps of `wetness.clump_radius`).
+    /// Soak the whole surface at once (clumps of `wetness.clump_size` or `clump_radius`).
     Soak {
         /// Seconds from the start.
         at: f32,
@@ -117,8 +117,8 @@ impl Event {
                 [&direction[..], &[*strength, *gusts, *ramp]].concat()
             }
             Event::Rain { rate, .. } => vec![rate.unwrap_or(0.0)],
-            Event::Splash { origin, toward, radius, wetness, .. } => {
-                [&origin[..], &toward[..], &[*radius, *wetness]].concat()
+            Event::Splash { origin, toward, drop_radius, wetness, .. } => {
+                [&origin[..], &toward[..], &[*drop_radius, *wetness]].concat()
             }
             Event::Soak { wetness, .. } => vec![*wetness],
             Event::Dry { rate, .. } => vec![*rate],

@@ -11,6 +11,11 @@ use crate::settings::config::{Config, ConfigError, OpenedPreset};
 impl Config {
     /// Parses TOML over the defaults: keys it leaves out keep their default.
     pub fn from_toml(text: &str, origin: &str) -> Result<Config, ConfigError> {
+        if let Some(line) =
+            text.parse::<toml::Table>().ok().as_ref().and_then(crate::settings::tunables::retired_in)
+        {
+            return Err(ConfigError::Invalid(format!("{origin}: {line}")));
+        }
         let config: Config = toml::from_str(text).map_err(|e| ConfigError::Syntax {
             path: origin.to_string(),
             line: e.span().map_or(1, |s| text[..s.start.min(text.len())].matches('\n').count() + 1),

@@ -257,7 +257,8 @@ impl FurSimulation {
         self.skinned.as_mut()
     }
 
-    /// A droplet where the ray (model space) hits the surface as it stands now; the hit UV.
+    /// A droplet of `radius` fur lengths where the ray (model space) hits the surface as it stands
+    /// now; the hit UV.
     pub fn splash(
         &mut self,
         assets: &FurAssets,

@@ -81,8 +81,7 @@ fn droplets_land_on_the_posed_skin() {
     let radius = assets.bounds.radius();
     assert!(moved(v) > 0.1 * radius, "{}", moved(v));
     let origin = surface.positions[v] + surface.normals[v] * 0.5 * radius;
-    let uv =
-        sim.splash(&assets, origin, -surface.normals[v], 0.02, 1.0).expect("the ray hits the posed foot");
+    let uv = sim.splash(&assets, origin, -surface.normals[v], 0.6, 1.0).expect("the ray hits the posed foot");
     assert!((uv - assets.mesh.uvs[v]).length() < 0.05, "hit {uv}, vertex at {}", assets.mesh.uvs[v]);
     assert!(sim.weather().mask().is_wet());
     // The rest pose is not where the foot is now: the same ray finds other fur, or none.
@@ -108,7 +107,7 @@ fn a_scenario_splash_names_its_points_in_the_files_units() {
     config.fur.texture.size = 16;
     let (origin, toward) = ([scale, 5.0 * scale, 0.02 * scale], [scale, 0.0, 0.02 * scale]);
     config.scenario =
-        Scenario { events: vec![Event::Splash { at: 0.0, origin, toward, radius: 0.05, wetness: 1.0 }] };
+        Scenario { events: vec![Event::Splash { at: 0.0, origin, toward, drop_radius: 0.4, wetness: 1.0 }] };
     let assets = FurAssets::prepare(mesh, &config).unwrap();
     let mut sim = FurSimulation::new(&assets, &config).unwrap();
     sim.advance(&assets, &config, 1.0 / 30.0);

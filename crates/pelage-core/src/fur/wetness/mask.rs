@@ -311,6 +311,15 @@ impl WetnessMask {
         self.wet = Some(all);
         Ok(())
     }
+
+    /// Takes `other`'s water, whatever its size: each texel what `other` holds at its centre.
+    /// Clump centres and radii are UV positions and lengths, so they hold at any resolution (a
+    /// rebuild whose shorter fur raised the mask's size keeps the water).
+    pub fn take_water(&mut self, other: &WetnessMask) {
+        let size = self.size;
+        let texels = (0..size * size).map(|i| other.at(self.texel_center(i % size, i / size))).collect();
+        let _ = self.load_texels(texels);
+    }
 }
 
 /// Rasterizes the UV triangles into a size × size chart mask (texel centres inside a triangle),

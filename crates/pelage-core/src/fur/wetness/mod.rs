@@ -2,6 +2,7 @@
 //! drying, and the CPU reference of the clump offset the fragment shader applies.
 
 mod clump;
+pub mod clump_size;
 mod droplets;
 mod image_io;
 mod mask;
@@ -34,7 +35,8 @@ pub struct WetnessConfig {
     /// Wetness ρ everywhere, 0 (dry) to 1 (soaked), on top of the mask: wet fur loses its curl
     /// (α = (1 − ρ)Kα·h). Clumps need the mask: this alone only straightens.
     pub global: f32,
-    /// Edge of the wetness mask in texels (the paper: 256).
+    /// Edge of the wetness mask in texels, at least (the paper: 256): raised to a power of two
+    /// where short fur's clumps would span fewer than three texels (`clump_size::mask_size`).
     pub mask_size: u32,
     /// Drying: ρ lost per second (0.05 = dry 20 s after a soaking).
     pub evaporation: f32,
@@ -53,8 +55,14 @@ pub struct WetnessConfig {
     /// Clumps are round on the surface: radii are corrected for the UV map's aspect, as isotropic
     /// tiling corrects the fur tile (off: round in UV, ellipses on stretched UVs like the torus').
     pub round_clumps: bool,
-    /// Clump radius for painted images and soaking, in UV units (geometric mean of U and V).
-    pub clump_radius: f32,
+    /// Clump radius for painted images and soaking, in UV units (geometric mean of U and V), as
+    /// written; none (the default): `clump_size` fur lengths on the surface.
+    pub clump_radius: Option<f32>,
+    /// **[deviation, default]** Clump radius on the surface in fur lengths L0, for soaking and
+    /// painting where `clump_radius` is none: a strand leans toward its clump's centre, so it
+    /// cannot gather strands from farther than its length allows, and short fur makes small tufts
+    /// (docs/METHOD.md, "Clump size"). 1/3: the paper's torus, as it was drawn in UV units.
+    pub clump_size: f32,
     /// **[deviation, default]** A contracting clump packs its strands: the lookup spreads the
     /// strand pattern by 1 + F (Eq. 5's d = F·(c_pixel − c_mask)), which by itself thins every
     /// strand as its clump narrows; strands keep their width, so their coverage of the bundle is
@@ -68,7 +76,7 @@ pub struct WetnessConfig {
     pub rain: RainConfig,
     /// Seconds of rain before the start (a still render's frame, an animation's first frame).
     pub initial_rain: f32,
-    /// Soak everything to exactly this ρ before the start, in clumps of `clump_radius` (0 = dry).
+    /// Soak everything to exactly this ρ before the start, in clumps (`clump_radius`, 0 = dry).
     pub initial_soak: f32,
     /// A greyscale image (PNG/JPEG) painted into the mask at the start: white = wet.
     pub image: Option<PathBuf>,
@@ -90,7 +98,8 @@ impl Default for WetnessConfig {
             clump_contraction: Contraction::Linear,
             clump_test: ClumpTest::Displaced,
             round_clumps: true,
-            clump_radius: 0.02,
+            clump_radius: None,
+            clump_size: 1.0 / 3.0,
             clump_packing: true,
             wet_look: true,
             rain: RainConfig::default(),
@@ -109,8 +118,9 @@ impl Default for WetnessConfig {
 pub struct RainConfig {
     /// Drops a second over the whole surface.
     pub rate: f32,
-    /// Drop radius range, in mesh bounding radii.
-    pub radius: [f32; 2],
+    /// Drop radius range, in fur lengths L0: each drop is one clump, sized as `clump_size` sizes
+    /// a soaking's. (It was `radius`, in R: the old key is refused, never read in the new unit.)
+    pub drop_radius: [f32; 2],
     /// ρ_drop range.
     pub wetness: [f32; 2],
     /// The drops' random seed.
@@ -119,7 +129,7 @@ pub struct RainConfig {
 
 impl Default for RainConfig {
     fn default() -> Self {
-        RainConfig { rate: 120.0, radius: [0.04, 0.08], wetness: [0.5, 1.0], seed: 11 }
+        RainConfig { rate: 120.0, drop_radius: [1.0 / 3.0, 2.0 / 3.0], wetness: [0.5, 1.0], seed: 11 }
     }
 }
 

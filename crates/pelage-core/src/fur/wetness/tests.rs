@@ -153,12 +153,12 @@ fn a_splash_wets_the_mask_where_the_ray_hits() {
     let assets = FurAssets::prepare(torus(&TorusParams::default()).unwrap(), &config).unwrap();
     let mut weather = Weather::new(&assets, &config).unwrap();
     // Straight down onto the top of the tube at ring angle 0: U = 0, V = 1/4.
-    let uv = weather.splash(&assets.mesh, Vec3::new(1.0, 5.0, 0.02), Vec3::NEG_Y, 0.05, 0.9).expect("a hit");
+    let uv = weather.splash(&assets.mesh, Vec3::new(1.0, 5.0, 0.02), Vec3::NEG_Y, 0.4, 0.9).expect("a hit");
     assert!((uv - Vec2::new(0.02 / std::f32::consts::TAU, 0.25)).length() < 0.01, "{uv}");
     let texel = weather.mask().at(uv);
     assert!((texel[3] - 0.9).abs() < 1e-6 && (Vec2::new(texel[0], texel[1]) - uv).length() < 1e-6);
     assert!(
-        weather.splash(&assets.mesh, Vec3::new(0.0, 5.0, 0.0), Vec3::NEG_Y, 0.05, 0.9).is_none(),
+        weather.splash(&assets.mesh, Vec3::new(0.0, 5.0, 0.0), Vec3::NEG_Y, 0.4, 0.9).is_none(),
         "the hole misses"
     );
 }
@@ -227,4 +227,15 @@ fn droplets_are_round_in_the_masks_metric() {
     // Reach: 0.05 along U, 0.2 along V.
     assert!(mask.at(Vec2::new(0.54, 0.5))[3] > 0.0 && mask.at(Vec2::new(0.57, 0.5))[3] == 0.0);
     assert!(mask.at(Vec2::new(0.5, 0.68))[3] > 0.0 && mask.at(Vec2::new(0.5, 0.72))[3] == 0.0);
+}
+
+#[test]
+fn water_taken_into_a_finer_mask_keeps_its_clumps() {
+    let mut coarse = open_mask(64);
+    coarse.blend_droplet(drop(0.5, 0.5, 0.1, 0.7));
+    let mut fine = open_mask(256);
+    fine.take_water(&coarse);
+    assert_eq!(fine.at(Vec2::new(0.52, 0.47)), [0.5, 0.5, 0.1, 0.7]);
+    assert_eq!(fine.at(Vec2::new(0.5, 0.65)), [0.0; 4]);
+    assert!((fine.wet_fraction() - coarse.wet_fraction()).abs() < 0.01, "{}", fine.wet_fraction());
 }

@@ -16,25 +16,38 @@ pub struct Weather {
     rain: Rain,
     /// Built on the first splash: most scenarios never cast a ray.
     raycaster: Option<Raycaster>,
-    radius: f32,
+    /// L0, mesh units: drops, splashes and clumps are sized in fur lengths.
+    fur_length: f32,
+    /// Surface length of one UV unit (the geometric mean of U and V): a length on the surface
+    /// over it is a radius in the mask's metric.
+    uv_length: f32,
 }
 
-fn drop_ranges(config: &WetnessConfig, radius: f32) -> DropRanges {
-    DropRanges { radius: config.rain.radius.map(|r| r * radius), wetness: config.rain.wetness }
+fn drop_ranges(config: &WetnessConfig, fur_length: f32) -> DropRanges {
+    DropRanges { radius: config.rain.drop_radius.map(|r| r * fur_length), wetness: config.rain.wetness }
 }
 
 impl Weather {
     /// The mask at t = 0: dry, then the configured image and droplets. Errors name the image file.
     pub fn new(assets: &FurAssets, config: &Config) -> Result<Weather, String> {
         let w = &config.wetness;
-        let mut mask = assets.wetness_mask(config);
+        let mut weather = Weather {
+            mask: assets.wetness_mask(config),
+            sampler: SurfaceSampler::new(&assets.mesh),
+            rain: Rain::new(w.rain.seed),
+            raycaster: None,
+            fur_length: assets.fur_length(config),
+            uv_length: super::clump_size::uv_length(assets.uv_stretch),
+        };
+        let radius = weather.clump_radius(w);
+        let mask = &mut weather.mask;
         if let Some(path) = &w.image {
             let (grey, width, height) = load_grey(path)?;
-            paint_image(&mut mask, &grey, width, height, w.clump_radius, 1.0, w.rain.seed);
+            paint_image(mask, &grey, width, height, radius, 1.0, w.rain.seed);
         }
         if let Some(text) = &w.text {
             let (grey, size) = super::text_picture(text);
-            paint_image(&mut mask, &grey, size, size, w.clump_radius, 1.0, w.rain.seed);
+            paint_image(mask, &grey, size, size, radius, 1.0, w.rain.seed);
         }
         for d in &w.droplets {
             mask.blend_droplet(Droplet {
@@ -44,17 +57,22 @@ impl Weather {
             });
         }
         if w.initial_soak > 0.0 {
-            mask.soak(w.clump_radius, w.initial_soak, w.rain.seed);
+            weather.soak(w, w.initial_soak);
         }
-        let mut weather = Weather {
-            mask,
-            sampler: SurfaceSampler::new(&assets.mesh),
-            rain: Rain::new(w.rain.seed),
-            raycaster: None,
-            radius: assets.bounds.radius(),
-        };
         weather.rain_for(w, w.initial_rain);
         Ok(weather)
+    }
+
+    /// The radius of a soaking's or a painting's clumps, in the mask's metric
+    /// (`clump_size::clump_radius`).
+    pub fn clump_radius(&self, config: &WetnessConfig) -> f32 {
+        super::clump_size::clump_radius(config, self.fur_length, self.uv_length)
+    }
+
+    /// Soaks the whole surface to ρ = `wetness` in clumps of `clump_radius` (`WetnessMask::soak`).
+    pub fn soak(&mut self, config: &WetnessConfig, wetness: f32) {
+        let radius = self.clump_radius(config);
+        self.mask.soak(radius, wetness, config.rain.seed);
     }
 
     /// The mask.
@@ -75,7 +93,7 @@ impl Weather {
     /// Rain for `seconds` at `rate` drops a second, with the configured drop sizes (a host's
     /// weather).
     pub fn rain_at(&mut self, config: &WetnessConfig, rate: f32, seconds: f32) {
-        let ranges = drop_ranges(config, self.radius);
+        let ranges = drop_ranges(config, self.fur_length);
         self.rain.fall(&mut self.mask, &self.sampler, rate, seconds, ranges);
     }
 
@@ -92,7 +110,7 @@ impl Weather {
             .map(|hit| hit.position)
     }
 
-    /// A droplet where the ray (model space) hits the mesh; returns the hit UV.
+    /// A droplet of `radius` fur lengths where the ray (model space) hits the mesh; returns the hit UV.
     pub fn splash(
         &mut self,
         mesh: &crate::input::mesh::Mesh,
@@ -102,7 +120,7 @@ impl Weather {
         wetness: f32,
     ) -> Option<Vec2> {
         let hit = self.raycaster.get_or_insert_with(|| Raycaster::new(mesh)).cast(origin, direction)?;
-        let uv_radius = self.sampler.uv_radius(hit.triangle, radius * self.radius);
+        let uv_radius = self.sampler.uv_radius(hit.triangle, radius * self.fur_length);
         self.mask.blend_droplet(Droplet { center: hit.uv, radius: uv_radius, wetness });
         Some(hit.uv)
     }
@@ -130,7 +148,7 @@ impl Weather {
                 Event::Rain { start, end, rate } => {
                     let overlap = (t + dt).min(end) - t.max(start);
                     if overlap > 0.0 {
-                        let ranges = drop_ranges(w, self.radius);
+                        let ranges = drop_ranges(w, self.fur_length);
                         self.rain.fall(
                             &mut self.mask,
                             &self.sampler,
@@ -140,17 +158,15 @@ impl Weather {
                         );
                     }
                 }
-                Event::Splash { at, origin, toward, radius, wetness } if at >= t && at < t + dt => {
+                Event::Splash { at, origin, toward, drop_radius, wetness } if at >= t && at < t + dt => {
                     // The points are in the file's units, the mesh in its loaded ones.
                     let (o, p) = (
                         to_model.transform_point3(mesh.units.point(Vec3::from_array(origin))),
                         to_model.transform_point3(mesh.units.point(Vec3::from_array(toward))),
                     );
-                    self.splash(mesh, o, p - o, radius, wetness);
+                    self.splash(mesh, o, p - o, drop_radius, wetness);
                 }
-                Event::Soak { at, wetness } if at >= t && at < t + dt => {
-                    self.mask.soak(w.clump_radius, wetness, w.rain.seed)
-                }
+                Event::Soak { at, wetness } if at >= t && at < t + dt => self.soak(w, wetness),
                 Event::Dry { start, end, rate } if t + dt > start && t < end => drying += rate,
                 _ => {}
             }

@@ -32,9 +32,37 @@ pub fn find_or_renamed(key: &str) -> Option<(&'static Tunable, Option<String>)> 
     })
 }
 
+/// Keys that changed their unit with their name: one used is refused with its line, never read
+/// with the new meaning.
+const RETIRED: &[(&str, &str)] = &[(
+    "wetness.rain.radius",
+    "wetness.rain.radius (in R) is now wetness.rain.drop_radius, in fur lengths: divide the old values by the fur length (fur.length, 0.12 by default)",
+)];
+
+/// The line for a retired key, if `key` is one.
+pub fn retired(key: &str) -> Option<&'static str> {
+    RETIRED.iter().find(|(old, _)| *old == key).map(|(_, line)| *line)
+}
+
+/// The line for the first retired key the TOML `table` sets, and the scenario's splash events
+/// that still give a `radius` (now `drop_radius`, in fur lengths).
+pub fn retired_in(table: &toml::Table) -> Option<String> {
+    if let Some((_, line)) = RETIRED.iter().find(|(old, _)| holds(table, old)) {
+        return Some(line.to_string());
+    }
+    let events = table.get("scenario")?.get("events")?.as_array()?;
+    let splash = |e: &&toml::Value| e.get("kind").and_then(|k| k.as_str()) == Some("splash");
+    events.iter().filter(splash).any(|e| e.get("radius").is_some()).then(|| {
+        "a splash event's radius (in R) is now drop_radius, in fur lengths: divide the old value by the fur length (fur.length, 0.12 by default)".to_string()
+    })
+}
+
 /// Why `key` names no tunable, with the nearest key when one is near (a typo) and where the
 /// keys are listed.
 pub fn unknown_key(key: &str) -> String {
+    if let Some(line) = retired(key) {
+        return line.to_string();
+    }
     let nearest = TABLE
         .iter()
         .map(|t| (strsim::levenshtein(key, t.key), t.key))

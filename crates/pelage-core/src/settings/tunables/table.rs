@@ -260,7 +260,7 @@ pub static PAPER_AND_TOOLS: &[T] = &[
     T::new("wetness.mask_size", |c| Slot::Count(&mut c.wetness.mask_size))
         .unit(Unit::Texels)
         .range(16.0, 4096.0)
-        .doc("Edge of the wetness mask (the paper: 256)"),
+        .doc("Edge of the wetness mask, at least (the paper: 256): raised to a power of two, up to 2048, where short fur's clumps would span fewer than 3 texels"),
     T::new("wetness.evaporation", |c| Slot::Float(&mut c.wetness.evaporation))
         .unit(Unit::PerSecond)
         .range_viewed(0.0, 100.0, 0.0, 2.0)
@@ -289,10 +289,16 @@ pub static PAPER_AND_TOOLS: &[T] = &[
     T::new("wetness.round_clumps", |c| Slot::Switch(&mut c.wetness.round_clumps))
         .doc("Clumps round on the surface, not in UV (ellipses where the UV map is stretched)")
         .switch("no-round-clumps", false),
-    T::new("wetness.clump_radius", |c| Slot::Float(&mut c.wetness.clump_radius))
+    T::new("wetness.clump_size", |c| Slot::Float(&mut c.wetness.clump_size))
+        .unit(Unit::FurLength)
+        .range_viewed(0.02, 4.0, 0.05, 1.5)
+        .doc("Clump radius on the surface for soaking and painted images, in fur lengths: short fur makes small tufts, long fur large ones (wetness.clump_radius, where set, overrides it)")
+        .flag("clump-size"),
+    T::new("wetness.clump_radius", |c| Slot::MaybeFloat(&mut c.wetness.clump_radius))
         .unit(Unit::Uv)
         .range_viewed(1e-3, 0.5, 0.002, 0.1)
-        .doc("Clump radius for painted images and soaking (geometric mean of U and V)"),
+        .doc("Clump radius for painted images and soaking in UV units (geometric mean of U and V); absent: wetness.clump_size fur lengths")
+        .example("0.02"),
     T::new("wetness.wet_look", |c| Slot::Switch(&mut c.wetness.wet_look))
         .doc("Wet fur darker and glossier (not in the paper; off: its plain colour)")
         .switch("no-wet-look", false),
@@ -318,10 +324,10 @@ pub static PAPER_AND_TOOLS: &[T] = &[
         .unit(Unit::DropsPerSecond)
         .range_viewed(0.0, 1e6, 0.0, 3000.0)
         .doc("Rain: drops falling on the whole surface"),
-    T::new("wetness.rain.radius", |c| Slot::Span(&mut c.wetness.rain.radius))
-        .unit(Unit::BoundingRadius)
-        .range_viewed(0.0, 1.0, 0.0, 0.5)
-        .doc("Rain: smallest and largest drop radius"),
+    T::new("wetness.rain.drop_radius", |c| Slot::Span(&mut c.wetness.rain.drop_radius))
+        .unit(Unit::FurLength)
+        .range_viewed(0.0, 8.0, 0.0, 2.0)
+        .doc("Rain: smallest and largest drop radius, in fur lengths (each drop is one clump)"),
     T::new("wetness.rain.wetness", |c| Slot::Span(&mut c.wetness.rain.wetness))
         .symbol("ρ_drop")
         .range(0.0, 1.0)

@@ -137,13 +137,13 @@ fn the_defaults_pass_and_errors_name_the_key() {
     check_all(&Config::default()).unwrap();
     let mut c = Config::default();
     c.dynamics.substep = 0.1; // the bound itself, as an f32
-    c.wetness.rain.radius = [0.3, 0.3];
+    c.wetness.rain.drop_radius = [0.3, 0.3];
     check_all(&c).unwrap();
     c.fur.layers = 0;
     assert_eq!(check_all(&c).unwrap_err().to_string(), "fur.layers = 0 is out of range (allowed: 1 to 1024)");
     let mut c = Config::default();
-    c.wetness.rain.radius = [0.3, 0.2];
-    assert!(check_all(&c).unwrap_err().to_string().contains("wetness.rain.radius = 0.3,0.2"));
+    c.wetness.rain.drop_radius = [0.3, 0.2];
+    assert!(check_all(&c).unwrap_err().to_string().contains("wetness.rain.drop_radius = 0.3,0.2"));
     let mut c = Config::default();
     c.shading.light_direction = [1e-45, 0.0, 0.0];
     assert!(check_all(&c).unwrap_err().to_string().contains("length 1e-6"));
@@ -161,7 +161,7 @@ fn command_line_values_parse_into_their_fields() {
     for (key, text) in [
         ("fur.layers", "32"),
         ("shading.light_direction", "-1,0.5,0"),
-        ("wetness.rain.radius", "[0.1, 0.2]"),
+        ("wetness.rain.drop_radius", "[0.1, 0.2]"),
         ("fur.control_point", "straight"),
         ("camera.distance", "2.5"),
         ("animation.clip", "Walk"),
@@ -169,7 +169,7 @@ fn command_line_values_parse_into_their_fields() {
         find(key).unwrap().set(&mut c, text).unwrap();
     }
     assert_eq!((c.fur.layers, c.shading.light_direction), (32, [-1.0, 0.5, 0.0]));
-    assert_eq!((c.wetness.rain.radius, c.camera.distance), ([0.1, 0.2], Some(2.5)));
+    assert_eq!((c.wetness.rain.drop_radius, c.camera.distance), ([0.1, 0.2], Some(2.5)));
     assert_eq!(c.fur.control_point, crate::fur::shells::ControlPoint::Straight);
     assert_eq!(find("fur.control_point").unwrap().value_text(&c), "straight");
     let mut slot = (find("shading.light_direction").unwrap().field)(&mut c);
@@ -200,4 +200,30 @@ fn renamed_keys_are_found_under_their_old_names_and_never_clash() {
         });
         assert!(flags.clone().all(|f| f != t.flag), "--{} is still a flag", t.flag);
     }
+}
+
+#[test]
+fn a_key_whose_unit_changed_is_refused_naming_the_new_key_and_the_conversion() {
+    let old =
+        Config::from_toml("[wetness.rain]\nradius = [0.04, 0.08]\n", "old.toml").unwrap_err().to_string();
+    assert!(
+        old.starts_with("old.toml: ") && old.contains("wetness.rain.drop_radius, in fur lengths"),
+        "{old}"
+    );
+    let set = Config::default().set_key("wetness.rain.radius=[0.04, 0.08]").unwrap_err();
+    assert!(set.contains("divide the old values by the fur length"), "{set}");
+    let splash = "[[scenario.events]]\nkind = \"splash\"\nat = 1.0\norigin = [0.0, 3.0, 0.0]\n\
+                  toward = [0.0, 0.0, 0.0]\nradius = 0.15\nwetness = 1.0\n";
+    let refused = Config::from_toml(splash, "s.toml").unwrap_err().to_string();
+    assert!(refused.contains("drop_radius, in fur lengths") && !refused.contains('\n'), "{refused}");
+    let fixed = splash.replace("radius = 0.15", "drop_radius = 1.25");
+    assert_eq!(Config::from_toml(&fixed, "s.toml").unwrap().scenario.events.len(), 1);
+    assert_eq!(
+        Config::from_toml("[wetness.rain]\ndrop_radius = [0.5, 1.0]\n", "t")
+            .unwrap()
+            .wetness
+            .rain
+            .drop_radius,
+        [0.5, 1.0]
+    );
 }
