@@ -15,14 +15,18 @@ stable="${STABLE:-1.95.0}"
 home="$(mktemp -d)"
 export RUSTUP_HOME="$home/rustup" CARGO_HOME="$home/cargo" RUSTUP_AUTO_INSTALL=0
 unset RUSTUP_TOOLCHAIN CARGO_TARGET_DIR
-rustup="$(command -v rustup)"
-"$rustup" toolchain install "$stable" --profile minimal >/dev/null
-"$rustup" default "$stable" >/dev/null
+# rustup as its installer leaves it: the binary in the cargo home's bin, cargo and rustc its proxies.
+mkdir -p "$CARGO_HOME/bin"
+cp "$(command -v rustup)" "$CARGO_HOME/bin/rustup"
+for proxy in cargo rustc rustdoc rustfmt; do ln -s rustup "$CARGO_HOME/bin/$proxy"; done
+export PATH="$CARGO_HOME/bin:$PATH"
+rustup set auto-self-update disable >/dev/null
+rustup toolchain install "$stable" --profile minimal >/dev/null
+rustup default "$stable" >/dev/null
 clone="$home/clone/pelage"
 mkdir -p "$clone"
 (cd "$repo" && git ls-files -z | xargs -0 cp --parents -t "$clone")
 cd "$clone"
-export PATH="$(dirname "$rustup"):$PATH"
 
 # The first ```sh block after a heading, its lines as the README writes them (comments dropped).
 block() {
