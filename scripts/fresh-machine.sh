@@ -45,10 +45,13 @@ done < <(block "## Quick start")
 test -s pelage.png && say "pelage.png written ($(stat -c %s pelage.png) bytes)"
 
 if [ "${1:-}" = "--tests" ]; then
-    # The test section's "first, once" toolchain line, then its command.
-    first="$(tr '\n' ' ' < README.md | grep -o 'rustup toolchain install [^`]*' | head -n 1 | tr -s ' ')"
-    say "$first"
-    eval "$first"
+    # The test section's "first, once" toolchain lines (install, then this folder's override),
+    # then its command.
+    for line in 'rustup toolchain install [^`]*' 'rustup override set [^`]*'; do
+        first="$(tr '\n' ' ' < README.md | grep -o "$line" | head -n 1 | tr -s ' ')"
+        say "$first"
+        eval "$first"
+    done
     command="$(awk '/^Run the tests/ {found = 1} found && /^```sh/ {getline; print; exit}' README.md)"
     say "$command"
     eval "$command"

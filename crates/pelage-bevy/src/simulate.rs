@@ -155,7 +155,7 @@ pub(crate) fn build_fur(
             None => None,
         };
         if let Some(mut state) = state.filter(|s| {
-            s.mesh == mesh3d.id() && s.joints == joints && !FurAssets::rebuild_needed(&s.config, config)
+            s.mesh == mesh3d.id() && s.joints == joints && !s.assets.rebuild_needed(&s.config, config)
         }) {
             // Shading, curls, clumping, drying: the same textures and strands take the new values.
             state.config = config.clone();

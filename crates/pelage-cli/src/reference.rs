@@ -36,7 +36,8 @@ fn render_at(
     let fine = reference_config(config, layers, supersample)?;
     let assets = crate::scene::prepare_assets(mesh.clone(), &fine)?;
     let mut simulation = simulate(&assets, &fine)?;
-    let mut image = pelage::render_still_at(ctx, &assets, &fine, &mut simulation, time)?;
+    let mut image =
+        pelage::render_still_at(ctx, &assets, &fine, &mut simulation, time, pelage::StillFrames::One)?;
     image.rgba = downsample(image.width, image.height, &image.rgba, supersample);
     (image.width, image.height) = (image.width / supersample, image.height / supersample);
     Ok((image, simulation))

@@ -173,8 +173,8 @@ pub fn run(args: RenderArgs, paths: PathPolicy) -> Result<(), String> {
     }
     let mut simulation = wet_simulation(&args, &assets, &config)?;
     // --timings draws the frame twice: the first builds the pipelines it uses.
-    let still = if args.timings { pelage::render_still_timed } else { pelage::render_still_at };
-    let image = still(&ctx, &assets, &config, &mut simulation, time)?;
+    let frames = if args.timings { pelage::StillFrames::TimedTwice } else { pelage::StillFrames::One };
+    let image = pelage::render_still_at(&ctx, &assets, &config, &mut simulation, time, frames)?;
     write_outputs(&args, &image, &simulation)?;
     println!(
         "wrote {} ({}×{}, {} layers, {} triangles, {}× MSAA) on {}",

@@ -46,8 +46,7 @@ fn readme_commands(readme: &str) -> Vec<String> {
 }
 
 /// Why a command is not run here, if it is not.
-fn skipped(command: &str, words: &[&str]) -> Option<&'static str> {
-    let has_ffmpeg = Command::new("ffmpeg").arg("-version").output().is_ok_and(|o| o.status.success());
+fn skipped(command: &str, words: &[&str], has_ffmpeg: bool) -> Option<&'static str> {
     match words.get(1).copied() {
         _ if command.contains("../shared/") => Some("it reads the shared meshes, and says so"),
         Some("view") => Some("a window: tests/view.rs drives the viewer under Xvfb"),
@@ -102,6 +101,7 @@ fn every_readme_example_runs_from_a_clone_alone() {
             .chain(std::env::split_paths(&std::env::var_os("PATH").unwrap_or_default())),
     )
     .unwrap();
+    let has_ffmpeg = Command::new("ffmpeg").arg("-version").output().is_ok_and(|o| o.status.success());
     let (mut ran, mut failed) = (0, Vec::new());
     for command in &commands {
         let words: Vec<&str> = command.split(' ').collect();
@@ -115,7 +115,7 @@ fn every_readme_example_runs_from_a_clone_alone() {
                 "{command}\n  names ../shared/models/ for {shipped:?}, which ship in assets/models/"
             ));
         }
-        if let Some(why) = skipped(command, &words) {
+        if let Some(why) = skipped(command, &words, has_ffmpeg) {
             eprintln!("skipped ({why}): {command}");
             continue;
         }

@@ -364,7 +364,7 @@ impl ViewerScene {
         let (a, b) = (&self.config, &self.built);
         // The fur's own (`FurAssets::rebuild_needed`), then the mesh's source (torus, unwrap), the
         // target's MSAA and the clip's.
-        FurAssets::rebuild_needed(a, b)
+        self.assets.rebuild_needed(a, b)
             || a.torus != b.torus
             || a.unwrap != b.unwrap
             || a.output.msaa != b.output.msaa

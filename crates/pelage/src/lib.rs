@@ -49,8 +49,8 @@ pub use context::{DeviceError, GpuContext, GpuError};
 pub use error::RenderError;
 pub use formats::{DEPTH_FORMAT, OUTPUT_FORMAT};
 pub use offscreen::{
-    render_image, render_still, render_still_at, render_still_timed, DrawnFrame, OffscreenRenderer,
-    OffscreenTarget, RenderTimings, RenderedImage,
+    render_image, render_still, render_still_at, DrawnFrame, OffscreenRenderer, OffscreenTarget,
+    RenderTimings, RenderedImage, StillFrames,
 };
 pub use passes::TargetDesc;
 pub use renderer::{FrameTarget, FurRenderer};

@@ -40,7 +40,7 @@ pub struct RenderTimings {
     /// with are made on first use, so this includes building them.
     pub frame: Duration,
     /// The same frame drawn again, its pipelines made: what each further frame costs
-    /// (`render_still_timed` only).
+    /// (`StillFrames::TimedTwice` only).
     pub steady_frame: Option<Duration>,
     /// Copying the picture back to memory.
     pub readback: Duration,
@@ -319,7 +319,17 @@ pub fn render_still(
     config: &Config,
     simulation: &mut FurSimulation,
 ) -> Result<RenderedImage, RenderError> {
-    render_still_at(ctx, assets, config, simulation, 0.0)
+    render_still_at(ctx, assets, config, simulation, 0.0, StillFrames::One)
+}
+
+/// How often a still's frame is drawn.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum StillFrames {
+    /// Once.
+    One,
+    /// Twice, the second timed apart from the first (`RenderTimings::steady_frame`): the first
+    /// also builds the pipelines (`pelage render --timings`).
+    TimedTwice,
 }
 
 /// The frame rate `render_still_at` steps at: `pelage animate`'s default, so a still at time T is
@@ -334,29 +344,7 @@ pub fn render_still_at(
     config: &Config,
     simulation: &mut FurSimulation,
     time: f32,
-) -> Result<RenderedImage, RenderError> {
-    still(ctx, assets, config, simulation, time, false)
-}
-
-/// Like `render_still_at`, and the frame drawn a second time to time it apart from the first
-/// (`RenderTimings::steady_frame`): the first also builds the pipelines.
-pub fn render_still_timed(
-    ctx: &GpuContext,
-    assets: &FurAssets,
-    config: &Config,
-    simulation: &mut FurSimulation,
-    time: f32,
-) -> Result<RenderedImage, RenderError> {
-    still(ctx, assets, config, simulation, time, true)
-}
-
-fn still(
-    ctx: &GpuContext,
-    assets: &FurAssets,
-    config: &Config,
-    simulation: &mut FurSimulation,
-    time: f32,
-    steady: bool,
+    frames: StillFrames,
 ) -> Result<RenderedImage, RenderError> {
     let start = Instant::now();
     let mut offscreen = OffscreenRenderer::new(ctx, assets, config)?;
@@ -370,9 +358,9 @@ fn still(
         offscreen.frame(&surface.positions, assets, config);
     }
     let (rgba, timings) = offscreen.render(ctx, assets, config, simulation)?;
-    let steady_frame = match steady {
-        true => Some(offscreen.draw(ctx, assets, config, simulation)?.wall),
-        false => None,
+    let steady_frame = match frames {
+        StillFrames::TimedTwice => Some(offscreen.draw(ctx, assets, config, simulation)?.wall),
+        StillFrames::One => None,
     };
     Ok(RenderedImage {
         width: offscreen.target.width,

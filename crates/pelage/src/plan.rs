@@ -152,6 +152,7 @@ pub fn check_memory(adapter: &wgpu::Adapter, assets: &FurAssets, config: &Config
     let vertices: u64 = vertex_buffers(assets).iter().map(|&(_, size)| size).sum();
     // The indices twice (both orders) and the fins' edges.
     let mesh = vertices + 2 * 4 * assets.mesh.indices.len() as u64 + 16 * assets.fin_edges.len() as u64;
+    // `Footprint::of` counts each texture twice, host and device; here only the device's copy.
     let footprint = Footprint { mesh, textures: Footprint::of(config, 0).textures / 2 };
     let fix = "use a mesh of fewer triangles (torus.major_segments/minor_segments for the torus)";
     check(footprint, Headroom::now(), false, "the mesh's GPU buffers", fix).map_err(RenderError::Limits)

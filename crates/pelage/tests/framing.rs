@@ -19,7 +19,8 @@ fn small(mut config: Config) -> Config {
 /// The share of the frame the furry mesh covers, at `time` into its clip.
 fn cover(ctx: &pelage::GpuContext, assets: &FurAssets, config: &Config, time: f32) -> f64 {
     let mut simulation = FurSimulation::new(assets, config).unwrap();
-    let image = pelage::render_still_at(ctx, assets, config, &mut simulation, time).unwrap();
+    let image = pelage::render_still_at(ctx, assets, config, &mut simulation, time, pelage::StillFrames::One)
+        .unwrap();
     coverage(&image, config)
 }
 

@@ -103,25 +103,13 @@ impl FurAssets {
     }
 
     /// Whether `prepare` would make other assets from `b` than from `a`: the settings it reads
-    /// (the fur texture and its layers, the coat, the wetness mask's size and the clump sizes that
-    /// raise it, the groom's maps, the shadow map's size). What else a host rebuilds on (a new
-    /// mesh, its renderer's MSAA) is its own.
+    /// (the fur texture and its layers, the coat, the wetness mask's size, the groom's maps, the
+    /// shadow map's size). What else a host rebuilds on (a new mesh, its renderer's MSAA) is its own.
     pub fn inputs_differ(a: &Config, b: &Config) -> bool {
-        let mask = |c: &Config| {
-            let w = &c.wetness;
-            (
-                c.fur.length,
-                c.fur.thickness_share,
-                w.mask_size,
-                w.clump_size,
-                w.clump_radius,
-                w.rain.drop_radius[0],
-            )
-        };
         a.fur.layers != b.fur.layers
             || a.fur.texture != b.fur.texture
             || a.fur.color_texture != b.fur.color_texture
-            || mask(a) != mask(b)
+            || a.wetness.mask_size != b.wetness.mask_size
             || a.shadows.resolution != b.shadows.resolution
             || crate::fur::groom::MapKind::ALL.iter().any(|&k| a.groom.path(k) != b.groom.path(k))
     }
@@ -130,13 +118,26 @@ impl FurAssets {
     /// renderer — to show `b` after `a`: the assets' inputs (`inputs_differ`), and what the
     /// simulation bakes when it starts: the strands' rest length (`fur.length`,
     /// `fur.thickness_share`), the wind's seeded gusts and the mask's clump metric
-    /// (`wetness.round_clumps`). Every other setting takes effect in place. What else a
-    /// host builds from (its mesh's source, its target's MSAA) is its own to compare.
-    pub fn rebuild_needed(a: &Config, b: &Config) -> bool {
+    /// (`wetness.round_clumps`), and a mask these assets hold at another size than `b`'s clumps
+    /// need (`mask_size_for`). Every other setting takes effect in place. What else a host
+    /// builds from (its mesh's source, its target's MSAA) is its own to compare.
+    pub fn rebuild_needed(&self, a: &Config, b: &Config) -> bool {
         FurAssets::inputs_differ(a, b)
             || (a.fur.length, a.fur.thickness_share) != (b.fur.length, b.fur.thickness_share)
             || a.dynamics.wind != b.dynamics.wind
             || a.wetness.round_clumps != b.wetness.round_clumps
+            || self.mask_size != self.mask_size_for(b)
+    }
+
+    /// The wetness mask's edge `config` asks of this mesh: `wetness.mask_size`, grown where the
+    /// clumps its fur length sizes need finer texels (`clump_size::mask_size`).
+    pub fn mask_size_for(&self, config: &Config) -> u32 {
+        clump_size::mask_size(&config.wetness, self.fur_length(config), self.uv_length())
+    }
+
+    /// Surface length of one UV unit (`clump_size::uv_length`).
+    pub fn uv_length(&self) -> f32 {
+        clump_size::uv_length(self.uv_stretch)
     }
 
     /// L0 in mesh units: the configured length, a fraction of the bounding radius; without one
@@ -223,11 +224,13 @@ mod tests {
 
     #[test]
     fn a_rebuild_follows_what_the_simulation_bakes_too() {
-        let base = Config::default();
+        let mut base = Config::default();
+        base.fur.texture.size = 16;
+        let assets = FurAssets::prepare(torus(&TorusParams::default()).unwrap(), &base).unwrap();
         let rebuilds = |edit: fn(&mut Config)| {
             let mut c = base.clone();
             edit(&mut c);
-            FurAssets::rebuild_needed(&base, &c)
+            assets.rebuild_needed(&base, &c)
         };
         assert!(!rebuilds(|_| {}));
         assert!(rebuilds(|c| c.fur.layers *= 2), "the assets' inputs");
@@ -236,6 +239,8 @@ mod tests {
         assert!(rebuilds(|c| c.wetness.round_clumps = !c.wetness.round_clumps), "the clump metric");
         assert!(!rebuilds(|c| c.groom.tip_blend = 0.5), "a uniform");
         assert!(!rebuilds(|c| c.fins.enabled = !c.fins.enabled), "the renderer draws them or not");
+        assert!(!rebuilds(|c| c.wetness.clump_size = 0.4), "clumps the mask resolves: a uniform");
+        assert!(rebuilds(|c| c.wetness.clump_size = 0.05), "clumps that need a finer mask");
     }
 
     #[test]

@@ -22,10 +22,16 @@ pub fn uv_length(uv_stretch: Vec2) -> f32 {
     }
 }
 
+/// `lengths` fur lengths (`fur_length`, mesh units) on the surface as a radius in the mask's
+/// metric.
+fn in_uv(lengths: f32, fur_length: f32, uv_length: f32) -> f32 {
+    lengths * fur_length / uv_length
+}
+
 /// The radius of a soaking's or a painting's clumps in the mask's metric: `clump_radius` as
-/// written, else `clump_size` fur lengths (`fur_length`, mesh units) on the surface.
+/// written, else `clump_size` fur lengths on the surface.
 pub fn clump_radius(config: &WetnessConfig, fur_length: f32, uv_length: f32) -> f32 {
-    config.clump_radius.unwrap_or(config.clump_size * fur_length / uv_length)
+    config.clump_radius.unwrap_or(in_uv(config.clump_size, fur_length, uv_length))
 }
 
 /// The mask's edge: `mask_size`, raised to a power of two (at most `MAX_AUTOMATIC_MASK`) until
@@ -34,10 +40,10 @@ pub fn clump_radius(config: &WetnessConfig, fur_length: f32, uv_length: f32) -> 
 /// finer mask; a radius written in UV units is drawn on the mask that was asked for.
 pub fn mask_size(config: &WetnessConfig, fur_length: f32, uv_length: f32) -> u32 {
     let soak = match config.clump_radius {
-        None => config.clump_size * fur_length / uv_length,
+        None => in_uv(config.clump_size, fur_length, uv_length),
         Some(_) => f32::MAX,
     };
-    let drop = config.rain.drop_radius[0] * fur_length / uv_length;
+    let drop = in_uv(config.rain.drop_radius[0], fur_length, uv_length);
     let smallest = if drop > 0.0 { soak.min(drop) } else { soak };
     let mut size = config.mask_size;
     while size < MAX_AUTOMATIC_MASK && smallest * (size as f32) < MIN_TEXELS_PER_RADIUS {
@@ -86,7 +92,8 @@ mod tests {
         let mut config = Config::default();
         config.fur.texture.size = 16;
         config.fur.length = Some(length);
-        let assets = FurAssets::prepare(torus(&TorusParams::default()).unwrap(), &config).unwrap();
+        let params = TorusParams::default();
+        let assets = FurAssets::prepare(torus(&params).unwrap(), &config).unwrap();
         let l0 = assets.fur_length(&config);
         let wet = |weather: &Weather| {
             let texels = weather.mask().texels().iter().filter(|t| t[3] > 0.0);
@@ -96,12 +103,12 @@ mod tests {
         let soaked = wet(&Weather::new(&assets, &config).unwrap());
         let centres: std::collections::HashSet<_> =
             soaked.iter().map(|t| (t[0].to_bits(), t[1].to_bits())).collect();
-        let area = 4.0 * std::f32::consts::PI.powi(2) * 0.35;
+        let area = 4.0 * std::f32::consts::PI.powi(2) * params.major_radius * params.minor_radius;
         let spacing = (area / centres.len() as f32).sqrt();
         config.wetness.initial_soak = 0.0;
         config.wetness.initial_rain = 2.0;
         let rained = wet(&Weather::new(&assets, &config).unwrap());
-        let uv = uv_length(assets.uv_stretch);
+        let uv = assets.uv_length();
         let radius = rained.iter().map(|t| t[2]).sum::<f32>() / rained.len() as f32 * uv;
         (spacing / l0, radius / l0)
     }

@@ -37,7 +37,7 @@ impl Weather {
             rain: Rain::new(w.rain.seed),
             raycaster: None,
             fur_length: assets.fur_length(config),
-            uv_length: super::clump_size::uv_length(assets.uv_stretch),
+            uv_length: assets.uv_length(),
         };
         let radius = weather.clump_radius(w);
         let mask = &mut weather.mask;
