@@ -24,6 +24,18 @@ pub fn run(args: InfoArgs, paths: PathPolicy) -> Result<(), String> {
     Ok(())
 }
 
+/// Where the file's UVs come from and, where it has them, how they stretch a fur tile and so where
+/// the fur grows by default (`unwrap.fur_uvs`).
+fn uv_line(raw: &pelage::core::input::mesh::RawMesh) -> String {
+    use pelage::core::input::mesh::{file_stretch, FurUvs};
+    if raw.uv_indices.is_empty() {
+        return "none (unwrapped on load; `pelage unwrap` saves a copy)".into();
+    }
+    let stretch = file_stretch(raw);
+    let fur = if FurUvs::Auto.unwraps(stretch) { "Pelage's own unwrap" } else { "these" };
+    format!("from the file; they stretch a fur tile {stretch:.2}× (1 keeps it square), so by default the fur grows on {fur}")
+}
+
 fn describe(name: &str, file: &pelage::core::input::mesh::RawFile) -> String {
     let raw = &file.raw;
     let bounds = Bounds::of(&raw.positions);
@@ -36,7 +48,7 @@ fn describe(name: &str, file: &pelage::core::input::mesh::RawFile) -> String {
         "{name}\n  triangles: {}\n  positions: {}\n  UVs: {}\n  normals: {}\n  bounds: [{}] .. [{}] (R = {})\n",
         raw.position_indices.len() / 3,
         raw.positions.len(),
-        if raw.uv_indices.is_empty() { "none (unwrapped on load; `pelage unwrap` saves a copy)" } else { "from the file" },
+        uv_line(raw),
         if raw.normal_indices.is_empty() { "computed (angle-weighted)" } else { "from the file" },
         corner(bounds.min),
         corner(bounds.max),

@@ -12,12 +12,16 @@ pub trait Keys: Clone + Default + Send + Sync + 'static {
     fn includes(key: &str) -> bool;
 }
 
-/// The commands that render: every flag but the unwrap's (`--set unwrap.…` still reaches those).
+/// Where the fur grows: a scene's choice, not the unwrap command's (whose output replaces UVs).
+const FUR_UVS: &str = "unwrap.fur_uvs";
+
+/// The commands that render: every flag but the unwrap's charts (`--set unwrap.…` still reaches
+/// those).
 #[derive(Clone, Default)]
 pub struct SceneKeys;
 impl Keys for SceneKeys {
     fn includes(key: &str) -> bool {
-        !key.starts_with("unwrap.")
+        !key.starts_with("unwrap.") || key == FUR_UVS
     }
 }
 
@@ -26,7 +30,7 @@ impl Keys for SceneKeys {
 pub struct UnwrapKeys;
 impl Keys for UnwrapKeys {
     fn includes(key: &str) -> bool {
-        key.starts_with("unwrap.")
+        key.starts_with("unwrap.") && key != FUR_UVS
     }
 }
 

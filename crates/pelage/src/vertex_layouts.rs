@@ -4,9 +4,11 @@
 
 use pelage_core::shader_interface::{GroomVertex, MeshVertex, StrandVertex};
 
-/// `MeshVertex`'s attributes: position, normal, tangent, bitangent, UV, groom UV (locations 0–5).
-pub const MESH_VERTEX_ATTRIBUTES: [wgpu::VertexAttribute; 6] = wgpu::vertex_attr_array![
-    0 => Float32x3, 1 => Float32x3, 2 => Float32x3, 3 => Float32x3, 4 => Float32x2, 5 => Float32x2
+/// `MeshVertex`'s attributes: position, normal, tangent, bitangent, the fur's UV, the wetness UV
+/// (locations 0–5) and the colour UV (10).
+pub const MESH_VERTEX_ATTRIBUTES: [wgpu::VertexAttribute; 7] = wgpu::vertex_attr_array![
+    0 => Float32x3, 1 => Float32x3, 2 => Float32x3, 3 => Float32x3, 4 => Float32x2, 5 => Float32x2,
+    10 => Float32x2
 ];
 /// `StrandVertex`'s attribute: the strand's tip (location 6).
 pub const STRAND_VERTEX_ATTRIBUTES: [wgpu::VertexAttribute; 1] = wgpu::vertex_attr_array![6 => Float32x3];

@@ -121,8 +121,9 @@ fn the_deformation_pass_validates_and_its_structs_match_rust() {
         .unwrap_or_else(|e| panic!("deform.wgsl does not validate: {e:?}"));
     assert_same_layout(&module, "DeformPoint", std::mem::size_of::<DeformPoint>(), DeformPoint::FIELDS);
     assert_same_layout(&module, "DeformParams", std::mem::size_of::<DeformParams>(), DeformParams::FIELDS);
-    // The shader writes 16 floats per vertex, position first, then normal, tangent, bitangent.
-    assert_eq!(std::mem::size_of::<MeshVertex>(), 64);
+    // The shader writes the first 12 floats of each 18-float vertex (its stride comes from
+    // `DeformParams`): position, normal, tangent, bitangent; the UVs stay the rest pose's.
+    assert_eq!(std::mem::size_of::<MeshVertex>(), 72);
     let order: Vec<&str> = MeshVertex::FIELDS.iter().take(4).map(|f| f.0).collect();
     assert_eq!(order, ["position", "normal", "tangent", "bitangent"]);
 }

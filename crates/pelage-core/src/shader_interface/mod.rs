@@ -356,6 +356,9 @@ gpu_struct! {
         /// The UV of the position's first seam copy: every copy reads its wetness ρ (which
         /// straightens curls) there, so curly wet fur stays closed across UV seams.
         wet_uv: [f32; 2],
+        /// The colour texture's UVs: the file's own where the fur grows on Pelage's unwrap
+        /// (`Mesh::color_uvs`), else `uv`.
+        color_uv: [f32; 2],
     }
 }
 

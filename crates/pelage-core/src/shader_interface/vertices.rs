@@ -16,6 +16,7 @@ pub fn mesh_vertices(mesh: &Mesh) -> Vec<MeshVertex> {
             tangent: mesh.tangents[i].to_array(),
             bitangent: mesh.bitangents[i].to_array(),
             uv: mesh.uvs[i].to_array(),
+            color_uv: mesh.color_uvs[i].to_array(),
         })
         .collect()
 }

@@ -14,7 +14,7 @@ fn vs_base(v: MeshVertex) -> SkinVarying {
     out.clip = view.view_proj * world;
     out.world = world.xyz;
     out.normal = (view.model * vec4<f32>(v.normal, 0.0)).xyz;
-    out.uv = v.uv;
+    out.uv = v.color_uv;
     return out;
 }
 

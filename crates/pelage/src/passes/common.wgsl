@@ -62,6 +62,8 @@ struct MeshVertex {
     @location(3) bitangent: vec3<f32>,
     @location(4) uv: vec2<f32>,
     @location(5) wet_uv: vec2<f32>,
+    // The colour texture's UV: the file's own where the fur grows on Pelage's unwrap.
+    @location(10) color_uv: vec2<f32>,
 }
 
 // Per-vertex strand state from the dynamics: p − p0, the tip's displacement from rest.

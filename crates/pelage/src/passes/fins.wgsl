@@ -21,7 +21,8 @@ fn mesh_vertex(i: u32) -> MeshVertex {
     let b = i * MESH_VERTEX_FLOATS;
     let uv = vec2<f32>(mesh_vertices[b + 12u], mesh_vertices[b + 13u]);
     let wet_uv = vec2<f32>(mesh_vertices[b + 14u], mesh_vertices[b + 15u]);
-    return MeshVertex(vec3_at(b), vec3_at(b + 3u), vec3_at(b + 6u), vec3_at(b + 9u), uv, wet_uv);
+    let color_uv = vec2<f32>(mesh_vertices[b + 16u], mesh_vertices[b + 17u]);
+    return MeshVertex(vec3_at(b), vec3_at(b + 3u), vec3_at(b + 6u), vec3_at(b + 9u), uv, wet_uv, color_uv);
 }
 
 fn strand_vertex(i: u32) -> StrandVertex {
@@ -32,6 +33,18 @@ fn strand_vertex(i: u32) -> StrandVertex {
 fn groom_vertex(i: u32) -> GroomVertex {
     let b = i * GROOM_VERTEX_FLOATS;
     return GroomVertex(groom_vertices[b], vec2<f32>(groom_vertices[b + 1u], groom_vertices[b + 2u]), groom_vertices[b + 3u]);
+}
+
+// The colour UV's Jacobian in the fur's UV on the triangle a, b, c (zero where degenerate).
+fn color_jacobian(a: MeshVertex, b: MeshVertex, c: MeshVertex) -> mat2x2<f32> {
+    let f1 = b.uv - a.uv;
+    let f2 = c.uv - a.uv;
+    let det = f1.x * f2.y - f2.x * f1.y;
+    if !(abs(det) > 0.0) || !(abs(det) < 1e30) {
+        return mat2x2<f32>(vec2<f32>(0.0), vec2<f32>(0.0));
+    }
+    let inverse = mat2x2<f32>(vec2<f32>(f2.y, -f1.y), vec2<f32>(-f2.x, f1.x)) * (1.0 / det);
+    return mat2x2<f32>(b.color_uv - a.color_uv, c.color_uv - a.color_uv) * inverse;
 }
 
 struct FinVarying {
@@ -45,6 +58,10 @@ struct FinVarying {
     @location(5) @interpolate(flat) weight: f32,
     // The edge's direction in tile space: the clump offset moves the lookup along it.
     @location(6) @interpolate(flat) edge_direction: vec2<f32>,
+    // The colour texture's UV, and the first triangle's Jacobian of it in the fur's UV (columns).
+    @location(7) color_uv: vec2<f32>,
+    @location(8) @interpolate(flat) to_color_u: vec2<f32>,
+    @location(9) @interpolate(flat) to_color_v: vec2<f32>,
 }
 
 @vertex
@@ -82,6 +99,10 @@ fn vs_fin(@builtin(vertex_index) corner: u32, @builtin(instance_index) edge: u32
     let h = f32(corner >> 1u) / f32(fur.fin_segments);
     let frame = strand_frame(v, strand_vertex(index), g);
     let rho = vertex_wetness(v.wet_uv);
+    let to_color = color_jacobian(a, b, mesh_vertex(ends.z));
+    out.to_color_u = to_color[0];
+    out.to_color_v = to_color[1];
+    out.color_uv = v.color_uv;
     let world = (view.model * vec4<f32>(v.position + vertex_offset(h, frame, rho) * g.length, 1.0)).xyz;
     let span = (b.uv - a.uv) * fur.tiling;
     out.clip = view.view_proj * vec4<f32>(world, 1.0);
@@ -119,10 +140,10 @@ fn fs_fin(in: FinVarying) -> @location(0) vec4<f32> {
     if !clump.keep || alpha < ALPHA_DISCARD {
         discard;
     }
-    let uv_color = in.uv + clump.offset;
+    let uv_color = in.color_uv + mat2x2<f32>(in.to_color_u, in.to_color_v) * clump.offset;
     var k_color = textureSampleLevel(color_texture, repeat_sampler, uv_color, 0.0).rgb;
     if fur.tip_blend > 0.0 {
-        let tip = textureSampleLevel(tip_texture, repeat_sampler, uv_color, 0.0).rgb;
+        let tip = textureSampleLevel(tip_texture, repeat_sampler, in.uv + clump.offset, 0.0).rgb;
         k_color = mix(k_color, tip, fur.tip_blend * h);
     }
     let wet = wet_look(max(fur.wetness, clump.wetness));

@@ -29,6 +29,8 @@ struct ShellVarying {
     @location(6) weight: f32,
     // The light's transmission at the vertices with `SHADOW_VERTEX` (else 1).
     @location(7) lit: f32,
+    // The colour texture's UV (`MeshVertex::color_uv`).
+    @location(8) color_uv: vec2<f32>,
 }
 
 // The main view's shells: with `SHADOW_VERTEX` each vertex reads the light's map, so their
@@ -73,6 +75,7 @@ fn shell_vertex(v: MeshVertex, s: StrandVertex, g: GroomVertex, instance: u32) -
     out.clip = view.view_proj * vec4<f32>(world, 1.0);
     out.world = world;
     out.uv = v.uv;
+    out.color_uv = v.color_uv;
     out.tangent = (view.model * vec4<f32>(unit_tangent(tangent, frame.normal), 0.0)).xyz;
     out.height = h;
     out.below = view.view_proj * vec4<f32>(world_below, 1.0);
@@ -253,8 +256,25 @@ fn shell_coverage(in: ShellVarying, most_samples: u32) -> Coverage {
     return Coverage(alpha, taken.uv_color / kept, taken.height / kept, site.wetness, true);
 }
 
+// The colour UV where the fur's lookup `fur_uv` lands. Both maps are affine on a triangle, so the
+// screen derivatives of the two give the one's Jacobian in the other's: J = C·F⁻¹ (exact per
+// triangle, as derivatives never cross a triangle's edge, so no seam of either map draws a line).
+// Where the fur's derivatives are degenerate, the fragment's own colour.
+fn color_jacobian(in: ShellVarying) -> mat2x2<f32> {
+    let f_x = dpdx(in.uv);
+    let f_y = dpdy(in.uv);
+    let det = f_x.x * f_y.y - f_y.x * f_x.y;
+    if !(abs(det) > 0.0) || !(abs(det) < 1e30) {
+        return mat2x2<f32>(vec2<f32>(0.0), vec2<f32>(0.0));
+    }
+    let inverse = mat2x2<f32>(vec2<f32>(f_y.y, -f_x.y), vec2<f32>(-f_y.x, f_x.x)) * (1.0 / det);
+    return mat2x2<f32>(dpdx(in.color_uv), dpdy(in.color_uv)) * inverse;
+}
+
 @fragment
 fn fs_shell(in: ShellVarying) -> @location(0) vec4<f32> {
+    // Derivatives first, while control flow is uniform.
+    let to_color = color_jacobian(in);
     let cover = shell_coverage(in, fur.sub_samples);
     if !cover.visible {
         discard;
@@ -263,7 +283,8 @@ fn fs_shell(in: ShellVarying) -> @location(0) vec4<f32> {
         return blended(vec3<f32>(0.5, 0.4, 0.3), cover.alpha);
     }
     let h = cover.height;
-    var k_color = textureSampleLevel(color_texture, repeat_sampler, cover.uv_color, 0.0).rgb;
+    let uv_color = in.color_uv + to_color * (cover.uv_color - in.uv);
+    var k_color = textureSampleLevel(color_texture, repeat_sampler, uv_color, 0.0).rgb;
     if fur.tip_blend > 0.0 {
         let tip = textureSampleLevel(tip_texture, repeat_sampler, cover.uv_color, 0.0).rgb;
         k_color = mix(k_color, tip, fur.tip_blend * h);

@@ -8,6 +8,7 @@ use std::time::SystemTime;
 use glam::Vec2;
 
 use super::gltf::parse_gltf;
+use super::fur_uvs::{file_stretch, FurUvs, STRETCH_LIMIT};
 use super::unwrap::{unwrap, LoadStep, UnwrapConfig, UnwrapReport};
 use super::{material, parse_obj, parse_ply, MaterialTexture, Mesh, MeshError, RawMesh};
 use crate::input::files::{read_regular, Folder, PathPolicy, MAX_MESH_BYTES};
@@ -97,11 +98,8 @@ impl Mesh {
         progress: &(dyn Fn(LoadStep) + Sync),
     ) -> Result<Mesh, MeshError> {
         let mut file = read_raw(path, policy)?;
-        let report = if file.raw.uv_indices.is_empty() {
-            Some(cached_unwrap(path, &mut file.raw, unwrap, progress).map_err(|e| e.in_file(path))?)
-        } else {
-            None
-        };
+        let report = unwrap_where_needed(&mut file, unwrap, |raw| cached_unwrap(path, raw, unwrap, progress))
+            .map_err(|e| e.in_file(path))?;
         Mesh::from_file(file, report).map_err(|e| e.in_file(path))
     }
 
@@ -115,11 +113,8 @@ impl Mesh {
     ) -> Result<Mesh, MeshError> {
         let mut file = parse_raw(name, bytes, None)?;
         let in_file = |e: MeshError| e.in_file(Path::new(name));
-        let report = if file.raw.uv_indices.is_empty() {
-            Some(unwrap(&mut file.raw, unwrap_config, progress).map_err(in_file)?)
-        } else {
-            None
-        };
+        let report =
+            unwrap_where_needed(&mut file, unwrap_config, |raw| unwrap(raw, unwrap_config, progress)).map_err(in_file)?;
         Mesh::from_file(file, report).map_err(in_file)
     }
 
@@ -142,6 +137,45 @@ impl Mesh {
         mesh.notes = notes;
         Ok(mesh)
     }
+}
+
+/// Unwraps a file without UVs (the report says so), and gives the fur of a file whose UVs stretch
+/// it its own unwrap (`FurUvs`; a note says so), the colour texture keeping the file's UVs.
+fn unwrap_where_needed(
+    file: &mut RawFile,
+    config: &UnwrapConfig,
+    run: impl FnOnce(&mut RawMesh) -> Result<UnwrapReport, MeshError>,
+) -> Result<Option<UnwrapReport>, MeshError> {
+    if file.raw.uv_indices.is_empty() {
+        return run(&mut file.raw).map(Some);
+    }
+    let stretch = file_stretch(&file.raw);
+    if !config.fur_uvs.unwraps(stretch) {
+        return Ok(None);
+    }
+    // Welded first: a file splits its positions at its own UV seams, and charts cut there too
+    // would add seams the fur need not have.
+    let weld = super::weld_positions(&file.raw.positions);
+    let mut points = vec![glam::Vec3::ZERO; weld.iter().max().map_or(0, |&w| w as usize + 1)];
+    for (p, &w) in file.raw.positions.iter().zip(&weld) {
+        points[w as usize] = *p;
+    }
+    let corners = file.raw.position_indices.iter().map(|&p| weld[p as usize]).collect();
+    let mut fur = RawMesh { positions: points, position_indices: corners, ..Default::default() };
+    let report = run(&mut fur)?;
+    file.raw.fur_uvs = fur.uvs;
+    file.raw.fur_uv_indices = fur.uv_indices;
+    let why = match config.fur_uvs {
+        FurUvs::Unwrap => "unwrap.fur_uvs is \"unwrap\"".to_string(),
+        _ => format!(
+            "its UVs stretch a fur tile {stretch:.2}×, above {STRETCH_LIMIT}; unwrap.fur_uvs = \"file\" keeps them"
+        ),
+    };
+    file.notes.push(format!(
+        "the fur grows on Pelage's own UVs ({why}), the colour texture on the file's; {}",
+        report.summary()
+    ));
+    Ok(None)
 }
 
 /// Which file and settings an unwrap was made for: a changed file or setting unwraps again.

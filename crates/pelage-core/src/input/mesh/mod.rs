@@ -3,6 +3,7 @@
 
 mod budget;
 mod frame;
+mod fur_uvs;
 mod gltf;
 mod gltf_checks;
 mod gltf_rig;
@@ -25,6 +26,7 @@ pub use self::gltf::parse_gltf;
 pub use budget::{
     MAX_JOINTS, MAX_KEYFRAMES, MAX_MORPH_DELTAS, MAX_MORPH_TARGETS, MAX_TRIANGLES, MAX_VERTICES,
 };
+pub use fur_uvs::{file_stretch, local_stretch, FurUvs, STRETCH_LIMIT};
 pub use frame::{angle_weighted_normals, tangent_frames, uv_stretch};
 pub use load::{read_raw, RawFile};
 pub use obj::{parse_obj, write_obj};
@@ -117,6 +119,11 @@ pub struct RawMesh {
     pub uv_indices: Vec<u32>,
     /// Per triangle corner: index into `normals` (empty when the mesh has none).
     pub normal_indices: Vec<u32>,
+    /// The fur's own parameterization, where it is not `uvs` (`unwrap.fur_uvs`): the fur tile,
+    /// clumps, wetness and style maps live on it, the colour texture keeps `uvs`.
+    pub fur_uvs: Vec<Vec2>,
+    /// Per triangle corner: index into `fur_uvs` (empty: the fur grows on `uvs`).
+    pub fur_uv_indices: Vec<u32>,
     /// OBJ: the `mtllib` file and the first `usemtl` material, for the colour texture (`map_Kd`).
     pub material_library: Option<String>,
     /// (See `material_library`.)
@@ -125,7 +132,7 @@ pub struct RawMesh {
     pub rig: Option<std::sync::Arc<crate::input::animation::Rig>>,
 }
 
-/// A render-ready mesh: one vertex per distinct (position, UV) pair, so that UV seams are split,
+/// A render-ready mesh: one vertex per distinct (position, UV, fur UV), so that UV seams are split,
 /// while `source_position` remembers which raw position each came from and `weld` which lie at one
 /// point (their fur must move together).
 #[derive(Debug, Clone)]
@@ -134,9 +141,14 @@ pub struct Mesh {
     pub positions: Vec<Vec3>,
     /// Per vertex, unit length.
     pub normals: Vec<Vec3>,
-    /// Per vertex.
+    /// Per vertex, the fur's parameterization: the fur tile, the clumps, the wetness mask and the
+    /// style maps are looked up there.
     pub uvs: Vec<Vec2>,
-    /// Unit tangent u (direction of increasing U), orthogonal to the normal.
+    /// Per vertex, the colour texture's UVs: the file's own, where the fur grows on another
+    /// parameterization (`RawMesh::fur_uvs`), else the same as `uvs`.
+    pub color_uvs: Vec<Vec2>,
+    /// Unit tangent u (direction of increasing colour U: the file's own, whose charts are the
+    /// artist's and fewer), orthogonal to the normal.
     pub tangents: Vec<Vec3>,
     /// Unit bitangent v, orthogonal to n and u, oriented like increasing V.
     pub bitangents: Vec<Vec3>,
@@ -231,6 +243,7 @@ impl Mesh {
             positions: Vec::new(),
             normals: Vec::new(),
             uvs: Vec::new(),
+            color_uvs: Vec::new(),
             tangents: Vec::new(),
             bitangents: Vec::new(),
             source_position: Vec::new(),
@@ -262,12 +275,17 @@ impl Mesh {
         if unused > 0 {
             mesh.notes.push(format!("dropped {unused} vertices that no triangle uses"));
         }
-        let corners = raw.position_indices.iter().zip(&raw.uv_indices).enumerate();
-        for (_, (&p, &t)) in corners.filter(|(i, _)| keep[i / 3]) {
-            let vertex = *key_to_vertex.entry((p, t)).or_insert_with(|| {
+        let fur_indices = if raw.fur_uv_indices.is_empty() { None } else { Some(&raw.fur_uv_indices) };
+        for (i, (&p, &t)) in raw.position_indices.iter().zip(&raw.uv_indices).enumerate() {
+            if !keep[i / 3] {
+                continue;
+            }
+            let f = fur_indices.map(|f| f[i]);
+            let vertex = *key_to_vertex.entry((p, t, f)).or_insert_with(|| {
                 mesh.positions.push(raw.positions[p as usize]);
                 mesh.normals.push(normals_per_weld[welded[p as usize] as usize]);
-                mesh.uvs.push(raw.uvs[t as usize]);
+                mesh.color_uvs.push(raw.uvs[t as usize]);
+                mesh.uvs.push(f.map_or(raw.uvs[t as usize], |f| raw.fur_uvs[f as usize]));
                 mesh.source_position.push(p);
                 mesh.weld.push(welded[p as usize]);
                 mesh.positions.len() as u32 - 1
@@ -275,7 +293,7 @@ impl Mesh {
             mesh.indices.push(vertex);
         }
         let (tangents, bitangents) =
-            tangent_frames(&mesh.positions, &mesh.normals, &mesh.uvs, &mesh.indices, &mesh.weld);
+            tangent_frames(&mesh.positions, &mesh.normals, &mesh.color_uvs, &mesh.indices, &mesh.weld);
         mesh.tangents = tangents;
         mesh.bitangents = bitangents;
         Ok(mesh)
@@ -316,7 +334,8 @@ fn validate(raw: &RawMesh) -> Result<(), MeshError> {
     if let Some(index) = raw.positions.iter().position(|p| !p.is_finite()) {
         return Err(MeshError::NonFinite { index });
     }
-    if raw.uvs.iter().any(|t| !t.is_finite()) || raw.normals.iter().any(|n| !n.is_finite()) {
+    let mut uvs = raw.uvs.iter().chain(&raw.fur_uvs);
+    if uvs.any(|t| !t.is_finite()) || raw.normals.iter().any(|n| !n.is_finite()) {
         return Err(MeshError::Invalid("a UV or normal has a non-finite value".into()));
     }
     let check = |indices: &[u32], len: usize, what: &str| match indices.iter().find(|&&i| i as usize >= len) {
@@ -325,8 +344,10 @@ fn validate(raw: &RawMesh) -> Result<(), MeshError> {
     };
     check(&raw.position_indices, raw.positions.len(), "vertex")?;
     check(&raw.uv_indices, raw.uvs.len(), "UV")?;
+    check(&raw.fur_uv_indices, raw.fur_uvs.len(), "fur UV")?;
     check(&raw.normal_indices, raw.normals.len(), "normal")?;
-    for (len, what) in [(raw.uv_indices.len(), "UV"), (raw.normal_indices.len(), "normal")] {
+    let counts = [(raw.uv_indices.len(), "UV"), (raw.normal_indices.len(), "normal"), (raw.fur_uv_indices.len(), "fur UV")];
+    for (len, what) in counts {
         if len != 0 && len != raw.position_indices.len() {
             return Err(MeshError::Invalid(format!("some faces have {what}s and others do not")));
         }

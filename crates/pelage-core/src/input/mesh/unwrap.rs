@@ -25,11 +25,19 @@ pub struct UnwrapConfig {
     /// Largest ratio of a triangle's share of UV area to its share of surface area before its
     /// chart is split.
     pub max_area_distortion: f32,
+    /// Where the fur grows on a file that has UVs: its own, or this unwrap (`FurUvs`).
+    pub fur_uvs: super::FurUvs,
 }
 
 impl Default for UnwrapConfig {
     fn default() -> Self {
-        UnwrapConfig { page_size: 1024, padding: 4, max_chart_angle: 70.0, max_area_distortion: 4.0 }
+        UnwrapConfig {
+            page_size: 1024,
+            padding: 4,
+            max_chart_angle: 70.0,
+            max_area_distortion: 4.0,
+            fur_uvs: super::FurUvs::Auto,
+        }
     }
 }
 

@@ -362,7 +362,10 @@ pub static PAPER_AND_TOOLS: &[T] = &[
         .range(0.0, 1.0)
         .doc("How much of the tip colour the tips take, rising from the root (0 = none; white tips without a map)")
         .flag("tip-blend"),
-    // Unwrapping meshes without UVs.
+    // Unwrapping: meshes without UVs, and the fur's own parameterization.
+    T::new("unwrap.fur_uvs", |c| Slot::Choice(&mut c.unwrap.fur_uvs))
+        .doc("Where the fur grows on a file with UVs: auto (Pelage's unwrap where the file's stretch a tile over 1.4×), file, unwrap; colour keeps the file's")
+        .flag("fur-uvs"),
     T::new("unwrap.page_size", |c| Slot::Count(&mut c.unwrap.page_size))
         .unit(Unit::Texels)
         .range(64.0, 8192.0)
