@@ -1,0 +1,179 @@
+//! The fur's own parameterization (`unwrap.fur_uvs`): a file's UVs that stretch do not stretch its
+//! strands. The test sheet is the paper's furry square whose right half has its UVs squashed 4×
+//! along V, cut from the left half by a UV seam, as an artist's map packs a part it cares little
+//! about; seen from above with only the fur lit.
+
+mod common;
+
+use common::*;
+use pelage::core::input::mesh::{write_obj, FurUvs, RawMesh};
+use pelage::glam::{Vec2, Vec3};
+use pelage::{Config, FurAssets, Mesh, RenderedImage};
+
+/// The 2 × 2 sheet of `n` × `n` quads facing +Y, u = x, v = −z; right of x = 0 its own UV corners,
+/// with v squashed 4×.
+fn squashed_sheet(n: u32) -> RawMesh {
+    let mut raw = RawMesh::default();
+    let uv = |x: f32, z: f32, squashed: bool| {
+        let t = Vec2::new((x + 1.0) / 2.0, (1.0 - z) / 2.0);
+        if squashed { Vec2::new(t.x, t.y / 4.0 + 0.6) } else { t }
+    };
+    let at = |i: u32| i as f32 / n as f32 * 2.0 - 1.0;
+    for j in 0..=n {
+        for i in 0..=n {
+            raw.positions.push(Vec3::new(at(i), 0.0, at(j)));
+        }
+    }
+    for j in 0..n {
+        for i in 0..n {
+            let corners = [(i, j), (i + 1, j + 1), (i + 1, j), (i, j), (i, j + 1), (i + 1, j + 1)];
+            let squashed = i >= n / 2;
+            for (ci, cj) in corners {
+                raw.position_indices.push(cj * (n + 1) + ci);
+                raw.uvs.push(uv(at(ci), at(cj), squashed));
+                raw.uv_indices.push(raw.uvs.len() as u32 - 1);
+            }
+        }
+    }
+    raw
+}
+
+/// The sheet loaded as a file is, with the fur on `fur_uvs`, rendered from above.
+fn render_sheet(fur_uvs: FurUvs, name: &str) -> RenderedImage {
+    let ctx = gpu().expect("checked by the caller");
+    let mut config = fur_only(&Config::default());
+    (config.output.width, config.output.height) = (256, 256);
+    // One tile across the sheet: strands about 2.5 pixels wide, 10 long where squashed. Short fur
+    // from far off, so perspective leans the strands little.
+    config.fur.length = Some(0.03);
+    config.fur.tiling = 1.0;
+    config.fur.layers = 12;
+    config.dynamics.enabled = false;
+    (config.camera.pitch, config.camera.yaw, config.camera.distance) = (89.0, Some(0.0), Some(8.0));
+    config.camera.fov = 20.0;
+    config.unwrap.fur_uvs = fur_uvs;
+    let obj = write_obj(&squashed_sheet(16), "the squashed sheet");
+    let mesh = Mesh::from_bytes("sheet.obj", obj.as_bytes(), &config.unwrap, &|_| {}).unwrap();
+    let assets = FurAssets::prepare(mesh, &config).unwrap();
+    let image = pelage::render_image(ctx, &assets, &config).unwrap();
+    write_picture("pelage-fur-uvs", name, &image);
+    image
+}
+
+/// Luminance, and its fine detail: what a 7 × 7 box blur takes away.
+fn fine_detail(image: &RenderedImage) -> (usize, usize, Vec<f64>) {
+    let (w, h) = (image.width as usize, image.height as usize);
+    let l: Vec<f64> = image.rgba.chunks(4).map(|p| 0.2126 * p[0] as f64 + 0.7152 * p[1] as f64 + 0.0722 * p[2] as f64).collect();
+    let mut detail = vec![0.0; w * h];
+    for y in 3..h - 3 {
+        for x in 3..w - 3 {
+            let mut sum = 0.0;
+            for dy in 0..7 {
+                sum += l[(y + dy - 3) * w + x - 3..(y + dy - 3) * w + x + 4].iter().sum::<f64>();
+            }
+            detail[y * w + x] = l[y * w + x] - sum / 49.0;
+        }
+    }
+    (w, h, detail)
+}
+
+/// How the fine detail over columns `xs` and rows `ys` is drawn out: √(Σgx² / Σgy²) of its
+/// gradient, 1 for round strand ends seen from above, above 1 for streaks along the rows' axis
+/// (image y), below for streaks across.
+fn elongation(detail: &(usize, usize, Vec<f64>), xs: std::ops::Range<usize>, ys: std::ops::Range<usize>) -> f64 {
+    let (w, _, d) = detail;
+    let (mut xx, mut yy) = (0.0, 0.0);
+    for y in ys {
+        for x in xs.clone() {
+            xx += ((d[y * w + x + 1] - d[y * w + x - 1]) * 0.5).powi(2);
+            yy += ((d[(y + 1) * w + x] - d[(y - 1) * w + x]) * 0.5).powi(2);
+        }
+    }
+    (xx / yy).sqrt()
+}
+
+/// Mean squared fine detail over columns `xs`, rows `ys`.
+fn energy(detail: &(usize, usize, Vec<f64>), xs: std::ops::Range<usize>, ys: std::ops::Range<usize>) -> f64 {
+    let (w, _, d) = detail;
+    let count = (xs.len() * ys.len()) as f64;
+    ys.flat_map(|y| xs.clone().map(move |x| d[y * w + x].powi(2))).sum::<f64>() / count
+}
+
+/// (How much more one half's strands are drawn out than the other's, either way; the seam's
+/// fine-detail energy over its neighbours'.) The sheet spans about columns 37..219 and rows
+/// 37..219; the seam is at column 128.
+fn streaks_and_seam(image: &RenderedImage) -> (f64, f64) {
+    let detail = fine_detail(image);
+    let rows = 48..208;
+    let ratio = elongation(&detail, 140..208, rows.clone()) / elongation(&detail, 48..116, rows.clone());
+    let seam = energy(&detail, 126..131, rows.clone());
+    let beside = (energy(&detail, 112..117, rows.clone()) + energy(&detail, 140..145, rows)) * 0.5;
+    (ratio.max(1.0 / ratio), seam / beside)
+}
+
+#[test]
+fn squashed_uvs_do_not_stretch_the_strands_nor_draw_their_seam() {
+    if gpu().is_none() {
+        return;
+    }
+    let file = streaks_and_seam(&render_sheet(FurUvs::File, "file"));
+    let mut own_image = render_sheet(FurUvs::Auto, "auto");
+    let own = streaks_and_seam(&own_image);
+    eprintln!(
+        "on the file's UVs: streaks {:.2}x, seam {:.2}x; on the fur's own: {:.2}x, {:.2}x",
+        file.0, file.1, own.0, own.1
+    );
+    // The measures see the faults: on the file's UVs the squashed half's strands are drawn out
+    // across the even half's, and a line of strand-bright pixels down the seam is a seam.
+    assert!(file.0 > 1.25, "the test sheet shows no streaks to mend: {file:?}");
+    for y in 0..own_image.height as usize {
+        for x in 127..129 {
+            let p = (y * own_image.width as usize + x) * 4;
+            own_image.rgba[p..p + 3].iter_mut().for_each(|c| *c = c.saturating_add(90));
+        }
+    }
+    let lined = streaks_and_seam(&own_image).1;
+    assert!(lined > 1.5, "a drawn seam line measures only {lined:.2}x");
+    assert!(own.0 < 1.25, "one half's strands are drawn out {:.2}x the other's", own.0);
+    assert!(own.1 < 1.5, "the seam's fine detail is {:.2}x its neighbours'", own.1);
+}
+
+/// How much the fine detail over `xs` × `ys` runs in horizontal streaks: √(Σgy² / Σgx²), the
+/// inverse of `elongation` (wood grain along a body seen from the side is above 1).
+fn grain(image: &RenderedImage, xs: std::ops::Range<usize>, ys: std::ops::Range<usize>) -> f64 {
+    1.0 / elongation(&fine_detail(image), xs, ys)
+}
+
+/// Wuson walking, seen from the side as `pelage render … --clip Wuson_Walk --time 1 --yaw 90
+/// --pitch 5` shows it, with the fur on `fur_uvs`.
+fn render_wuson(fur_uvs: FurUvs, name: &str) -> RenderedImage {
+    let ctx = gpu().expect("checked by the caller");
+    let mut config = Config::default();
+    (config.output.width, config.output.height) = (800, 600);
+    config.animation.clip = Some("Wuson_Walk".into());
+    (config.camera.yaw, config.camera.pitch) = (Some(90.0), 5.0);
+    config.unwrap.fur_uvs = fur_uvs;
+    let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../../assets/models/wuson_skinned.glb");
+    let mesh = Mesh::load_with(&path, &config.unwrap, Default::default(), &|_| {}).unwrap();
+    let assets = FurAssets::prepare(mesh, &config).unwrap();
+    let mut simulation = pelage::core::fur::dynamics::FurSimulation::new(&assets, &config).unwrap();
+    let image =
+        pelage::render_still_at(ctx, &assets, &config, &mut simulation, 1.0, pelage::StillFrames::One).unwrap();
+    write_picture("pelage-fur-uvs", name, &image);
+    image
+}
+
+#[test]
+fn wuson_on_its_own_uvs_shows_no_wood_grain() {
+    if gpu().is_none() {
+        return;
+    }
+    // The flank, seen face on (at 400×300 the strands are too fine to tell: 1.22 against 0.95).
+    // The default torus' front measures 0.90.
+    let (xs, ys) = (260..560, 150..290);
+    let file = grain(&render_wuson(FurUvs::File, "wuson-file"), xs.clone(), ys.clone());
+    let own = grain(&render_wuson(FurUvs::Auto, "wuson-auto"), xs, ys);
+    eprintln!("Wuson's flank: grain {file:.2} on the file's UVs, {own:.2} on the fur's own");
+    assert!(file > 1.2, "the file's UVs show no grain to mend: {file:.2}");
+    assert!(own < 1.1, "Wuson's flank runs in streaks: grain {own:.2}");
+}
