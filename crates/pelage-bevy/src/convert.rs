@@ -55,13 +55,13 @@ pub fn skinned_fur_mesh(
     pelage_core::Mesh::from_raw(raw).map_err(|e| e.to_string())
 }
 
-/// A Pelage mesh as a Bevy one (positions, normals, UVs, triangles), in the mesh's file units so
-/// the fur the plugin grows on it lines up.
+/// A Pelage mesh as a Bevy one (positions, normals, the colour texture's UVs, triangles), in the
+/// mesh's file units so the fur the plugin grows on it lines up.
 pub fn bevy_mesh(mesh: &pelage_core::Mesh) -> Mesh {
     let units = mesh.units;
     let positions: Vec<[f32; 3]> = mesh.positions.iter().map(|&p| units.file_point(p).to_array()).collect();
     let normals: Vec<[f32; 3]> = mesh.normals.iter().map(|n| n.to_array()).collect();
-    let uvs: Vec<[f32; 2]> = mesh.uvs.iter().map(|uv| uv.to_array()).collect();
+    let uvs: Vec<[f32; 2]> = mesh.color_uvs.iter().map(|uv| uv.to_array()).collect();
     Mesh::new(PrimitiveTopology::TriangleList, RenderAssetUsages::default())
         .with_inserted_attribute(Mesh::ATTRIBUTE_POSITION, positions)
         .with_inserted_attribute(Mesh::ATTRIBUTE_NORMAL, normals)

@@ -4,6 +4,7 @@ use glam::Vec2;
 
 use crate::fur::fur_texture::{generate_fur_texture, FurGeometryTexture};
 use crate::fur::groom::Groom;
+use crate::fur::solid_coat;
 use crate::fur::wetness::{clump_size, rasterize_charts, WetnessMask};
 use crate::input::color_texture::{ColorTexture, TextureError};
 use crate::input::mesh::{uv_stretch, Bounds, MaterialTexture, Mesh};
@@ -12,16 +13,18 @@ use crate::settings::config::{Config, DEFAULT_LENGTH};
 /// Size of the procedural colour texture.
 const PROCEDURAL_COLOR_SIZE: u32 = 256;
 
-/// The strands' colour texture: the configured one first, then the one the mesh's material
-/// brings, then the procedural coat of `fur.texture.seed`.
-pub fn coat_colour(
-    config: &Config,
-    material: Option<&MaterialTexture>,
-) -> Result<ColorTexture, TextureError> {
-    match (&config.fur.color_texture, material) {
+/// The strands' colour texture: the configured one first, then the one `mesh`'s material brings,
+/// then the procedural coat of `fur.texture.seed`: on the UV square where `mesh`'s colour UVs
+/// are seamless for it (or no mesh is given), else baked from its surface (`solid_coat`).
+pub fn coat_colour(config: &Config, mesh: Option<&Mesh>) -> Result<ColorTexture, TextureError> {
+    let seed = config.fur.texture.seed;
+    match (&config.fur.color_texture, mesh.and_then(|m| m.material_texture.as_ref())) {
         (Some(path), _) | (None, Some(MaterialTexture::File(path))) => ColorTexture::load(path),
         (None, Some(MaterialTexture::Image(image))) => Ok(image.clone()),
-        (None, None) => Ok(ColorTexture::procedural(PROCEDURAL_COLOR_SIZE, config.fur.texture.seed)),
+        (None, None) => Ok(match mesh {
+            Some(mesh) if !solid_coat::seamless_color_uvs(mesh) => solid_coat::solid_coat(mesh, seed),
+            _ => ColorTexture::procedural(PROCEDURAL_COLOR_SIZE, seed),
+        }),
     }
 }
 
@@ -70,8 +73,13 @@ pub struct FurAssets {
 
 impl FurAssets {
     /// Builds them: the fur texture, the coat, the charts and the groom's maps, as `config` says.
-    pub fn prepare(mesh: Mesh, config: &Config) -> Result<FurAssets, TextureError> {
-        let color_texture = coat_colour(config, mesh.material_texture.as_ref())?;
+    pub fn prepare(mut mesh: Mesh, config: &Config) -> Result<FurAssets, TextureError> {
+        // With no texture to place, the procedural coat lies on the fur's UVs: Pelage's own charts
+        // never overlap, where an artist's may (mirrored halves sharing texels).
+        if config.fur.color_texture.is_none() && mesh.material_texture.is_none() {
+            mesh.color_uvs.clone_from(&mesh.uvs);
+        }
+        let color_texture = coat_colour(config, Some(&mesh))?;
         let geometry_texture = generate_fur_texture(
             &config.fur.texture,
             crate::fur::shells::texture_layers(config.fur.layers, config.fur.texture.size),

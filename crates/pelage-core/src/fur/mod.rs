@@ -8,4 +8,5 @@ pub mod fur_texture;
 pub mod groom;
 pub mod scenario;
 pub mod shells;
+pub mod solid_coat;
 pub mod wetness;

@@ -42,22 +42,26 @@ impl ColorTexture {
     /// A soft two-tone coat: warm tan and dark brown mixed by tileable value noise, so patches
     /// stay continuous across the UV border.
     pub fn procedural(size: u32, seed: u64) -> ColorTexture {
-        let light = [0.80f32, 0.62, 0.42];
-        let dark = [0.36f32, 0.22, 0.13];
         let mut rgba = Vec::with_capacity((size * size * 4) as usize);
         for y in 0..size {
             for x in 0..size {
                 let (u, v) = (x as f32 / size as f32, y as f32 / size as f32);
                 let n = 0.6 * periodic_noise(u, v, 4, seed) + 0.4 * periodic_noise(u, v, 9, seed + 1);
-                let t = smoothstep(0.42, 0.62, n);
-                for c in 0..3 {
-                    rgba.push(((light[c] + (dark[c] - light[c]) * t) * 255.0).round() as u8);
-                }
+                rgba.extend(coat_tone(n));
                 rgba.push(255);
             }
         }
         ColorTexture { width: size, height: size, rgba }
     }
+}
+
+/// The procedural coat's two tones for a noise value `n` in [0, 1]: light below 0.42, dark above
+/// 0.62, blended between (sRGB bytes).
+pub fn coat_tone(n: f32) -> [u8; 3] {
+    let light = [0.80f32, 0.62, 0.42];
+    let dark = [0.36f32, 0.22, 0.13];
+    let t = smoothstep(0.42, 0.62, n);
+    std::array::from_fn(|c| ((light[c] + (dark[c] - light[c]) * t) * 255.0).round() as u8)
 }
 
 /// An sRGB-encoded value in [0, 1] as linear light (IEC 61966-2-1).

@@ -192,12 +192,13 @@ pub struct TexelSurface {
 const GRID_CELLS: f32 = 32.0;
 
 impl TexelSurface {
-    pub fn new(mesh: &Mesh, width: u32, height: u32) -> TexelSurface {
+    /// Over `uvs`: the mesh's fur UVs for a style map, its colour UVs for the colour texture.
+    pub fn new(mesh: &Mesh, uvs: &[Vec2], width: u32, height: u32) -> TexelSurface {
         let mut at: Vec<Option<usize>> = vec![None; width as usize * height as usize];
         let mut texels = Vec::new();
         for tri in triangles(&mesh.indices) {
             let [a, b, c] = tri.map(|i| i as usize);
-            let uv = [mesh.uvs[a], mesh.uvs[b], mesh.uvs[c]];
+            let uv = [uvs[a], uvs[b], uvs[c]];
             let area = (uv[1] - uv[0]).perp_dot(uv[2] - uv[0]);
             for_each_texel_in(uv, [width, height], |x, y| {
                 let i = (y * width + x) as usize;
@@ -375,7 +376,8 @@ struct Open {
 
 /// Paints strokes on a groom and the colour texture, and undoes and redoes them.
 pub struct Painter {
-    surfaces: HashMap<(u32, u32), TexelSurface>,
+    /// Per layer size and whether it is the colour texture (which lies on the colour UVs).
+    surfaces: HashMap<(u32, u32, bool), TexelSurface>,
     centre: Vec3,
     radius: f32,
     original_color: ColorTexture,
@@ -404,7 +406,7 @@ mod tests {
     #[test]
     fn the_grid_finds_every_texel_a_ball_reaches() {
         let mesh = crate::input::mesh::torus(&Default::default()).unwrap();
-        let surface = TexelSurface::new(&mesh, 96, 64);
+        let surface = TexelSurface::new(&mesh, &mesh.uvs, 96, 64);
         let radius = mesh.bounds().radius();
         for (centre, r) in
             [(Vec3::ZERO, 0.3), (mesh.positions[17], 0.05), (mesh.positions[400], 0.2), (Vec3::X * 9.0, 20.0)]

@@ -95,7 +95,9 @@ impl Painter {
                 let values = (0..w as usize * h as usize * channels).map(|i| layer.read(i)).collect();
                 (!existed, values)
             });
-            let surface = self.surfaces.entry((w, h)).or_insert_with(|| TexelSurface::new(mesh, w, h));
+            let uvs = if kind.is_none() { &mesh.color_uvs } else { &mesh.uvs };
+            let surface =
+                self.surfaces.entry((w, h, kind.is_none())).or_insert_with(|| TexelSurface::new(mesh, uvs, w, h));
             let radius = brush.radius * self.radius;
             let mut changed = false;
             for &(centre, direction) in &dabs {
