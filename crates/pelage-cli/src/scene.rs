@@ -77,7 +77,8 @@ pub fn prepare_assets(mesh: Mesh, config: &Config) -> Result<pelage::FurAssets, 
     let what = format!("a mesh of {:.2} M triangles", triangles as f64 / 1e6);
     fits_in_memory(config, triangles, &what, "use a mesh of fewer triangles")?;
     let assets = pelage::FurAssets::prepare(mesh, config).map_err(|e| e.to_string())?;
-    for note in assets.groom.notes.iter().cloned().chain(assets.length_note(config)) {
+    let notes = assets.groom.notes.iter().cloned().chain(assets.length_note(config));
+    for note in notes.chain(assets.style_map_note(config)) {
         eprintln!("note: {note}");
     }
     Ok(assets)

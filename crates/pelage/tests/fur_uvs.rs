@@ -177,3 +177,26 @@ fn wuson_on_its_own_uvs_shows_no_wood_grain() {
     assert!(file > 1.2, "the file's UVs show no grain to mend: {file:.2}");
     assert!(own < 1.1, "Wuson's flank runs in streaks: grain {own:.2}");
 }
+
+#[test]
+fn style_maps_on_the_fur_s_own_uvs_say_so() {
+    let obj = write_obj(&squashed_sheet(4), "the squashed sheet");
+    let mut config = Config::default();
+    config.fur.texture.size = 16;
+    *config.groom.path_mut(pelage::core::fur::groom::MapKind::Length) = Some("length.png".into());
+    let mut note = |fur_uvs| {
+        config.unwrap.fur_uvs = fur_uvs;
+        let mesh = Mesh::from_bytes("sheet.obj", obj.as_bytes(), &config.unwrap, &|_| {}).unwrap();
+        assert_eq!(mesh.own_fur_uvs, fur_uvs == FurUvs::Auto);
+        let notes = mesh.notes.join("\n");
+        let mut plain = config.clone();
+        plain.groom = Default::default();
+        let assets = FurAssets::prepare(mesh, &plain).unwrap();
+        (notes, assets.style_map_note(&config))
+    };
+    let (loaded, maps) = note(FurUvs::Auto);
+    assert!(loaded.contains("the fur grows on Pelage's own UVs") && loaded.contains("unwrap.fur_uvs = \"file\""), "{loaded}");
+    assert!(maps.is_some_and(|m| m.contains("--fur-uvs file")));
+    let (loaded, maps) = note(FurUvs::File);
+    assert!(!loaded.contains("own UVs") && maps.is_none(), "{loaded}");
+}

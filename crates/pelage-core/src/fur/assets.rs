@@ -173,6 +173,16 @@ impl FurAssets {
         })
     }
 
+    /// A line for the user where style maps are read on Pelage's own UVs of a file that has UVs of
+    /// its own: a map painted on those would land elsewhere.
+    pub fn style_map_note(&self, config: &Config) -> Option<String> {
+        let painted = crate::fur::groom::MapKind::ALL.iter().any(|&k| config.groom.path(k).is_some());
+        (painted && self.mesh.own_fur_uvs).then(|| {
+            "the style maps are read on Pelage's own UVs of this mesh, where its fur grows (its UVs stretch the fur);              maps painted on the file's UVs need unwrap.fur_uvs = \"file\" (--fur-uvs file)"
+                .to_string()
+        })
+    }
+
     /// The UV map's aspect: surface length per UV unit along U and V, scaled to a geometric mean
     /// of 1 ((1, 1) where it cannot be measured).
     pub fn uv_aspect(&self) -> Vec2 {

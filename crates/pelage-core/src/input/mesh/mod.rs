@@ -147,6 +147,8 @@ pub struct Mesh {
     /// Per vertex, the colour texture's UVs: the file's own, where the fur grows on another
     /// parameterization (`RawMesh::fur_uvs`), else the same as `uvs`.
     pub color_uvs: Vec<Vec2>,
+    /// Whether `uvs` are Pelage's unwrap of a file that had UVs of its own (`unwrap.fur_uvs`).
+    pub own_fur_uvs: bool,
     /// Unit tangent u (direction of increasing colour U: the file's own, whose charts are the
     /// artist's and fewer), orthogonal to the normal.
     pub tangents: Vec<Vec3>,
@@ -244,6 +246,7 @@ impl Mesh {
             normals: Vec::new(),
             uvs: Vec::new(),
             color_uvs: Vec::new(),
+            own_fur_uvs: !raw.fur_uv_indices.is_empty(),
             tangents: Vec::new(),
             bitangents: Vec::new(),
             source_position: Vec::new(),

@@ -9,6 +9,7 @@ use crate::fur::shells::MAX_LAYERS;
 
 const NAMES_CONTROL_POINT: &[&str] = &["midpoint", "literal", "straight"];
 const NAMES_CURL_UNITS: &[&str] = &["bounding-radius", "fur-length"];
+const NAMES_FUR_UVS: &[&str] = &["auto", "file", "unwrap"];
 const NAMES_CONTRACTION: &[&str] = &["linear", "paper"];
 const NAMES_CLUMP_TEST: &[&str] = &["displaced", "undisplaced"];
 
@@ -364,6 +365,7 @@ pub static PAPER_AND_TOOLS: &[T] = &[
         .flag("tip-blend"),
     // Unwrapping: meshes without UVs, and the fur's own parameterization.
     T::new("unwrap.fur_uvs", |c| Slot::Choice(&mut c.unwrap.fur_uvs))
+        .rule(Rule::Named(NAMES_FUR_UVS))
         .doc("Where the fur grows on a file with UVs: auto (Pelage's unwrap where the file's stretch a tile over 1.4×), file, unwrap; colour keeps the file's")
         .flag("fur-uvs"),
     T::new("unwrap.page_size", |c| Slot::Count(&mut c.unwrap.page_size))
