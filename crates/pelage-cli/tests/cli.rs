@@ -165,9 +165,10 @@ fn help_comes_from_the_declarations_and_agrees_with_print_config() {
             Flag::None => continue,
         };
         flags += 1;
-        // The unwrap's flags belong to `pelage unwrap`, every other to the commands that render.
-        let (help, other) =
-            if t.key.starts_with("unwrap.") { (&unwrap, &render) } else { (&render, &unwrap) };
+        // The unwrap's flags belong to `pelage unwrap`, every other to the commands that render,
+        // and so does where the fur grows (a scene's choice; `pelage unwrap` replaces the UVs).
+        let charts = t.key.starts_with("unwrap.") && t.key != "unwrap.fur_uvs";
+        let (help, other) = if charts { (&unwrap, &render) } else { (&render, &unwrap) };
         assert!(!other.contains(&format!("      --{name} ")), "--{name} is on the wrong command");
         let block =
             help.split(&format!("      --{name} ")).nth(1).unwrap_or_else(|| panic!("--{name} not in help"));

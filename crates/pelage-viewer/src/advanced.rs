@@ -76,6 +76,7 @@ pub const KEYS: &[&str] = &[
     "torus.minor_radius",
     "torus.major_segments",
     "torus.minor_segments",
+    "unwrap.fur_uvs",
     "unwrap.page_size",
     "unwrap.padding",
     "unwrap.max_chart_angle",

@@ -320,7 +320,7 @@ fn the_gpu_computes_what_the_cpu_reference_says() {
                 shine,
             );
             close(&e.shade, shade, "Kajiya-Kay", i);
-            let (colour, specular) = wet_look(rho, true);
+            let (colour, specular) = wet_look(Vec3::splat(0.5), rho, true);
             let lod = pelage::core::drawing::lod::LodConfig {
                 sub_samples: fur.sub_samples,
                 sub_texels: fur.sub_texels,
@@ -328,7 +328,7 @@ fn the_gpu_computes_what_the_cpu_reference_says() {
                 ..Default::default()
             };
             let samples = pelage::core::drawing::lod::slab_samples(c.shade_t[3], c.shade_e[3], &lod) as f32;
-            close(&e.wet, Vec3::new(colour, specular, samples), "wet look, samples a slab takes", i);
+            close(&e.wet, Vec3::new(colour.x, specular, samples), "wet look, samples a slab takes", i);
             let fragment = Vec2::new(c.fragment[0], c.fragment[1]);
             let mask_rho = mask.at(fragment)[3];
             assert!((e.tangent[3] - mask_rho.max(fur.wetness)).abs() < 1e-6, "case {i}: vertex wetness");

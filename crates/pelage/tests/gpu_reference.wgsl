@@ -29,7 +29,7 @@ struct Evaluation {
     clump: vec4<f32>,
     // rgb: Kajiya-Kay; w: clump_profile(h).
     shade: vec4<f32>,
-    // xy: wet_look(ρ); z: slab_samples.
+    // x: a grey 0.5's wet albedo, y: the specular scale (wet_look at ρ); z: slab_samples.
     wet: vec4<f32>,
 }
 
@@ -53,6 +53,7 @@ fn evaluate(@builtin(global_invocation_id) id: vec3<u32>) {
     e.tangent = vec4<f32>(strand_tangent(h, f, rho), vertex_wetness(c.fragment.xy));
     e.clump = vec4<f32>(clump.offset, select(0.0, 1.0, clump.keep), clump.wetness);
     e.shade = vec4<f32>(kajiya_kay(c.shade_t.xyz, c.k_color.rgb, c.shade_e.xyz, h, c.bitangent.w), clump_profile(c.fragment.z));
-    e.wet = vec4<f32>(wet_look(rho), f32(slab_samples(c.shade_t.w, c.shade_e.w, fur.sub_samples)), 0.0);
+    let wet = wet_look(vec3<f32>(0.5), rho);
+    e.wet = vec4<f32>(wet.albedo.x, wet.shine, f32(slab_samples(c.shade_t.w, c.shade_e.w, fur.sub_samples)), 0.0);
     evaluations[i] = e;
 }

@@ -25,7 +25,8 @@ pub struct FiguresArgs {
     /// created if missing. Files of the same names are replaced.
     #[arg(long, default_value = "figures")]
     pub output_dir: PathBuf,
-    /// Only these figures, comma-separated (e.g. 7,9) [default: all: 1,3,4,6,7,8,9,10,11,12,13].
+    /// Only these figures, comma-separated (e.g. 7,9) [default: all: 1,3,4,6,7,8,9,10,11,12,13 and
+    /// characters, a sheet of the shipped characters dry, after rain and soaked].
     #[arg(long, value_delimiter = ',', value_name = "IDS")]
     pub only: Vec<String>,
     /// Width of each panel in pixels.
@@ -55,6 +56,8 @@ struct Index {
 struct Figure {
     id: String,
     caption: String,
+    /// Panels per row of the contact sheet (4 without).
+    columns: Option<u32>,
     panels: Vec<PanelSpec>,
 }
 
@@ -220,7 +223,11 @@ pub fn run(args: FiguresArgs) -> Result<(), String> {
         ctx.adapter_summary()
     );
     for figure in &figures {
-        let name = format!("fig{:0>2}", figure.id);
+        // The paper's figures by number (fig07), the others by name.
+        let name = match figure.id.parse::<u32>() {
+            Ok(_) => format!("fig{:0>2}", figure.id),
+            Err(_) => figure.id.clone(),
+        };
         let subfolder = args.output_dir.join(&name);
         std::fs::create_dir_all(&subfolder).map_err(|e| format!("{}: {e}", subfolder.display()))?;
         markdown += &format!("\n## {}\n\n![{}]({name}.png)\n\n", figure.caption, figure.caption);
@@ -246,7 +253,8 @@ pub fn run(args: FiguresArgs) -> Result<(), String> {
         if panels.is_empty() {
             continue;
         }
-        let contact = sheet::compose(&figure.caption, &panels, args.width, args.height)?;
+        let columns = figure.columns.unwrap_or(sheet::PER_ROW).max(1);
+        let contact = sheet::compose(&figure.caption, &panels, (args.width, args.height), columns)?;
         write_png(
             &args.output_dir.join(format!("{name}.png")),
             contact.width,

@@ -16,16 +16,22 @@ const PAD: u32 = 12;
 /// Height of one caption line.
 const CAPTION_LINE: u32 = 26;
 const LABEL: u32 = 28;
-const PER_ROW: u32 = 4;
+/// Panels per row unless a figure says otherwise.
+pub const PER_ROW: u32 = 4;
 
-/// Lays out `panels` in cells of `cell_w` × `cell_h` (pictures of another size are scaled to fit,
+/// Lays out `panels` `per_row` to a row in cells of `cell_w` × `cell_h` (pictures of another size are scaled to fit,
 /// keeping their aspect), with the caption above and each label below its panel.
-pub fn compose(caption: &str, panels: &[(String, Panel)], cell_w: u32, cell_h: u32) -> Result<Panel, String> {
+pub fn compose(
+    caption: &str,
+    panels: &[(String, Panel)],
+    (cell_w, cell_h): (u32, u32),
+    per_row: u32,
+) -> Result<Panel, String> {
     // The egui font is embedded, so no system fonts are needed (as for the benchmark's plot).
     let _ = plotters::style::register_font(FONT, FontStyle::Normal, epaint_default_fonts::UBUNTU_LIGHT);
     let count = panels.len().max(1) as u32;
-    let columns = count.min(PER_ROW);
-    let rows = count.div_ceil(PER_ROW);
+    let columns = count.min(per_row);
+    let rows = count.div_ceil(per_row);
     let width = PAD + columns * (cell_w + PAD);
     let caption_style = TextStyle::from((FONT, 20).into_font()).color(&BLACK);
     let lines = wrap(caption, &caption_style, width - 2 * PAD);
@@ -33,7 +39,7 @@ pub fn compose(caption: &str, panels: &[(String, Panel)], cell_w: u32, cell_h: u
     let height = caption_height + rows * (cell_h + LABEL) + PAD;
     let mut rgb = vec![255u8; (width * height * 3) as usize];
     let origin =
-        |i: u32| (PAD + (i % PER_ROW) * (cell_w + PAD), caption_height + (i / PER_ROW) * (cell_h + LABEL));
+        |i: u32| (PAD + (i % per_row) * (cell_w + PAD), caption_height + (i / per_row) * (cell_h + LABEL));
     for (i, (_, panel)) in panels.iter().enumerate() {
         let (x, y) = origin(i as u32);
         blit_fitted(&mut rgb, width, panel, (x, y), (cell_w, cell_h));
@@ -97,7 +103,7 @@ mod tests {
     fn panels_sit_in_their_cells_with_room_for_caption_and_labels() {
         let red = Panel { width: 20, height: 10, rgba: [255, 0, 0, 255].repeat(200) };
         let mask = Panel { width: 8, height: 8, rgba: [0, 0, 255, 255].repeat(64) };
-        let sheet = compose("Fig. 0", &[("(a)".into(), red), ("(b)".into(), mask)], 40, 20).unwrap();
+        let sheet = compose("Fig. 0", &[("(a)".into(), red), ("(b)".into(), mask)], (40, 20), PER_ROW).unwrap();
         const CAPTION: u32 = 8 + CAPTION_LINE;
         assert_eq!((sheet.width, sheet.height), (PAD + 2 * 52, CAPTION + 20 + LABEL + PAD));
         let at = |x: u32, y: u32| &sheet.rgba[((y * sheet.width + x) * 4) as usize..][..3];

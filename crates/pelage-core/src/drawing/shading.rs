@@ -3,9 +3,12 @@
 
 use glam::Vec3;
 
-/// The wet look (not in the paper): colour × (1 − WET_DARKENING·ρ). Real wet fur darkens as water
-/// fills the gaps between strands and light is trapped inside.
-pub const WET_DARKENING: f32 = 0.4;
+/// The wet look (not in the paper): an albedo a becomes a(1 − r)/(1 − r·a) with r = this × ρ
+/// (Lekner and Dorf, "Why some things are darker when wet", Applied Optics 1988: the share of
+/// light the water's surface reflects back onto the wet surface, about 0.6 for water).
+pub const WET_REFLECTANCE: f32 = 0.6;
+/// Packed wet strands' tone, strand to strand: × 1 ± this × ρ by the strand's rank.
+pub const WET_STRAND_TONE: f32 = 0.3;
 /// The wet look: specular × (1 + WET_SHINE·ρ); a water film makes strands glossier.
 pub const WET_SHINE: f32 = 1.5;
 
@@ -34,12 +37,13 @@ impl KajiyaKay {
     }
 }
 
-/// The wet look's (colour scale, specular scale) at wetness ρ; (1, 1) when it is off.
-pub fn wet_look(rho: f32, on: bool) -> (f32, f32) {
+/// The wet look's (albedo, specular scale) for albedo `k` at wetness ρ; (k, 1) when it is off.
+pub fn wet_look(k: Vec3, rho: f32, on: bool) -> (Vec3, f32) {
     if on {
-        (1.0 - WET_DARKENING * rho, 1.0 + WET_SHINE * rho)
+        let r = WET_REFLECTANCE * rho;
+        (k * (1.0 - r) / (Vec3::ONE - r * k), 1.0 + WET_SHINE * rho)
     } else {
-        (1.0, 1.0)
+        (k, 1.0)
     }
 }
 
@@ -72,8 +76,11 @@ mod tests {
         let inner = kk.shade(t, l, e, Vec3::ONE, 0.25, 1.0);
         let outer = kk.shade(t, l, e, Vec3::ONE, 1.0, 1.0);
         assert!((inner.x / outer.x - 1.25 / 2.0).abs() < 1e-6);
-        let (colour, shine) = wet_look(1.0, true);
-        assert!(colour < 0.7 && shine > 1.5 - 1e-6);
-        assert_eq!(wet_look(1.0, false), (1.0, 1.0));
+        // Lekner and Dorf: a = 0.5 soaked is 0.5·0.4/0.7; darker albedos darken more.
+        let (colour, shine) = wet_look(Vec3::new(0.5, 0.8, 0.2), 1.0, true);
+        assert!((colour.x - 0.2 / 0.7).abs() < 1e-6 && shine > 2.5 - 1e-6, "{colour}");
+        assert!(colour.z / 0.2 < colour.x / 0.5 && colour.x / 0.5 < colour.y / 0.8, "{colour}");
+        assert_eq!(wet_look(Vec3::splat(0.5), 0.7, false), (Vec3::splat(0.5), 1.0));
+        assert_eq!(wet_look(Vec3::splat(0.5), 0.0, true).0, Vec3::splat(0.5), "dry: unchanged");
     }
 }

@@ -22,7 +22,7 @@ pub const GROOM_BALD: f32 = 1.0 / 512.0;
 pub const GROOM_LENGTH_TOLERANCE: f32 = 1e-3;
 /// Share of the skin colour that does not depend on the light.
 pub const SKIN_AMBIENT: f32 = 0.35;
-pub use crate::drawing::shading::{WET_DARKENING, WET_SHINE};
+pub use crate::drawing::shading::{WET_REFLECTANCE, WET_SHINE, WET_STRAND_TONE};
 pub use crate::drawing::shadow::MIN_TRANSMISSION;
 pub use crate::fur::wetness::CLUMP_IDENTITY;
 
@@ -122,7 +122,8 @@ pub fn wgsl_constants() -> String {
          const GROOM_BALD: f32 = {GROOM_BALD:?};\n\
          const GROOM_LENGTH_TOLERANCE: f32 = {GROOM_LENGTH_TOLERANCE:?};\n\
          const SKIN_AMBIENT: f32 = {SKIN_AMBIENT:?};\n\
-         const WET_DARKENING: f32 = {WET_DARKENING:?};\n\
+         const WET_REFLECTANCE: f32 = {WET_REFLECTANCE:?};\n\
+         const WET_STRAND_TONE: f32 = {WET_STRAND_TONE:?};\n\
          const CLUMP_IDENTITY: f32 = {CLUMP_IDENTITY:?};\n\
          const WET_SHINE: f32 = {WET_SHINE:?};\n\
          const SHADING_FULL: u32 = {}u;\n\

@@ -342,11 +342,40 @@ fn kajiya_kay(t: vec3<f32>, k_color: vec3<f32>, e: vec3<f32>, h: f32, shine: f32
     return gamma * (diffuse + vec3<f32>(specular));
 }
 
-// The wet look (not in the paper; on by default): wet fur darker and glossier. Returns the colour
-// scale and the specular scale for wetness ρ.
-fn wet_look(rho: f32) -> vec2<f32> {
+// The wet look (not in the paper; on by default): wet fur darker and glossier. The albedo a of a
+// rough surface under water becomes a(1 − r)/(1 − r·a) (Lekner and Dorf 1988: light the water's
+// surface reflects back in, r ≈ WET_REFLECTANCE, meets the surface again), here with r·ρ for
+// wetness ρ; the specular scale grows with ρ (a water film).
+struct WetLook {
+    albedo: vec3<f32>,
+    shine: f32,
+}
+
+fn wet_look(k: vec3<f32>, rho: f32) -> WetLook {
     if fur.wet_look == 0u {
-        return vec2<f32>(1.0, 1.0);
+        return WetLook(k, 1.0);
     }
-    return vec2<f32>(1.0 - WET_DARKENING * rho, 1.0 + WET_SHINE * rho);
+    let r = WET_REFLECTANCE * rho;
+    return WetLook(k * (1.0 - r) / (vec3<f32>(1.0) - r * k), 1.0 + WET_SHINE * rho);
+}
+
+// Strand to strand, a coat's tone varies; dry fur shows its strands by the gaps between them,
+// which a packed wet clump closes, so there each strand's tone (from its rank) carries it:
+// × 1 ± WET_STRAND_TONE·ρ.
+fn strand_tone(rank: f32, rho: f32) -> f32 {
+    return 1.0 + WET_STRAND_TONE * rho * (2.0 * rank - 1.0);
+}
+
+// Where a clump gathers the strands (Eq. 5), the sideways run in UV per unit of h of the strand
+// that passes `c_pixel`: the strand rooted at ℓ lies at c + (ℓ − c)/(1 + F(h)), F the contraction
+// factor, so it runs at −(p − c)·F′/(1 + F). F′ over one layer's depth.
+fn clump_lean(site: ClumpSite, c_pixel: vec2<f32>, h: f32, clumpiness: f32) -> vec2<f32> {
+    if site.wetness == 0.0 {
+        return vec2<f32>(0.0);
+    }
+    let k = fur.clump_strength * clumpiness * site.wetness;
+    let depth = 1.0 / fur.lod_layers;
+    let factor = contraction_factor(k * clump_profile(h));
+    let below = contraction_factor(k * clump_profile(max(h - depth, 1e-6)));
+    return -(c_pixel - site.centre) * ((factor - below) / depth) / (1.0 + factor);
 }

@@ -146,8 +146,8 @@ fn fs_fin(in: FinVarying) -> @location(0) vec4<f32> {
         let tip = textureSampleLevel(tip_texture, repeat_sampler, in.uv + clump.offset, 0.0).rgb;
         k_color = mix(k_color, tip, fur.tip_blend * h);
     }
-    let wet = wet_look(max(fur.wetness, clump.wetness));
+    let wet = wet_look(k_color, max(fur.wetness, clump.wetness));
     let e = normalize(in.world - view.eye_position);
     let lit = light_transmission(in.world);
-    return vec4<f32>(kajiya_kay(normalize(in.tangent), k_color * wet.x, e, h, wet.y) * lit, alpha);
+    return vec4<f32>(kajiya_kay(normalize(in.tangent), wet.albedo, e, h, wet.shine) * lit, alpha);
 }

@@ -115,10 +115,11 @@ fn groomed(in: ShellVarying) -> Groomed {
     return Groomed(select(1.0, in.length / l_frag, rescaled), g.g, g.b, l_frag < GROOM_BALD);
 }
 
-// R: the strands' coverage; G: their rank, against the density (whole strands go).
-fn strand_alpha(uv_geo: vec2<f32>, layer: u32, density: f32, level: f32) -> f32 {
+// R: the strands' coverage; G: their rank, against the density (whole strands go). Returns the
+// coverage and the rank.
+fn strand_alpha(uv_geo: vec2<f32>, layer: u32, density: f32, level: f32) -> vec2<f32> {
     let strand = textureSampleLevel(geometry_texture, repeat_sampler, uv_geo, layer, level).rg;
-    return select(strand.r, 0.0, strand.g >= density);
+    return vec2<f32>(select(strand.r, 0.0, strand.g >= density), strand.g);
 }
 
 // What one fragment of a layer covers: its alpha (Algorithm 2, steps 1–4, at each of its
@@ -131,6 +132,10 @@ struct Coverage {
     height: f32,
     wetness: f32,
     visible: bool,
+    // The strands' rank where they cover, weighted like the colour lookup (0 to 1).
+    rank: f32,
+    // Where a clump gathers them, the strands' sideways run in UV per unit of h (`clump_lean`).
+    lean: vec2<f32>,
 }
 
 // How far in UV the fur one slab down lies from this fragment's lookup: the same strand one layer
@@ -154,6 +159,7 @@ struct Samples {
     uv_color: vec2<f32>,
     height: f32,
     strongest: f32,
+    rank: f32,
 }
 
 // The ray through a layer's slab, `count` samples: sample j is j/count of the way down its depth
@@ -192,10 +198,12 @@ fn add_sample(taken: ptr<function, Samples>, slab: Slab, look: StrandLookup, j: 
     // Step 3: d moves both lookups; in the geometry texture it is carried through the tiling.
     let lookup = c_pixel + clump.offset;
     let layer = texture_layer(strands_at);
-    let a = strand_alpha(lookup * fur.tiling, layer, look.groom.density, look.level);
+    let strand = strand_alpha(lookup * fur.tiling, layer, look.groom.density, look.level);
+    let a = strand.x;
     let covered = (*taken).transmit * sample_alpha(a, slab.samples / clump.packing);
     (*taken).strongest = max((*taken).strongest, a);
     (*taken).uv_color += covered * lookup;
+    (*taken).rank += covered * strand.y;
     (*taken).height += covered * hj;
     (*taken).transmit -= covered;
 }
@@ -215,7 +223,7 @@ fn shell_coverage(in: ShellVarying, most_samples: u32) -> Coverage {
     let level = select(0.0, max(log2(minor * tile), 0.0), fur.mipmaps != 0u);
     let groom = groomed(in);
     if groom.bald {
-        return Coverage(0.0, in.uv, h, 0.0, false);
+        return Coverage(0.0, in.uv, h, 0.0, false, 0.0, vec2<f32>(0.0));
     }
     var site = ClumpSite(in.uv, 0.0, 0.0);
     if SHADING_MODE == SHADING_FULL {
@@ -239,7 +247,7 @@ fn shell_coverage(in: ShellVarying, most_samples: u32) -> Coverage {
     }
     // The samples, outermost first, composited within the fragment; shaded once, where they
     // cover. The shell's own height first, outside the loop: most fragments need no other.
-    var taken = Samples(1.0, vec2<f32>(0.0), 0.0, 0.0);
+    var taken = Samples(1.0, vec2<f32>(0.0), 0.0, 0.0, 0.0);
     let slab = Slab(in.uv, h, across, depth, f32(count), fur.lod_layers * f32(count), profile);
     let strands = StrandLookup(groom, site, level);
     add_sample(&taken, slab, strands, 0u);
@@ -251,30 +259,38 @@ fn shell_coverage(in: ShellVarying, most_samples: u32) -> Coverage {
     let kept = 1.0 - taken.transmit;
     let alpha = kept * in.weight;
     if !(taken.strongest >= ALPHA_DISCARD) || alpha <= 0.0 {
-        return Coverage(alpha, in.uv, h, site.wetness, false);
+        return Coverage(alpha, in.uv, h, site.wetness, false, 0.0, vec2<f32>(0.0));
     }
-    return Coverage(alpha, taken.uv_color / kept, taken.height / kept, site.wetness, true);
+    let lean = clump_lean(site, in.uv, h, groom.clumpiness);
+    return Coverage(alpha, taken.uv_color / kept, taken.height / kept, site.wetness, true, taken.rank / kept, lean);
 }
 
-// The colour UV where the fur's lookup `fur_uv` lands. Both maps are affine on a triangle, so the
-// screen derivatives of the two give the one's Jacobian in the other's: J = C·F⁻¹ (exact per
-// triangle, as derivatives never cross a triangle's edge, so no seam of either map draws a line).
-// Where the fur's derivatives are degenerate, the fragment's own colour.
-fn color_jacobian(in: ShellVarying) -> mat2x2<f32> {
+// The fur's UV as the colour UV and the surface see it. Both maps are affine on a triangle, so the
+// screen derivatives give each one's Jacobian in the fur's UV: J = D·F⁻¹ (exact per triangle, as
+// derivatives never cross a triangle's edge, so no seam of either map draws a line). Zero where
+// the fur's derivatives are degenerate (the fragment keeps its own colour and tangent). Every
+// derivative is taken before any branch: WebGPU holds them to uniform control flow.
+struct UvMaps {
+    to_color: mat2x2<f32>,
+    to_world: mat2x3<f32>,
+}
+
+fn uv_maps(in: ShellVarying) -> UvMaps {
     let f_x = dpdx(in.uv);
     let f_y = dpdy(in.uv);
+    let c = mat2x2<f32>(dpdx(in.color_uv), dpdy(in.color_uv));
+    let w = mat2x3<f32>(dpdx(in.world), dpdy(in.world));
     let det = f_x.x * f_y.y - f_y.x * f_x.y;
-    if !(abs(det) > 0.0) || !(abs(det) < 1e30) {
-        return mat2x2<f32>(vec2<f32>(0.0), vec2<f32>(0.0));
-    }
-    let inverse = mat2x2<f32>(vec2<f32>(f_y.y, -f_x.y), vec2<f32>(-f_y.x, f_x.x)) * (1.0 / det);
-    return mat2x2<f32>(dpdx(in.color_uv), dpdy(in.color_uv)) * inverse;
+    let usable = abs(det) > 0.0 && abs(det) < 1e30;
+    let inverse = mat2x2<f32>(vec2<f32>(f_y.y, -f_x.y), vec2<f32>(-f_y.x, f_x.x)) * (1.0 / select(1.0, det, usable));
+    let keep = select(0.0, 1.0, usable);
+    return UvMaps(c * inverse * keep, w * inverse * keep);
 }
 
 @fragment
 fn fs_shell(in: ShellVarying) -> @location(0) vec4<f32> {
     // Derivatives first, while control flow is uniform.
-    let to_color = color_jacobian(in);
+    let maps = uv_maps(in);
     let cover = shell_coverage(in, fur.sub_samples);
     if !cover.visible {
         discard;
@@ -283,20 +299,22 @@ fn fs_shell(in: ShellVarying) -> @location(0) vec4<f32> {
         return blended(vec3<f32>(0.5, 0.4, 0.3), cover.alpha);
     }
     let h = cover.height;
-    let uv_color = in.color_uv + to_color * (cover.uv_color - in.uv);
+    let uv_color = in.color_uv + maps.to_color * (cover.uv_color - in.uv);
     var k_color = textureSampleLevel(color_texture, repeat_sampler, uv_color, 0.0).rgb;
+    k_color *= strand_tone(cover.rank, cover.wetness);
     if fur.tip_blend > 0.0 {
         let tip = textureSampleLevel(tip_texture, repeat_sampler, cover.uv_color, 0.0).rgb;
         k_color = mix(k_color, tip, fur.tip_blend * h);
     }
-    let wet = wet_look(max(fur.wetness, cover.wetness));
+    let wet = wet_look(k_color, max(fur.wetness, cover.wetness));
     let e = normalize(in.world - view.eye_position);
     var lit = in.lit;
     if !SHADOW_VERTEX {
         lit = light_transmission(in.world);
     }
-    let t = normalize(in.tangent);
-    return blended(kajiya_kay(t, k_color * wet.x, e, h, wet.y) * lit, cover.alpha);
+    // In a clump the strand runs toward the clump's tip as well as along the vertex's tangent.
+    let t = normalize(normalize(in.tangent) * (fur.fur_length * in.length) + maps.to_world * cover.lean);
+    return blended(kajiya_kay(t, wet.albedo, e, h, wet.shine) * lit, cover.alpha);
 }
 
 // A fragment as the pass blends it: straight alpha over, or premultiplied under.

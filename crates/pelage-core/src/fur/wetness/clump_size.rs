@@ -83,8 +83,8 @@ mod tests {
     }
 
     /// Soaked, then rained on, at 0.03, 0.06 and 0.12 R: the soaking's clump spacing on the
-    /// surface and the rain's clump radius, each over L0.
-    fn clumps_over_length(length: f32) -> (f32, f32) {
+    /// surface and the rain's clump radius, each over L0, and the share of the coat the rain wet.
+    fn clumps_over_length(length: f32) -> (f32, f32, f32) {
         use crate::fur::assets::FurAssets;
         use crate::fur::wetness::Weather;
         use crate::input::mesh::{torus, TorusParams};
@@ -107,10 +107,11 @@ mod tests {
         let spacing = (area / centres.len() as f32).sqrt();
         config.wetness.initial_soak = 0.0;
         config.wetness.initial_rain = 2.0;
-        let rained = wet(&Weather::new(&assets, &config).unwrap());
+        let weather = Weather::new(&assets, &config).unwrap();
+        let rained = wet(&weather);
         let uv = assets.uv_length();
         let radius = rained.iter().map(|t| t[2]).sum::<f32>() / rained.len() as f32 * uv;
-        (spacing / l0, radius / l0)
+        (spacing / l0, radius / l0, weather.mask().wet_fraction())
     }
 
     #[test]
@@ -119,8 +120,12 @@ mod tests {
         // Soaking parts the surface into cells 2·L0/3 wide; drops are L0/3 to 2L0/3.
         assert!((long.0 - 2.0 / 3.0).abs() < 0.1 && long.1 > 0.3 && long.1 < 0.8, "{long:?}");
         for length in [0.03, 0.06] {
-            let (spacing, radius) = clumps_over_length(length);
-            eprintln!("{length} R: spacing {spacing:.3} L0, drop radius {radius:.3} L0 (0.12 R: {long:?})");
+            let (spacing, radius, share) = clumps_over_length(length);
+            eprintln!(
+                "{length} R: spacing {spacing:.3} L0, drop radius {radius:.3} L0, {share:.2} of the coat wet (0.12 R: {long:?})"
+            );
+            // Smaller drops fall more often: a shower wets the same share of a short coat.
+            assert!((share / long.2 - 1.0).abs() < 0.3, "rain at {length} R wet {share:.2} of the coat, not {:.2}", long.2);
             assert!(
                 (spacing / long.0 - 1.0).abs() < 0.3,
                 "soaked at {length} R: spacing {spacing} L0 against {}",

@@ -116,7 +116,9 @@ impl Default for WetnessConfig {
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields, default)]
 pub struct RainConfig {
-    /// Drops a second over the whole surface.
+    /// Drops a second over the whole surface, for fur of the default length (0.12 R): drops are
+    /// sized in fur lengths, and on fur of length L0 they fall (0.12 R / L0)² times as often, so a
+    /// shower wets the same share of any coat.
     pub rate: f32,
     /// Drop radius range, in fur lengths L0: each drop is one clump, sized as `clump_size` sizes
     /// a soaking's. (It was `radius`, in R: the old key is refused, never read in the new unit.)

@@ -21,6 +21,20 @@ pub struct Weather {
     /// Surface length of one UV unit (the geometric mean of U and V): a length on the surface
     /// over it is a radius in the mask's metric.
     uv_length: f32,
+    /// × the rain's rate: drops sized in fur lengths fall (0.12 R / L0)² times as often as on
+    /// fur of the default length, so a shower wets the same share of a short coat as of a long one.
+    drop_rate_scale: f32,
+}
+
+/// (See `Weather::drop_rate_scale`.) 1 exactly at the default length; 1 where L0 is not positive.
+fn drop_rate_scale(radius: f32, fur_length: f32) -> f32 {
+    let reference = crate::settings::config::DEFAULT_LENGTH * radius;
+    let scale = (reference / fur_length).powi(2);
+    if scale.is_finite() && scale > 0.0 {
+        scale
+    } else {
+        1.0
+    }
 }
 
 fn drop_ranges(config: &WetnessConfig, fur_length: f32) -> DropRanges {
@@ -38,6 +52,7 @@ impl Weather {
             raycaster: None,
             fur_length: assets.fur_length(config),
             uv_length: assets.uv_length(),
+            drop_rate_scale: drop_rate_scale(assets.bounds.radius(), assets.fur_length(config)),
         };
         let radius = weather.clump_radius(w);
         let mask = &mut weather.mask;
@@ -90,11 +105,11 @@ impl Weather {
         self.rain_at(config, config.rain.rate, seconds);
     }
 
-    /// Rain for `seconds` at `rate` drops a second, with the configured drop sizes (a host's
-    /// weather).
+    /// Rain for `seconds` at `rate` drops a second (on fur of the default length; see
+    /// `drop_rate_scale`), with the configured drop sizes (a host's weather).
     pub fn rain_at(&mut self, config: &WetnessConfig, rate: f32, seconds: f32) {
         let ranges = drop_ranges(config, self.fur_length);
-        self.rain.fall(&mut self.mask, &self.sampler, rate, seconds, ranges);
+        self.rain.fall(&mut self.mask, &self.sampler, rate * self.drop_rate_scale, seconds, ranges);
     }
 
     /// Where the ray (model space) first meets `mesh`.

@@ -149,8 +149,10 @@ fn unwrap_where_needed(
     if file.raw.uv_indices.is_empty() {
         return run(&mut file.raw).map(Some);
     }
+    // What cannot be measured is refused by `Mesh::from_raw`, in its own words.
+    let finite = file.raw.positions.iter().all(|p| p.is_finite()) && file.raw.uvs.iter().all(|t| t.is_finite());
     let stretch = file_stretch(&file.raw);
-    if !config.fur_uvs.unwraps(stretch) {
+    if !finite || !config.fur_uvs.unwraps(stretch) {
         return Ok(None);
     }
     // Welded first: a file splits its positions at its own UV seams, and charts cut there too

@@ -324,7 +324,7 @@ pub static PAPER_AND_TOOLS: &[T] = &[
     T::new("wetness.rain.rate", |c| Slot::Float(&mut c.wetness.rain.rate))
         .unit(Unit::DropsPerSecond)
         .range_viewed(0.0, 1e6, 0.0, 3000.0)
-        .doc("Rain: drops falling on the whole surface"),
+        .doc("Rain: drops falling on the whole surface for 0.12 R fur; (0.12 R / length)² times as many on other fur"),
     T::new("wetness.rain.drop_radius", |c| Slot::Span(&mut c.wetness.rain.drop_radius))
         .unit(Unit::FurLength)
         .range_viewed(0.0, 8.0, 0.0, 2.0)
