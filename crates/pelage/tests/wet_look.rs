@@ -140,8 +140,8 @@ fn a_soaked_tuft_shows_its_strands() {
     write_picture("pelage-wet-look", "spot-close-soaked", &soaked);
     let ratio = strand_energy(&soaked, &inside) / strand_energy(&dry, &inside);
     eprintln!("inside the tufts ({:.0}% of the frame): strand detail {ratio:.1}x dry fur's", share * 100.0);
-    // Measured: 2.7× with one tone and one tangent per tuft (smooth sheets), 9.4× with each
-    // strand's tone and its run toward the tuft's tip (at 800×600: 8.7× and 23×).
+    // Measured: 2.7× with one tone and one tangent per tuft (smooth sheets), 9.5× with each
+    // strand's tone and its run toward the tuft's tip.
     assert!(share > 0.2, "the close-up shows few tufts: {share:.2}");
     assert!(ratio > 5.0, "a soaked tuft's strands do not show: {ratio:.1}x dry fur's detail");
 }
@@ -185,7 +185,7 @@ fn soaked_fur_shows_pointed_tufts_at_every_length() {
     for length in [0.03, 0.06, 0.12] {
         let (dry, wet) = (outline_roughness(length, 0.0, size), outline_roughness(length, 1.0, size));
         eprintln!("{length} R: the outline's roughness {dry:.2} px dry, {wet:.2} soaked");
-        // Measured: 2.1×, 2.7× and 2.0× dry's.
+        // Measured: 2.4×, 3.0× and 2.3× dry's.
         assert!(wet > 1.5 * dry, "soaked at {length} R, the outline shows no tufts: {wet:.2} px against {dry:.2} dry");
         soaked.push(wet);
     }

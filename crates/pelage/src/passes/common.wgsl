@@ -367,15 +367,16 @@ fn strand_tone(rank: f32, rho: f32) -> f32 {
 }
 
 // Where a clump gathers the strands (Eq. 5), the sideways run in UV per unit of h of the strand
-// that passes `c_pixel`: the strand rooted at ℓ lies at c + (ℓ − c)/(1 + F(h)), F the contraction
-// factor, so it runs at −(p − c)·F′/(1 + F). F′ over one layer's depth.
+// that passes `c_pixel` at height h: the strand rooted at ℓ lies at c + (ℓ − c)/(1 + F(h)), F the
+// contraction factor, so from its root to its tip it runs −(ℓ − c)·F(1)/(1 + F(1)), and
+// ℓ − c = (c_pixel − c)(1 + F(h)). The chord, not the local slope: one direction a strand, so every
+// sampling of the height shades it alike.
 fn clump_lean(site: ClumpSite, c_pixel: vec2<f32>, h: f32, clumpiness: f32) -> vec2<f32> {
     if site.wetness == 0.0 {
         return vec2<f32>(0.0);
     }
     let k = fur.clump_strength * clumpiness * site.wetness;
-    let depth = 1.0 / fur.lod_layers;
-    let factor = contraction_factor(k * clump_profile(h));
-    let below = contraction_factor(k * clump_profile(max(h - depth, 1e-6)));
-    return -(c_pixel - site.centre) * ((factor - below) / depth) / (1.0 + factor);
+    let here = contraction_factor(k * clump_profile(h));
+    let tip = contraction_factor(k * clump_profile(1.0));
+    return -(c_pixel - site.centre) * (1.0 + here) * (tip / (1.0 + tip));
 }

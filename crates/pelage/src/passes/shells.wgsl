@@ -160,6 +160,8 @@ struct Samples {
     height: f32,
     strongest: f32,
     rank: f32,
+    // Where the samples cross the slab (before the clump moves their lookups), weighted alike.
+    at: vec2<f32>,
 }
 
 // The ray through a layer's slab, `count` samples: sample j is j/count of the way down its depth
@@ -204,6 +206,7 @@ fn add_sample(taken: ptr<function, Samples>, slab: Slab, look: StrandLookup, j: 
     (*taken).strongest = max((*taken).strongest, a);
     (*taken).uv_color += covered * lookup;
     (*taken).rank += covered * strand.y;
+    (*taken).at += covered * c_pixel;
     (*taken).height += covered * hj;
     (*taken).transmit -= covered;
 }
@@ -247,7 +250,7 @@ fn shell_coverage(in: ShellVarying, most_samples: u32) -> Coverage {
     }
     // The samples, outermost first, composited within the fragment; shaded once, where they
     // cover. The shell's own height first, outside the loop: most fragments need no other.
-    var taken = Samples(1.0, vec2<f32>(0.0), 0.0, 0.0, 0.0);
+    var taken = Samples(1.0, vec2<f32>(0.0), 0.0, 0.0, 0.0, vec2<f32>(0.0));
     let slab = Slab(in.uv, h, across, depth, f32(count), fur.lod_layers * f32(count), profile);
     let strands = StrandLookup(groom, site, level);
     add_sample(&taken, slab, strands, 0u);
@@ -261,8 +264,9 @@ fn shell_coverage(in: ShellVarying, most_samples: u32) -> Coverage {
     if !(taken.strongest >= ALPHA_DISCARD) || alpha <= 0.0 {
         return Coverage(alpha, in.uv, h, site.wetness, false, 0.0, vec2<f32>(0.0));
     }
-    let lean = clump_lean(site, in.uv, h, groom.clumpiness);
-    return Coverage(alpha, taken.uv_color / kept, taken.height / kept, site.wetness, true, taken.rank / kept, lean);
+    let height = taken.height / kept;
+    let lean = clump_lean(site, taken.at / kept, height, groom.clumpiness);
+    return Coverage(alpha, taken.uv_color / kept, height, site.wetness, true, taken.rank / kept, lean);
 }
 
 // The fur's UV as the colour UV and the surface see it. Both maps are affine on a triangle, so the
