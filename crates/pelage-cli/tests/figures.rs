@@ -112,3 +112,25 @@ fn a_panel_without_its_mesh_is_skipped_and_models_brings_it() {
     assert!(String::from_utf8_lossy(&out.stdout).contains("wrote 1 figures (2 panels)"));
     assert_eq!(std::fs::read_dir(dir.join("with/fig01")).unwrap().count(), 2);
 }
+
+#[test]
+fn the_characters_sheet_shows_each_dry_after_rain_and_soaked() {
+    let dir = scratch("figures-characters");
+    let args = ["figures", "--only", "characters", "--width", "80", "--height", "60", "--output-dir", "out"];
+    let out = ok(pelage(&args, &dir));
+    assert!(String::from_utf8_lossy(&out.stdout).contains("wrote 1 figures (12 panels)"));
+    let sheet = image::open(dir.join("out/characters.png")).unwrap();
+    // Three to a row (dry, after rain, soaked), a row per character.
+    assert!(sheet.width() >= 3 * 80 && sheet.width() < 4 * 80, "{}×{}", sheet.width(), sheet.height());
+    assert!(sheet.height() >= 4 * 60, "{}×{}", sheet.width(), sheet.height());
+    // Water shows on every character: soaked fur is darker than dry (the background is the same).
+    let mean = |name: &str| {
+        let image = image::open(dir.join(format!("out/characters/{name}.png"))).unwrap().to_rgb8();
+        image.pixels().map(|p| p.0.iter().map(|&c| c as f64).sum::<f64>()).sum::<f64>() / image.len() as f64
+    };
+    for character in ["wuson", "spot", "cat", "teddy"] {
+        let (dry, rain, soaked) =
+            (mean(&format!("{character}-dry")), mean(&format!("{character}-rain")), mean(&format!("{character}-soaked")));
+        assert!(soaked < dry && rain != dry, "{character}: dry {dry:.1}, after rain {rain:.1}, soaked {soaked:.1}");
+    }
+}
