@@ -1,6 +1,7 @@
 //! Triangle meshes: loading (OBJ, PLY, procedural torus), validation and the per-vertex frame
 //! (normal n, tangent u, bitangent v) that the shells are displaced along (docs/METHOD.md, "Inputs").
 
+mod bounds;
 mod budget;
 mod frame;
 mod fur_uvs;
@@ -17,13 +18,13 @@ mod thickness;
 mod torus;
 pub mod units;
 mod unwrap;
-mod validate;
 
 use std::path::Path;
 
 use glam::{Vec2, Vec3};
 
 pub use self::gltf::parse_gltf;
+pub use bounds::Bounds;
 pub use budget::{
     MAX_JOINTS, MAX_KEYFRAMES, MAX_MORPH_DELTAS, MAX_MORPH_TARGETS, MAX_TRIANGLES, MAX_VERTICES,
 };
@@ -36,7 +37,6 @@ pub use thickness::{thin_thickness, THIN_QUANTILE};
 pub use torus::{torus, TorusParams};
 pub use units::{Units, COMFORTABLE_RADIUS};
 pub use unwrap::{unwrap, LoadStep, UnwrapConfig, UnwrapReport};
-use validate::{proper_triangles, validate};
 
 /// Why a mesh could not be loaded. Every message names the problem and, where there is one, the fix.
 #[derive(Debug, thiserror::Error)]
@@ -188,31 +188,6 @@ pub enum MaterialTexture {
     Image(crate::input::color_texture::ColorTexture),
 }
 
-/// Axis-aligned bounds, for camera framing, and R (`radius`), the bounding radius that the fur
-/// length, the curl radius and every other size given relative to the mesh are fractions of.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct Bounds {
-    /// The least x, y and z.
-    pub min: Vec3,
-    /// The greatest.
-    pub max: Vec3,
-}
-
-impl Bounds {
-    /// The bounds of `points`.
-    pub fn of(points: &[Vec3]) -> Bounds {
-        let init = Bounds { min: Vec3::splat(f32::MAX), max: Vec3::splat(f32::MIN) };
-        points.iter().fold(init, |b, &p| Bounds { min: b.min.min(p), max: b.max.max(p) })
-    }
-    /// The box's centre.
-    pub fn center(&self) -> Vec3 {
-        (self.min + self.max) * 0.5
-    }
-    /// R: half the bounding box's diagonal (not the smallest enclosing sphere's radius).
-    pub fn radius(&self) -> f32 {
-        (self.max - self.min).length() * 0.5
-    }
-}
 
 fn all_degenerate(count: usize) -> MeshError {
     MeshError::Invalid(format!(
@@ -329,6 +304,49 @@ impl Mesh {
 /// The triangles of an index list, as corner triples.
 pub fn triangles(indices: &[u32]) -> impl Iterator<Item = [u32; 3]> + '_ {
     indices.chunks_exact(3).map(|t| [t[0], t[1], t[2]])
+}
+
+/// Refuses what would otherwise become a silently wrong picture or a panic downstream.
+fn validate(raw: &RawMesh) -> Result<(), MeshError> {
+    if raw.position_indices.is_empty() {
+        return Err(MeshError::Empty);
+    }
+    if let Some(index) = raw.positions.iter().position(|p| !p.is_finite()) {
+        return Err(MeshError::NonFinite { index });
+    }
+    let mut uvs = raw.uvs.iter().chain(&raw.fur_uvs);
+    if uvs.any(|t| !t.is_finite()) || raw.normals.iter().any(|n| !n.is_finite()) {
+        return Err(MeshError::Invalid("a UV or normal has a non-finite value".into()));
+    }
+    let check = |indices: &[u32], len: usize, what: &str| match indices.iter().find(|&&i| i as usize >= len) {
+        Some(i) => Err(MeshError::Invalid(format!("{what} index {} is out of range ({len} {what}s)", i + 1))),
+        None => Ok(()),
+    };
+    check(&raw.position_indices, raw.positions.len(), "vertex")?;
+    check(&raw.uv_indices, raw.uvs.len(), "UV")?;
+    check(&raw.fur_uv_indices, raw.fur_uvs.len(), "fur UV")?;
+    check(&raw.normal_indices, raw.normals.len(), "normal")?;
+    let counts = [(raw.uv_indices.len(), "UV"), (raw.normal_indices.len(), "normal"), (raw.fur_uv_indices.len(), "fur UV")];
+    for (len, what) in counts {
+        if len != 0 && len != raw.position_indices.len() {
+            return Err(MeshError::Invalid(format!("some faces have {what}s and others do not")));
+        }
+    }
+    Ok(())
+}
+
+/// Which triangles are proper: three distinct corners spanning a non-zero area.
+fn proper_triangles(positions: &[Vec3], indices: &[u32]) -> Vec<bool> {
+    indices
+        .chunks_exact(3)
+        .map(|t| {
+            let p = [t[0], t[1], t[2]].map(|i| positions[i as usize]);
+            t[0] != t[1]
+                && t[1] != t[2]
+                && t[0] != t[2]
+                && (p[1] - p[0]).cross(p[2] - p[0]).length_squared() > 0.0
+        })
+        .collect()
 }
 
 /// Per raw position, its weld: a dense index shared by every position at the same point (the same
