@@ -129,8 +129,14 @@ fn the_characters_sheet_shows_each_dry_after_rain_and_soaked() {
         image.pixels().map(|p| p.0.iter().map(|&c| c as f64).sum::<f64>()).sum::<f64>() / image.len() as f64
     };
     for character in ["wuson", "spot", "cat", "teddy"] {
-        let (dry, rain, soaked) =
-            (mean(&format!("{character}-dry")), mean(&format!("{character}-rain")), mean(&format!("{character}-soaked")));
-        assert!(soaked < dry && rain != dry, "{character}: dry {dry:.1}, after rain {rain:.1}, soaked {soaked:.1}");
+        let (dry, rain, soaked) = (
+            mean(&format!("{character}-dry")),
+            mean(&format!("{character}-rain")),
+            mean(&format!("{character}-soaked")),
+        );
+        assert!(
+            soaked < dry && rain != dry,
+            "{character}: dry {dry:.1}, after rain {rain:.1}, soaked {soaked:.1}"
+        );
     }
 }

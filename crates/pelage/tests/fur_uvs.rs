@@ -16,7 +16,11 @@ fn squashed_sheet(n: u32) -> RawMesh {
     let mut raw = RawMesh::default();
     let uv = |x: f32, z: f32, squashed: bool| {
         let t = Vec2::new((x + 1.0) / 2.0, (1.0 - z) / 2.0);
-        if squashed { Vec2::new(t.x, t.y / 4.0 + 0.6) } else { t }
+        if squashed {
+            Vec2::new(t.x, t.y / 4.0 + 0.6)
+        } else {
+            t
+        }
     };
     let at = |i: u32| i as f32 / n as f32 * 2.0 - 1.0;
     for j in 0..=n {
@@ -63,7 +67,11 @@ fn render_sheet(fur_uvs: FurUvs, name: &str) -> RenderedImage {
 /// Luminance, and its fine detail: what a 7 × 7 box blur takes away.
 fn fine_detail(image: &RenderedImage) -> (usize, usize, Vec<f64>) {
     let (w, h) = (image.width as usize, image.height as usize);
-    let l: Vec<f64> = image.rgba.chunks(4).map(|p| 0.2126 * p[0] as f64 + 0.7152 * p[1] as f64 + 0.0722 * p[2] as f64).collect();
+    let l: Vec<f64> = image
+        .rgba
+        .chunks(4)
+        .map(|p| 0.2126 * p[0] as f64 + 0.7152 * p[1] as f64 + 0.0722 * p[2] as f64)
+        .collect();
     let mut detail = vec![0.0; w * h];
     for y in 3..h - 3 {
         for x in 3..w - 3 {
@@ -80,7 +88,11 @@ fn fine_detail(image: &RenderedImage) -> (usize, usize, Vec<f64>) {
 /// How the fine detail over columns `xs` and rows `ys` is drawn out: √(Σgx² / Σgy²) of its
 /// gradient, 1 for round strand ends seen from above, above 1 for streaks along the rows' axis
 /// (image y), below for streaks across.
-fn elongation(detail: &(usize, usize, Vec<f64>), xs: std::ops::Range<usize>, ys: std::ops::Range<usize>) -> f64 {
+fn elongation(
+    detail: &(usize, usize, Vec<f64>),
+    xs: std::ops::Range<usize>,
+    ys: std::ops::Range<usize>,
+) -> f64 {
     let (w, _, d) = detail;
     let (mut xx, mut yy) = (0.0, 0.0);
     for y in ys {
@@ -158,7 +170,8 @@ fn render_wuson(fur_uvs: FurUvs, name: &str) -> RenderedImage {
     let assets = FurAssets::prepare(mesh, &config).unwrap();
     let mut simulation = pelage::core::fur::dynamics::FurSimulation::new(&assets, &config).unwrap();
     let image =
-        pelage::render_still_at(ctx, &assets, &config, &mut simulation, 1.0, pelage::StillFrames::One).unwrap();
+        pelage::render_still_at(ctx, &assets, &config, &mut simulation, 1.0, pelage::StillFrames::One)
+            .unwrap();
     write_picture("pelage-fur-uvs", name, &image);
     image
 }
@@ -195,8 +208,129 @@ fn style_maps_on_the_fur_s_own_uvs_say_so() {
         (notes, assets.style_map_note(&config))
     };
     let (loaded, maps) = note(FurUvs::Auto);
-    assert!(loaded.contains("the fur grows on Pelage's own UVs") && loaded.contains("unwrap.fur_uvs = \"file\""), "{loaded}");
+    assert!(
+        loaded.contains("the fur grows on Pelage's own UVs") && loaded.contains("unwrap.fur_uvs = \"file\""),
+        "{loaded}"
+    );
     assert!(maps.is_some_and(|m| m.contains("--fur-uvs file")));
     let (loaded, maps) = note(FurUvs::File);
     assert!(!loaded.contains("own UVs") && maps.is_none(), "{loaded}");
+}
+
+/// Per triangle of `mesh`, its chart, numbered from 0: triangles that share a vertex (a position
+/// with one fur UV and one colour UV) are one chart, so the file's own UV seams cut charts too.
+fn charts(mesh: &Mesh) -> Vec<usize> {
+    let mut parent: Vec<usize> = (0..mesh.positions.len()).collect();
+    fn root(parent: &mut [usize], mut i: usize) -> usize {
+        while parent[i] != i {
+            parent[i] = parent[parent[i]];
+            i = parent[i];
+        }
+        i
+    }
+    for t in mesh.indices.chunks_exact(3) {
+        for &v in &t[1..] {
+            let (a, b) = (root(&mut parent, t[0] as usize), root(&mut parent, v as usize));
+            parent[a] = b;
+        }
+    }
+    let roots: Vec<usize> = mesh.indices.chunks_exact(3).map(|t| root(&mut parent, t[0] as usize)).collect();
+    let mut rank = std::collections::HashMap::new();
+    roots
+        .iter()
+        .map(|r| {
+            let next = rank.len();
+            *rank.entry(*r).or_insert(next)
+        })
+        .collect()
+}
+
+#[test]
+fn pelage_s_chart_borders_draw_no_line() {
+    let Some(ctx) = gpu() else { return };
+    let mut config = Config::default();
+    // Wuson's 130 charts, from its default camera; without shadows, whose vertex-rate lookups
+    // draw triangle edges of their own.
+    (config.output.width, config.output.height, config.shadows.enabled) = (400, 300, false);
+    let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../../assets/models/wuson_skinned.glb");
+    let mesh = Mesh::load_with(&path, &config.unwrap, Default::default(), &|_| {}).unwrap();
+    let chart = charts(&mesh);
+    let count = chart.iter().collect::<std::collections::HashSet<_>>().len();
+    assert!(count > 1, "the unwrap made one chart");
+    let mut assets = FurAssets::prepare(mesh, &config).unwrap();
+    let image = pelage::render_image(ctx, &assets, &config).unwrap();
+    write_picture("pelage-fur-uvs", "wuson-charts", &image);
+    // The same view with every chart its own hue (no coat, no highlight): where the hue changes
+    // between neighbouring pixels, a chart border.
+    let hues = [[255, 40, 40], [40, 255, 40], [40, 40, 255], [255, 255, 40], [40, 255, 255], [255, 40, 255]];
+    let size = 512u32;
+    let mut rgba = vec![0u8; (size * size * 4) as usize];
+    for (t, tri) in assets.mesh.indices.chunks_exact(3).enumerate() {
+        let uv = [0, 1, 2].map(|k| assets.mesh.uvs[tri[k] as usize]);
+        let hue = hues[chart[t] % hues.len()];
+        pelage::core::input::raster::for_each_texel(uv, size, |x, y| {
+            let i = ((y * size + x) * 4) as usize;
+            rgba[i..i + 4].copy_from_slice(&[hue[0], hue[1], hue[2], 255]);
+        });
+    }
+    assets.color_texture =
+        pelage::core::input::color_texture::ColorTexture { width: size, height: size, rgba };
+    let mut flat = config.clone();
+    flat.shading.specular_strength = 0.0;
+    let ids = pelage::render_image(ctx, &assets, &flat).unwrap();
+    write_picture("pelage-fur-uvs", "wuson-chart-ids", &ids);
+    let (w, h) = (image.width as usize, image.height as usize);
+    let strongest = |p: usize| {
+        let c = &ids.rgba[p * 4..p * 4 + 3];
+        (0..3).max_by_key(|&k| c[k]).unwrap() + 3 * usize::from(c[0].min(c[1]).min(c[2]) > 120)
+    };
+    let lit = |p: usize| ids.rgba[p * 4..p * 4 + 3].iter().map(|&c| c as u32).sum::<u32>() > 120;
+    let border: Vec<bool> = (0..w * h)
+        .map(|p| {
+            let (x, y) = (p % w, p / w);
+            x + 1 < w
+                && y + 1 < h
+                && lit(p)
+                && lit(p + 1)
+                && lit(p + w)
+                && (strongest(p) != strongest(p + 1) || strongest(p) != strongest(p + w))
+        })
+        .collect();
+    // Near a border: within 6 pixels of one but not on it.
+    let near: Vec<bool> = (0..w * h)
+        .map(|p| {
+            let (x, y) = (p % w, p / w);
+            !border[p]
+                && lit(p)
+                && (y.saturating_sub(6)..(y + 7).min(h))
+                    .any(|yy| (x.saturating_sub(6)..(x + 7).min(w)).any(|xx| border[yy * w + xx]))
+        })
+        .collect();
+    let energy_where = |image: &RenderedImage, mask: &[bool]| {
+        let detail = fine_detail(image);
+        let (sum, n) = mask
+            .iter()
+            .enumerate()
+            .filter(|(p, &m)| m && p % w >= 3 && p % w + 3 < w && p / w >= 3 && p / w + 3 < h)
+            .fold((0.0, 0usize), |(s, n), (p, _)| (s + detail.2[p].powi(2), n + 1));
+        (sum / n.max(1) as f64, n)
+    };
+    let ((on, on_n), (beside, beside_n)) = (energy_where(&image, &border), energy_where(&image, &near));
+    eprintln!(
+        "{count} charts: fine detail on their borders {:.2}x beside them ({on_n} and {beside_n} pixels)",
+        on / beside
+    );
+    assert!(on_n > 200, "too few border pixels to judge: {on_n}");
+    assert!(
+        on / beside < 1.5,
+        "Pelage's chart borders draw a line: {:.2}x the detail beside them",
+        on / beside
+    );
+    // The measure sees a line: the border pixels a little brighter measure above 1.5.
+    let mut lined = image;
+    for (p, _) in border.iter().enumerate().filter(|(_, &b)| b) {
+        lined.rgba[p * 4..p * 4 + 3].iter_mut().for_each(|c| *c = c.saturating_add(40));
+    }
+    let (drawn, _) = energy_where(&lined, &border);
+    assert!(drawn / beside > 1.5, "a drawn line measures only {:.2}x", drawn / beside);
 }

@@ -14,10 +14,12 @@ fn fur_luminance(image: &RenderedImage, dry: &RenderedImage) -> f64 {
         let [r, g, b] = [p[0], p[1], p[2]].map(|c| f64::from(srgb_to_linear(c as f32 / 255.0)));
         0.2126 * r + 0.7152 * g + 0.0722 * b
     };
-    let (sum, count) = image.rgba.chunks(4).zip(dry.rgba.chunks(4)).filter(|(_, d)| d[..3].iter().any(|&c| c > 8)).fold(
-        (0.0, 0usize),
-        |(sum, count), (p, _)| (sum + linear(p), count + 1),
-    );
+    let (sum, count) = image
+        .rgba
+        .chunks(4)
+        .zip(dry.rgba.chunks(4))
+        .filter(|(_, d)| d[..3].iter().any(|&c| c > 8))
+        .fold((0.0, 0usize), |(sum, count), (p, _)| (sum + linear(p), count + 1));
     sum / count as f64
 }
 
@@ -30,7 +32,9 @@ fn grey_torus(albedo: f32) -> Config {
     std::fs::create_dir_all(&folder).unwrap();
     let path = folder.join(format!("grey-{albedo}.png"));
     // The sRGB byte whose linear value is nearest the albedo.
-    let byte = (0..=255u8).min_by_key(|&b| ((srgb_to_linear(b as f32 / 255.0) - albedo).abs() * 1e6) as u32).unwrap();
+    let byte = (0..=255u8)
+        .min_by_key(|&b| ((srgb_to_linear(b as f32 / 255.0) - albedo).abs() * 1e6) as u32)
+        .unwrap();
     pelage::core::output::write_png(&path, 4, 4, &[byte, byte, byte, 255].repeat(16)).unwrap();
     config.fur.color_texture = Some(path);
     config
@@ -49,7 +53,10 @@ fn wet_fur_darkens_as_lekner_and_dorf_predict() {
         let r = f64::from(WET_REFLECTANCE);
         let model = (1.0 - r) / (1.0 - r * f64::from(albedo));
         eprintln!("albedo {albedo}: wet/dry {ratio:.3}, Lekner and Dorf {model:.3}");
-        assert!((ratio / model - 1.0).abs() < 0.04, "albedo {albedo}: wet/dry {ratio:.3}, the model {model:.3}");
+        assert!(
+            (ratio / model - 1.0).abs() < 0.04,
+            "albedo {albedo}: wet/dry {ratio:.3}, the model {model:.3}"
+        );
         // Soaked into clumps, the coat departs from the model: the clumps open gaps onto the
         // (here black) skin, and their strands' tone varies about the same mean.
         config.wetness.global = 0.0;
@@ -68,7 +75,9 @@ fn luminance(image: &RenderedImage) -> Vec<f64> {
 /// The mean of `k` × `k` boxes around every pixel (clamped at the borders).
 fn box_mean(v: &[f64], w: usize, h: usize, k: usize) -> Vec<f64> {
     let r = (k / 2) as isize;
-    let at = |x: isize, y: isize| v[(y.clamp(0, h as isize - 1) as usize) * w + x.clamp(0, w as isize - 1) as usize];
+    let at = |x: isize, y: isize| {
+        v[(y.clamp(0, h as isize - 1) as usize) * w + x.clamp(0, w as isize - 1) as usize]
+    };
     (0..h * w)
         .map(|i| {
             let (x, y) = ((i % w) as isize, (i / w) as isize);
@@ -161,7 +170,8 @@ fn outline_roughness(length: f32, soak: f32, clump_size: f32) -> f64 {
     let image = render(ctx, &config);
     write_picture("pelage-wet-look", &format!("outline-{length}-{soak}-{clump_size}"), &image);
     let (w, h) = (image.width as usize, image.height as usize);
-    let covered = |x: usize, y: usize| image.rgba[(y * w + x) * 4..][..3].iter().map(|&c| c as u32).sum::<u32>() > 30;
+    let covered =
+        |x: usize, y: usize| image.rgba[(y * w + x) * 4..][..3].iter().map(|&c| c as u32).sum::<u32>() > 30;
     let top: Vec<f64> =
         (w * 3 / 10..w * 7 / 10).map(|x| (0..h).find(|&y| covered(x, y)).unwrap_or(h) as f64).collect();
     let k = 15;
@@ -186,7 +196,10 @@ fn soaked_fur_shows_pointed_tufts_at_every_length() {
         let (dry, wet) = (outline_roughness(length, 0.0, size), outline_roughness(length, 1.0, size));
         eprintln!("{length} R: the outline's roughness {dry:.2} px dry, {wet:.2} soaked");
         // Measured: 2.4×, 3.0× and 2.3× dry's.
-        assert!(wet > 1.5 * dry, "soaked at {length} R, the outline shows no tufts: {wet:.2} px against {dry:.2} dry");
+        assert!(
+            wet > 1.5 * dry,
+            "soaked at {length} R, the outline shows no tufts: {wet:.2} px against {dry:.2} dry"
+        );
         soaked.push(wet);
     }
     assert!(soaked[0] < soaked[1] && soaked[1] < soaked[2], "tufts grow with the fur: {soaked:?}");

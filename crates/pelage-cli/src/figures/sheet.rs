@@ -103,7 +103,8 @@ mod tests {
     fn panels_sit_in_their_cells_with_room_for_caption_and_labels() {
         let red = Panel { width: 20, height: 10, rgba: [255, 0, 0, 255].repeat(200) };
         let mask = Panel { width: 8, height: 8, rgba: [0, 0, 255, 255].repeat(64) };
-        let sheet = compose("Fig. 0", &[("(a)".into(), red), ("(b)".into(), mask)], (40, 20), PER_ROW).unwrap();
+        let sheet =
+            compose("Fig. 0", &[("(a)".into(), red), ("(b)".into(), mask)], (40, 20), PER_ROW).unwrap();
         const CAPTION: u32 = 8 + CAPTION_LINE;
         assert_eq!((sheet.width, sheet.height), (PAD + 2 * 52, CAPTION + 20 + LABEL + PAD));
         let at = |x: u32, y: u32| &sheet.rgba[((y * sheet.width + x) * 4) as usize..][..3];

@@ -105,7 +105,10 @@ mod tests {
     fn border_step(mesh: &Mesh, coat: &ColorTexture) -> (usize, i32) {
         let size = coat.width as usize;
         let texel = |uv: Vec2| {
-            let (x, y) = (((uv.x * size as f32) as usize).min(size - 1), ((uv.y * size as f32) as usize).min(size - 1));
+            let (x, y) = (
+                ((uv.x * size as f32) as usize).min(size - 1),
+                ((uv.y * size as f32) as usize).min(size - 1),
+            );
             let i = (y * size + x) * 4;
             [coat.rgba[i], coat.rgba[i + 1], coat.rgba[i + 2]].map(i32::from)
         };

@@ -125,7 +125,11 @@ mod tests {
                 "{length} R: spacing {spacing:.3} L0, drop radius {radius:.3} L0, {share:.2} of the coat wet (0.12 R: {long:?})"
             );
             // Smaller drops fall more often: a shower wets the same share of a short coat.
-            assert!((share / long.2 - 1.0).abs() < 0.3, "rain at {length} R wet {share:.2} of the coat, not {:.2}", long.2);
+            assert!(
+                (share / long.2 - 1.0).abs() < 0.3,
+                "rain at {length} R wet {share:.2} of the coat, not {:.2}",
+                long.2
+            );
             assert!(
                 (spacing / long.0 - 1.0).abs() < 0.3,
                 "soaked at {length} R: spacing {spacing} L0 against {}",

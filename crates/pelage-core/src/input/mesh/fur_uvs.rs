@@ -34,7 +34,12 @@ pub const STRETCH_LIMIT: f32 = 1.4;
 /// few degenerate UV triangles do not decide), 1 for a map that keeps shapes. Scale changes alone
 /// do not count: they make the strands denser or sparser, not streaks. Infinite where nothing can
 /// be measured.
-pub fn local_stretch(positions: &[Vec3], position_indices: &[u32], uvs: &[glam::Vec2], uv_indices: &[u32]) -> f32 {
+pub fn local_stretch(
+    positions: &[Vec3],
+    position_indices: &[u32],
+    uvs: &[glam::Vec2],
+    uv_indices: &[u32],
+) -> f32 {
     // Per triangle: area, and ∂uv/∂x, ∂uv/∂y in its own plane (the Jacobian's columns).
     let jacobians: Vec<(f64, DVec2, DVec2)> = triangles(position_indices)
         .zip(triangles(uv_indices))

@@ -7,8 +7,8 @@ use std::time::SystemTime;
 
 use glam::Vec2;
 
-use super::gltf::parse_gltf;
 use super::fur_uvs::{file_stretch, FurUvs, STRETCH_LIMIT};
+use super::gltf::parse_gltf;
 use super::unwrap::{unwrap, LoadStep, UnwrapConfig, UnwrapReport};
 use super::{material, parse_obj, parse_ply, MaterialTexture, Mesh, MeshError, RawMesh};
 use crate::input::files::{read_regular, Folder, PathPolicy, MAX_MESH_BYTES};
@@ -114,7 +114,8 @@ impl Mesh {
         let mut file = parse_raw(name, bytes, None)?;
         let in_file = |e: MeshError| e.in_file(Path::new(name));
         let report =
-            unwrap_where_needed(&mut file, unwrap_config, |raw| unwrap(raw, unwrap_config, progress)).map_err(in_file)?;
+            unwrap_where_needed(&mut file, unwrap_config, |raw| unwrap(raw, unwrap_config, progress))
+                .map_err(in_file)?;
         Mesh::from_file(file, report).map_err(in_file)
     }
 
@@ -150,7 +151,8 @@ fn unwrap_where_needed(
         return run(&mut file.raw).map(Some);
     }
     // What cannot be measured is refused by `Mesh::from_raw`, in its own words.
-    let finite = file.raw.positions.iter().all(|p| p.is_finite()) && file.raw.uvs.iter().all(|t| t.is_finite());
+    let finite =
+        file.raw.positions.iter().all(|p| p.is_finite()) && file.raw.uvs.iter().all(|t| t.is_finite());
     let stretch = file_stretch(&file.raw);
     if !finite || !config.fur_uvs.unwraps(stretch) {
         return Ok(None);

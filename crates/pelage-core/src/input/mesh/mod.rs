@@ -28,8 +28,8 @@ pub use bounds::Bounds;
 pub use budget::{
     MAX_JOINTS, MAX_KEYFRAMES, MAX_MORPH_DELTAS, MAX_MORPH_TARGETS, MAX_TRIANGLES, MAX_VERTICES,
 };
-pub use fur_uvs::{file_stretch, local_stretch, FurUvs, STRETCH_LIMIT};
 pub use frame::{angle_weighted_normals, tangent_frames, uv_stretch};
+pub use fur_uvs::{file_stretch, local_stretch, FurUvs, STRETCH_LIMIT};
 pub use load::{read_raw, RawFile};
 pub use obj::{parse_obj, write_obj};
 pub use ply::parse_ply;
@@ -188,7 +188,6 @@ pub enum MaterialTexture {
     Image(crate::input::color_texture::ColorTexture),
 }
 
-
 fn all_degenerate(count: usize) -> MeshError {
     MeshError::Invalid(format!(
         "every triangle is degenerate ({count} with repeated corners or zero area); nothing to put fur on"
@@ -326,7 +325,11 @@ fn validate(raw: &RawMesh) -> Result<(), MeshError> {
     check(&raw.uv_indices, raw.uvs.len(), "UV")?;
     check(&raw.fur_uv_indices, raw.fur_uvs.len(), "fur UV")?;
     check(&raw.normal_indices, raw.normals.len(), "normal")?;
-    let counts = [(raw.uv_indices.len(), "UV"), (raw.normal_indices.len(), "normal"), (raw.fur_uv_indices.len(), "fur UV")];
+    let counts = [
+        (raw.uv_indices.len(), "UV"),
+        (raw.normal_indices.len(), "normal"),
+        (raw.fur_uv_indices.len(), "fur UV"),
+    ];
     for (len, what) in counts {
         if len != 0 && len != raw.position_indices.len() {
             return Err(MeshError::Invalid(format!("some faces have {what}s and others do not")));

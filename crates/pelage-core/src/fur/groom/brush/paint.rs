@@ -96,8 +96,10 @@ impl Painter {
                 (!existed, values)
             });
             let uvs = if kind.is_none() { &mesh.color_uvs } else { &mesh.uvs };
-            let surface =
-                self.surfaces.entry((w, h, kind.is_none())).or_insert_with(|| TexelSurface::new(mesh, uvs, w, h));
+            let surface = self
+                .surfaces
+                .entry((w, h, kind.is_none()))
+                .or_insert_with(|| TexelSurface::new(mesh, uvs, w, h));
             let radius = brush.radius * self.radius;
             let mut changed = false;
             for &(centre, direction) in &dabs {
