@@ -30,8 +30,8 @@ pub fn seamless_color_uvs(mesh: &Mesh) -> bool {
 /// and two octaves as `ColorTexture::procedural`, their cells sized on the mesh's bounding radius.
 pub fn solid_coat(mesh: &Mesh, seed: u64) -> ColorTexture {
     let size = SOLID_COAT_SIZE;
-    let radius = mesh.bounds().radius().max(f32::MIN_POSITIVE);
-    let centre = mesh.bounds().center();
+    let bounds = mesh.bounds();
+    let (radius, centre) = (bounds.radius().max(f32::MIN_POSITIVE), bounds.center());
     let mut texels: Vec<Option<[u8; 3]>> = vec![None; (size * size) as usize];
     for tri in triangles(&mesh.indices) {
         let [a, b, c] = tri.map(|i| i as usize);
@@ -98,7 +98,7 @@ fn value_noise(p: Vec3, seed: u64) -> f32 {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::input::mesh::{torus, unwrap, RawMesh, UnwrapConfig};
+    use crate::input::mesh::{torus, unwrap, UnwrapConfig};
 
     /// Seam copies of a point with another colour UV than its first copy, and the largest step in a
     /// channel between the texels the two read.
@@ -130,13 +130,7 @@ mod tests {
     fn the_torus_wraps_seamlessly_and_its_unwrap_does_not() {
         let mesh = torus(&Default::default()).unwrap();
         assert!(seamless_color_uvs(&mesh), "the torus' seam is a whole repeat");
-        let mut raw = RawMesh { positions: Vec::new(), ..Default::default() };
-        let count = mesh.source_position.iter().max().unwrap() + 1;
-        raw.positions = vec![Vec3::ZERO; count as usize];
-        for (v, &p) in mesh.source_position.iter().enumerate() {
-            raw.positions[p as usize] = mesh.positions[v];
-        }
-        raw.position_indices = mesh.indices.iter().map(|&v| mesh.source_position[v as usize]).collect();
+        let mut raw = crate::input::test_models::bare_torus();
         unwrap(&mut raw, &UnwrapConfig::default(), &|_| {}).unwrap();
         let charts = Mesh::from_raw(raw).unwrap();
         assert!(!seamless_color_uvs(&charts), "charts cut the coat");

@@ -72,3 +72,18 @@ mod tests {
         std::fs::remove_dir_all(&empty).unwrap();
     }
 }
+
+/// A small torus (24 × 12) without its UVs, as a scan would come: its seam copies welded back into
+/// one position each.
+#[cfg(test)]
+pub fn bare_torus() -> crate::input::mesh::RawMesh {
+    use crate::input::mesh::{torus, RawMesh, TorusParams};
+    let mesh = torus(&TorusParams { major_segments: 24, minor_segments: 12, ..Default::default() }).unwrap();
+    let count = mesh.source_position.iter().max().unwrap() + 1;
+    let mut raw = RawMesh { positions: vec![glam::Vec3::ZERO; count as usize], ..Default::default() };
+    for (v, &p) in mesh.source_position.iter().enumerate() {
+        raw.positions[p as usize] = mesh.positions[v];
+    }
+    raw.position_indices = mesh.indices.iter().map(|&v| mesh.source_position[v as usize]).collect();
+    raw
+}

@@ -40,25 +40,7 @@ pub fn local_stretch(
     uvs: &[glam::Vec2],
     uv_indices: &[u32],
 ) -> f32 {
-    // Per triangle: area, and ∂uv/∂x, ∂uv/∂y in its own plane (the Jacobian's columns).
-    let jacobians: Vec<(f64, DVec2, DVec2)> = triangles(position_indices)
-        .zip(triangles(uv_indices))
-        .filter_map(|(p, t)| {
-            let [p0, p1, p2] = p.map(|i| positions[i as usize].as_dvec3());
-            let [t0, t1, t2] = t.map(|i| uvs[i as usize].as_dvec2());
-            let (e1, e2) = (p1 - p0, p2 - p0);
-            let area = e1.cross(e2).length() * 0.5;
-            let x = e1.try_normalize()?;
-            let y = e1.cross(e2).cross(e1).try_normalize()?;
-            let (a, b) = (DVec2::new(e1.length(), 0.0), DVec2::new(e2.dot(x), e2.dot(y)));
-            let det = a.x * b.y - a.y * b.x;
-            if !(area > 0.0 && det != 0.0) {
-                return None;
-            }
-            let (d1, d2) = (t1 - t0, t2 - t0);
-            Some((area, (d1 * b.y - d2 * a.y) / det, (d2 * a.x - d1 * b.x) / det))
-        })
-        .collect();
+    let jacobians = uv_jacobians(positions, position_indices, uvs, uv_indices);
     // The mean aspect: the area-weighted geometric mean of |∇u| / |∇v| (robust to outliers).
     let (mut log_aspect, mut surface) = (0.0, 0.0);
     for &(area, jx, jy) in &jacobians {
@@ -108,6 +90,36 @@ impl FurUvs {
             FurUvs::Unwrap => true,
         }
     }
+}
+
+/// Per proper triangle: its area and the Jacobian of its UV map in its own plane, as columns
+/// ∂uv/∂x and ∂uv/∂y (x along its first edge). Both stretch measures read it.
+pub(super) fn uv_jacobians(
+    positions: &[Vec3],
+    position_indices: &[u32],
+    uvs: &[glam::Vec2],
+    uv_indices: &[u32],
+) -> Vec<(f64, DVec2, DVec2)> {
+    triangles(position_indices)
+        .zip(triangles(uv_indices))
+        .filter_map(|(p, t)| {
+            let [p0, p1, p2] = p.map(|i| positions[i as usize].as_dvec3());
+            let [t0, t1, t2] = t.map(|i| uvs[i as usize].as_dvec2());
+            let (e1, e2) = (p1 - p0, p2 - p0);
+            let area = e1.cross(e2).length() * 0.5;
+            let x = e1.try_normalize()?;
+            let y = e1.cross(e2).cross(e1).try_normalize()?;
+            // The surface triangle in its own plane: (|e1|, 0) and (e2·x, e2·y).
+            let (a, b) = (DVec2::new(e1.length(), 0.0), DVec2::new(e2.dot(x), e2.dot(y)));
+            let det = a.x * b.y - a.y * b.x;
+            if !(area > 0.0 && det != 0.0) {
+                return None;
+            }
+            // J = [d1 d2] · [a b]⁻¹.
+            let (d1, d2) = (t1 - t0, t2 - t0);
+            Some((area, (d1 * b.y - d2 * a.y) / det, (d2 * a.x - d1 * b.x) / det))
+        })
+        .collect()
 }
 
 #[cfg(test)]

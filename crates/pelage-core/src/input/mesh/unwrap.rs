@@ -185,28 +185,11 @@ fn unwrap_error(e: uvunwrap::Error) -> MeshError {
 /// share of surface area above 1.5. Per triangle, L2² is half the squared Frobenius norm of the
 /// Jacobian (the mean of its squared singular values).
 fn l2_stretch(positions: &[Vec3], position_indices: &[u32], uvs: &[Vec2], uv_indices: &[u32]) -> (f32, f32) {
-    let per_triangle: Vec<(f64, f64)> = triangles(position_indices)
-        .zip(triangles(uv_indices))
-        .filter_map(|(p, t)| {
-            let [p0, p1, p2] = p.map(|i| positions[i as usize].as_dvec3());
-            let [t0, t1, t2] = t.map(|i| uvs[i as usize].as_dvec2());
-            let (e1, e2) = (p1 - p0, p2 - p0);
-            let area = e1.cross(e2).length() * 0.5;
-            let x = e1.try_normalize()?;
-            let y = e1.cross(e2).cross(e1).try_normalize()?;
-            // Surface triangle in its own plane: (|e1|, 0) and (e2·x, e2·y).
-            let (a, b) = (glam::DVec2::new(e1.length(), 0.0), glam::DVec2::new(e2.dot(x), e2.dot(y)));
-            let det = a.x * b.y - a.y * b.x;
-            if area <= 0.0 || det == 0.0 {
-                return None;
-            }
-            let (d1, d2) = (t1 - t0, t2 - t0);
-            // J = [d1 d2] · [a b]⁻¹, columns are ∂uv/∂x and ∂uv/∂y.
-            let jx = (d1 * b.y - d2 * a.y) / det;
-            let jy = (d2 * a.x - d1 * b.x) / det;
-            Some((area, (jx.length_squared() + jy.length_squared()) * 0.5))
-        })
-        .collect();
+    let per_triangle: Vec<(f64, f64)> =
+        super::fur_uvs::uv_jacobians(positions, position_indices, uvs, uv_indices)
+            .into_iter()
+            .map(|(area, jx, jy)| (area, (jx.length_squared() + jy.length_squared()) * 0.5))
+            .collect();
     let surface: f64 = per_triangle.iter().map(|t| t.0).sum();
     let uv_area: f64 = triangles(uv_indices)
         .map(|t| {
@@ -227,26 +210,11 @@ fn l2_stretch(positions: &[Vec3], position_indices: &[u32], uvs: &[Vec2], uv_ind
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::input::mesh::{torus, Mesh, TorusParams};
-
-    /// The torus without its UVs, as a scan would come.
-    fn bare_torus() -> RawMesh {
-        let mesh =
-            torus(&TorusParams { major_segments: 24, minor_segments: 12, ..Default::default() }).unwrap();
-        let mut raw = RawMesh { positions: Vec::new(), ..Default::default() };
-        // Weld the seam copies back into one position each, as in a file without UVs.
-        let count = mesh.source_position.iter().max().unwrap() + 1;
-        raw.positions = vec![Vec3::ZERO; count as usize];
-        for (v, &p) in mesh.source_position.iter().enumerate() {
-            raw.positions[p as usize] = mesh.positions[v];
-        }
-        raw.position_indices = mesh.indices.iter().map(|&v| mesh.source_position[v as usize]).collect();
-        raw
-    }
+    use crate::input::mesh::Mesh;
 
     #[test]
     fn a_torus_unwraps_into_the_unit_square_without_overlap() {
-        let mut raw = bare_torus();
+        let mut raw = crate::input::test_models::bare_torus();
         let before = raw.position_indices.clone();
         let report = unwrap(&mut raw, &UnwrapConfig::default(), &|_| {}).unwrap();
         assert_eq!(raw.position_indices, before, "triangles unchanged");
@@ -281,7 +249,7 @@ mod tests {
 
     #[test]
     fn bad_settings_are_named() {
-        let mut raw = bare_torus();
+        let mut raw = crate::input::test_models::bare_torus();
         let config = UnwrapConfig { padding: 600, ..Default::default() };
         let message = unwrap(&mut raw, &config, &|_| {}).unwrap_err().to_string();
         // The library's own words name the broken rule; ours say where to fix it.
